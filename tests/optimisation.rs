@@ -11,7 +11,7 @@ fn problem(
     constrained: bool,
 ) -> (seatdyn_core::ModelDescription, SeatProblem) {
     let d = seatdyn_models::by_name(name).unwrap();
-    let vars = seatdyn::design::thesis_variables(name).unwrap();
+    let vars = seatdyn::design::declared_variables(&d);
     let opts = PowerOptions {
         weighted: true,
         amplitude: amp,

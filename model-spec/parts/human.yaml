@@ -8,6 +8,7 @@
 #   backrest  - what the torso (c3) leans on; its frame angle is the backrest angle
 part: human
 description: 14-DOF seated human (5 bodies, bushings at 4 joints, contacts at seat and backrest, viscera on two inclined springs)
+role: occupant
 length_unit: mm
 
 parameters:
@@ -145,3 +146,12 @@ postures:
     steps:
       - rotate: {bodies: [torso, viscera], about: torso.J3, angle_deg: -21}
       - translate: {bodies: [head], attach: head.J4, to: torso}
+
+# Measurement sites (ISO 2631-1 channels, seat-to-head transmissibility): the seat surface
+# under the pelvis, the backrest surface behind the torso, the floor under the feet, and
+# the head's centre of gravity.
+sites:
+  seat_pan: {support_of: c2, description: seat surface under the ischial tuberosities}
+  backrest: {support_of: c3, description: backrest surface behind the torso}
+  feet: {support_of: J1, description: floor under the feet}
+  head: {point: head, description: head centre of gravity}

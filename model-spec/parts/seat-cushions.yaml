@@ -5,6 +5,7 @@
 # Cushions are point masses (x, z only); their `cg` is used for drawings only.
 part: cushions
 description: seat cushion and backrest cushion
+role: seat
 length_unit: mm
 variables:
   backrest_angle_deg: 21
@@ -43,3 +44,11 @@ elements:
       axes:
         - {name: ch2, axis: x, k: K_ch2, c: C_ch2}
         - {name: cv2, axis: z, k: K_cv2, c: C_cv2}
+
+# Design limits (docs/optimisation.md): a seat cushion or a backrest cushion compressed by
+# more than 40 mm bottoms out.
+limits:
+  cushion.cv1: {static_mm: 40, travel_mm: 40}
+  cushion.ch1: {travel_mm: 40}
+  backrest_cushion.ch2: {static_mm: 40}
+  backrest_cushion.cv2: {static_mm: 40}

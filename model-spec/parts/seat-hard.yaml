@@ -2,6 +2,7 @@
 # moves with the floor (the ground, or a vehicle floor). No seat bodies.
 part: seat
 description: hard seat, no cushion, no suspension
+role: seat
 length_unit: mm
 variables:
   backrest_angle_deg: 21

@@ -10,6 +10,7 @@
 # the floor's fore-aft motion close to the road's below 10 Hz and make the model well posed.
 part: vehicle
 description: quarter car (sprung and unsprung point masses, suspension and tyre)
+role: vehicle
 length_unit: mm
 parameters:
   m_body: {value: 300, unit: kg, description: sprung mass (a quarter of the car body) carrying the seat}

@@ -3,7 +3,7 @@
 use crate::model::Loaded;
 use seatdyn::frf::{grid, FrequencyResponse, Input};
 use seatdyn::power::{absorbed_power, Amplitude, Combination, DamperSet, PowerOptions};
-use seatdyn_core::WeightingClass;
+use seatdyn_core::{PartRole, WeightingClass};
 use serde_json::{json, Map, Value};
 
 pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
@@ -138,18 +138,28 @@ pub fn power_options(
     let amplitude = Amplitude::parse(input)?;
     let dampers = match dampers {
         "thesis" => DamperSet::Thesis,
-        "human" => DamperSet::Human,
+        // `human` was this set's name when the occupant was always the thesis's human.
+        "occupant" | "human" => DamperSet::Occupant,
         "all" => DamperSet::All,
         other => {
             let names: Vec<String> = other.split(',').map(|s| s.trim().to_string()).collect();
             for n in &names {
                 if l.desc.element_index(n).is_none() {
-                    return Err(format!("--dampers: no element `{n}` (use thesis, human, all or a comma list of element names)"));
+                    return Err(format!("--dampers: no element `{n}` (use thesis, occupant, all or a comma list of element names)"));
                 }
             }
             DamperSet::Named(names)
         }
     };
+    if matches!(dampers, DamperSet::Thesis | DamperSet::Occupant)
+        && !l.desc.has_role(PartRole::Occupant)
+    {
+        return Err(format!(
+            "model `{}` has no part with `role: occupant`, so no occupant damper absorbs \
+             power: add `role: occupant` to the occupant's part file, or pass --dampers all",
+            l.desc.name
+        ));
+    }
     let combination = match combine.split_once(':') {
         None if combine == "independent" => Combination::Independent,
         Some(("coherent", ph)) => Combination::Coherent {

@@ -8,6 +8,7 @@ mod optimize_cmd;
 mod report;
 mod ride_cmd;
 mod specs;
+mod thesis;
 
 use clap::{Parser, Subcommand};
 use serde_json::{json, Value};
@@ -179,7 +180,7 @@ enum Command {
         /// Frequency grid START:STOP:STEP in Hz (the thesis sums f = 1..20 Hz).
         #[arg(long, default_value = "1:20:1")]
         freq: String,
-        /// Which dampers count: thesis (human translational), human, all.
+        /// Which dampers count: thesis (the occupant's translational dampers), occupant (all of the occupant's), all, or a comma list of element names.
         #[arg(long, default_value = "thesis")]
         dampers: String,
         /// independent (powers of x0 and z0 add) or coherent:PHASE_DEG (applied together).

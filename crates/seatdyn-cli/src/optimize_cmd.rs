@@ -23,8 +23,7 @@ pub struct Request<'a> {
     pub json: bool,
 }
 
-/// Design variables: `--vary` if given, else the thesis's Table 5.1/5.2 bounds for its
-/// models, else every seat (non-human) stiffness and damping within a decade of its value.
+/// Design variables: `--vary` if given, else those the spec declares (`design:`).
 pub fn variables(l: &Loaded, vary: &[String]) -> Result<Vec<Variable>, String> {
     if !vary.is_empty() {
         let mut names: Vec<&str> = vary
@@ -58,21 +57,22 @@ pub fn variables(l: &Loaded, vary: &[String]) -> Result<Vec<Variable>, String> {
             })
             .collect();
     }
-    if let Some(v) = seatdyn::design::thesis_variables(&l.desc.name) {
-        return Ok(v);
-    }
-    let v: Vec<Variable> = seatdyn::design::seat_parameters(&l.desc)
-        .into_iter()
-        .filter(|&i| l.params[i] > 0.0)
-        .map(|i| Variable {
-            param: l.desc.params[i].name.clone(),
-            lower: l.params[i] / 10.0,
-            upper: l.params[i] * 10.0,
-        })
-        .collect();
+    let v = seatdyn::design::declared_variables(&l.desc);
     if v.is_empty() {
+        let knobs: Vec<&str> = seatdyn::design::seat_parameters(&l.desc)
+            .into_iter()
+            .map(|i| l.desc.params[i].name.as_str())
+            .collect();
+        let hint = match knobs.first() {
+            Some(k) => format!(
+                "; e.g. `design: {{{k}: {{min: …, max: …}}}}` (SI). Its seat parameters: {}",
+                knobs.join(", ")
+            ),
+            None => "; it has no part with `role: seat` and so no seat parameters".to_string(),
+        };
         return Err(format!(
-            "model `{}` has no seat parameters to optimise; use --vary NAME=LOWER:UPPER",
+            "model `{}` declares no design variables: add a `design:` section with bounds to \
+             the model or seat part file, or pass --vary NAME=LOWER:UPPER{hint}",
             l.desc.name
         ));
     }

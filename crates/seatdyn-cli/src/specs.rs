@@ -26,6 +26,58 @@ pub const FILES: &[(&str, &str)] = &[
         include_str!("../../../model-spec/parts/seat-suspension.yaml"),
     ),
     (
+        "model-spec/parts/occupants/allen2.yaml",
+        include_str!("../../../model-spec/parts/occupants/allen2.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/boileau-rakheja4.yaml",
+        include_str!("../../../model-spec/parts/occupants/boileau-rakheja4.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/coermann1.yaml",
+        include_str!("../../../model-spec/parts/occupants/coermann1.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/suggs3.yaml",
+        include_str!("../../../model-spec/parts/occupants/suggs3.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/wan-schimmels4.yaml",
+        include_str!("../../../model-spec/parts/occupants/wan-schimmels4.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/wei-griffin1.yaml",
+        include_str!("../../../model-spec/parts/occupants/wei-griffin1.yaml"),
+    ),
+    (
+        "model-spec/parts/occupants/wei-griffin2.yaml",
+        include_str!("../../../model-spec/parts/occupants/wei-griffin2.yaml"),
+    ),
+    (
+        "model-spec/models/allen2-cushions.yaml",
+        include_str!("../../../model-spec/models/allen2-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/allen2-hard.yaml",
+        include_str!("../../../model-spec/models/allen2-hard.yaml"),
+    ),
+    (
+        "model-spec/models/allen2-suspension.yaml",
+        include_str!("../../../model-spec/models/allen2-suspension.yaml"),
+    ),
+    (
+        "model-spec/models/boileau-rakheja4-cushions.yaml",
+        include_str!("../../../model-spec/models/boileau-rakheja4-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/boileau-rakheja4-hard.yaml",
+        include_str!("../../../model-spec/models/boileau-rakheja4-hard.yaml"),
+    ),
+    (
+        "model-spec/models/boileau-rakheja4-suspension.yaml",
+        include_str!("../../../model-spec/models/boileau-rakheja4-suspension.yaml"),
+    ),
+    (
         "model-spec/models/case1-0.yaml",
         include_str!("../../../model-spec/models/case1-0.yaml"),
     ),
@@ -48,6 +100,66 @@ pub const FILES: &[(&str, &str)] = &[
     (
         "model-spec/models/case3-21.yaml",
         include_str!("../../../model-spec/models/case3-21.yaml"),
+    ),
+    (
+        "model-spec/models/coermann1-cushions.yaml",
+        include_str!("../../../model-spec/models/coermann1-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/coermann1-hard.yaml",
+        include_str!("../../../model-spec/models/coermann1-hard.yaml"),
+    ),
+    (
+        "model-spec/models/coermann1-suspension.yaml",
+        include_str!("../../../model-spec/models/coermann1-suspension.yaml"),
+    ),
+    (
+        "model-spec/models/suggs3-cushions.yaml",
+        include_str!("../../../model-spec/models/suggs3-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/suggs3-hard.yaml",
+        include_str!("../../../model-spec/models/suggs3-hard.yaml"),
+    ),
+    (
+        "model-spec/models/suggs3-suspension.yaml",
+        include_str!("../../../model-spec/models/suggs3-suspension.yaml"),
+    ),
+    (
+        "model-spec/models/wan-schimmels4-cushions.yaml",
+        include_str!("../../../model-spec/models/wan-schimmels4-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/wan-schimmels4-hard.yaml",
+        include_str!("../../../model-spec/models/wan-schimmels4-hard.yaml"),
+    ),
+    (
+        "model-spec/models/wan-schimmels4-suspension.yaml",
+        include_str!("../../../model-spec/models/wan-schimmels4-suspension.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin1-cushions.yaml",
+        include_str!("../../../model-spec/models/wei-griffin1-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin1-hard.yaml",
+        include_str!("../../../model-spec/models/wei-griffin1-hard.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin1-suspension.yaml",
+        include_str!("../../../model-spec/models/wei-griffin1-suspension.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin2-cushions.yaml",
+        include_str!("../../../model-spec/models/wei-griffin2-cushions.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin2-hard.yaml",
+        include_str!("../../../model-spec/models/wei-griffin2-hard.yaml"),
+    ),
+    (
+        "model-spec/models/wei-griffin2-suspension.yaml",
+        include_str!("../../../model-spec/models/wei-griffin2-suspension.yaml"),
     ),
     (
         "model-spec/vehicles/quarter-car.yaml",

@@ -2,7 +2,9 @@
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use seatdyn_core::{DofKind, ElementKind, ModelDescription, ParamRole, WeightingClass};
+use seatdyn_core::{
+    DofKind, ElementKind, ModelDescription, ParamRole, PartRole, SiteTag, WeightingClass,
+};
 use seatdyn_derive::{Derived, SymMatrix};
 
 pub struct Module {
@@ -115,6 +117,80 @@ fn weighting(w: WeightingClass) -> TokenStream {
     quote!(WeightingClass::#id)
 }
 
+fn part_role(r: PartRole) -> TokenStream {
+    match r {
+        PartRole::Occupant => quote!(PartRole::Occupant),
+        PartRole::Seat => quote!(PartRole::Seat),
+        PartRole::Vehicle => quote!(PartRole::Vehicle),
+        PartRole::Unassigned => quote!(PartRole::Unassigned),
+    }
+}
+
+fn site_tag(t: SiteTag) -> TokenStream {
+    match t {
+        SiteTag::SeatPan => quote!(SiteTag::SeatPan),
+        SiteTag::Backrest => quote!(SiteTag::Backrest),
+        SiteTag::Feet => quote!(SiteTag::Feet),
+        SiteTag::Head => quote!(SiteTag::Head),
+    }
+}
+
+fn opt_f64(o: Option<f64>) -> TokenStream {
+    match o {
+        Some(v) => {
+            let v = lit(v);
+            quote!(Some(#v))
+        }
+        None => quote!(None),
+    }
+}
+
+/// The analysis data of a description: sites, limits, design variables, carried masses.
+fn analysis_tokens(desc: &ModelDescription) -> [Vec<TokenStream>; 4] {
+    let sites = desc
+        .sites
+        .iter()
+        .map(|s| {
+            let t = site_tag(s.tag);
+            let b = &s.body;
+            let pos = pair(s.position);
+            let x = sparse(&s.x_row);
+            let z = sparse(&s.z_row);
+            quote!(Site { tag: #t, body: #b.into(), position: #pos, x_row: #x, z_row: #z })
+        })
+        .collect();
+    let limits = desc
+        .limits
+        .iter()
+        .map(|l| {
+            let e = &l.element;
+            let (s, t) = (opt_f64(l.static_m), opt_f64(l.travel_m));
+            quote!(ElementLimit { element: #e.into(), static_m: #s, travel_m: #t })
+        })
+        .collect();
+    let design = desc
+        .design
+        .iter()
+        .map(|d| {
+            let pn = &d.param;
+            let (lo, hi) = (lit(d.lower), lit(d.upper));
+            quote!(DesignBound { param: #pn.into(), lower: #lo, upper: #hi })
+        })
+        .collect();
+    let carried = desc
+        .carried
+        .iter()
+        .map(|c| {
+            let (nm, pa) = (&c.name, &c.part);
+            let r = part_role(c.part_role);
+            let m = Literal::usize_unsuffixed(c.mass);
+            let on = opt(c.carrier);
+            quote!(CarriedMass { name: #nm.into(), part: #pa.into(), part_role: #r, mass: #m, carrier: #on })
+        })
+        .collect();
+    [sites, limits, design, carried]
+}
+
 fn opt(o: Option<usize>) -> TokenStream {
     match o {
         Some(i) => {
@@ -212,8 +288,9 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
     let params = desc.params.iter().map(|x| {
         let (nm, f, pa, de) = (&x.name, &x.field, &x.part, &x.description);
         let r = role(x.role);
+        let pr = part_role(x.part_role);
         let v = lit(x.default);
-        quote!(Param { name: #nm.into(), field: #f.into(), role: #r, default: #v, part: #pa.into(), description: #de.into() })
+        quote!(Param { name: #nm.into(), field: #f.into(), role: #r, default: #v, part: #pa.into(), part_role: #pr, description: #de.into() })
     });
     let bodies = desc.bodies.iter().map(|b| {
         let (nm, pa) = (&b.name, &b.part);
@@ -221,7 +298,8 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
         let m = Literal::usize_unsuffixed(b.mass);
         let i = opt(b.inertia);
         let ds = b.dofs.iter().map(|x| opt(*x));
-        quote!(Body { name: #nm.into(), part: #pa.into(), cg: #cg, mass: #m, inertia: #i, dofs: [#(#ds),*] })
+        let pr = part_role(b.part_role);
+        quote!(Body { name: #nm.into(), part: #pa.into(), part_role: #pr, cg: #cg, mass: #m, inertia: #i, dofs: [#(#ds),*] })
     });
     let elements = desc.elements.iter().map(|e| {
         let (nm, g, pa) = (&e.name, &e.group, &e.part);
@@ -236,7 +314,8 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
         let r = sparse(&e.dof_row);
         let s = pair(e.input_row);
         let (b0, b1) = (&e.bodies[0], &e.bodies[1]);
-        quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), kind: #kind, axis: #axis,
+        let pr = part_role(e.part_role);
+        quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
             stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
             bodies: [#b0.into(), #b1.into()] })
     });
@@ -248,12 +327,14 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
         quote!(OutputPoint { name: #nm.into(), body: #b.into(), position: #pos, x_row: #x, z_row: #z })
     });
 
+    let [sites, limits, design, carried] = analysis_tokens(desc);
     let description = &desc.description;
     let tokens = quote! {
         #![allow(clippy::all, clippy::pedantic)]
 
         use nalgebra::SMatrix;
-        use seatdyn_core::{Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param, ParamRole, WeightingClass};
+        #[allow(unused_imports)]
+        use seatdyn_core::{Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass};
 
         /// Model name (the CLI's model argument).
         pub const NAME: &str = #name;
@@ -313,7 +394,8 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
         #stiffness
         #input
 
-        /// The runtime description: DOFs, parameters, bodies, element table, output points.
+        /// The runtime description: DOFs, parameters, bodies, element table, output points,
+        /// measurement sites, limits, design variables and carried masses.
         pub fn description() -> ModelDescription {
             ModelDescription {
                 name: NAME.into(),
@@ -324,6 +406,10 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
                 bodies: vec![#(#bodies),*],
                 elements: vec![#(#elements),*],
                 points: vec![#(#points),*],
+                sites: vec![#(#sites),*],
+                limits: vec![#(#limits),*],
+                design: vec![#(#design),*],
+                carried: vec![#(#carried),*],
             }
         }
     };

@@ -78,6 +78,135 @@ impl ParamRole {
     }
 }
 
+/// What a part is to the analysis. The runtime never looks at part names: damper sets,
+/// "by body" tables and the optimiser's knobs come from roles declared in the spec.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum PartRole {
+    /// The seated person: their dampers absorb the power that fatigues them.
+    Occupant,
+    /// Cushions, frames, suspensions: what a seat designer may change.
+    Seat,
+    /// What carries the seat (a car's sprung and unsprung masses).
+    Vehicle,
+    /// No role declared (`role:` omitted).
+    #[default]
+    Unassigned,
+}
+
+impl PartRole {
+    /// The spelling used in specs (`role: occupant`).
+    pub fn name(self) -> &'static str {
+        match self {
+            PartRole::Occupant => "occupant",
+            PartRole::Seat => "seat",
+            PartRole::Vehicle => "vehicle",
+            PartRole::Unassigned => "unassigned",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Self> {
+        Some(match s {
+            "occupant" => PartRole::Occupant,
+            "seat" => PartRole::Seat,
+            "vehicle" => PartRole::Vehicle,
+            _ => return None,
+        })
+    }
+}
+
+/// A measurement site a spec tags: where ISO 2631-1 places its accelerometers and where
+/// biodynamic responses are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SiteTag {
+    /// The seat surface under the occupant (ISO 2631-1 seat-surface channels, SEAT, STHT).
+    SeatPan,
+    /// The backrest surface (ISO 2631-1 backrest channel).
+    Backrest,
+    /// The floor under the feet (ISO 2631-1 feet channels).
+    Feet,
+    /// The head (seat-to-head transmissibility).
+    Head,
+}
+
+impl SiteTag {
+    pub const ALL: [SiteTag; 4] = [
+        SiteTag::SeatPan,
+        SiteTag::Backrest,
+        SiteTag::Feet,
+        SiteTag::Head,
+    ];
+
+    /// The spelling used in specs (`sites: {seat_pan: …}`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SiteTag::SeatPan => "seat_pan",
+            SiteTag::Backrest => "backrest",
+            SiteTag::Feet => "feet",
+            SiteTag::Head => "head",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Self> {
+        SiteTag::ALL.into_iter().find(|t| t.name() == s)
+    }
+}
+
+/// A tagged measurement site: a material point whose motion is a channel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Site {
+    pub tag: SiteTag,
+    /// Body the point belongs to (`ground` for the prescribed floor input).
+    pub body: String,
+    /// Position in the reference configuration (m).
+    pub position: [f64; 2],
+    /// Sparse rows giving the point's x and z displacement from the DOFs (empty on the
+    /// ground, whose motion is the input `x0, z0`).
+    pub x_row: Vec<(usize, f64)>,
+    pub z_row: Vec<(usize, f64)>,
+}
+
+impl Site {
+    /// Whether the site moves with the prescribed floor input rather than with DOFs.
+    pub fn on_ground(&self) -> bool {
+        self.body == GROUND
+    }
+}
+
+/// Name of the ground in element ends and sites.
+pub const GROUND: &str = "ground";
+
+/// Design limits on one element's relative displacement (m), declared by the seat part.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElementLimit {
+    pub element: String,
+    /// Largest static deflection under the weight of every mass.
+    pub static_m: Option<f64>,
+    /// Largest dynamic travel amplitude under the excitation.
+    pub travel_m: Option<f64>,
+}
+
+/// A declared design variable: a stiffness or damping parameter and its search bounds (SI).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignBound {
+    pub param: String,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// A mass that moves rigidly with another body or the ground (a literature model's
+/// "mass in rigid contact with the seat"): it adds to its carrier's translational inertia
+/// and weight but has no DOFs of its own.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CarriedMass {
+    pub name: String,
+    pub part: String,
+    pub part_role: PartRole,
+    /// Parameter index of the mass.
+    pub mass: usize,
+    /// Body index of the carrier; `None` for the ground (moves with the input).
+    pub carrier: Option<usize>,
+}
+
 /// A named physical parameter: stays a run-time input, with the spec's default in SI.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Param {
@@ -88,8 +217,10 @@ pub struct Param {
     pub role: ParamRole,
     /// Default value in SI units.
     pub default: f64,
-    /// Part (spec file) that declares it, e.g. `human`, `seat`.
+    /// Part (spec file) that declares it (provenance only; analysis uses `part_role`).
     pub part: String,
+    /// Role of the declaring part.
+    pub part_role: PartRole,
     pub description: String,
 }
 
@@ -114,6 +245,7 @@ pub struct Dof {
 pub struct Body {
     pub name: String,
     pub part: String,
+    pub part_role: PartRole,
     /// CG position in the reference configuration (m), after any posture transform.
     pub cg: [f64; 2],
     /// Parameter index of the mass.
@@ -183,8 +315,10 @@ pub struct Element {
     pub name: String,
     /// The spec element it came from (a bushing yields several elements).
     pub group: String,
-    /// Part that declares it (`human`, `seat`, ...): selects the thesis's damper set.
+    /// Part that declares it (provenance only).
     pub part: String,
+    /// Role of the declaring part: selects damper sets (the occupant's absorbed power).
+    pub part_role: PartRole,
     pub kind: ElementKind,
     /// World direction of the element axis in the reference configuration (unit vector;
     /// `[0, 0]` for rotational elements).
@@ -251,6 +385,14 @@ pub struct ModelDescription {
     pub bodies: Vec<Body>,
     pub elements: Vec<Element>,
     pub points: Vec<OutputPoint>,
+    /// Tagged measurement sites (at most one per tag).
+    pub sites: Vec<Site>,
+    /// Limits the seat parts declare on their elements.
+    pub limits: Vec<ElementLimit>,
+    /// Declared design variables, in declaration order.
+    pub design: Vec<DesignBound>,
+    /// Masses carried rigidly by a body or the ground.
+    pub carried: Vec<CarriedMass>,
 }
 
 impl ModelDescription {
@@ -281,15 +423,34 @@ impl ModelDescription {
         self.points.iter().find(|p| p.name == name)
     }
 
+    /// The site with this tag, if the spec declares one.
+    pub fn site(&self, tag: SiteTag) -> Option<&Site> {
+        self.sites.iter().find(|s| s.tag == tag)
+    }
+
+    /// Whether any element belongs to a part of this role.
+    pub fn has_role(&self, role: PartRole) -> bool {
+        self.elements.iter().any(|e| e.part_role == role)
+    }
+
+    /// Translational mass on each body's x and z DOFs: its own plus what it carries.
+    fn translational_mass(&self, bi: usize, p: &[f64]) -> f64 {
+        let own = p[self.bodies[bi].mass];
+        self.carried
+            .iter()
+            .filter(|c| c.carrier == Some(bi))
+            .fold(own, |m, c| m + p[c.mass])
+    }
+
     /// Mass matrix for parameter vector `p` (diagonal: DOFs sit at the CGs).
     pub fn mass_matrix(&self, p: &[f64]) -> DMatrix<f64> {
         let n = self.n_dof();
         let mut m = DMatrix::zeros(n, n);
-        for b in &self.bodies {
+        for (bi, b) in self.bodies.iter().enumerate() {
             for (slot, dof) in b.dofs.iter().enumerate() {
                 if let Some(i) = dof {
                     m[(*i, *i)] = if slot < 2 {
-                        p[b.mass]
+                        self.translational_mass(bi, p)
                     } else {
                         b.inertia.map_or(0.0, |j| p[j])
                     };
@@ -333,9 +494,9 @@ impl ModelDescription {
     /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z.
     pub fn gravity_load(&self, p: &[f64], g: f64) -> Vec<f64> {
         let mut f = vec![0.0; self.n_dof()];
-        for b in &self.bodies {
+        for (bi, b) in self.bodies.iter().enumerate() {
             if let Some(iz) = b.dofs[1] {
-                f[iz] -= p[b.mass] * g;
+                f[iz] -= self.translational_mass(bi, p) * g;
             }
         }
         f

@@ -15,7 +15,8 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use seatdyn_core::{
-    Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param,
+    Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param,
+    Site, GROUND,
 };
 use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedModel};
 use std::collections::BTreeMap;
@@ -123,7 +124,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         .bodies
         .iter()
         .enumerate()
-        .flat_map(|(bi, b)| (0..b.dof_names.len()).map(move |k| (bi, k)))
+        .flat_map(|(bi, b)| b.dof_slots.iter().map(move |&k| (bi, k)))
         .collect();
     let order: Vec<(usize, usize)> = match &model.dof_order {
         None => natural,
@@ -133,7 +134,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
                 natural
                     .iter()
                     .copied()
-                    .find(|&(bi, k)| model.bodies[bi].dof_names[k] == *n)
+                    .find(|&(bi, k)| dof_name(&model.bodies[bi], k) == n)
                     .expect("spec validated dof_order")
             })
             .collect(),
@@ -151,7 +152,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         body_dofs[bi][k] = Some(i);
         let b = &model.bodies[bi];
         dofs.push(Dof {
-            name: b.dof_names[k].clone(),
+            name: dof_name(b, k).to_string(),
             body: b.name.clone(),
             kind: [DofKind::X, DofKind::Z, DofKind::Theta][k],
         });
@@ -166,6 +167,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             role: p.role,
             default: p.value,
             part: p.part.clone(),
+            part_role: p.part_role,
             description: p.description.clone(),
         })
         .collect();
@@ -177,6 +179,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         .map(|(bi, b)| Body {
             name: b.name.clone(),
             part: b.part.clone(),
+            part_role: b.part_role,
             cg: b.cg,
             mass: b.mass,
             inertia: b.inertia,
@@ -184,15 +187,17 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         })
         .collect();
 
-    // Displacement rows of a material point (x and z) of a body.
+    // Displacement rows of a material point (x and z) of a body; a coordinate the body
+    // does not have (a vertical-only mass's x) contributes nothing.
     let point_rows = |bi: usize, p: [f64; 2]| -> (PointRow, PointRow) {
         let b = &model.bodies[bi];
         let d = body_dofs[bi];
         let th = d[2];
         let dx = clean(p[0] - b.cg[0]);
         let dz = clean(p[1] - b.cg[1]);
-        let xr = [(d[0].unwrap(), 1.0), (th.unwrap_or(usize::MAX), -dz)];
-        let zr = [(d[1].unwrap(), 1.0), (th.unwrap_or(usize::MAX), dx)];
+        let none = usize::MAX;
+        let xr = [(d[0].unwrap_or(none), 1.0), (th.unwrap_or(none), -dz)];
+        let zr = [(d[1].unwrap_or(none), 1.0), (th.unwrap_or(none), dx)];
         (xr, zr)
     };
 
@@ -248,6 +253,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             name: e.name.clone(),
             group: e.group.clone(),
             part: e.part.clone(),
+            part_role: e.part_role,
             kind: kind.0,
             axis: kind.1,
             stiffness: e.stiffness,
@@ -259,15 +265,15 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         });
     }
 
+    let keep = |r: [(usize, f64); 2]| -> Vec<(usize, f64)> {
+        r.into_iter()
+            .filter(|(i, v)| *i != usize::MAX && *v != 0.0)
+            .collect()
+    };
     let mut points = Vec::new();
     for (bi, b) in model.bodies.iter().enumerate() {
         for (pn, p) in &b.points {
             let (xr, zr) = point_rows(bi, *p);
-            let keep = |r: [(usize, f64); 2]| -> Vec<(usize, f64)> {
-                r.into_iter()
-                    .filter(|(i, v)| *i != usize::MAX && *v != 0.0)
-                    .collect()
-            };
             points.push(OutputPoint {
                 name: format!("{}.{pn}", b.name),
                 body: b.name.clone(),
@@ -278,6 +284,41 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         }
     }
 
+    let sites = model
+        .sites
+        .iter()
+        .map(|s| {
+            let (body, x_row, z_row) = match s.anchor {
+                Anchor::Ground => (GROUND.to_string(), Vec::new(), Vec::new()),
+                Anchor::Body(bi) => {
+                    let (xr, zr) = point_rows(bi, s.position);
+                    (model.bodies[bi].name.clone(), keep(xr), keep(zr))
+                }
+            };
+            Site {
+                tag: s.tag,
+                body,
+                position: s.position,
+                x_row,
+                z_row,
+            }
+        })
+        .collect();
+    let carried = model
+        .carried
+        .iter()
+        .map(|c| CarriedMass {
+            name: c.name.clone(),
+            part: c.part.clone(),
+            part_role: c.part_role,
+            mass: c.mass,
+            carrier: match c.carrier {
+                Anchor::Ground => None,
+                Anchor::Body(bi) => Some(bi),
+            },
+        })
+        .collect();
+
     let description = ModelDescription {
         name: model.name.clone(),
         description: model.description.clone(),
@@ -287,17 +328,27 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         bodies,
         elements,
         points,
+        sites,
+        limits: model.limits.clone(),
+        design: model.design.clone(),
+        carried,
     };
 
     // Symbolic matrices.
     let mut mm = BTreeMap::new();
-    for b in &description.bodies {
+    for (bi, b) in description.bodies.iter().enumerate() {
         for (slot, d) in b.dofs.iter().enumerate() {
-            if let Some(i) = d {
-                let p = if slot < 2 { Some(b.mass) } else { b.inertia };
-                if let Some(p) = p {
+            let Some(i) = d else { continue };
+            if slot == 2 {
+                if let Some(p) = b.inertia {
                     mm.insert((*i, *i, p), 1.0);
                 }
+                continue;
+            }
+            mm.insert((*i, *i, b.mass), 1.0);
+            // Masses this body carries rigidly add to its translational inertia.
+            for c in description.carried.iter().filter(|c| c.carrier == Some(bi)) {
+                *mm.entry((*i, *i, c.mass)).or_insert(0.0) += 1.0;
             }
         }
     }
@@ -330,9 +381,19 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
     Ok(derived)
 }
 
+/// Name of the DOF in coordinate slot `k` (0 = x, 1 = z, 2 = θ) of body `b`.
+fn dof_name(b: &seatdyn_spec::ResolvedBody, k: usize) -> &str {
+    let i = b
+        .dof_slots
+        .iter()
+        .position(|&s| s == k)
+        .expect("slot exists");
+    &b.dof_names[i]
+}
+
 fn end_bodies(model: &ResolvedModel, g: &ElementGeometry) -> [String; 2] {
     let name = |a: Anchor| match a {
-        Anchor::Ground => "ground".to_string(),
+        Anchor::Ground => GROUND.to_string(),
         Anchor::Body(i) => model.bodies[i].name.clone(),
     };
     match g {

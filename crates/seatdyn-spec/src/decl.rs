@@ -53,6 +53,9 @@ pub struct ModelFile {
     pub parts: Vec<S<PartRef>>,
     #[serde(default)]
     pub dof_order: Option<Vec<S<String>>>,
+    /// Design variables of this model; replaces those its parts declare.
+    #[serde(default)]
+    pub design: Option<S<Ordered<S<BoundDecl>>>>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -71,6 +74,9 @@ pub struct PartFile {
     pub part: S<String>,
     #[serde(default)]
     pub description: Option<String>,
+    /// `occupant`, `seat` or `vehicle`: what the part is to the analysis.
+    #[serde(default)]
+    pub role: Option<S<String>>,
     pub length_unit: S<String>,
     #[serde(default)]
     pub variables: Ordered<S<String>>,
@@ -84,6 +90,60 @@ pub struct PartFile {
     pub elements: Vec<S<ElementDecl>>,
     #[serde(default)]
     pub postures: Ordered<S<PostureDecl>>,
+    /// Masses that move rigidly with a body, an interface or the ground.
+    #[serde(default)]
+    pub carried_masses: Vec<S<CarriedDecl>>,
+    /// Measurement sites by tag (`seat_pan`, `backrest`, `feet`, `head`).
+    #[serde(default)]
+    pub sites: Ordered<S<SiteDecl>>,
+    /// Deflection limits on this part's elements (mm).
+    #[serde(default)]
+    pub limits: Ordered<S<LimitDecl>>,
+    /// Design variables: parameter name → bounds (SI).
+    #[serde(default)]
+    pub design: Ordered<S<BoundDecl>>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct CarriedDecl {
+    pub name: S<String>,
+    #[serde(default)]
+    pub description: Option<String>,
+    pub mass: S<String>,
+    /// What carries it: `ground`, an interface or a body.
+    pub on: S<String>,
+}
+
+/// A site is a material point (`point: body.point`) or the supporting surface of an
+/// element group (`support_of: c2`: the material point of its `to` end).
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct SiteDecl {
+    #[serde(default)]
+    pub point: Option<S<String>>,
+    #[serde(default)]
+    pub support_of: Option<S<String>>,
+    #[serde(default)]
+    pub description: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct LimitDecl {
+    #[serde(default)]
+    pub static_mm: Option<S<String>>,
+    #[serde(default)]
+    pub travel_mm: Option<S<String>>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct BoundDecl {
+    pub min: S<String>,
+    pub max: S<String>,
+    #[serde(default)]
+    pub description: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -110,6 +170,9 @@ pub struct BodyDecl {
     pub points: Ordered<S<PointDecl>>,
     #[serde(default)]
     pub dof_names: Option<S<Vec<S<String>>>>,
+    /// Which of `x`, `z`, `theta` the body has (default: all it can have).
+    #[serde(default)]
+    pub dofs: Option<S<Vec<S<String>>>>,
 }
 
 /// A point is either coordinates `[x, z]` or `{at: body.point}` (the same place as another

@@ -19,7 +19,7 @@ mod units;
 
 pub use error::{Loc, SpecError};
 pub use load::{load_model, load_model_composed, load_model_with};
-pub use seatdyn_core::{ParamRole, WeightingClass};
+pub use seatdyn_core::{DesignBound, ElementLimit, ParamRole, PartRole, SiteTag, WeightingClass};
 pub use units::{length_factor, param_unit};
 
 /// A parameter after unit conversion.
@@ -30,6 +30,7 @@ pub struct ResolvedParam {
     /// Value in SI units.
     pub value: f64,
     pub part: String,
+    pub part_role: PartRole,
     pub description: String,
     pub loc: Loc,
 }
@@ -39,6 +40,7 @@ pub struct ResolvedParam {
 pub struct ResolvedBody {
     pub name: String,
     pub part: String,
+    pub part_role: PartRole,
     pub description: String,
     /// Parameter index of the mass.
     pub mass: usize,
@@ -49,8 +51,10 @@ pub struct ResolvedBody {
     pub orientation: f64,
     /// Named points (including `cg`), positions in metres.
     pub points: Vec<(String, [f64; 2])>,
-    /// DOF names for x, z and (rigid bodies only) θ.
+    /// DOF names, one per entry of `dof_slots`.
     pub dof_names: Vec<String>,
+    /// Which coordinates the body has: 0 = x, 1 = z, 2 = θ (ascending).
+    pub dof_slots: Vec<usize>,
     pub loc: Loc,
 }
 
@@ -84,6 +88,7 @@ pub struct ResolvedElement {
     pub name: String,
     pub group: String,
     pub part: String,
+    pub part_role: PartRole,
     pub geometry: ElementGeometry,
     pub stiffness: Option<usize>,
     pub damping: Option<usize>,
@@ -105,6 +110,35 @@ pub struct ResolvedModel {
     pub elements: Vec<ResolvedElement>,
     /// Explicit DOF order, if the model file gives one (validated to be a permutation).
     pub dof_order: Option<Vec<String>>,
+    /// Tagged measurement sites.
+    pub sites: Vec<ResolvedSite>,
+    /// Deflection limits declared on elements (m).
+    pub limits: Vec<ElementLimit>,
+    /// Design variables (the model file's, else the parts' in part order).
+    pub design: Vec<DesignBound>,
+    /// Masses carried rigidly by a body or the ground.
+    pub carried: Vec<ResolvedCarried>,
+}
+
+/// A measurement site: the material point of `anchor` at `position`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedSite {
+    pub tag: SiteTag,
+    pub anchor: Anchor,
+    pub position: [f64; 2],
+    pub loc: Loc,
+}
+
+/// A mass without DOFs of its own, moving with `carrier`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedCarried {
+    pub name: String,
+    pub part: String,
+    pub part_role: PartRole,
+    /// Parameter index of the mass.
+    pub mass: usize,
+    pub carrier: Anchor,
+    pub loc: Loc,
 }
 
 impl ResolvedModel {

@@ -8,6 +8,9 @@ use marked_yaml::{LoaderOptions, Node, Span};
 use std::collections::HashMap;
 use std::path::{Component, Path, PathBuf};
 
+mod analysis;
+use analysis::{slot_list, SLOT_NAMES};
+
 type Result<T> = std::result::Result<T, SpecError>;
 
 /// Read a model file from disk and everything it includes.
@@ -83,6 +86,8 @@ struct BodyWork {
     angle: f64,
     shift: [f64; 2],
     dof_names: Option<(Vec<String>, Loc)>,
+    /// Declared coordinates (`dofs: [z]`), if any.
+    dofs: Option<(Vec<S<String>>, Loc)>,
     loc: Loc,
 }
 
@@ -94,7 +99,7 @@ struct Interface {
 
 struct PartWork {
     name: String,
-
+    role: PartRole,
     decl: PartFile,
     vars: HashMap<String, f64>,
     length: f64,
@@ -268,8 +273,21 @@ impl<'r> Loader<'r> {
                 vars.insert(k.as_str().to_string(), x);
             }
             postures.push(pref.and_then(|r| r.posture.clone()));
+            let role = match &decl.role {
+                None => PartRole::Unassigned,
+                Some(r) => PartRole::from_name(r.as_str()).ok_or_else(|| {
+                    at(
+                        &self.loc(r.span()),
+                        format!(
+                            "unknown role `{}` (use occupant, seat or vehicle)",
+                            r.as_str()
+                        ),
+                    )
+                })?,
+            };
             parts.push(PartWork {
                 name: decl.part.as_str().to_string(),
+                role,
                 decl,
                 vars,
                 length,
@@ -335,6 +353,7 @@ impl<'r> Loader<'r> {
                     role,
                     value: x,
                     part: part.name.clone(),
+                    part_role: part.role,
                     description: d.description.clone().unwrap_or_default(),
                     loc: self.loc(name.span()),
                 });
@@ -409,6 +428,10 @@ impl<'r> Loader<'r> {
                     angle: 0.0,
                     shift: [0.0, 0.0],
                     dof_names,
+                    dofs: b
+                        .dofs
+                        .as_ref()
+                        .map(|d| (d.iter().cloned().collect(), self.loc(d.span()))),
                     loc: self.loc(b.span()),
                 });
             }
@@ -550,34 +573,32 @@ impl<'r> Loader<'r> {
                 Some((n, l)) => Some(cx.param_by_name(n, l, ParamRole::Inertia)?),
                 None => None,
             };
-            let ndof = if inertia.is_some() { 3 } else { 2 };
+            let dof_slots = self.dof_slots(b, inertia.is_some())?;
             let dof_names = match &b.dof_names {
                 Some((names, loc)) => {
-                    if names.len() != ndof {
+                    if names.len() != dof_slots.len() {
                         return Err(at(
                             loc,
                             format!(
-                                "body `{}` has {ndof} DOFs ({}), but {} dof_names are given",
+                                "body `{}` has {} DOFs ({}), but {} dof_names are given",
                                 b.name,
-                                if ndof == 3 {
-                                    "x, z, theta"
-                                } else {
-                                    "x, z: a point mass"
-                                },
+                                dof_slots.len(),
+                                slot_list(&dof_slots),
                                 names.len()
                             ),
                         ));
                     }
                     names.clone()
                 }
-                None => ["x", "z", "theta"][..ndof]
+                None => dof_slots
                     .iter()
-                    .map(|s| format!("{}.{s}", b.name))
+                    .map(|&s| format!("{}.{}", b.name, SLOT_NAMES[s]))
                     .collect(),
             };
             rbodies.push(ResolvedBody {
                 name: b.name.clone(),
                 part: parts[b.part].name.clone(),
+                part_role: parts[b.part].role,
                 description: b.description.clone(),
                 mass,
                 inertia,
@@ -585,6 +606,7 @@ impl<'r> Loader<'r> {
                 orientation: b.angle,
                 points: final_points[bi].clone(),
                 dof_names,
+                dof_slots,
                 loc: b.loc.clone(),
             });
         }
@@ -615,6 +637,9 @@ impl<'r> Loader<'r> {
                 if elements.len() == before {
                     return Err(at(&loc, "element has neither stiffness nor damping"));
                 }
+                for el in &mut elements[before..] {
+                    el.part_role = part.role;
+                }
             }
         }
         {
@@ -625,6 +650,7 @@ impl<'r> Loader<'r> {
                 }
             }
         }
+        let analysis = cx.analysis(&parts, &elements, mf.design.as_ref())?;
         for (i, used) in cx.used.iter().enumerate() {
             if !used {
                 return Err(at(
@@ -698,6 +724,10 @@ impl<'r> Loader<'r> {
             bodies: rbodies,
             elements,
             dof_order,
+            sites: analysis.sites,
+            limits: analysis.limits,
+            design: analysis.design,
+            carried: analysis.carried,
         })
     }
 
@@ -1142,6 +1172,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
             name,
             group: group.to_string(),
             part: part.to_string(),
+            part_role: PartRole::Unassigned,
             geometry: ElementGeometry::Translational { a, b, axis },
             stiffness,
             damping,
@@ -1228,6 +1259,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                         name: format!("{g}.rot"),
                         group: g.to_string(),
                         part: part.to_string(),
+                        part_role: PartRole::Unassigned,
                         geometry: ElementGeometry::Rotational {
                             a: Anchor::Body(ab),
                             b: rb,
@@ -1409,6 +1441,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     name: g.to_string(),
                     group: g.to_string(),
                     part: part.to_string(),
+                    part_role: PartRole::Unassigned,
                     geometry: ElementGeometry::Rotational {
                         a: Anchor::Body(ab),
                         b: tb.anchor,

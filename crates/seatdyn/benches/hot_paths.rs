@@ -145,7 +145,7 @@ fn optimise(c: &mut Criterion) {
         ),
     ] {
         let d = seatdyn_models::by_name(name).unwrap();
-        let vars = seatdyn::design::thesis_variables(name).unwrap();
+        let vars = seatdyn::design::declared_variables(&d);
         let opts = PowerOptions {
             weighted: true,
             amplitude: amp,

@@ -8,7 +8,7 @@
 
 use crate::optimize::{minimize, Outcome, Problem, Settings};
 use crate::power::{Evaluation, PowerEvaluator, PowerOptions};
-use seatdyn_core::ModelDescription;
+use seatdyn_core::{ModelDescription, PartRole};
 
 /// Which deflection a limit bounds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,41 +27,36 @@ pub struct Limit {
     pub max_m: f64,
 }
 
-/// Default limits for the thesis's seat elements (docs/optimisation.md explains each):
-/// cushion sag 40 mm, backrest cushion 40 mm, suspension static sag 100 mm (a 1.6 Hz
-/// passive suspension, centred by its ride-height adjustment) and suspension travel ±50 mm
-/// (half a 100 mm stroke), cushion travel ±40 mm. Only elements present in the model whose
-/// stiffness or damping is one of `variables` apply (a limit on an element the design does
-/// not change would be a fixed fact, not a constraint).
+/// The limits the model's seat parts declare (`limits:` in their spec files; the shipped
+/// seats' values are explained in docs/optimisation.md). Only limits on elements whose
+/// stiffness or damping is one of `variables` apply: a limit on an element the design does
+/// not change would be a fixed fact, not a constraint.
 pub fn default_limits(desc: &ModelDescription, variables: &[Variable]) -> Vec<Limit> {
-    let table: [(&str, LimitKind, f64); 9] = [
-        ("cushion.cv1", LimitKind::Static, 0.040),
-        ("backrest_cushion.ch2", LimitKind::Static, 0.040),
-        ("backrest_cushion.cv2", LimitKind::Static, 0.040),
-        ("suspension.sv1", LimitKind::Static, 0.100),
-        ("suspension.sv1", LimitKind::Travel, 0.050),
-        ("suspension.sh1", LimitKind::Travel, 0.050),
-        ("cushion.cv1", LimitKind::Travel, 0.040),
-        ("cushion.ch1", LimitKind::Travel, 0.040),
-        ("suspension.sh1", LimitKind::Static, 0.100),
-    ];
-    table
-        .iter()
-        .filter(|(e, _, _)| {
-            desc.element_index(e).is_some_and(|i| {
-                let el = &desc.elements[i];
-                [el.stiffness, el.damping]
-                    .iter()
-                    .flatten()
-                    .any(|p| variables.iter().any(|v| v.param == desc.params[*p].name))
-            })
+    let varies = |element: &str| {
+        desc.element_index(element).is_some_and(|i| {
+            let el = &desc.elements[i];
+            [el.stiffness, el.damping]
+                .iter()
+                .flatten()
+                .any(|p| variables.iter().any(|v| v.param == desc.params[*p].name))
         })
-        .map(|(e, k, m)| Limit {
-            element: e.to_string(),
-            kind: *k,
-            max_m: *m,
-        })
-        .collect()
+    };
+    let mut out = Vec::new();
+    for l in desc.limits.iter().filter(|l| varies(&l.element)) {
+        for (kind, max) in [
+            (LimitKind::Static, l.static_m),
+            (LimitKind::Travel, l.travel_m),
+        ] {
+            if let Some(max_m) = max {
+                out.push(Limit {
+                    element: l.element.clone(),
+                    kind,
+                    max_m,
+                });
+            }
+        }
+    }
+    out
 }
 
 /// A design variable: parameter name and bounds (SI).
@@ -72,26 +67,26 @@ pub struct Variable {
     pub upper: f64,
 }
 
-/// The thesis's design variables for its models: Table 5.1 (`case2-*`) or 5.2 (`case3-*`).
-pub fn thesis_variables(model: &str) -> Option<Vec<Variable>> {
-    crate::thesis::bounds_for(model).map(|b| {
-        b.iter()
-            .map(|b| Variable {
-                param: b.param.into(),
-                lower: b.lower,
-                upper: b.upper,
-            })
-            .collect()
-    })
+/// The design variables the spec declares (`design:` in the model or its parts), in
+/// declaration order; empty when it declares none.
+pub fn declared_variables(desc: &ModelDescription) -> Vec<Variable> {
+    desc.design
+        .iter()
+        .map(|b| Variable {
+            param: b.param.clone(),
+            lower: b.lower,
+            upper: b.upper,
+        })
+        .collect()
 }
 
-/// The seat designer's knobs: indices of every stiffness and damping parameter that does not
-/// belong to the human part.
+/// The seat designer's knobs: indices of every stiffness and damping parameter of the parts
+/// whose role is `seat`.
 pub fn seat_parameters(desc: &ModelDescription) -> Vec<usize> {
     (0..desc.params.len())
         .filter(|&i| {
             let p = &desc.params[i];
-            p.part != "human" && (p.role.is_stiffness() || p.role.is_damping())
+            p.part_role == PartRole::Seat && (p.role.is_stiffness() || p.role.is_damping())
         })
         .collect()
 }

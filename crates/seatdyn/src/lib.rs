@@ -31,7 +31,6 @@ pub mod power;
 pub mod ride;
 pub mod road;
 pub mod system;
-pub mod thesis;
 pub mod weighting;
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};

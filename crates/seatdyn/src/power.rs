@@ -15,7 +15,7 @@ use crate::frf::{FrfSolver, Input};
 use crate::system::{LinearSystem, C64};
 use crate::weighting::Weighting;
 use nalgebra::DMatrix;
-use seatdyn_core::{Element, ElementKind, ModelDescription, WeightingClass};
+use seatdyn_core::{Element, ElementKind, ModelDescription, PartRole, WeightingClass};
 use std::f64::consts::PI;
 
 /// Amplitude of the floor excitation, the same in x and z (thesis §4.6, §4.7).
@@ -62,13 +62,14 @@ pub enum Combination {
     Coherent { phase_rad: f64 },
 }
 
-/// Which dampers' power counts.
+/// Which dampers' power counts. Sets are chosen by the role the spec gives each part,
+/// never by part names.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DamperSet {
-    /// The thesis's: translational dampers of the human model.
+    /// The thesis's: translational dampers of the occupant.
     Thesis,
-    /// Every damper of the human model, rotational ones included.
-    Human,
+    /// Every damper of the occupant, rotational ones included.
+    Occupant,
     /// Every damper of the model (seat too): equals the power delivered by the floor.
     All,
     /// Elements by name.
@@ -81,8 +82,10 @@ impl DamperSet {
             return false;
         }
         match self {
-            DamperSet::Thesis => e.part == "human" && e.kind == ElementKind::Translational,
-            DamperSet::Human => e.part == "human",
+            DamperSet::Thesis => {
+                e.part_role == PartRole::Occupant && e.kind == ElementKind::Translational
+            }
+            DamperSet::Occupant => e.part_role == PartRole::Occupant,
             DamperSet::All => true,
             DamperSet::Named(v) => v.contains(&e.name),
         }

@@ -8,9 +8,8 @@
 //! the system is stiff, with poles down to about −3300 s⁻¹), then the digital ISO
 //! weightings and the clause 6 metrics.
 //!
-//! Measurement locations follow the human spec's element names: the seat pan is what the
-//! pelvis contact `c2` sits on, the backrest what the torso contact `c3` leans on, the
-//! feet's support what the joint `J1` stands on (the ground, or a vehicle's floor).
+//! Measurement locations are the spec's tagged sites (`seat_pan`, `backrest`, `feet`): the
+//! material point each site names, so a seat written only in YAML gets the same channels.
 
 use crate::digital::DigitalWeighting;
 use crate::frf::{FrfSolver, Input};
@@ -19,16 +18,40 @@ use crate::power::{element_delta, DamperSet};
 use crate::system::{LinearSystem, C64};
 use crate::weighting::Weighting;
 use nalgebra::DMatrix;
-use seatdyn_core::ModelDescription;
+use seatdyn_core::{ModelDescription, Site, SiteTag};
 use std::f64::consts::PI;
 
 /// Where a measurement location's motion comes from.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Motion {
     /// The prescribed input (x0, z0).
     Ground,
-    /// A body's translation DOFs (x, z).
-    Body { x: usize, z: usize },
+    /// A material point: sparse rows of its x and z displacement over the DOFs.
+    Point {
+        x: Vec<(usize, f64)>,
+        z: Vec<(usize, f64)>,
+    },
+}
+
+impl Motion {
+    fn of(site: &Site) -> Motion {
+        if site.on_ground() {
+            Motion::Ground
+        } else {
+            Motion::Point {
+                x: site.x_row.clone(),
+                z: site.z_row.clone(),
+            }
+        }
+    }
+
+    /// The DOF row of one axis (0 = x, 1 = z); `None` on the ground.
+    pub fn row(&self, axis: usize) -> Option<&[(usize, f64)]> {
+        match self {
+            Motion::Ground => None,
+            Motion::Point { x, z } => Some(if axis == 0 { x } else { z }),
+        }
+    }
 }
 
 /// One ISO 2631-1 measurement channel.
@@ -47,46 +70,62 @@ pub struct Channel {
     pub k_health: Option<f64>,
 }
 
-fn motion_of(desc: &ModelDescription, group: &str) -> Result<Motion, String> {
-    let e = desc
-        .elements
-        .iter()
-        .find(|e| e.group == group)
-        .ok_or_else(|| {
-            format!(
-                "model `{}` has no element `{group}` to locate a measurement point",
-                desc.name
-            )
-        })?;
-    let body = &e.bodies[1];
-    if body == "ground" {
-        return Ok(Motion::Ground);
-    }
-    let b = desc
-        .bodies
-        .iter()
-        .find(|b| &b.name == body)
-        .ok_or_else(|| format!("unknown body `{body}`"))?;
-    match (b.dofs[0], b.dofs[1]) {
-        (Some(x), Some(z)) => Ok(Motion::Body { x, z }),
-        _ => Err(format!("body `{body}` has no translation DOFs")),
+/// Why a model cannot be evaluated on a ride.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RideError {
+    /// The spec tags no seat-pan site, so there is nowhere to put the seat accelerometer.
+    NoSeatPan { model: String },
+    /// Anything else (bad settings, numerical failure).
+    Other(String),
+}
+
+impl std::fmt::Display for RideError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RideError::NoSeatPan { model } => write!(
+                f,
+                "model `{model}` tags no `seat_pan` site: add `sites: {{seat_pan: {{support_of: \
+                 <the occupant's seat contact>}}}}` to the occupant's part file (docs/spec.md, Sites)"
+            ),
+            RideError::Other(m) => f.write_str(m),
+        }
     }
 }
 
-/// The seated channels ISO 2631-1 evaluates in the sagittal plane: seat x, z; backrest x;
-/// feet x, z (no y: the model is planar).
-pub fn channels(desc: &ModelDescription) -> Result<Vec<Channel>, String> {
-    let seat = motion_of(desc, "c2")?;
-    let back = motion_of(desc, "c3")?;
-    let feet = motion_of(desc, "J1")?;
-    let mut out = Vec::new();
-    for (name, loc, motion, axis) in [
+impl From<String> for RideError {
+    fn from(s: String) -> Self {
+        RideError::Other(s)
+    }
+}
+
+impl From<RideError> for String {
+    fn from(e: RideError) -> Self {
+        e.to_string()
+    }
+}
+
+/// The seated channels ISO 2631-1 evaluates in the sagittal plane, from the spec's sites:
+/// seat x, z (required); backrest x and feet x, z where the spec tags them (no y: the model
+/// is planar).
+pub fn channels(desc: &ModelDescription) -> Result<Vec<Channel>, RideError> {
+    let seat = desc
+        .site(SiteTag::SeatPan)
+        .ok_or_else(|| RideError::NoSeatPan {
+            model: desc.name.clone(),
+        })?;
+    let mut wanted = vec![
         ("seat.x", Location::SeatSurface, seat, 0),
         ("seat.z", Location::SeatSurface, seat, 1),
-        ("backrest.x", Location::Backrest, back, 0),
-        ("feet.x", Location::Feet, feet, 0),
-        ("feet.z", Location::Feet, feet, 1),
-    ] {
+    ];
+    if let Some(back) = desc.site(SiteTag::Backrest) {
+        wanted.push(("backrest.x", Location::Backrest, back, 0));
+    }
+    if let Some(feet) = desc.site(SiteTag::Feet) {
+        wanted.push(("feet.x", Location::Feet, feet, 0));
+        wanted.push(("feet.z", Location::Feet, feet, 1));
+    }
+    let mut out = Vec::new();
+    for (name, loc, site, axis) in wanted {
         let ax = if axis == 0 { Axis::X } else { Axis::Z };
         let comfort = multiplying_factor(Purpose::Comfort, loc, ax)
             .ok_or_else(|| format!("no comfort factor for {name}"))?;
@@ -94,7 +133,7 @@ pub fn channels(desc: &ModelDescription) -> Result<Vec<Channel>, String> {
         out.push(Channel {
             name: name.to_string(),
             location: loc,
-            motion,
+            motion: Motion::of(site),
             axis,
             weighting: comfort.weighting,
             k_comfort: comfort.k,
@@ -168,18 +207,18 @@ pub fn spectrum(
         let psd: Vec<f64> = (0..grid.len())
             .map(|j| {
                 let w4 = (2.0 * PI * grid[j]).powi(4);
-                let (gx, gz) = match c.motion {
-                    Motion::Ground => {
+                let (gx, gz) = match c.motion.row(c.axis) {
+                    None => {
                         if c.axis == 0 {
                             (C64::new(1.0, 0.0), C64::new(0.0, 0.0))
                         } else {
                             (C64::new(0.0, 0.0), C64::new(1.0, 0.0))
                         }
                     }
-                    Motion::Body { x, z } => {
-                        let d = if c.axis == 0 { x } else { z };
-                        (hx[(d, j)], hz[(d, j)])
-                    }
+                    Some(row) => row.iter().fold(
+                        (C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
+                        |(gx, gz), &(d, k)| (gx + hx[(d, j)] * k, gz + hz[(d, j)] * k),
+                    ),
                 };
                 w4 * (gx.norm_sqr() * sx[j] + gz.norm_sqr() * sz[j])
             })
@@ -313,15 +352,20 @@ impl Simulator {
         let n = sys.n;
         let out = ch
             .iter()
-            .map(|c| match c.motion {
-                Motion::Ground => None,
-                Motion::Body { x, z } => {
-                    let d = if c.axis == 0 { x } else { z };
-                    Some((
-                        ss.a.row(n + d).iter().copied().collect(),
-                        ss.b.row(n + d).iter().copied().collect(),
-                    ))
-                }
+            .map(|c| {
+                c.motion.row(c.axis).map(|row| {
+                    let mut a = vec![0.0; n2];
+                    let mut b = vec![0.0; 4];
+                    for &(d, k) in row {
+                        for (o, v) in a.iter_mut().zip(ss.a.row(n + d).iter()) {
+                            *o += v * k;
+                        }
+                        for (o, v) in b.iter_mut().zip(ss.b.row(n + d).iter()) {
+                            *o += v * k;
+                        }
+                    }
+                    (a, b)
+                })
             })
             .collect();
         let dampers = desc

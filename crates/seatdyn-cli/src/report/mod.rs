@@ -431,8 +431,8 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
     let mut deflections = Vec::new();
     let mut bars5: Vec<Vec<(String, Vec<f64>)>> = vec![Vec::new(), Vec::new()];
     for (fig5, (case, tname, bounds)) in [
-        ("case2", "5-1", &seatdyn::thesis::TABLE_5_1[..]),
-        ("case3", "5-2", &seatdyn::thesis::TABLE_5_2[..]),
+        ("case2", "5-1", &crate::thesis::TABLE_5_1[..]),
+        ("case3", "5-2", &crate::thesis::TABLE_5_2[..]),
     ]
     .into_iter()
     .enumerate()
@@ -440,7 +440,7 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
     {
         let d = model(&format!("{case}-21"));
         let base = d.defaults();
-        let vars = seatdyn::design::thesis_variables(&d.name).ok_or("thesis bounds")?;
+        let vars = seatdyn::design::declared_variables(&d);
         let mut rows: Vec<Vec<String>> = bounds
             .iter()
             .map(|b| {
@@ -528,7 +528,7 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
             header.push(format!("seatdyn constrained ({iname})"));
             let (_, ga_viol) = constrained.assess(&printed_opt);
             ga_feasible.push(ga_viol <= FEASIBLE);
-            let printed = seatdyn::thesis::TABLE_5_3
+            let printed = crate::thesis::TABLE_5_3
                 .iter()
                 .find(|r| format!("case{}", r.0) == case)
                 .unwrap();
@@ -896,9 +896,9 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
 /// The printed Table 4.1 (displacement, `ii = 0`) or 4.2 (acceleration).
 fn printed_4(ii: usize) -> [(u8, f64, f64); 3] {
     if ii == 0 {
-        seatdyn::thesis::TABLE_4_1_DISPLACEMENT
+        crate::thesis::TABLE_4_1_DISPLACEMENT
     } else {
-        seatdyn::thesis::TABLE_4_2_ACCELERATION
+        crate::thesis::TABLE_4_2_ACCELERATION
     }
 }
 

@@ -8,9 +8,10 @@
 
 #![allow(clippy::all, clippy::pedantic)]
 use nalgebra::SMatrix;
+#[allow(unused_imports)]
 use seatdyn_core::{
-    Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param, ParamRole,
-    WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case1-0";
@@ -559,7 +560,8 @@ pub fn input(p: &Params) -> SMatrix<f64, 14, 4> {
     m[(8, 3)] = -0.02840945961054521 * p.c_v3;
     m
 }
-/// The runtime description: DOFs, parameters, bodies, element table, output points.
+/// The runtime description: DOFs, parameters, bodies, element table, output points,
+/// measurement sites, limits, design variables and carried masses.
 pub fn description() -> ModelDescription {
     ModelDescription {
         name: NAME.into(),
@@ -646,6 +648,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 20.3,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "thighs with legs and feet".into(),
             },
             Param {
@@ -654,6 +657,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 1.16,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -662,6 +666,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 11.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "pelvis".into(),
             },
             Param {
@@ -670,6 +675,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 0.68,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -678,6 +684,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 19.87,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso".into(),
             },
             Param {
@@ -686,6 +693,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 1.53,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -694,6 +702,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 7.25,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "head".into(),
             },
             Param {
@@ -702,6 +711,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 0.402,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -710,6 +720,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 12.9,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "viscera (translations only)".into(),
             },
             Param {
@@ -718,6 +729,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 614.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "horizontal stiffness of body 1 at the seat".into(),
             },
             Param {
@@ -726,6 +738,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 16710.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "vertical stiffness of body 1 at the seat".into(),
             },
             Param {
@@ -734,6 +747,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 905.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -742,6 +756,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 121300.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -750,6 +765,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 17200.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso stiffness normal to the backrest (see docs/thesis-errata.md)"
                     .into(),
             },
@@ -759,6 +775,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 2300.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso stiffness along the backrest".into(),
             },
             Param {
@@ -767,6 +784,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 1930.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -775,6 +793,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 18370.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -783,6 +802,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 23550.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "joint 1 (feet on floor) translational stiffness".into(),
             },
             Param {
@@ -791,6 +811,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 6400.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -799,6 +820,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 299.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -807,6 +829,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 113700.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -815,6 +838,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 220.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -823,6 +847,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 162.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -831,6 +856,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 328.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -839,6 +865,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 915.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -847,6 +874,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 14.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -855,6 +883,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 8010.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -863,6 +892,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 15.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -871,6 +901,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 47.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -879,6 +910,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 334.5,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -887,6 +919,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 154.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -895,6 +928,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 79.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -903,6 +937,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 197.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -911,6 +946,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 154.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -919,6 +955,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 61.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -927,6 +964,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 1790.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -935,6 +973,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 66.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -943,6 +982,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 104.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -951,6 +991,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 30.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -959,6 +1000,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 724.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -967,6 +1009,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 340.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
         ],
@@ -974,6 +1017,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "thighs".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [0.133, 0.07],
                 mass: 0,
                 inertia: Some(1),
@@ -982,6 +1026,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "pelvis".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.023, 0.097],
                 mass: 2,
                 inertia: Some(3),
@@ -990,6 +1035,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "torso".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.028570363110992023, 0.4739853808069133],
                 mass: 4,
                 inertia: Some(5),
@@ -998,6 +1044,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "head".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [0.01807858270077009, 0.7260193271018945],
                 mass: 6,
                 inertia: Some(7),
@@ -1006,6 +1053,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "viscera".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.027000820726281544, 0.23698118983826694],
                 mass: 8,
                 inertia: None,
@@ -1017,6 +1065,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.x".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(17),
@@ -1030,6 +1079,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.z".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(17),
@@ -1043,6 +1093,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.rot".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(21),
@@ -1056,6 +1107,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.x".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(18),
@@ -1074,6 +1126,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.z".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(18),
@@ -1092,6 +1145,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.rot".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(22),
@@ -1105,6 +1159,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.x".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(19),
@@ -1123,6 +1178,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.z".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(19),
@@ -1141,6 +1197,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.rot".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(23),
@@ -1154,6 +1211,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.x".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(20),
@@ -1172,6 +1230,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.z".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(20),
@@ -1190,6 +1249,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.rot".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(24),
@@ -1203,6 +1263,7 @@ pub fn description() -> ModelDescription {
                 name: "c1.h1".into(),
                 group: "c1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(9),
@@ -1216,6 +1277,7 @@ pub fn description() -> ModelDescription {
                 name: "c1.v1".into(),
                 group: "c1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(10),
@@ -1229,6 +1291,7 @@ pub fn description() -> ModelDescription {
                 name: "c2.h2".into(),
                 group: "c2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(11),
@@ -1242,6 +1305,7 @@ pub fn description() -> ModelDescription {
                 name: "c2.v2".into(),
                 group: "c2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(12),
@@ -1255,6 +1319,7 @@ pub fn description() -> ModelDescription {
                 name: "c3.h3".into(),
                 group: "c3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(13),
@@ -1268,6 +1333,7 @@ pub fn description() -> ModelDescription {
                 name: "c3.v3".into(),
                 group: "c3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(14),
@@ -1281,6 +1347,7 @@ pub fn description() -> ModelDescription {
                 name: "v5".into(),
                 group: "v5".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [-0.03188176194315262, -0.9994916474165255],
                 stiffness: Some(16),
@@ -1300,6 +1367,7 @@ pub fn description() -> ModelDescription {
                 name: "h5".into(),
                 group: "h5".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9999998134218362, -0.0006108652002066609],
                 stiffness: Some(15),
@@ -1402,5 +1470,38 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(13, 1.0)],
             },
         ],
+        sites: vec![
+            Site {
+                tag: SiteTag::SeatPan,
+                body: "ground".into(),
+                position: [-0.019, 0.0],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Backrest,
+                body: "ground".into(),
+                position: [-0.05697982272153723, 0.3860240676934951],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Feet,
+                body: "ground".into(),
+                position: [0.329, 0.052000000000000005],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Head,
+                body: "head".into(),
+                position: [0.01807858270077009, 0.7260193271018945],
+                x_row: vec![(9, 1.0)],
+                z_row: vec![(10, 1.0)],
+            },
+        ],
+        limits: vec![],
+        design: vec![],
+        carried: vec![],
     }
 }

@@ -8,9 +8,10 @@
 
 #![allow(clippy::all, clippy::pedantic)]
 use nalgebra::SMatrix;
+#[allow(unused_imports)]
 use seatdyn_core::{
-    Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param, ParamRole,
-    WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case1-21";
@@ -591,7 +592,8 @@ pub fn input(p: &Params) -> SMatrix<f64, 14, 4> {
     m[(8, 3)] = 0.03152251541976782 * p.c_h3 - 0.026522515419767814 * p.c_v3;
     m
 }
-/// The runtime description: DOFs, parameters, bodies, element table, output points.
+/// The runtime description: DOFs, parameters, bodies, element table, output points,
+/// measurement sites, limits, design variables and carried masses.
 pub fn description() -> ModelDescription {
     ModelDescription {
         name: NAME.into(),
@@ -677,6 +679,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 20.3,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "thighs with legs and feet".into(),
             },
             Param {
@@ -685,6 +688,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 1.16,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -693,6 +697,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 11.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "pelvis".into(),
             },
             Param {
@@ -701,6 +706,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 0.68,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -709,6 +715,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 19.87,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso".into(),
             },
             Param {
@@ -717,6 +724,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 1.53,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -725,6 +733,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 7.25,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "head".into(),
             },
             Param {
@@ -733,6 +742,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Inertia,
                 default: 0.402,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -741,6 +751,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::Mass,
                 default: 12.9,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "viscera (translations only)".into(),
             },
             Param {
@@ -749,6 +760,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 614.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "horizontal stiffness of body 1 at the seat".into(),
             },
             Param {
@@ -757,6 +769,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 16710.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "vertical stiffness of body 1 at the seat".into(),
             },
             Param {
@@ -765,6 +778,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 905.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -773,6 +787,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 121300.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -781,6 +796,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 17200.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso stiffness normal to the backrest (see docs/thesis-errata.md)"
                     .into(),
             },
@@ -790,6 +806,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 2300.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "torso stiffness along the backrest".into(),
             },
             Param {
@@ -798,6 +815,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 1930.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -806,6 +824,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 18370.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -814,6 +833,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 23550.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "joint 1 (feet on floor) translational stiffness".into(),
             },
             Param {
@@ -822,6 +842,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 6400.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -830,6 +851,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 299.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -838,6 +860,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalStiffness,
                 default: 113700.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -846,6 +869,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 220.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -854,6 +878,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 162.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -862,6 +887,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 328.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -870,6 +896,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalStiffness,
                 default: 915.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -878,6 +905,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 14.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -886,6 +914,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 8010.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -894,6 +923,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 15.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -902,6 +932,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 47.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -910,6 +941,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 334.5,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -918,6 +950,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 154.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -926,6 +959,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 79.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -934,6 +968,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 197.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -942,6 +977,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 154.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -950,6 +986,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 61.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -958,6 +995,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 1790.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -966,6 +1004,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::TranslationalDamping,
                 default: 66.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -974,6 +1013,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 104.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -982,6 +1022,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 30.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -990,6 +1031,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 724.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
             Param {
@@ -998,6 +1040,7 @@ pub fn description() -> ModelDescription {
                 role: ParamRole::RotationalDamping,
                 default: 340.0,
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 description: "".into(),
             },
         ],
@@ -1005,6 +1048,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "thighs".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [0.133, 0.07],
                 mass: 0,
                 inertia: Some(1),
@@ -1013,6 +1057,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "pelvis".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.023, 0.097],
                 mass: 2,
                 inertia: Some(3),
@@ -1021,6 +1066,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "torso".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.15230000000000002, 0.4716],
                 mass: 4,
                 inertia: Some(5),
@@ -1029,6 +1075,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "head".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.1615, 0.7209],
                 mass: 6,
                 inertia: Some(7),
@@ -1037,6 +1084,7 @@ pub fn description() -> ModelDescription {
             Body {
                 name: "viscera".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 cg: [-0.0659, 0.2509],
                 mass: 8,
                 inertia: None,
@@ -1048,6 +1096,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.x".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(17),
@@ -1061,6 +1110,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.z".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(17),
@@ -1074,6 +1124,7 @@ pub fn description() -> ModelDescription {
                 name: "J1.rot".into(),
                 group: "J1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(21),
@@ -1087,6 +1138,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.x".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(18),
@@ -1105,6 +1157,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.z".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(18),
@@ -1123,6 +1176,7 @@ pub fn description() -> ModelDescription {
                 name: "J2.rot".into(),
                 group: "J2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(22),
@@ -1136,6 +1190,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.x".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(19),
@@ -1149,6 +1204,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.z".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(19),
@@ -1167,6 +1223,7 @@ pub fn description() -> ModelDescription {
                 name: "J3.rot".into(),
                 group: "J3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(23),
@@ -1180,6 +1237,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.x".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(20),
@@ -1193,6 +1251,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.z".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(20),
@@ -1211,6 +1270,7 @@ pub fn description() -> ModelDescription {
                 name: "J4.rot".into(),
                 group: "J4".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
                 stiffness: Some(24),
@@ -1224,6 +1284,7 @@ pub fn description() -> ModelDescription {
                 name: "c1.h1".into(),
                 group: "c1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(9),
@@ -1237,6 +1298,7 @@ pub fn description() -> ModelDescription {
                 name: "c1.v1".into(),
                 group: "c1".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(10),
@@ -1250,6 +1312,7 @@ pub fn description() -> ModelDescription {
                 name: "c2.h2".into(),
                 group: "c2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
                 stiffness: Some(11),
@@ -1263,6 +1326,7 @@ pub fn description() -> ModelDescription {
                 name: "c2.v2".into(),
                 group: "c2".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
                 stiffness: Some(12),
@@ -1276,6 +1340,7 @@ pub fn description() -> ModelDescription {
                 name: "c3.h3".into(),
                 group: "c3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9335804264972017, 0.35836794954530027],
                 stiffness: Some(13),
@@ -1293,6 +1358,7 @@ pub fn description() -> ModelDescription {
                 name: "c3.v3".into(),
                 group: "c3".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [-0.35836794954530027, 0.9335804264972017],
                 stiffness: Some(14),
@@ -1310,6 +1376,7 @@ pub fn description() -> ModelDescription {
                 name: "v5".into(),
                 group: "v5".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.32842158335994387, -0.9445312401309697],
                 stiffness: Some(16),
@@ -1329,6 +1396,7 @@ pub fn description() -> ModelDescription {
                 name: "h5".into(),
                 group: "h5".into(),
                 part: "human".into(),
+                part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9337991668207266, 0.35779759088752505],
                 stiffness: Some(15),
@@ -1431,5 +1499,38 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(13, 1.0)],
             },
         ],
+        sites: vec![
+            Site {
+                tag: SiteTag::SeatPan,
+                body: "ground".into(),
+                position: [-0.019, 0.0],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Backrest,
+                body: "ground".into(),
+                position: [-0.14730000000000001, 0.3793],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Feet,
+                body: "ground".into(),
+                position: [0.329, 0.052000000000000005],
+                x_row: vec![],
+                z_row: vec![],
+            },
+            Site {
+                tag: SiteTag::Head,
+                body: "head".into(),
+                position: [-0.1615, 0.7209],
+                x_row: vec![(9, 1.0)],
+                z_row: vec![(10, 1.0)],
+            },
+        ],
+        limits: vec![],
+        design: vec![],
+        carried: vec![],
     }
 }

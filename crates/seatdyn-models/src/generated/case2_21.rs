@@ -8,9 +8,10 @@
 
 #![allow(clippy::all, clippy::pedantic)]
 use nalgebra::SMatrix;
+#[allow(unused_imports)]
 use seatdyn_core::{
-    Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param, ParamRole,
-    WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case2-21";
@@ -715,7 +716,8 @@ pub fn input(p: &Params) -> SMatrix<f64, 18, 4> {
     m[(6, 3)] = 0.196 * p.c_1;
     m
 }
-/// The runtime description: DOFs, parameters, bodies, element table, output points.
+/// The runtime description: DOFs, parameters, bodies, element table, output points,
+/// measurement sites, limits, design variables and carried masses.
 pub fn description() -> ModelDescription {
     ModelDescription {
         name: NAME.into(),
@@ -745,264 +747,301 @@ pub fn description() -> ModelDescription {
         ],
         params: vec![
             Param { name : "m_c".into(), field : "m_c".into(), role : ParamRole::Mass,
-            default : 3.0, part : "cushions".into(), description : "seat cushion mass"
-            .into() }, Param { name : "m_bc".into(), field : "m_bc".into(), role :
-            ParamRole::Mass, default : 3.0, part : "cushions".into(), description :
+            default : 3.0, part : "cushions".into(), part_role : PartRole::Seat,
+            description : "seat cushion mass".into() }, Param { name : "m_bc".into(),
+            field : "m_bc".into(), role : ParamRole::Mass, default : 3.0, part :
+            "cushions".into(), part_role : PartRole::Seat, description :
             "backrest cushion mass (printed m_ci in Table 2.3)".into() }, Param { name :
             "K_ch1".into(), field : "k_ch1".into(), role :
             ParamRole::TranslationalStiffness, default : 40000.0, part : "cushions"
-            .into(), description : "seat cushion horizontal stiffness".into() }, Param {
-            name : "C_ch1".into(), field : "c_ch1".into(), role :
-            ParamRole::TranslationalDamping, default : 1600.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_cv1".into(), field : "k_cv1"
-            .into(), role : ParamRole::TranslationalStiffness, default : 20000.0, part :
-            "cushions".into(), description : "seat cushion vertical stiffness".into() },
-            Param { name : "C_cv1".into(), field : "c_cv1".into(), role :
-            ParamRole::TranslationalDamping, default : 800.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_ch2".into(), field : "k_ch2"
-            .into(), role : ParamRole::TranslationalStiffness, default : 20000.0, part :
-            "cushions".into(), description :
+            .into(), part_role : PartRole::Seat, description :
+            "seat cushion horizontal stiffness".into() }, Param { name : "C_ch1".into(),
+            field : "c_ch1".into(), role : ParamRole::TranslationalDamping, default :
+            1600.0, part : "cushions".into(), part_role : PartRole::Seat, description :
+            "".into() }, Param { name : "K_cv1".into(), field : "k_cv1".into(), role :
+            ParamRole::TranslationalStiffness, default : 20000.0, part : "cushions"
+            .into(), part_role : PartRole::Seat, description :
+            "seat cushion vertical stiffness".into() }, Param { name : "C_cv1".into(),
+            field : "c_cv1".into(), role : ParamRole::TranslationalDamping, default :
+            800.0, part : "cushions".into(), part_role : PartRole::Seat, description : ""
+            .into() }, Param { name : "K_ch2".into(), field : "k_ch2".into(), role :
+            ParamRole::TranslationalStiffness, default : 20000.0, part : "cushions"
+            .into(), part_role : PartRole::Seat, description :
             "backrest cushion stiffness normal to the backrest".into() }, Param { name :
             "C_ch2".into(), field : "c_ch2".into(), role :
             ParamRole::TranslationalDamping, default : 1500.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_cv2".into(), field : "k_cv2"
-            .into(), role : ParamRole::TranslationalStiffness, default : 10000.0, part :
-            "cushions".into(), description :
-            "backrest cushion stiffness along the backrest".into() }, Param { name :
-            "C_cv2".into(), field : "c_cv2".into(), role :
+            part_role : PartRole::Seat, description : "".into() }, Param { name : "K_cv2"
+            .into(), field : "k_cv2".into(), role : ParamRole::TranslationalStiffness,
+            default : 10000.0, part : "cushions".into(), part_role : PartRole::Seat,
+            description : "backrest cushion stiffness along the backrest".into() }, Param
+            { name : "C_cv2".into(), field : "c_cv2".into(), role :
             ParamRole::TranslationalDamping, default : 1000.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "m1".into(), field : "m1".into(),
-            role : ParamRole::Mass, default : 20.3, part : "human".into(), description :
+            part_role : PartRole::Seat, description : "".into() }, Param { name : "m1"
+            .into(), field : "m1".into(), role : ParamRole::Mass, default : 20.3, part :
+            "human".into(), part_role : PartRole::Occupant, description :
             "thighs with legs and feet".into() }, Param { name : "I1".into(), field :
             "i1".into(), role : ParamRole::Inertia, default : 1.16, part : "human"
-            .into(), description : "".into() }, Param { name : "m2".into(), field : "m2"
-            .into(), role : ParamRole::Mass, default : 11.0, part : "human".into(),
-            description : "pelvis".into() }, Param { name : "I2".into(), field : "i2"
-            .into(), role : ParamRole::Inertia, default : 0.68, part : "human".into(),
-            description : "".into() }, Param { name : "m3".into(), field : "m3".into(),
-            role : ParamRole::Mass, default : 19.87, part : "human".into(), description :
-            "torso".into() }, Param { name : "I3".into(), field : "i3".into(), role :
-            ParamRole::Inertia, default : 1.53, part : "human".into(), description : ""
-            .into() }, Param { name : "m4".into(), field : "m4".into(), role :
-            ParamRole::Mass, default : 7.25, part : "human".into(), description : "head"
-            .into() }, Param { name : "I4".into(), field : "i4".into(), role :
-            ParamRole::Inertia, default : 0.402, part : "human".into(), description : ""
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "m2".into(), field : "m2".into(), role : ParamRole::Mass, default :
+            11.0, part : "human".into(), part_role : PartRole::Occupant, description :
+            "pelvis".into() }, Param { name : "I2".into(), field : "i2".into(), role :
+            ParamRole::Inertia, default : 0.68, part : "human".into(), part_role :
+            PartRole::Occupant, description : "".into() }, Param { name : "m3".into(),
+            field : "m3".into(), role : ParamRole::Mass, default : 19.87, part : "human"
+            .into(), part_role : PartRole::Occupant, description : "torso".into() },
+            Param { name : "I3".into(), field : "i3".into(), role : ParamRole::Inertia,
+            default : 1.53, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "m4".into(), field : "m4".into(),
+            role : ParamRole::Mass, default : 7.25, part : "human".into(), part_role :
+            PartRole::Occupant, description : "head".into() }, Param { name : "I4"
+            .into(), field : "i4".into(), role : ParamRole::Inertia, default : 0.402,
+            part : "human".into(), part_role : PartRole::Occupant, description : ""
             .into() }, Param { name : "m5".into(), field : "m5".into(), role :
-            ParamRole::Mass, default : 12.9, part : "human".into(), description :
-            "viscera (translations only)".into() }, Param { name : "K_h1".into(), field :
-            "k_h1".into(), role : ParamRole::TranslationalStiffness, default : 614.0,
-            part : "human".into(), description :
+            ParamRole::Mass, default : 12.9, part : "human".into(), part_role :
+            PartRole::Occupant, description : "viscera (translations only)".into() },
+            Param { name : "K_h1".into(), field : "k_h1".into(), role :
+            ParamRole::TranslationalStiffness, default : 614.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
             "horizontal stiffness of body 1 at the seat".into() }, Param { name : "K_v1"
             .into(), field : "k_v1".into(), role : ParamRole::TranslationalStiffness,
-            default : 16710.0, part : "human".into(), description :
-            "vertical stiffness of body 1 at the seat".into() }, Param { name : "K_h2"
-            .into(), field : "k_h2".into(), role : ParamRole::TranslationalStiffness,
-            default : 905.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_v2".into(), field : "k_v2".into(), role :
+            default : 16710.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "vertical stiffness of body 1 at the seat".into() }, Param {
+            name : "K_h2".into(), field : "k_h2".into(), role :
+            ParamRole::TranslationalStiffness, default : 905.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_v2".into(), field : "k_v2".into(), role :
             ParamRole::TranslationalStiffness, default : 121300.0, part : "human".into(),
-            description : "".into() }, Param { name : "K_h3".into(), field : "k_h3"
-            .into(), role : ParamRole::TranslationalStiffness, default : 17200.0, part :
-            "human".into(), description :
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_h3".into(), field : "k_h3".into(), role :
+            ParamRole::TranslationalStiffness, default : 17200.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
             "torso stiffness normal to the backrest (see docs/thesis-errata.md)".into()
             }, Param { name : "K_v3".into(), field : "k_v3".into(), role :
             ParamRole::TranslationalStiffness, default : 2300.0, part : "human".into(),
-            description : "torso stiffness along the backrest".into() }, Param { name :
-            "K_h5".into(), field : "k_h5".into(), role :
-            ParamRole::TranslationalStiffness, default : 1930.0, part : "human".into(),
-            description : "".into() }, Param { name : "K_v5".into(), field : "k_v5"
-            .into(), role : ParamRole::TranslationalStiffness, default : 18370.0, part :
-            "human".into(), description : "".into() }, Param { name : "K_1".into(), field
-            : "k_1".into(), role : ParamRole::TranslationalStiffness, default : 23550.0,
-            part : "human".into(), description :
-            "joint 1 (feet on floor) translational stiffness".into() }, Param { name :
-            "K_2".into(), field : "k_2".into(), role : ParamRole::TranslationalStiffness,
-            default : 6400.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_3".into(), field : "k_3".into(), role :
-            ParamRole::TranslationalStiffness, default : 299.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
+            "torso stiffness along the backrest".into() }, Param { name : "K_h5".into(),
+            field : "k_h5".into(), role : ParamRole::TranslationalStiffness, default :
+            1930.0, part : "human".into(), part_role : PartRole::Occupant, description :
+            "".into() }, Param { name : "K_v5".into(), field : "k_v5".into(), role :
+            ParamRole::TranslationalStiffness, default : 18370.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_1".into(), field : "k_1".into(), role : ParamRole::TranslationalStiffness,
+            default : 23550.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "joint 1 (feet on floor) translational stiffness".into() },
+            Param { name : "K_2".into(), field : "k_2".into(), role :
+            ParamRole::TranslationalStiffness, default : 6400.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_3".into(), field : "k_3".into(), role : ParamRole::TranslationalStiffness,
+            default : 299.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "K_4".into(), field : "k_4".into(),
             role : ParamRole::TranslationalStiffness, default : 113700.0, part : "human"
-            .into(), description : "".into() }, Param { name : "K_r1".into(), field :
-            "k_r1".into(), role : ParamRole::RotationalStiffness, default : 220.0, part :
-            "human".into(), description : "".into() }, Param { name : "K_r2".into(),
-            field : "k_r2".into(), role : ParamRole::RotationalStiffness, default :
-            162.0, part : "human".into(), description : "".into() }, Param { name :
-            "K_r3".into(), field : "k_r3".into(), role : ParamRole::RotationalStiffness,
-            default : 328.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_r4".into(), field : "k_r4".into(), role :
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "K_r1".into(), field : "k_r1".into(), role :
+            ParamRole::RotationalStiffness, default : 220.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_r2".into(), field : "k_r2".into(), role : ParamRole::RotationalStiffness,
+            default : 162.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "K_r3".into(), field : "k_r3"
+            .into(), role : ParamRole::RotationalStiffness, default : 328.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "K_r4".into(), field : "k_r4".into(), role :
             ParamRole::RotationalStiffness, default : 915.0, part : "human".into(),
-            description : "".into() }, Param { name : "C_h1".into(), field : "c_h1"
-            .into(), role : ParamRole::TranslationalDamping, default : 14.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_v1".into(),
-            field : "c_v1".into(), role : ParamRole::TranslationalDamping, default :
-            8010.0, part : "human".into(), description : "".into() }, Param { name :
-            "C_h2".into(), field : "c_h2".into(), role : ParamRole::TranslationalDamping,
-            default : 15.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_v2".into(), field : "c_v2".into(), role :
-            ParamRole::TranslationalDamping, default : 47.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_h1".into(), field : "c_h1".into(), role : ParamRole::TranslationalDamping,
+            default : 14.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_v1".into(), field : "c_v1"
+            .into(), role : ParamRole::TranslationalDamping, default : 8010.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_h2".into(), field : "c_h2".into(), role :
+            ParamRole::TranslationalDamping, default : 15.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_v2".into(), field : "c_v2".into(), role : ParamRole::TranslationalDamping,
+            default : 47.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "C_h3".into(), field : "c_h3"
             .into(), role : ParamRole::TranslationalDamping, default : 334.5, part :
-            "human".into(), description : "".into() }, Param { name : "C_v3".into(),
-            field : "c_v3".into(), role : ParamRole::TranslationalDamping, default :
-            154.0, part : "human".into(), description : "".into() }, Param { name :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_v3".into(), field : "c_v3".into(), role :
+            ParamRole::TranslationalDamping, default : 154.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
             "C_h5".into(), field : "c_h5".into(), role : ParamRole::TranslationalDamping,
-            default : 79.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_v5".into(), field : "c_v5".into(), role :
-            ParamRole::TranslationalDamping, default : 197.0, part : "human".into(),
-            description : "".into() }, Param { name : "C_1".into(), field : "c_1".into(),
-            role : ParamRole::TranslationalDamping, default : 154.0, part : "human"
-            .into(), description : "".into() }, Param { name : "C_2".into(), field :
-            "c_2".into(), role : ParamRole::TranslationalDamping, default : 61.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_3".into(), field
-            : "c_3".into(), role : ParamRole::TranslationalDamping, default : 1790.0,
-            part : "human".into(), description : "".into() }, Param { name : "C_4"
-            .into(), field : "c_4".into(), role : ParamRole::TranslationalDamping,
-            default : 66.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_r1".into(), field : "c_r1".into(), role :
-            ParamRole::RotationalDamping, default : 104.0, part : "human".into(),
+            default : 79.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_v5".into(), field : "c_v5"
+            .into(), role : ParamRole::TranslationalDamping, default : 197.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_1".into(), field : "c_1".into(), role :
+            ParamRole::TranslationalDamping, default : 154.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_2".into(), field : "c_2".into(), role : ParamRole::TranslationalDamping,
+            default : 61.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_3".into(), field : "c_3".into(),
+            role : ParamRole::TranslationalDamping, default : 1790.0, part : "human"
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "C_4".into(), field : "c_4".into(), role :
+            ParamRole::TranslationalDamping, default : 66.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_r1".into(), field : "c_r1".into(), role : ParamRole::RotationalDamping,
+            default : 104.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "C_r2".into(), field : "c_r2"
             .into(), role : ParamRole::RotationalDamping, default : 30.0, part : "human"
-            .into(), description : "".into() }, Param { name : "C_r3".into(), field :
-            "c_r3".into(), role : ParamRole::RotationalDamping, default : 724.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_r4".into(),
-            field : "c_r4".into(), role : ParamRole::RotationalDamping, default : 340.0,
-            part : "human".into(), description : "".into() }
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "C_r3".into(), field : "c_r3".into(), role :
+            ParamRole::RotationalDamping, default : 724.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_r4".into(), field : "c_r4".into(), role : ParamRole::RotationalDamping,
+            default : 340.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }
         ],
         bodies: vec![
-            Body { name : "cushion".into(), part : "cushions".into(), cg : [0.057, -
-            0.02], mass : 0, inertia : None, dofs : [Some(0), Some(1), None] }, Body {
-            name : "backrest_cushion".into(), part : "cushions".into(), cg : [- 0.17,
-            0.385], mass : 1, inertia : None, dofs : [Some(2), Some(3), None] }, Body {
-            name : "thighs".into(), part : "human".into(), cg : [0.133, 0.07], mass : 10,
-            inertia : Some(11), dofs : [Some(4), Some(5), Some(6)] }, Body { name :
-            "pelvis".into(), part : "human".into(), cg : [- 0.023, 0.097], mass : 12,
-            inertia : Some(13), dofs : [Some(7), Some(8), Some(9)] }, Body { name :
-            "torso".into(), part : "human".into(), cg : [- 0.15230000000000002, 0.4716],
-            mass : 14, inertia : Some(15), dofs : [Some(10), Some(11), Some(12)] }, Body
-            { name : "head".into(), part : "human".into(), cg : [- 0.1615, 0.7209], mass
-            : 16, inertia : Some(17), dofs : [Some(13), Some(14), Some(15)] }, Body {
-            name : "viscera".into(), part : "human".into(), cg : [- 0.0659, 0.2509], mass
-            : 18, inertia : None, dofs : [Some(16), Some(17), None] }
+            Body { name : "cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, cg : [0.057, - 0.02], mass : 0, inertia : None, dofs :
+            [Some(0), Some(1), None] }, Body { name : "backrest_cushion".into(), part :
+            "cushions".into(), part_role : PartRole::Seat, cg : [- 0.17, 0.385], mass :
+            1, inertia : None, dofs : [Some(2), Some(3), None] }, Body { name : "thighs"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, cg : [0.133,
+            0.07], mass : 10, inertia : Some(11), dofs : [Some(4), Some(5), Some(6)] },
+            Body { name : "pelvis".into(), part : "human".into(), part_role :
+            PartRole::Occupant, cg : [- 0.023, 0.097], mass : 12, inertia : Some(13),
+            dofs : [Some(7), Some(8), Some(9)] }, Body { name : "torso".into(), part :
+            "human".into(), part_role : PartRole::Occupant, cg : [- 0.15230000000000002,
+            0.4716], mass : 14, inertia : Some(15), dofs : [Some(10), Some(11), Some(12)]
+            }, Body { name : "head".into(), part : "human".into(), part_role :
+            PartRole::Occupant, cg : [- 0.1615, 0.7209], mass : 16, inertia : Some(17),
+            dofs : [Some(13), Some(14), Some(15)] }, Body { name : "viscera".into(), part
+            : "human".into(), part_role : PartRole::Occupant, cg : [- 0.0659, 0.2509],
+            mass : 18, inertia : None, dofs : [Some(16), Some(17), None] }
         ],
         elements: vec![
             Element { name : "cushion.ch1".into(), group : "cushion".into(), part :
-            "cushions".into(), kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(2), damping : Some(3), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, 1.0)], input_row : [- 1.0, 0.0], bodies : ["cushion"
-            .into(), "ground".into()] }, Element { name : "cushion.cv1".into(), group :
-            "cushion".into(), part : "cushions".into(), kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(4), damping :
-            Some(5), weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row
-            : [0.0, - 1.0], bodies : ["cushion".into(), "ground".into()] }, Element {
-            name : "backrest_cushion.ch2".into(), group : "backrest_cushion".into(), part
-            : "cushions".into(), kind : ElementKind::Translational, axis :
-            [0.9335804264972017, 0.35836794954530027], stiffness : Some(6), damping :
-            Some(7), weighting : WeightingClass::Wd, dof_row : vec![(2,
-            0.9335804264972017), (3, 0.35836794954530027)], input_row : [-
-            0.9335804264972017, - 0.35836794954530027], bodies : ["backrest_cushion"
+            "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(2), damping :
+            Some(3), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
+            : [- 1.0, 0.0], bodies : ["cushion".into(), "ground".into()] }, Element {
+            name : "cushion.cv1".into(), group : "cushion".into(), part : "cushions"
+            .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
+            : [0.0, 1.0], stiffness : Some(4), damping : Some(5), weighting :
+            WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row : [0.0, - 1.0],
+            bodies : ["cushion".into(), "ground".into()] }, Element { name :
+            "backrest_cushion.ch2".into(), group : "backrest_cushion".into(), part :
+            "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
+            stiffness : Some(6), damping : Some(7), weighting : WeightingClass::Wd,
+            dof_row : vec![(2, 0.9335804264972017), (3, 0.35836794954530027)], input_row
+            : [- 0.9335804264972017, - 0.35836794954530027], bodies : ["backrest_cushion"
             .into(), "ground".into()] }, Element { name : "backrest_cushion.cv2".into(),
-            group : "backrest_cushion".into(), part : "cushions".into(), kind :
-            ElementKind::Translational, axis : [- 0.35836794954530027,
-            0.9335804264972017], stiffness : Some(8), damping : Some(9), weighting :
-            WeightingClass::Wk, dof_row : vec![(2, - 0.35836794954530027), (3,
-            0.9335804264972017)], input_row : [0.35836794954530027, -
-            0.9335804264972017], bodies : ["backrest_cushion".into(), "ground".into()] },
-            Element { name : "J1.x".into(), group : "J1".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(27),
-            damping : Some(43), weighting : WeightingClass::Wd, dof_row : vec![(4, 1.0),
-            (6, 0.018000000000000002)], input_row : [- 1.0, 0.0], bodies : ["thighs"
-            .into(), "ground".into()] }, Element { name : "J1.z".into(), group : "J1"
-            .into(), part : "human".into(), kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
-            WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)], input_row : [0.0, -
-            1.0], bodies : ["thighs".into(), "ground".into()] }, Element { name :
-            "J1.rot".into(), group : "J1".into(), part : "human".into(), kind :
+            group : "backrest_cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [-
+            0.35836794954530027, 0.9335804264972017], stiffness : Some(8), damping :
+            Some(9), weighting : WeightingClass::Wk, dof_row : vec![(2, -
+            0.35836794954530027), (3, 0.9335804264972017)], input_row :
+            [0.35836794954530027, - 0.9335804264972017], bodies : ["backrest_cushion"
+            .into(), "ground".into()] }, Element { name : "J1.x".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(27), damping
+            : Some(43), weighting : WeightingClass::Wd, dof_row : vec![(4, 1.0), (6,
+            0.018000000000000002)], input_row : [- 1.0, 0.0], bodies : ["thighs".into(),
+            "ground".into()] }, Element { name : "J1.z".into(), group : "J1".into(), part
+            : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(27), damping
+            : Some(43), weighting : WeightingClass::Wk, dof_row : vec![(5, 1.0), (6,
+            0.196)], input_row : [0.0, - 1.0], bodies : ["thighs".into(), "ground"
+            .into()] }, Element { name : "J1.rot".into(), group : "J1".into(), part :
+            "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(31), damping :
             Some(47), weighting : WeightingClass::We, dof_row : vec![(6, 1.0)], input_row
             : [0.0, 0.0], bodies : ["thighs".into(), "ground".into()] }, Element { name :
-            "J2.x".into(), group : "J2".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(28), damping
-            : Some(44), weighting : WeightingClass::Wd, dof_row : vec![(4, - 1.0), (6,
-            0.013999999999999999), (7, 1.0), (9, 0.012999999999999998)], input_row :
-            [0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name :
-            "J2.z".into(), group : "J2".into(), part : "human".into(), kind :
+            "J2.x".into(), group : "J2".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            stiffness : Some(28), damping : Some(44), weighting : WeightingClass::Wd,
+            dof_row : vec![(4, - 1.0), (6, 0.013999999999999999), (7, 1.0), (9,
+            0.012999999999999998)], input_row : [0.0, 0.0], bodies : ["pelvis".into(),
+            "thighs".into()] }, Element { name : "J2.z".into(), group : "J2".into(), part
+            : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(28), damping
             : Some(44), weighting : WeightingClass::Wk, dof_row : vec![(5, - 1.0), (6,
             0.15000000000000002), (8, 1.0), (9, 0.005999999999999998)], input_row : [0.0,
             0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name :
-            "J2.rot".into(), group : "J2".into(), part : "human".into(), kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(32), damping :
-            Some(48), weighting : WeightingClass::We, dof_row : vec![(6, - 1.0), (9,
-            1.0)], input_row : [0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] },
-            Element { name : "J3.x".into(), group : "J3".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(29),
-            damping : Some(45), weighting : WeightingClass::Wd, dof_row : vec![(7, -
-            1.0), (9, 0.04200000000000001), (10, 1.0), (12, 0.3326)], input_row : [0.0,
-            0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name : "J3.z"
-            .into(), group : "J3".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(29), damping
-            : Some(45), weighting : WeightingClass::Wk, dof_row : vec![(8, - 1.0), (9,
-            0.061000000000000006), (11, 1.0), (12, 0.06830000000000001)], input_row :
-            [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name :
-            "J3.rot".into(), group : "J3".into(), part : "human".into(), kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(33), damping :
-            Some(49), weighting : WeightingClass::We, dof_row : vec![(9, - 1.0), (12,
-            1.0)], input_row : [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] },
-            Element { name : "J4.x".into(), group : "J4".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(30),
-            damping : Some(46), weighting : WeightingClass::Wd, dof_row : vec![(10, -
-            1.0), (12, 0.1493), (13, 1.0), (15, 0.09999999999999998)], input_row : [0.0,
-            0.0], bodies : ["head".into(), "torso".into()] }, Element { name : "J4.z"
-            .into(), group : "J4".into(), part : "human".into(), kind :
+            "J2.rot".into(), group : "J2".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            stiffness : Some(32), damping : Some(48), weighting : WeightingClass::We,
+            dof_row : vec![(6, - 1.0), (9, 1.0)], input_row : [0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()] }, Element { name : "J3.x".into(), group :
+            "J3".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(29), damping
+            : Some(45), weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
+            0.04200000000000001), (10, 1.0), (12, 0.3326)], input_row : [0.0, 0.0],
+            bodies : ["torso".into(), "pelvis".into()] }, Element { name : "J3.z".into(),
+            group : "J3".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(29),
+            damping : Some(45), weighting : WeightingClass::Wk, dof_row : vec![(8, -
+            1.0), (9, 0.061000000000000006), (11, 1.0), (12, 0.06830000000000001)],
+            input_row : [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element
+            { name : "J3.rot".into(), group : "J3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0,
+            0.0], stiffness : Some(33), damping : Some(49), weighting :
+            WeightingClass::We, dof_row : vec![(9, - 1.0), (12, 1.0)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name : "J4.x"
+            .into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            stiffness : Some(30), damping : Some(46), weighting : WeightingClass::Wd,
+            dof_row : vec![(10, - 1.0), (12, 0.1493), (13, 1.0), (15,
+            0.09999999999999998)], input_row : [0.0, 0.0], bodies : ["head".into(),
+            "torso".into()] }, Element { name : "J4.z".into(), group : "J4".into(), part
+            : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(30), damping
             : Some(46), weighting : WeightingClass::Wk, dof_row : vec![(11, - 1.0), (12,
             0.03529999999999997), (14, 1.0), (15, - 0.026099999999999984)], input_row :
             [0.0, 0.0], bodies : ["head".into(), "torso".into()] }, Element { name :
-            "J4.rot".into(), group : "J4".into(), part : "human".into(), kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(34), damping :
-            Some(50), weighting : WeightingClass::We, dof_row : vec![(12, - 1.0), (15,
-            1.0)], input_row : [0.0, 0.0], bodies : ["head".into(), "torso".into()] },
-            Element { name : "c1.h1".into(), group : "c1".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(19),
-            damping : Some(35), weighting : WeightingClass::Wd, dof_row : vec![(0, -
-            1.0), (4, 1.0), (6, 0.07)], input_row : [0.0, 0.0], bodies : ["thighs"
-            .into(), "cushion".into()] }, Element { name : "c1.v1".into(), group : "c1"
-            .into(), part : "human".into(), kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(20), damping : Some(36), weighting :
-            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (5, 1.0)], input_row : [0.0,
-            0.0], bodies : ["thighs".into(), "cushion".into()] }, Element { name :
-            "c2.h2".into(), group : "c2".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(21), damping
-            : Some(37), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (7,
-            1.0), (9, 0.097)], input_row : [0.0, 0.0], bodies : ["pelvis".into(),
-            "cushion".into()] }, Element { name : "c2.v2".into(), group : "c2".into(),
-            part : "human".into(), kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(22), damping : Some(38), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)], input_row : [0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()] }, Element { name : "c3.h3"
-            .into(), group : "c3".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
-            stiffness : Some(23), damping : Some(39), weighting : WeightingClass::Wc,
-            dof_row : vec![(2, - 0.9335804264972017), (3, - 0.35836794954530027), (10,
-            0.9335804264972017), (11, 0.35836794954530027), (12, 0.08796131311341822)],
-            input_row : [0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()]
-            }, Element { name : "c3.v3".into(), group : "c3".into(), part : "human"
-            .into(), kind : ElementKind::Translational, axis : [- 0.35836794954530027,
-            0.9335804264972017], stiffness : Some(24), damping : Some(40), weighting :
-            WeightingClass::Wc, dof_row : vec![(2, 0.35836794954530027), (3, -
-            0.9335804264972017), (10, - 0.35836794954530027), (11, 0.9335804264972017),
-            (12, - 0.0284094596105452)], input_row : [0.0, 0.0], bodies : ["torso"
-            .into(), "backrest_cushion".into()] }, Element { name : "v5".into(), group :
-            "v5".into(), part : "human".into(), kind : ElementKind::Translational, axis :
+            "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            stiffness : Some(34), damping : Some(50), weighting : WeightingClass::We,
+            dof_row : vec![(12, - 1.0), (15, 1.0)], input_row : [0.0, 0.0], bodies :
+            ["head".into(), "torso".into()] }, Element { name : "c1.h1".into(), group :
+            "c1".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(19), damping
+            : Some(35), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (4,
+            1.0), (6, 0.07)], input_row : [0.0, 0.0], bodies : ["thighs".into(),
+            "cushion".into()] }, Element { name : "c1.v1".into(), group : "c1".into(),
+            part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(20), damping
+            : Some(36), weighting : WeightingClass::Wk, dof_row : vec![(1, - 1.0), (5,
+            1.0)], input_row : [0.0, 0.0], bodies : ["thighs".into(), "cushion".into()]
+            }, Element { name : "c2.h2".into(), group : "c2".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], stiffness : Some(21), damping : Some(37), weighting :
+            WeightingClass::Wd, dof_row : vec![(0, - 1.0), (7, 1.0), (9, 0.097)],
+            input_row : [0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()] },
+            Element { name : "c2.v2".into(), group : "c2".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.0, 1.0], stiffness : Some(22), damping : Some(38), weighting :
+            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)],
+            input_row : [0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()] },
+            Element { name : "c3.h3".into(), group : "c3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9335804264972017, 0.35836794954530027], stiffness : Some(23), damping :
+            Some(39), weighting : WeightingClass::Wc, dof_row : vec![(2, -
+            0.9335804264972017), (3, - 0.35836794954530027), (10, 0.9335804264972017),
+            (11, 0.35836794954530027), (12, 0.08796131311341822)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element { name
+            : "c3.v3".into(), group : "c3".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [-
+            0.35836794954530027, 0.9335804264972017], stiffness : Some(24), damping :
+            Some(40), weighting : WeightingClass::Wc, dof_row : vec![(2,
+            0.35836794954530027), (3, - 0.9335804264972017), (10, - 0.35836794954530027),
+            (11, 0.9335804264972017), (12, - 0.0284094596105452)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element { name
+            : "v5".into(), group : "v5".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis :
             [0.32842158335994387, - 0.9445312401309697], stiffness : Some(26), damping :
             Some(42), weighting : WeightingClass::Wk, dof_row : vec![(7, -
             0.32842158335994387), (8, 0.9445312401309697), (9, 0.010023691477476768),
             (16, 0.32842158335994387), (17, - 0.9445312401309697)], input_row : [0.0,
             0.0], bodies : ["viscera".into(), "pelvis".into()] }, Element { name : "h5"
-            .into(), group : "h5".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.9337991668207266, 0.35779759088752505],
-            stiffness : Some(25), damping : Some(41), weighting : WeightingClass::Wd,
-            dof_row : vec![(10, - 0.9337991668207266), (11, - 0.35779759088752505), (12,
-            - 0.23700318797001652), (16, 0.9337991668207266), (17, 0.35779759088752505)],
+            .into(), group : "h5".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9337991668207266, 0.35779759088752505], stiffness : Some(25), damping :
+            Some(41), weighting : WeightingClass::Wd, dof_row : vec![(10, -
+            0.9337991668207266), (11, - 0.35779759088752505), (12, -
+            0.23700318797001652), (16, 0.9337991668207266), (17, 0.35779759088752505)],
             input_row : [0.0, 0.0], bodies : ["viscera".into(), "torso".into()] }
         ],
         points: vec![
@@ -1039,5 +1078,34 @@ pub fn description() -> ModelDescription {
             "viscera.cg".into(), body : "viscera".into(), position : [- 0.0659, 0.2509],
             x_row : vec![(16, 1.0)], z_row : vec![(17, 1.0)] }
         ],
+        sites: vec![
+            Site { tag : SiteTag::SeatPan, body : "cushion".into(), position : [- 0.019,
+            0.0], x_row : vec![(0, 1.0)], z_row : vec![(1, 1.0)] }, Site { tag :
+            SiteTag::Backrest, body : "backrest_cushion".into(), position : [-
+            0.14730000000000001, 0.3793], x_row : vec![(2, 1.0)], z_row : vec![(3, 1.0)]
+            }, Site { tag : SiteTag::Feet, body : "ground".into(), position : [0.329,
+            0.052000000000000005], x_row : vec![], z_row : vec![] }, Site { tag :
+            SiteTag::Head, body : "head".into(), position : [- 0.1615, 0.7209], x_row :
+            vec![(13, 1.0)], z_row : vec![(14, 1.0)] }
+        ],
+        limits: vec![
+            ElementLimit { element : "cushion.cv1".into(), static_m : Some(0.04),
+            travel_m : Some(0.04) }, ElementLimit { element : "cushion.ch1".into(),
+            static_m : None, travel_m : Some(0.04) }, ElementLimit { element :
+            "backrest_cushion.ch2".into(), static_m : Some(0.04), travel_m : None },
+            ElementLimit { element : "backrest_cushion.cv2".into(), static_m :
+            Some(0.04), travel_m : None }
+        ],
+        design: vec![
+            DesignBound { param : "K_ch1".into(), lower : 1000.0, upper : 50000.0 },
+            DesignBound { param : "C_ch1".into(), lower : 100.0, upper : 2500.0 },
+            DesignBound { param : "K_cv1".into(), lower : 1000.0, upper : 30000.0 },
+            DesignBound { param : "C_cv1".into(), lower : 100.0, upper : 5000.0 },
+            DesignBound { param : "K_ch2".into(), lower : 1000.0, upper : 25000.0 },
+            DesignBound { param : "C_ch2".into(), lower : 100.0, upper : 3000.0 },
+            DesignBound { param : "K_cv2".into(), lower : 1000.0, upper : 50000.0 },
+            DesignBound { param : "C_cv2".into(), lower : 100.0, upper : 3000.0 }
+        ],
+        carried: vec![],
     }
 }

@@ -8,9 +8,10 @@
 
 #![allow(clippy::all, clippy::pedantic)]
 use nalgebra::SMatrix;
+#[allow(unused_imports)]
 use seatdyn_core::{
-    Body, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param, ParamRole,
-    WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case3-21";
@@ -762,7 +763,8 @@ pub fn input(p: &Params) -> SMatrix<f64, 20, 4> {
     m[(8, 3)] = 0.196 * p.c_1;
     m
 }
-/// The runtime description: DOFs, parameters, bodies, element table, output points.
+/// The runtime description: DOFs, parameters, bodies, element table, output points,
+/// measurement sites, limits, design variables and carried masses.
 pub fn description() -> ModelDescription {
     ModelDescription {
         name: NAME.into(),
@@ -793,287 +795,328 @@ pub fn description() -> ModelDescription {
         ],
         params: vec![
             Param { name : "m_st".into(), field : "m_st".into(), role : ParamRole::Mass,
-            default : 4.0, part : "suspension".into(), description : "seat mass".into()
-            }, Param { name : "K_sh1".into(), field : "k_sh1".into(), role :
-            ParamRole::TranslationalStiffness, default : 80000.0, part : "suspension"
-            .into(), description : "suspension horizontal stiffness".into() }, Param {
-            name : "C_sh1".into(), field : "c_sh1".into(), role :
-            ParamRole::TranslationalDamping, default : 8000.0, part : "suspension"
-            .into(), description : "".into() }, Param { name : "K_sv1".into(), field :
-            "k_sv1".into(), role : ParamRole::TranslationalStiffness, default : 8000.0,
-            part : "suspension".into(), description : "suspension vertical stiffness"
-            .into() }, Param { name : "C_sv1".into(), field : "c_sv1".into(), role :
-            ParamRole::TranslationalDamping, default : 800.0, part : "suspension".into(),
-            description : "".into() }, Param { name : "m_c".into(), field : "m_c".into(),
-            role : ParamRole::Mass, default : 3.0, part : "cushions".into(), description
-            : "seat cushion mass".into() }, Param { name : "m_bc".into(), field : "m_bc"
-            .into(), role : ParamRole::Mass, default : 3.0, part : "cushions".into(),
-            description : "backrest cushion mass (printed m_ci in Table 2.3)".into() },
-            Param { name : "K_ch1".into(), field : "k_ch1".into(), role :
+            default : 4.0, part : "suspension".into(), part_role : PartRole::Seat,
+            description : "seat mass".into() }, Param { name : "K_sh1".into(), field :
+            "k_sh1".into(), role : ParamRole::TranslationalStiffness, default : 80000.0,
+            part : "suspension".into(), part_role : PartRole::Seat, description :
+            "suspension horizontal stiffness".into() }, Param { name : "C_sh1".into(),
+            field : "c_sh1".into(), role : ParamRole::TranslationalDamping, default :
+            8000.0, part : "suspension".into(), part_role : PartRole::Seat, description :
+            "".into() }, Param { name : "K_sv1".into(), field : "k_sv1".into(), role :
+            ParamRole::TranslationalStiffness, default : 8000.0, part : "suspension"
+            .into(), part_role : PartRole::Seat, description :
+            "suspension vertical stiffness".into() }, Param { name : "C_sv1".into(),
+            field : "c_sv1".into(), role : ParamRole::TranslationalDamping, default :
+            800.0, part : "suspension".into(), part_role : PartRole::Seat, description :
+            "".into() }, Param { name : "m_c".into(), field : "m_c".into(), role :
+            ParamRole::Mass, default : 3.0, part : "cushions".into(), part_role :
+            PartRole::Seat, description : "seat cushion mass".into() }, Param { name :
+            "m_bc".into(), field : "m_bc".into(), role : ParamRole::Mass, default : 3.0,
+            part : "cushions".into(), part_role : PartRole::Seat, description :
+            "backrest cushion mass (printed m_ci in Table 2.3)".into() }, Param { name :
+            "K_ch1".into(), field : "k_ch1".into(), role :
             ParamRole::TranslationalStiffness, default : 40000.0, part : "cushions"
-            .into(), description : "seat cushion horizontal stiffness".into() }, Param {
-            name : "C_ch1".into(), field : "c_ch1".into(), role :
-            ParamRole::TranslationalDamping, default : 1600.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_cv1".into(), field : "k_cv1"
-            .into(), role : ParamRole::TranslationalStiffness, default : 20000.0, part :
-            "cushions".into(), description : "seat cushion vertical stiffness".into() },
-            Param { name : "C_cv1".into(), field : "c_cv1".into(), role :
-            ParamRole::TranslationalDamping, default : 800.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_ch2".into(), field : "k_ch2"
-            .into(), role : ParamRole::TranslationalStiffness, default : 20000.0, part :
-            "cushions".into(), description :
+            .into(), part_role : PartRole::Seat, description :
+            "seat cushion horizontal stiffness".into() }, Param { name : "C_ch1".into(),
+            field : "c_ch1".into(), role : ParamRole::TranslationalDamping, default :
+            1600.0, part : "cushions".into(), part_role : PartRole::Seat, description :
+            "".into() }, Param { name : "K_cv1".into(), field : "k_cv1".into(), role :
+            ParamRole::TranslationalStiffness, default : 20000.0, part : "cushions"
+            .into(), part_role : PartRole::Seat, description :
+            "seat cushion vertical stiffness".into() }, Param { name : "C_cv1".into(),
+            field : "c_cv1".into(), role : ParamRole::TranslationalDamping, default :
+            800.0, part : "cushions".into(), part_role : PartRole::Seat, description : ""
+            .into() }, Param { name : "K_ch2".into(), field : "k_ch2".into(), role :
+            ParamRole::TranslationalStiffness, default : 20000.0, part : "cushions"
+            .into(), part_role : PartRole::Seat, description :
             "backrest cushion stiffness normal to the backrest".into() }, Param { name :
             "C_ch2".into(), field : "c_ch2".into(), role :
             ParamRole::TranslationalDamping, default : 1500.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "K_cv2".into(), field : "k_cv2"
-            .into(), role : ParamRole::TranslationalStiffness, default : 10000.0, part :
-            "cushions".into(), description :
-            "backrest cushion stiffness along the backrest".into() }, Param { name :
-            "C_cv2".into(), field : "c_cv2".into(), role :
+            part_role : PartRole::Seat, description : "".into() }, Param { name : "K_cv2"
+            .into(), field : "k_cv2".into(), role : ParamRole::TranslationalStiffness,
+            default : 10000.0, part : "cushions".into(), part_role : PartRole::Seat,
+            description : "backrest cushion stiffness along the backrest".into() }, Param
+            { name : "C_cv2".into(), field : "c_cv2".into(), role :
             ParamRole::TranslationalDamping, default : 1000.0, part : "cushions".into(),
-            description : "".into() }, Param { name : "m1".into(), field : "m1".into(),
-            role : ParamRole::Mass, default : 20.3, part : "human".into(), description :
+            part_role : PartRole::Seat, description : "".into() }, Param { name : "m1"
+            .into(), field : "m1".into(), role : ParamRole::Mass, default : 20.3, part :
+            "human".into(), part_role : PartRole::Occupant, description :
             "thighs with legs and feet".into() }, Param { name : "I1".into(), field :
             "i1".into(), role : ParamRole::Inertia, default : 1.16, part : "human"
-            .into(), description : "".into() }, Param { name : "m2".into(), field : "m2"
-            .into(), role : ParamRole::Mass, default : 11.0, part : "human".into(),
-            description : "pelvis".into() }, Param { name : "I2".into(), field : "i2"
-            .into(), role : ParamRole::Inertia, default : 0.68, part : "human".into(),
-            description : "".into() }, Param { name : "m3".into(), field : "m3".into(),
-            role : ParamRole::Mass, default : 19.87, part : "human".into(), description :
-            "torso".into() }, Param { name : "I3".into(), field : "i3".into(), role :
-            ParamRole::Inertia, default : 1.53, part : "human".into(), description : ""
-            .into() }, Param { name : "m4".into(), field : "m4".into(), role :
-            ParamRole::Mass, default : 7.25, part : "human".into(), description : "head"
-            .into() }, Param { name : "I4".into(), field : "i4".into(), role :
-            ParamRole::Inertia, default : 0.402, part : "human".into(), description : ""
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "m2".into(), field : "m2".into(), role : ParamRole::Mass, default :
+            11.0, part : "human".into(), part_role : PartRole::Occupant, description :
+            "pelvis".into() }, Param { name : "I2".into(), field : "i2".into(), role :
+            ParamRole::Inertia, default : 0.68, part : "human".into(), part_role :
+            PartRole::Occupant, description : "".into() }, Param { name : "m3".into(),
+            field : "m3".into(), role : ParamRole::Mass, default : 19.87, part : "human"
+            .into(), part_role : PartRole::Occupant, description : "torso".into() },
+            Param { name : "I3".into(), field : "i3".into(), role : ParamRole::Inertia,
+            default : 1.53, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "m4".into(), field : "m4".into(),
+            role : ParamRole::Mass, default : 7.25, part : "human".into(), part_role :
+            PartRole::Occupant, description : "head".into() }, Param { name : "I4"
+            .into(), field : "i4".into(), role : ParamRole::Inertia, default : 0.402,
+            part : "human".into(), part_role : PartRole::Occupant, description : ""
             .into() }, Param { name : "m5".into(), field : "m5".into(), role :
-            ParamRole::Mass, default : 12.9, part : "human".into(), description :
-            "viscera (translations only)".into() }, Param { name : "K_h1".into(), field :
-            "k_h1".into(), role : ParamRole::TranslationalStiffness, default : 614.0,
-            part : "human".into(), description :
+            ParamRole::Mass, default : 12.9, part : "human".into(), part_role :
+            PartRole::Occupant, description : "viscera (translations only)".into() },
+            Param { name : "K_h1".into(), field : "k_h1".into(), role :
+            ParamRole::TranslationalStiffness, default : 614.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
             "horizontal stiffness of body 1 at the seat".into() }, Param { name : "K_v1"
             .into(), field : "k_v1".into(), role : ParamRole::TranslationalStiffness,
-            default : 16710.0, part : "human".into(), description :
-            "vertical stiffness of body 1 at the seat".into() }, Param { name : "K_h2"
-            .into(), field : "k_h2".into(), role : ParamRole::TranslationalStiffness,
-            default : 905.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_v2".into(), field : "k_v2".into(), role :
+            default : 16710.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "vertical stiffness of body 1 at the seat".into() }, Param {
+            name : "K_h2".into(), field : "k_h2".into(), role :
+            ParamRole::TranslationalStiffness, default : 905.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_v2".into(), field : "k_v2".into(), role :
             ParamRole::TranslationalStiffness, default : 121300.0, part : "human".into(),
-            description : "".into() }, Param { name : "K_h3".into(), field : "k_h3"
-            .into(), role : ParamRole::TranslationalStiffness, default : 17200.0, part :
-            "human".into(), description :
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_h3".into(), field : "k_h3".into(), role :
+            ParamRole::TranslationalStiffness, default : 17200.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
             "torso stiffness normal to the backrest (see docs/thesis-errata.md)".into()
             }, Param { name : "K_v3".into(), field : "k_v3".into(), role :
             ParamRole::TranslationalStiffness, default : 2300.0, part : "human".into(),
-            description : "torso stiffness along the backrest".into() }, Param { name :
-            "K_h5".into(), field : "k_h5".into(), role :
-            ParamRole::TranslationalStiffness, default : 1930.0, part : "human".into(),
-            description : "".into() }, Param { name : "K_v5".into(), field : "k_v5"
-            .into(), role : ParamRole::TranslationalStiffness, default : 18370.0, part :
-            "human".into(), description : "".into() }, Param { name : "K_1".into(), field
-            : "k_1".into(), role : ParamRole::TranslationalStiffness, default : 23550.0,
-            part : "human".into(), description :
-            "joint 1 (feet on floor) translational stiffness".into() }, Param { name :
-            "K_2".into(), field : "k_2".into(), role : ParamRole::TranslationalStiffness,
-            default : 6400.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_3".into(), field : "k_3".into(), role :
-            ParamRole::TranslationalStiffness, default : 299.0, part : "human".into(),
+            part_role : PartRole::Occupant, description :
+            "torso stiffness along the backrest".into() }, Param { name : "K_h5".into(),
+            field : "k_h5".into(), role : ParamRole::TranslationalStiffness, default :
+            1930.0, part : "human".into(), part_role : PartRole::Occupant, description :
+            "".into() }, Param { name : "K_v5".into(), field : "k_v5".into(), role :
+            ParamRole::TranslationalStiffness, default : 18370.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_1".into(), field : "k_1".into(), role : ParamRole::TranslationalStiffness,
+            default : 23550.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "joint 1 (feet on floor) translational stiffness".into() },
+            Param { name : "K_2".into(), field : "k_2".into(), role :
+            ParamRole::TranslationalStiffness, default : 6400.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_3".into(), field : "k_3".into(), role : ParamRole::TranslationalStiffness,
+            default : 299.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "K_4".into(), field : "k_4".into(),
             role : ParamRole::TranslationalStiffness, default : 113700.0, part : "human"
-            .into(), description : "".into() }, Param { name : "K_r1".into(), field :
-            "k_r1".into(), role : ParamRole::RotationalStiffness, default : 220.0, part :
-            "human".into(), description : "".into() }, Param { name : "K_r2".into(),
-            field : "k_r2".into(), role : ParamRole::RotationalStiffness, default :
-            162.0, part : "human".into(), description : "".into() }, Param { name :
-            "K_r3".into(), field : "k_r3".into(), role : ParamRole::RotationalStiffness,
-            default : 328.0, part : "human".into(), description : "".into() }, Param {
-            name : "K_r4".into(), field : "k_r4".into(), role :
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "K_r1".into(), field : "k_r1".into(), role :
+            ParamRole::RotationalStiffness, default : 220.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "K_r2".into(), field : "k_r2".into(), role : ParamRole::RotationalStiffness,
+            default : 162.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "K_r3".into(), field : "k_r3"
+            .into(), role : ParamRole::RotationalStiffness, default : 328.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "K_r4".into(), field : "k_r4".into(), role :
             ParamRole::RotationalStiffness, default : 915.0, part : "human".into(),
-            description : "".into() }, Param { name : "C_h1".into(), field : "c_h1"
-            .into(), role : ParamRole::TranslationalDamping, default : 14.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_v1".into(),
-            field : "c_v1".into(), role : ParamRole::TranslationalDamping, default :
-            8010.0, part : "human".into(), description : "".into() }, Param { name :
-            "C_h2".into(), field : "c_h2".into(), role : ParamRole::TranslationalDamping,
-            default : 15.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_v2".into(), field : "c_v2".into(), role :
-            ParamRole::TranslationalDamping, default : 47.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_h1".into(), field : "c_h1".into(), role : ParamRole::TranslationalDamping,
+            default : 14.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_v1".into(), field : "c_v1"
+            .into(), role : ParamRole::TranslationalDamping, default : 8010.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_h2".into(), field : "c_h2".into(), role :
+            ParamRole::TranslationalDamping, default : 15.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_v2".into(), field : "c_v2".into(), role : ParamRole::TranslationalDamping,
+            default : 47.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "C_h3".into(), field : "c_h3"
             .into(), role : ParamRole::TranslationalDamping, default : 334.5, part :
-            "human".into(), description : "".into() }, Param { name : "C_v3".into(),
-            field : "c_v3".into(), role : ParamRole::TranslationalDamping, default :
-            154.0, part : "human".into(), description : "".into() }, Param { name :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_v3".into(), field : "c_v3".into(), role :
+            ParamRole::TranslationalDamping, default : 154.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
             "C_h5".into(), field : "c_h5".into(), role : ParamRole::TranslationalDamping,
-            default : 79.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_v5".into(), field : "c_v5".into(), role :
-            ParamRole::TranslationalDamping, default : 197.0, part : "human".into(),
-            description : "".into() }, Param { name : "C_1".into(), field : "c_1".into(),
-            role : ParamRole::TranslationalDamping, default : 154.0, part : "human"
-            .into(), description : "".into() }, Param { name : "C_2".into(), field :
-            "c_2".into(), role : ParamRole::TranslationalDamping, default : 61.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_3".into(), field
-            : "c_3".into(), role : ParamRole::TranslationalDamping, default : 1790.0,
-            part : "human".into(), description : "".into() }, Param { name : "C_4"
-            .into(), field : "c_4".into(), role : ParamRole::TranslationalDamping,
-            default : 66.0, part : "human".into(), description : "".into() }, Param {
-            name : "C_r1".into(), field : "c_r1".into(), role :
-            ParamRole::RotationalDamping, default : 104.0, part : "human".into(),
+            default : 79.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_v5".into(), field : "c_v5"
+            .into(), role : ParamRole::TranslationalDamping, default : 197.0, part :
+            "human".into(), part_role : PartRole::Occupant, description : "".into() },
+            Param { name : "C_1".into(), field : "c_1".into(), role :
+            ParamRole::TranslationalDamping, default : 154.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_2".into(), field : "c_2".into(), role : ParamRole::TranslationalDamping,
+            default : 61.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }, Param { name : "C_3".into(), field : "c_3".into(),
+            role : ParamRole::TranslationalDamping, default : 1790.0, part : "human"
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "C_4".into(), field : "c_4".into(), role :
+            ParamRole::TranslationalDamping, default : 66.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_r1".into(), field : "c_r1".into(), role : ParamRole::RotationalDamping,
+            default : 104.0, part : "human".into(), part_role : PartRole::Occupant,
             description : "".into() }, Param { name : "C_r2".into(), field : "c_r2"
             .into(), role : ParamRole::RotationalDamping, default : 30.0, part : "human"
-            .into(), description : "".into() }, Param { name : "C_r3".into(), field :
-            "c_r3".into(), role : ParamRole::RotationalDamping, default : 724.0, part :
-            "human".into(), description : "".into() }, Param { name : "C_r4".into(),
-            field : "c_r4".into(), role : ParamRole::RotationalDamping, default : 340.0,
-            part : "human".into(), description : "".into() }
+            .into(), part_role : PartRole::Occupant, description : "".into() }, Param {
+            name : "C_r3".into(), field : "c_r3".into(), role :
+            ParamRole::RotationalDamping, default : 724.0, part : "human".into(),
+            part_role : PartRole::Occupant, description : "".into() }, Param { name :
+            "C_r4".into(), field : "c_r4".into(), role : ParamRole::RotationalDamping,
+            default : 340.0, part : "human".into(), part_role : PartRole::Occupant,
+            description : "".into() }
         ],
         bodies: vec![
-            Body { name : "seat".into(), part : "suspension".into(), cg : [0.0, - 0.08],
-            mass : 0, inertia : None, dofs : [Some(0), Some(1), None] }, Body { name :
-            "cushion".into(), part : "cushions".into(), cg : [0.057, - 0.02], mass : 5,
-            inertia : None, dofs : [Some(2), Some(3), None] }, Body { name :
-            "backrest_cushion".into(), part : "cushions".into(), cg : [- 0.17, 0.385],
-            mass : 6, inertia : None, dofs : [Some(4), Some(5), None] }, Body { name :
-            "thighs".into(), part : "human".into(), cg : [0.133, 0.07], mass : 15,
-            inertia : Some(16), dofs : [Some(6), Some(7), Some(8)] }, Body { name :
-            "pelvis".into(), part : "human".into(), cg : [- 0.023, 0.097], mass : 17,
+            Body { name : "seat".into(), part : "suspension".into(), part_role :
+            PartRole::Seat, cg : [0.0, - 0.08], mass : 0, inertia : None, dofs :
+            [Some(0), Some(1), None] }, Body { name : "cushion".into(), part : "cushions"
+            .into(), part_role : PartRole::Seat, cg : [0.057, - 0.02], mass : 5, inertia
+            : None, dofs : [Some(2), Some(3), None] }, Body { name : "backrest_cushion"
+            .into(), part : "cushions".into(), part_role : PartRole::Seat, cg : [- 0.17,
+            0.385], mass : 6, inertia : None, dofs : [Some(4), Some(5), None] }, Body {
+            name : "thighs".into(), part : "human".into(), part_role :
+            PartRole::Occupant, cg : [0.133, 0.07], mass : 15, inertia : Some(16), dofs :
+            [Some(6), Some(7), Some(8)] }, Body { name : "pelvis".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, cg : [- 0.023, 0.097], mass : 17,
             inertia : Some(18), dofs : [Some(9), Some(10), Some(11)] }, Body { name :
-            "torso".into(), part : "human".into(), cg : [- 0.15230000000000002, 0.4716],
-            mass : 19, inertia : Some(20), dofs : [Some(12), Some(13), Some(14)] }, Body
-            { name : "head".into(), part : "human".into(), cg : [- 0.1615, 0.7209], mass
-            : 21, inertia : Some(22), dofs : [Some(15), Some(16), Some(17)] }, Body {
-            name : "viscera".into(), part : "human".into(), cg : [- 0.0659, 0.2509], mass
-            : 23, inertia : None, dofs : [Some(18), Some(19), None] }
+            "torso".into(), part : "human".into(), part_role : PartRole::Occupant, cg :
+            [- 0.15230000000000002, 0.4716], mass : 19, inertia : Some(20), dofs :
+            [Some(12), Some(13), Some(14)] }, Body { name : "head".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, cg : [- 0.1615, 0.7209], mass : 21,
+            inertia : Some(22), dofs : [Some(15), Some(16), Some(17)] }, Body { name :
+            "viscera".into(), part : "human".into(), part_role : PartRole::Occupant, cg :
+            [- 0.0659, 0.2509], mass : 23, inertia : None, dofs : [Some(18), Some(19),
+            None] }
         ],
         elements: vec![
             Element { name : "suspension.sh1".into(), group : "suspension".into(), part :
-            "suspension".into(), kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(1), damping : Some(2), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, 1.0)], input_row : [- 1.0, 0.0], bodies : ["seat".into(),
-            "ground".into()] }, Element { name : "suspension.sv1".into(), group :
-            "suspension".into(), part : "suspension".into(), kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(3), damping :
-            Some(4), weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row
-            : [0.0, - 1.0], bodies : ["seat".into(), "ground".into()] }, Element { name :
-            "cushion.ch1".into(), group : "cushion".into(), part : "cushions".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(7),
-            damping : Some(8), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0),
-            (2, 1.0)], input_row : [0.0, 0.0], bodies : ["cushion".into(), "seat".into()]
-            }, Element { name : "cushion.cv1".into(), group : "cushion".into(), part :
-            "cushions".into(), kind : ElementKind::Translational, axis : [0.0, 1.0],
+            "suspension".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(1), damping :
+            Some(2), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
+            : [- 1.0, 0.0], bodies : ["seat".into(), "ground".into()] }, Element { name :
+            "suspension.sv1".into(), group : "suspension".into(), part : "suspension"
+            .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
+            : [0.0, 1.0], stiffness : Some(3), damping : Some(4), weighting :
+            WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row : [0.0, - 1.0],
+            bodies : ["seat".into(), "ground".into()] }, Element { name : "cushion.ch1"
+            .into(), group : "cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            stiffness : Some(7), damping : Some(8), weighting : WeightingClass::Wd,
+            dof_row : vec![(0, - 1.0), (2, 1.0)], input_row : [0.0, 0.0], bodies :
+            ["cushion".into(), "seat".into()] }, Element { name : "cushion.cv1".into(),
+            group : "cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [0.0, 1.0],
             stiffness : Some(9), damping : Some(10), weighting : WeightingClass::Wk,
             dof_row : vec![(1, - 1.0), (3, 1.0)], input_row : [0.0, 0.0], bodies :
             ["cushion".into(), "seat".into()] }, Element { name : "backrest_cushion.ch2"
-            .into(), group : "backrest_cushion".into(), part : "cushions".into(), kind :
-            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
-            stiffness : Some(11), damping : Some(12), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 0.9335804264972017), (1, - 0.35836794954530027), (4,
-            0.9335804264972017), (5, 0.35836794954530027)], input_row : [0.0, 0.0],
-            bodies : ["backrest_cushion".into(), "seat".into()] }, Element { name :
-            "backrest_cushion.cv2".into(), group : "backrest_cushion".into(), part :
-            "cushions".into(), kind : ElementKind::Translational, axis : [-
+            .into(), group : "backrest_cushion".into(), part : "cushions".into(),
+            part_role : PartRole::Seat, kind : ElementKind::Translational, axis :
+            [0.9335804264972017, 0.35836794954530027], stiffness : Some(11), damping :
+            Some(12), weighting : WeightingClass::Wd, dof_row : vec![(0, -
+            0.9335804264972017), (1, - 0.35836794954530027), (4, 0.9335804264972017), (5,
+            0.35836794954530027)], input_row : [0.0, 0.0], bodies : ["backrest_cushion"
+            .into(), "seat".into()] }, Element { name : "backrest_cushion.cv2".into(),
+            group : "backrest_cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [-
             0.35836794954530027, 0.9335804264972017], stiffness : Some(13), damping :
             Some(14), weighting : WeightingClass::Wk, dof_row : vec![(0,
             0.35836794954530027), (1, - 0.9335804264972017), (4, - 0.35836794954530027),
             (5, 0.9335804264972017)], input_row : [0.0, 0.0], bodies :
             ["backrest_cushion".into(), "seat".into()] }, Element { name : "J1.x".into(),
-            group : "J1".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(32), damping
-            : Some(48), weighting : WeightingClass::Wd, dof_row : vec![(6, 1.0), (8,
-            0.018000000000000002)], input_row : [- 1.0, 0.0], bodies : ["thighs".into(),
-            "ground".into()] }, Element { name : "J1.z".into(), group : "J1".into(), part
-            : "human".into(), kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(32), damping : Some(48), weighting : WeightingClass::Wk,
-            dof_row : vec![(7, 1.0), (8, 0.196)], input_row : [0.0, - 1.0], bodies :
-            ["thighs".into(), "ground".into()] }, Element { name : "J1.rot".into(), group
-            : "J1".into(), part : "human".into(), kind : ElementKind::Rotational, axis :
-            [0.0, 0.0], stiffness : Some(36), damping : Some(52), weighting :
-            WeightingClass::We, dof_row : vec![(8, 1.0)], input_row : [0.0, 0.0], bodies
-            : ["thighs".into(), "ground".into()] }, Element { name : "J2.x".into(), group
-            : "J2".into(), part : "human".into(), kind : ElementKind::Translational, axis
-            : [1.0, 0.0], stiffness : Some(33), damping : Some(49), weighting :
-            WeightingClass::Wd, dof_row : vec![(6, - 1.0), (8, 0.013999999999999999), (9,
-            1.0), (11, 0.012999999999999998)], input_row : [0.0, 0.0], bodies : ["pelvis"
-            .into(), "thighs".into()] }, Element { name : "J2.z".into(), group : "J2"
-            .into(), part : "human".into(), kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(33), damping : Some(49), weighting :
-            WeightingClass::Wk, dof_row : vec![(7, - 1.0), (8, 0.15000000000000002), (10,
-            1.0), (11, 0.005999999999999998)], input_row : [0.0, 0.0], bodies : ["pelvis"
-            .into(), "thighs".into()] }, Element { name : "J2.rot".into(), group : "J2"
-            .into(), part : "human".into(), kind : ElementKind::Rotational, axis : [0.0,
-            0.0], stiffness : Some(37), damping : Some(53), weighting :
-            WeightingClass::We, dof_row : vec![(8, - 1.0), (11, 1.0)], input_row : [0.0,
-            0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name : "J3.x"
-            .into(), group : "J3".into(), part : "human".into(), kind :
+            group : "J1".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(32),
+            damping : Some(48), weighting : WeightingClass::Wd, dof_row : vec![(6, 1.0),
+            (8, 0.018000000000000002)], input_row : [- 1.0, 0.0], bodies : ["thighs"
+            .into(), "ground".into()] }, Element { name : "J1.z".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(32), damping
+            : Some(48), weighting : WeightingClass::Wk, dof_row : vec![(7, 1.0), (8,
+            0.196)], input_row : [0.0, - 1.0], bodies : ["thighs".into(), "ground"
+            .into()] }, Element { name : "J1.rot".into(), group : "J1".into(), part :
+            "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(36), damping :
+            Some(52), weighting : WeightingClass::We, dof_row : vec![(8, 1.0)], input_row
+            : [0.0, 0.0], bodies : ["thighs".into(), "ground".into()] }, Element { name :
+            "J2.x".into(), group : "J2".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            stiffness : Some(33), damping : Some(49), weighting : WeightingClass::Wd,
+            dof_row : vec![(6, - 1.0), (8, 0.013999999999999999), (9, 1.0), (11,
+            0.012999999999999998)], input_row : [0.0, 0.0], bodies : ["pelvis".into(),
+            "thighs".into()] }, Element { name : "J2.z".into(), group : "J2".into(), part
+            : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(33), damping
+            : Some(49), weighting : WeightingClass::Wk, dof_row : vec![(7, - 1.0), (8,
+            0.15000000000000002), (10, 1.0), (11, 0.005999999999999998)], input_row :
+            [0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name :
+            "J2.rot".into(), group : "J2".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            stiffness : Some(37), damping : Some(53), weighting : WeightingClass::We,
+            dof_row : vec![(8, - 1.0), (11, 1.0)], input_row : [0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()] }, Element { name : "J3.x".into(), group :
+            "J3".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(34), damping
             : Some(50), weighting : WeightingClass::Wd, dof_row : vec![(9, - 1.0), (11,
             0.04200000000000001), (12, 1.0), (14, 0.3326)], input_row : [0.0, 0.0],
             bodies : ["torso".into(), "pelvis".into()] }, Element { name : "J3.z".into(),
-            group : "J3".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(34), damping
-            : Some(50), weighting : WeightingClass::Wk, dof_row : vec![(10, - 1.0), (11,
-            0.061000000000000006), (13, 1.0), (14, 0.06830000000000001)], input_row :
-            [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name :
-            "J3.rot".into(), group : "J3".into(), part : "human".into(), kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(38), damping :
-            Some(54), weighting : WeightingClass::We, dof_row : vec![(11, - 1.0), (14,
-            1.0)], input_row : [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] },
-            Element { name : "J4.x".into(), group : "J4".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(35),
-            damping : Some(51), weighting : WeightingClass::Wd, dof_row : vec![(12, -
-            1.0), (14, 0.1493), (15, 1.0), (17, 0.09999999999999998)], input_row : [0.0,
-            0.0], bodies : ["head".into(), "torso".into()] }, Element { name : "J4.z"
-            .into(), group : "J4".into(), part : "human".into(), kind :
+            group : "J3".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(34),
+            damping : Some(50), weighting : WeightingClass::Wk, dof_row : vec![(10, -
+            1.0), (11, 0.061000000000000006), (13, 1.0), (14, 0.06830000000000001)],
+            input_row : [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element
+            { name : "J3.rot".into(), group : "J3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0,
+            0.0], stiffness : Some(38), damping : Some(54), weighting :
+            WeightingClass::We, dof_row : vec![(11, - 1.0), (14, 1.0)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name : "J4.x"
+            .into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            stiffness : Some(35), damping : Some(51), weighting : WeightingClass::Wd,
+            dof_row : vec![(12, - 1.0), (14, 0.1493), (15, 1.0), (17,
+            0.09999999999999998)], input_row : [0.0, 0.0], bodies : ["head".into(),
+            "torso".into()] }, Element { name : "J4.z".into(), group : "J4".into(), part
+            : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(35), damping
             : Some(51), weighting : WeightingClass::Wk, dof_row : vec![(13, - 1.0), (14,
             0.03529999999999997), (16, 1.0), (17, - 0.026099999999999984)], input_row :
             [0.0, 0.0], bodies : ["head".into(), "torso".into()] }, Element { name :
-            "J4.rot".into(), group : "J4".into(), part : "human".into(), kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(39), damping :
-            Some(55), weighting : WeightingClass::We, dof_row : vec![(14, - 1.0), (17,
-            1.0)], input_row : [0.0, 0.0], bodies : ["head".into(), "torso".into()] },
-            Element { name : "c1.h1".into(), group : "c1".into(), part : "human".into(),
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(24),
-            damping : Some(40), weighting : WeightingClass::Wd, dof_row : vec![(2, -
-            1.0), (6, 1.0), (8, 0.07)], input_row : [0.0, 0.0], bodies : ["thighs"
-            .into(), "cushion".into()] }, Element { name : "c1.v1".into(), group : "c1"
-            .into(), part : "human".into(), kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(25), damping : Some(41), weighting :
-            WeightingClass::Wk, dof_row : vec![(3, - 1.0), (7, 1.0)], input_row : [0.0,
-            0.0], bodies : ["thighs".into(), "cushion".into()] }, Element { name :
-            "c2.h2".into(), group : "c2".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(26), damping
-            : Some(42), weighting : WeightingClass::Wd, dof_row : vec![(2, - 1.0), (9,
-            1.0), (11, 0.097)], input_row : [0.0, 0.0], bodies : ["pelvis".into(),
-            "cushion".into()] }, Element { name : "c2.v2".into(), group : "c2".into(),
-            part : "human".into(), kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(27), damping : Some(43), weighting : WeightingClass::Wk,
-            dof_row : vec![(3, - 1.0), (10, 1.0), (11, 0.004)], input_row : [0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()] }, Element { name : "c3.h3"
-            .into(), group : "c3".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
-            stiffness : Some(28), damping : Some(44), weighting : WeightingClass::Wc,
-            dof_row : vec![(4, - 0.9335804264972017), (5, - 0.35836794954530027), (12,
-            0.9335804264972017), (13, 0.35836794954530027), (14, 0.08796131311341822)],
-            input_row : [0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()]
-            }, Element { name : "c3.v3".into(), group : "c3".into(), part : "human"
-            .into(), kind : ElementKind::Translational, axis : [- 0.35836794954530027,
-            0.9335804264972017], stiffness : Some(29), damping : Some(45), weighting :
-            WeightingClass::Wc, dof_row : vec![(4, 0.35836794954530027), (5, -
-            0.9335804264972017), (12, - 0.35836794954530027), (13, 0.9335804264972017),
-            (14, - 0.0284094596105452)], input_row : [0.0, 0.0], bodies : ["torso"
-            .into(), "backrest_cushion".into()] }, Element { name : "v5".into(), group :
-            "v5".into(), part : "human".into(), kind : ElementKind::Translational, axis :
+            "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            stiffness : Some(39), damping : Some(55), weighting : WeightingClass::We,
+            dof_row : vec![(14, - 1.0), (17, 1.0)], input_row : [0.0, 0.0], bodies :
+            ["head".into(), "torso".into()] }, Element { name : "c1.h1".into(), group :
+            "c1".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(24), damping
+            : Some(40), weighting : WeightingClass::Wd, dof_row : vec![(2, - 1.0), (6,
+            1.0), (8, 0.07)], input_row : [0.0, 0.0], bodies : ["thighs".into(),
+            "cushion".into()] }, Element { name : "c1.v1".into(), group : "c1".into(),
+            part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(25), damping
+            : Some(41), weighting : WeightingClass::Wk, dof_row : vec![(3, - 1.0), (7,
+            1.0)], input_row : [0.0, 0.0], bodies : ["thighs".into(), "cushion".into()]
+            }, Element { name : "c2.h2".into(), group : "c2".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], stiffness : Some(26), damping : Some(42), weighting :
+            WeightingClass::Wd, dof_row : vec![(2, - 1.0), (9, 1.0), (11, 0.097)],
+            input_row : [0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()] },
+            Element { name : "c2.v2".into(), group : "c2".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
+            WeightingClass::Wk, dof_row : vec![(3, - 1.0), (10, 1.0), (11, 0.004)],
+            input_row : [0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()] },
+            Element { name : "c3.h3".into(), group : "c3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9335804264972017, 0.35836794954530027], stiffness : Some(28), damping :
+            Some(44), weighting : WeightingClass::Wc, dof_row : vec![(4, -
+            0.9335804264972017), (5, - 0.35836794954530027), (12, 0.9335804264972017),
+            (13, 0.35836794954530027), (14, 0.08796131311341822)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element { name
+            : "c3.v3".into(), group : "c3".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [-
+            0.35836794954530027, 0.9335804264972017], stiffness : Some(29), damping :
+            Some(45), weighting : WeightingClass::Wc, dof_row : vec![(4,
+            0.35836794954530027), (5, - 0.9335804264972017), (12, - 0.35836794954530027),
+            (13, 0.9335804264972017), (14, - 0.0284094596105452)], input_row : [0.0,
+            0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element { name
+            : "v5".into(), group : "v5".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis :
             [0.32842158335994387, - 0.9445312401309697], stiffness : Some(31), damping :
             Some(47), weighting : WeightingClass::Wk, dof_row : vec![(9, -
             0.32842158335994387), (10, 0.9445312401309697), (11, 0.010023691477476768),
             (18, 0.32842158335994387), (19, - 0.9445312401309697)], input_row : [0.0,
             0.0], bodies : ["viscera".into(), "pelvis".into()] }, Element { name : "h5"
-            .into(), group : "h5".into(), part : "human".into(), kind :
-            ElementKind::Translational, axis : [0.9337991668207266, 0.35779759088752505],
-            stiffness : Some(30), damping : Some(46), weighting : WeightingClass::Wd,
-            dof_row : vec![(12, - 0.9337991668207266), (13, - 0.35779759088752505), (14,
-            - 0.23700318797001652), (18, 0.9337991668207266), (19, 0.35779759088752505)],
+            .into(), group : "h5".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9337991668207266, 0.35779759088752505], stiffness : Some(30), damping :
+            Some(46), weighting : WeightingClass::Wd, dof_row : vec![(12, -
+            0.9337991668207266), (13, - 0.35779759088752505), (14, -
+            0.23700318797001652), (18, 0.9337991668207266), (19, 0.35779759088752505)],
             input_row : [0.0, 0.0], bodies : ["viscera".into(), "torso".into()] }
         ],
         points: vec![
@@ -1112,5 +1155,40 @@ pub fn description() -> ModelDescription {
             "viscera.cg".into(), body : "viscera".into(), position : [- 0.0659, 0.2509],
             x_row : vec![(18, 1.0)], z_row : vec![(19, 1.0)] }
         ],
+        sites: vec![
+            Site { tag : SiteTag::SeatPan, body : "cushion".into(), position : [- 0.019,
+            0.0], x_row : vec![(2, 1.0)], z_row : vec![(3, 1.0)] }, Site { tag :
+            SiteTag::Backrest, body : "backrest_cushion".into(), position : [-
+            0.14730000000000001, 0.3793], x_row : vec![(4, 1.0)], z_row : vec![(5, 1.0)]
+            }, Site { tag : SiteTag::Feet, body : "ground".into(), position : [0.329,
+            0.052000000000000005], x_row : vec![], z_row : vec![] }, Site { tag :
+            SiteTag::Head, body : "head".into(), position : [- 0.1615, 0.7209], x_row :
+            vec![(15, 1.0)], z_row : vec![(16, 1.0)] }
+        ],
+        limits: vec![
+            ElementLimit { element : "suspension.sv1".into(), static_m : Some(0.1),
+            travel_m : Some(0.05) }, ElementLimit { element : "suspension.sh1".into(),
+            static_m : Some(0.1), travel_m : Some(0.05) }, ElementLimit { element :
+            "cushion.cv1".into(), static_m : Some(0.04), travel_m : Some(0.04) },
+            ElementLimit { element : "cushion.ch1".into(), static_m : None, travel_m :
+            Some(0.04) }, ElementLimit { element : "backrest_cushion.ch2".into(),
+            static_m : Some(0.04), travel_m : None }, ElementLimit { element :
+            "backrest_cushion.cv2".into(), static_m : Some(0.04), travel_m : None }
+        ],
+        design: vec![
+            DesignBound { param : "K_sh1".into(), lower : 2000.0, upper : 100000.0 },
+            DesignBound { param : "C_sh1".into(), lower : 100.0, upper : 10000.0 },
+            DesignBound { param : "K_sv1".into(), lower : 100.0, upper : 10000.0 },
+            DesignBound { param : "C_sv1".into(), lower : 100.0, upper : 5000.0 },
+            DesignBound { param : "K_ch1".into(), lower : 1000.0, upper : 50000.0 },
+            DesignBound { param : "C_ch1".into(), lower : 100.0, upper : 2500.0 },
+            DesignBound { param : "K_cv1".into(), lower : 1000.0, upper : 30000.0 },
+            DesignBound { param : "C_cv1".into(), lower : 100.0, upper : 5000.0 },
+            DesignBound { param : "K_ch2".into(), lower : 1000.0, upper : 25000.0 },
+            DesignBound { param : "C_ch2".into(), lower : 100.0, upper : 3000.0 },
+            DesignBound { param : "K_cv2".into(), lower : 1000.0, upper : 50000.0 },
+            DesignBound { param : "C_cv2".into(), lower : 100.0, upper : 3000.0 }
+        ],
+        carried: vec![],
     }
 }

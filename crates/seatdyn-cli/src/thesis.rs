@@ -1,6 +1,8 @@
 //! Values printed in the thesis (Kumbhar 2013), for comparison with seatdyn's results.
-//! Transcribed from `tables.yaml` (Tables 4.1, 4.2, 5.1–5.3); kept here so reports and
-//! tests can show them beside the corrected values. They are data, not physics.
+//! Transcribed from `tables.yaml` (Tables 4.1, 4.2, 5.1–5.3); kept with the report, which
+//! shows them beside the corrected values. They are data, not physics: the search bounds
+//! of Tables 5.1/5.2 that the optimiser uses are declared in the thesis model specs
+//! (`design:`), and a test checks the two agree.
 
 /// A seat parameter's search bounds and the thesis's printed GA optima (Tables 5.1, 5.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,14 +69,3 @@ pub const TABLE_5_3: [(u8, f64, f64, f64, f64); 2] = [
     (2, 268.59, 190.091, 49.51, 34.92),
     (3, 234.72, 84.49, 45.3, 16.12),
 ];
-
-/// The bounds table of the thesis's optimisation problem for a model (`case2-*`, `case3-*`).
-pub fn bounds_for(model: &str) -> Option<&'static [Bound]> {
-    if model.starts_with("case2") {
-        Some(&TABLE_5_1)
-    } else if model.starts_with("case3") {
-        Some(&TABLE_5_2)
-    } else {
-        None
-    }
-}
