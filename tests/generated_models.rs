@@ -113,3 +113,12 @@ fn thesis_dof_order() {
     assert_eq!(c1[0], "x1");
     assert_eq!(c1.len(), 14);
 }
+
+#[test]
+fn every_built_in_description_equals_its_run_time_derivation() {
+    for (name, description) in seatdyn_models::MODELS {
+        let generated = description();
+        let derived = derive_spec(std::path::Path::new(&generated.source)).description;
+        assert_eq!(generated, derived, "{name}: generated description is stale");
+    }
+}

@@ -134,3 +134,52 @@ fn unconstrained_optimum_sags_beyond_the_limits_constrained_one_does_not() {
         );
     }
 }
+
+/// The design variables declared in the thesis model specs are the thesis's Tables 5.1
+/// (Case 2) and 5.2 (Case 3), in the printed order, with the printed bounds — checked
+/// against the independent transcription in `tests/fixtures/tables.yaml`.
+#[test]
+fn thesis_models_declare_the_printed_search_bounds() {
+    let tables: serde_json::Value = {
+        let node = marked_yaml::parse_yaml(0, seatdyn_suite::fixture("tables.yaml")).unwrap();
+        yaml_to_json(&node)
+    };
+    for (table, models) in [
+        ("table_5_1", ["case2-21", "case2-0"]),
+        ("table_5_2", ["case3-21", "case3-0"]),
+    ] {
+        let rows = tables[table]["rows"].as_array().unwrap();
+        for m in models {
+            let d = seatdyn_models::by_name(m).unwrap();
+            assert_eq!(d.design.len(), rows.len(), "{m}");
+            for (b, r) in d.design.iter().zip(rows) {
+                // The print writes stiffnesses with a lower-case k (k_ch1 = K_ch1).
+                let printed = r["parameter"].as_str().unwrap().replacen('k', "K", 1);
+                assert_eq!(b.param, printed, "{m}");
+                assert_eq!(b.lower, r["lower_bound"].as_f64().unwrap(), "{m} {printed}");
+                assert_eq!(b.upper, r["upper_bound"].as_f64().unwrap(), "{m} {printed}");
+            }
+        }
+    }
+    for m in ["case1-21", "case1-0"] {
+        assert!(seatdyn_models::by_name(m).unwrap().design.is_empty());
+    }
+}
+
+fn yaml_to_json(n: &marked_yaml::Node) -> serde_json::Value {
+    use marked_yaml::Node;
+    match n {
+        Node::Scalar(s) => {
+            let t = s.as_str();
+            t.parse::<f64>()
+                .map(serde_json::Value::from)
+                .unwrap_or_else(|_| serde_json::Value::from(t))
+        }
+        Node::Sequence(v) => v.iter().map(yaml_to_json).collect(),
+        Node::Mapping(m) => m
+            .iter()
+            .map(|(k, v)| (k.as_str().to_string(), yaml_to_json(v)))
+            .collect::<serde_json::Map<_, _>>()
+            .into(),
+    }
+}

@@ -4,6 +4,7 @@
 
 mod analysis;
 mod model;
+mod models_cmd;
 mod optimize_cmd;
 mod report;
 mod ride_cmd;
@@ -20,6 +21,7 @@ and which seat stiffness and damping minimise it (Kumbhar 2013, corrected).";
 
 const EXAMPLES: &str = "Examples:
   seatdyn report --out report            # every table and figure of thesis chapters 3-5
+  seatdyn models                         # the built-in models (thesis cases, literature occupants)
   seatdyn matrices case3-21 --json
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
@@ -36,7 +38,7 @@ struct Cli {
 /// Arguments naming a model and its parameter overrides.
 #[derive(clap::Args)]
 struct ModelArgs {
-    /// Built-in model (case1-21, case2-21, case3-21, case1-0, case2-0, case3-0) or a model spec file.
+    /// Built-in model name (`seatdyn models` lists them) or a model spec file.
     model: String,
     /// Override a parameter, SI units (repeatable), e.g. --param K_cv1=15000.
     #[arg(long = "param", value_name = "NAME=VALUE")]
@@ -45,6 +47,11 @@ struct ModelArgs {
 
 #[derive(Subcommand)]
 enum Command {
+    /// List the built-in models: DOFs, part roles, measurement sites, design variables.
+    Models {
+        #[arg(long)]
+        json: bool,
+    },
     /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
     /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
     #[command(
@@ -235,6 +242,10 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
+        Command::Models { json } => {
+            models_cmd::run(json);
+            Ok(())
+        }
         Command::Ride {
             model,
             road,

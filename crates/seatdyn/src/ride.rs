@@ -164,7 +164,7 @@ pub struct RideSpectrum {
     pub vtv: f64,
     /// Health: the largest k·a_w on the seat surface (clause 7.2.3).
     pub health_a_w: f64,
-    /// Mean absorbed power of the human's translational dampers (W), unweighted.
+    /// Mean absorbed power of the occupant's translational dampers (W), unweighted.
     pub absorbed_power_w: f64,
     /// Per DOF: r.m.s. displacement (m or rad) and r.m.s. acceleration (m/s² or rad/s²).
     pub dof_rms: Vec<(f64, f64)>,

@@ -12,19 +12,19 @@ parameters:
   k2: {value: 41000, unit: N/m, description: "head-body (printed 41000 +- 24100)"}
   C2: {value: 318, unit: N*s/m, description: "printed 318 +- 161"}
 bodies:
-  - {name: body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
+  - {name: upper_body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
   - {name: head, mass: m2, dofs: [z], dof_names: [z2], cg: [0, 700]}
 elements:
   - contact:
       name: s1
-      point: body
+      point: upper_body
       to: seat_pan
       axes:
         - {name: z, axis: z, k: k1, c: C1}
   - contact:
       name: s2
       point: head
-      to: body
+      to: upper_body
       axes:
         - {name: z, axis: z, k: k2, c: C2}
 sites:

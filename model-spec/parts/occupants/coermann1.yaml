@@ -10,11 +10,11 @@ parameters:
   k1: {value: 75000, unit: N/m, description: "body-seat stiffness (printed 75000 +- 28300)"}
   C1: {value: 3840, unit: N*s/m, description: "body-seat damping (printed 3840 +- 1007)"}
 bodies:
-  - {name: body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
+  - {name: whole_body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
 elements:
   - contact:
       name: s1
-      point: body
+      point: whole_body
       to: seat_pan
       axes:
         - {name: z, axis: z, k: k1, c: C1}

@@ -19,12 +19,12 @@ parameters:
 carried_masses:
   - {name: buttocks_legs, mass: m0, on: seat_pan, description: in rigid contact with the seat}
 bodies:
-  - {name: body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
+  - {name: upper_body, mass: m1, dofs: [z], dof_names: [z1], cg: [0, 300]}
   - {name: head, mass: m2, dofs: [z], dof_names: [z2], cg: [0, 700]}
 elements:
   - contact:
       name: s1
-      point: body
+      point: upper_body
       to: seat_pan
       axes:
         - {name: z, axis: z, k: k1, c: C1}

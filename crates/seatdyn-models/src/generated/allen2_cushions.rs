@@ -225,7 +225,7 @@ pub fn description() -> ModelDescription {
             },
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "upper_body".into(),
                 kind: DofKind::Z,
             },
             Dof {
@@ -400,7 +400,7 @@ pub fn description() -> ModelDescription {
                 dofs: [Some(2), Some(3), None],
             },
             Body {
-                name: "body".into(),
+                name: "upper_body".into(),
                 part: "allen2".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -487,7 +487,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (4, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["body".into(), "cushion".into()],
+                bodies: ["upper_body".into(), "cushion".into()],
             },
             Element {
                 name: "s2.z".into(),
@@ -501,7 +501,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, -1.0), (5, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["head".into(), "body".into()],
+                bodies: ["head".into(), "upper_body".into()],
             },
         ],
         points: vec![
@@ -520,8 +520,8 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(3, 1.0)],
             },
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "upper_body.cg".into(),
+                body: "upper_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(4, 1.0)],

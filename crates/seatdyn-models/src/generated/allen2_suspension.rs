@@ -281,7 +281,7 @@ pub fn description() -> ModelDescription {
             },
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "upper_body".into(),
                 kind: DofKind::Z,
             },
             Dof {
@@ -510,7 +510,7 @@ pub fn description() -> ModelDescription {
                 dofs: [Some(4), Some(5), None],
             },
             Body {
-                name: "body".into(),
+                name: "upper_body".into(),
                 part: "allen2".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -635,7 +635,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["body".into(), "cushion".into()],
+                bodies: ["upper_body".into(), "cushion".into()],
             },
             Element {
                 name: "s2.z".into(),
@@ -649,7 +649,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (7, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["head".into(), "body".into()],
+                bodies: ["head".into(), "upper_body".into()],
             },
         ],
         points: vec![
@@ -675,8 +675,8 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(5, 1.0)],
             },
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "upper_body.cg".into(),
+                body: "upper_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(6, 1.0)],

@@ -205,7 +205,7 @@ pub fn description() -> ModelDescription {
             },
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "whole_body".into(),
                 kind: DofKind::Z,
             },
         ],
@@ -348,7 +348,7 @@ pub fn description() -> ModelDescription {
                 dofs: [Some(2), Some(3), None],
             },
             Body {
-                name: "body".into(),
+                name: "whole_body".into(),
                 part: "coermann1".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -426,7 +426,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (4, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["body".into(), "cushion".into()],
+                bodies: ["whole_body".into(), "cushion".into()],
             },
         ],
         points: vec![
@@ -445,8 +445,8 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(3, 1.0)],
             },
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "whole_body.cg".into(),
+                body: "whole_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(4, 1.0)],

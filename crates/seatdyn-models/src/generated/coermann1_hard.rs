@@ -107,7 +107,7 @@ pub fn description() -> ModelDescription {
         source: SOURCE.into(),
         dofs: vec![Dof {
             name: "z1".into(),
-            body: "body".into(),
+            body: "whole_body".into(),
             kind: DofKind::Z,
         }],
         params: vec![
@@ -140,7 +140,7 @@ pub fn description() -> ModelDescription {
             },
         ],
         bodies: vec![Body {
-            name: "body".into(),
+            name: "whole_body".into(),
             part: "coermann1".into(),
             part_role: PartRole::Occupant,
             cg: [0.0, 0.3],
@@ -160,11 +160,11 @@ pub fn description() -> ModelDescription {
             weighting: WeightingClass::Wk,
             dof_row: vec![(0, 1.0)],
             input_row: [0.0, -1.0],
-            bodies: ["body".into(), "ground".into()],
+            bodies: ["whole_body".into(), "ground".into()],
         }],
         points: vec![OutputPoint {
-            name: "body.cg".into(),
-            body: "body".into(),
+            name: "whole_body.cg".into(),
+            body: "whole_body".into(),
             position: [0.0, 0.3],
             x_row: vec![],
             z_row: vec![(0, 1.0)],

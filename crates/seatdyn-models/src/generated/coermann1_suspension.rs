@@ -262,7 +262,7 @@ pub fn description() -> ModelDescription {
             },
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "whole_body".into(),
                 kind: DofKind::Z,
             },
         ],
@@ -459,7 +459,7 @@ pub fn description() -> ModelDescription {
                 dofs: [Some(4), Some(5), None],
             },
             Body {
-                name: "body".into(),
+                name: "whole_body".into(),
                 part: "coermann1".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -575,7 +575,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["body".into(), "cushion".into()],
+                bodies: ["whole_body".into(), "cushion".into()],
             },
         ],
         points: vec![
@@ -601,8 +601,8 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(5, 1.0)],
             },
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "whole_body.cg".into(),
+                body: "whole_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(6, 1.0)],

@@ -229,7 +229,7 @@ pub fn description() -> ModelDescription {
             },
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "upper_body".into(),
                 kind: DofKind::Z,
             },
             Dof {
@@ -413,7 +413,7 @@ pub fn description() -> ModelDescription {
                 dofs: [Some(2), Some(3), None],
             },
             Body {
-                name: "body".into(),
+                name: "upper_body".into(),
                 part: "wei_griffin2".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -500,7 +500,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (4, 1.0)],
                 input_row: [0.0, 0.0],
-                bodies: ["body".into(), "cushion".into()],
+                bodies: ["upper_body".into(), "cushion".into()],
             },
             Element {
                 name: "s2.z".into(),
@@ -533,8 +533,8 @@ pub fn description() -> ModelDescription {
                 z_row: vec![(3, 1.0)],
             },
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "upper_body.cg".into(),
+                body: "upper_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(4, 1.0)],

@@ -131,7 +131,7 @@ pub fn description() -> ModelDescription {
         dofs: vec![
             Dof {
                 name: "z1".into(),
-                body: "body".into(),
+                body: "upper_body".into(),
                 kind: DofKind::Z,
             },
             Dof {
@@ -207,7 +207,7 @@ pub fn description() -> ModelDescription {
         ],
         bodies: vec![
             Body {
-                name: "body".into(),
+                name: "upper_body".into(),
                 part: "wei_griffin2".into(),
                 part_role: PartRole::Occupant,
                 cg: [0.0, 0.3],
@@ -238,7 +238,7 @@ pub fn description() -> ModelDescription {
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, 1.0)],
                 input_row: [0.0, -1.0],
-                bodies: ["body".into(), "ground".into()],
+                bodies: ["upper_body".into(), "ground".into()],
             },
             Element {
                 name: "s2.z".into(),
@@ -257,8 +257,8 @@ pub fn description() -> ModelDescription {
         ],
         points: vec![
             OutputPoint {
-                name: "body.cg".into(),
-                body: "body".into(),
+                name: "upper_body.cg".into(),
+                body: "upper_body".into(),
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![(0, 1.0)],

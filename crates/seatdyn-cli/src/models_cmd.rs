@@ -1,0 +1,56 @@
+//! `seatdyn models`: the built-in models, with what the analysis can do with each — the
+//! roles of their parts, their measurement sites and declared design variables.
+
+use seatdyn_core::{ModelDescription, PartRole, SiteTag};
+use serde_json::{json, Value};
+
+fn roles(d: &ModelDescription) -> Vec<&'static str> {
+    [PartRole::Occupant, PartRole::Seat, PartRole::Vehicle]
+        .into_iter()
+        .filter(|r| d.params.iter().any(|p| p.part_role == *r) || d.has_role(*r))
+        .map(PartRole::name)
+        .collect()
+}
+
+fn sites(d: &ModelDescription) -> Vec<&'static str> {
+    SiteTag::ALL
+        .into_iter()
+        .filter(|t| d.site(*t).is_some())
+        .map(SiteTag::name)
+        .collect()
+}
+
+fn entry(d: &ModelDescription) -> Value {
+    json!({
+        "name": d.name,
+        "description": d.description,
+        "dof": d.n_dof(),
+        "roles": roles(d),
+        "sites": sites(d),
+        "design_variables": d.design.iter().map(|b| b.param.as_str()).collect::<Vec<_>>(),
+    })
+}
+
+pub fn run(json_out: bool) {
+    let models: Vec<ModelDescription> = seatdyn_models::MODELS.iter().map(|(_, f)| f()).collect();
+    if json_out {
+        let v: Vec<Value> = models.iter().map(entry).collect();
+        println!("{}", Value::Array(v));
+        return;
+    }
+    println!(
+        "{:<30} {:>4}  {:<22} {:<28} {:>6}  description",
+        "model", "DOF", "roles", "sites", "design"
+    );
+    for d in &models {
+        println!(
+            "{:<30} {:>4}  {:<22} {:<28} {:>6}  {}",
+            d.name,
+            d.n_dof(),
+            roles(d).join(","),
+            sites(d).join(","),
+            d.design.len(),
+            d.description
+        );
+    }
+}
