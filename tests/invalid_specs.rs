@@ -119,6 +119,46 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/reserved-name.yaml:7:12",
         "`floor` is reserved and cannot name a body",
     ),
+    (
+        "unknown-role",
+        "parts/unknown-role.yaml:2:7",
+        "unknown role `passenger` (use occupant, seat or vehicle)",
+    ),
+    (
+        "theta-without-inertia",
+        "parts/theta-without-inertia.yaml:7:",
+        "body `box` has a `theta` DOF but no `inertia`",
+    ),
+    (
+        "unknown-site",
+        "parts/unknown-site.yaml:11:3",
+        "unknown site `seatpan` (use one of: seat_pan, backrest, feet, head)",
+    ),
+    (
+        "site-on-unknown-element",
+        "parts/site-on-unknown-element.yaml:11:26",
+        "`support_of`: no element `mounting` in the model",
+    ),
+    (
+        "limit-on-unknown-element",
+        "parts/limit-on-unknown-element.yaml:11:3",
+        "limit on unknown element `mount.y` (elements of part `box`: mount.x, mount.z)",
+    ),
+    (
+        "design-on-a-mass",
+        "parts/design-on-a-mass.yaml:11:3",
+        "design variable `m` is a mass; only stiffness and damping can be varied",
+    ),
+    (
+        "design-bounds-reversed",
+        "parts/design-bounds-reversed.yaml:11:3",
+        "bounds must satisfy 0 < min < max",
+    ),
+    (
+        "carried-on-rotating-body",
+        "parts/carried-on-rotating-body.yaml:12:",
+        "carried mass `lid`: `box` rotates",
+    ),
 ];
 
 fn dir() -> PathBuf {

@@ -1,0 +1,3 @@
+model: carried-on-rotating-body
+parts:
+  - file: parts/carried-on-rotating-body.yaml

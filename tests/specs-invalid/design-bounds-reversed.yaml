@@ -1,0 +1,3 @@
+model: design-bounds-reversed
+parts:
+  - file: parts/design-bounds-reversed.yaml

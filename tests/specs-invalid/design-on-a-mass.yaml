@@ -1,0 +1,3 @@
+model: design-on-a-mass
+parts:
+  - file: parts/design-on-a-mass.yaml

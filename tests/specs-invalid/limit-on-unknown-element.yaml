@@ -1,0 +1,3 @@
+model: limit-on-unknown-element
+parts:
+  - file: parts/limit-on-unknown-element.yaml

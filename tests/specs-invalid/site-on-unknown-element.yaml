@@ -1,0 +1,3 @@
+model: site-on-unknown-element
+parts:
+  - file: parts/site-on-unknown-element.yaml

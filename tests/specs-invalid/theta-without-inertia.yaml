@@ -1,0 +1,3 @@
+model: theta-without-inertia
+parts:
+  - file: parts/theta-without-inertia.yaml

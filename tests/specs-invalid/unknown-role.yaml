@@ -1,0 +1,3 @@
+model: unknown-role
+parts:
+  - file: parts/unknown-role.yaml

@@ -1,0 +1,3 @@
+model: unknown-site
+parts:
+  - file: parts/unknown-site.yaml
