@@ -132,7 +132,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "unknown-site",
         "parts/unknown-site.yaml:11:3",
-        "unknown site `seatpan` (use one of: seat_pan, backrest, feet, head)",
+        "unknown site `seatpan` (use one of: seat_pan, backrest, feet, head, floor)",
     ),
     (
         "site-on-unknown-element",

@@ -151,7 +151,7 @@ postures:
 # under the pelvis, the backrest surface behind the torso, the floor under the feet, and
 # the head's centre of gravity.
 sites:
-  seat_pan: {support_of: c2, description: seat surface under the ischial tuberosities}
+  seat_pan: {support_of: [c2, c1], description: "seat surface: under the pelvis (c2, the channel point) and the thighs (c1)"}
   backrest: {support_of: c3, description: backrest surface behind the torso}
   feet: {support_of: J1, description: floor under the feet}
   head: {point: head, description: head centre of gravity}

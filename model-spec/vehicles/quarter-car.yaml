@@ -43,3 +43,5 @@ elements:
       axes:
         - {name: x, axis: x, k: K_susp_x, c: C_susp_x}
         - {name: z, axis: z, k: K_susp, c: C_susp}
+sites:
+  floor: {point: body, description: the cab floor the seat is bolted to (SEAT reference)}

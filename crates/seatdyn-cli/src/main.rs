@@ -3,6 +3,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod analysis;
+mod bio_cmd;
 mod model;
 mod models_cmd;
 mod optimize_cmd;
@@ -163,6 +164,26 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
+    /// spec's seat pan and head (per axis, magnitude and phase).
+    #[command(
+        after_help = "Examples:
+  seatdyn bio case1-21 --freq 0.5:20:0.5
+  seatdyn bio boileau-rakheja4-hard --json
+  seatdyn bio case3-21 --csv > bio.csv"
+    )]
+    Bio {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Frequency grid START:STOP:STEP in Hz.
+        #[arg(long, default_value = "0.5:20:0.5")]
+        freq: String,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV with ASCII headers and units (magnitude and phase per quantity).
+        #[arg(long)]
+        csv: bool,
+    },
     /// Undamped natural frequencies and damped poles (frequency, damping ratio).
     #[command(after_help = "Example:\n  seatdyn modes case2-0 --json")]
     Modes {
@@ -242,6 +263,24 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
+        Command::Bio {
+            model,
+            freq,
+            json,
+            csv,
+        } => {
+            let l = model::load(&model.model, &model.params)?;
+            let format = match (json, csv) {
+                (true, _) => bio_cmd::Format::Json,
+                (_, true) => bio_cmd::Format::Csv,
+                _ => bio_cmd::Format::Text,
+            };
+            print!("{}", bio_cmd::run(&l, &freq, format)?);
+            if json {
+                println!();
+            }
+            Ok(())
+        }
         Command::Models { json } => {
             models_cmd::run(json);
             Ok(())

@@ -132,6 +132,7 @@ fn site_tag(t: SiteTag) -> TokenStream {
         SiteTag::Backrest => quote!(SiteTag::Backrest),
         SiteTag::Feet => quote!(SiteTag::Feet),
         SiteTag::Head => quote!(SiteTag::Head),
+        SiteTag::Floor => quote!(SiteTag::Floor),
     }
 }
 
@@ -156,7 +157,9 @@ fn analysis_tokens(desc: &ModelDescription) -> [Vec<TokenStream>; 4] {
             let pos = pair(s.position);
             let x = sparse(&s.x_row);
             let z = sparse(&s.z_row);
-            quote!(Site { tag: #t, body: #b.into(), position: #pos, x_row: #x, z_row: #z })
+            let g = s.groups.iter();
+            quote!(Site { tag: #t, body: #b.into(), position: #pos, x_row: #x, z_row: #z,
+                groups: vec![#(#g.into()),*] })
         })
         .collect();
     let limits = desc

@@ -126,14 +126,18 @@ pub enum SiteTag {
     Feet,
     /// The head (seat-to-head transmissibility).
     Head,
+    /// The floor the seat is mounted on (the reference of the SEAT value); where no part
+    /// tags it, the floor is the prescribed input.
+    Floor,
 }
 
 impl SiteTag {
-    pub const ALL: [SiteTag; 4] = [
+    pub const ALL: [SiteTag; 5] = [
         SiteTag::SeatPan,
         SiteTag::Backrest,
         SiteTag::Feet,
         SiteTag::Head,
+        SiteTag::Floor,
     ];
 
     /// The spelling used in specs (`sites: {seat_pan: …}`).
@@ -143,6 +147,7 @@ impl SiteTag {
             SiteTag::Backrest => "backrest",
             SiteTag::Feet => "feet",
             SiteTag::Head => "head",
+            SiteTag::Floor => "floor",
         }
     }
 
@@ -163,6 +168,9 @@ pub struct Site {
     /// ground, whose motion is the input `x0, z0`).
     pub x_row: Vec<(usize, f64)>,
     pub z_row: Vec<(usize, f64)>,
+    /// Element groups that rest on the site's surface (`support_of`): together they carry
+    /// the seat-pan force of apparent mass. Empty for a point site.
+    pub groups: Vec<String>,
 }
 
 impl Site {

@@ -301,6 +301,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
                 position: s.position,
                 x_row,
                 z_row,
+                groups: s.groups.clone(),
             }
         })
         .collect();

@@ -115,17 +115,48 @@ pub struct CarriedDecl {
     pub on: S<String>,
 }
 
-/// A site is a material point (`point: body.point`) or the supporting surface of an
-/// element group (`support_of: c2`: the material point of its `to` end).
+/// A site is a material point (`point: body.point`) or the supporting surface of element
+/// groups (`support_of: c2`, or `[c2, c1]`: the material point of the first group's `to`
+/// end; together the groups are the contacts that rest on that surface).
 #[derive(Deserialize, Debug)]
 #[serde(deny_unknown_fields)]
 pub struct SiteDecl {
     #[serde(default)]
     pub point: Option<S<String>>,
     #[serde(default)]
-    pub support_of: Option<S<String>>,
+    pub support_of: Option<S<Names>>,
     #[serde(default)]
     pub description: Option<String>,
+}
+
+/// One name (its span is the enclosing value's) or a list of names.
+#[derive(Debug)]
+pub enum Names {
+    One(String),
+    Many(Vec<S<String>>),
+}
+
+impl<'de> Deserialize<'de> for Names {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct NV;
+        impl<'de> Visitor<'de> for NV {
+            type Value = Names;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a name or a list of names")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Names, E> {
+                Ok(Names::One(v.to_string()))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut s: A) -> Result<Names, A::Error> {
+                let mut v = Vec::new();
+                while let Some(x) = s.next_element::<S<String>>()? {
+                    v.push(x);
+                }
+                Ok(Names::Many(v))
+            }
+        }
+        d.deserialize_any(NV)
+    }
 }
 
 #[derive(Deserialize, Debug)]

@@ -126,6 +126,8 @@ pub struct ResolvedSite {
     pub tag: SiteTag,
     pub anchor: Anchor,
     pub position: [f64; 2],
+    /// For `support_of` sites: the element groups resting on the site's surface.
+    pub groups: Vec<String>,
     pub loc: Loc,
 }
 

@@ -265,6 +265,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -272,6 +273,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(1, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![],

@@ -432,6 +432,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.1],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -439,6 +440,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(3, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![],

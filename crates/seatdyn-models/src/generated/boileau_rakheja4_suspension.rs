@@ -863,6 +863,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.1],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -870,6 +871,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(9, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![

@@ -1477,6 +1477,7 @@ pub fn description() -> ModelDescription {
                 position: [-0.019, 0.0],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["c2".into(), "c1".into()],
             },
             Site {
                 tag: SiteTag::Backrest,
@@ -1484,6 +1485,7 @@ pub fn description() -> ModelDescription {
                 position: [-0.05697982272153723, 0.3860240676934951],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["c3".into()],
             },
             Site {
                 tag: SiteTag::Feet,
@@ -1491,6 +1493,7 @@ pub fn description() -> ModelDescription {
                 position: [0.329, 0.052000000000000005],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["J1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -1498,6 +1501,7 @@ pub fn description() -> ModelDescription {
                 position: [0.01807858270077009, 0.7260193271018945],
                 x_row: vec![(9, 1.0)],
                 z_row: vec![(10, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![],

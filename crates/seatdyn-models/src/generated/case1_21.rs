@@ -1506,6 +1506,7 @@ pub fn description() -> ModelDescription {
                 position: [-0.019, 0.0],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["c2".into(), "c1".into()],
             },
             Site {
                 tag: SiteTag::Backrest,
@@ -1513,6 +1514,7 @@ pub fn description() -> ModelDescription {
                 position: [-0.14730000000000001, 0.3793],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["c3".into()],
             },
             Site {
                 tag: SiteTag::Feet,
@@ -1520,6 +1522,7 @@ pub fn description() -> ModelDescription {
                 position: [0.329, 0.052000000000000005],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["J1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -1527,6 +1530,7 @@ pub fn description() -> ModelDescription {
                 position: [-0.1615, 0.7209],
                 x_row: vec![(9, 1.0)],
                 z_row: vec![(10, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![],

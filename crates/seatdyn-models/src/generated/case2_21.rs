@@ -1080,13 +1080,15 @@ pub fn description() -> ModelDescription {
         ],
         sites: vec![
             Site { tag : SiteTag::SeatPan, body : "cushion".into(), position : [- 0.019,
-            0.0], x_row : vec![(0, 1.0)], z_row : vec![(1, 1.0)] }, Site { tag :
-            SiteTag::Backrest, body : "backrest_cushion".into(), position : [-
-            0.14730000000000001, 0.3793], x_row : vec![(2, 1.0)], z_row : vec![(3, 1.0)]
-            }, Site { tag : SiteTag::Feet, body : "ground".into(), position : [0.329,
-            0.052000000000000005], x_row : vec![], z_row : vec![] }, Site { tag :
-            SiteTag::Head, body : "head".into(), position : [- 0.1615, 0.7209], x_row :
-            vec![(13, 1.0)], z_row : vec![(14, 1.0)] }
+            0.0], x_row : vec![(0, 1.0)], z_row : vec![(1, 1.0)], groups : vec!["c2"
+            .into(), "c1".into()] }, Site { tag : SiteTag::Backrest, body :
+            "backrest_cushion".into(), position : [- 0.14730000000000001, 0.3793], x_row
+            : vec![(2, 1.0)], z_row : vec![(3, 1.0)], groups : vec!["c3".into()] }, Site
+            { tag : SiteTag::Feet, body : "ground".into(), position : [0.329,
+            0.052000000000000005], x_row : vec![], z_row : vec![], groups : vec!["J1"
+            .into()] }, Site { tag : SiteTag::Head, body : "head".into(), position : [-
+            0.1615, 0.7209], x_row : vec![(13, 1.0)], z_row : vec![(14, 1.0)], groups :
+            vec![] }
         ],
         limits: vec![
             ElementLimit { element : "cushion.cv1".into(), static_m : Some(0.04),

@@ -709,6 +709,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.15],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -716,6 +717,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(7, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![

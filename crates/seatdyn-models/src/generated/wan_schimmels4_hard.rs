@@ -476,6 +476,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.15],
                 x_row: vec![],
                 z_row: vec![],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -483,6 +484,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(3, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![],

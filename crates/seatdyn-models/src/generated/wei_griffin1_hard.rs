@@ -188,6 +188,7 @@ pub fn description() -> ModelDescription {
             position: [0.0, 0.3],
             x_row: vec![],
             z_row: vec![],
+            groups: vec!["s1".into()],
         }],
         limits: vec![],
         design: vec![],

@@ -554,6 +554,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![(0, 1.0)],
                 z_row: vec![(1, 1.0)],
+                groups: vec!["s1".into()],
             },
             Site {
                 tag: SiteTag::Head,
@@ -561,6 +562,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(5, 1.0)],
+                groups: vec![],
             },
         ],
         limits: vec![

@@ -6,7 +6,7 @@
 //! to know a part or element by its name.
 
 use super::{at, list, BodyWork, Ctx, Loader, PartWork, Result};
-use crate::decl::{BoundDecl, Ordered, S};
+use crate::decl::{BoundDecl, Names, Ordered, S};
 use crate::*;
 use std::collections::HashMap;
 
@@ -163,8 +163,11 @@ impl<'a, 'r> Ctx<'a, 'r> {
             if out.iter().any(|s| s.tag == t) {
                 return Err(at(&loc, format!("site `{}` is declared twice", t.name())));
             }
-            let (anchor, position) = match (&d.point, &d.support_of) {
-                (Some(p), None) => self.site_point(p)?,
+            let (anchor, position, groups) = match (&d.point, &d.support_of) {
+                (Some(p), None) => {
+                    let (a, pos) = self.site_point(p)?;
+                    (a, pos, Vec::new())
+                }
                 (None, Some(g)) => self.support_point(g, elements)?,
                 _ => {
                     return Err(at(
@@ -180,6 +183,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 tag: t,
                 anchor,
                 position,
+                groups,
                 loc,
             });
         }
@@ -196,36 +200,60 @@ impl<'a, 'r> Ctx<'a, 'r> {
         Ok((t.anchor, position))
     }
 
-    /// `support_of: G`: the material point that element group `G` rests on (its `to` end).
+    /// `support_of: G` or `[G, H, …]`: the material point that the first group rests on (its
+    /// `to` end); every group must rest on that same body.
     fn support_point(
         &self,
-        g: &S<String>,
+        g: &S<Names>,
         elements: &[ResolvedElement],
-    ) -> Result<(Anchor, [f64; 2])> {
-        let loc = self.l.loc(g.span());
-        let group: Vec<&ResolvedElement> =
-            elements.iter().filter(|e| e.group == g.as_str()).collect();
-        if group.is_empty() {
-            return Err(at(
-                &loc,
-                format!("`support_of`: no element `{}` in the model", g.as_str()),
-            ));
+    ) -> Result<(Anchor, [f64; 2], Vec<String>)> {
+        let names: Vec<(String, Loc)> = match &**g {
+            Names::One(n) => vec![(n.clone(), self.l.loc(g.span()))],
+            Names::Many(v) => v
+                .iter()
+                .map(|n| (n.as_str().to_string(), self.l.loc(n.span())))
+                .collect(),
+        };
+        if names.is_empty() {
+            return Err(at(&self.l.loc(g.span()), "`support_of` lists no element"));
         }
-        group
-            .iter()
-            .find_map(|e| match e.geometry {
-                ElementGeometry::Translational { b, .. } => Some((b.anchor, b.position)),
-                ElementGeometry::Rotational { .. } => None,
-            })
-            .ok_or_else(|| {
-                at(
-                    &loc,
-                    format!(
-                        "`support_of: {}` needs a translational element (it has no contact point)",
-                        g.as_str()
-                    ),
-                )
-            })
+        let mut first: Option<(Anchor, [f64; 2])> = None;
+        for (name, loc) in &names {
+            let group: Vec<&ResolvedElement> =
+                elements.iter().filter(|e| e.group == *name).collect();
+            if group.is_empty() {
+                return Err(at(
+                    loc,
+                    format!("`support_of`: no element `{name}` in the model"),
+                ));
+            }
+            let end = group
+                .iter()
+                .find_map(|e| match e.geometry {
+                    ElementGeometry::Translational { b, .. } => Some((b.anchor, b.position)),
+                    ElementGeometry::Rotational { .. } => None,
+                })
+                .ok_or_else(|| {
+                    at(
+                        loc,
+                        format!(
+                            "`support_of: {name}` needs a translational element (it has no contact point)"
+                        ),
+                    )
+                })?;
+            match first {
+                None => first = Some(end),
+                Some((a, _)) if a != end.0 => {
+                    return Err(at(
+                        loc,
+                        format!("`support_of`: `{name}` rests on another body than `{}`", names[0].0),
+                    ))
+                }
+                Some(_) => {}
+            }
+        }
+        let (anchor, position) = first.expect("at least one group");
+        Ok((anchor, position, names.into_iter().map(|(n, _)| n).collect()))
     }
 
     fn limits(

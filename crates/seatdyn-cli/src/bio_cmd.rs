@@ -1,0 +1,124 @@
+//! `seatdyn bio`: apparent mass, driving-point impedance and seat-to-head transmissibility
+//! at the spec's tagged seat pan and head (thesis §1.4; ISO 5982 quantities).
+
+use crate::analysis::parse_grid;
+use crate::model::Loaded;
+use seatdyn::biodynamic::{biodynamics, Biodynamics};
+use seatdyn::C64;
+use serde_json::{json, Value};
+
+const AXES: [&str; 2] = ["x", "z"];
+
+fn pairs(v: &[C64]) -> Value {
+    v.iter().map(|c| json!([c.re, c.im])).collect()
+}
+
+fn per_axis(v: &[Vec<C64>; 2]) -> Value {
+    json!({"x": pairs(&v[0]), "z": pairs(&v[1])})
+}
+
+fn to_json(l: &Loaded, b: &Biodynamics) -> Value {
+    let mut out = json!({
+        "model": l.desc.name,
+        "freq_hz": b.freq_hz,
+        "apparent_mass_kg": per_axis(&b.apparent_mass),
+        "impedance_n_s_m": per_axis(&b.impedance),
+        "driving_point": {
+            "apparent_mass_kg": per_axis(&b.apparent_mass_seat),
+            "impedance_n_s_m": per_axis(&b.impedance_seat),
+        },
+        "definitions": {
+            "apparent_mass_kg": "seat-pan force on the occupant / floor acceleration, per input axis",
+            "impedance_n_s_m": "seat-pan force on the occupant / floor velocity, per input axis",
+            "driving_point": "the same over the seat-pan surface's motion",
+            "stht": "head motion / seat-pan surface motion; first letter the head axis, second the input axis",
+        },
+    });
+    if let Some(t) = &b.stht {
+        out["stht"] = json!({
+            "zz": pairs(&t[1][1]), "xx": pairs(&t[0][0]),
+            "xz": pairs(&t[0][1]), "zx": pairs(&t[1][0]),
+        });
+    }
+    out
+}
+
+/// Columns of the CSV and text outputs: name, unit, values.
+fn columns(b: &Biodynamics) -> Vec<(String, &'static str, &[C64])> {
+    let mut c: Vec<(String, &'static str, &[C64])> = Vec::new();
+    for (a, ax) in AXES.iter().enumerate() {
+        c.push((format!("apms_{ax}"), "kg", &b.apparent_mass[a]));
+        c.push((format!("dpmi_{ax}"), "n_s_m", &b.impedance[a]));
+        c.push((format!("apms_seat_{ax}"), "kg", &b.apparent_mass_seat[a]));
+    }
+    if let Some(t) = &b.stht {
+        for (h, hx) in AXES.iter().enumerate() {
+            for (i, ix) in AXES.iter().enumerate() {
+                c.push((format!("stht_{hx}{ix}"), "", &t[h][i]));
+            }
+        }
+    }
+    c
+}
+
+fn csv(b: &Biodynamics) -> String {
+    let cols = columns(b);
+    let mut head = vec!["freq_hz".to_string()];
+    for (n, u, _) in &cols {
+        let unit = if u.is_empty() { String::new() } else { format!("_{u}") };
+        head.push(format!("{n}_mag{unit}"));
+        head.push(format!("{n}_phase_deg"));
+    }
+    let mut s = head.join(",") + "\n";
+    for (j, f) in b.freq_hz.iter().enumerate() {
+        let mut row = vec![f.to_string()];
+        for (_, _, v) in &cols {
+            row.push(v[j].norm().to_string());
+            row.push(v[j].arg().to_degrees().to_string());
+        }
+        s += &(row.join(",") + "\n");
+    }
+    s
+}
+
+fn text(l: &Loaded, b: &Biodynamics) -> String {
+    let mut s = format!(
+        "{}: seat-pan apparent mass (vertical; floor and driving point) and seat-to-head \
+         transmissibility\n{:>8} {:>12} {:>8} {:>12} {:>10} {:>8}\n",
+        l.desc.name, "f [Hz]", "|APMS| [kg]", "ph [deg]", "|DP APMS|", "|STHT zz|", "ph [deg]"
+    );
+    for (j, f) in b.freq_hz.iter().enumerate() {
+        let (m, d) = (b.apparent_mass[1][j], b.apparent_mass_seat[1][j]);
+        let (t, tp) = b.stht.as_ref().map_or((f64::NAN, f64::NAN), |t| {
+            (t[1][1][j].norm(), t[1][1][j].arg().to_degrees())
+        });
+        let tcol = if t.is_nan() {
+            format!("{:>10} {:>8}", "-", "-")
+        } else {
+            format!("{t:>10.4} {tp:>8.1}")
+        };
+        s += &format!(
+            "{f:>8.3} {:>12.3} {:>8.1} {:>12.3} {tcol}\n",
+            m.norm(),
+            m.arg().to_degrees(),
+            d.norm()
+        );
+    }
+    s
+}
+
+pub enum Format {
+    Text,
+    Json,
+    Csv,
+}
+
+pub fn run(l: &Loaded, freq: &str, format: Format) -> Result<String, String> {
+    let f = parse_grid(freq)?;
+    let b = biodynamics(&l.desc, &l.params, &f).map_err(|e| e.to_string())?;
+    Ok(match format {
+        Format::Json => to_json(l, &b).to_string(),
+        Format::Csv => csv(&b),
+        Format::Text => text(l, &b),
+    })
+}
