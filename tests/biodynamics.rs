@@ -18,7 +18,9 @@ fn direct(d: &ModelDescription, p: &[f64], f: f64, axis: usize) -> DVector<C64> 
     let z = DMatrix::from_fn(n, n, |i, j| {
         C64::new(m.k[(i, j)] - w * w * m.m[(i, j)], w * m.c[(i, j)])
     });
-    let rhs = DVector::from_fn(n, |i, _| C64::new(m.f_c[(i, axis)], w * m.f_c[(i, axis + 2)]));
+    let rhs = DVector::from_fn(n, |i, _| {
+        C64::new(m.f_c[(i, axis)], w * m.f_c[(i, axis + 2)])
+    });
     z.lu().solve(&rhs).expect("regular")
 }
 
@@ -108,7 +110,10 @@ fn the_low_frequency_apparent_mass_is_the_seat_supported_static_mass() {
         })
         .sum();
     let total: f64 = d.bodies.iter().map(|b| p[b.mass]).sum();
-    assert!(supported > 0.3 * total && supported < total, "{supported} of {total} kg");
+    assert!(
+        supported > 0.3 * total && supported < total,
+        "{supported} of {total} kg"
+    );
     let b = biodynamics(&d, &p, &[1e-5]).unwrap();
     let am = b.apparent_mass[1][0];
     assert!(
@@ -141,7 +146,10 @@ fn fore_aft_apparent_mass_of_the_planar_human() {
             })
             .sum();
         let b = biodynamics(&d, &p, &[f]).unwrap();
-        assert!(close(b.apparent_mass[0][0], force / (-w * w), 1e-9), "{f} Hz");
+        assert!(
+            close(b.apparent_mass[0][0], force / (-w * w), 1e-9),
+            "{f} Hz"
+        );
     }
 }
 

@@ -10,12 +10,15 @@
 use nalgebra::{DMatrix, SymmetricEigen};
 use std::f64::consts::PI;
 
+/// A spring-damper set `(a, b, k, c)`.
+type Set = (usize, Option<usize>, f64, f64);
+
 /// A hand model: moving masses and spring-damper sets `(a, b, k, c)` between mass `a` and
 /// mass `b` (`None` = the seat pan, which on the hard seat is the floor).
 struct Hand {
     name: &'static str,
     masses: Vec<f64>,
-    sets: Vec<(usize, Option<usize>, f64, f64)>,
+    sets: Vec<Set>,
     /// Mass in rigid contact with the seat (moves with the seat pan).
     seat_borne: f64,
 }
@@ -91,7 +94,7 @@ fn hand_models() -> Vec<Hand> {
 }
 
 /// Assemble `Σ k (e_a − e_b)(e_a − e_b)ᵀ` from the sets (`which` picks k or c).
-fn assemble(h: &Hand, which: fn(&(usize, Option<usize>, f64, f64)) -> f64) -> DMatrix<f64> {
+fn assemble(h: &Hand, which: fn(&Set) -> f64) -> DMatrix<f64> {
     let n = h.masses.len();
     let mut m = DMatrix::zeros(n, n);
     for s in &h.sets {

@@ -65,7 +65,11 @@ fn csv(b: &Biodynamics) -> String {
     let cols = columns(b);
     let mut head = vec!["freq_hz".to_string()];
     for (n, u, _) in &cols {
-        let unit = if u.is_empty() { String::new() } else { format!("_{u}") };
+        let unit = if u.is_empty() {
+            String::new()
+        } else {
+            format!("_{u}")
+        };
         head.push(format!("{n}_mag{unit}"));
         head.push(format!("{n}_phase_deg"));
     }

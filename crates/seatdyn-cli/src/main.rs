@@ -4,6 +4,7 @@
 
 mod analysis;
 mod bio_cmd;
+mod iso2631_cmd;
 mod model;
 mod models_cmd;
 mod optimize_cmd;
@@ -166,12 +167,10 @@ enum Command {
     },
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
     /// spec's seat pan and head (per axis, magnitude and phase).
-    #[command(
-        after_help = "Examples:
+    #[command(after_help = "Examples:
   seatdyn bio case1-21 --freq 0.5:20:0.5
   seatdyn bio boileau-rakheja4-hard --json
-  seatdyn bio case3-21 --csv > bio.csv"
-    )]
+  seatdyn bio case3-21 --csv > bio.csv")]
     Bio {
         #[command(flatten)]
         model: ModelArgs,
@@ -183,6 +182,28 @@ enum Command {
         /// CSV with ASCII headers and units (magnitude and phase per quantity).
         #[arg(long)]
         csv: bool,
+    },
+    /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
+    /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
+    /// caution zone, comfort, MSDV.
+    #[command(after_help = "Examples:
+  seatdyn iso2631 drive.csv --axis z --json
+  seatdyn iso2631 backrest.csv --site backrest")]
+    Iso2631 {
+        /// CSV with a header naming its columns and units: time_s, then any of ax_m_s2,
+        /// ay_m_s2, az_m_s2 (or ax_g, ay_g, az_g).
+        record: String,
+        /// Axis whose metrics head the output: x, y or z.
+        #[arg(long, default_value = "z")]
+        axis: String,
+        /// Where the record was measured: seat, backrest or feet (sets weightings and factors).
+        #[arg(long, default_value = "seat")]
+        site: String,
+        /// Daily exposure (h) for A(8) and the health guidance caution zone.
+        #[arg(long, default_value_t = 8.0)]
+        exposure_h: f64,
+        #[arg(long)]
+        json: bool,
     },
     /// Undamped natural frequencies and damped poles (frequency, damping ratio).
     #[command(after_help = "Example:\n  seatdyn modes case2-0 --json")]
@@ -279,6 +300,25 @@ fn run(cli: Cli) -> Result<(), String> {
             if json {
                 println!();
             }
+            Ok(())
+        }
+        Command::Iso2631 {
+            record,
+            axis,
+            site,
+            exposure_h,
+            json,
+        } => {
+            print!(
+                "{}",
+                iso2631_cmd::run(&iso2631_cmd::Request {
+                    path: &record,
+                    axis: &axis,
+                    site: &site,
+                    exposure_h,
+                    json,
+                })?
+            );
             Ok(())
         }
         Command::Models { json } => {

@@ -3,9 +3,10 @@
 //! whole-body vibration directive, with the absorbed power as fatigue indicator.
 
 use crate::model::Loaded;
+use seatdyn::iso2631::Location;
 use seatdyn::iso2631::{self, Rule};
 use seatdyn::metrics;
-use seatdyn::ride::{random_grid, spectrum, weight_history, RandomInput, Simulator};
+use seatdyn::ride::{random_grid, seat_values, spectrum, weight_history, RandomInput, Simulator};
 use seatdyn::road::{synthesize, RoadClass, RoadPsd};
 use serde_json::{json, Map, Value};
 
@@ -164,10 +165,13 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     let zero = |_: f64| 0.0;
     let z_fn = |f: f64| road.temporal(f, v);
     // Inputs: a measured floor record, or a synthetic road (with its exact PSD).
+    let mut measured_floor = None;
     let (spec, x0, z0, dt) = match r.floor_accel {
         Some(path) => {
             let (dt, ax, az) = read_accel(path)?;
-            (None, integrate(&ax, dt), integrate(&az, dt), dt)
+            let (x0, z0) = (integrate(&ax, dt), integrate(&az, dt));
+            measured_floor = Some([ax, az]);
+            (None, x0, z0, dt)
         }
         None => {
             let xf: &dyn Fn(f64) -> f64 = match &fore_fn {
@@ -248,6 +252,24 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         }
     }
     let (sz, sz_aw) = seat_z.ok_or("no seat.z channel")?;
+    // SEAT (ISO 10326-1): seat-surface over floor weighted r.m.s., per axis.
+    let seat_value = match (&spec, &measured_floor) {
+        (Some(sp), _) => sp.seat_value_percent(),
+        (None, Some(floor)) => {
+            let mut floor_aw = [0.0; 2];
+            for c in sim
+                .channels()
+                .iter()
+                .filter(|c| c.location == Location::SeatSurface)
+            {
+                floor_aw[c.axis] = metrics::rms(&weight_history(c, &floor[c.axis], fs)?);
+            }
+            let aws: Vec<f64> = aw_vals.iter().map(|(_, a)| *a).collect();
+            seat_values(sim.channels(), &aws, floor_aw)
+        }
+        (None, None) => [None, None],
+    };
+    let seat_value_json = |v: Option<f64>| v.map_or(json!("floor does not move"), |x| json!(x));
     let comfort = iso2631::comfort_reaction(vtv)?;
     let reach = |rule| -> Result<Value, String> {
         if health_a_w <= 0.0 {
@@ -302,6 +324,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         "absorbed_power_w": power,
         "absorbed_power_time_domain_w": hist.absorbed_power_w,
         "absorbed_energy_over_exposure_j": power * exposure_s,
+        "seat_value_percent": {"x": seat_value_json(seat_value[0]), "z": seat_value_json(seat_value[1])},
     }))
 }
 

@@ -52,7 +52,10 @@ fn bio_json_has_the_contract_shape() {
         let (re, im) = ((nr * dr + ni * di) / d2, (ni * dr - nr * di) / d2);
         let p = &c["apparent_mass_kg"]["z"][i];
         let (gr, gi) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
-        assert!(((gr - re).powi(2) + (gi - im).powi(2)).sqrt() < 1e-9 * 56.8, "{f} Hz");
+        assert!(
+            ((gr - re).powi(2) + (gi - im).powi(2)).sqrt() < 1e-9 * 56.8,
+            "{f} Hz"
+        );
     }
 }
 
@@ -68,4 +71,128 @@ fn bio_csv_has_ascii_headers_with_units() {
     for line in out.lines().skip(1) {
         assert!(line.split(',').all(|x| x.parse::<f64>().is_ok()), "{line}");
     }
+}
+
+fn write_record(name: &str, header: &str, rows: impl Iterator<Item = String>) -> String {
+    let p = std::env::temp_dir().join(format!("seatdyn-{name}-{}.csv", std::process::id()));
+    let mut s = String::from(header);
+    s.push('\n');
+    for r in rows {
+        s += &r;
+        s.push('\n');
+    }
+    std::fs::write(&p, s).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// Sines of known amplitude through ISO 2631-1's weightings: a_w = A |W(f)| / √2 with
+/// |W| from ISO 2631-1 Table 3 (thesis Table 1.3): W_k(8 Hz) = 1.036, W_d(2 Hz) = 0.890;
+/// VDV of a sine over T = A |W| (3T/8)^¼.
+#[test]
+fn iso2631_on_a_measured_record_matches_closed_forms() {
+    let (az, ax, fs, t) = (1.0, 0.3, 1000.0, 60.0);
+    let n = (fs * t) as usize;
+    let path = write_record(
+        "record",
+        "time_s,ax_m_s2,az_m_s2",
+        (0..n).map(|i| {
+            let s = i as f64 / fs;
+            let w = 2.0 * std::f64::consts::PI;
+            format!(
+                "{s},{},{}",
+                ax * (w * 2.0 * s).sin(),
+                az * (w * 8.0 * s).sin()
+            )
+        }),
+    );
+    let v = json(&["iso2631", &path, "--axis", "z", "--json"]);
+    for k in [
+        "a_w_m_s2",
+        "vdv_m_s1_75",
+        "mtvv_m_s2",
+        "crest_factor",
+        "msdv_m_s1_5",
+    ] {
+        assert!(v[k].as_f64().unwrap().is_finite(), "{k}");
+    }
+    let aw_z = az * 1.036 / 2f64.sqrt();
+    let got = v["a_w_m_s2"].as_f64().unwrap();
+    assert!((got / aw_z - 1.0).abs() < 5e-3, "{got} vs {aw_z}");
+    let vdv = az * 1.036 * (3.0 * t / 8.0).powf(0.25);
+    let got = v["vdv_m_s1_75"].as_f64().unwrap();
+    assert!((got / vdv - 1.0).abs() < 5e-3, "{got} vs {vdv}");
+    let aw_x = ax * 0.890 / 2f64.sqrt();
+    let gx = v["axes"]["x"]["a_w_m_s2"].as_f64().unwrap();
+    assert!((gx / aw_x - 1.0).abs() < 5e-3, "{gx} vs {aw_x}");
+    // Health: the larger of 1.4 a_wx and a_wz; the vector sum √(a_wx² + a_wz²) on the seat.
+    let h = v["health"]["a_w_m_s2"].as_f64().unwrap();
+    assert_eq!(h, (1.4 * gx).max(v["a_w_m_s2"].as_f64().unwrap()));
+    let vs = v["vector_sum_m_s2"].as_f64().unwrap();
+    let aw = v["a_w_m_s2"].as_f64().unwrap();
+    assert!((vs - (gx * gx + aw * aw).sqrt()).abs() < 1e-12);
+    // The same record in g gives the same numbers.
+    let path_g = write_record(
+        "record-g",
+        "time_s,az_g",
+        (0..n).map(|i| {
+            let s = i as f64 / fs;
+            let a = az * (2.0 * std::f64::consts::PI * 8.0 * s).sin();
+            format!("{s},{}", a / 9.80665)
+        }),
+    );
+    let g = json(&["iso2631", &path_g, "--json"]);
+    assert!((g["a_w_m_s2"].as_f64().unwrap() / aw - 1.0).abs() < 1e-9);
+    // Bad records are refused with the place.
+    let bad = write_record("bad", "t,az", std::iter::once("0,1".to_string()));
+    let (ok, _, err) = seatdyn(&["iso2631", &bad]);
+    assert!(
+        !ok && err.contains(":1:") && err.contains("time_s"),
+        "{err}"
+    );
+    for p in [path, path_g, bad] {
+        std::fs::remove_file(p).ok();
+    }
+}
+
+#[test]
+fn seat_value_of_a_hard_seat_is_100_percent_and_json_has_it() {
+    // The hard seat's pan is the floor: seat and floor accelerations are the same signal.
+    let v = json(&["ride", "case1-21", "--duration-s", "20", "--json"]);
+    for ax in ["x", "z"] {
+        let s = v["seat_value_percent"][ax].as_f64().unwrap();
+        assert!((s - 100.0).abs() < 1e-9, "{ax}: {s}");
+    }
+    let v = json(&["ride", "case3-21", "--duration-s", "20", "--json"]);
+    let z = v["seat_value_percent"]["z"].as_f64().unwrap();
+    assert!(z > 0.0 && z < 100.0, "an isolating seat: {z}");
+}
+
+#[test]
+fn seat_value_of_a_measured_sine_is_the_seat_transmissibility() {
+    // A vertical floor sine at 3 Hz into the suspended seat without a vehicle: SEAT_z is
+    // the steady-state ratio of seat-surface to floor motion, which `frf` gives directly as
+    // |z_c / z0| (the seat surface is the cushion, a point mass).
+    let (fs, t, f) = (1000.0, 60.0, 3.0);
+    let n = (fs * t) as usize;
+    let path = write_record(
+        "floor",
+        "t_s,ax_m_s2,az_m_s2",
+        (0..n).map(|i| {
+            let s = i as f64 / fs;
+            format!("{s},0,{}", (2.0 * std::f64::consts::PI * f * s).sin())
+        }),
+    );
+    let v = json(&["ride", "case3-21", "--floor-accel", &path, "--json"]);
+    let seat = v["seat_value_percent"]["z"].as_f64().unwrap();
+    let r = json(&[
+        "frf", "case3-21", "--input", "z0", "--freq", "3:3:1", "--json",
+    ]);
+    let h = &r["response"]["z_c"][0];
+    let mag = (h[0].as_f64().unwrap().powi(2) + h[1].as_f64().unwrap().powi(2)).sqrt();
+    assert!(
+        (seat / (100.0 * mag) - 1.0).abs() < 0.01,
+        "SEAT {seat}% vs 100 |T| = {}",
+        100.0 * mag
+    );
+    std::fs::remove_file(path).ok();
 }

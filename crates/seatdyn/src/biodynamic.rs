@@ -219,13 +219,13 @@ pub fn biodynamics(
             let iw = C64::new(0.0, w);
             let rhs = (&sys.m * &qs).map(|x| C64::new(w * w * x, 0.0))
                 + (sys.fc.column(b) - &sys.c * &qs).map(|x| iw * x);
-            let q_rel = sys
-                .dynamic_stiffness(w)
-                .lu()
-                .solve(&rhs)
-                .ok_or_else(|| BioError::Singular {
-                    model: desc.name.clone(),
-                })?;
+            let q_rel =
+                sys.dynamic_stiffness(w)
+                    .lu()
+                    .solve(&rhs)
+                    .ok_or_else(|| BioError::Singular {
+                        model: desc.name.clone(),
+                    })?;
             let q: Vec<C64> = q_rel
                 .iter()
                 .zip(qs.iter())
@@ -239,8 +239,8 @@ pub fn biodynamics(
                     e.stiffness.map_or(0.0, |i| p[i]),
                     w * e.damping.map_or(0.0, |i| p[i]),
                 );
-                let static_part: f64 = e.dof_row.iter().map(|&(i, r)| r * qs[i]).sum::<f64>()
-                    + e.input_row[b];
+                let static_part: f64 =
+                    e.dof_row.iter().map(|&(i, r)| r * qs[i]).sum::<f64>() + e.input_row[b];
                 let rel: C64 = e.dof_row.iter().map(|&(i, r)| q_rel[i] * r).sum();
                 force -= z * (rel + static_part) * e.axis[b];
             }

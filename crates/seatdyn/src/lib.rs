@@ -28,6 +28,7 @@ pub mod metrics;
 pub mod modes;
 pub mod optimize;
 pub mod power;
+pub mod record;
 pub mod ride;
 pub mod road;
 pub mod system;

@@ -168,6 +168,28 @@ pub struct RideSpectrum {
     pub absorbed_power_w: f64,
     /// Per DOF: r.m.s. displacement (m or rad) and r.m.s. acceleration (m/s² or rad/s²).
     pub dof_rms: Vec<(f64, f64)>,
+    /// Frequency-weighted r.m.s. acceleration of the floor under the seat (the `floor`
+    /// site, else the input), x and z, with the seat channels' weightings (W_d, W_k).
+    pub floor_a_w: [f64; 2],
+}
+
+impl RideSpectrum {
+    /// SEAT value (ISO 10326-1) per axis, x and z, in %: the seat-surface weighted r.m.s.
+    /// over the floor's with the same weighting. `None` where the floor does not move.
+    pub fn seat_value_percent(&self) -> [Option<f64>; 2] {
+        seat_values(&self.channels, &self.a_w, self.floor_a_w)
+    }
+}
+
+/// SEAT per axis from the seat channels' a_w and the floor's (same weighting).
+pub fn seat_values(channels: &[Channel], a_w: &[f64], floor_a_w: [f64; 2]) -> [Option<f64>; 2] {
+    let mut out = [None, None];
+    for (c, a) in channels.iter().zip(a_w) {
+        if c.location == Location::SeatSurface && floor_a_w[c.axis] > 0.0 {
+            out[c.axis] = Some(100.0 * a / floor_a_w[c.axis]);
+        }
+    }
+    out
 }
 
 /// Log-spaced grid for random-vibration integrals: 0.05–100 Hz, `n` points.
@@ -261,6 +283,30 @@ pub fn spectrum(
             integrand[j] += c * w2 * (dx.norm_sqr() * sx[j] + dz.norm_sqr() * sz[j]);
         }
     }
+    let floor = desc
+        .site(SiteTag::Floor)
+        .map(Motion::of)
+        .unwrap_or(Motion::Ground);
+    let mut floor_a_w = [0.0; 2];
+    for c in ch.iter().filter(|c| c.location == Location::SeatSurface) {
+        let psd: Vec<f64> = (0..grid.len())
+            .map(|j| {
+                let w4 = (2.0 * PI * grid[j]).powi(4);
+                let (gx, gz) = match floor.row(c.axis) {
+                    None => [(1.0, 0.0), (0.0, 1.0)][c.axis],
+                    Some(row) => {
+                        let (gx, gz) = row.iter().fold(
+                            (C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
+                            |(gx, gz), &(d, k)| (gx + hx[(d, j)] * k, gz + hz[(d, j)] * k),
+                        );
+                        (gx.norm_sqr(), gz.norm_sqr())
+                    }
+                };
+                w4 * (gx * sx[j] + gz * sz[j]) * c.weighting.magnitude_squared(grid[j])
+            })
+            .collect();
+        floor_a_w[c.axis] = trapz(grid, &psd).sqrt();
+    }
     let dof_rms = (0..sys.n)
         .map(|i| {
             let disp: Vec<f64> = (0..grid.len())
@@ -284,6 +330,7 @@ pub fn spectrum(
         vtv,
         health_a_w,
         absorbed_power_w: trapz(grid, &integrand),
+        floor_a_w,
     })
 }
 

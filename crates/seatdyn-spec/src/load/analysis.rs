@@ -246,14 +246,21 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 Some((a, _)) if a != end.0 => {
                     return Err(at(
                         loc,
-                        format!("`support_of`: `{name}` rests on another body than `{}`", names[0].0),
+                        format!(
+                            "`support_of`: `{name}` rests on another body than `{}`",
+                            names[0].0
+                        ),
                     ))
                 }
                 Some(_) => {}
             }
         }
         let (anchor, position) = first.expect("at least one group");
-        Ok((anchor, position, names.into_iter().map(|(n, _)| n).collect()))
+        Ok((
+            anchor,
+            position,
+            names.into_iter().map(|(n, _)| n).collect(),
+        ))
     }
 
     fn limits(
