@@ -135,7 +135,8 @@ pub fn power_options(
     combine: &str,
     weightings: &[String],
 ) -> Result<PowerOptions, String> {
-    let amplitude = Amplitude::parse(input)?;
+    let (amplitude, axis_scale) =
+        Amplitude::parse_axes(input).map_err(|e| format!("--input: {e}"))?;
     let dampers = match dampers {
         "thesis" => DamperSet::Thesis,
         // `human` was this set's name when the occupant was always the thesis's human.
@@ -188,6 +189,7 @@ pub fn power_options(
         weighting.push((e.to_string(), class));
     }
     Ok(PowerOptions {
+        axis_scale,
         amplitude,
         combination,
         weighted,
@@ -196,9 +198,50 @@ pub fn power_options(
     })
 }
 
-pub fn power(l: &Loaded, opts: &PowerOptions, freq: &str, as_json: bool) -> Result<(), String> {
+/// The amplitude as people say it: kind, value with unit, and that it is a peak.
+fn amplitude_label(opts: &PowerOptions, input: &str) -> String {
+    let (what, unit, v) = match opts.amplitude {
+        Amplitude::Displacement(x) => ("displacement", "m", x),
+        Amplitude::Acceleration(a) => ("acceleration", "m/s2", a),
+    };
+    let [sx, sz] = opts.axis_scale;
+    format!(
+        "{what} amplitude (peak) x0 {} {unit}, z0 {} {unit} per tone ({input})",
+        v * sx,
+        v * sz
+    )
+}
+
+/// The tone sum split by floor axis (independent tones only; coherent ones do not split).
+fn per_axis(l: &Loaded, opts: &PowerOptions, f: &[f64]) -> Option<[f64; 2]> {
+    if opts.combination != Combination::Independent {
+        return None;
+    }
+    let part = |k: usize| {
+        let mut o = opts.clone();
+        o.axis_scale = [0.0, 0.0];
+        o.axis_scale[k] = opts.axis_scale[k];
+        if o.axis_scale[k] == 0.0 {
+            return 0.0;
+        }
+        absorbed_power(&l.desc, &l.params, f, &o).total()
+    };
+    Some([part(0), part(1)])
+}
+
+const TONE_SUM: &str = "sum over the grid's tones of the mean power of each tone (thesis \
+eq. 4.60-4.61): it grows with the number of tones; --spectrum gives a grid-independent mean power";
+
+pub fn power(
+    l: &Loaded,
+    opts: &PowerOptions,
+    input: &str,
+    freq: &str,
+    as_json: bool,
+) -> Result<(), String> {
     let f = parse_grid(freq)?;
     let ap = absorbed_power(&l.desc, &l.params, &f, opts);
+    let split = per_axis(l, opts, &f);
     if as_json {
         let mut per = Map::new();
         for (n, v) in ap.per_damper_total() {
@@ -208,26 +251,34 @@ pub fn power(l: &Loaded, opts: &PowerOptions, freq: &str, as_json: bool) -> Resu
         for (n, v) in ap.by_body() {
             body.insert(n, json!(v));
         }
-        println!(
-            "{}",
-            json!({"model": l.desc.name, "weighted": opts.weighted, "freq_hz": f, "total_w": ap.total(), "per_damper_w": per, "per_body_w": body, "per_freq_w": ap.per_freq()})
-        );
+        let mut out = json!({"model": l.desc.name, "weighted": opts.weighted, "freq_hz": f,
+            "total_w": ap.total(), "per_damper_w": per, "per_body_w": body,
+            "per_freq_w": ap.per_freq(), "definition": TONE_SUM,
+            "amplitude": amplitude_label(opts, input), "tones": f.len()});
+        if let Some([x, z]) = split {
+            out["per_axis_w"] = json!({"x": x, "z": z});
+        }
+        println!("{out}");
     } else {
         println!(
-            "{}: {} absorbed power, {:?}",
+            "{}: {} absorbed power, {}\n{} tones; total = {TONE_SUM}",
             l.desc.name,
             if opts.weighted {
                 "weighted"
             } else {
                 "unweighted"
             },
-            opts.amplitude
+            amplitude_label(opts, input),
+            f.len()
         );
         println!("{:>10} {:>12}", "f [Hz]", "P [W]");
         for (hz, p) in f.iter().zip(ap.per_freq()) {
             println!("{hz:>10.3} {p:>12.4}");
         }
         println!("{:>10} {:>12.4}\n", "total", ap.total());
+        if let Some([x, z]) = split {
+            println!("by floor axis: x0 {x:.4} W, z0 {z:.4} W");
+        }
         println!("by damper:");
         for (n, v) in ap.per_damper_total() {
             println!("  {n:<22} {v:>12.4} W");

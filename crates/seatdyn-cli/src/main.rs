@@ -8,6 +8,7 @@ mod iso2631_cmd;
 mod model;
 mod models_cmd;
 mod optimize_cmd;
+mod power_cmd;
 mod report;
 mod ride_cmd;
 mod specs;
@@ -220,15 +221,29 @@ enum Command {
     Power {
         #[command(flatten)]
         model: ModelArgs,
-        /// displacement:METRES or acceleration:M_PER_S2 (same amplitude in x and z).
+        /// Tone amplitude (peak): displacement:METRES or acceleration:M_PER_S2, the same in x
+        /// and z, or per axis as acceleration:AX,AZ (e.g. acceleration:0,1 for vertical only).
         #[arg(long, default_value = "displacement:0.005")]
         input: String,
         /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
         #[arg(long)]
         weighted: bool,
-        /// Frequency grid START:STOP:STEP in Hz (the thesis sums f = 1..20 Hz).
+        /// Tone grid START:STOP:STEP in Hz (the thesis sums f = 1..20 Hz). The tone sum grows
+        /// with the number of tones; --spectrum gives a grid-independent mean power.
         #[arg(long, default_value = "1:20:1")]
         freq: String,
+        /// Floor axes excited: x, z or both.
+        #[arg(long, default_value = "both")]
+        axis: String,
+        /// Mean absorbed power for a random floor motion instead of the tone sum:
+        /// white:S_A (floor acceleration PSD, (m/s2)^2/Hz, on each excited axis),
+        /// road:CLASS:KMH (ISO 8608 road, vertical), or a CSV `f_hz,psd_m2_s4_per_hz` of
+        /// floor acceleration.
+        #[arg(long)]
+        spectrum: Option<String>,
+        /// Band of the mean-power integral, LOW:HIGH in Hz.
+        #[arg(long, default_value = "0.5:80")]
+        band: String,
         /// Which dampers count: thesis (the occupant's translational dampers), occupant (all of the occupant's), all, or a comma list of element names.
         #[arg(long, default_value = "thesis")]
         dampers: String,
@@ -431,15 +446,22 @@ fn run(cli: Cli) -> Result<(), String> {
             input,
             weighted,
             freq,
+            axis,
+            spectrum,
+            band,
             dampers,
             combine,
             weightings,
             json,
         } => {
             let l = model::load(&model.model, &model.params)?;
-            let opts =
+            let mut opts =
                 analysis::power_options(&l, &input, weighted, &dampers, &combine, &weightings)?;
-            analysis::power(&l, &opts, &freq, json)
+            power_cmd::select_axis(&mut opts, &axis)?;
+            match spectrum {
+                Some(s) => power_cmd::mean_power(&l, &opts, &s, &band, json),
+                None => analysis::power(&l, &opts, &input, &freq, json),
+            }
         }
         Command::Matrices { model, json } => {
             let l = model::load(&model.model, &model.params)?;

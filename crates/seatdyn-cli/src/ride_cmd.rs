@@ -24,7 +24,7 @@ pub struct Request<'a> {
 }
 
 /// `f_hz,psd` rows (one-sided m²/Hz) from a CSV file; `#` comments and a header allowed.
-fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
+pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
     let mut v = Vec::new();
     for (i, line) in text.lines().enumerate() {
@@ -57,7 +57,7 @@ fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
 }
 
 /// Log-log interpolation in a PSD table, zero outside it.
-fn table_fn(t: Vec<(f64, f64)>) -> impl Fn(f64) -> f64 {
+pub(crate) fn table_fn(t: Vec<(f64, f64)>) -> impl Fn(f64) -> f64 {
     move |f: f64| {
         if f < t[0].0 || f > t[t.len() - 1].0 {
             return 0.0;

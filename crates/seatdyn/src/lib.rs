@@ -31,6 +31,7 @@ pub mod power;
 pub mod record;
 pub mod ride;
 pub mod road;
+pub mod spectral_power;
 pub mod system;
 pub mod weighting;
 

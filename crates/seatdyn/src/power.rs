@@ -36,6 +36,36 @@ impl Amplitude {
         }
     }
 
+    /// Parse `kind:V` (the same amplitude on x0 and z0) or `kind:AX,AZ` (per axis, e.g.
+    /// `acceleration:0,1` for vertical alone): the amplitude and the axis factors.
+    pub fn parse_axes(s: &str) -> Result<(Self, [f64; 2]), String> {
+        let Some((kind, v)) = s.split_once(':') else {
+            return Self::parse(s).map(|a| (a, [1.0, 1.0]));
+        };
+        let Some((ax, az)) = v.split_once(',') else {
+            return Self::parse(s).map(|a| (a, [1.0, 1.0]));
+        };
+        let num = |t: &str| -> Result<f64, String> {
+            let x: f64 = t
+                .trim()
+                .parse()
+                .map_err(|_| format!("`{t}` is not a number"))?;
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(format!(
+                    "per-axis amplitude must be finite and ≥ 0, got {t}"
+                ));
+            }
+            Ok(x)
+        };
+        let scale = [num(ax)?, num(az)?];
+        if scale == [0.0, 0.0] {
+            return Err(format!(
+                "`{s}`: at least one axis needs a positive amplitude"
+            ));
+        }
+        Self::parse(&format!("{kind}:1")).map(|a| (a, scale))
+    }
+
     /// Parse `displacement:0.005` or `acceleration:1`.
     pub fn parse(s: &str) -> Result<Self, String> {
         let (kind, v) = s.split_once(':').ok_or_else(|| {
@@ -101,6 +131,9 @@ pub struct PowerOptions {
     pub dampers: DamperSet,
     /// Per-element weighting class overrides (element name, class).
     pub weighting: Vec<(String, WeightingClass)>,
+    /// Amplitude factor of the x0 and z0 excitations (`[1, 1]`: the thesis's equal
+    /// amplitudes; `[0, 1]`: vertical only).
+    pub axis_scale: [f64; 2],
 }
 
 impl Default for PowerOptions {
@@ -111,6 +144,7 @@ impl Default for PowerOptions {
             weighted: false,
             dampers: DamperSet::Thesis,
             weighting: Vec::new(),
+            axis_scale: [1.0, 1.0],
         }
     }
 }
@@ -134,7 +168,7 @@ pub fn weight_squared(class: WeightingClass, f_hz: f64) -> f64 {
     w.magnitude_squared(f_hz)
 }
 
-fn class_of(opts: &PowerOptions, e: &Element) -> WeightingClass {
+pub(crate) fn class_of(opts: &PowerOptions, e: &Element) -> WeightingClass {
     if !opts.weighted {
         return WeightingClass::None;
     }
@@ -146,14 +180,18 @@ fn class_of(opts: &PowerOptions, e: &Element) -> WeightingClass {
 }
 
 /// Unit input vectors whose responses are combined (powers add across them).
-fn unit_inputs(c: Combination) -> Vec<[C64; 2]> {
-    match c {
-        Combination::Independent => vec![
-            [C64::new(1.0, 0.0), C64::new(0.0, 0.0)],
-            [C64::new(0.0, 0.0), C64::new(1.0, 0.0)],
-        ],
+fn unit_inputs(opts: &PowerOptions) -> Vec<[C64; 2]> {
+    let [sx, sz] = opts.axis_scale;
+    let zero = C64::new(0.0, 0.0);
+    match opts.combination {
+        Combination::Independent => [[C64::new(sx, 0.0), zero], [zero, C64::new(sz, 0.0)]]
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| opts.axis_scale[*i] != 0.0)
+            .map(|(_, u)| u)
+            .collect(),
         Combination::Coherent { phase_rad } => {
-            vec![[C64::new(1.0, 0.0), C64::from_polar(1.0, phase_rad)]]
+            vec![[C64::new(sx, 0.0), C64::from_polar(sz, phase_rad)]]
         }
     }
 }
@@ -223,7 +261,7 @@ pub fn absorbed_power(
         .filter(|e| opts.dampers.selects(e))
         .collect();
     let mut per = DMatrix::zeros(chosen.len(), freq_hz.len());
-    let inputs = unit_inputs(opts.combination);
+    let inputs = unit_inputs(opts);
     let mut q = vec![C64::new(0.0, 0.0); sys.n];
     for (j, &f) in freq_hz.iter().enumerate() {
         let w = 2.0 * PI * f;
@@ -552,7 +590,7 @@ impl PowerEvaluator {
             varying: varying.to_vec(),
             base: base.to_vec(),
             ns,
-            inputs: unit_inputs(opts.combination),
+            inputs: unit_inputs(opts),
             var_elems,
             var_masses,
             counted,

@@ -1,0 +1,144 @@
+//! `seatdyn power --axis …` and `--spectrum …`: which floor axes are excited, and the
+//! grid-independent mean absorbed power for a random floor motion.
+
+use crate::model::Loaded;
+use seatdyn::power::PowerOptions;
+use seatdyn::road::{RoadClass, RoadPsd};
+use seatdyn::spectral_power::{mean_absorbed_power, Band, SpectralPower, Spectrum};
+use serde_json::{json, Map};
+
+/// `--axis x|z|both`: keep only the chosen axes of the excitation.
+pub fn select_axis(opts: &mut PowerOptions, axis: &str) -> Result<(), String> {
+    let mask = match axis {
+        "both" => [1.0, 1.0],
+        "x" => [1.0, 0.0],
+        "z" => [0.0, 1.0],
+        other => return Err(format!("--axis `{other}`: use x, z or both")),
+    };
+    for (s, m) in opts.axis_scale.iter_mut().zip(mask) {
+        *s *= m;
+    }
+    if opts.axis_scale == [0.0, 0.0] {
+        return Err(format!(
+            "--axis {axis}: the --input amplitude of that axis is zero, so nothing is excited"
+        ));
+    }
+    Ok(())
+}
+
+fn band(s: &str) -> Result<Band, String> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or(format!("--band `{s}`: expected LOW:HIGH in Hz"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("--band: `{t}` is not a number"))
+    };
+    Band::new(num(a)?, num(b)?).map_err(|e| format!("--band: {e}"))
+}
+
+/// `white:S_A`, `road:CLASS:KMH` or a CSV of floor acceleration PSD.
+fn spectrum<'a>(s: &str, axes: [f64; 2]) -> Result<Spectrum<'a>, String> {
+    if let Some(v) = s.strip_prefix("white:") {
+        let s_a: f64 = v
+            .parse()
+            .map_err(|_| format!("--spectrum white:{v}: `{v}` is not a number"))?;
+        if !(s_a > 0.0 && s_a.is_finite()) {
+            return Err(format!("--spectrum white:{v}: the PSD must be positive"));
+        }
+        return Ok(Spectrum::white_acceleration(s_a, axes));
+    }
+    if let Some(v) = s.strip_prefix("road:") {
+        let (class, kmh) = v.split_once(':').ok_or(format!(
+            "--spectrum road:{v}: expected road:CLASS:KMH, e.g. road:C:60"
+        ))?;
+        let road = RoadPsd::class(RoadClass::parse(class)?);
+        let speed: f64 = kmh
+            .parse()
+            .map_err(|_| format!("--spectrum road: `{kmh}` is not a speed in km/h"))?;
+        if !(speed > 0.0 && speed <= 400.0) {
+            return Err(format!(
+                "--spectrum road: speed must be in (0, 400] km/h, got {kmh}"
+            ));
+        }
+        if axes[1] == 0.0 {
+            return Err("--spectrum road excites z0 only; use --axis z or both".into());
+        }
+        let v = speed / 3.6;
+        let label = format!("ISO 8608 class {class} road at {speed} km/h (vertical)");
+        return Ok(Spectrum::displacement(
+            |_| 0.0,
+            move |f| road.temporal(f, v),
+            label,
+        ));
+    }
+    let table = crate::ride_cmd::read_psd(s)?;
+    let f = |k: f64| {
+        let a = crate::ride_cmd::table_fn(table.clone());
+        move |f: f64| k * a(f) / (2.0 * std::f64::consts::PI * f).powi(4)
+    };
+    Ok(Spectrum::displacement(
+        f(axes[0]),
+        f(axes[1]),
+        format!("floor acceleration PSD from {s}"),
+    ))
+}
+
+/// Relative change below which the refined integral is taken as converged.
+const TOLERANCE: f64 = 1e-5;
+
+pub fn mean_power(
+    l: &Loaded,
+    opts: &PowerOptions,
+    spec: &str,
+    band_arg: &str,
+    as_json: bool,
+) -> Result<(), String> {
+    // Per-axis amplitudes scale the PSDs by their square.
+    let axes = opts.axis_scale.map(|s| s * s);
+    let sp = spectrum(spec, axes)?;
+    let b = band(band_arg)?;
+    let r: SpectralPower = mean_absorbed_power(&l.desc, &l.params, &sp, b, opts, TOLERANCE)?;
+    if as_json {
+        let mut per = Map::new();
+        for (n, _, v) in &r.per_damper {
+            per.insert(n.clone(), json!(v));
+        }
+        let mut body = Map::new();
+        for (n, v) in r.by_body() {
+            body.insert(n, json!(v));
+        }
+        println!(
+            "{}",
+            json!({"model": l.desc.name, "weighted": opts.weighted, "spectrum": sp.label,
+                "band_hz": [b.lo, b.hi], "mean_power_w": r.total_w, "total_w": r.total_w,
+                "per_axis_w": {"x": r.per_axis_w[0], "z": r.per_axis_w[1]},
+                "per_damper_w": per, "per_body_w": body,
+                "definition": "mean absorbed power for the spectrum (uncorrelated x0 and z0), integrated until it changes by less than 1e-5 on refining the grid",
+                "grid_points": r.points, "relative_change": r.relative_change})
+        );
+        return Ok(());
+    }
+    println!(
+        "{}: mean {} absorbed power for {} over {}-{} Hz",
+        l.desc.name,
+        if opts.weighted {
+            "weighted"
+        } else {
+            "unweighted"
+        },
+        sp.label,
+        b.lo,
+        b.hi
+    );
+    println!(
+        "total {:.6} W (x0 {:.6} W, z0 {:.6} W); converged on {} points (last change {:.1e})",
+        r.total_w, r.per_axis_w[0], r.per_axis_w[1], r.points, r.relative_change
+    );
+    println!("by body:");
+    for (n, v) in r.by_body() {
+        println!("  {n:<22} {v:>12.6} W");
+    }
+    Ok(())
+}
