@@ -11,6 +11,7 @@ mod optimize_cmd;
 mod power_cmd;
 mod report;
 mod ride_cmd;
+mod ride_text;
 mod specs;
 mod thesis;
 
@@ -378,10 +379,7 @@ fn run(cli: Cli) -> Result<(), String> {
             if json {
                 println!("{out}");
             } else {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-                );
+                print!("{}", ride_text::render(&out));
             }
             Ok(())
         }

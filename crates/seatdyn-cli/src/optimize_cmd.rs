@@ -246,6 +246,13 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         "baseline_feasible": base_viol <= seatdyn::optimize::FEASIBLE,
         "sensitivity_baseline": sens(&base_vals),
         "sensitivity_optimum": sens(&design.values),
+        "units": problem.variables.iter().map(|v| {
+            let i = l.desc.param_index(&v.param).expect("validated variable");
+            (v.param.clone(), json!(l.desc.params[i].role.si_unit()))
+        }).collect::<serde_json::Map<_, _>>(),
+        "at_bound": problem.variables.iter().zip(&design.values)
+            .filter_map(|(v, x)| on_bound(v, *x).map(|b| (v.param.clone(), json!(b))))
+            .collect::<serde_json::Map<_, _>>(),
     });
     if r.json {
         println!("{out}");
@@ -266,33 +273,83 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
                 "LIMITS NOT MET"
             }
         );
-        println!("\n{:<10} {:>14} {:>14}", "parameter", "baseline", "optimum");
-        for (v, x) in problem.variables.iter().zip(&design.values) {
-            println!(
-                "{:<10} {:>14.3} {:>14.3}",
-                v.param,
-                l.params[l.desc.param_index(&v.param).unwrap()],
-                x
-            );
-        }
-        println!(
-            "\n{:<24} {:>12} {:>12} {:>12} {:>12}",
-            "element", "sag base", "sag opt", "travel base", "travel opt"
-        );
-        for (i, n) in names.iter().enumerate() {
-            println!(
-                "{:<24} {:>10.1}mm {:>10.1}mm {:>10.1}mm {:>10.1}mm",
-                n,
-                1e3 * base_eval.static_deflection[i],
-                1e3 * design.evaluation.static_deflection[i],
-                1e3 * base_eval.peak_travel[i],
-                1e3 * design.evaluation.peak_travel[i]
-            );
-        }
+        print_parameters(l, &problem.variables, &design.values);
+        print_deflections(&names, &problem.limit_list, &base_eval, &design.evaluation);
         println!("\nsensitivity at the optimum, dP/dln(x) [W]:");
         for (n, s) in sensitivity(&problem, &design.values) {
             println!("  {n:<10} {s:>12.5}");
         }
     }
     Ok(())
+}
+
+/// Whether a value sits on one of its bounds (within 0.1 % in log terms, where a search in
+/// log coordinates cannot tell it from the bound).
+pub fn on_bound(v: &Variable, x: f64) -> Option<&'static str> {
+    let near = |b: f64| (x / b).ln().abs() < 1e-3;
+    if near(v.lower) {
+        Some("lower")
+    } else if near(v.upper) {
+        Some("upper")
+    } else {
+        None
+    }
+}
+
+fn print_parameters(l: &Loaded, vars: &[Variable], values: &[f64]) {
+    println!(
+        "\n{:<10} {:>12} {:>12} {:>12} {:>12}  {:<10}",
+        "parameter", "baseline", "optimum", "lower", "upper", "unit"
+    );
+    for (v, x) in vars.iter().zip(values) {
+        let i = l.desc.param_index(&v.param).expect("validated variable");
+        let flag = on_bound(v, *x).map_or(String::new(), |b| format!("  at its {b} bound"));
+        println!(
+            "{:<10} {:>12.3} {:>12.3} {:>12.3} {:>12.3}  {:<10}{flag}",
+            v.param,
+            l.params[i],
+            x,
+            v.lower,
+            v.upper,
+            l.desc.params[i].role.si_unit()
+        );
+    }
+}
+
+fn print_deflections(
+    names: &[&str],
+    limits: &[Limit],
+    base: &seatdyn::power::Evaluation,
+    opt: &seatdyn::power::Evaluation,
+) {
+    let limit = |n: &str, k: LimitKind| {
+        limits
+            .iter()
+            .find(|l| l.element == n && l.kind == k)
+            .map(|l| l.max_m)
+    };
+    let cell = |v: Option<f64>| v.map_or(format!("{:>9}", "-"), |m| format!("{:>7.1}mm", 1e3 * m));
+    println!(
+        "\n{:<24} {:>10} {:>10} {:>9} {:>10} {:>10} {:>9}",
+        "element", "sag base", "sag opt", "limit", "travel base", "travel opt", "limit"
+    );
+    for (i, n) in names.iter().enumerate() {
+        let (ls, lt) = (limit(n, LimitKind::Static), limit(n, LimitKind::Travel));
+        let binding = |v: f64, l: Option<f64>| l.is_some_and(|m| v.abs() >= 0.999 * m);
+        let mark = if binding(opt.static_deflection[i], ls) || binding(opt.peak_travel[i], lt) {
+            "  at its limit"
+        } else {
+            ""
+        };
+        println!(
+            "{:<24} {:>8.1}mm {:>8.1}mm {} {:>10.1}mm {:>8.1}mm {}{mark}",
+            n,
+            1e3 * base.static_deflection[i],
+            1e3 * opt.static_deflection[i],
+            cell(ls),
+            1e3 * base.peak_travel[i],
+            1e3 * opt.peak_travel[i],
+            cell(lt)
+        );
+    }
 }

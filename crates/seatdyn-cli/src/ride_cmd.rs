@@ -292,10 +292,9 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         .fold(0.0, f64::max);
     let vdv_day = iso2631::daily_vdv(vdv_health, sz.duration_s, exposure_s);
     let a8 = iso2631::daily_exposure_a8(health_a_w, r.exposure_h);
-    Ok(json!({
+    let mut out = json!({
         "model": l.desc.name,
-        "road": r.road_psd.unwrap_or(r.road),
-        "speed_kmh": r.speed_kmh,
+        "input": input_record(r, x0.len(), fs),
         "duration_s": sz.duration_s,
         "a_w_m_s2": a_w,
         "a_w_time_domain_m_s2": a_w_time,
@@ -325,7 +324,37 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         "absorbed_power_time_domain_w": hist.absorbed_power_w,
         "absorbed_energy_over_exposure_j": power * exposure_s,
         "seat_value_percent": {"x": seat_value_json(seat_value[0]), "z": seat_value_json(seat_value[1])},
-    }))
+        "absorbed_power_definition": if spec.is_some() {
+            "mean power of the occupant's translational dampers (W, unweighted), from the road PSD"
+        } else {
+            "mean power of the occupant's translational dampers (W, unweighted), over the simulated record"
+        },
+    });
+    if r.floor_accel.is_none() {
+        out["road"] = json!(r.road_psd.unwrap_or(r.road));
+        out["speed_kmh"] = json!(r.speed_kmh);
+    }
+    Ok(out)
+}
+
+/// What the ride was given: a road at a speed, or a measured floor record and its sampling.
+fn input_record(r: &Request, samples: usize, fs_hz: f64) -> Value {
+    match r.floor_accel {
+        Some(path) => json!({
+            "kind": "measured floor acceleration",
+            "file": path,
+            "samples": samples,
+            "fs_hz": fs_hz,
+        }),
+        None => json!({
+            "kind": "road",
+            "road": r.road_psd.unwrap_or(r.road),
+            "speed_kmh": r.speed_kmh,
+            "simulated_s": r.duration_s,
+            "fs_hz": fs_hz,
+            "seed": r.seed,
+        }),
+    }
 }
 
 fn level(l: Option<iso2631::DirectiveLevel>) -> &'static str {

@@ -183,6 +183,10 @@ fn seat_value_of_a_measured_sine_is_the_seat_transmissibility() {
         }),
     );
     let v = json(&["ride", "case3-21", "--floor-accel", &path, "--json"]);
+    // The output records what it was given, not a road it did not drive.
+    assert_eq!(v["input"]["kind"], "measured floor acceleration");
+    assert_eq!(v["input"]["samples"], n);
+    assert!(v.get("road").is_none() && v.get("speed_kmh").is_none());
     let seat = v["seat_value_percent"]["z"].as_f64().unwrap();
     let r = json(&[
         "frf", "case3-21", "--input", "z0", "--freq", "3:3:1", "--json",
@@ -195,4 +199,57 @@ fn seat_value_of_a_measured_sine_is_the_seat_transmissibility() {
         100.0 * mag
     );
     std::fs::remove_file(path).ok();
+}
+
+#[test]
+fn optimize_says_units_and_which_values_sit_on_their_bounds() {
+    let v = json(&[
+        "optimize",
+        "case2-21",
+        "--input",
+        "acceleration:1",
+        "--json",
+        "--quiet",
+    ]);
+    let d = json(&["models", "--json"]);
+    let m = d
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "case2-21")
+        .unwrap();
+    assert_eq!(m["design_variables"].as_array().unwrap().len(), 8);
+    // Table 5.1's bounds, as printed (SI).
+    let bounds = [
+        ("K_ch1", 1000.0, 50000.0),
+        ("C_ch1", 100.0, 2500.0),
+        ("K_cv1", 1000.0, 30000.0),
+        ("C_cv1", 100.0, 5000.0),
+        ("K_ch2", 1000.0, 25000.0),
+        ("C_ch2", 100.0, 3000.0),
+        ("K_cv2", 1000.0, 50000.0),
+        ("C_cv2", 100.0, 3000.0),
+    ];
+    for (name, lo, hi) in bounds {
+        let x = v["params"][name].as_f64().unwrap();
+        let unit = v["units"][name].as_str().unwrap();
+        assert_eq!(
+            unit,
+            if name.starts_with('K') {
+                "N/m"
+            } else {
+                "N s/m"
+            }
+        );
+        let flag = v["at_bound"].get(name).and_then(|b| b.as_str());
+        let near = |b: f64| (x / b).ln().abs() < 1e-3;
+        match flag {
+            Some("lower") => assert!(near(lo), "{name} {x}"),
+            Some("upper") => assert!(near(hi), "{name} {x}"),
+            _ => assert!(
+                !near(lo) && !near(hi),
+                "{name} {x} sits on a bound unflagged"
+            ),
+        }
+    }
 }
