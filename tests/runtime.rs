@@ -36,7 +36,8 @@ fn modal_frf_equals_direct_solve() {
             for u in [Input::x0(), Input::z0(), Input::both(1.0, 0.5, 0.7)] {
                 let a = fast.response(f, &u);
                 let b = direct.response(f, &u);
-                let err = (&a - &b).norm() / b.norm();
+                // A vertical-only model does not move under x0: both responses are zero.
+                let err = (&a - &b).norm() / b.norm().max(1e-12);
                 assert!(err < 1e-9, "{} at {f} Hz: modal vs direct {err}", d.name);
                 // and the direct solution satisfies Z q = F
                 let w = 2.0 * std::f64::consts::PI * f;
@@ -110,7 +111,8 @@ fn floor_power_equals_power_dissipated_in_all_dampers() {
                         only_z
                     }
                 };
-                assert!(input_power > 0.0);
+                // Zero only where nothing couples to that axis (vertical-only models, x0).
+                assert!(input_power >= 0.0);
                 assert!(
                     (input_power - dissipated).abs() <= 1e-9 * input_power,
                     "{} {f} Hz: in {input_power}, dissipated {dissipated}",
@@ -198,7 +200,14 @@ fn low_frequency_apparent_mass_of_all_supports_is_the_body_mass() {
             .map(|e| e.group.as_str())
             .collect();
         let m = seatdyn::biodynamic::apparent_mass(&d, &p, &grounded, 1, &[1e-3])[0];
-        let total: f64 = d.bodies.iter().map(|b| p[b.mass]).sum();
+        // Masses carried by a body weigh on the supports too; those the floor carries do not.
+        let carried: f64 = d
+            .carried
+            .iter()
+            .filter(|c| c.carrier.is_some())
+            .map(|c| p[c.mass])
+            .sum();
+        let total: f64 = d.bodies.iter().map(|b| p[b.mass]).sum::<f64>() + carried;
         assert!(
             (m.re - total).abs() < 1e-3 * total && m.im.abs() < 1e-2 * total,
             "{}: {m} vs {total}",

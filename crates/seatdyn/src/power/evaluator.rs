@@ -1,0 +1,672 @@
+//! The optimiser's inner loop: total absorbed power, its adjoint gradient, peak travel and
+//! static sag when only some parameters change. The parameters that stay fixed are
+//! condensed, once per frequency, onto the DOFs that the changing ones touch, so an
+//! evaluation solves only a small system per frequency.
+
+use super::small_lu::SmallLu;
+use super::{class_of, unit_inputs, weight_squared, PowerOptions};
+use crate::system::{LinearSystem, C64};
+use nalgebra::DMatrix;
+use seatdyn_core::{Element, ModelDescription, WeightingClass};
+use std::f64::consts::PI;
+
+/// Fast total absorbed power when only some parameters change (the optimiser's loop).
+pub struct PowerEvaluator {
+    /// Indices (into the model's parameter vector) of the parameters that change.
+    pub varying: Vec<usize>,
+    base: Vec<f64>,
+    ns: usize,
+    inputs: Vec<[C64; 2]>,
+    var_elems: Vec<VarElement>,
+    var_masses: Vec<(usize, usize)>,
+    counted: Vec<Counted>,
+    freqs: Vec<FreqData>,
+    statics: Statics,
+}
+
+/// The static problem `K q = F_gravity` condensed on the same DOFs (gravity on every mass).
+struct Statics {
+    /// Condensed fixed stiffness, row-major ns × ns.
+    kred: Vec<f64>,
+    /// Condensed gravity load (N) with the varying masses' own weight excluded.
+    fred: Vec<f64>,
+    /// Local DOF of each varying mass that is a vertical DOF (its weight acts there).
+    mass_z: Vec<Option<usize>>,
+}
+
+/// Standard gravity (m/s²) for static sag.
+pub const G: f64 = 9.80665;
+
+/// What one design evaluation yields beyond the objective.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation {
+    /// Total absorbed power (W) of the counted dampers.
+    pub power: f64,
+    /// Per varying element: largest displacement amplitude `|Δ|` (m) over the grid and
+    /// the inputs, at the excitation amplitude.
+    pub peak_travel: Vec<f64>,
+    /// Per varying element: static deflection `Δ` (m) under gravity.
+    pub static_deflection: Vec<f64>,
+}
+
+struct VarElement {
+    name: String,
+    k: Option<usize>,
+    c: Option<usize>,
+    /// `(local S index, coefficient)`.
+    rs: Vec<(usize, f64)>,
+    s: [f64; 2],
+}
+
+struct Counted {
+    c: usize,
+    class: WeightingClass,
+    /// Its damping coefficient is one of the varying parameters.
+    varying: bool,
+}
+
+struct FreqData {
+    w: f64,
+    /// Displacement amplitude of the excitation at this frequency.
+    amp: f64,
+    zred: Vec<C64>,
+    fred: Vec<C64>,
+    /// Per counted damper: D0 (2), D1 (ns) and |W|², kept for dampers whose c varies.
+    d0: Vec<[C64; 2]>,
+    d1: Vec<C64>,
+    wsq: Vec<f64>,
+    /// `Σ c_e |W_e|² d̃_eᴴ d̃_e` over the counted dampers with fixed c, `d̃ = [D1, D0]`:
+    /// their power is the Hermitian form `vᴴ Q v` of `v = [q_s; u]`, (ns+2)² row-major.
+    quad: Vec<C64>,
+}
+
+/// The DOFs the varying parameters touch (`s`, kept) and the others (`h`, condensed).
+struct Partition<'a> {
+    s_dofs: &'a [usize],
+    h_dofs: &'a [usize],
+}
+
+impl Partition<'_> {
+    fn local(&self, i: usize) -> Option<usize> {
+        self.s_dofs.iter().position(|x| *x == i)
+    }
+}
+
+/// The static problem `K q = F_gravity` of the fixed part, condensed on the kept DOFs.
+fn condensed_statics(
+    desc: &ModelDescription,
+    fixed: &ModelDescription,
+    sys: &LinearSystem,
+    pfix: &[f64],
+    part: &Partition,
+    var_masses: &[(usize, usize)],
+) -> Statics {
+    let (s_dofs, h_dofs) = (part.s_dofs, part.h_dofs);
+    let (ns, nh) = (s_dofs.len(), h_dofs.len());
+    let kf = &sys.k;
+    // Varying masses were zeroed in `pfix`; their weight is added per evaluation.
+    let grav = fixed.gravity_load(pfix, G);
+    let pick = |rows: &[usize], cols: &[usize]| {
+        DMatrix::from_fn(rows.len(), cols.len(), |i, j| kf[(rows[i], cols[j])])
+    };
+    let (kss, ksh, khs, khh) = (
+        pick(s_dofs, s_dofs),
+        pick(s_dofs, h_dofs),
+        pick(h_dofs, s_dofs),
+        pick(h_dofs, h_dofs),
+    );
+    let fs = nalgebra::DVector::from_fn(ns, |i, _| grav[s_dofs[i]]);
+    let fh = nalgebra::DVector::from_fn(nh, |i, _| grav[h_dofs[i]]);
+    let (t, g) = if nh > 0 {
+        let lu = khh.lu();
+        (
+            lu.solve(&khs)
+                .unwrap_or_else(|| DMatrix::from_element(nh, ns, f64::NAN)),
+            lu.solve(&fh)
+                .unwrap_or_else(|| nalgebra::DVector::from_element(nh, f64::NAN)),
+        )
+    } else {
+        (DMatrix::zeros(0, ns), nalgebra::DVector::zeros(0))
+    };
+    let kred = &kss - &ksh * &t;
+    let fred = &fs - &ksh * &g;
+    let mass_z = var_masses
+        .iter()
+        .map(|&(d, _)| (desc.dofs[s_dofs[d]].kind == seatdyn_core::DofKind::Z).then_some(d))
+        .collect();
+    Statics {
+        kred: kred.transpose().iter().copied().collect(),
+        fred: fred.iter().copied().collect(),
+        mass_z,
+    }
+}
+
+/// The condensed dynamic stiffness, load and counted-damper rows at one frequency.
+fn freq_data(
+    sys: &LinearSystem,
+    f: f64,
+    part: &Partition,
+    chosen: &[&Element],
+    counted: &[Counted],
+    base: &[f64],
+    opts: &PowerOptions,
+) -> FreqData {
+    let (s_dofs, h_dofs) = (part.s_dofs, part.h_dofs);
+    let (ns, nh, n) = (s_dofs.len(), h_dofs.len(), sys.n);
+    let local = |i: usize| part.local(i);
+    let w = 2.0 * PI * f;
+    let z = sys.dynamic_stiffness(w);
+    let fl = DMatrix::from_fn(n, 2, |i, j| C64::new(sys.fk[(i, j)], w * sys.fc[(i, j)]));
+    let pick = |rows: &[usize], cols: &[usize], m: &DMatrix<C64>| {
+        DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
+    };
+    let zss = pick(s_dofs, s_dofs, &z);
+    let zsh = pick(s_dofs, h_dofs, &z);
+    let zhs = pick(h_dofs, s_dofs, &z);
+    let zhh = pick(h_dofs, h_dofs, &z);
+    let fs = pick(s_dofs, &[0, 1], &fl);
+    let fh = pick(h_dofs, &[0, 1], &fl);
+    let (t, g) = if nh > 0 {
+        let lu = zhh.lu();
+        (
+            lu.solve(&zhs)
+                .unwrap_or_else(|| DMatrix::from_element(nh, ns, C64::new(f64::NAN, f64::NAN))),
+            lu.solve(&fh)
+                .unwrap_or_else(|| DMatrix::from_element(nh, 2, C64::new(f64::NAN, f64::NAN))),
+        )
+    } else {
+        (DMatrix::zeros(0, ns), DMatrix::zeros(0, 2))
+    };
+    let zred = &zss - &zsh * &t;
+    let fred = &fs - &zsh * &g;
+    let mut d0 = Vec::new();
+    let mut d1 = Vec::new();
+    let mut wsq = Vec::new();
+    for (e, cnt) in chosen.iter().zip(counted) {
+        let mut rh = vec![0.0; nh];
+        let mut rsv = vec![C64::new(0.0, 0.0); ns];
+        for (i, c) in &e.dof_row {
+            match local(*i) {
+                Some(l) => rsv[l] += C64::new(*c, 0.0),
+                None => rh[h_dofs.iter().position(|x| x == i).unwrap()] += *c,
+            }
+        }
+        let mut a0 = [C64::new(e.input_row[0], 0.0), C64::new(e.input_row[1], 0.0)];
+        for (hi, r) in rh.iter().enumerate() {
+            if *r != 0.0 {
+                a0[0] += g[(hi, 0)] * *r;
+                a0[1] += g[(hi, 1)] * *r;
+                for l in 0..ns {
+                    rsv[l] -= t[(hi, l)] * *r;
+                }
+            }
+        }
+        d0.push(a0);
+        d1.extend(rsv);
+        wsq.push(weight_squared(cnt.class, f));
+    }
+    let nv = ns + 2;
+    let mut quad = vec![C64::new(0.0, 0.0); nv * nv];
+    for (k, cnt) in counted.iter().enumerate() {
+        if cnt.varying {
+            continue;
+        }
+        let weight = base[cnt.c] * wsq[k];
+        let dt: Vec<C64> = d1[k * ns..(k + 1) * ns]
+            .iter()
+            .copied()
+            .chain(d0[k])
+            .collect();
+        for i in 0..nv {
+            let ci = dt[i].conj() * weight;
+            for j in 0..nv {
+                quad[i * nv + j] += ci * dt[j];
+            }
+        }
+    }
+    FreqData {
+        w,
+        amp: opts.amplitude.displacement(w),
+        zred: zred.transpose().iter().copied().collect(), // row-major
+        fred: fred.transpose().iter().copied().collect(),
+        d0,
+        d1,
+        wsq,
+        quad,
+    }
+}
+
+impl PowerEvaluator {
+    /// Precompute for `varying` parameters (indices) around `base`, on grid `freq_hz`.
+    pub fn new(
+        desc: &ModelDescription,
+        base: &[f64],
+        varying: &[usize],
+        freq_hz: &[f64],
+        opts: &PowerOptions,
+    ) -> Self {
+        let n = desc.n_dof();
+        let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
+        // DOFs touched by what changes.
+        let mut in_s = vec![false; n];
+        for e in &desc.elements {
+            if is_var(e.stiffness) || is_var(e.damping) {
+                for (i, _) in &e.dof_row {
+                    in_s[*i] = true;
+                }
+            }
+        }
+        let mut var_masses = Vec::new();
+        for b in &desc.bodies {
+            for (slot, d) in b.dofs.iter().enumerate() {
+                let param = if slot < 2 { Some(b.mass) } else { b.inertia };
+                if let (Some(d), true) = (d, is_var(param)) {
+                    in_s[*d] = true;
+                    var_masses.push((*d, param.unwrap()));
+                }
+            }
+        }
+        // A varying carried mass acts on its carrier's translations.
+        for c in desc.carried.iter().filter(|c| is_var(Some(c.mass))) {
+            let Some(bi) = c.carrier else { continue };
+            for d in desc.bodies[bi].dofs[..2].iter().flatten() {
+                in_s[*d] = true;
+                var_masses.push((*d, c.mass));
+            }
+        }
+        let s_dofs: Vec<usize> = (0..n).filter(|i| in_s[*i]).collect();
+        let h_dofs: Vec<usize> = (0..n).filter(|i| !in_s[*i]).collect();
+        let ns = s_dofs.len();
+        let local = |i: usize| s_dofs.iter().position(|x| *x == i);
+        var_masses = var_masses
+            .into_iter()
+            .map(|(d, p)| (local(d).unwrap(), p))
+            .collect();
+
+        // Fixed part of the system: every element whose parameters do not change.
+        let mut fixed = desc.clone();
+        fixed
+            .elements
+            .retain(|e| !(is_var(e.stiffness) || is_var(e.damping)));
+        let mut pfix = base.to_vec();
+        for &(_, p) in &var_masses {
+            pfix[p] = 0.0;
+        }
+        let sys = LinearSystem::new(&fixed, &pfix);
+
+        let var_elems: Vec<VarElement> = desc
+            .elements
+            .iter()
+            .filter(|e| is_var(e.stiffness) || is_var(e.damping))
+            .map(|e| VarElement {
+                name: e.name.clone(),
+                k: e.stiffness,
+                c: e.damping,
+                rs: e
+                    .dof_row
+                    .iter()
+                    .map(|(i, c)| (local(*i).unwrap(), *c))
+                    .collect(),
+                s: e.input_row,
+            })
+            .collect();
+        let chosen: Vec<&Element> = desc
+            .elements
+            .iter()
+            .filter(|e| opts.dampers.selects(e))
+            .collect();
+        let counted: Vec<Counted> = chosen
+            .iter()
+            .map(|e| Counted {
+                c: e.damping.unwrap(),
+                class: class_of(opts, e),
+                varying: is_var(e.damping),
+            })
+            .collect();
+
+        let part = Partition {
+            s_dofs: &s_dofs,
+            h_dofs: &h_dofs,
+        };
+        let statics = condensed_statics(desc, &fixed, &sys, &pfix, &part, &var_masses);
+        let freqs = freq_hz
+            .iter()
+            .map(|&f| freq_data(&sys, f, &part, &chosen, &counted, base, opts))
+            .collect();
+        PowerEvaluator {
+            varying: varying.to_vec(),
+            base: base.to_vec(),
+            ns,
+            inputs: unit_inputs(opts),
+            var_elems,
+            var_masses,
+            counted,
+            freqs,
+            statics,
+        }
+    }
+
+    /// Names of the elements whose parameters vary (the rows of travel and deflection).
+    pub fn varying_elements(&self) -> Vec<&str> {
+        self.var_elems.iter().map(|e| e.name.as_str()).collect()
+    }
+
+    fn full(&self, values: &[f64]) -> Vec<f64> {
+        let mut p = self.base.clone();
+        for (i, v) in self.varying.iter().zip(values) {
+            p[*i] = *v;
+        }
+        p
+    }
+
+    /// Static deflection (m) of every varying element under gravity on every mass.
+    pub fn static_deflection(&self, values: &[f64]) -> Vec<f64> {
+        let p = self.full(values);
+        let ns = self.ns;
+        let mut a: Vec<C64> = self
+            .statics
+            .kred
+            .iter()
+            .map(|x| C64::new(*x, 0.0))
+            .collect();
+        let mut b: Vec<C64> = self
+            .statics
+            .fred
+            .iter()
+            .map(|x| C64::new(*x, 0.0))
+            .collect();
+        for ve in &self.var_elems {
+            let k = ve.k.map_or(0.0, |i| p[i]);
+            for &(i, ri) in &ve.rs {
+                for &(j, rj) in &ve.rs {
+                    a[i * ns + j] += C64::new(k * ri * rj, 0.0);
+                }
+            }
+        }
+        for (&(_, pm), dz) in self.var_masses.iter().zip(&self.statics.mass_z) {
+            if let Some(d) = dz {
+                b[*d] -= C64::new(p[pm] * G, 0.0);
+            }
+        }
+        let b = SmallLu::new(a, ns).solve(&b);
+        self.var_elems
+            .iter()
+            .map(|ve| ve.rs.iter().map(|&(i, r)| b[i].re * r).sum())
+            .collect()
+    }
+
+    /// Objective, peak travel and static deflection of one design.
+    pub fn evaluate(&self, values: &[f64]) -> Evaluation {
+        let p = self.full(values);
+        let mut travel = vec![0.0; self.var_elems.len()];
+        let power = self.solve_dynamic(&p, Some(&mut travel), None);
+        Evaluation {
+            power,
+            peak_travel: travel,
+            static_deflection: self.static_deflection(values),
+        }
+    }
+
+    /// Objective and its exact gradient with respect to the varying parameters (adjoint
+    /// method: one extra solve with `Zᴴ` per frequency and input).
+    pub fn gradient(&self, values: &[f64]) -> (f64, Vec<f64>) {
+        let p = self.full(values);
+        let mut g = vec![0.0; p.len()];
+        let f = self.solve_dynamic(&p, None, Some(&mut g));
+        (f, self.varying.iter().map(|i| g[*i]).collect())
+    }
+
+    /// General path: objective, optionally peak travel per varying element and the gradient
+    /// with respect to every parameter (accumulated into `grad`).
+    fn solve_dynamic(
+        &self,
+        p: &[f64],
+        mut travel: Option<&mut [f64]>,
+        mut grad: Option<&mut [f64]>,
+    ) -> f64 {
+        let ns = self.ns;
+        let nv = ns + 2;
+        let mut total = 0.0;
+        for fd in &self.freqs {
+            let w = fd.w;
+            let mut a = fd.zred.clone();
+            for ve in &self.var_elems {
+                let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
+                for &(i, ri) in &ve.rs {
+                    for &(j, rj) in &ve.rs {
+                        a[i * ns + j] += z * (ri * rj);
+                    }
+                }
+            }
+            for &(d, pm) in &self.var_masses {
+                a[d * ns + d] -= C64::new(w * w * p[pm], 0.0);
+            }
+            let scale = 0.5 * w * w * fd.amp * fd.amp;
+            // One factorisation per frequency: every input and the adjoint reuse it.
+            let lu = SmallLu::new(a, ns);
+            for u in &self.inputs {
+                let mut b: Vec<C64> = (0..ns)
+                    .map(|i| fd.fred[2 * i] * u[0] + fd.fred[2 * i + 1] * u[1])
+                    .collect();
+                for ve in &self.var_elems {
+                    let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
+                    let su = u[0] * ve.s[0] + u[1] * ve.s[1];
+                    for &(i, ri) in &ve.rs {
+                        b[i] -= z * su * ri;
+                    }
+                }
+                let q = lu.solve(&b);
+                let mut v = q.clone();
+                v.push(u[0]);
+                v.push(u[1]);
+                // Power and its conjugate gradient g = ∂P/∂q̄ (P = s vᴴQv + explicit terms).
+                let mut gq = vec![C64::new(0.0, 0.0); ns];
+                let mut acc = 0.0;
+                for i in 0..nv {
+                    let mut sum = C64::new(0.0, 0.0);
+                    for j in 0..nv {
+                        sum += fd.quad[i * nv + j] * v[j];
+                    }
+                    acc += (v[i].conj() * sum).re;
+                    if i < ns {
+                        gq[i] += sum * scale;
+                    }
+                }
+                total += scale * acc;
+                for (k, cnt) in self.counted.iter().enumerate() {
+                    if !cnt.varying {
+                        continue;
+                    }
+                    let row = &fd.d1[k * ns..(k + 1) * ns];
+                    let mut d = fd.d0[k][0] * u[0] + fd.d0[k][1] * u[1];
+                    for l in 0..ns {
+                        d += row[l] * q[l];
+                    }
+                    let wgt = scale * fd.wsq[k];
+                    total += wgt * p[cnt.c] * d.norm_sqr();
+                    if let Some(g) = grad.as_deref_mut() {
+                        g[cnt.c] += wgt * d.norm_sqr();
+                        for l in 0..ns {
+                            gq[l] += row[l].conj() * d * (wgt * p[cnt.c]);
+                        }
+                    }
+                }
+                let deltas: Vec<C64> = self
+                    .var_elems
+                    .iter()
+                    .map(|ve| {
+                        let mut d = u[0] * ve.s[0] + u[1] * ve.s[1];
+                        for &(i, r) in &ve.rs {
+                            d += q[i] * r;
+                        }
+                        d
+                    })
+                    .collect();
+                if let Some(t) = travel.as_deref_mut() {
+                    for (slot, d) in t.iter_mut().zip(&deltas) {
+                        *slot = slot.max(d.norm() * fd.amp);
+                    }
+                }
+                if let Some(g) = grad.as_deref_mut() {
+                    // Adjoint: Zᴴ μ = g; dP/dθ = 2 Re μᴴ (∂b/∂θ − ∂Z/∂θ q).
+                    let mu = lu.solve_adjoint(&gq);
+                    for (ve, d) in self.var_elems.iter().zip(&deltas) {
+                        // ∂b − ∂Z q = −∂z · r · Δ for this element.
+                        let mr: C64 = ve.rs.iter().map(|&(i, r)| mu[i].conj() * r).sum();
+                        let base = -(mr * d) * 2.0;
+                        if let Some(k) = ve.k {
+                            g[k] += base.re;
+                        }
+                        if let Some(c) = ve.c {
+                            g[c] += (base * C64::new(0.0, w)).re;
+                        }
+                    }
+                    for &(dd, pm) in &self.var_masses {
+                        g[pm] += (mu[dd].conj() * q[dd] * (2.0 * w * w)).re;
+                    }
+                }
+            }
+        }
+        total
+    }
+
+    /// Number of condensed DOFs solved per frequency.
+    pub fn condensed_dofs(&self) -> usize {
+        self.ns
+    }
+
+    /// Total absorbed power with the varying parameters set to `values` (in `varying` order).
+    pub fn total(&self, values: &[f64]) -> f64 {
+        let mut p = self.base.clone();
+        for (i, v) in self.varying.iter().zip(values) {
+            p[*i] = *v;
+        }
+        self.total_full(&p)
+    }
+
+    /// Total absorbed power for a full parameter vector (only `varying` entries may differ
+    /// from the base the evaluator was built at).
+    pub fn total_full(&self, p: &[f64]) -> f64 {
+        // Fixed sizes let the compiler keep the small system in registers.
+        match self.ns {
+            1 => self.total_fixed::<1>(p),
+            2 => self.total_fixed::<2>(p),
+            3 => self.total_fixed::<3>(p),
+            4 => self.total_fixed::<4>(p),
+            5 => self.total_fixed::<5>(p),
+            6 => self.total_fixed::<6>(p),
+            7 => self.total_fixed::<7>(p),
+            8 => self.total_fixed::<8>(p),
+            _ => self.solve_dynamic(p, None, None),
+        }
+    }
+
+    fn total_fixed<const N: usize>(&self, p: &[f64]) -> f64 {
+        let ni = self.inputs.len();
+        let zero = C64::new(0.0, 0.0);
+        let mut total = 0.0;
+        for fd in &self.freqs {
+            let w = fd.w;
+            let mut a = [[zero; N]; N];
+            for i in 0..N {
+                a[i].copy_from_slice(&fd.zred[i * N..(i + 1) * N]);
+            }
+            // Right-hand sides, one column per input (at most 2).
+            let mut b = [[zero; 2]; N];
+            for (r, u) in self.inputs.iter().enumerate() {
+                for i in 0..N {
+                    b[i][r] = fd.fred[2 * i] * u[0] + fd.fred[2 * i + 1] * u[1];
+                }
+            }
+            for ve in &self.var_elems {
+                let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
+                let grounded = ve.s[0] != 0.0 || ve.s[1] != 0.0;
+                for &(i, ri) in &ve.rs {
+                    let zi = z * ri;
+                    for &(j, rj) in &ve.rs {
+                        a[i][j] += zi * rj;
+                    }
+                    if grounded {
+                        for (r, u) in self.inputs.iter().enumerate() {
+                            b[i][r] -= zi * (u[0] * ve.s[0] + u[1] * ve.s[1]);
+                        }
+                    }
+                }
+            }
+            for &(d, pm) in &self.var_masses {
+                a[d][d] -= C64::new(w * w * p[pm], 0.0);
+            }
+            // LU with partial pivoting, both right-hand sides at once.
+            let mut inv = [zero; N];
+            for col in 0..N {
+                let mut piv = col;
+                let mut best = a[col][col].norm_sqr();
+                for r in col + 1..N {
+                    let v = a[r][col].norm_sqr();
+                    if v > best {
+                        best = v;
+                        piv = r;
+                    }
+                }
+                if piv != col {
+                    a.swap(col, piv);
+                    b.swap(col, piv);
+                }
+                let iv = C64::new(1.0, 0.0) / a[col][col];
+                inv[col] = iv;
+                for r in col + 1..N {
+                    let f = a[r][col] * iv;
+                    for j in col + 1..N {
+                        let t = a[col][j];
+                        a[r][j] -= f * t;
+                    }
+                    let (b0, b1) = (b[col][0], b[col][1]);
+                    b[r][0] -= f * b0;
+                    b[r][1] -= f * b1;
+                }
+            }
+            for col in (0..N).rev() {
+                let (mut s0, mut s1) = (b[col][0], b[col][1]);
+                for j in col + 1..N {
+                    s0 -= a[col][j] * b[j][0];
+                    s1 -= a[col][j] * b[j][1];
+                }
+                b[col][0] = s0 * inv[col];
+                b[col][1] = s1 * inv[col];
+            }
+            let scale = 0.5 * w * w * fd.amp * fd.amp;
+            let nv = N + 2;
+            for (r, u) in self.inputs.iter().enumerate().take(ni) {
+                let mut v = [zero; 10];
+                for i in 0..N {
+                    v[i] = b[i][r];
+                }
+                v[N] = u[0];
+                v[N + 1] = u[1];
+                let mut acc = 0.0;
+                for i in 0..nv {
+                    let row = &fd.quad[i * nv..(i + 1) * nv];
+                    let vi = v[i];
+                    let mut s = zero;
+                    for j in i + 1..nv {
+                        s += row[j] * v[j];
+                    }
+                    acc += row[i].re * vi.norm_sqr() + 2.0 * (vi.conj() * s).re;
+                }
+                total += scale * acc;
+                for (k, cnt) in self.counted.iter().enumerate() {
+                    if !cnt.varying {
+                        continue;
+                    }
+                    let mut d = fd.d0[k][0] * u[0] + fd.d0[k][1] * u[1];
+                    let row = &fd.d1[k * N..(k + 1) * N];
+                    for l in 0..N {
+                        d += row[l] * v[l];
+                    }
+                    total += scale * p[cnt.c] * fd.wsq[k] * d.norm_sqr();
+                }
+            }
+        }
+        total
+    }
+}
