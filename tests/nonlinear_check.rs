@@ -219,12 +219,10 @@ fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
                     .iter()
                     .position(|b| b.name == d.body)
                     .unwrap();
-                let k = resolved.bodies[bi]
-                    .dof_names
-                    .iter()
-                    .position(|x| *x == d.name)
-                    .unwrap();
-                Coord::Dof(bi, k)
+                let b = &resolved.bodies[bi];
+                let k = b.dof_names.iter().position(|x| *x == d.name).unwrap();
+                // The body's k-th DOF is coordinate slot dof_slots[k] (x, z or θ).
+                Coord::Dof(bi, b.dof_slots[k])
             })
             .collect();
         let inputs = [Coord::Ground(0), Coord::Ground(1)];
@@ -287,8 +285,15 @@ fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
                 );
             }
         }
-        // The reference configuration is an equilibrium of the unloaded springs.
+        // The reference configuration is an equilibrium of the unloaded springs (to the
+        // rounding of coincident points' coordinates, ~1e-16 m, times the stiffness).
         let (v0, _) = energies(&resolved, &p, &state(&resolved, &[(coords[0], false, E1)]));
-        assert!(v0.b.abs() < 1e-12 && v0.a.abs() < 1e-12);
+        assert!(
+            v0.b.abs() < 1e-15 * scale_k && v0.a.abs() < 1e-12,
+            "{}: V = {}, dV = {}",
+            spec.display(),
+            v0.a,
+            v0.b
+        );
     }
 }
