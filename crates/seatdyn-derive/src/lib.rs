@@ -21,6 +21,9 @@ use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedModel};
 use std::collections::BTreeMap;
 use std::fmt;
 
+mod wellposed;
+pub use wellposed::{ill_posed, MAX_DAMPING_RATE, STIFFNESS_SPREAD};
+
 /// One entry of a symbolic matrix: `Σ coef · param`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry {
@@ -350,8 +353,8 @@ fn check_well_posed(d: &Derived, file: &str) -> Result<(), DeriveError> {
         message,
     };
     // A model that nothing connects to the floor always has a free mode, so this one check
-    // also covers ungrounded models.
-    if let Some(f) = free_mode(&d.description, &p) {
+    // also covers ungrounded models (and values the solver could not resolve).
+    if let Some(f) = ill_posed(&d.description, &p) {
         return Err(err(f));
     }
     Ok(())
@@ -368,6 +371,9 @@ pub fn free_mode(desc: &ModelDescription, p: &[f64]) -> Option<String> {
     let n = desc.n_dof();
     let s = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (m[(i, i)] * m[(j, j)]).sqrt());
     let eig = SymmetricEigen::new(s);
+    if eig.eigenvalues.iter().any(|x| !x.is_finite()) {
+        return Some("singular system: the mass-scaled stiffness matrix is not finite".into());
+    }
     let max = eig.eigenvalues.iter().cloned().fold(0.0_f64, f64::max);
     let (imin, min) =
         eig.eigenvalues

@@ -1,0 +1,148 @@
+//! Can the runtime resolve this model at these parameters in double precision?
+//!
+//! The frequency response solves `(K − ω²M + iωC) q = f`. Three things make that solve
+//! meaningless while every number is still finite, and each gets its own diagnosis so the
+//! user is told what to change:
+//!
+//! - a *free mode*: K is singular whatever the values (a body or a group of bodies that
+//!   nothing ties to the floor, or a stiffness set to zero) — a topology problem;
+//! - *ill-conditioned stiffness or mass*: K is regular for values of ordinary spread but
+//!   the given values are so far apart (`K = 1e16` next to `1e4`, a mass of `1e-300`) that
+//!   the softest mode is lost in rounding — a value problem, named by the parameters;
+//! - *damping beyond resolution*: a damper so strong that the bodies it joins move as one;
+//!   the solve then subtracts nearly equal numbers and the power it dissipates (`c ω² |Δ|²`
+//!   with `Δ → 0`) is rounding noise amplified by `c`.
+//!
+//! All tests work on the mass-scaled matrices `D^{-1/2} K D^{-1/2}` and
+//! `D^{-1/2} C D^{-1/2}` (`D = diag M`), so they do not depend on units.
+
+use nalgebra::{DMatrix, SymmetricEigen};
+use seatdyn_core::{ModelDescription, ParamRole};
+
+/// A mode whose ω² is below this fraction of the stiffest one is not resolved (rounding
+/// leaves a true free mode near 1e-16, a stiff joint next to soft ones stays far above).
+pub const STIFFNESS_SPREAD: f64 = 1e-13;
+
+/// Largest accepted `λ_max(C̃) / √λ_max(K̃)`: the strongest damper's rate against the
+/// highest natural frequency (about 2ζ of the most damped direction). The thesis models sit
+/// at 11–13. Raising one damper of case3-21 towards rigid, the weighted power converges to
+/// its rigid-damper limit with rounding error near 1e-9 at a rate of 1.5e9, 1e-4 at 1.5e13
+/// and garbage (90 W for 4.8 W) at 1.5e17 (docs/reliability.md); 1e8 keeps a decade of
+/// margin below the point where rounding becomes visible.
+pub const MAX_DAMPING_RATE: f64 = 1e8;
+
+/// Why the model at `p` cannot be solved, in the user's words, or `None` if it can.
+pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
+    if let Some(i) = p
+        .iter()
+        .position(|v| !(v.is_finite() && (*v == 0.0 || v.is_normal())))
+    {
+        return Some(format!(
+            "parameter `{}` = {:e} is not a representable physical value (it must be finite \
+             and either 0 or above 2.2e-308)",
+            desc.params[i].name, p[i]
+        ));
+    }
+    let m = desc.mass_matrix(p);
+    let n = desc.n_dof();
+    let d: Vec<f64> = (0..n).map(|i| m[(i, i)].sqrt()).collect();
+    let mats = desc.matrices(p);
+    let scale = |a: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| a[(i, j)] / d[i] / d[j]);
+    let (ks, cs) = (scale(&mats.k), scale(&mats.c));
+    if ks.iter().chain(cs.iter()).any(|x| !x.is_finite()) {
+        return Some(spread_message(desc, p, "the mass-scaled matrices overflow"));
+    }
+    let k_eig = SymmetricEigen::new(ks).eigenvalues;
+    let k_max = k_eig.iter().cloned().fold(0.0_f64, f64::max);
+    let k_min = k_eig.iter().cloned().fold(f64::INFINITY, f64::min);
+    if !(k_max > 0.0 && k_min > STIFFNESS_SPREAD * k_max) {
+        // A free mode stays when every value is replaced by the typical one of its kind;
+        // an ill-conditioned one goes away.
+        let nominal = nominal(desc, p);
+        return match crate::free_mode(desc, &nominal) {
+            Some(free) => Some(free),
+            None => Some(spread_message(
+                desc,
+                p,
+                &format!(
+                    "ill-conditioned: the softest mode's ω² is {:.1e} of the stiffest, below \
+                     the {STIFFNESS_SPREAD:e} that double precision resolves",
+                    (k_min / k_max).max(0.0)
+                ),
+            )),
+        };
+    }
+    let c_max = SymmetricEigen::new(cs)
+        .eigenvalues
+        .iter()
+        .cloned()
+        .fold(0.0_f64, f64::max);
+    let rate = c_max / k_max.sqrt();
+    if rate > MAX_DAMPING_RATE {
+        let worst = extreme(desc, p, |r| r.is_damping());
+        return Some(format!(
+            "damping beyond resolution: the strongest damper's rate is {rate:.1e} times the \
+             highest natural frequency (at most {MAX_DAMPING_RATE:e}); the bodies it joins \
+             move as one and the power it absorbs would be rounding noise{} — model the \
+             joint as rigid (merge the bodies) or use a smaller damping",
+            worst
+                .map(|w| format!(" (largest: {w})"))
+                .unwrap_or_default()
+        ));
+    }
+    None
+}
+
+/// `p` with every non-zero mass, inertia, stiffness and damping replaced by the median of
+/// the non-zero values of its role: the same topology with an ordinary spread (the median,
+/// unlike a mean, is not dragged along by the one outlier being diagnosed).
+fn nominal(desc: &ModelDescription, p: &[f64]) -> Vec<f64> {
+    let mut out = p.to_vec();
+    for role in ROLES {
+        let idx: Vec<usize> = (0..p.len())
+            .filter(|&i| desc.params[i].role == role && p[i] > 0.0)
+            .collect();
+        if idx.is_empty() {
+            continue;
+        }
+        let mut v: Vec<f64> = idx.iter().map(|&i| p[i]).collect();
+        v.sort_by(f64::total_cmp);
+        let median = v[(v.len() - 1) / 2];
+        for i in idx {
+            out[i] = median;
+        }
+    }
+    out
+}
+
+const ROLES: [ParamRole; 6] = [
+    ParamRole::Mass,
+    ParamRole::Inertia,
+    ParamRole::TranslationalStiffness,
+    ParamRole::TranslationalDamping,
+    ParamRole::RotationalStiffness,
+    ParamRole::RotationalDamping,
+];
+
+/// The parameter (among roles `keep`) furthest, in decades, from the others of its role.
+fn extreme(desc: &ModelDescription, p: &[f64], keep: impl Fn(ParamRole) -> bool) -> Option<String> {
+    let nominal = nominal(desc, p);
+    (0..p.len())
+        .filter(|&i| keep(desc.params[i].role) && p[i] > 0.0)
+        .map(|i| (i, (p[i] / nominal[i]).log10().abs()))
+        .filter(|(_, dec)| dec.is_finite())
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| {
+            let q = &desc.params[i];
+            format!("{} = {:e} {}", q.name, p[i], q.role.si_unit())
+        })
+}
+
+fn spread_message(desc: &ModelDescription, p: &[f64], what: &str) -> String {
+    let worst = extreme(desc, p, |r| r.is_stiffness() || !r.is_damping());
+    format!(
+        "singular system: {what}; the value furthest from the others of its kind is {} — \
+         bring it within a few decades of the rest",
+        worst.unwrap_or_else(|| "none".into())
+    )
+}
