@@ -159,8 +159,9 @@ pub fn minimize(
 ) -> Outcome {
     let d = problem.dim();
     let (lo, hi) = problem.bounds();
+    // Below 4 the mutation cannot draw i, r1 and r2 distinct and its loops never end.
     let np = if s.population > 0 {
-        s.population
+        s.population.max(4)
     } else {
         (8 * d).max(24)
     };
