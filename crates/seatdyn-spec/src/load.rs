@@ -130,6 +130,10 @@ impl<'r> Loader<'r> {
         let shown = normalise(path).display().to_string();
         let text = (self.read)(path)
             .map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
+        // A UTF-8 byte-order mark (some Windows editors write one) is not part of the YAML.
+        let text = text
+            .strip_prefix('\u{feff}')
+            .map_or(text.clone(), str::to_string);
         let id = self.files.len();
         self.files.push(shown.clone());
         self.texts.push(text.clone());
