@@ -6,26 +6,10 @@ use seatdyn::power::{absorbed_power, Amplitude, Combination, DamperSet, PowerOpt
 use seatdyn_core::WeightingClass;
 use serde_json::{json, Map, Value};
 
+/// `--freq START:STOP:STEP` after the bounds check of [`crate::validate::freq_grid`].
 pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
-    let parts: Vec<&str> = s.split(':').collect();
-    let nums: Result<Vec<f64>, _> = parts.iter().map(|x| x.trim().parse::<f64>()).collect();
-    match nums {
-        Ok(v)
-            if v.len() == 3
-                && v[0] > 0.0
-                && v[2] > 0.0
-                && v[1] >= v[0]
-                && v.iter().all(|x| x.is_finite()) =>
-        {
-            if (v[1] - v[0]) / v[2] > 1e6 {
-                return Err(format!("--freq {s}: more than a million frequencies"));
-            }
-            Ok(grid(v[0], v[1], v[2]))
-        }
-        _ => Err(format!(
-            "--freq `{s}`: expected START:STOP:STEP with 0 < START <= STOP and STEP > 0 (Hz)"
-        )),
-    }
+    let (start, stop, step) = crate::validate::freq_grid("--freq", s)?;
+    Ok(grid(start, stop, step))
 }
 
 pub fn parse_input(s: &str) -> Result<Input, String> {
@@ -40,6 +24,12 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
     let u = parse_input(input)?;
     let f = parse_grid(freq)?;
     let r = FrequencyResponse::compute(&l.desc, &l.params, &f, u);
+    if let Some(j) = (0..f.len()).find(|&j| r.q.column(j).iter().any(|z| !z.is_finite())) {
+        return Err(format!(
+            "the response at {} Hz is not finite for these parameters; nothing was printed",
+            f[j]
+        ));
+    }
     if as_json {
         let mut resp = Map::new();
         for (i, d) in l.desc.dofs.iter().enumerate() {
@@ -49,10 +39,10 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
             );
         }
         let dof: Vec<&str> = l.desc.dofs.iter().map(|d| d.name.as_str()).collect();
-        println!(
-            "{}",
-            json!({"model": l.desc.name, "input": input, "freq_hz": f, "dof": dof, "response": resp})
-        );
+        crate::validate::print_json(
+            &json!({"model": l.desc.name, "input": input, "freq_hz": f, "dof": dof, "response": resp}),
+            false,
+        )?;
     } else {
         println!(
             "{}: |response| per unit {input} (m/m; rad/m for rotations)",
@@ -77,18 +67,44 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
 pub fn modes(l: &Loaded, as_json: bool) -> Result<(), String> {
     let m = seatdyn::modes::modes(&l.desc, &l.params);
     let dof = |i: usize| l.desc.dofs[i].name.clone();
+    let finite = m
+        .undamped
+        .iter()
+        .all(|x| x.freq_hz.is_finite() && x.share.is_finite())
+        && m.damped.iter().all(|p| {
+            p.freq_hz.is_finite()
+                && p.zeta.is_finite()
+                && p.damped_hz.is_finite()
+                && p.lambda.is_finite()
+        });
+    if !finite {
+        return Err("the modes are not finite for these parameters; nothing was printed".into());
+    }
     if as_json {
         let und: Vec<f64> = m.undamped.iter().map(|x| x.freq_hz).collect();
         let und_dom: Vec<Value> = m.undamped.iter().map(|x| json!({"freq_hz": x.freq_hz, "dominant_dof": dof(x.dominant), "energy_share": x.share})).collect();
         let damped: Vec<Value> = m
             .damped
             .iter()
-            .map(|p| json!({"freq_hz": p.freq_hz, "zeta": p.zeta, "damped_hz": p.damped_hz, "real": p.real, "dominant_dof": p.dominant.map(dof), "re": p.lambda.re, "im": p.lambda.im}))
+            .map(|p| {
+                let mut v = Map::new();
+                v.insert("freq_hz".into(), json!(p.freq_hz));
+                v.insert("zeta".into(), json!(p.zeta));
+                v.insert("damped_hz".into(), json!(p.damped_hz));
+                v.insert("real".into(), json!(p.real));
+                // A pole with no dominant DOF has no such key (rather than a `null`).
+                if let Some(d) = p.dominant {
+                    v.insert("dominant_dof".into(), json!(dof(d)));
+                }
+                v.insert("re".into(), json!(p.lambda.re));
+                v.insert("im".into(), json!(p.lambda.im));
+                Value::Object(v)
+            })
             .collect();
-        println!(
-            "{}",
-            json!({"model": l.desc.name, "undamped_hz": und, "undamped": und_dom, "damped": damped})
-        );
+        crate::validate::print_json(
+            &json!({"model": l.desc.name, "undamped_hz": und, "undamped": und_dom, "damped": damped}),
+            false,
+        )?;
     } else {
         println!("{}: undamped modes (K phi = w^2 M phi)", l.desc.name);
         println!(
@@ -135,6 +151,7 @@ pub fn power_options(
     combine: &str,
     weightings: &[String],
 ) -> Result<PowerOptions, String> {
+    crate::validate::amplitude("--input", input)?;
     let amplitude = Amplitude::parse(input)?;
     let dampers = match dampers {
         "thesis" => DamperSet::Thesis,
@@ -153,10 +170,7 @@ pub fn power_options(
     let combination = match combine.split_once(':') {
         None if combine == "independent" => Combination::Independent,
         Some(("coherent", ph)) => Combination::Coherent {
-            phase_rad: ph
-                .parse::<f64>()
-                .map_err(|_| format!("--combine: `{ph}` is not a phase in degrees"))?
-                .to_radians(),
+            phase_rad: crate::validate::phase_deg("--combine", ph)?.to_radians(),
         },
         _ => {
             return Err(format!(
@@ -189,19 +203,18 @@ pub fn power_options(
 pub fn power(l: &Loaded, opts: &PowerOptions, freq: &str, as_json: bool) -> Result<(), String> {
     let f = parse_grid(freq)?;
     let ap = absorbed_power(&l.desc, &l.params, &f, opts);
+    let mut per = Map::new();
+    for (n, v) in ap.per_damper_total() {
+        per.insert(n, json!(v));
+    }
+    let mut body = Map::new();
+    for (n, v) in ap.by_body() {
+        body.insert(n, json!(v));
+    }
+    let out = json!({"model": l.desc.name, "weighted": opts.weighted, "freq_hz": f, "total_w": ap.total(), "per_damper_w": per, "per_body_w": body, "per_freq_w": ap.per_freq()});
+    crate::validate::whole(&out)?;
     if as_json {
-        let mut per = Map::new();
-        for (n, v) in ap.per_damper_total() {
-            per.insert(n, json!(v));
-        }
-        let mut body = Map::new();
-        for (n, v) in ap.by_body() {
-            body.insert(n, json!(v));
-        }
-        println!(
-            "{}",
-            json!({"model": l.desc.name, "weighted": opts.weighted, "freq_hz": f, "total_w": ap.total(), "per_damper_w": per, "per_body_w": body, "per_freq_w": ap.per_freq()})
-        );
+        println!("{out}");
     } else {
         println!(
             "{}: {} absorbed power, {:?}",

@@ -5,9 +5,11 @@
 mod analysis;
 mod model;
 mod optimize_cmd;
+mod outdir;
 mod report;
 mod ride_cmd;
 mod specs;
+mod validate;
 
 use clap::{Parser, Subcommand};
 use serde_json::{json, Value};
@@ -58,10 +60,11 @@ enum Command {
         /// User road PSD instead of a class: CSV `n_cycles_per_m,G_d_m3` (one-sided).
         #[arg(long)]
         road_psd: Option<String>,
-        /// Vehicle speed (km/h).
+        /// Vehicle speed (km/h), 1 to 500.
         #[arg(long, default_value_t = 60.0)]
         speed_kmh: f64,
-        /// Simulated duration (s) for the time-domain metrics (VDV, MTVV, crest factor).
+        /// Simulated duration (s) for the time-domain metrics (VDV, MTVV, crest factor);
+        /// at most 16777216 samples, i.e. duration × fs <= 16777216 (16777 s at 1000 Hz).
         #[arg(long, default_value_t = 600.0)]
         duration_s: f64,
         /// Vehicle part file composed below the seat (default: the built-in quarter car).
@@ -76,10 +79,10 @@ enum Command {
         /// Measured floor acceleration as CSV `t_s,ax_m_s2,az_m_s2` (replaces road and vehicle).
         #[arg(long)]
         floor_accel: Option<String>,
-        /// Daily exposure (h) for A(8), daily VDV and absorbed energy.
+        /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].
         #[arg(long, default_value_t = 8.0)]
         exposure_h: f64,
-        /// Time-domain sample rate (Hz).
+        /// Time-domain sample rate (Hz), above 200 (the weightings' 100 Hz corner) and at most 20000.
         #[arg(long, default_value_t = 1000.0)]
         fs: f64,
         #[arg(long, default_value_t = 1)]
@@ -93,7 +96,8 @@ enum Command {
         after_help = "Example:\n  seatdyn report --out report && xdg-open report/index.html"
     )]
     Report {
-        /// Output folder (created if missing).
+        /// Output folder: new, empty or a previous report (replaced whole when the run
+        /// completes; an interrupted run leaves `.DIR.partial-PID` beside it).
         #[arg(long, default_value = "report")]
         out: std::path::PathBuf,
         /// No progress on stderr.
@@ -111,7 +115,7 @@ enum Command {
     Optimize {
         #[command(flatten)]
         model: ModelArgs,
-        /// displacement:METRES or acceleration:M_PER_S2.
+        /// displacement:METRES (at most 1) or acceleration:M_PER_S2 (at most 1000).
         #[arg(long, default_value = "displacement:0.005")]
         input: String,
         /// Bounds only (the thesis's problem): no sag or travel limits.
@@ -120,16 +124,16 @@ enum Command {
         /// Random seed (same seed, same result, bit for bit).
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// Independent runs with seeds SEED, SEED+1, …; the best feasible one is reported.
+        /// Independent runs (1 to 1000) with seeds SEED, SEED+1, …; the best feasible one is reported.
         #[arg(long, default_value_t = 1)]
         restarts: u64,
-        /// DE population (0: 8 × the number of variables, at least 24).
+        /// DE population: 0 (8 × the number of variables, at least 24) or 4 to 10000.
         #[arg(long, default_value_t = 0)]
         population: usize,
-        /// Maximum DE generations.
+        /// Maximum DE generations, 1 to 100000.
         #[arg(long, default_value_t = 300)]
         generations: usize,
-        /// Change a limit: ELEMENT:static=MM or ELEMENT:travel=MM (0 removes it; repeatable).
+        /// Change a limit: ELEMENT:static=MM or ELEMENT:travel=MM, MM in (0, 10000] (0 removes it; repeatable).
         #[arg(long = "limit", value_name = "ELEMENT:KIND=MM")]
         limits: Vec<String>,
         /// Design variable and bounds NAME=LOWER:UPPER in SI (repeatable; default: thesis Tables 5.1/5.2).
@@ -149,7 +153,7 @@ enum Command {
         /// Input: x0 (fore-aft floor motion) or z0 (vertical).
         #[arg(long, default_value = "z0")]
         input: String,
-        /// Frequency grid START:STOP:STEP in Hz.
+        /// Frequency grid START:STOP:STEP in Hz, within [0.01, 10000], at most 100000 points.
         #[arg(long, default_value = "0.5:20:0.5")]
         freq: String,
         #[arg(long)]
@@ -170,19 +174,21 @@ enum Command {
     Power {
         #[command(flatten)]
         model: ModelArgs,
-        /// displacement:METRES or acceleration:M_PER_S2 (same amplitude in x and z).
+        /// displacement:METRES (at most 1) or acceleration:M_PER_S2 (at most 1000), same in x and z.
         #[arg(long, default_value = "displacement:0.005")]
         input: String,
         /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
         #[arg(long)]
         weighted: bool,
-        /// Frequency grid START:STOP:STEP in Hz (the thesis sums f = 1..20 Hz).
+        /// Frequency grid START:STOP:STEP in Hz within [0.01, 10000], at most 100000 points
+        /// (the thesis sums f = 1..20 Hz).
         #[arg(long, default_value = "1:20:1")]
         freq: String,
         /// Which dampers count: thesis (human translational), human, all.
         #[arg(long, default_value = "thesis")]
         dampers: String,
-        /// independent (powers of x0 and z0 add) or coherent:PHASE_DEG (applied together).
+        /// independent (powers of x0 and z0 add) or coherent:PHASE_DEG (applied together,
+        /// phase in [-360, 360]).
         #[arg(long, default_value = "independent")]
         combine: String,
         /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
@@ -249,6 +255,7 @@ fn run(cli: Cli) -> Result<(), String> {
             seed,
             json,
         } => {
+            validate::ride(speed_kmh, duration_s, fs, exposure_h)?;
             let veh = if no_vehicle || floor_accel.is_some() {
                 None
             } else {
@@ -269,15 +276,7 @@ fn run(cli: Cli) -> Result<(), String> {
                     exposure_h,
                 },
             )?;
-            if json {
-                println!("{out}");
-            } else {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-                );
-            }
-            Ok(())
+            validate::print_json(&out, !json)
         }
         Command::Report {
             out,
@@ -290,7 +289,15 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
                 return Ok(());
             }
-            report::run(&out, quiet).map(|_| ())
+            // Checked before the computation; written into a sibling and renamed when whole.
+            let target = outdir::prepare(&out, &report::expected_files())?;
+            match report::run(target.dir(), quiet) {
+                Ok(_) => target.commit(),
+                Err(e) => {
+                    target.abandon();
+                    Err(e)
+                }
+            }
         }
         Command::Optimize {
             model,
@@ -305,6 +312,8 @@ fn run(cli: Cli) -> Result<(), String> {
             quiet,
             json,
         } => {
+            validate::amplitude("--input", &input)?;
+            validate::optimiser(population, generations, restarts)?;
             let l = model::load(&model.model, &model.params)?;
             optimize_cmd::run(
                 &l,
@@ -364,7 +373,7 @@ fn run(cli: Cli) -> Result<(), String> {
                     "K": rows(&m.k),
                     "f_c": rows(&m.f_c),
                 });
-                println!("{out}");
+                validate::print_json(&out, false)?;
             } else {
                 println!(
                     "model {} ({} DOF): {}\n",

@@ -33,10 +33,18 @@ pub fn load_on_vehicle(
     } else {
         v
     };
+    // A built-in name reads the embedded specs its compiled model came from; a path reads
+    // the files on disk (relative or absolute alike).
+    let builtin = crate::specs::model_path(arg).is_some();
+    let reader: &dyn Fn(&std::path::Path) -> std::io::Result<String> = if builtin {
+        &crate::specs::read
+    } else {
+        &crate::specs::read_disk_first
+    };
     let model = seatdyn_spec::load_model_composed(
         std::path::Path::new(&model_path),
         &[std::path::PathBuf::from(vpath)],
-        &crate::specs::read,
+        reader,
     )
     .map_err(|e| e.to_string())?;
     let desc = seatdyn_derive::derive(&model)
@@ -57,7 +65,8 @@ pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
                     seatdyn_models::names().join(", ")
                 ));
             }
-            let model = seatdyn_spec::load_model(path).map_err(|e| e.to_string())?;
+            let model = seatdyn_spec::load_model_with(path, &crate::specs::read_disk_first)
+                .map_err(|e| e.to_string())?;
             seatdyn_derive::derive(&model)
                 .map_err(|e| e.to_string())?
                 .description
@@ -88,6 +97,12 @@ fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String
             .parse()
             .map_err(|_| format!("--param {name}: `{value}` is not a number"))?;
         let role = desc.params[i].role;
+        if v != 0.0 && !v.is_normal() && v.is_finite() {
+            return Err(format!(
+                "--param {name}={value}: below the smallest normal number (2.2e-308); no {} is",
+                role.describe()
+            ));
+        }
         if !v.is_finite()
             || v < 0.0
             || ((role == seatdyn_core::ParamRole::Mass || role == seatdyn_core::ParamRole::Inertia)
@@ -105,7 +120,7 @@ fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String
         }
         params[i] = v;
     }
-    if let Some(msg) = seatdyn_derive::free_mode(&desc, &params) {
+    if let Some(msg) = seatdyn_derive::ill_posed(&desc, &params) {
         return Err(format!(
             "model `{}` with these parameters: {msg}",
             desc.name

@@ -102,9 +102,7 @@ pub fn limits(
             "travel" => LimitKind::Travel,
             _ => return Err(format!("--limit `{e}`: kind must be static or travel")),
         };
-        let mm: f64 = mm
-            .parse()
-            .map_err(|_| format!("--limit `{e}`: `{mm}` is not a number of millimetres"))?;
+        let mm = crate::validate::limit_mm("--limit", e, mm)?;
         lim.retain(|x| !(x.element == el && x.kind == kind));
         if mm > 0.0 {
             lim.push(Limit {
@@ -125,6 +123,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         ..Default::default()
     };
     let vars = variables(l, r.vary)?;
+    crate::validate::design_box(l, &vars)?;
     let lim = limits(l, &vars, r.unconstrained, r.limits)?;
     if !r.unconstrained && lim.is_empty() && !r.quiet {
         eprintln!(
@@ -247,6 +246,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         "sensitivity_baseline": sens(&base_vals),
         "sensitivity_optimum": sens(&design.values),
     });
+    crate::validate::whole(&out)?;
     if r.json {
         println!("{out}");
     } else {

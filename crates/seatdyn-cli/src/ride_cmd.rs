@@ -24,7 +24,8 @@ pub struct Request<'a> {
 
 /// `f_hz,psd` rows (one-sided m²/Hz) from a CSV file; `#` comments and a header allowed.
 fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+        .map_err(|e| format!("{path}: {e}"))?;
     let mut v = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
@@ -73,7 +74,8 @@ fn table_fn(t: Vec<(f64, f64)>) -> impl Fn(f64) -> f64 {
 
 /// `t,ax,az` rows (s, m/s²) of a measured floor acceleration; returns (dt, ax, az).
 fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+        .map_err(|e| format!("{path}: {e}"))?;
     let (mut t, mut ax, mut az) = (Vec::new(), Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
@@ -210,6 +212,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     let mut seat_z = None;
     let mut aw_vals = Vec::new();
     let mut vdv_vals = Vec::new();
+    let mut still: Vec<String> = Vec::new();
     for (i, c) in sim.channels().iter().enumerate() {
         let w = weight_history(c, &hist.accel[i], fs)?;
         let s = metrics::summarize(&w, fs)?;
@@ -221,7 +224,12 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         vdv.insert(c.name.clone(), json!(s.vdv));
         vdv_vals.push((c.clone(), s.vdv));
         mtvv.insert(c.name.clone(), json!(s.mtvv));
-        crest.insert(c.name.clone(), json!(s.crest_factor));
+        // A channel that does not move (no fore-aft input, say) has no crest factor.
+        if s.crest_factor.is_finite() {
+            crest.insert(c.name.clone(), json!(s.crest_factor));
+        } else {
+            still.push(c.name.clone());
+        }
         if c.name == "seat.z" {
             seat_z = Some((s, aw));
         }
@@ -251,7 +259,8 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     let comfort = iso2631::comfort_reaction(vtv)?;
     let reach = |rule| -> Result<Value, String> {
         if health_a_w <= 0.0 {
-            return Ok(json!({"lower": null, "upper": null}));
+            let none = "no health-relevant vibration";
+            return Ok(json!({"lower": none, "upper": none}));
         }
         let (lo, hi) = iso2631::hours_to_caution_zone(health_a_w, rule)?;
         let one = |x: iso2631::Reach| match x.hours() {
@@ -284,6 +293,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         "mtvv_per_channel_m_s2": mtvv,
         "crest_factor": sz.crest_factor,
         "crest_factor_per_channel": crest,
+        "channels_without_motion": still,
         "additional_methods_needed": extra.any(),
         "comfort": comfort.primary.label(),
         "comfort_matching": comfort.matching.iter().map(|c| c.label()).collect::<Vec<_>>(),

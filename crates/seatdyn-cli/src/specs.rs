@@ -78,11 +78,60 @@ fn normalise(p: &Path) -> PathBuf {
     out
 }
 
-/// Read a spec: an embedded file by its repository path, else the file system.
+/// Read a spec: an embedded file by its repository path, else the file system. For the
+/// built-in models, whose compiled code was generated from the embedded copies.
 pub fn read(p: &Path) -> std::io::Result<String> {
     let n = normalise(p);
     match FILES.iter().find(|(f, _)| Path::new(f) == n) {
         Some((_, text)) => Ok(text.to_string()),
-        None => std::fs::read_to_string(p),
+        None => read_bounded(p, MAX_SPEC_BYTES),
     }
+}
+
+/// Read a spec the user named by path: the file on disk, however it is spelled (relative
+/// or absolute), so an edited copy is what runs; the embedded copy only for a shipped
+/// file that is not on disk (the default vehicle outside the repository).
+pub fn read_disk_first(p: &Path) -> std::io::Result<String> {
+    if p.exists() {
+        read_bounded(p, MAX_SPEC_BYTES)
+    } else {
+        read(p)
+    }
+}
+
+/// The largest spec file read: the shipped human model is 20 kB.
+pub const MAX_SPEC_BYTES: u64 = 4 << 20;
+/// The largest CSV (road PSD, measured record) read: 16 Mi samples of three columns.
+pub const MAX_CSV_BYTES: u64 = 1 << 30;
+
+/// Read a regular file of at most `limit` bytes as UTF-8. Devices, pipes and folders are
+/// refused before reading (`/dev/zero` would never end), and a file that grows past the
+/// limit while read is refused too.
+pub fn read_bounded(p: &Path, limit: u64) -> std::io::Result<String> {
+    use std::io::{Error, ErrorKind, Read};
+    let meta = std::fs::metadata(p)?;
+    if !meta.is_file() {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "not a regular file (a device, pipe or folder)",
+        ));
+    }
+    let too_big = || {
+        Error::new(
+            ErrorKind::InvalidInput,
+            format!("larger than {} MiB", limit >> 20),
+        )
+    };
+    if meta.len() > limit {
+        return Err(too_big());
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(p)?
+        .take(limit + 1)
+        .read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_big());
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| Error::new(ErrorKind::InvalidData, format!("not UTF-8 text: {e}")))
 }

@@ -1,0 +1,118 @@
+//! `report --out DIR`, written whole or not at all.
+//!
+//! The report is written into a hidden sibling `.<DIR>.partial-<pid>` and renamed onto
+//! `DIR` only when every file is in place. An interrupted run leaves the old report as it
+//! was and a folder whose name says it is partial; it never leaves a mix of old and new
+//! files beside an old `index.html`. `DIR` is checked before anything is computed, so a
+//! bad `--out` (a file, `/dev/null`, a folder of someone else's files) costs nothing.
+
+use std::path::{Path, PathBuf};
+
+/// Where the report goes: the final folder and the temporary sibling it is built in.
+pub struct Target {
+    out: PathBuf,
+    partial: PathBuf,
+}
+
+/// Check `out` and create the temporary sibling (which also proves the parent is writable).
+///
+/// An existing `out` must be a folder that is empty or holds only files of a previous
+/// report (`known`): it is replaced as a whole, so anything else in it would be lost.
+pub fn prepare(out: &Path, known: &[String]) -> Result<Target, String> {
+    let shown = out.display();
+    let name = out
+        .file_name()
+        .ok_or_else(|| format!("--out {shown}: name a folder (not `.`, `..` or `/`)"))?
+        .to_string_lossy()
+        .into_owned();
+    if let Ok(meta) = std::fs::symlink_metadata(out) {
+        if !meta.is_dir() {
+            return Err(format!(
+                "--out {shown}: exists and is not a folder; choose a new or empty folder"
+            ));
+        }
+        if let Some(stray) = foreign_file(out, Path::new(""), known)? {
+            return Err(format!(
+                "--out {shown}: holds `{}`, which is not part of a seatdyn report; the \
+                 folder is replaced as a whole, so choose a new or empty folder",
+                stray.display()
+            ));
+        }
+    }
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent)
+        .map_err(|e| format!("--out {shown}: cannot create {}: {e}", parent.display()))?;
+    let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
+    if partial.exists() {
+        std::fs::remove_dir_all(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
+    }
+    std::fs::create_dir(&partial)
+        .map_err(|e| format!("--out {shown}: cannot write in {}: {e}", parent.display()))?;
+    Ok(Target {
+        out: out.to_path_buf(),
+        partial,
+    })
+}
+
+/// The first file under `dir` (relative path `rel`) that a report does not write.
+fn foreign_file(dir: &Path, rel: &Path, known: &[String]) -> Result<Option<PathBuf>, String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for e in entries {
+        let e = e.map_err(|e| format!("{}: {e}", dir.display()))?;
+        let r = rel.join(e.file_name());
+        let is_dir = e.file_type().map(|t| t.is_dir()).unwrap_or(false);
+        let key = r.to_string_lossy().replace('\\', "/");
+        if is_dir {
+            let prefix = format!("{key}/");
+            if !known.iter().any(|k| k.starts_with(&prefix)) {
+                return Ok(Some(r));
+            }
+            if let Some(f) = foreign_file(&e.path(), &r, known)? {
+                return Ok(Some(f));
+            }
+        } else if !known.iter().any(|k| *k == key) {
+            return Ok(Some(r));
+        }
+    }
+    Ok(None)
+}
+
+impl Target {
+    /// The folder to write into.
+    pub fn dir(&self) -> &Path {
+        &self.partial
+    }
+
+    /// Put the finished report in place of `out` (the old one, if any, is removed after).
+    pub fn commit(self) -> Result<(), String> {
+        let old = self.partial.with_file_name(
+            self.partial
+                .file_name()
+                .map(|n| n.to_string_lossy().replace(".partial-", ".old-"))
+                .unwrap_or_default(),
+        );
+        let had_old = self.out.exists();
+        if had_old {
+            std::fs::rename(&self.out, &old)
+                .map_err(|e| format!("--out {}: cannot replace: {e}", self.out.display()))?;
+        }
+        std::fs::rename(&self.partial, &self.out).map_err(|e| {
+            format!(
+                "--out {}: cannot rename into place: {e}",
+                self.out.display()
+            )
+        })?;
+        if had_old {
+            let _ = std::fs::remove_dir_all(&old);
+        }
+        Ok(())
+    }
+
+    /// Remove the partial folder after a failed run (the old report stays).
+    pub fn abandon(self) {
+        let _ = std::fs::remove_dir_all(&self.partial);
+    }
+}

@@ -1,0 +1,312 @@
+//! One gate for every number that enters the runtime from the command line: parameters,
+//! amplitudes, phases, frequency grids, limits, optimiser and ride settings.
+//!
+//! Every check runs before anything is allocated or computed, names the option the user
+//! typed, and uses the bounds printed in `--help` and docs/reliability.md — so an input is
+//! either computed to a finite result or refused here, never turned into a hang, an abort
+//! or a `null` further down. The bounds are not physics limits of the model (it is linear);
+//! they are the range in which double precision still resolves the answer and the output
+//! stays a size a person or a program can read.
+
+/// Frequencies (Hz) accepted on a grid. Below 0.01 Hz a constant-acceleration input means
+/// floor displacements of kilometres (A/ω²) and the absorbed power grows without bound as
+/// f → 0; above 10 kHz a model of a seated body has no meaning and ω² overflows sooner.
+pub const FREQ_MIN_HZ: f64 = 0.01;
+pub const FREQ_MAX_HZ: f64 = 1e4;
+/// Points on one grid: the FRF of a 20-DOF model at this many points is ~35 MB of JSON.
+pub const MAX_FREQS: usize = 100_000;
+/// Floor amplitudes: up to 1 m of displacement or 1000 m/s² (100 g) of acceleration.
+pub const MAX_DISPLACEMENT_M: f64 = 1.0;
+pub const MAX_ACCELERATION_M_S2: f64 = 1000.0;
+/// Optimiser: the DE population (below 4 the mutation cannot draw distinct partners),
+/// generations and restarts.
+pub const POPULATION_RANGE: (usize, usize) = (4, 10_000);
+pub const MAX_GENERATIONS: usize = 100_000;
+pub const MAX_RESTARTS: u64 = 1_000;
+/// A sag or travel limit (mm); 0 removes the limit.
+pub const MAX_LIMIT_MM: f64 = 10_000.0;
+/// Ride: the sample rate must put the 100 Hz band-limiting corner of W_k and W_d below the
+/// Nyquist frequency; the record is limited by the road synthesiser's sample count.
+pub const RIDE_FS_RANGE: (f64, f64) = (200.0, 20_000.0);
+pub const MAX_SPEED_KMH: f64 = 500.0;
+/// The slowest speed: at 1 km/h the ISO 8608 road still puts its spectrum inside the ride
+/// grid (0.05–80 Hz spans 0.18–290 cycles per metre); slower, the seat sees no motion and
+/// ratio metrics (crest factor) have nothing to divide by.
+pub const MIN_SPEED_KMH: f64 = 1.0;
+
+/// A number from an option, or the option's name and what was wrong.
+fn number(option: &str, text: &str) -> Result<f64, String> {
+    text.trim()
+        .parse::<f64>()
+        .map_err(|_| format!("{option}: `{text}` is not a number"))
+}
+
+/// `--freq START:STOP:STEP` within [FREQ_MIN_HZ, FREQ_MAX_HZ] and at most MAX_FREQS points.
+pub fn freq_grid(option: &str, s: &str) -> Result<(f64, f64, f64), String> {
+    let shape = || {
+        format!("{option} `{s}`: expected START:STOP:STEP in Hz with START <= STOP and STEP > 0")
+    };
+    let parts: Vec<&str> = s.split(':').collect();
+    if parts.len() != 3 {
+        return Err(shape());
+    }
+    let v: Vec<f64> = parts
+        .iter()
+        .map(|p| number(option, p))
+        .collect::<Result<_, _>>()?;
+    let (start, stop, step) = (v[0], v[1], v[2]);
+    if !(step > 0.0 && stop >= start) || v.iter().any(|x| !x.is_finite()) {
+        return Err(shape());
+    }
+    if !(start >= FREQ_MIN_HZ && stop <= FREQ_MAX_HZ) {
+        return Err(format!(
+            "{option} `{s}`: frequencies must lie in [{FREQ_MIN_HZ}, {FREQ_MAX_HZ}] Hz"
+        ));
+    }
+    let count = (stop - start) / step;
+    if !(count < MAX_FREQS as f64) {
+        return Err(format!(
+            "{option} `{s}`: {} frequencies; at most {MAX_FREQS} are allowed (use a larger STEP)",
+            count.floor() + 1.0
+        ));
+    }
+    Ok((start, stop, step))
+}
+
+/// `--input displacement:METRES` or `acceleration:M_PER_S2` within the amplitude bounds.
+pub fn amplitude(option: &str, s: &str) -> Result<(), String> {
+    let Some((kind, v)) = s.split_once(':') else {
+        return Err(format!(
+            "{option} `{s}`: expected displacement:METRES or acceleration:M_PER_S2"
+        ));
+    };
+    let v = number(option, v)?;
+    let (max, unit) = match kind {
+        "displacement" | "d" => (MAX_DISPLACEMENT_M, "m"),
+        "acceleration" | "a" => (MAX_ACCELERATION_M_S2, "m/s^2"),
+        _ => {
+            return Err(format!(
+                "{option} `{kind}`: use displacement or acceleration"
+            ))
+        }
+    };
+    if !(v > 0.0 && v <= max) {
+        return Err(format!(
+            "{option} {s}: the amplitude must be in (0, {max}] {unit}"
+        ));
+    }
+    Ok(())
+}
+
+/// `--combine coherent:PHASE_DEG`: a finite phase within one turn either way.
+pub fn phase_deg(option: &str, s: &str) -> Result<f64, String> {
+    let v = number(option, s)?;
+    if !(v.abs() <= 360.0) {
+        return Err(format!(
+            "{option}: the phase must be in [-360, 360] degrees, got `{s}`"
+        ));
+    }
+    Ok(v)
+}
+
+/// `--limit ELEMENT:KIND=MM`: 0 removes the limit, otherwise (0, MAX_LIMIT_MM] mm.
+pub fn limit_mm(option: &str, whole: &str, mm: &str) -> Result<f64, String> {
+    let v = mm
+        .trim()
+        .parse::<f64>()
+        .map_err(|_| format!("{option} `{whole}`: `{mm}` is not a number of millimetres"))?;
+    if !(v == 0.0 || (v > 0.0 && v <= MAX_LIMIT_MM)) {
+        return Err(format!(
+            "{option} `{whole}`: a limit must be in (0, {MAX_LIMIT_MM}] mm, or 0 to remove it"
+        ));
+    }
+    Ok(v)
+}
+
+/// Optimiser settings: population (0 means automatic), generations and restarts.
+pub fn optimiser(population: usize, generations: usize, restarts: u64) -> Result<(), String> {
+    let (lo, hi) = POPULATION_RANGE;
+    if population != 0 && !(lo..=hi).contains(&population) {
+        return Err(format!(
+            "--population {population}: use 0 (automatic) or {lo} to {hi}"
+        ));
+    }
+    if !(1..=MAX_GENERATIONS).contains(&generations) {
+        return Err(format!(
+            "--generations {generations}: use 1 to {MAX_GENERATIONS}"
+        ));
+    }
+    if !(1..=MAX_RESTARTS).contains(&restarts) {
+        return Err(format!("--restarts {restarts}: use 1 to {MAX_RESTARTS}"));
+    }
+    Ok(())
+}
+
+/// Ride settings, all checked against the bounds in `seatdyn ride --help`.
+pub fn ride(speed_kmh: f64, duration_s: f64, fs_hz: f64, exposure_h: f64) -> Result<(), String> {
+    if !(speed_kmh >= MIN_SPEED_KMH && speed_kmh <= MAX_SPEED_KMH) {
+        return Err(format!(
+            "--speed-kmh {speed_kmh}: use {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h"
+        ));
+    }
+    if !(exposure_h > 0.0 && exposure_h <= 24.0) {
+        return Err(format!("--exposure-h {exposure_h}: use (0, 24] hours"));
+    }
+    let (lo, hi) = RIDE_FS_RANGE;
+    if !(fs_hz > lo && fs_hz <= hi) {
+        return Err(format!(
+            "--fs {fs_hz}: use more than {lo} Hz (twice the 100 Hz band-limiting corner of \
+             the ISO 2631-1 weightings) and at most {hi} Hz"
+        ));
+    }
+    let max = seatdyn::road::MAX_SAMPLES as f64;
+    if !(duration_s > 0.0 && duration_s * fs_hz <= max) {
+        return Err(format!(
+            "--duration-s {duration_s}: use (0, {}] s at --fs {fs_hz} (at most {} samples)",
+            (max / fs_hz).floor(),
+            seatdyn::road::MAX_SAMPLES
+        ));
+    }
+    Ok(())
+}
+
+/// Every design the optimiser may visit must be one `seatdyn power --param` accepts: the
+/// bounds are finite, ordered and normal numbers, and the model is well posed at every
+/// corner of the box (all corners up to 10 variables, else each variable's ends alone).
+pub fn design_box(
+    l: &crate::model::Loaded,
+    vars: &[seatdyn::design::Variable],
+) -> Result<(), String> {
+    for v in vars {
+        if !(v.lower.is_normal() && v.lower > 0.0 && v.upper > v.lower && v.upper.is_finite()) {
+            return Err(format!(
+                "--vary {}={:e}:{:e}: bounds must be finite with 0 < LOWER < UPPER",
+                v.param, v.lower, v.upper
+            ));
+        }
+    }
+    let idx: Vec<usize> = vars
+        .iter()
+        .map(|v| {
+            l.desc.param_index(&v.param).ok_or_else(|| {
+                format!(
+                    "--vary: model `{}` has no parameter `{}`",
+                    l.desc.name, v.param
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let corners: Vec<Vec<bool>> = if vars.len() <= 10 {
+        (0..1usize << vars.len())
+            .map(|m| (0..vars.len()).map(|k| m >> k & 1 == 1).collect())
+            .collect()
+    } else {
+        (0..2 * vars.len())
+            .map(|c| (0..vars.len()).map(|k| c == 2 * k + 1).collect())
+            .collect()
+    };
+    for c in corners {
+        let mut p = l.params.clone();
+        for ((v, &i), &up) in vars.iter().zip(&idx).zip(&c) {
+            p[i] = if up { v.upper } else { v.lower };
+        }
+        if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
+            let at: Vec<String> = vars
+                .iter()
+                .zip(&c)
+                .map(|(v, &up)| format!("{}={:e}", v.param, if up { v.upper } else { v.lower }))
+                .collect();
+            return Err(format!(
+                "--vary: the design box reaches a model that cannot be solved, at {}: {msg}",
+                at.join(" ")
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The first place in `v` that holds no finite number (serde_json turns NaN and ±inf into
+/// `null`), as a JSON path.
+pub fn first_null(v: &serde_json::Value) -> Option<String> {
+    use serde_json::Value;
+    match v {
+        Value::Null => Some(String::new()),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_null(x).map(|p| format!("[{i}]{p}"))),
+        Value::Object(m) => m
+            .iter()
+            .find_map(|(k, x)| first_null(x).map(|p| format!(".{k}{p}"))),
+        Value::Number(n) if n.as_f64().is_some_and(|x| !x.is_finite()) => Some(String::new()),
+        _ => None,
+    }
+}
+
+/// Refuse a result that is not whole: every number the commands print must be finite.
+/// The gates above are meant to make this unreachable; if it is reached, the user gets a
+/// clean error naming the quantity instead of a `null` that a program would misread.
+pub fn whole(v: &serde_json::Value) -> Result<(), String> {
+    match first_null(v) {
+        None => Ok(()),
+        Some(p) => Err(format!(
+            "the result `{}` is not a finite number for these inputs; nothing was printed              (the model or the options are beyond what double precision resolves)",
+            p.trim_start_matches('.')
+        )),
+    }
+}
+
+/// Print `v` as one line of JSON, or pretty, after [`whole`].
+pub fn print_json(v: &serde_json::Value, pretty: bool) -> Result<(), String> {
+    whole(v)?;
+    if pretty {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(v).map_err(|e| e.to_string())?
+        );
+    } else {
+        println!("{v}");
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_bounds() {
+        assert!(freq_grid("--freq", "0.5:20:0.5").is_ok());
+        assert!(freq_grid("--freq", "1:10000:0.1").is_ok());
+        for bad in [
+            "1:1000001:1",
+            "1e308:1.7e308:1e302",
+            "1e154:1e154:1",
+            "1e-50:1:1",
+            "0:1:1",
+            "1:2:nan",
+            "1:2",
+            "2:1:1",
+        ] {
+            assert!(freq_grid("--freq", bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn settings_bounds() {
+        assert!(optimiser(0, 300, 1).is_ok());
+        assert!(optimiser(1, 300, 1).is_err());
+        assert!(optimiser(usize::MAX, 300, 1).is_err());
+        assert!(limit_mm("--limit", "a:static=-5", "-5").is_err());
+        assert!(limit_mm("--limit", "a:static=nan", "nan").is_err());
+        assert!(limit_mm("--limit", "a:static=inf", "inf").is_err());
+        assert_eq!(limit_mm("--limit", "a:static=0", "0"), Ok(0.0));
+        assert!(phase_deg("--combine", "nan").is_err());
+        assert!(amplitude("--input", "acceleration:1e200").is_err());
+        assert!(amplitude("--input", "acceleration:1").is_ok());
+        assert!(ride(60.0, 600.0, 1000.0, 8.0).is_ok());
+        assert!(ride(60.0, 86400.0, 1000.0, 8.0).is_err());
+        assert!(ride(60.0, 600.0, 150.0, 8.0).is_err());
+        assert!(ride(0.001, 600.0, 1000.0, 8.0).is_err());
+    }
+}
