@@ -15,6 +15,7 @@
 mod decl;
 mod error;
 mod load;
+mod schema;
 mod units;
 
 pub use error::{Loc, SpecError};

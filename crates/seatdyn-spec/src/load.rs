@@ -173,8 +173,13 @@ impl<'r> Loader<'r> {
 
     fn decode<T: serde::de::DeserializeOwned>(&self, file: usize, node: &Node) -> Result<T> {
         marked_yaml::from_node::<T>(node).map_err(|e| {
-            let msg = e.to_string();
-            match e.start_mark() {
+            let msg = crate::schema::describe(&e.to_string(), e.path());
+            // An unknown key is found by name (the mark points at its mapping).
+            let mark = match locate_key(&self.texts[file], &msg) {
+                Some(_) => None,
+                None => e.start_mark(),
+            };
+            match mark {
                 Some(m) => SpecError {
                     file: self.files[m.source()].clone(),
                     position: Some((m.line(), m.column())),
