@@ -75,7 +75,33 @@ pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
     finish(desc, overrides)
 }
 
+/// Above this many DOF a command takes long enough that the user should know why.
+pub const LARGE_DOF: usize = 200;
+/// Beyond this the dense solvers (O(N³) time, O(N²) memory per frequency) need hours.
+pub const MAX_DOF: usize = 5000;
+
+/// Warn about (or refuse) models whose size makes the dense solvers slow: measured on one
+/// core, power and modes of a 600-DOF chain take 10–20 s and grow as N³.
+fn check_size(desc: &ModelDescription) -> Result<(), String> {
+    let n = desc.n_dof();
+    if n > MAX_DOF {
+        return Err(format!(
+            "model `{}` has {n} DOF; at most {MAX_DOF} are supported (the dense solvers would need hours)",
+            desc.name
+        ));
+    }
+    if n > LARGE_DOF {
+        let secs = 15.0 * (n as f64 / 600.0).powi(3);
+        eprintln!(
+            "warning: model `{}` has {n} DOF; modes, frequency response and power scale as N³ and may take about {secs:.0} s or more per command",
+            desc.name
+        );
+    }
+    Ok(())
+}
+
 fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String> {
+    check_size(&desc)?;
     let mut params = desc.defaults();
     for o in overrides {
         let (name, value) = o
