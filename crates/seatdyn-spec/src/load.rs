@@ -332,6 +332,13 @@ impl<'r> Loader<'r> {
                         role.describe(),
                         v.as_str()
                     )),
+                    // Subnormal (or overflowing once in SI) values break the solver's scaling.
+                    _ if !(x == 0.0 || x.is_normal()) => Some(format!(
+                        "{} `{n}` = {} is not a representable value in SI (use 0 or a number \
+                         between 2.2e-308 and 1.8e308)",
+                        role.describe(),
+                        v.as_str()
+                    )),
                     _ => None,
                 };
                 if let Some(msg) = bad {
