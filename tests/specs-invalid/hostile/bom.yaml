@@ -1,0 +1,3 @@
+﻿model: bom
+parts:
+  - file: parts/bom.yaml

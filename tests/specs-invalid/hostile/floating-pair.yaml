@@ -1,0 +1,3 @@
+model: floating-pair
+parts:
+  - file: parts/floating-pair.yaml

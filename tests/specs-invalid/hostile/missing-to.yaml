@@ -1,0 +1,3 @@
+model: missing-to
+parts:
+  - file: parts/missing-to.yaml

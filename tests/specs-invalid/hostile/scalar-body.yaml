@@ -1,0 +1,3 @@
+model: scalar-body
+parts:
+  - file: parts/scalar-body.yaml

@@ -1,0 +1,3 @@
+model: subnormal-pair
+parts:
+  - file: parts/subnormal-pair.yaml

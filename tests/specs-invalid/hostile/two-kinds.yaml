@@ -1,0 +1,3 @@
+model: two-kinds
+parts:
+  - file: parts/two-kinds.yaml
