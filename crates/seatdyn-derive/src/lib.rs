@@ -22,7 +22,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 
 mod wellposed;
-pub use wellposed::{ill_posed, MAX_DAMPING_RATE, STIFFNESS_SPREAD};
+pub use wellposed::{ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD};
 
 /// One entry of a symbolic matrix: `Σ coef · param`.
 #[derive(Clone, Debug, PartialEq)]

@@ -31,6 +31,17 @@ pub const STIFFNESS_SPREAD: f64 = 1e-13;
 /// margin below the point where rounding becomes visible.
 pub const MAX_DAMPING_RATE: f64 = 1e8;
 
+/// Highest accepted natural frequency (Hz). A seat model's stiffest joint rings at a few
+/// hundred hertz; beyond a megahertz the numbers describe something else, and the solvers,
+/// which work with ω² and its products, head for overflow (a 1 kg body on 1e210 N/m gave
+/// an infinite response).
+pub const MAX_NATURAL_HZ: f64 = 1e6;
+
+/// Accepted magnitudes of a non-zero parameter (SI). Wider than any seat, vehicle or body
+/// needs by dozens of decades, and narrow enough that the solver's products of two matrix
+/// entries (M·K, ω²·M) can neither overflow nor underflow.
+pub const PARAM_RANGE: (f64, f64) = (1e-100, 1e100);
+
 /// Why the model at `p` cannot be solved, in the user's words, or `None` if it can.
 pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
     if let Some(i) = p
@@ -41,6 +52,21 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
             "parameter `{}` = {:e} is not a representable physical value (it must be finite \
              and either 0 or above 2.2e-308)",
             desc.params[i].name, p[i]
+        ));
+    }
+    let (lo, hi) = PARAM_RANGE;
+    if let Some(i) = p
+        .iter()
+        .position(|v| *v != 0.0 && !(v.abs() >= lo && v.abs() <= hi))
+    {
+        let q = &desc.params[i];
+        return Some(format!(
+            "{} `{}` = {:e} {} is outside [{lo:e}, {hi:e}] (or 0), the range the solver \
+             resolves without overflow",
+            q.role.describe(),
+            q.name,
+            p[i],
+            q.role.si_unit()
         ));
     }
     let m = desc.mass_matrix(p);
@@ -71,6 +97,18 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
                 ),
             )),
         };
+    }
+    let f_max = k_max.sqrt() / (2.0 * std::f64::consts::PI);
+    if f_max > MAX_NATURAL_HZ {
+        let worst = extreme(desc, p, |r| !r.is_damping());
+        return Some(format!(
+            "the stiffest mode's natural frequency is {f_max:.1e} Hz, above the \
+             {MAX_NATURAL_HZ:e} Hz a seat model can mean and the solver can resolve{} — use \
+             smaller stiffnesses or larger masses",
+            worst
+                .map(|w| format!(" (most extreme value: {w})"))
+                .unwrap_or_default()
+        ));
     }
     let c_max = SymmetricEigen::new(cs)
         .eigenvalues
