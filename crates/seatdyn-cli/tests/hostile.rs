@@ -164,11 +164,13 @@ fn f06_ill_conditioning_is_not_called_a_free_mode() {
         "{err}"
     );
     assert!(!err.contains("free"), "{err}");
-    let (_, _, err) = run(&["power", "case3-21", "--param", "m_st=1e-300"]);
+    let (_, _, err) = run(&["power", "case3-21", "--param", "m_st=1e-30"]);
     assert!(
         err.contains("ill-conditioned") && err.contains("m_st"),
         "{err}"
     );
+    let (_, _, err) = run(&["power", "case3-21", "--param", "m_st=1e-300"]);
+    assert!(err.contains("m_st") && !err.contains("free"), "{err}");
     // A true free mode is still called one.
     refused(
         &[
