@@ -9,6 +9,7 @@
 use std::path::{Path, PathBuf};
 
 /// Where the report goes: the final folder and the temporary sibling it is built in.
+#[derive(Debug)]
 pub struct Target {
     out: PathBuf,
     partial: PathBuf,
@@ -114,5 +115,89 @@ impl Target {
     /// Remove the partial folder after a failed run (the old report stays).
     pub fn abandon(self) {
         let _ = std::fs::remove_dir_all(&self.partial);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(tag: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("seatdyn-outdir-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn known() -> Vec<String> {
+        vec!["index.html".into(), "figures/a.svg".into()]
+    }
+
+    #[test]
+    fn a_finished_report_replaces_the_old_one_whole() {
+        let base = scratch("commit");
+        let out = base.join("report");
+        std::fs::create_dir_all(out.join("figures")).unwrap();
+        std::fs::write(out.join("index.html"), "old").unwrap();
+        std::fs::write(out.join("figures/a.svg"), "old").unwrap();
+        let t = prepare(&out, &known()).unwrap();
+        // While the new report is written, the old one is untouched.
+        std::fs::write(t.dir().join("index.html"), "new").unwrap();
+        assert_eq!(
+            std::fs::read_to_string(out.join("index.html")).unwrap(),
+            "old"
+        );
+        t.commit().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(out.join("index.html")).unwrap(),
+            "new"
+        );
+        // No old file survives beside the new index, and no temporary folder is left.
+        assert!(!out.join("figures/a.svg").exists());
+        let left: Vec<_> = std::fs::read_dir(&base).unwrap().flatten().collect();
+        assert_eq!(left.len(), 1, "{left:?}");
+        let _ = std::fs::remove_dir_all(&base);
+    }
+
+    #[test]
+    fn an_interrupted_run_leaves_the_old_report_and_a_partial_folder_that_says_so() {
+        let base = scratch("abandon");
+        let out = base.join("report");
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("index.html"), "old").unwrap();
+        let t = prepare(&out, &known()).unwrap();
+        std::fs::write(t.dir().join("index.html"), "half").unwrap();
+        let partial = t.dir().to_path_buf();
+        // An interrupt is the process dying here: nothing renames the partial folder.
+        std::mem::forget(t);
+        assert_eq!(
+            std::fs::read_to_string(out.join("index.html")).unwrap(),
+            "old"
+        );
+        assert!(partial
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .contains(".partial-"));
+        let _ = std::fs::remove_dir_all(&base);
+    }
+
+    #[test]
+    fn a_bad_out_is_refused_before_anything_is_written() {
+        let base = scratch("bad");
+        let file = base.join("file");
+        std::fs::write(&file, "x").unwrap();
+        assert!(prepare(&file, &known())
+            .unwrap_err()
+            .contains("not a folder"));
+        let foreign = base.join("mine");
+        std::fs::create_dir_all(&foreign).unwrap();
+        std::fs::write(foreign.join("notes.txt"), "x").unwrap();
+        assert!(prepare(&foreign, &known())
+            .unwrap_err()
+            .contains("notes.txt"));
+        assert!(prepare(Path::new("/"), &known()).is_err());
+        assert_eq!(std::fs::read_dir(&base).unwrap().count(), 2);
+        let _ = std::fs::remove_dir_all(&base);
     }
 }
