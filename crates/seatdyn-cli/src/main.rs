@@ -292,7 +292,13 @@ fn run(cli: Cli) -> Result<(), String> {
             // Checked before the computation; written into a sibling and renamed when whole.
             let target = outdir::prepare(&out, &report::expected_files())?;
             match report::run(target.dir(), quiet) {
-                Ok(_) => target.commit(),
+                Ok(_) => {
+                    target.commit()?;
+                    if !quiet {
+                        eprintln!("report complete, moved into place: {}", out.display());
+                    }
+                    Ok(())
+                }
                 Err(e) => {
                     target.abandon();
                     Err(e)
