@@ -74,7 +74,7 @@ fn foreign_file(dir: &Path, rel: &Path, known: &[String]) -> Result<Option<PathB
             if let Some(f) = foreign_file(&e.path(), &r, known)? {
                 return Ok(Some(f));
             }
-        } else if !known.iter().any(|k| *k == key) {
+        } else if !known.contains(&key) {
             return Ok(Some(r));
         }
     }

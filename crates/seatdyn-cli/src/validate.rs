@@ -144,7 +144,7 @@ pub fn optimiser(population: usize, generations: usize, restarts: u64) -> Result
 
 /// Ride settings, all checked against the bounds in `seatdyn ride --help`.
 pub fn ride(speed_kmh: f64, duration_s: f64, fs_hz: f64, exposure_h: f64) -> Result<(), String> {
-    if !(speed_kmh >= MIN_SPEED_KMH && speed_kmh <= MAX_SPEED_KMH) {
+    if !(MIN_SPEED_KMH..=MAX_SPEED_KMH).contains(&speed_kmh) {
         return Err(format!(
             "--speed-kmh {speed_kmh}: use {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h"
         ));
