@@ -189,6 +189,12 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     for (v, x) in problem.variables.iter().zip(&design.values) {
         p[l.desc.param_index(&v.param).expect("validated")] = *x;
     }
+    // The box corners were checked; the optimum must pass the same check `power --param` does.
+    if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
+        return Err(format!(
+            "the optimum found is not a solvable model ({msg}); narrow --vary"
+        ));
+    }
     let objective = absorbed_power(&l.desc, &p, &grid, &opts).total();
     let baseline = absorbed_power(&l.desc, &l.params, &grid, &opts).total();
     let base_vals: Vec<f64> = problem

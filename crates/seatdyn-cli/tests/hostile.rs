@@ -12,7 +12,9 @@ fn root() -> PathBuf {
 
 /// Run seatdyn in `dir`; (exit code, stdout, stderr). A hang is a failure, not a stuck CI.
 fn run_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
-    let child = Command::new(env!("CARGO_BIN_EXE_seatdyn"))
+    // SEATDYN_BIN runs the suite against another binary (e.g. an older release).
+    let bin = std::env::var("SEATDYN_BIN").unwrap_or(env!("CARGO_BIN_EXE_seatdyn").into());
+    let child = Command::new(bin)
         .args(args)
         .current_dir(dir)
         .stdout(std::process::Stdio::piped())
