@@ -422,6 +422,12 @@ fn f14_spec_files_are_checked_before_reading() {
     for p in ["/dev/zero", "/dev/urandom", "tests", "/dev/null"] {
         if Path::new(p).exists() {
             refused(&["matrices", p], "not a regular file");
+            refused(&["ride", "case3-21", "--vehicle", p], "not a regular file");
+            refused(&["ride", "case3-21", "--road-psd", p], "not a regular file");
+            refused(
+                &["ride", "case3-21", "--floor-accel", p],
+                "not a regular file",
+            );
         }
     }
     let big = std::env::temp_dir().join(format!("seatdyn-big-{}.yaml", std::process::id()));
