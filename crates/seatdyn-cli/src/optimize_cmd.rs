@@ -161,7 +161,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let mut evaluations = 0;
     for k in 0..r.restarts {
         let settings = Settings {
-            seed: r.seed + k,
+            seed: r.seed.wrapping_add(k),
             population: r.population,
             max_generations: r.generations,
             ..Default::default()

@@ -92,6 +92,21 @@ fn f01_f02_population_out_of_range_is_refused_at_once() {
         &["optimize", "case3-21", "--restarts", "1000000"],
         "--restarts",
     );
+    // The largest seed with restarts wraps around instead of overflowing.
+    whole_json(&[
+        "optimize",
+        "case3-21",
+        "--seed",
+        "18446744073709551615",
+        "--restarts",
+        "2",
+        "--generations",
+        "1",
+        "--population",
+        "4",
+        "--quiet",
+        "--json",
+    ]);
 }
 
 #[test]
