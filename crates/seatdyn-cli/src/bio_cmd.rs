@@ -121,7 +121,11 @@ pub fn run(l: &Loaded, freq: &str, format: Format) -> Result<String, String> {
     let f = parse_grid(freq)?;
     let b = biodynamics(&l.desc, &l.params, &f).map_err(|e| e.to_string())?;
     Ok(match format {
-        Format::Json => to_json(l, &b).to_string(),
+        Format::Json => {
+            let v = to_json(l, &b);
+            crate::validate::whole(&v)?;
+            v.to_string()
+        }
         Format::Csv => csv(&b),
         Format::Text => text(l, &b),
     })

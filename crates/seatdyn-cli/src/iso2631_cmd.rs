@@ -39,7 +39,8 @@ fn axis_of(name: &str) -> Option<(Axis, f64)> {
 }
 
 fn read(path: &str) -> Result<Record, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+        .map_err(|e| format!("{path}: {e}"))?;
     let mut lines = text
         .lines()
         .enumerate()
@@ -250,7 +251,9 @@ pub fn run(r: &Request) -> Result<String, String> {
         r.axis, r.axis
     ))?;
     Ok(if r.json {
-        to_json(r, &rec, &ev, pick).to_string() + "\n"
+        let v = to_json(r, &rec, &ev, pick);
+        crate::validate::whole(&v)?;
+        v.to_string() + "\n"
     } else {
         text(r, &rec, &ev)
     })

@@ -102,9 +102,7 @@ pub fn limits(
             "travel" => LimitKind::Travel,
             _ => return Err(format!("--limit `{e}`: kind must be static or travel")),
         };
-        let mm: f64 = mm
-            .parse()
-            .map_err(|_| format!("--limit `{e}`: `{mm}` is not a number of millimetres"))?;
+        let mm = crate::validate::limit_mm("--limit", e, mm)?;
         lim.retain(|x| !(x.element == el && x.kind == kind));
         if mm > 0.0 {
             lim.push(Limit {
@@ -125,6 +123,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         ..Default::default()
     };
     let vars = variables(l, r.vary)?;
+    crate::validate::design_box(l, &vars)?;
     let lim = limits(l, &vars, r.unconstrained, r.limits)?;
     if !r.unconstrained && lim.is_empty() && !r.quiet {
         eprintln!(
@@ -162,7 +161,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let mut evaluations = 0;
     for k in 0..r.restarts {
         let settings = Settings {
-            seed: r.seed + k,
+            seed: r.seed.wrapping_add(k),
             population: r.population,
             max_generations: r.generations,
             ..Default::default()
@@ -189,6 +188,12 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let mut p = l.params.clone();
     for (v, x) in problem.variables.iter().zip(&design.values) {
         p[l.desc.param_index(&v.param).expect("validated")] = *x;
+    }
+    // The box corners were checked; the optimum must pass the same check `power --param` does.
+    if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
+        return Err(format!(
+            "the optimum found is not a solvable model ({msg}); narrow --vary"
+        ));
     }
     let objective = absorbed_power(&l.desc, &p, &grid, &opts).total();
     let baseline = absorbed_power(&l.desc, &l.params, &grid, &opts).total();
@@ -254,6 +259,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
             .filter_map(|(v, x)| on_bound(v, *x).map(|b| (v.param.clone(), json!(b))))
             .collect::<serde_json::Map<_, _>>(),
     });
+    crate::validate::whole(&out)?;
     if r.json {
         println!("{out}");
     } else {

@@ -109,15 +109,14 @@ pub fn mean_power(
         for (n, v) in r.by_body() {
             body.insert(n, json!(v));
         }
-        println!(
-            "{}",
-            json!({"model": l.desc.name, "weighted": opts.weighted, "spectrum": sp.label,
+        let out = json!({"model": l.desc.name, "weighted": opts.weighted, "spectrum": sp.label,
                 "band_hz": [b.lo, b.hi], "mean_power_w": r.total_w, "total_w": r.total_w,
                 "per_axis_w": {"x": r.per_axis_w[0], "z": r.per_axis_w[1]},
                 "per_damper_w": per, "per_body_w": body,
                 "definition": "mean absorbed power for the spectrum (uncorrelated x0 and z0), integrated until it changes by less than 1e-5 on refining the grid",
-                "grid_points": r.points, "relative_change": r.relative_change})
-        );
+                "grid_points": r.points, "relative_change": r.relative_change});
+        crate::validate::whole(&out)?;
+        println!("{out}");
         return Ok(());
     }
     println!(

@@ -135,6 +135,10 @@ impl<'r> Loader<'r> {
         let shown = normalise(path).display().to_string();
         let text = (self.read)(path)
             .map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
+        // A UTF-8 byte-order mark (some Windows editors write one) is not part of the YAML.
+        let text = text
+            .strip_prefix('\u{feff}')
+            .map_or(text.clone(), str::to_string);
         let id = self.files.len();
         self.files.push(shown.clone());
         self.texts.push(text.clone());
@@ -174,8 +178,13 @@ impl<'r> Loader<'r> {
 
     fn decode<T: serde::de::DeserializeOwned>(&self, file: usize, node: &Node) -> Result<T> {
         marked_yaml::from_node::<T>(node).map_err(|e| {
-            let msg = e.to_string();
-            match e.start_mark() {
+            let msg = crate::schema::describe(&e.to_string(), e.path());
+            // An unknown key is found by name (the mark points at its mapping).
+            let mark = match locate_key(&self.texts[file], &msg) {
+                Some(_) => None,
+                None => e.start_mark(),
+            };
+            match mark {
                 Some(m) => SpecError {
                     file: self.files[m.source()].clone(),
                     position: Some((m.line(), m.column())),
@@ -338,6 +347,13 @@ impl<'r> Loader<'r> {
                     )),
                     _ if x < 0.0 => Some(format!(
                         "{} `{n}` must not be negative, got {}",
+                        role.describe(),
+                        v.as_str()
+                    )),
+                    // Subnormal (or overflowing once in SI) values break the solver's scaling.
+                    _ if !(x == 0.0 || x.is_normal()) => Some(format!(
+                        "{} `{n}` = {} is not a representable value in SI (use 0 or a number \
+                         between 2.2e-308 and 1.8e308)",
                         role.describe(),
                         v.as_str()
                     )),
