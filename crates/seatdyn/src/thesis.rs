@@ -1,6 +1,6 @@
-//! Values printed in the thesis (Kumbhar 2013), for comparison with seatdyn's results.
-//! Transcribed from `tables.yaml` (Tables 4.1, 4.2, 5.1–5.3); kept here so reports and
-//! tests can show them beside the corrected values. They are data, not physics.
+//! The thesis's optimisation bounds (Kumbhar 2013, Tables 5.1–5.2, transcribed from
+//! `tables.yaml`), with its printed GA optima. The printed powers (Tables 4.1, 4.2, 5.3)
+//! are report data and live in `seatdyn-report`'s `thesis_data`.
 
 /// A seat parameter's search bounds and the thesis's printed GA optima (Tables 5.1, 5.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,21 +51,6 @@ pub const TABLE_5_2: [Bound; 12] = [
     b("C_ch2", 100.0, 3000.0, 2213.58, 296.224),
     b("K_cv2", 1000.0, 50000.0, 1286.72, 27627.197),
     b("C_cv2", 100.0, 3000.0, 857.226, 2931.248),
-];
-
-/// Printed total absorbed power (W): `(case, unweighted, weighted)`.
-pub const TABLE_4_1_DISPLACEMENT: [(u8, f64, f64); 3] = [
-    (1, 13604.0, 8591.4),
-    (2, 706.69, 268.59),
-    (3, 655.88, 234.72),
-];
-pub const TABLE_4_2_ACCELERATION: [(u8, f64, f64); 3] =
-    [(1, 235.45, 104.96), (2, 34.41, 49.51), (3, 31.58, 45.3)];
-
-/// Table 5.3: `(case, displacement original, optimal, acceleration original, optimal)` (W).
-pub const TABLE_5_3: [(u8, f64, f64, f64, f64); 2] = [
-    (2, 268.59, 190.091, 49.51, 34.92),
-    (3, 234.72, 84.49, 45.3, 16.12),
 ];
 
 /// The bounds table of the thesis's optimisation problem for a model (`case2-*`, `case3-*`).

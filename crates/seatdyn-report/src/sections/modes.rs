@@ -1,0 +1,67 @@
+//! Undamped modes and damped poles of every built-in model (table-modes, table-poles).
+
+use super::{ids, Contents, Findings, Section};
+use crate::document::Table;
+use crate::thesis_data::model;
+use crate::{Inputs, ReportError};
+
+pub const SECTION: Section = Section {
+    anchor: "modes",
+    nav: "Modes",
+    heading: "Modes",
+    intro: "",
+    figure_ids: Vec::new,
+    table_ids: || ids(&["table-modes", "table-poles"]),
+    build,
+};
+
+fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
+    (inputs.progress)("modal tables of every model");
+    let mut mrows = Vec::new();
+    let mut prows = Vec::new();
+    for name in seatdyn_models::names() {
+        let d = model(name);
+        let label = format!("{name}: {}", d.description);
+        let m = seatdyn::modes::modes(&d, &d.defaults());
+        for (k, u) in m.undamped.iter().enumerate() {
+            mrows.push(vec![
+                label.clone(),
+                format!("{}", k + 1),
+                format!("{:.3}", u.freq_hz),
+                d.dofs[u.dominant].name.clone(),
+                format!("{:.0} %", 100.0 * u.share),
+            ]);
+        }
+        for (k, pole) in m.damped.iter().enumerate() {
+            prows.push(vec![
+                label.clone(),
+                format!("{}", k + 1),
+                format!("{:.3}", pole.freq_hz),
+                if pole.real {
+                    "overdamped (real pole)".into()
+                } else {
+                    format!("{:.3}", pole.zeta)
+                },
+                pole.dominant.map_or("-".into(), |i| d.dofs[i].name.clone()),
+            ]);
+        }
+    }
+    let modes = Table {
+        id: "table-modes".into(),
+        caption: "Undamped modes of every model: natural frequencies of K φ = ω² M φ and the DOF holding the largest share of each mode's kinetic energy".into(),
+        header: vec!["model".into(), "mode".into(), "f (Hz)".into(), "dominant DOF".into(), "energy share".into()],
+        rows: mrows,
+        note: "Each model is named with its spec's description.".into(),
+    };
+    let poles = Table {
+        id: "table-poles".into(),
+        caption: "Damped poles of every model (eigenvalues of the state matrix): natural frequency |λ|/2π and damping ratio −Re λ/|λ|, one line per complex pair or real pole".into(),
+        header: vec!["model".into(), "pole".into(), "f_n (Hz)".into(), "ζ".into(), "dominant DOF".into()],
+        rows: prows,
+        note: "Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance.".into(),
+    };
+    Ok(Contents {
+        tables: vec![modes, poles],
+        figures: Vec::new(),
+    })
+}
