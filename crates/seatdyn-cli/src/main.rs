@@ -88,9 +88,9 @@ enum Command {
         json: bool,
     },
     /// Every table and figure of thesis chapters 3-5 on the built-in models: HTML report,
-    /// figures as SVG, PNG and CSV.
+    /// figures as SVG, PNG and CSV (PNG only in builds with the default `png` feature).
     #[command(
-        after_help = "Example:\n  seatdyn report --out report && xdg-open report/index.html"
+        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n\nBuilt with --no-default-features (no `png` feature), the report writes SVG, CSV and HTML only."
     )]
     Report {
         /// Output folder (created if missing).
@@ -99,7 +99,7 @@ enum Command {
         /// No progress on stderr.
         #[arg(long)]
         quiet: bool,
-        /// List the files the report writes and exit.
+        /// Print every file the report writes (relative to --out, one per line) and exit.
         #[arg(long)]
         list_files: bool,
     },
