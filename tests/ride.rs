@@ -101,8 +101,9 @@ fn time_domain_weighted_rms_agrees_with_the_frequency_domain() {
 }
 
 #[test]
-fn zoh_discretisation_is_exact_for_a_step() {
-    // A step of floor height is held exactly by zero-order hold: after the transient the
+fn hold_discretisation_is_exact_for_a_step() {
+    // A constant floor height is held exactly by the first-order hold (its slope is zero
+    // over every step): after the transient the
     // whole model sits 1 cm higher with no acceleration, and the stiff poles (≈ −3300 1/s)
     // stay stable at dt = 1 ms.
     let d = seatdyn_models::by_name("case1-21").unwrap();

@@ -6,10 +6,25 @@
 //! - [`system`]: `M, C, K, f_c` and the state space of thesis eq. 3.5–3.7;
 //! - [`frf`]: frequency response and transmissibility (eq. 3.11–3.15);
 //! - [`modes`]: undamped modes and damped poles;
+//! - `eig` (private; its [`eigenvalues`], [`schur_eigenvectors`] and [`QuadraticModes`] are
+//!   re-exported): eigen-decomposition of the state matrix and the modal expansion behind
+//!   the fast frequency response;
 //! - [`power`]: absorbed power, unweighted and ISO-weighted (chapter 4), and the fast
 //!   evaluator used by the optimiser;
 //! - [`biodynamic`]: apparent mass, driving-point impedance, seat-to-head transmissibility;
-//! - [`weighting`]: ISO 2631-1 Annex A frequency weightings.
+//! - [`weighting`]: ISO 2631-1 Annex A frequency weightings as transfer functions;
+//! - [`digital`]: the same weightings as digital filters, for sampled histories;
+//! - [`metrics`]: time-domain metrics of a weighted history (r.m.s., VDV, MTVV, crest
+//!   factor, ISO 2631-1 clause 6);
+//! - [`iso2631`]: ISO 2631-1 evaluation rules (comfort, health caution zone) and the EU
+//!   2002/44/EC values;
+//! - [`optimize`]: seeded, constraint-aware differential evolution with a gradient polish;
+//! - [`design`]: the seat-design problem of chapter 5 (variables, sag and travel limits,
+//!   sensitivities) on top of [`optimize`];
+//! - [`thesis`]: the thesis's optimisation bounds and printed optima (Tables 5.1–5.2);
+//! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
+//! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
+//!   simulation, evaluated to ISO 2631-1.
 //!
 //! Pure functions: no I/O.
 

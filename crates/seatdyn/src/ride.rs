@@ -248,7 +248,8 @@ pub fn spectrum(
     })
 }
 
-/// Exact zero-order-hold discretisation of the state space and the channel outputs.
+/// First-order-hold discretisation of the state space and the channel outputs: exact for
+/// inputs linear over each step (see [`Simulator::new`]).
 pub struct Simulator {
     n2: usize,
     /// Column-major Φ (2n × 2n) and Γ (2n × 4) of the first-order-hold discretisation:
