@@ -281,119 +281,127 @@ pub(crate) fn labels_fit(
 
 /// Chooses range and ticks for an axis `len` px long.
 pub(crate) fn plan_axis(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
+    match spec.scale {
+        Scale::Linear => plan_linear(spec, len, horizontal),
+        Scale::Log => plan_log(spec, len, horizontal),
+    }
+}
+
+/// A linear axis: the range with headroom, then the densest 1-2-5 step whose labels fit.
+fn plan_linear(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
     let scale = spec.scale;
     let explicit = usable_range(spec.explicit, scale);
-    match scale {
-        Scale::Linear => {
-            let (dmin, dmax) = match (explicit, spec.data) {
-                (Some(r), _) => r,
-                (None, Some(d)) => d,
-                (None, None) => (0.0, 1.0),
-            };
-            let (mut dmin, mut dmax) = (dmin, dmax);
-            if spec.include_zero && explicit.is_none() {
-                dmin = dmin.min(0.0);
-                dmax = dmax.max(0.0);
-            }
-            if dmax <= dmin {
-                let d = if dmin == 0.0 { 1.0 } else { dmin.abs() * 0.1 };
-                dmin -= d;
-                dmax += d;
-            }
-            let span = dmax - dmin;
-            let mut plo = dmin - spec.pad_lo * span;
-            let mut phi = dmax + spec.pad_hi * span;
-            // Do not let headroom push a non-negative quantity below zero.
-            if dmin >= 0.0 && plo < 0.0 {
-                plo = 0.0;
-            }
-            if dmax <= 0.0 && phi > 0.0 {
-                phi = 0.0;
-            }
-            let per_tick = if horizontal { 90.0 } else { 45.0 };
-            let max_ticks = (len / per_tick).clamp(2.0, 10.0);
-            let mut step = nice_step((phi - plo) / max_ticks);
-            let mut best: Option<AxisPlan> = None;
-            for _ in 0..40 {
-                let (lo, hi) = match explicit {
-                    Some(r) => r,
-                    None => ((plo / step).floor() * step, (phi / step).ceil() * step),
-                };
-                let (lo, hi) = (clean(lo), clean(hi));
-                let values = linear_ticks(lo, hi, step);
-                let labels = linear_labels(&values, step);
-                let ticks: Vec<Tick> = values
-                    .iter()
-                    .zip(labels)
-                    .map(|(&v, l)| Tick {
-                        value: v,
-                        major: true,
-                        label: Some(l),
-                    })
-                    .collect();
-                let plan = AxisPlan {
-                    scale,
-                    lo,
-                    hi,
-                    ticks,
-                };
-                if hi > lo && labels_fit(&plan.ticks, &plan, len, horizontal, TICK_SIZE) {
-                    return plan;
-                }
-                if best.is_none() && hi > lo {
-                    best = Some(plan);
-                }
-                step = next_step(step);
-            }
-            best.unwrap_or(AxisPlan {
-                scale,
-                lo: 0.0,
-                hi: 1.0,
-                ticks: Vec::new(),
-            })
-        }
-        Scale::Log => {
-            let (lo, hi) = match (explicit, spec.data) {
-                (Some(r), _) => r,
-                (None, Some((mut a, mut b))) => {
-                    if b <= a * (1.0 + 1e-12) {
-                        a /= 2.0;
-                        b *= 2.0;
-                    }
-                    let (la, lb) = (a.log10(), b.log10());
-                    let span = lb - la;
-                    let lo = snap_down_125(10f64.powf(la - spec.pad_lo * span));
-                    let hi = nice_step(10f64.powf(lb + spec.pad_hi * span));
-                    (lo.max(1e-300), hi.min(LIN_LIMIT))
-                }
-                (None, None) => (1.0, 10.0),
-            };
-            let mut mode = default_log_labels(lo, hi);
-            let plan_for = |mode| AxisPlan {
-                scale,
-                lo,
-                hi,
-                ticks: log_ticks(lo, hi, mode),
-            };
-            for _ in 0..12 {
-                let plan = plan_for(mode);
-                if labels_fit(&plan.ticks, &plan, len, horizontal, TICK_SIZE) {
-                    return plan;
-                }
-                mode = match mode {
-                    LogLabels::All => LogLabels::OneTwoFive,
-                    LogLabels::OneTwoFive => LogLabels::Decades(1),
-                    LogLabels::Decades(n) => LogLabels::Decades(match n {
-                        1 => 2,
-                        2 => 3,
-                        3 => 5,
-                        n => n * 2,
-                    }),
-                };
-            }
-            plan_for(mode)
-        }
+    let (dmin, dmax) = match (explicit, spec.data) {
+        (Some(r), _) => r,
+        (None, Some(d)) => d,
+        (None, None) => (0.0, 1.0),
+    };
+    let (mut dmin, mut dmax) = (dmin, dmax);
+    if spec.include_zero && explicit.is_none() {
+        dmin = dmin.min(0.0);
+        dmax = dmax.max(0.0);
     }
+    if dmax <= dmin {
+        let d = if dmin == 0.0 { 1.0 } else { dmin.abs() * 0.1 };
+        dmin -= d;
+        dmax += d;
+    }
+    let span = dmax - dmin;
+    let mut plo = dmin - spec.pad_lo * span;
+    let mut phi = dmax + spec.pad_hi * span;
+    // Do not let headroom push a non-negative quantity below zero.
+    if dmin >= 0.0 && plo < 0.0 {
+        plo = 0.0;
+    }
+    if dmax <= 0.0 && phi > 0.0 {
+        phi = 0.0;
+    }
+    let per_tick = if horizontal { 90.0 } else { 45.0 };
+    let max_ticks = (len / per_tick).clamp(2.0, 10.0);
+    let mut step = nice_step((phi - plo) / max_ticks);
+    let mut best: Option<AxisPlan> = None;
+    for _ in 0..40 {
+        let (lo, hi) = match explicit {
+            Some(r) => r,
+            None => ((plo / step).floor() * step, (phi / step).ceil() * step),
+        };
+        let (lo, hi) = (clean(lo), clean(hi));
+        let values = linear_ticks(lo, hi, step);
+        let labels = linear_labels(&values, step);
+        let ticks: Vec<Tick> = values
+            .iter()
+            .zip(labels)
+            .map(|(&v, l)| Tick {
+                value: v,
+                major: true,
+                label: Some(l),
+            })
+            .collect();
+        let plan = AxisPlan {
+            scale,
+            lo,
+            hi,
+            ticks,
+        };
+        if hi > lo && labels_fit(&plan.ticks, &plan, len, horizontal, TICK_SIZE) {
+            return plan;
+        }
+        if best.is_none() && hi > lo {
+            best = Some(plan);
+        }
+        step = next_step(step);
+    }
+    best.unwrap_or(AxisPlan {
+        scale,
+        lo: 0.0,
+        hi: 1.0,
+        ticks: Vec::new(),
+    })
+}
+
+/// A log axis: decades around the data, labelled as densely as the labels fit.
+fn plan_log(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
+    let scale = spec.scale;
+    let explicit = usable_range(spec.explicit, scale);
+    let (lo, hi) = match (explicit, spec.data) {
+        (Some(r), _) => r,
+        (None, Some((mut a, mut b))) => {
+            if b <= a * (1.0 + 1e-12) {
+                a /= 2.0;
+                b *= 2.0;
+            }
+            let (la, lb) = (a.log10(), b.log10());
+            let span = lb - la;
+            let lo = snap_down_125(10f64.powf(la - spec.pad_lo * span));
+            let hi = nice_step(10f64.powf(lb + spec.pad_hi * span));
+            (lo.max(1e-300), hi.min(LIN_LIMIT))
+        }
+        (None, None) => (1.0, 10.0),
+    };
+    let mut mode = default_log_labels(lo, hi);
+    let plan_for = |mode| AxisPlan {
+        scale,
+        lo,
+        hi,
+        ticks: log_ticks(lo, hi, mode),
+    };
+    for _ in 0..12 {
+        let plan = plan_for(mode);
+        if labels_fit(&plan.ticks, &plan, len, horizontal, TICK_SIZE) {
+            return plan;
+        }
+        mode = match mode {
+            LogLabels::All => LogLabels::OneTwoFive,
+            LogLabels::OneTwoFive => LogLabels::Decades(1),
+            LogLabels::Decades(n) => LogLabels::Decades(match n {
+                1 => 2,
+                2 => 3,
+                3 => 5,
+                n => n * 2,
+            }),
+        };
+    }
+    plan_for(mode)
 }
 
 pub(crate) fn extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
@@ -405,7 +413,12 @@ pub(crate) fn extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 
 /// Draws the frame, grid, ticks and tick labels of a plot area.
 pub(crate) fn draw_axes(svg: &mut Svg, plot: &Rect, xa: Option<&AxisPlan>, ya: &AxisPlan) {
-    // Grid: minor first, then major, under everything else.
+    draw_grid(svg, plot, xa, ya);
+    draw_ticks(svg, plot, xa, ya);
+}
+
+/// Grid lines: minor first, then major, under everything else.
+fn draw_grid(svg: &mut Svg, plot: &Rect, xa: Option<&AxisPlan>, ya: &AxisPlan) {
     let mut grid = String::new();
     for t in &ya.ticks {
         if let Some(f) = ya.frac(t.value) {
@@ -470,8 +483,10 @@ pub(crate) fn draw_axes(svg: &mut Svg, plot: &Rect, xa: Option<&AxisPlan>, ya: &
     svg.raw("<g class=\"grid\">\n");
     svg.raw(&grid);
     svg.raw("</g>\n");
+}
 
-    // Ticks and labels.
+/// Tick marks and tick labels, left of and below the plot.
+fn draw_ticks(svg: &mut Svg, plot: &Rect, xa: Option<&AxisPlan>, ya: &AxisPlan) {
     svg.raw("<g class=\"ticks\" fill=\"#222222\">\n");
     for t in &ya.ticks {
         let Some(f) = ya.frac(t.value) else { continue };
