@@ -202,3 +202,19 @@ fn every_spec_file_is_embedded() {
         }
     }
 }
+
+#[test]
+fn report_lists_its_files_one_per_line() {
+    let (ok, out, err) = seatdyn(&["report", "--list-files"]);
+    assert!(ok, "{err}");
+    let files: Vec<&str> = out.lines().collect();
+    assert!(files.contains(&"index.html"));
+    assert!(files.contains(&"figures/fig-3-01.svg"));
+    assert!(files.contains(&"tables/table-4-1.csv"));
+    assert_eq!(
+        files.iter().any(|f| f.ends_with(".png")),
+        cfg!(feature = "png"),
+        "PNGs are listed exactly when the png feature is on"
+    );
+    assert!(files.iter().all(|f| !f.is_empty() && !f.starts_with('/')));
+}

@@ -140,3 +140,33 @@ pub fn build(inputs: &Inputs) -> Result<Vec<Document>, ReportError> {
     });
     Ok(docs)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    /// The registry is consistent without computing anything: unique anchors and ids,
+    /// every figure with its SVG and CSV (and PNG with the feature), index.html last.
+    #[test]
+    fn the_registry_lists_each_file_once() {
+        let files = files();
+        let unique: HashSet<&String> = files.iter().collect();
+        assert_eq!(unique.len(), files.len(), "a file is listed twice");
+        assert_eq!(files.last().map(String::as_str), Some("index.html"));
+        let anchors: HashSet<&str> = SECTIONS.iter().map(|s| s.anchor).collect();
+        assert_eq!(
+            anchors.len(),
+            SECTIONS.len(),
+            "two sections share an anchor"
+        );
+        for s in SECTIONS {
+            for id in (s.figure_ids)() {
+                for f in figure_files(&id) {
+                    assert!(files.contains(&f), "{f} missing");
+                }
+                assert_eq!(figure_files(&id).len(), if PNG { 3 } else { 2 });
+            }
+        }
+    }
+}

@@ -5,6 +5,8 @@
 //! Sections ask here rather than calling `seatdyn::thesis` or `seatdyn::design` for thesis
 //! bounds themselves, so replacing where the thesis data come from touches this file only.
 
+pub use seatdyn::thesis::Bound;
+
 use seatdyn::design::{Limit, Variable};
 use seatdyn::power::Amplitude;
 use seatdyn_core::ModelDescription;
@@ -85,11 +87,7 @@ pub fn printed_optimum_power(case: &str, input: usize) -> (f64, f64) {
 }
 
 /// The thesis's seat-optimisation problems: case, table number, printed bounds and optima.
-pub fn optimisation_tables() -> [(
-    &'static str,
-    &'static str,
-    &'static [seatdyn::thesis::Bound],
-); 2] {
+pub fn optimisation_tables() -> [(&'static str, &'static str, &'static [Bound]); 2] {
     [
         ("case2", "5-1", &seatdyn::thesis::TABLE_5_1[..]),
         ("case3", "5-2", &seatdyn::thesis::TABLE_5_2[..]),

@@ -6,13 +6,12 @@
 use super::{ids, numbered, Contents, Findings, Section};
 use crate::document::{as_printed, fx, series_csv, stack_svgs, Figure, Table};
 use crate::thesis_data::{
-    design_variables, limits, model, optimisation_tables, printed_optimum_power, INPUTS,
+    design_variables, limits, model, optimisation_tables, printed_optimum_power, Bound, INPUTS,
 };
 use crate::{Inputs, ReportError};
 use seatdyn::design::{optimise, sensitivity, Design, SeatProblem, Variable};
 use seatdyn::optimize::{Settings, FEASIBLE};
 use seatdyn::power::{absorbed_power, thesis_grid, AbsorbedPower, PowerOptions};
-use seatdyn::thesis::Bound;
 use seatdyn_chart::{BarChart, LineChart, Scale, Series};
 use seatdyn_core::ModelDescription;
 use std::fmt::Write as _;
