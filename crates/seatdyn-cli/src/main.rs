@@ -117,6 +117,11 @@ enum Command {
         /// Print every file the report writes (relative to --out, one per line) and exit.
         #[arg(long)]
         list_files: bool,
+        /// The report of one model (built-in name or spec file) instead of the thesis
+        /// report: transmissibility, biodynamics, power, modes, ride and, where the spec
+        /// declares design variables, the optimum seat.
+        #[arg(long)]
+        model: Option<String>,
     },
     /// Seat stiffness and damping minimising the weighted absorbed power (thesis ch. 5),
     /// within sag and travel limits unless --unconstrained.
@@ -395,6 +400,29 @@ fn run(cli: Cli) -> Result<(), String> {
             out,
             quiet,
             list_files,
+            model: Some(model),
+        } => {
+            let m = report::ModelReport::load(&model)?;
+            if list_files {
+                for f in m.files() {
+                    println!("{f}");
+                }
+                return Ok(());
+            }
+            let target = outdir::prepare(&out, &m.files())?;
+            match report::run_model(&m, target.dir(), quiet) {
+                Ok(_) => target.commit(),
+                Err(e) => {
+                    target.abandon();
+                    Err(e)
+                }
+            }
+        }
+        Command::Report {
+            out,
+            quiet,
+            list_files,
+            model: None,
         } => {
             if list_files {
                 for f in report::expected_files() {

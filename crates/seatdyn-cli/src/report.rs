@@ -28,8 +28,56 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
         progress: &progress,
     })
     .map_err(|e| e.to_string())?;
+    write_documents(&docs, out, &progress)
+}
+
+/// A model's report: what it is, and its composition on the quarter car when it has one
+/// (a model whose seat cannot stand on the car gets no ride section).
+pub struct ModelReport {
+    pub loaded: crate::model::Loaded,
+    pub on_vehicle: Option<seatdyn_core::ModelDescription>,
+}
+
+impl ModelReport {
+    pub fn load(arg: &str) -> Result<Self, String> {
+        let loaded = crate::model::load(arg, &[])?;
+        let on_vehicle = crate::model::load_on_vehicle(arg, Some(""), &[])
+            .ok()
+            .map(|l| l.desc)
+            .filter(|v| v.site(seatdyn_core::SiteTag::SeatPan).is_some());
+        Ok(ModelReport { loaded, on_vehicle })
+    }
+
+    pub fn files(&self) -> Vec<String> {
+        seatdyn_report::model_report::files(&self.loaded.desc, self.on_vehicle.is_some())
+    }
+}
+
+/// Write the report of one model into `out`.
+pub fn run_model(m: &ModelReport, out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
+    let start = Instant::now();
+    let progress = |what: &str| {
+        if !quiet {
+            eprintln!("[{:6.2} s] {what}", start.elapsed().as_secs_f64());
+        }
+    };
+    let docs =
+        seatdyn_report::model_report::build_model(&seatdyn_report::model_report::ModelInputs {
+            desc: &m.loaded.desc,
+            on_vehicle: m.on_vehicle.as_ref(),
+            progress: &progress,
+        })
+        .map_err(|e| e.to_string())?;
+    write_documents(&docs, out, &progress)
+}
+
+fn write_documents(
+    docs: &[seatdyn_report::Document],
+    out: &Path,
+    progress: &dyn Fn(&str),
+) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
-    for doc in &docs {
+    for doc in docs {
         let path = out.join(&doc.path);
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;

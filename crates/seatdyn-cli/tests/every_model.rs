@@ -32,8 +32,57 @@ fn finite(v: &Value) -> f64 {
     x
 }
 
+/// `report --model`: writes exactly the files `--list-files --model` names, the optimum
+/// table where the spec declares design variables, and a page naming the model.
+fn model_report(model: &str, n_design: usize) {
+    let (ok, list, err) = seatdyn(&["report", "--model", model, "--list-files"]);
+    assert!(ok, "{model}: {err}");
+    let want: std::collections::BTreeSet<String> = list.lines().map(String::from).collect();
+    let out = std::env::temp_dir().join(format!(
+        "seatdyn-model-report-{}-{}",
+        std::process::id(),
+        model.replace(['/', '.'], "_")
+    ));
+    let _ = std::fs::remove_dir_all(&out);
+    let (ok, _, err) = seatdyn(&[
+        "report",
+        "--model",
+        model,
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(ok, "{model}: {err}");
+    let mut got = std::collections::BTreeSet::new();
+    for sub in ["", "figures", "tables"] {
+        for e in std::fs::read_dir(out.join(sub)).unwrap().flatten() {
+            if e.path().is_file() {
+                let rel = if sub.is_empty() {
+                    e.file_name().to_string_lossy().into_owned()
+                } else {
+                    format!("{sub}/{}", e.file_name().to_string_lossy())
+                };
+                got.insert(rel);
+            }
+        }
+    }
+    assert_eq!(got, want, "{model}");
+    assert_eq!(
+        want.contains("tables/model-optimum.csv"),
+        n_design > 0,
+        "{model}"
+    );
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        html.contains("model-power") && html.contains("model-modes"),
+        "{model}"
+    );
+    std::fs::remove_dir_all(&out).ok();
+}
+
 /// The analysis commands that need nothing but the model.
 fn run_every_command(model: &str, n_design: usize) {
+    model_report(model, n_design);
     let m = json(&["matrices", model, "--json"]);
     let n = m["dof"].as_array().unwrap().len();
     assert!(n > 0, "{model}");

@@ -70,7 +70,7 @@ impl fmt::Display for ReportError {
 impl std::error::Error for ReportError {}
 
 /// The paths of a figure's files.
-fn figure_files(id: &str) -> Vec<String> {
+pub(crate) fn figure_files(id: &str) -> Vec<String> {
     let mut v = vec![format!("figures/{id}.svg")];
     if PNG {
         v.push(format!("figures/{id}.png"));

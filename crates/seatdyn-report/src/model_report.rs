@@ -390,3 +390,36 @@ pub fn build_model(inputs: &ModelInputs) -> Result<Vec<Document>, ReportError> {
     });
     Ok(docs)
 }
+
+/// The files a model report writes, known without computing it (the same decisions as
+/// [`parts`]).
+pub fn files(d: &ModelDescription, has_vehicle: bool) -> Vec<String> {
+    let mut figs = Vec::new();
+    for (kind, input) in [(DofKind::X, "x0"), (DofKind::Z, "z0")] {
+        if d.dofs.iter().any(|x| x.kind == kind) {
+            figs.push(format!("model-frf-{input}"));
+        }
+    }
+    if d.site(SiteTag::SeatPan)
+        .is_some_and(|s| !s.groups.is_empty())
+    {
+        figs.push("model-apms".into());
+        if d.site(SiteTag::Head).is_some() {
+            figs.push("model-stht".into());
+        }
+    }
+    let mut tables = vec!["model-power".to_string(), "model-modes".into()];
+    if has_vehicle {
+        tables.push("model-ride".into());
+    }
+    if !d.design.is_empty() {
+        tables.push("model-optimum".into());
+    }
+    let mut v = Vec::new();
+    for f in figs {
+        v.extend(crate::figure_files(&f));
+    }
+    v.extend(tables.iter().map(|t| format!("tables/{t}.csv")));
+    v.push("index.html".into());
+    v
+}
