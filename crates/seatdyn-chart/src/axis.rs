@@ -359,6 +359,32 @@ fn plan_linear(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
     })
 }
 
+/// Labels the top end of a log axis when no label stands near it, so a reader sees where
+/// the axis stops (a 0.1–20 Hz axis otherwise ends at its last decade label, 10).
+fn label_top_end(mut ticks: Vec<Tick>, lo: f64, hi: f64) -> Vec<Tick> {
+    let span = hi.log10() - lo.log10();
+    let last = ticks
+        .iter()
+        .filter(|t| t.label.is_some())
+        .map(|t| t.value)
+        .fold(f64::NAN, f64::max);
+    if span.is_nan()
+        || span <= 0.0
+        || (last.is_finite() && (hi.log10() - last.log10()) < 0.12 * span)
+    {
+        return ticks;
+    }
+    match ticks.iter_mut().find(|t| (t.value / hi - 1.0).abs() < 1e-9) {
+        Some(t) => t.label = Some(log_label(t.value)),
+        None => ticks.push(Tick {
+            value: hi,
+            major: false,
+            label: Some(log_label(hi)),
+        }),
+    }
+    ticks
+}
+
 /// A log axis: decades around the data, labelled as densely as the labels fit.
 fn plan_log(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
     let scale = spec.scale;
@@ -383,7 +409,7 @@ fn plan_log(spec: &RangeSpec, len: f64, horizontal: bool) -> AxisPlan {
         scale,
         lo,
         hi,
-        ticks: log_ticks(lo, hi, mode),
+        ticks: label_top_end(log_ticks(lo, hi, mode), lo, hi),
     };
     for _ in 0..12 {
         let plan = plan_for(mode);
@@ -627,6 +653,18 @@ mod tests {
         };
         let p = plan_axis(&spec, 300.0, false);
         assert_eq!((p.lo, p.hi), (-10.0, 10.0));
+    }
+
+    #[test]
+    fn the_top_end_of_a_log_axis_is_labelled() {
+        // 0.1–20 Hz: decades label 0.1, 1 and 10; 20 stands far from 10 and gets a label.
+        let t = label_top_end(log_ticks(0.1, 20.0, LogLabels::Decades(1)), 0.1, 20.0);
+        assert!(t
+            .iter()
+            .any(|t| t.value == 20.0 && t.label.as_deref() == Some("20")));
+        // 0.1–10: the top end is a decade and already labelled; nothing is added.
+        let t0 = log_ticks(0.1, 10.0, LogLabels::Decades(1));
+        assert_eq!(label_top_end(t0.clone(), 0.1, 10.0), t0);
     }
 
     #[test]

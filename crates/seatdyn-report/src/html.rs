@@ -4,7 +4,7 @@ use crate::document::{esc, Figure};
 use crate::sections::{Contents, Section};
 use std::fmt::Write as _;
 
-const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}h1{font-size:1.7em}h2{margin-top:2em;border-bottom:1px solid #ccc}figure{margin:1.5em 0}figcaption{font-size:.95em;color:#333;margin-top:.3em}table{border-collapse:collapse;margin:1em 0;font-size:.9em}caption{text-align:left;font-weight:bold;padding:.4em 0}td,th{border:1px solid #bbb;padding:.25em .6em;text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}.note{font-size:.85em;color:#555}nav a{margin-right:1em}.links{font-size:.85em}.scroll{overflow-x:auto}";
+pub(crate) const STYLE: &str = "body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}h1{font-size:1.7em}h2{margin-top:2em;border-bottom:1px solid #ccc}figure{margin:1.5em 0}figcaption{font-size:.95em;color:#333;margin-top:.3em}table{border-collapse:collapse;margin:1em 0;font-size:.9em}caption{text-align:left;font-weight:bold;padding:.4em 0}td,th{border:1px solid #bbb;padding:.25em .6em;text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}.note{font-size:.85em;color:#555}nav a{margin-right:1em}.links{font-size:.85em}.scroll{overflow-x:auto}";
 
 /// The page: header, navigation, then per section its heading, intro, tables and figures
 /// (figures in id order).
@@ -13,8 +13,15 @@ pub fn page(parts: &[(&Section, Contents)], png: bool) -> String {
     s.push_str("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>seatdyn report — Kumbhar (2013) chapters 3–5, corrected</title><style>");
     s.push_str(STYLE);
     s.push_str("</style></head><body>");
+    // Every mention of the errata in the page links to its page in the report.
+    let link = |html: &str| {
+        html.replace(
+            "docs/thesis-errata.md",
+            "<a href=\"errata.html\">docs/thesis-errata.md</a>",
+        )
+    };
     s.push_str("<h1>seatdyn report: seated-occupant vibration, Kumbhar (2013) chapters 3–5, corrected</h1>");
-    s.push_str("<p>Every table and figure of chapters 3–5 recomputed on the exactly derived models (<code>model-spec/</code>). The thesis's printed values stand beside seatdyn's; where they differ, <code>docs/thesis-errata.md</code> says why. Transmissibility: complex response of each body's CG per unit floor displacement; absorbed power: ½cω²|Δ|² summed over the human's translational dampers, x0 and z0 applied independently, f = 1…20 Hz.</p>");
+    s.push_str("<p>Every table and figure of chapters 3–5 recomputed on the exactly derived models (<code>model-spec/</code>). The thesis's printed values stand beside seatdyn's; where they differ, the <a href=\"errata.html\">thesis errata</a> (<code>docs/thesis-errata.md</code>) say why. Transmissibility: complex response of each body's CG per unit floor displacement; absorbed power: ½cω²|Δ|² summed over the human's translational dampers, x0 and z0 applied independently, f = 1…20 Hz.</p>");
     s.push_str("<nav>");
     for (section, _) in parts {
         let _ = write!(s, "<a href=\"#{}\">{}</a>", section.anchor, section.nav);
@@ -24,10 +31,12 @@ pub fn page(parts: &[(&Section, Contents)], png: bool) -> String {
         let _ = write!(
             s,
             "<h2 id=\"{}\">{}</h2>{}",
-            section.anchor, section.heading, section.intro
+            section.anchor,
+            section.heading,
+            link(section.intro)
         );
         for t in &contents.tables {
-            s.push_str(&t.html());
+            s.push_str(&link(&t.html()));
             let _ = write!(
                 s,
                 "<p class=\"links\">[<a href=\"tables/{}.csv\">CSV</a>]</p>",

@@ -12,6 +12,7 @@
 //! supplies the vehicle models (which need spec files) and shows the progress messages.
 
 mod document;
+mod errata;
 mod html;
 pub mod model_report;
 #[cfg(feature = "png")]
@@ -92,6 +93,7 @@ pub fn files() -> Vec<String> {
             v.push(format!("tables/{t}.csv"));
         }
     }
+    v.push("errata.html".into());
     v.push("index.html".into());
     v
 }
@@ -141,6 +143,10 @@ pub fn build(inputs: &Inputs) -> Result<Vec<Document>, ReportError> {
             });
         }
     }
+    docs.push(Document {
+        path: "errata.html".into(),
+        contents: errata::page(html::STYLE).into_bytes(),
+    });
     docs.push(Document {
         path: "index.html".into(),
         contents: html::page(&parts, PNG).into_bytes(),

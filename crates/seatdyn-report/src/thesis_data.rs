@@ -65,6 +65,17 @@ pub const THESIS_MODELS: [&str; 6] = [
     "case1-0", "case1-21", "case2-0", "case2-21", "case3-0", "case3-21",
 ];
 
+/// The literature occupants of thesis §1.3 (model-name prefix, legend label).
+pub const LITERATURE_OCCUPANTS: [(&str, &str); 7] = [
+    ("coermann1", "Coermann 1-DOF"),
+    ("wei-griffin1", "Wei & Griffin 1-DOF"),
+    ("wei-griffin2", "Wei & Griffin 2-DOF"),
+    ("allen2", "Allen 2-DOF"),
+    ("suggs3", "Suggs 3-DOF"),
+    ("wan-schimmels4", "Wan & Schimmels 4-DOF"),
+    ("boileau-rakheja4", "Boileau & Rakheja 4-DOF"),
+];
+
 /// The three seats (thesis chapter 3): legend label and model-name prefix.
 pub const CASES: [(&str, &str); 3] = [
     ("Case 1 (hard seat)", "case1"),

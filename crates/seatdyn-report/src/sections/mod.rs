@@ -2,6 +2,7 @@
 //! list alone decides what the report computes, which files it writes
 //! ([`crate::files`], `seatdyn report --list-files`) and how `index.html` is laid out.
 
+mod biodynamics;
 mod modes;
 mod optimisation;
 mod power;
@@ -45,8 +46,9 @@ pub struct Section {
 }
 
 /// Every section, in page order (and computation order: ride needs optimisation's findings).
-pub const SECTIONS: [&Section; 5] = [
+pub const SECTIONS: [&Section; 6] = [
     &transmissibility::SECTION,
+    &biodynamics::SECTION,
     &power::SECTION,
     &optimisation::SECTION,
     &ride::SECTION,

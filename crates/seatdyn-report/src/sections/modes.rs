@@ -17,11 +17,14 @@ pub const SECTION: Section = Section {
 
 fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
     (inputs.progress)("modal tables of the thesis models");
+    let mut descriptions = Vec::new();
     let mut mrows = Vec::new();
     let mut prows = Vec::new();
     for name in THESIS_MODELS {
         let d = model(name);
-        let label = format!("{name}: {}", d.description);
+        // The model's name on each row; its description once, in the note.
+        let label = name.to_string();
+        descriptions.push(format!("{name}: {}", d.description));
         let m = seatdyn::modes::modes(&d, &d.defaults());
         for (k, u) in m.undamped.iter().enumerate() {
             mrows.push(vec![
@@ -48,17 +51,17 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
     }
     let modes = Table {
         id: "table-modes".into(),
-        caption: "Undamped modes of every model: natural frequencies of K φ = ω² M φ and the DOF holding the largest share of each mode's kinetic energy".into(),
+        caption: "Undamped modes of the thesis models: natural frequencies of K φ = ω² M φ and the DOF holding the largest share of each mode's kinetic energy".into(),
         header: vec!["model".into(), "mode".into(), "f (Hz)".into(), "dominant DOF".into(), "energy share".into()],
         rows: mrows,
-        note: "Each model is named with its spec's description.".into(),
+        note: format!("Models: {}.", descriptions.join("; ")),
     };
     let poles = Table {
         id: "table-poles".into(),
-        caption: "Damped poles of every model (eigenvalues of the state matrix): natural frequency |λ|/2π and damping ratio −Re λ/|λ|, one line per complex pair or real pole".into(),
+        caption: "Damped poles of the thesis models (eigenvalues of the state matrix): natural frequency |λ|/2π and damping ratio −Re λ/|λ|, one line per complex pair or real pole".into(),
         header: vec!["model".into(), "pole".into(), "f_n (Hz)".into(), "ζ".into(), "dominant DOF".into()],
         rows: prows,
-        note: "Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance.".into(),
+        note: format!("Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance. Models: {}.", descriptions.join("; ")),
     };
     Ok(Contents {
         tables: vec![modes, poles],

@@ -305,11 +305,16 @@ fn power_figure(p: &CaseProblem, fig5: usize, curves: Vec<Series>) -> Figure {
     }
 }
 
-/// Figs. 5.3/5.4: total weighted power of every design, per case, for input `ii`.
+/// Figs. 5.3/5.4: total weighted power of every design, per case, for input `ii`, beside
+/// the thesis's printed Table 5.3 values.
 fn totals_figure(ii: usize, totals: &[(String, Vec<f64>)]) -> Figure {
     let (iname, _, ilabel) = INPUTS[ii];
     let cats: Vec<String> = totals.iter().map(|(c, _)| c.clone()).collect();
-    let series: Vec<(String, Vec<f64>)> = (0..4)
+    let printed: Vec<(f64, f64)> = cats
+        .iter()
+        .map(|c| printed_optimum_power(&c.replace("Case ", "case"), ii))
+        .collect();
+    let mut series: Vec<(String, Vec<f64>)> = (0..4)
         .map(|k| {
             (
                 DESIGNS[k].to_string(),
@@ -317,15 +322,27 @@ fn totals_figure(ii: usize, totals: &[(String, Vec<f64>)]) -> Figure {
             )
         })
         .collect();
+    series.push((
+        "thesis, printed: original".into(),
+        printed.iter().map(|p| p.0).collect(),
+    ));
+    series.push((
+        "thesis, printed: optimal".into(),
+        printed.iter().map(|p| p.1).collect(),
+    ));
     let mut csv = String::from(
-        "case,original_w,optimised_constrained_w,optimised_unconstrained_w,thesis_ga_w\n",
+        "case,original_w,optimised_constrained_w,optimised_unconstrained_w,thesis_ga_w,printed_original_w,printed_optimal_w\n",
     );
-    for (c, v) in totals {
-        let _ = writeln!(csv, "{c},{},{},{},{}", v[0], v[1], v[2], v[3]);
+    for ((c, v), p) in totals.iter().zip(&printed) {
+        let _ = writeln!(
+            csv,
+            "{c},{},{},{},{},{},{}",
+            v[0], v[1], v[2], v[3], p.0, p.1
+        );
     }
     Figure {
         id: format!("fig-5-{:02}", 3 + ii),
-        caption: format!("Fig. 5.{} — Total weighted absorbed power with original and optimal seat parameters ({ilabel} input)", 3 + ii),
+        caption: format!("Fig. 5.{} — Total weighted absorbed power with original and optimal seat parameters ({ilabel} input), with the thesis's printed Table 5.3 values", 3 + ii),
         csv,
         svg: BarChart { title: format!("Total weighted absorbed power, {iname} input"), y_label: "Total weighted absorbed power (W)".into(), categories: cats, series, y_scale: Scale::Linear }.to_svg(760, 440),
     }

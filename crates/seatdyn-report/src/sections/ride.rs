@@ -8,7 +8,7 @@ use crate::{Inputs, ReportError};
 use seatdyn::iso2631::{comfort_reaction, hours_to_caution_zone, Rule};
 use seatdyn::ride::{random_grid, spectrum, RandomInput};
 use seatdyn::road::{RoadClass, RoadPsd};
-use seatdyn_chart::{LineChart, Scale, Series};
+use seatdyn_chart::{BarChart, LineChart, Scale, Series};
 use seatdyn_core::ModelDescription;
 
 pub const SECTION: Section = Section {
@@ -16,7 +16,7 @@ pub const SECTION: Section = Section {
     nav: "Real roads",
     heading: "Beyond the thesis — the seats on real roads",
     intro: "<p>The thesis stops at sinusoids and names random road excitation as its first future work. Here a quarter car (model-spec/vehicles/quarter-car.yaml) carries each seat over ISO 8608 roads; the evaluation follows ISO 2631-1 (comfort, Annex C; health guidance caution zone, Annex B).</p>",
-    figure_ids: || ids(&["fig-6-01"]),
+    figure_ids: || ids(&["fig-6-01", "fig-6-02", "fig-6-03", "fig-6-04"]),
     table_ids: || ids(&["table-ride"]),
     build,
 };
@@ -55,6 +55,8 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
     let grid = random_grid(400);
     let mut ride_rows = Vec::new();
     let mut ride_series = Vec::new();
+    // Seat a_w z per seat, per speed, per road class: the bar figures.
+    let mut by_speed: Vec<Vec<(String, Vec<f64>)>> = vec![Vec::new(); SPEEDS_KMH.len()];
     for (label, name, vals) in &designs(findings) {
         let d = (inputs.on_quarter_car)(name).map_err(|e| ReportError::Vehicle {
             model: name.clone(),
@@ -68,9 +70,17 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             q[i] = *v;
         }
         let mut curve = Vec::new();
+        for bars in by_speed.iter_mut() {
+            bars.push((label.clone(), Vec::new()));
+        }
         for class in ROAD_CLASSES {
-            for kmh in SPEEDS_KMH {
-                let (row, health) = evaluate(&d, &q, &grid, class, kmh)?;
+            for (k, kmh) in SPEEDS_KMH.into_iter().enumerate() {
+                let (row, health, seat_aw) = evaluate(&d, &q, &grid, class, kmh)?;
+                by_speed[k]
+                    .last_mut()
+                    .expect("pushed above")
+                    .1
+                    .push(seat_aw);
                 let mut cells = vec![label.clone(), class.to_string(), format!("{kmh:.0}")];
                 cells.extend(row);
                 ride_rows.push(cells);
@@ -85,9 +95,13 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             y: curve,
         });
     }
+    let mut figures = vec![health_figure(ride_series)];
+    for (k, bars) in by_speed.into_iter().enumerate() {
+        figures.push(class_figure(k, bars));
+    }
     Ok(Contents {
         tables: vec![ride_table(ride_rows)],
-        figures: vec![health_figure(ride_series)],
+        figures,
     })
 }
 
@@ -99,7 +113,7 @@ fn evaluate(
     grid: &[f64],
     class: &str,
     kmh: f64,
-) -> Result<(Vec<String>, f64), ReportError> {
+) -> Result<(Vec<String>, f64, f64), ReportError> {
     let road = RoadPsd::class(RoadClass::parse(class).map_err(analysis)?);
     let v = kmh / 3.6;
     let z = |f: f64| road.temporal(f, v);
@@ -127,7 +141,7 @@ fn evaluate(
             .map_or_else(|| hours.reason().unwrap_or("").to_string(), |h| fx(h, 2)),
         fx(r.absorbed_power_w, 3),
     ];
-    Ok((cells, r.health_a_w))
+    Ok((cells, r.health_a_w, r.a_w[seat_z]))
 }
 
 fn ride_table(rows: Vec<Vec<String>>) -> Table {
@@ -166,5 +180,35 @@ fn health_figure(series: Vec<Series>) -> Figure {
             series,
         }
         .to_svg(760, 460),
+    }
+}
+
+/// Figs. 6.2–6.4: seat-pan a_w z of every seat by road class, one figure per speed.
+fn class_figure(k: usize, bars: Vec<(String, Vec<f64>)>) -> Figure {
+    let kmh = SPEEDS_KMH[k];
+    let mut csv = String::from("seat");
+    for c in ROAD_CLASSES {
+        csv.push_str(&format!(",class_{c}_a_w_z_m_s2"));
+    }
+    csv.push('\n');
+    for (seat, v) in &bars {
+        csv.push_str(&crate::document::csv_field(seat));
+        for x in v {
+            csv.push_str(&format!(",{x}"));
+        }
+        csv.push('\n');
+    }
+    Figure {
+        id: format!("fig-6-{:02}", 2 + k),
+        caption: format!("Fig. 6.{} (beyond the thesis) — Seat-pan weighted acceleration a_w z by ISO 8608 road class at {kmh:.0} km/h, on the quarter car", 2 + k),
+        csv,
+        svg: BarChart {
+            title: format!("Seat a_w z by road class, {kmh:.0} km/h"),
+            y_label: "a_w z (m/s²)".into(),
+            categories: ROAD_CLASSES.iter().map(|c| format!("class {c}")).collect(),
+            series: bars,
+            y_scale: Scale::Log,
+        }
+        .to_svg(760, 440),
     }
 }
