@@ -5,6 +5,28 @@
 //! occupant's and seat's weight and on the peak travel under the excitation. Unconstrained,
 //! the optimum drives stiffnesses to their lower bounds — a seat that sags metres; the
 //! limits are the default.
+//!
+//! # Example
+//!
+//! The literature occupant of Boileau & Rakheja on the suspended seat, optimised over the
+//! design variables its spec declares, within the seat parts' limits:
+//!
+//! ```
+//! use seatdyn::design::{declared_variables, default_limits, optimise, SeatProblem};
+//! use seatdyn::optimize::Settings;
+//! use seatdyn::power::{thesis_grid, Amplitude, PowerOptions};
+//!
+//! let d = seatdyn_models::by_name("boileau-rakheja4-suspension").unwrap();
+//! let vars = declared_variables(&d);
+//! let opts = PowerOptions { amplitude: Amplitude::Acceleration(1.0), weighted: true,
+//!                           ..Default::default() };
+//! let limits = default_limits(&d, &vars);
+//! let problem = SeatProblem::new(&d, &d.defaults(), vars, &thesis_grid(), &opts, limits).unwrap();
+//! let best = optimise(&problem, &Settings { max_generations: 40, ..Default::default() },
+//!                     &mut |_, _, _| {});
+//! let baseline = seatdyn::power::absorbed_power(&d, &d.defaults(), &thesis_grid(), &opts);
+//! assert!(best.evaluation.power < baseline.total());
+//! ```
 
 use crate::optimize::{minimize, Outcome, Problem, Settings};
 use crate::power::{Evaluation, PowerEvaluator, PowerOptions};

@@ -6,6 +6,22 @@
 //! two input matrices (see [`crate::eig::QuadraticModes`]). If the modes are not
 //! trustworthy it falls back to a direct complex solve per frequency; both paths agree to
 //! 1e-9 (tests).
+//!
+//! # Example
+//!
+//! The seat-to-floor transmissibility of the suspended seat's cushion at 2 Hz:
+//!
+//! ```
+//! use seatdyn::frf::{FrfSolver, Input};
+//! use seatdyn::system::LinearSystem;
+//!
+//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let solver = FrfSolver::new(&LinearSystem::new(&d, &d.defaults()));
+//! let q = solver.response(2.0, &Input::z0());
+//! let zc = d.dof_index("z_c").unwrap();
+//! // Below the seat's isolation frequency the cushion moves more than the floor.
+//! assert!(q[zc].norm() > 1.0);
+//! ```
 
 use crate::eig::quadratic_modes;
 use crate::system::{LinearSystem, C64};

@@ -10,6 +10,25 @@
 //!
 //! Measurement locations are the spec's tagged sites (`seat_pan`, `backrest`, `feet`): the
 //! material point each site names, so a seat written only in YAML gets the same channels.
+//!
+//! # Example
+//!
+//! The seat-pan weighted acceleration on an ISO 8608 class C road at 60 km/h, with the floor
+//! moving as the road (no vehicle):
+//!
+//! ```
+//! use seatdyn::ride::{random_grid, spectrum, RandomInput};
+//! use seatdyn::road::{RoadClass, RoadPsd};
+//!
+//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let road = RoadPsd::class(RoadClass::parse("C").unwrap());
+//! let (z, x) = (|f: f64| road.temporal(f, 60.0 / 3.6), |_: f64| 0.0);
+//! let r = spectrum(&d, &d.defaults(), &RandomInput { x0: &x, z0: &z }, &random_grid(400)).unwrap();
+//! let seat_z = r.channels.iter().position(|c| c.name == "seat.z").unwrap();
+//! assert!(r.a_w[seat_z] > 0.0);
+//! // SEAT: the suspended seat isolates vertically.
+//! assert!(r.seat_value_percent()[1].unwrap() < 100.0);
+//! ```
 
 use crate::digital::DigitalWeighting;
 use crate::frf::{FrfSolver, Input};

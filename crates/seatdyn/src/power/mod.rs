@@ -10,6 +10,24 @@
 //! [`PowerEvaluator`] is the optimiser's inner loop: it condenses the parameters that do not
 //! change onto the DOFs that the changing ones touch, once, so an evaluation solves only a
 //! small system per frequency.
+//!
+//! # Example
+//!
+//! The thesis's weighted absorbed power of Case 3 under 1 m/s² tones at 1..20 Hz, and the
+//! same by floor axis:
+//!
+//! ```
+//! use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
+//!
+//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let both = PowerOptions { amplitude: Amplitude::Acceleration(1.0), weighted: true,
+//!                           ..Default::default() };
+//! let z_only = PowerOptions { axis_scale: [0.0, 1.0], ..both.clone() };
+//! let x_only = PowerOptions { axis_scale: [1.0, 0.0], ..both.clone() };
+//! let p = |o: &PowerOptions| absorbed_power(&d, &d.defaults(), &thesis_grid(), o).total();
+//! // Independent axes: their powers add.
+//! assert!((p(&both) - p(&z_only) - p(&x_only)).abs() < 1e-9 * p(&both));
+//! ```
 
 mod evaluator;
 mod small_lu;
