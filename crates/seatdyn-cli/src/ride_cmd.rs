@@ -28,11 +28,13 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let mut v = Vec::new();
+    let mut header_seen = false;
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
         if l.is_empty() || l.starts_with('#') {
             continue;
         }
+        let first = !std::mem::replace(&mut header_seen, true);
         let cols: Vec<&str> = l.split(',').map(str::trim).collect();
         match (
             cols.first().and_then(|x| x.parse::<f64>().ok()),
@@ -41,7 +43,8 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
             (Some(f), Some(s)) if f > 0.0 && s >= 0.0 && f.is_finite() && s.is_finite() => {
                 v.push((f, s))
             }
-            _ if i == 0 => continue,
+            // The first line that is not a comment may be a header.
+            _ if first => {}
             _ => {
                 return Err(format!(
                     "{path}:{}: expected two numbers `x,psd` with x > 0 and psd > 0 (log-log interpolation)",
@@ -78,11 +81,13 @@ fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let (mut t, mut ax, mut az) = (Vec::new(), Vec::new(), Vec::new());
+    let mut header_seen = false;
     for (i, line) in text.lines().enumerate() {
         let l = line.trim();
         if l.is_empty() || l.starts_with('#') {
             continue;
         }
+        let first = !std::mem::replace(&mut header_seen, true);
         let c: Vec<Option<f64>> = l.split(',').map(|x| x.trim().parse::<f64>().ok()).collect();
         match c.as_slice() {
             [Some(a), Some(b), Some(d)] if a.is_finite() && b.is_finite() && d.is_finite() => {
@@ -90,7 +95,8 @@ fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
                 ax.push(*b);
                 az.push(*d);
             }
-            _ if i == 0 => continue,
+            // The first line that is not a comment may be a header.
+            _ if first => {}
             _ => return Err(format!("{path}:{}: expected `t_s,ax_m_s2,az_m_s2`", i + 1)),
         }
     }
