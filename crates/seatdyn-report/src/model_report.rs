@@ -37,8 +37,11 @@ pub struct Part {
     pub figures: Vec<Figure>,
 }
 
-fn analysis(step: &'static str) -> impl Fn(String) -> ReportError {
-    move |message| ReportError::Analysis { step, message }
+fn analysis<E: ToString>(step: &'static str) -> impl Fn(E) -> ReportError {
+    move |e| ReportError::Analysis {
+        step,
+        message: e.to_string(),
+    }
 }
 
 /// |response| of each body's translational DOF along the input axis, 0.1–20 Hz.
@@ -90,8 +93,7 @@ fn transmissibility(d: &ModelDescription) -> Vec<Figure> {
 /// Vertical apparent mass at the seat pan and seat-to-head transmissibility.
 fn biodynamic_figures(d: &ModelDescription) -> Result<Vec<Figure>, ReportError> {
     let f = grid(0.5, 20.0, 0.1);
-    let b =
-        biodynamics(d, &d.defaults(), &f).map_err(|e| analysis("biodynamics")(e.to_string()))?;
+    let b = biodynamics(d, &d.defaults(), &f).map_err(analysis("biodynamics"))?;
     let mag = |v: &[seatdyn::C64]| v.iter().map(|c| c.norm()).collect::<Vec<_>>();
     let mut figs = vec![line_figure(
         "model-apms",

@@ -23,6 +23,7 @@
 //! there `W_k` is 14 % low (150 Hz at 1 kHz) and 19 % low (300 Hz at 2 kHz), because both
 //! tails are warped at once; no choice of pre-warp frequency fixes a tail.
 
+use crate::error::Error;
 use crate::weighting::{Weighting, WeightingParams};
 use std::f64::consts::PI;
 
@@ -39,14 +40,14 @@ pub struct Biquad {
 impl Biquad {
     /// Bilinear transform of `(n0 + n1 s + n2 s²)/(d0 + d1 s + d2 s²)` with warping
     /// constant `k` (`s = k (1 − z⁻¹)/(1 + z⁻¹)`).
-    fn bilinear(num: [f64; 3], den: [f64; 3], k: f64) -> Result<Self, String> {
+    fn bilinear(num: [f64; 3], den: [f64; 3], k: f64) -> Result<Self, Error> {
         let map = |c: [f64; 3]| {
             let (c1k, c2k2) = (c[1] * k, c[2] * k * k);
             [c[0] + c1k + c2k2, 2.0 * (c[0] - c2k2), c[0] - c1k + c2k2]
         };
         let (n, d) = (map(num), map(den));
         if !(d[0].is_finite() && d[0] != 0.0) {
-            return Err("degenerate section (denominator vanishes)".into());
+            return Err(Error::from("degenerate section (denominator vanishes)"));
         }
         let bq = Biquad {
             b: [n[0] / d[0], n[1] / d[0], n[2] / d[0]],
@@ -57,7 +58,7 @@ impl Biquad {
         if bq.b.iter().chain(&bq.a).all(|c| c.is_finite()) {
             Ok(bq)
         } else {
-            Err("section coefficients are not finite".into())
+            Err(Error::from("section coefficients are not finite"))
         }
     }
 
@@ -103,20 +104,20 @@ impl DigitalWeighting {
     /// or if a characteristic frequency of the weighting is not below `fs/2` (the
     /// pre-warp `tan(π f_c / f_s)` would be infinite or negative; e.g. `W_k` needs
     /// `f_s > 200 Hz` for its 100 Hz low-pass).
-    pub fn new(w: Weighting, fs_hz: f64) -> Result<Self, String> {
+    pub fn new(w: Weighting, fs_hz: f64) -> Result<Self, Error> {
         if !(fs_hz > 0.0 && fs_hz.is_finite()) {
-            return Err(format!(
+            return Err(Error::from(format!(
                 "sample rate must be finite and positive, got {fs_hz}"
-            ));
+            )));
         }
         let p: WeightingParams = w.parameters();
-        let warp = |f_c: f64| -> Result<f64, String> {
+        let warp = |f_c: f64| -> Result<f64, Error> {
             if !(f_c < 0.5 * fs_hz) {
-                return Err(format!(
+                return Err(Error::from(format!(
                     "{}: corner {f_c} Hz is not below fs/2 = {} Hz",
                     w.name(),
                     0.5 * fs_hz
-                ));
+                )));
             }
             let wc = 2.0 * PI * f_c;
             Ok(wc / (PI * f_c / fs_hz).tan())

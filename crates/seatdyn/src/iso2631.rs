@@ -7,6 +7,7 @@
 //! be consulted here). The caution-zone boundaries of Figure B.1 are read from the figure as
 //! reproduced in the literature and are marked *unverified* below.
 
+use crate::error::Error;
 use crate::metrics::Summary;
 use crate::weighting::Weighting;
 
@@ -197,11 +198,11 @@ pub struct ComfortAssessment {
 
 /// Annex C.2.3 reaction to a vibration total value `a_v` (m/s²). Fails for a negative or
 /// non-finite value.
-pub fn comfort_reaction(a_v: f64) -> Result<ComfortAssessment, String> {
+pub fn comfort_reaction(a_v: f64) -> Result<ComfortAssessment, Error> {
     if !(a_v >= 0.0 && a_v.is_finite()) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "vibration total value must be ≥ 0 and finite, got {a_v}"
-        ));
+        )));
     }
     let matching: Vec<Comfort> = Comfort::ALL
         .into_iter()
@@ -320,9 +321,11 @@ impl Reach {
 /// the upper caution-zone boundary: `T = 8 h · (a_8h / a_w)^(1/e)` from eq. B.1 (`e = ½`)
 /// or B.2 (`e = ¼`), clipped to the 10 min – 24 h of Figure B.1. Fails for a non-positive
 /// or non-finite `a_w`.
-pub fn hours_to_caution_zone(a_w: f64, rule: Rule) -> Result<(Reach, Reach), String> {
+pub fn hours_to_caution_zone(a_w: f64, rule: Rule) -> Result<(Reach, Reach), Error> {
     if !(a_w > 0.0 && a_w.is_finite()) {
-        return Err(format!("a_w must be finite and positive, got {a_w}"));
+        return Err(Error::from(format!(
+            "a_w must be finite and positive, got {a_w}"
+        )));
     }
     let (lo, hi) = rule.boundaries_8h();
     let reach = |b: f64| {
@@ -351,9 +354,11 @@ pub enum HealthZone {
 
 /// The zone of a daily exposure at `a_w` for `hours` (boundaries inclusive to the zone).
 /// Fails outside 10 min – 24 h or for a negative or non-finite `a_w`.
-pub fn health_zone(a_w: f64, hours: f64, rule: Rule) -> Result<HealthZone, String> {
+pub fn health_zone(a_w: f64, hours: f64, rule: Rule) -> Result<HealthZone, Error> {
     if !(a_w >= 0.0 && a_w.is_finite()) {
-        return Err(format!("a_w must be ≥ 0 and finite, got {a_w}"));
+        return Err(Error::from(format!(
+            "a_w must be ≥ 0 and finite, got {a_w}"
+        )));
     }
     let (lo, hi) = rule.boundaries_at(hours).ok_or_else(|| {
         format!("{hours} h is outside the 10 min – 24 h of ISO 2631-1 Figure B.1")
@@ -404,15 +409,15 @@ pub fn additional_methods(
     mtvv: f64,
     vdv: f64,
     duration_s: f64,
-) -> Result<AdditionalMethods, String> {
+) -> Result<AdditionalMethods, Error> {
     let all_finite = [crest_factor, a_w, mtvv, vdv, duration_s]
         .iter()
         .all(|v| v.is_finite());
     if !(all_finite && a_w > 0.0 && duration_s > 0.0) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "need finite metrics with a_w > 0 and T > 0 (crest {crest_factor}, a_w {a_w}, \
              MTVV {mtvv}, VDV {vdv}, T {duration_s})"
-        ));
+        )));
     }
     Ok(AdditionalMethods {
         crest_factor: crest_factor > CREST_FACTOR_LIMIT,
@@ -422,7 +427,7 @@ pub fn additional_methods(
 }
 
 /// [`additional_methods`] from a [`Summary`] of [`crate::metrics`].
-pub fn additional_methods_for(s: &Summary) -> Result<AdditionalMethods, String> {
+pub fn additional_methods_for(s: &Summary) -> Result<AdditionalMethods, Error> {
     additional_methods(s.crest_factor, s.a_w, s.mtvv, s.vdv, s.duration_s)
 }
 

@@ -39,6 +39,7 @@ pub mod biodynamic;
 pub mod design;
 pub mod digital;
 mod eig;
+pub mod error;
 pub mod frf;
 pub mod iso2631;
 pub mod metrics;
@@ -53,4 +54,5 @@ pub mod system;
 pub mod weighting;
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};
+pub use error::Error;
 pub use system::C64;

@@ -14,6 +14,7 @@
 //! Functions returning `f64` give NaN for an empty record or a sample rate that is not
 //! finite and positive; a NaN sample propagates into every metric.
 
+use crate::error::Error;
 /// Running-r.m.s. integration recommended for the MTVV (ISO 2631-1 6.3.1), in seconds.
 pub const MTVV_TAU_S: f64 = 1.0;
 
@@ -49,16 +50,16 @@ pub fn running_rms(
     fs_hz: f64,
     tau_s: f64,
     averaging: Averaging,
-) -> Result<Vec<f64>, String> {
+) -> Result<Vec<f64>, Error> {
     if !valid_rate(fs_hz) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "sample rate must be finite and positive, got {fs_hz}"
-        ));
+        )));
     }
     if !(tau_s > 0.0 && tau_s.is_finite()) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "integration time must be finite and positive, got {tau_s}"
-        ));
+        )));
     }
     Ok(match averaging {
         Averaging::Exponential => {
@@ -100,9 +101,9 @@ pub fn mtvv(a: &[f64], fs_hz: f64) -> f64 {
 }
 
 /// MTVV for another integration time or averaging.
-pub fn mtvv_with(a: &[f64], fs_hz: f64, tau_s: f64, averaging: Averaging) -> Result<f64, String> {
+pub fn mtvv_with(a: &[f64], fs_hz: f64, tau_s: f64, averaging: Averaging) -> Result<f64, Error> {
     if a.is_empty() {
-        return Err("empty record".into());
+        return Err(Error::from("empty record"));
     }
     let r = running_rms(a, fs_hz, tau_s, averaging)?;
     // `fold` with NaN-propagating max so a NaN sample cannot hide.
@@ -155,14 +156,14 @@ pub struct Summary {
 }
 
 /// Computes [`Summary`]; fails on an empty record or a bad sample rate.
-pub fn summarize(a: &[f64], fs_hz: f64) -> Result<Summary, String> {
+pub fn summarize(a: &[f64], fs_hz: f64) -> Result<Summary, Error> {
     if a.is_empty() {
-        return Err("empty record".into());
+        return Err(Error::from("empty record"));
     }
     if !valid_rate(fs_hz) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "sample rate must be finite and positive, got {fs_hz}"
-        ));
+        )));
     }
     Ok(Summary {
         a_w: rms(a),

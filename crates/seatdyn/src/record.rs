@@ -121,8 +121,11 @@ pub fn evaluate_record(
             },
         )?;
         let weighted = weigh(factor.weighting, fs_hz, a)?;
-        let summary = metrics::summarize(&weighted, fs_hz)
-            .map_err(|reason| RecordError::SampleRate { fs_hz, reason })?;
+        let summary =
+            metrics::summarize(&weighted, fs_hz).map_err(|reason| RecordError::SampleRate {
+                fs_hz,
+                reason: reason.to_string(),
+            })?;
         let extra = iso2631::additional_methods_for(&summary).is_ok_and(|m| m.any());
         out.push(AxisEvaluation {
             axis: *axis,
@@ -138,7 +141,7 @@ pub fn evaluate_record(
             .map(|e| (e.summary.a_w, e.k_comfort))
             .collect::<Vec<_>>(),
     );
-    let comfort = comfort_reaction(vector_sum).map_err(RecordError::Setting)?;
+    let comfort = comfort_reaction(vector_sum).map_err(|e| RecordError::Setting(e.to_string()))?;
     let health = (location == Location::SeatSurface)
         .then(|| health(&out, exposure_h))
         .transpose()?;
@@ -162,8 +165,10 @@ pub fn evaluate_record(
 }
 
 fn weigh(w: Weighting, fs_hz: f64, a: &[f64]) -> Result<Vec<f64>, RecordError> {
-    let mut f = DigitalWeighting::new(w, fs_hz)
-        .map_err(|reason| RecordError::SampleRate { fs_hz, reason })?;
+    let mut f = DigitalWeighting::new(w, fs_hz).map_err(|reason| RecordError::SampleRate {
+        fs_hz,
+        reason: reason.to_string(),
+    })?;
     Ok(f.filter_slice(a))
 }
 
@@ -174,7 +179,8 @@ fn health(axes: &[AxisEvaluation], exposure_h: f64) -> Result<Health, RecordErro
             .map_or(0.0, |e| e.summary.a_w)
     };
     let a_w = health_axis_value(of(Axis::X), of(Axis::Y), of(Axis::Z));
-    let zone = iso2631::health_zone(a_w, exposure_h, Rule::B1).map_err(RecordError::Setting)?;
+    let zone = iso2631::health_zone(a_w, exposure_h, Rule::B1)
+        .map_err(|e| RecordError::Setting(e.to_string()))?;
     Ok(Health {
         a_w,
         a8: iso2631::daily_exposure_a8(a_w, exposure_h),

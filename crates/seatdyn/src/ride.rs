@@ -31,6 +31,7 @@
 //! ```
 
 use crate::digital::DigitalWeighting;
+use crate::error::Error;
 use crate::frf::{FrfSolver, Input};
 use crate::iso2631::{multiplying_factor, Axis, Location, Purpose};
 use crate::power::{element_delta, DamperSet};
@@ -232,7 +233,7 @@ pub fn spectrum(
     p: &[f64],
     input: &RandomInput,
     grid: &[f64],
-) -> Result<RideSpectrum, String> {
+) -> Result<RideSpectrum, Error> {
     let ch = channels(desc)?;
     let sys = LinearSystem::new(desc, p);
     let solver = FrfSolver::new(&sys);
@@ -386,9 +387,9 @@ pub struct History {
 }
 
 impl Simulator {
-    pub fn new(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, String> {
+    pub fn new(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, Error> {
         if !(dt > 0.0 && dt.is_finite()) {
-            return Err(format!("time step must be positive, got {dt}"));
+            return Err(Error::from(format!("time step must be positive, got {dt}")));
         }
         let ch = channels(desc)?;
         let sys = LinearSystem::new(desc, p);
@@ -411,7 +412,7 @@ impl Simulator {
         aug[(n2 + 1, n2 + 3)] = dt;
         let e = aug.exp();
         if !e.iter().all(|x| x.is_finite()) {
-            return Err("matrix exponential did not converge".into());
+            return Err(Error::from("matrix exponential did not converge"));
         }
         let phi: Vec<f64> = e.view((0, 0), (n2, n2)).iter().copied().collect();
         // Γ (2n × 4): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
@@ -471,9 +472,9 @@ impl Simulator {
 
     /// Simulate floor/road displacement histories `x0`, `z0` (m, sampled at `dt`, same
     /// length) from rest: each channel's acceleration and the dampers' absorbed power.
-    pub fn run(&self, x0: &[f64], z0: &[f64]) -> Result<History, String> {
+    pub fn run(&self, x0: &[f64], z0: &[f64]) -> Result<History, Error> {
         if x0.len() != z0.len() {
-            return Err("x0 and z0 histories differ in length".into());
+            return Err(Error::from("x0 and z0 histories differ in length"));
         }
         let n = x0.len();
         let n2 = self.n2;
@@ -569,7 +570,7 @@ impl Simulator {
 }
 
 /// Weight a channel's acceleration history with its ISO 2631-1 digital filter.
-pub fn weight_history(c: &Channel, a: &[f64], fs_hz: f64) -> Result<Vec<f64>, String> {
+pub fn weight_history(c: &Channel, a: &[f64], fs_hz: f64) -> Result<Vec<f64>, Error> {
     let mut f = DigitalWeighting::new(c.weighting, fs_hz)?;
     Ok(f.filter_slice(a))
 }

@@ -23,6 +23,7 @@
 //! as a sum of cosines with seeded random phases evaluated by an inverse FFT, so the same
 //! seed always gives the same record (the generator is a local PCG32, [`Pcg32`]).
 
+use crate::error::Error;
 use std::f64::consts::PI;
 
 /// Reference spatial frequency `n0` of the ISO 8608 fit (cycles/m).
@@ -74,7 +75,7 @@ impl RoadClass {
     }
 
     /// Parses a class letter (`"C"`, `"c"`, `" C "`, `"class C"`).
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, Error> {
         let t = s.trim();
         let t = t
             .strip_prefix("class")
@@ -85,8 +86,10 @@ impl RoadClass {
             (Some(c), None) => RoadClass::ALL
                 .into_iter()
                 .find(|k| k.name().starts_with(c.to_ascii_uppercase()))
-                .ok_or_else(|| format!("`{s}`: ISO 8608 road classes are A to H")),
-            _ => Err(format!("`{s}`: expected one ISO 8608 class letter, A to H")),
+                .ok_or_else(|| Error::from(format!("`{s}`: ISO 8608 road classes are A to H"))),
+            _ => Err(Error::from(format!(
+                "`{s}`: expected one ISO 8608 class letter, A to H"
+            ))),
         }
     }
 
@@ -178,22 +181,27 @@ impl RoadPsd {
     /// A measured or specified PSD from `(n cycles/m, G_d m³)` pairs: `n` strictly
     /// increasing, both finite and positive (log-log interpolation needs `G > 0`). The PSD
     /// is 0 outside the first and last `n`.
-    pub fn table(points: &[(f64, f64)]) -> Result<Self, String> {
+    pub fn table(points: &[(f64, f64)]) -> Result<Self, Error> {
         if points.len() < 2 {
-            return Err("a road PSD table needs at least two (n, G_d) points".into());
+            return Err(Error::from(
+                "a road PSD table needs at least two (n, G_d) points",
+            ));
         }
         for (i, &(n, g)) in points.iter().enumerate() {
             if !(n > 0.0 && n.is_finite() && g > 0.0 && g.is_finite()) {
-                return Err(format!(
+                return Err(Error::from(format!(
                     "point {i}: ({n}, {g}); n and G_d must be finite and positive"
-                ));
+                )));
             }
         }
         let mut segments = Vec::with_capacity(points.len() - 1);
         for (i, w) in points.windows(2).enumerate() {
             let ((n1, g1), (n2, g2)) = (w[0], w[1]);
             if !(n2 > n1) {
-                return Err(format!("point {}: n = {n2} does not increase", i + 1));
+                return Err(Error::from(format!(
+                    "point {}: n = {n2} does not increase",
+                    i + 1
+                )));
             }
             let p = (g2 / g1).ln() / (n2 / n1).ln();
             segments.push(Segment {
@@ -326,30 +334,32 @@ pub fn synthesize(
     duration_s: f64,
     dt_s: f64,
     seed: u64,
-) -> Result<Vec<f64>, String> {
+) -> Result<Vec<f64>, Error> {
     if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "speed must be finite and positive, got {speed_m_s}"
-        ));
+        )));
     }
     if !(dt_s > 0.0 && dt_s.is_finite()) {
-        return Err(format!("time step must be finite and positive, got {dt_s}"));
+        return Err(Error::from(format!(
+            "time step must be finite and positive, got {dt_s}"
+        )));
     }
     if !(duration_s > 0.0 && duration_s.is_finite()) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "duration must be finite and positive, got {duration_s}"
-        ));
+        )));
     }
     let n_req = (duration_s / dt_s).round();
     if !(n_req >= 2.0) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "duration {duration_s} s at dt = {dt_s} s gives fewer than two samples"
-        ));
+        )));
     }
     if n_req > MAX_SAMPLES as f64 {
-        return Err(format!(
+        return Err(Error::from(format!(
             "{n_req} samples requested; at most {MAX_SAMPLES} are supported"
-        ));
+        )));
     }
     let n_out = n_req as usize;
     let n = n_out.next_power_of_two();

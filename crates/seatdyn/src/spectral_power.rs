@@ -29,6 +29,7 @@
 //! assert!((p.total_w / (56.8 * 0.1 / 4.0) - 1.0).abs() < 1e-3);
 //! ```
 
+use crate::error::Error;
 use crate::frf::{FrfSolver, Input};
 use crate::power::{class_of, element_delta, weight_squared, PowerOptions};
 use crate::system::{LinearSystem, C64};
@@ -79,11 +80,11 @@ pub struct Band {
 
 impl Band {
     /// `0 < lo < hi`, both finite.
-    pub fn new(lo: f64, hi: f64) -> Result<Self, String> {
+    pub fn new(lo: f64, hi: f64) -> Result<Self, Error> {
         if !(lo > 0.0 && hi > lo && hi.is_finite()) {
-            return Err(format!(
+            return Err(Error::from(format!(
                 "band must satisfy 0 < low < high (Hz), got {lo} to {hi}"
-            ));
+            )));
         }
         Ok(Band { lo, hi })
     }
@@ -163,7 +164,7 @@ pub fn mean_absorbed_power(
     band: Band,
     opts: &PowerOptions,
     tol: f64,
-) -> Result<SpectralPower, String> {
+) -> Result<SpectralPower, Error> {
     let sys = LinearSystem::new(desc, p);
     let n_dof = sys.n;
     let solver = FrfSolver::new(&sys);
@@ -191,10 +192,10 @@ pub fn mean_absorbed_power(
         }
     }
     if !(change < tol) {
-        return Err(format!(
+        return Err(Error::from(format!(
             "the absorbed-power integral did not settle to {tol} within {n} points \
              (last change {change:e}); narrow the band"
-        ));
+        )));
     }
     let per_axis_w = [
         prev.iter().map(|x| x[0]).sum(),

@@ -29,6 +29,7 @@
 //! assert!((p(&both) - p(&z_only) - p(&x_only)).abs() < 1e-9 * p(&both));
 //! ```
 
+use crate::error::Error;
 mod evaluator;
 mod small_lu;
 
@@ -61,47 +62,49 @@ impl Amplitude {
 
     /// Parse `kind:V` (the same amplitude on x0 and z0) or `kind:AX,AZ` (per axis, e.g.
     /// `acceleration:0,1` for vertical alone): the amplitude and the axis factors.
-    pub fn parse_axes(s: &str) -> Result<(Self, [f64; 2]), String> {
+    pub fn parse_axes(s: &str) -> Result<(Self, [f64; 2]), Error> {
         let Some((kind, v)) = s.split_once(':') else {
             return Self::parse(s).map(|a| (a, [1.0, 1.0]));
         };
         let Some((ax, az)) = v.split_once(',') else {
             return Self::parse(s).map(|a| (a, [1.0, 1.0]));
         };
-        let num = |t: &str| -> Result<f64, String> {
+        let num = |t: &str| -> Result<f64, Error> {
             let x: f64 = t
                 .trim()
                 .parse()
                 .map_err(|_| format!("`{t}` is not a number"))?;
             if !(x.is_finite() && x >= 0.0) {
-                return Err(format!(
+                return Err(Error::from(format!(
                     "per-axis amplitude must be finite and ≥ 0, got {t}"
-                ));
+                )));
             }
             Ok(x)
         };
         let scale = [num(ax)?, num(az)?];
         if scale == [0.0, 0.0] {
-            return Err(format!(
+            return Err(Error::from(format!(
                 "`{s}`: at least one axis needs a positive amplitude"
-            ));
+            )));
         }
         Self::parse(&format!("{kind}:1")).map(|a| (a, scale))
     }
 
     /// Parse `displacement:0.005` or `acceleration:1`.
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, Error> {
         let (kind, v) = s.split_once(':').ok_or_else(|| {
             format!("`{s}`: expected displacement:METRES or acceleration:M_PER_S2")
         })?;
         let v: f64 = v.parse().map_err(|_| format!("`{v}` is not a number"))?;
         if !(v.is_finite() && v > 0.0) {
-            return Err(format!("amplitude must be positive, got {v}"));
+            return Err(Error::from(format!("amplitude must be positive, got {v}")));
         }
         match kind {
             "displacement" | "d" => Ok(Amplitude::Displacement(v)),
             "acceleration" | "a" => Ok(Amplitude::Acceleration(v)),
-            _ => Err(format!("`{kind}`: use displacement or acceleration")),
+            _ => Err(Error::from(format!(
+                "`{kind}`: use displacement or acceleration"
+            ))),
         }
     }
 }
