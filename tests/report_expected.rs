@@ -68,6 +68,8 @@ fn default_report_tables_and_figure_data_are_unchanged() {
         csvs.insert(d.path.clone());
         let path = dir.join(&d.path);
         let actual = String::from_utf8(d.contents.clone()).expect("CSV is UTF-8");
+        // Spreadsheets misread non-ASCII CSV without a byte-order mark: plain ASCII only.
+        assert!(actual.is_ascii(), "{} is not plain ASCII", d.path);
         if bless {
             std::fs::create_dir_all(path.parent().unwrap()).unwrap();
             std::fs::write(&path, &actual).unwrap();

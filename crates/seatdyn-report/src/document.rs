@@ -62,6 +62,38 @@ impl Table {
     }
 }
 
+/// CSV text in plain ASCII, so that a spreadsheet reads it right without a byte-order mark:
+/// the symbols the report uses are spelled out (`m/s²` → `m/s^2`, `21°` → `21 deg`,
+/// `∂P/∂ln x` → `dP/dln x`, `ζ` → `zeta`); anything else non-ASCII becomes `?`.
+pub fn ascii(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            c if c.is_ascii() => out.push(c),
+            '²' => out.push_str("^2"),
+            '³' => out.push_str("^3"),
+            '°' => out.push_str(" deg"),
+            '∂' => out.push('d'),
+            'ζ' => out.push_str("zeta"),
+            'ω' => out.push('w'),
+            'λ' => out.push_str("lambda"),
+            'φ' => out.push_str("phi"),
+            'θ' => out.push_str("theta"),
+            'Δ' => out.push_str("delta"),
+            '½' => out.push_str("1/2"),
+            '·' | '×' => out.push('*'),
+            '–' | '—' | '−' => out.push('-'),
+            '…' => out.push_str("..."),
+            '≤' => out.push_str("<="),
+            '≥' => out.push_str(">="),
+            '‘' | '’' => out.push('\''),
+            '“' | '”' => out.push('"'),
+            _ => out.push('?'),
+        }
+    }
+    out
+}
+
 /// A CSV field, quoted only when it must be.
 pub fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {

@@ -114,7 +114,7 @@ pub(crate) fn figure_documents(f: &Figure) -> Result<Vec<Document>, ReportError>
     });
     docs.push(Document {
         path: format!("figures/{}.csv", f.id),
-        contents: f.csv.clone().into_bytes(),
+        contents: document::ascii(&f.csv).into_bytes(),
     });
     Ok(docs)
 }
@@ -139,7 +139,7 @@ pub fn build(inputs: &Inputs) -> Result<Vec<Document>, ReportError> {
         for t in &c.tables {
             docs.push(Document {
                 path: format!("tables/{}.csv", t.id),
-                contents: t.csv().into_bytes(),
+                contents: document::ascii(&t.csv()).into_bytes(),
             });
         }
     }

@@ -382,7 +382,7 @@ pub fn build_model(inputs: &ModelInputs) -> Result<Vec<Document>, ReportError> {
         for t in &p.tables {
             docs.push(Document {
                 path: format!("tables/{}.csv", t.id),
-                contents: t.csv().into_bytes(),
+                contents: crate::document::ascii(&t.csv()).into_bytes(),
             });
         }
     }

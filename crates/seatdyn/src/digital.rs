@@ -47,7 +47,9 @@ impl Biquad {
         };
         let (n, d) = (map(num), map(den));
         if !(d[0].is_finite() && d[0] != 0.0) {
-            return Err(Error::from("degenerate section (denominator vanishes)"));
+            return Err(Error::Numerical(
+                "degenerate section (denominator vanishes)".into(),
+            ));
         }
         let bq = Biquad {
             b: [n[0] / d[0], n[1] / d[0], n[2] / d[0]],
@@ -58,7 +60,9 @@ impl Biquad {
         if bq.b.iter().chain(&bq.a).all(|c| c.is_finite()) {
             Ok(bq)
         } else {
-            Err(Error::from("section coefficients are not finite"))
+            Err(Error::Numerical(
+                "section coefficients are not finite".into(),
+            ))
         }
     }
 

@@ -412,7 +412,9 @@ impl Simulator {
         aug[(n2 + 1, n2 + 3)] = dt;
         let e = aug.exp();
         if !e.iter().all(|x| x.is_finite()) {
-            return Err(Error::from("matrix exponential did not converge"));
+            return Err(Error::Numerical(
+                "matrix exponential did not converge".into(),
+            ));
         }
         let phi: Vec<f64> = e.view((0, 0), (n2, n2)).iter().copied().collect();
         // Γ (2n × 4): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
@@ -453,7 +455,7 @@ impl Simulator {
             .clone()
             .lu()
             .solve(&sys.fk)
-            .ok_or("singular stiffness matrix")?;
+            .ok_or_else(|| Error::Numerical("singular stiffness matrix".into()))?;
         Ok(Simulator {
             n2,
             phi,

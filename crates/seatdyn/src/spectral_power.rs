@@ -192,7 +192,7 @@ pub fn mean_absorbed_power(
         }
     }
     if !(change < tol) {
-        return Err(Error::from(format!(
+        return Err(Error::Numerical(format!(
             "the absorbed-power integral did not settle to {tol} within {n} points \
              (last change {change:e}); narrow the band"
         )));
