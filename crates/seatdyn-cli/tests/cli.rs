@@ -1,27 +1,9 @@
 //! The `seatdyn` binary: JSON shapes, agreement between commands, clear errors.
 
+mod common;
+use common::{json, seatdyn};
 use serde_json::Value;
 use std::path::Path;
-use std::process::Command;
-
-fn seatdyn(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_seatdyn"))
-        .args(args)
-        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
-        .output()
-        .expect("runs");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (ok, out, err) = seatdyn(args);
-    assert!(ok, "seatdyn {args:?} failed: {err}");
-    serde_json::from_str(&out).unwrap_or_else(|e| panic!("not JSON ({e}): {out}"))
-}
 
 #[test]
 fn matrices_json_has_the_documented_shape() {

@@ -3,28 +3,10 @@
 //! model the spec language can state. Failures the spec can cure (no design variables, no
 //! seat-pan site) must say what to add.
 
+mod common;
+use common::{json, seatdyn};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn seatdyn(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_seatdyn"))
-        .args(args)
-        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("../.."))
-        .output()
-        .expect("runs");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (ok, out, err) = seatdyn(args);
-    assert!(ok, "seatdyn {args:?} failed: {err}");
-    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: not JSON ({e}): {out}"))
-}
+use std::path::PathBuf;
 
 fn finite(v: &Value) -> f64 {
     let x = v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
