@@ -160,3 +160,28 @@ fn models_without_a_seat_pan_are_refused_with_the_key_to_add() {
     let e = biodynamics(&d, &d.defaults(), &[1.0]).unwrap_err();
     assert!(e.to_string().contains("seat_pan"), "{e}");
 }
+
+#[test]
+fn literature_occupants_weigh_their_printed_total_mass_on_the_hard_seat() {
+    // Thesis §1.3 prints each model's total mass; at low frequency the seat carries all of
+    // it (nothing else supports these occupants), seat-borne masses included.
+    for (name, total) in [
+        ("coermann1-hard", 56.8),
+        ("wei-griffin1-hard", 51.2),
+        ("wei-griffin2-hard", 50.8),
+        ("allen2-hard", 56.8),
+        ("suggs3-hard", 56.8),
+        ("wan-schimmels4-hard", 60.67),
+        ("boileau-rakheja4-hard", 55.2),
+    ] {
+        let d = seatdyn_models::by_name(name).unwrap();
+        let b = biodynamics(&d, &d.defaults(), &[1e-4]).unwrap();
+        let m = b.apparent_mass[1][0];
+        // The printed totals are rounded to the printed digits.
+        assert!(
+            (m.re - total).abs() < 0.02,
+            "{name}: {m} kg vs printed {total} kg"
+        );
+        assert!(m.im.abs() < 1e-3, "{name}: {m}");
+    }
+}

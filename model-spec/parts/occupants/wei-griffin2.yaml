@@ -35,5 +35,5 @@ elements:
       axes:
         - {name: z, axis: z, k: k2, c: C2}
 sites:
-  seat_pan: {support_of: s1, description: seat surface}
+  seat_pan: {support_of: [s1, s2], description: "seat surface: both sets rest on the seat-borne mass"}
   head: {point: head}

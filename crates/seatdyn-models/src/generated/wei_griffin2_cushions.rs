@@ -554,7 +554,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![(0, 1.0)],
                 z_row: vec![(1, 1.0)],
-                groups: vec!["s1".into()],
+                groups: vec!["s1".into(), "s2".into()],
             },
             Site {
                 tag: SiteTag::Head,

@@ -278,7 +278,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![],
                 z_row: vec![],
-                groups: vec!["s1".into()],
+                groups: vec!["s1".into(), "s2".into()],
             },
             Site {
                 tag: SiteTag::Head,

@@ -709,7 +709,7 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
-                groups: vec!["s1".into()],
+                groups: vec!["s1".into(), "s2".into()],
             },
             Site {
                 tag: SiteTag::Head,

@@ -19,7 +19,7 @@ pub const SECTION: Section = Section {
     anchor: "bio",
     nav: "Biodynamics",
     heading: "Biodynamics and the two backrest angles",
-    intro: "<p>Apparent mass (seat-pan force over floor acceleration), driving-point impedance and seat-to-head transmissibility (head over seat-pan surface, vertical) at the seat pan the specs tag (the pelvis and thigh contacts); the literature occupants of thesis §1.3 on the hard seat (Figs. 1.1–1.8 are missing from the text; docs/decisions.md gives the readings). The table compares the 21° and 0° backrests of §3.3.3.</p>",
+    intro: "<p>Apparent mass (seat-pan force over floor acceleration), driving-point impedance and seat-to-head transmissibility (head over seat-pan surface, vertical) at the seat pan the specs tag (the pelvis and thigh contacts); the literature occupants of thesis §1.3 on the hard seat (Figs. 1.1–1.8 are missing from the text; docs/decisions.md gives the readings). At low frequency the apparent mass tends to the static mass the seat pan carries: the 14-DOF human's feet are joined to the floor (J1), so the softer the seat, the more of the body the feet carry (about 38 kg of 71 kg on the hard seat, 32 kg on the cushions, 11 kg on the suspended seat at 0.01 Hz), while each literature occupant rests wholly on the seat and tends to its printed total mass. The table compares the 21° and 0° backrests of §3.3.3.</p>",
     figure_ids: || ids(&["fig-bio-01", "fig-bio-02", "fig-bio-03", "fig-bio-04", "fig-bio-05"]),
     table_ids: || ids(&["table-3-3-3"]),
     build,
