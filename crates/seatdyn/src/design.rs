@@ -16,7 +16,7 @@
 //! use seatdyn::optimize::Settings;
 //! use seatdyn::power::{thesis_grid, Amplitude, PowerOptions};
 //!
-//! let d = seatdyn_models::by_name("boileau-rakheja4-suspension").unwrap();
+//! let d = seatdyn_models::boileau_rakheja4_suspension::description();
 //! let vars = declared_variables(&d);
 //! let opts = PowerOptions { amplitude: Amplitude::Acceleration(1.0), weighted: true,
 //!                           ..Default::default() };

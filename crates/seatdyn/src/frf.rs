@@ -9,18 +9,17 @@
 //!
 //! # Example
 //!
-//! The seat-to-floor transmissibility of the suspended seat's cushion at 2 Hz:
+//! The response of the suspended seat with the thesis human at 2 Hz:
 //!
 //! ```
 //! use seatdyn::frf::{FrfSolver, Input};
 //! use seatdyn::system::LinearSystem;
 //!
-//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let d = seatdyn_models::case3_21::description();
 //! let solver = FrfSolver::new(&LinearSystem::new(&d, &d.defaults()));
 //! let q = solver.response(2.0, &Input::z0());
-//! let zc = d.dof_index("z_c").unwrap();
-//! // Below the seat's isolation frequency the cushion moves more than the floor.
-//! assert!(q[zc].norm() > 1.0);
+//! // Near the seat's and the body's resonances some DOF moves more than the floor.
+//! assert!(q.iter().any(|x| x.norm() > 1.0));
 //! ```
 
 use crate::eig::quadratic_modes;

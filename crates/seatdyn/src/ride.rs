@@ -20,7 +20,7 @@
 //! use seatdyn::ride::{random_grid, spectrum, RandomInput};
 //! use seatdyn::road::{RoadClass, RoadPsd};
 //!
-//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let d = seatdyn_models::case3_21::description();
 //! let road = RoadPsd::class(RoadClass::parse("C").unwrap());
 //! let (z, x) = (|f: f64| road.temporal(f, 60.0 / 3.6), |_: f64| 0.0);
 //! let r = spectrum(&d, &d.defaults(), &RandomInput { x0: &x, z0: &z }, &random_grid(400)).unwrap();

@@ -20,7 +20,7 @@
 //! use seatdyn::power::PowerOptions;
 //! use seatdyn::spectral_power::{mean_absorbed_power, Band, Spectrum};
 //!
-//! let d = seatdyn_models::by_name("coermann1-hard").unwrap();
+//! let d = seatdyn_models::coermann1_hard::description();
 //! // White floor acceleration, 0.1 (m/s²)²/Hz, vertical only, over a wide band.
 //! let s = Spectrum::white_acceleration(0.1, [0.0, 1.0]);
 //! let p = mean_absorbed_power(&d, &d.defaults(), &s, Band::new(1e-3, 1e6).unwrap(),

@@ -19,7 +19,7 @@
 //! ```
 //! use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
 //!
-//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let d = seatdyn_models::case3_21::description();
 //! let both = PowerOptions { amplitude: Amplitude::Acceleration(1.0), weighted: true,
 //!                           ..Default::default() };
 //! let z_only = PowerOptions { axis_scale: [0.0, 1.0], ..both.clone() };
