@@ -1,0 +1,99 @@
+//! Composition: the part files a model lists (after any extra parts, which come first),
+//! each with its length unit, its variables overridden by the model's `set`, its role and
+//! the posture the model selects for it.
+
+use super::{at, list, Loader, PartWork, Result};
+use crate::decl::*;
+use crate::error::SpecError;
+use crate::units::{length_factor, LENGTH_UNITS};
+use crate::*;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// The composed parts, in order, and the posture selected for each (if any).
+pub(super) type Composed = (Vec<PartWork>, Vec<Option<S<String>>>);
+
+impl<'r> Loader<'r> {
+    /// Parse and decode every part file of `mf` (extra parts first) and apply `set`.
+    pub(super) fn compose(&mut self, path: &Path, mf: &ModelFile) -> Result<Composed> {
+        let base_dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
+        let mut parts: Vec<PartWork> = Vec::new();
+        let mut postures: Vec<Option<S<String>>> = Vec::new();
+        // Extra parts (e.g. a vehicle below the seat) come first: they carry the floor.
+        let refs: Vec<(PathBuf, Option<&PartRef>)> = self
+            .extra
+            .iter()
+            .map(|p| (p.clone(), None))
+            .chain(
+                mf.parts
+                    .iter()
+                    .map(|r| (base_dir.join(r.file.as_str()), Some(&**r))),
+            )
+            .collect();
+        for (ppath, pref) in refs {
+            let (pid, pnode) = self.parse(&ppath)?;
+            let ptop = pnode.as_mapping().expect("mapping");
+            if ptop.get_node("part").is_none() {
+                let msg = format!("`{}` is not a part file (no `part:` key)", ppath.display());
+                return match pref {
+                    Some(r) => self.err(r.file.span(), msg),
+                    None => Err(SpecError::in_file(self.files[pid].clone(), msg)),
+                };
+            }
+            let decl: PartFile = self.decode(pid, &pnode)?;
+            let length = length_factor(decl.length_unit.as_str()).ok_or_else(|| {
+                at(
+                    &self.loc(decl.length_unit.span()),
+                    format!(
+                        "unknown length unit `{}` (use one of: {LENGTH_UNITS})",
+                        decl.length_unit.as_str()
+                    ),
+                )
+            })?;
+            let mut vars = HashMap::new();
+            for (k, v) in &decl.variables.0 {
+                let x = self.number(v, &HashMap::new())?;
+                if vars.insert(k.as_str().to_string(), x).is_some() {
+                    return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
+                }
+            }
+            let empty = Ordered::default();
+            for (k, v) in &pref.map_or(&empty, |r| &r.set).0 {
+                if !vars.contains_key(k.as_str()) {
+                    return self.err(
+                        k.span(),
+                        format!(
+                            "part `{}` has no variable `{}` (it declares: {})",
+                            decl.part.as_str(),
+                            k.as_str(),
+                            list(decl.variables.0.iter().map(|(k, _)| k.as_str()))
+                        ),
+                    );
+                }
+                let x = self.number(v, &HashMap::new())?;
+                vars.insert(k.as_str().to_string(), x);
+            }
+            postures.push(pref.and_then(|r| r.posture.clone()));
+            let role = match &decl.role {
+                None => PartRole::Unassigned,
+                Some(r) => PartRole::from_name(r.as_str()).ok_or_else(|| {
+                    at(
+                        &self.loc(r.span()),
+                        format!(
+                            "unknown role `{}` (use occupant, seat or vehicle)",
+                            r.as_str()
+                        ),
+                    )
+                })?,
+            };
+            parts.push(PartWork {
+                name: decl.part.as_str().to_string(),
+                role,
+                decl,
+                vars,
+                length,
+            });
+        }
+        Ok((parts, postures))
+    }
+}

@@ -1,0 +1,103 @@
+//! A bushing joins a body point to another body (or an interface) with stiffness and
+//! damping along the world x and z axes (isotropic or per axis) and, optionally, in
+//! rotation.
+use super::ends;
+use crate::decl::*;
+use crate::error::Loc;
+use crate::load::{at, Ctx, Result};
+use crate::*;
+
+impl<'a, 'r> Ctx<'a, 'r> {
+    pub(super) fn bushing(
+        &mut self,
+        d: &BushingDecl,
+        part: &str,
+        loc: Loc,
+        out: &mut Vec<ResolvedElement>,
+    ) -> Result<()> {
+        let g = d.name.as_str();
+        let (ab, p) = self.point_end(&d.at)?;
+        let t = self.target(&d.to)?;
+        if t.anchor == Anchor::Body(ab) {
+            return Err(at(
+                &self.l.loc(d.to.span()),
+                "a bushing must join two different bodies",
+            ));
+        }
+        let (a, b) = ends(ab, p, t.anchor, t.position.unwrap_or(p));
+        for (iso, per, axis_name) in [
+            (&d.k, &d.kx, "kx"),
+            (&d.k, &d.kz, "kz"),
+            (&d.c, &d.cx, "cx"),
+            (&d.c, &d.cz, "cz"),
+        ] {
+            if iso.is_some() && per.is_some() {
+                return Err(at(
+                    &loc,
+                    format!(
+                        "bushing `{g}`: give either the isotropic value or `{axis_name}`, not both"
+                    ),
+                ));
+            }
+        }
+        let w = d.weighting.as_ref();
+        let kx = d.kx.clone().or_else(|| d.k.clone());
+        let kz = d.kz.clone().or_else(|| d.k.clone());
+        let cx = d.cx.clone().or_else(|| d.c.clone());
+        let cz = d.cz.clone().or_else(|| d.c.clone());
+        self.push_translational(
+            out,
+            format!("{g}.x"),
+            g,
+            part,
+            a,
+            b,
+            [1.0, 0.0],
+            &kx,
+            &cx,
+            &w.and_then(|w| w.x.clone()),
+            &loc,
+        )?;
+        self.push_translational(
+            out,
+            format!("{g}.z"),
+            g,
+            part,
+            a,
+            b,
+            [0.0, 1.0],
+            &kz,
+            &cz,
+            &w.and_then(|w| w.z.clone()),
+            &loc,
+        )?;
+        if d.kr.is_some() || d.cr.is_some() {
+            let rb = t.anchor;
+            // The other end may be a body without a rotation DOF (a point mass, e.g.
+            // a vehicle floor): its rotation is fixed at zero, like the ground's.
+            let _ = t.rotates;
+            if self.bodies[ab].inertia.is_none() {
+                return Err(at(&loc, format!("bushing `{g}`: rotational stiffness/damping needs the body it is declared on (`at`) to have inertia (a point mass has no rotation)")));
+            }
+            let stiffness = self.param(&d.kr, ParamRole::RotationalStiffness)?;
+            let damping = self.param(&d.cr, ParamRole::RotationalDamping)?;
+            let weighting =
+                self.weighting(&w.and_then(|w| w.rotation.clone()), WeightingClass::We)?;
+            out.push(ResolvedElement {
+                name: format!("{g}.rot"),
+                group: g.to_string(),
+                part: part.to_string(),
+                part_role: PartRole::Unassigned,
+                geometry: ElementGeometry::Rotational {
+                    a: Anchor::Body(ab),
+                    b: rb,
+                },
+                stiffness,
+                damping,
+                weighting,
+                loc: loc.clone(),
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,82 @@
+//! A contact joins a body point to another body (or an interface) along one or more
+//! named axes of a frame (the interface's by default), each with its own law.
+use super::ends;
+use crate::decl::*;
+use crate::error::Loc;
+use crate::load::{at, Ctx, Result};
+use crate::*;
+use std::collections::HashMap;
+
+impl<'a, 'r> Ctx<'a, 'r> {
+    pub(super) fn contact(
+        &mut self,
+        d: &ContactDecl,
+        part: &str,
+        vars: &HashMap<String, f64>,
+        loc: Loc,
+        out: &mut Vec<ResolvedElement>,
+    ) -> Result<()> {
+        let g = d.name.as_str();
+        let (ab, p) = self.point_end(&d.point)?;
+        let t = self.target(&d.to)?;
+        if t.anchor == Anchor::Body(ab) {
+            return Err(at(
+                &self.l.loc(d.to.span()),
+                "a contact must join two different bodies",
+            ));
+        }
+        let frame = self.frame_angle(&d.frame, t.frame.unwrap_or(0.0))?;
+        let (a, b) = ends(ab, p, t.anchor, t.position.unwrap_or(p));
+        if d.axes.is_empty() {
+            return Err(at(&loc, format!("contact `{g}` has no axes")));
+        }
+        for ax in &d.axes {
+            let local = match (&ax.axis, &ax.angle_deg) {
+                (Some(a), None) => match a.as_str() {
+                    "x" => 0.0,
+                    "z" => std::f64::consts::FRAC_PI_2,
+                    other => {
+                        return Err(at(
+                            &self.l.loc(a.span()),
+                            format!(
+                                "unknown axis `{other}` (use x or z of the frame, or angle_deg)"
+                            ),
+                        ))
+                    }
+                },
+                (None, Some(an)) => self.l.number(an, vars)?.to_radians(),
+                _ => {
+                    return Err(at(
+                        &self.l.loc(ax.span()),
+                        "give exactly one of `axis` or `angle_deg`",
+                    ))
+                }
+            };
+            if ax.k.is_none() && ax.c.is_none() {
+                return Err(at(
+                    &self.l.loc(ax.span()),
+                    format!(
+                        "axis `{}` of contact `{g}` has neither `k` nor `c`",
+                        ax.name.as_str()
+                    ),
+                ));
+            }
+            let th = frame + local;
+            let axis = [th.cos(), th.sin()];
+            self.push_translational(
+                out,
+                format!("{g}.{}", ax.name.as_str()),
+                g,
+                part,
+                a,
+                b,
+                axis,
+                &ax.k,
+                &ax.c,
+                &ax.weighting,
+                &self.l.loc(ax.span()),
+            )?;
+        }
+        Ok(())
+    }
+}

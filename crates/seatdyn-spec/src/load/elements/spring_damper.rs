@@ -1,0 +1,48 @@
+//! A spring-damper acts along the line between its two points.
+use super::{ends, unit};
+use crate::decl::*;
+use crate::error::Loc;
+use crate::load::{at, Ctx, Result};
+use crate::*;
+
+impl<'a, 'r> Ctx<'a, 'r> {
+    pub(super) fn spring_damper(
+        &mut self,
+        d: &SpringDamperDecl,
+        part: &str,
+        loc: Loc,
+        out: &mut Vec<ResolvedElement>,
+    ) -> Result<()> {
+        let g = d.name.as_str();
+        let (ab, p) = self.point_end(&d.from)?;
+        let t = self.target(&d.to)?;
+        let Some(q) = t.position else {
+            return Err(at(
+                &self.l.loc(d.to.span()),
+                "a spring_damper needs `to: body.point` (its axis is the line between the points)",
+            ));
+        };
+        if t.anchor == Anchor::Body(ab) {
+            return Err(at(
+                &self.l.loc(d.to.span()),
+                "a spring_damper must join two different bodies",
+            ));
+        }
+        let axis = unit(p, q).ok_or_else(|| at(&loc, format!("spring_damper `{g}`: the two points coincide, so it has no axis; use a contact or inclined_spring")))?;
+        let (a, b) = ends(ab, p, t.anchor, q);
+        self.push_translational(
+            out,
+            g.to_string(),
+            g,
+            part,
+            a,
+            b,
+            axis,
+            &d.k,
+            &d.c,
+            &d.weighting,
+            &loc,
+        )?;
+        Ok(())
+    }
+}

@@ -1,0 +1,106 @@
+//! Whole-model checks once everything is resolved: unique element names, every parameter
+//! used, every body connected, and a `dof_order` that lists each coordinate once.
+
+use super::{at, Ctx, Loader, Result};
+use crate::decl::ModelFile;
+use crate::error::Loc;
+use crate::*;
+use std::collections::HashMap;
+
+/// No two elements share a name.
+pub(super) fn element_names_unique(elements: &[ResolvedElement]) -> Result<()> {
+    let mut seen: HashMap<&str, &Loc> = HashMap::new();
+    for e in elements {
+        if seen.insert(&e.name, &e.loc).is_some() {
+            return Err(at(&e.loc, format!("duplicate element name `{}`", e.name)));
+        }
+    }
+    Ok(())
+}
+
+/// Every body is acted on by at least one element.
+pub(super) fn bodies_connected(
+    rbodies: &[ResolvedBody],
+    elements: &[ResolvedElement],
+) -> Result<()> {
+    for (bi, b) in rbodies.iter().enumerate() {
+        let touches = elements.iter().any(|e| match &e.geometry {
+            ElementGeometry::Translational { a, b, .. } => {
+                a.anchor == Anchor::Body(bi) || b.anchor == Anchor::Body(bi)
+            }
+            ElementGeometry::Rotational { a, b } => {
+                *a == Anchor::Body(bi) || *b == Anchor::Body(bi)
+            }
+        });
+        if !touches {
+            return Err(at(
+                &b.loc,
+                format!(
+                    "body `{}` is not connected to anything: no element acts on it",
+                    b.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl<'a, 'r> Ctx<'a, 'r> {
+    /// Every declared parameter is used by a body or an element.
+    pub(super) fn params_used(&self) -> Result<()> {
+        let params = self.params;
+        for (i, used) in self.used.iter().enumerate() {
+            if !used {
+                return Err(at(
+                    &params[i].loc,
+                    format!("parameter `{}` is declared but never used", params[i].name),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl<'r> Loader<'r> {
+    /// The model's `dof_order`, if given: each DOF once, none missing.
+    pub(super) fn dof_order(
+        &self,
+        mf: &ModelFile,
+        rbodies: &[ResolvedBody],
+    ) -> Result<Option<Vec<String>>> {
+        Ok(match &mf.dof_order {
+            None => None,
+            Some(list) => {
+                let all: Vec<&String> = rbodies.iter().flat_map(|b| b.dof_names.iter()).collect();
+                let mut seen = Vec::new();
+                for d in list {
+                    if !all.iter().any(|a| *a == d.as_str()) {
+                        return self.err(
+                            d.span(),
+                            format!("unknown DOF `{}` in dof_order", d.as_str()),
+                        );
+                    }
+                    if seen.contains(&d.as_str().to_string()) {
+                        return self.err(
+                            d.span(),
+                            format!("DOF `{}` listed twice in dof_order", d.as_str()),
+                        );
+                    }
+                    seen.push(d.as_str().to_string());
+                }
+                let missing: Vec<&str> = all
+                    .iter()
+                    .filter(|a| !seen.contains(a))
+                    .map(|s| s.as_str())
+                    .collect();
+                if !missing.is_empty() {
+                    return self.err(
+                        mf.model.span(),
+                        format!("dof_order misses DOFs: {}", missing.join(", ")),
+                    );
+                }
+                Some(seen)
+            }
+        })
+    }
+}
