@@ -1,0 +1,223 @@
+//! House rules that keep the code readable for a newcomer (docs/architecture.md, "House
+//! rules"): no hand-written source file over 800 lines and no function over 150 lines.
+//! Generated code (`crates/seatdyn-models/src/generated/`) and the tests are exempt.
+
+use seatdyn_suite::root;
+use std::path::{Path, PathBuf};
+
+/// The longest a hand-written source file may be, in lines.
+const MAX_FILE_LINES: usize = 800;
+/// The longest a function may be, in lines from its `fn` line to its closing brace.
+const MAX_FN_LINES: usize = 150;
+
+/// Functions known to be longer than the limit, as `path::name`, to be split. Shrink this
+/// list; never grow it.
+const KNOWN_LONG_FUNCTIONS: &[&str] = &[
+    // To be split (issue #10): each into named steps.
+    "crates/seatdyn-cli/src/main.rs::run",
+    "crates/seatdyn-cli/src/optimize_cmd.rs::run",
+    "crates/seatdyn-cli/src/ride_cmd.rs::run",
+    "crates/seatdyn-codegen/src/emit.rs::model_module",
+    "crates/seatdyn-derive/src/lib.rs::derive",
+];
+
+/// Every hand-written `.rs` file under the source folders, sorted.
+fn sources() -> Vec<PathBuf> {
+    let root = root();
+    let mut dirs = vec![root.join("src"), root.join("xtask/src")];
+    for e in std::fs::read_dir(root.join("crates")).unwrap().flatten() {
+        dirs.push(e.path().join("src"));
+    }
+    let mut out = Vec::new();
+    while let Some(d) = dirs.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                if p.file_name().is_some_and(|n| n != "generated") {
+                    dirs.push(p);
+                }
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+fn shown(p: &Path) -> String {
+    p.strip_prefix(root()).unwrap_or(p).display().to_string()
+}
+
+/// The text with comments, string and character literals blanked (newlines kept), so that
+/// braces can be counted.
+fn code_only(text: &str) -> Vec<u8> {
+    let b = text.as_bytes();
+    let mut out = b.to_vec();
+    let mut i = 0;
+    let blank = |out: &mut Vec<u8>, from: usize, to: usize| {
+        for c in &mut out[from..to.min(b.len())] {
+            if *c != b'\n' {
+                *c = b' ';
+            }
+        }
+    };
+    while i < b.len() {
+        match b[i] {
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                let end = text[i..].find('\n').map_or(b.len(), |n| i + n);
+                blank(&mut out, i, end);
+                i = end;
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let end = text[i + 2..].find("*/").map_or(b.len(), |n| i + 2 + n + 2);
+                blank(&mut out, i, end);
+                i = end;
+            }
+            b'r' if matches!(b.get(i + 1), Some(b'"') | Some(b'#'))
+                && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_')) =>
+            {
+                let hashes = b[i + 1..].iter().take_while(|&&c| c == b'#').count();
+                if b.get(i + 1 + hashes) != Some(&b'"') {
+                    i += 1;
+                    continue;
+                }
+                let close = format!("\"{}", "#".repeat(hashes));
+                let start = i + 2 + hashes;
+                let end = text[start..]
+                    .find(&close)
+                    .map_or(b.len(), |n| start + n + close.len());
+                blank(&mut out, i, end);
+                i = end;
+            }
+            b'"' => {
+                let mut j = i + 1;
+                while j < b.len() && b[j] != b'"' {
+                    j += if b[j] == b'\\' { 2 } else { 1 };
+                }
+                blank(&mut out, i, j + 1);
+                i = j + 1;
+            }
+            // A character literal (`'{'`, `'\n'`), not a lifetime (`'a`).
+            b'\'' if b.get(i + 2) == Some(&b'\'') || b.get(i + 1) == Some(&b'\\') => {
+                let mut j = i + 1;
+                while j < b.len() && b[j] != b'\'' {
+                    j += if b[j] == b'\\' { 2 } else { 1 };
+                }
+                blank(&mut out, i, j + 1);
+                i = j + 1;
+            }
+            _ => i += 1,
+        }
+    }
+    out
+}
+
+/// `(name, first line, line count)` of every function with a body.
+fn functions(text: &str) -> Vec<(String, usize, usize)> {
+    let code = code_only(text);
+    let code = String::from_utf8_lossy(&code).into_owned();
+    let lines: Vec<&str> = code.lines().collect();
+    let mut out = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        let Some(at) = line.find("fn ") else { continue };
+        if at > 0 && !line.as_bytes()[at - 1].is_ascii_whitespace() {
+            continue;
+        }
+        let name: String = line[at + 3..]
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || *c == '_')
+            .collect();
+        if name.is_empty() {
+            continue;
+        }
+        // Find the body's opening brace (a `;` first means a declaration without body).
+        let mut depth = 0usize;
+        let mut opened = false;
+        'scan: for (j, l) in lines.iter().enumerate().skip(i) {
+            let from = if j == i { at } else { 0 };
+            for c in l[from..].chars() {
+                match c {
+                    ';' if !opened && depth == 0 => break 'scan,
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => {
+                        depth -= 1;
+                        if opened && depth == 0 {
+                            out.push((name.clone(), i + 1, j - i + 1));
+                            break 'scan;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn no_source_file_over_800_lines() {
+    let long: Vec<String> = sources()
+        .iter()
+        .filter_map(|p| {
+            let n = std::fs::read_to_string(p).unwrap().lines().count();
+            (n > MAX_FILE_LINES).then(|| format!("{}: {n} lines", shown(p)))
+        })
+        .collect();
+    assert!(
+        long.is_empty(),
+        "source files over {MAX_FILE_LINES} lines (split them by what they do):\n{}",
+        long.join("\n")
+    );
+}
+
+#[test]
+fn no_function_over_150_lines() {
+    let mut long = Vec::new();
+    let mut known_seen = Vec::new();
+    for p in sources() {
+        let text = std::fs::read_to_string(&p).unwrap();
+        for (name, line, n) in functions(&text) {
+            let id = format!("{}::{name}", shown(&p));
+            if n <= MAX_FN_LINES {
+                continue;
+            }
+            if KNOWN_LONG_FUNCTIONS.contains(&id.as_str()) {
+                known_seen.push(id);
+            } else {
+                long.push(format!("{}:{line}: fn {name} is {n} lines", shown(&p)));
+            }
+        }
+    }
+    assert!(
+        long.is_empty(),
+        "functions over {MAX_FN_LINES} lines (split them into named steps):\n{}",
+        long.join("\n")
+    );
+    let stale: Vec<&&str> = KNOWN_LONG_FUNCTIONS
+        .iter()
+        .filter(|k| !known_seen.iter().any(|s| s == *k))
+        .collect();
+    assert!(
+        stale.is_empty(),
+        "these functions are no longer over the limit; remove them from KNOWN_LONG_FUNCTIONS: {stale:?}"
+    );
+}
+
+/// The scanner itself: braces in strings, characters and comments do not count.
+#[test]
+fn the_function_scanner_ignores_braces_in_literals() {
+    let text = "fn a() {\n    let s = \"{\";\n    let c = '}';\n    // }\n    let r = r#\"}\"#;\n}\nfn b<'x>(v: &'x str) -> &'x str {\n    v\n}\ntrait T {\n    fn c(&self);\n}\n";
+    let f = functions(text);
+    assert_eq!(
+        f,
+        vec![("a".to_string(), 1, 6), ("b".to_string(), 7, 3)],
+        "{f:?}"
+    );
+}
