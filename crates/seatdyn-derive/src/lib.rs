@@ -18,7 +18,7 @@ use seatdyn_core::{
     Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param,
     Site, GROUND,
 };
-use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedModel};
+use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedElement, ResolvedModel};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -122,14 +122,62 @@ fn clean(x: f64) -> f64 {
 
 /// Derive the element table and the symbolic M, C, K, f_c of a resolved model.
 pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
-    // DOF numbering: the model's explicit order, else bodies in part order.
+    let order = dof_order(model);
+    let n = order.len();
+    if n == 0 {
+        return Err(DeriveError {
+            file: model.source.clone(),
+            message: "the model has no bodies".into(),
+        });
+    }
+    let (body_dofs, dofs) = number_dofs(model, &order);
+    let description = ModelDescription {
+        name: model.name.clone(),
+        description: model.description.clone(),
+        source: model.source.clone(),
+        dofs,
+        params: params(model),
+        bodies: bodies(model, &body_dofs),
+        elements: model
+            .elements
+            .iter()
+            .map(|e| element(model, &body_dofs, e))
+            .collect(),
+        points: output_points(model, &body_dofs),
+        sites: sites(model, &body_dofs),
+        limits: model.limits.clone(),
+        design: model.design.clone(),
+        carried: carried(model),
+    };
+    let mm = mass_terms(&description);
+    let (cm, km, fm) = element_terms(&description);
+    let derived = Derived {
+        mass: SymMatrix::from_map(n, n, mm),
+        damping: SymMatrix::from_map(n, n, cm),
+        stiffness: SymMatrix::from_map(n, n, km),
+        input: SymMatrix::from_map(n, 4, fm),
+        description,
+    };
+    check_well_posed(&derived, &model.source)?;
+    Ok(derived)
+}
+
+/// The DOF index of each body's coordinate slots (x, z, θ), `None` where it has none.
+type BodyDofs = Vec<[Option<usize>; 3]>;
+
+/// Symbolic terms keyed by `(row, column, parameter)`.
+type Terms = BTreeMap<(usize, usize, usize), f64>;
+
+/// DOF numbering: the model's explicit order, else bodies in part order; as
+/// `(body, slot)` pairs.
+fn dof_order(model: &ResolvedModel) -> Vec<(usize, usize)> {
     let natural: Vec<(usize, usize)> = model
         .bodies
         .iter()
         .enumerate()
         .flat_map(|(bi, b)| b.dof_slots.iter().map(move |&k| (bi, k)))
         .collect();
-    let order: Vec<(usize, usize)> = match &model.dof_order {
+    match &model.dof_order {
         None => natural,
         Some(names) => names
             .iter()
@@ -141,16 +189,13 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
                     .expect("spec validated dof_order")
             })
             .collect(),
-    };
-    let n = order.len();
-    if n == 0 {
-        return Err(DeriveError {
-            file: model.source.clone(),
-            message: "the model has no bodies".into(),
-        });
     }
+}
+
+/// Each body's DOF indices and the DOF list, in `order`.
+fn number_dofs(model: &ResolvedModel, order: &[(usize, usize)]) -> (BodyDofs, Vec<Dof>) {
     let mut body_dofs = vec![[None; 3]; model.bodies.len()];
-    let mut dofs = Vec::with_capacity(n);
+    let mut dofs = Vec::with_capacity(order.len());
     for (i, &(bi, k)) in order.iter().enumerate() {
         body_dofs[bi][k] = Some(i);
         let b = &model.bodies[bi];
@@ -160,8 +205,12 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             kind: [DofKind::X, DofKind::Z, DofKind::Theta][k],
         });
     }
+    (body_dofs, dofs)
+}
 
-    let params: Vec<Param> = model
+/// The runtime parameters, with their generated field names.
+fn params(model: &ResolvedModel) -> Vec<Param> {
+    model
         .params
         .iter()
         .map(|p| Param {
@@ -173,9 +222,12 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             part_role: p.part_role,
             description: p.description.clone(),
         })
-        .collect();
+        .collect()
+}
 
-    let bodies: Vec<Body> = model
+/// The runtime bodies, with their DOF indices.
+fn bodies(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<Body> {
+    model
         .bodies
         .iter()
         .enumerate()
@@ -188,95 +240,105 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             inertia: b.inertia,
             dofs: body_dofs[bi],
         })
+        .collect()
+}
+
+/// Displacement rows of a material point (x and z) of a body; a coordinate the body
+/// does not have (a vertical-only mass's x) contributes nothing.
+fn point_rows(
+    model: &ResolvedModel,
+    body_dofs: &BodyDofs,
+    bi: usize,
+    p: [f64; 2],
+) -> (PointRow, PointRow) {
+    let b = &model.bodies[bi];
+    let d = body_dofs[bi];
+    let th = d[2];
+    let dx = clean(p[0] - b.cg[0]);
+    let dz = clean(p[1] - b.cg[1]);
+    let none = usize::MAX;
+    let xr = [(d[0].unwrap_or(none), 1.0), (th.unwrap_or(none), -dz)];
+    let zr = [(d[1].unwrap_or(none), 1.0), (th.unwrap_or(none), dx)];
+    (xr, zr)
+}
+
+/// One row of the element table: `Δ = r·q + s·[x0, z0]` of element `e`.
+fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> Element {
+    let mut row: BTreeMap<usize, f64> = BTreeMap::new();
+    let mut input = [0.0; 2];
+    let kind = match &e.geometry {
+        ElementGeometry::Translational { a, b, axis } => {
+            let axis = [clean(axis[0]), clean(axis[1])];
+            for (end, sign) in [(a, 1.0), (b, -1.0)] {
+                let End { anchor, position } = *end;
+                match anchor {
+                    Anchor::Ground => {
+                        input[0] += sign * axis[0];
+                        input[1] += sign * axis[1];
+                    }
+                    Anchor::Body(bi) => {
+                        let (xr, zr) = point_rows(model, body_dofs, bi, position);
+                        for (i, v) in xr {
+                            if i != usize::MAX {
+                                *row.entry(i).or_default() += sign * axis[0] * v;
+                            }
+                        }
+                        for (i, v) in zr {
+                            if i != usize::MAX {
+                                *row.entry(i).or_default() += sign * axis[1] * v;
+                            }
+                        }
+                    }
+                }
+            }
+            (ElementKind::Translational, axis)
+        }
+        ElementGeometry::Rotational { a, b } => {
+            for (anchor, sign) in [(a, 1.0), (b, -1.0)] {
+                // A body without a rotation DOF does not rotate (like the ground).
+                if let Anchor::Body(bi) = anchor {
+                    if let Some(th) = body_dofs[*bi][2] {
+                        *row.entry(th).or_default() += sign;
+                    }
+                }
+            }
+            (ElementKind::Rotational, [0.0, 0.0])
+        }
+    };
+    let dof_row: Vec<(usize, f64)> = row
+        .into_iter()
+        .map(|(i, v)| (i, clean(v)))
+        .filter(|(_, v)| *v != 0.0)
         .collect();
-
-    // Displacement rows of a material point (x and z) of a body; a coordinate the body
-    // does not have (a vertical-only mass's x) contributes nothing.
-    let point_rows = |bi: usize, p: [f64; 2]| -> (PointRow, PointRow) {
-        let b = &model.bodies[bi];
-        let d = body_dofs[bi];
-        let th = d[2];
-        let dx = clean(p[0] - b.cg[0]);
-        let dz = clean(p[1] - b.cg[1]);
-        let none = usize::MAX;
-        let xr = [(d[0].unwrap_or(none), 1.0), (th.unwrap_or(none), -dz)];
-        let zr = [(d[1].unwrap_or(none), 1.0), (th.unwrap_or(none), dx)];
-        (xr, zr)
-    };
-
-    let mut elements = Vec::new();
-    for e in &model.elements {
-        let mut row: BTreeMap<usize, f64> = BTreeMap::new();
-        let mut input = [0.0; 2];
-        let kind = match &e.geometry {
-            ElementGeometry::Translational { a, b, axis } => {
-                let axis = [clean(axis[0]), clean(axis[1])];
-                for (end, sign) in [(a, 1.0), (b, -1.0)] {
-                    let End { anchor, position } = *end;
-                    match anchor {
-                        Anchor::Ground => {
-                            input[0] += sign * axis[0];
-                            input[1] += sign * axis[1];
-                        }
-                        Anchor::Body(bi) => {
-                            let (xr, zr) = point_rows(bi, position);
-                            for (i, v) in xr {
-                                if i != usize::MAX {
-                                    *row.entry(i).or_default() += sign * axis[0] * v;
-                                }
-                            }
-                            for (i, v) in zr {
-                                if i != usize::MAX {
-                                    *row.entry(i).or_default() += sign * axis[1] * v;
-                                }
-                            }
-                        }
-                    }
-                }
-                (ElementKind::Translational, axis)
-            }
-            ElementGeometry::Rotational { a, b } => {
-                for (anchor, sign) in [(a, 1.0), (b, -1.0)] {
-                    // A body without a rotation DOF does not rotate (like the ground).
-                    if let Anchor::Body(bi) = anchor {
-                        if let Some(th) = body_dofs[*bi][2] {
-                            *row.entry(th).or_default() += sign;
-                        }
-                    }
-                }
-                (ElementKind::Rotational, [0.0, 0.0])
-            }
-        };
-        let dof_row: Vec<(usize, f64)> = row
-            .into_iter()
-            .map(|(i, v)| (i, clean(v)))
-            .filter(|(_, v)| *v != 0.0)
-            .collect();
-        elements.push(Element {
-            name: e.name.clone(),
-            group: e.group.clone(),
-            part: e.part.clone(),
-            part_role: e.part_role,
-            kind: kind.0,
-            axis: kind.1,
-            stiffness: e.stiffness,
-            damping: e.damping,
-            weighting: e.weighting,
-            dof_row,
-            input_row: [clean(input[0]), clean(input[1])],
-            bodies: end_bodies(model, &e.geometry),
-        });
+    Element {
+        name: e.name.clone(),
+        group: e.group.clone(),
+        part: e.part.clone(),
+        part_role: e.part_role,
+        kind: kind.0,
+        axis: kind.1,
+        stiffness: e.stiffness,
+        damping: e.damping,
+        weighting: e.weighting,
+        dof_row,
+        input_row: [clean(input[0]), clean(input[1])],
+        bodies: end_bodies(model, &e.geometry),
     }
+}
 
-    let keep = |r: [(usize, f64); 2]| -> Vec<(usize, f64)> {
-        r.into_iter()
-            .filter(|(i, v)| *i != usize::MAX && *v != 0.0)
-            .collect()
-    };
+/// A point row without missing coordinates and zero coefficients.
+fn keep(r: [(usize, f64); 2]) -> Vec<(usize, f64)> {
+    r.into_iter()
+        .filter(|(i, v)| *i != usize::MAX && *v != 0.0)
+        .collect()
+}
+
+/// Every named point of every body, with its displacement rows.
+fn output_points(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<OutputPoint> {
     let mut points = Vec::new();
     for (bi, b) in model.bodies.iter().enumerate() {
         for (pn, p) in &b.points {
-            let (xr, zr) = point_rows(bi, *p);
+            let (xr, zr) = point_rows(model, body_dofs, bi, *p);
             points.push(OutputPoint {
                 name: format!("{}.{pn}", b.name),
                 body: b.name.clone(),
@@ -286,15 +348,19 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             });
         }
     }
+    points
+}
 
-    let sites = model
+/// The measurement sites, with their displacement rows.
+fn sites(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<Site> {
+    model
         .sites
         .iter()
         .map(|s| {
             let (body, x_row, z_row) = match s.anchor {
                 Anchor::Ground => (GROUND.to_string(), Vec::new(), Vec::new()),
                 Anchor::Body(bi) => {
-                    let (xr, zr) = point_rows(bi, s.position);
+                    let (xr, zr) = point_rows(model, body_dofs, bi, s.position);
                     (model.bodies[bi].name.clone(), keep(xr), keep(zr))
                 }
             };
@@ -307,8 +373,12 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
                 groups: s.groups.clone(),
             }
         })
-        .collect();
-    let carried = model
+        .collect()
+}
+
+/// The masses carried rigidly, by carrier body index.
+fn carried(model: &ResolvedModel) -> Vec<CarriedMass> {
+    model
         .carried
         .iter()
         .map(|c| CarriedMass {
@@ -321,24 +391,12 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
                 Anchor::Body(bi) => Some(bi),
             },
         })
-        .collect();
+        .collect()
+}
 
-    let description = ModelDescription {
-        name: model.name.clone(),
-        description: model.description.clone(),
-        source: model.source.clone(),
-        dofs,
-        params,
-        bodies,
-        elements,
-        points,
-        sites,
-        limits: model.limits.clone(),
-        design: model.design.clone(),
-        carried,
-    };
-
-    // Symbolic matrices.
+/// The mass matrix terms: each body's mass (plus the masses it carries) on its
+/// translations, its inertia on its rotation.
+fn mass_terms(description: &ModelDescription) -> Terms {
     let mut mm = BTreeMap::new();
     for (bi, b) in description.bodies.iter().enumerate() {
         for (slot, d) in b.dofs.iter().enumerate() {
@@ -356,6 +414,11 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             }
         }
     }
+    mm
+}
+
+/// Damping, stiffness and input matrix terms: `Σ c r rᵀ`, `Σ k r rᵀ` and `−Σ (k, c) r sᵀ`.
+fn element_terms(description: &ModelDescription) -> (Terms, Terms, Terms) {
     let mut cm = BTreeMap::new();
     let mut km = BTreeMap::new();
     let mut fm = BTreeMap::new();
@@ -374,15 +437,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
             }
         }
     }
-    let derived = Derived {
-        mass: SymMatrix::from_map(n, n, mm),
-        damping: SymMatrix::from_map(n, n, cm),
-        stiffness: SymMatrix::from_map(n, n, km),
-        input: SymMatrix::from_map(n, 4, fm),
-        description,
-    };
-    check_well_posed(&derived, &model.source)?;
-    Ok(derived)
+    (cm, km, fm)
 }
 
 /// Name of the DOF in coordinate slot `k` (0 = x, 1 = z, 2 = θ) of body `b`.
