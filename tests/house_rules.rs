@@ -17,7 +17,6 @@ const KNOWN_LONG_FUNCTIONS: &[&str] = &[
     "crates/seatdyn-cli/src/main.rs::run",
     "crates/seatdyn-cli/src/optimize_cmd.rs::run",
     "crates/seatdyn-cli/src/ride_cmd.rs::run",
-    "crates/seatdyn-codegen/src/emit.rs::model_module",
 ];
 
 /// Every hand-written `.rs` file under the source folders, sorted.
