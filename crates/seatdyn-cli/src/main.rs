@@ -18,6 +18,7 @@ mod validate;
 
 use clap::{Parser, Subcommand};
 use serde_json::{json, Value};
+use std::path::Path;
 use std::process::ExitCode;
 
 const ABOUT: &str =
@@ -309,6 +310,7 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
     println!();
 }
 
+/// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Bio {
@@ -316,19 +318,7 @@ fn run(cli: Cli) -> Result<(), String> {
             freq,
             json,
             csv,
-        } => {
-            let l = model::load(&model.model, &model.params)?;
-            let format = match (json, csv) {
-                (true, _) => bio_cmd::Format::Json,
-                (_, true) => bio_cmd::Format::Csv,
-                _ => bio_cmd::Format::Text,
-            };
-            print!("{}", bio_cmd::run(&l, &freq, format)?);
-            if json {
-                println!();
-            }
-            Ok(())
-        }
+        } => bio(&model, &freq, json, csv),
         Command::Iso2631 {
             record,
             axis,
@@ -366,86 +356,35 @@ fn run(cli: Cli) -> Result<(), String> {
             fs,
             seed,
             json,
-        } => {
-            validate::ride(speed_kmh, duration_s, fs, exposure_h)?;
-            let veh = if no_vehicle || floor_accel.is_some() {
-                None
-            } else {
-                Some(vehicle.as_deref().unwrap_or(""))
-            };
-            let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
-            let out = ride_cmd::run(
-                &l,
-                &ride_cmd::Request {
-                    road: &road,
-                    road_psd: road_psd.as_deref(),
-                    speed_kmh,
-                    duration_s,
-                    seed,
-                    fs_hz: fs,
-                    fore_aft_psd: fore_aft_psd.as_deref(),
-                    floor_accel: floor_accel.as_deref(),
-                    exposure_h,
-                },
-            )?;
-            validate::whole(&out)?;
-            if json {
-                println!("{out}");
-            } else {
-                print!("{}", ride_text::render(&out));
-            }
-            Ok(())
-        }
+        } => ride(
+            &model,
+            vehicle.as_deref(),
+            no_vehicle,
+            json,
+            &ride_cmd::Request {
+                road: &road,
+                road_psd: road_psd.as_deref(),
+                speed_kmh,
+                duration_s,
+                seed,
+                fs_hz: fs,
+                fore_aft_psd: fore_aft_psd.as_deref(),
+                floor_accel: floor_accel.as_deref(),
+                exposure_h,
+            },
+        ),
         Command::Report {
             out,
             quiet,
             list_files,
             model: Some(model),
-        } => {
-            let m = report::ModelReport::load(&model)?;
-            if list_files {
-                for f in m.files() {
-                    println!("{f}");
-                }
-                return Ok(());
-            }
-            let target = outdir::prepare(&out, &m.files())?;
-            match report::run_model(&m, target.dir(), quiet) {
-                Ok(_) => target.commit(),
-                Err(e) => {
-                    target.abandon();
-                    Err(e)
-                }
-            }
-        }
+        } => model_report(&out, quiet, list_files, &model),
         Command::Report {
             out,
             quiet,
             list_files,
             model: None,
-        } => {
-            if list_files {
-                for f in report::expected_files() {
-                    println!("{f}");
-                }
-                return Ok(());
-            }
-            // Checked before the computation; written into a sibling and renamed when whole.
-            let target = outdir::prepare(&out, &report::expected_files())?;
-            match report::run(target.dir(), quiet) {
-                Ok(_) => {
-                    target.commit()?;
-                    if !quiet {
-                        eprintln!("report complete, moved into place: {}", out.display());
-                    }
-                    Ok(())
-                }
-                Err(e) => {
-                    target.abandon();
-                    Err(e)
-                }
-            }
-        }
+        } => thesis_report(&out, quiet, list_files),
         Command::Optimize {
             model,
             input,
@@ -458,26 +397,21 @@ fn run(cli: Cli) -> Result<(), String> {
             vary,
             quiet,
             json,
-        } => {
-            validate::amplitude("--input", &input)?;
-            validate::optimiser(population, generations, restarts)?;
-            let l = model::load(&model.model, &model.params)?;
-            optimize_cmd::run(
-                &l,
-                &optimize_cmd::Request {
-                    input: &input,
-                    unconstrained,
-                    seed,
-                    restarts,
-                    population,
-                    generations,
-                    limits: &limits,
-                    vary: &vary,
-                    quiet,
-                    json,
-                },
-            )
-        }
+        } => optimize(
+            &model,
+            &optimize_cmd::Request {
+                input: &input,
+                unconstrained,
+                seed,
+                restarts,
+                population,
+                generations,
+                limits: &limits,
+                vary: &vary,
+                quiet,
+                json,
+            },
+        ),
         Command::Frf {
             model,
             input,
@@ -503,48 +437,174 @@ fn run(cli: Cli) -> Result<(), String> {
             combine,
             weightings,
             json,
-        } => {
-            let l = model::load(&model.model, &model.params)?;
-            let mut opts =
-                analysis::power_options(&l, &input, weighted, &dampers, &combine, &weightings)?;
-            power_cmd::select_axis(&mut opts, &axis)?;
-            match spectrum {
-                Some(s) => power_cmd::mean_power(&l, &opts, &s, &band, json),
-                None => analysis::power(&l, &opts, &input, &freq, json),
-            }
+        } => power(
+            &model,
+            &PowerArgs {
+                input: &input,
+                weighted,
+                freq: &freq,
+                axis: &axis,
+                spectrum: spectrum.as_deref(),
+                band: &band,
+                dampers: &dampers,
+                combine: &combine,
+                weightings: &weightings,
+                json,
+            },
+        ),
+        Command::Matrices { model, json } => matrices(&model, json),
+    }
+}
+
+/// `seatdyn bio`: text, JSON or CSV.
+fn bio(model: &ModelArgs, freq: &str, json: bool, csv: bool) -> Result<(), String> {
+    let l = model::load(&model.model, &model.params)?;
+    let format = match (json, csv) {
+        (true, _) => bio_cmd::Format::Json,
+        (_, true) => bio_cmd::Format::Csv,
+        _ => bio_cmd::Format::Text,
+    };
+    print!("{}", bio_cmd::run(&l, freq, format)?);
+    if json {
+        println!();
+    }
+    Ok(())
+}
+
+/// `seatdyn ride`: the numbers are checked before the model is loaded on its vehicle
+/// (none with `--no-vehicle` or a measured floor acceleration).
+fn ride(
+    model: &ModelArgs,
+    vehicle: Option<&str>,
+    no_vehicle: bool,
+    json: bool,
+    req: &ride_cmd::Request,
+) -> Result<(), String> {
+    validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
+    let veh = if no_vehicle || req.floor_accel.is_some() {
+        None
+    } else {
+        Some(vehicle.unwrap_or(""))
+    };
+    let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
+    let out = ride_cmd::run(&l, req)?;
+    validate::whole(&out)?;
+    if json {
+        println!("{out}");
+    } else {
+        print!("{}", ride_text::render(&out));
+    }
+    Ok(())
+}
+
+/// `seatdyn report --model`: one model's report, or its file list.
+fn model_report(out: &Path, quiet: bool, list_files: bool, model: &str) -> Result<(), String> {
+    let m = report::ModelReport::load(model)?;
+    if list_files {
+        for f in m.files() {
+            println!("{f}");
         }
-        Command::Matrices { model, json } => {
-            let l = model::load(&model.model, &model.params)?;
-            let m = l.desc.matrices(&l.params);
-            let dof: Vec<String> = l.desc.dofs.iter().map(|d| d.name.clone()).collect();
-            if json {
-                let out = json!({
-                    "model": l.desc.name,
-                    "dof": dof,
-                    "inputs": seatdyn_core::INPUTS,
-                    "M": rows(&m.m),
-                    "C": rows(&m.c),
-                    "K": rows(&m.k),
-                    "f_c": rows(&m.f_c),
-                });
-                validate::print_json(&out, false)?;
-            } else {
-                println!(
-                    "model {} ({} DOF): {}\n",
-                    l.desc.name,
-                    dof.len(),
-                    l.desc.description
-                );
-                let inputs: Vec<String> =
-                    seatdyn_core::INPUTS.iter().map(|s| s.to_string()).collect();
-                print_matrix("M [kg, kg m^2]", &m.m, &dof, &dof);
-                print_matrix("C [SI]", &m.c, &dof, &dof);
-                print_matrix("K [SI]", &m.k, &dof, &dof);
-                print_matrix("f_c [SI]", &m.f_c, &dof, &inputs);
+        return Ok(());
+    }
+    let target = outdir::prepare(out, &m.files())?;
+    match report::run_model(&m, target.dir(), quiet) {
+        Ok(_) => target.commit(),
+        Err(e) => {
+            target.abandon();
+            Err(e)
+        }
+    }
+}
+
+/// `seatdyn report`: the thesis report, or its file list.
+fn thesis_report(out: &Path, quiet: bool, list_files: bool) -> Result<(), String> {
+    if list_files {
+        for f in report::expected_files() {
+            println!("{f}");
+        }
+        return Ok(());
+    }
+    // Checked before the computation; written into a sibling and renamed when whole.
+    let target = outdir::prepare(out, &report::expected_files())?;
+    match report::run(target.dir(), quiet) {
+        Ok(_) => {
+            target.commit()?;
+            if !quiet {
+                eprintln!("report complete, moved into place: {}", out.display());
             }
             Ok(())
         }
+        Err(e) => {
+            target.abandon();
+            Err(e)
+        }
     }
+}
+
+/// `seatdyn optimize`: the numbers are checked before the model is loaded.
+fn optimize(model: &ModelArgs, req: &optimize_cmd::Request) -> Result<(), String> {
+    validate::amplitude("--input", req.input)?;
+    validate::optimiser(req.population, req.generations, req.restarts)?;
+    let l = model::load(&model.model, &model.params)?;
+    optimize_cmd::run(&l, req)
+}
+
+/// The options of `seatdyn power`, borrowed from the command line.
+struct PowerArgs<'a> {
+    input: &'a str,
+    weighted: bool,
+    freq: &'a str,
+    axis: &'a str,
+    spectrum: Option<&'a str>,
+    band: &'a str,
+    dampers: &'a str,
+    combine: &'a str,
+    weightings: &'a [String],
+    json: bool,
+}
+
+/// `seatdyn power`: the tone sum, or the mean power for a `--spectrum`.
+fn power(model: &ModelArgs, a: &PowerArgs) -> Result<(), String> {
+    let l = model::load(&model.model, &model.params)?;
+    let mut opts =
+        analysis::power_options(&l, a.input, a.weighted, a.dampers, a.combine, a.weightings)?;
+    power_cmd::select_axis(&mut opts, a.axis)?;
+    match a.spectrum {
+        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.json),
+        None => analysis::power(&l, &opts, a.input, a.freq, a.json),
+    }
+}
+
+/// `seatdyn matrices`: M, C, K and f_c as JSON or aligned text.
+fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
+    let l = model::load(&model.model, &model.params)?;
+    let m = l.desc.matrices(&l.params);
+    let dof: Vec<String> = l.desc.dofs.iter().map(|d| d.name.clone()).collect();
+    if json {
+        let out = json!({
+            "model": l.desc.name,
+            "dof": dof,
+            "inputs": seatdyn_core::INPUTS,
+            "M": rows(&m.m),
+            "C": rows(&m.c),
+            "K": rows(&m.k),
+            "f_c": rows(&m.f_c),
+        });
+        validate::print_json(&out, false)?;
+    } else {
+        println!(
+            "model {} ({} DOF): {}\n",
+            l.desc.name,
+            dof.len(),
+            l.desc.description
+        );
+        let inputs: Vec<String> = seatdyn_core::INPUTS.iter().map(|s| s.to_string()).collect();
+        print_matrix("M [kg, kg m^2]", &m.m, &dof, &dof);
+        print_matrix("C [SI]", &m.c, &dof, &dof);
+        print_matrix("K [SI]", &m.k, &dof, &dof);
+        print_matrix("f_c [SI]", &m.f_c, &dof, &inputs);
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
