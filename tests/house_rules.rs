@@ -15,7 +15,6 @@ const MAX_FN_LINES: usize = 150;
 const KNOWN_LONG_FUNCTIONS: &[&str] = &[
     // To be split (issue #10): each into named steps.
     "crates/seatdyn-cli/src/optimize_cmd.rs::run",
-    "crates/seatdyn-cli/src/ride_cmd.rs::run",
 ];
 
 /// Every hand-written `.rs` file under the source folders, sorted.

@@ -6,7 +6,10 @@ use crate::model::Loaded;
 use seatdyn::iso2631::Location;
 use seatdyn::iso2631::{self, Rule};
 use seatdyn::metrics;
-use seatdyn::ride::{random_grid, seat_values, spectrum, weight_history, RandomInput, Simulator};
+use seatdyn::ride::{
+    random_grid, seat_values, spectrum, weight_history, Channel, History, RandomInput,
+    RideSpectrum, Simulator,
+};
 use seatdyn::road::{synthesize, RoadClass, RoadPsd};
 use serde_json::{json, Map, Value};
 
@@ -140,6 +143,9 @@ fn integrate(a: &[f64], dt: f64) -> Vec<f64> {
     x
 }
 
+/// Evaluate the ride: the floor motion (measured, or a synthetic road with its exact PSD),
+/// a time-domain simulation, per-channel metrics and the ISO 2631-1 / EU 2002/44/EC
+/// assessment, as one JSON document.
 pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     let v = r.speed_kmh / 3.6;
     if !(v > 0.0 && v.is_finite()) {
@@ -154,90 +160,27 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     if !(r.fs_hz >= 100.0 && r.fs_hz <= 20_000.0) {
         return Err("--fs must be between 100 and 20000 Hz".into());
     }
-    let grid = random_grid(400);
-    let road = match r.road_psd {
-        Some(path) => RoadPsd::table(&read_psd(path)?).map_err(|e| format!("{path}: {e}"))?,
-        None => RoadPsd::class(RoadClass::parse(r.road)?),
-    };
-    let fore = match r.fore_aft_psd {
-        Some(p) => Some(read_psd(p)?),
-        None => None,
-    };
-    let fore_fn = fore.clone().map(table_fn);
-    let zero = |_: f64| 0.0;
-    let z_fn = |f: f64| road.temporal(f, v);
-    // Inputs: a measured floor record, or a synthetic road (with its exact PSD).
-    let mut measured_floor = None;
-    let (spec, x0, z0, dt) = match r.floor_accel {
-        Some(path) => {
-            let (dt, ax, az) = read_accel(path)?;
-            let (x0, z0) = (integrate(&ax, dt), integrate(&az, dt));
-            measured_floor = Some([ax, az]);
-            (None, x0, z0, dt)
-        }
-        None => {
-            let xf: &dyn Fn(f64) -> f64 = match &fore_fn {
-                Some(f) => f,
-                None => &zero,
-            };
-            let s = spectrum(
-                &l.desc,
-                &l.params,
-                &RandomInput { x0: xf, z0: &z_fn },
-                &grid,
-            )?;
-            let dt = 1.0 / r.fs_hz;
-            let z0 = synthesize(&road, v, r.duration_s, dt, r.seed)?;
-            let x0 = match &fore {
-                Some(t) => {
-                    // A temporal PSD S(f) is the spatial G(n = f/v) = S v at speed v.
-                    let spatial: Vec<(f64, f64)> = t.iter().map(|(f, s)| (f / v, s * v)).collect();
-                    synthesize(
-                        &RoadPsd::table(&spatial)?,
-                        v,
-                        r.duration_s,
-                        dt,
-                        r.seed.wrapping_add(0x5eed),
-                    )?
-                }
-                None => vec![0.0; z0.len()],
-            };
-            (Some(s), x0, z0, dt)
-        }
-    };
+    let FloorInput {
+        spec,
+        x0,
+        z0,
+        dt,
+        measured_floor,
+    } = floor_input(l, r, v)?;
     let sim = Simulator::new(&l.desc, &l.params, dt)?;
     let hist = sim.run(&x0, &z0)?;
     let fs = 1.0 / dt;
-    let mut a_w = Map::new();
-    let mut a_w_time = Map::new();
-    let mut vdv = Map::new();
-    let mut mtvv = Map::new();
-    let mut crest = Map::new();
-    let mut seat_z = None;
-    let mut aw_vals = Vec::new();
-    let mut vdv_vals = Vec::new();
-    let mut still: Vec<String> = Vec::new();
-    for (i, c) in sim.channels().iter().enumerate() {
-        let w = weight_history(c, &hist.accel[i], fs)?;
-        let s = metrics::summarize(&w, fs)?;
-        // Frequency-domain a_w is exact for a road PSD; a measured record has only its own.
-        let aw = spec.as_ref().map_or(s.a_w, |sp| sp.a_w[i]);
-        aw_vals.push((c.clone(), aw));
-        a_w.insert(c.name.clone(), json!(aw));
-        a_w_time.insert(c.name.clone(), json!(s.a_w));
-        vdv.insert(c.name.clone(), json!(s.vdv));
-        vdv_vals.push((c.clone(), s.vdv));
-        mtvv.insert(c.name.clone(), json!(s.mtvv));
-        // A channel that does not move (no fore-aft input, say) has no crest factor.
-        if s.crest_factor.is_finite() {
-            crest.insert(c.name.clone(), json!(s.crest_factor));
-        } else {
-            still.push(c.name.clone());
-        }
-        if c.name == "seat.z" {
-            seat_z = Some((s, aw));
-        }
-    }
+    let ChannelMetrics {
+        a_w,
+        a_w_time,
+        vdv,
+        mtvv,
+        crest,
+        seat_z,
+        aw_vals,
+        vdv_vals,
+        still,
+    } = channel_metrics(&sim, &hist, spec.as_ref(), fs)?;
     let vtv = aw_vals
         .iter()
         .map(|(c, a)| (c.k_comfort * a).powi(2))
@@ -260,23 +203,8 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         }
     }
     let (sz, sz_aw) = seat_z.ok_or("no seat.z channel")?;
-    // SEAT (ISO 10326-1): seat-surface over floor weighted r.m.s., per axis.
-    let seat_value = match (&spec, &measured_floor) {
-        (Some(sp), _) => sp.seat_value_percent(),
-        (None, Some(floor)) => {
-            let mut floor_aw = [0.0; 2];
-            for c in sim
-                .channels()
-                .iter()
-                .filter(|c| c.location == Location::SeatSurface)
-            {
-                floor_aw[c.axis] = metrics::rms(&weight_history(c, &floor[c.axis], fs)?);
-            }
-            let aws: Vec<f64> = aw_vals.iter().map(|(_, a)| *a).collect();
-            seat_values(sim.channels(), &aws, floor_aw)
-        }
-        (None, None) => [None, None],
-    };
+    let seat_value =
+        seat_values_percent(&sim, spec.as_ref(), measured_floor.as_ref(), &aw_vals, fs)?;
     let seat_value_json = |v: Option<f64>| v.map_or(json!("floor does not move"), |x| json!(x));
     let comfort = iso2631::comfort_reaction(vtv)?;
     let reach = |rule| -> Result<Value, String> {
@@ -345,6 +273,173 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         out["speed_kmh"] = json!(r.speed_kmh);
     }
     Ok(out)
+}
+
+/// The floor motion the occupant rides on.
+struct FloorInput {
+    /// The exact random response to the road PSD (none for a measured record).
+    spec: Option<RideSpectrum>,
+    /// Floor displacement histories, fore-aft and vertical.
+    x0: Vec<f64>,
+    z0: Vec<f64>,
+    /// Sample interval (s).
+    dt: f64,
+    /// The measured floor acceleration `[ax, az]`, if the ride replays one.
+    measured_floor: Option<[Vec<f64>; 2]>,
+}
+
+/// Inputs: a measured floor record, or a synthetic road (with its exact PSD) at speed `v`
+/// (m/s).
+fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
+    let grid = random_grid(400);
+    let road = match r.road_psd {
+        Some(path) => RoadPsd::table(&read_psd(path)?).map_err(|e| format!("{path}: {e}"))?,
+        None => RoadPsd::class(RoadClass::parse(r.road)?),
+    };
+    let fore = match r.fore_aft_psd {
+        Some(p) => Some(read_psd(p)?),
+        None => None,
+    };
+    let fore_fn = fore.clone().map(table_fn);
+    let zero = |_: f64| 0.0;
+    let z_fn = |f: f64| road.temporal(f, v);
+    // Inputs: a measured floor record, or a synthetic road (with its exact PSD).
+    let mut measured_floor = None;
+    let (spec, x0, z0, dt) = match r.floor_accel {
+        Some(path) => {
+            let (dt, ax, az) = read_accel(path)?;
+            let (x0, z0) = (integrate(&ax, dt), integrate(&az, dt));
+            measured_floor = Some([ax, az]);
+            (None, x0, z0, dt)
+        }
+        None => {
+            let xf: &dyn Fn(f64) -> f64 = match &fore_fn {
+                Some(f) => f,
+                None => &zero,
+            };
+            let s = spectrum(
+                &l.desc,
+                &l.params,
+                &RandomInput { x0: xf, z0: &z_fn },
+                &grid,
+            )?;
+            let dt = 1.0 / r.fs_hz;
+            let z0 = synthesize(&road, v, r.duration_s, dt, r.seed)?;
+            let x0 = match &fore {
+                Some(t) => {
+                    // A temporal PSD S(f) is the spatial G(n = f/v) = S v at speed v.
+                    let spatial: Vec<(f64, f64)> = t.iter().map(|(f, s)| (f / v, s * v)).collect();
+                    synthesize(
+                        &RoadPsd::table(&spatial)?,
+                        v,
+                        r.duration_s,
+                        dt,
+                        r.seed.wrapping_add(0x5eed),
+                    )?
+                }
+                None => vec![0.0; z0.len()],
+            };
+            (Some(s), x0, z0, dt)
+        }
+    };
+    Ok(FloorInput {
+        spec,
+        x0,
+        z0,
+        dt,
+        measured_floor,
+    })
+}
+
+/// The weighted metrics of every channel of the simulation, as JSON maps by channel and
+/// as values for the combined ones (vector sum, health, seat pan).
+struct ChannelMetrics {
+    a_w: Map<String, Value>,
+    a_w_time: Map<String, Value>,
+    vdv: Map<String, Value>,
+    mtvv: Map<String, Value>,
+    crest: Map<String, Value>,
+    /// The seat pan's vertical summary and its a_w.
+    seat_z: Option<(metrics::Summary, f64)>,
+    aw_vals: Vec<(Channel, f64)>,
+    vdv_vals: Vec<(Channel, f64)>,
+    /// Channels that do not move, so have no crest factor.
+    still: Vec<String>,
+}
+
+fn channel_metrics(
+    sim: &Simulator,
+    hist: &History,
+    spec: Option<&RideSpectrum>,
+    fs: f64,
+) -> Result<ChannelMetrics, String> {
+    let mut a_w = Map::new();
+    let mut a_w_time = Map::new();
+    let mut vdv = Map::new();
+    let mut mtvv = Map::new();
+    let mut crest = Map::new();
+    let mut seat_z = None;
+    let mut aw_vals = Vec::new();
+    let mut vdv_vals = Vec::new();
+    let mut still: Vec<String> = Vec::new();
+    for (i, c) in sim.channels().iter().enumerate() {
+        let w = weight_history(c, &hist.accel[i], fs)?;
+        let s = metrics::summarize(&w, fs)?;
+        // Frequency-domain a_w is exact for a road PSD; a measured record has only its own.
+        let aw = spec.map_or(s.a_w, |sp| sp.a_w[i]);
+        aw_vals.push((c.clone(), aw));
+        a_w.insert(c.name.clone(), json!(aw));
+        a_w_time.insert(c.name.clone(), json!(s.a_w));
+        vdv.insert(c.name.clone(), json!(s.vdv));
+        vdv_vals.push((c.clone(), s.vdv));
+        mtvv.insert(c.name.clone(), json!(s.mtvv));
+        // A channel that does not move (no fore-aft input, say) has no crest factor.
+        if s.crest_factor.is_finite() {
+            crest.insert(c.name.clone(), json!(s.crest_factor));
+        } else {
+            still.push(c.name.clone());
+        }
+        if c.name == "seat.z" {
+            seat_z = Some((s, aw));
+        }
+    }
+    Ok(ChannelMetrics {
+        a_w,
+        a_w_time,
+        vdv,
+        mtvv,
+        crest,
+        seat_z,
+        aw_vals,
+        vdv_vals,
+        still,
+    })
+}
+
+/// SEAT (ISO 10326-1): seat-surface over floor weighted r.m.s., per axis.
+fn seat_values_percent(
+    sim: &Simulator,
+    spec: Option<&RideSpectrum>,
+    measured_floor: Option<&[Vec<f64>; 2]>,
+    aw_vals: &[(Channel, f64)],
+    fs: f64,
+) -> Result<[Option<f64>; 2], String> {
+    Ok(match (spec, measured_floor) {
+        (Some(sp), _) => sp.seat_value_percent(),
+        (None, Some(floor)) => {
+            let mut floor_aw = [0.0; 2];
+            for c in sim
+                .channels()
+                .iter()
+                .filter(|c| c.location == Location::SeatSurface)
+            {
+                floor_aw[c.axis] = metrics::rms(&weight_history(c, &floor[c.axis], fs)?);
+            }
+            let aws: Vec<f64> = aw_vals.iter().map(|(_, a)| *a).collect();
+            seat_values(sim.channels(), &aws, floor_aw)
+        }
+        (None, None) => [None, None],
+    })
 }
 
 /// What the ride was given: a road at a speed, or a measured floor record and its sampling.
