@@ -10,12 +10,9 @@ const MAX_FILE_LINES: usize = 800;
 /// The longest a function may be, in lines from its `fn` line to its closing brace.
 const MAX_FN_LINES: usize = 150;
 
-/// Functions known to be longer than the limit, as `path::name`, to be split. Shrink this
-/// list; never grow it.
-const KNOWN_LONG_FUNCTIONS: &[&str] = &[
-    // To be split (issue #10): each into named steps.
-    "crates/seatdyn-cli/src/optimize_cmd.rs::run",
-];
+/// Functions known to be longer than the limit, as `path::name`, to be split (none now).
+/// Shrink this list; never grow it.
+const KNOWN_LONG_FUNCTIONS: &[&str] = &[];
 
 /// Every hand-written `.rs` file under the source folders, sorted.
 fn sources() -> Vec<PathBuf> {

@@ -2,10 +2,10 @@
 
 use crate::model::Loaded;
 use seatdyn::design::{
-    default_limits, optimise, sensitivity, Limit, LimitKind, SeatProblem, Variable,
+    default_limits, optimise, sensitivity, Design, Limit, LimitKind, SeatProblem, Variable,
 };
 use seatdyn::optimize::Settings;
-use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
+use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, Evaluation, PowerOptions};
 use serde_json::{json, Map, Value};
 use std::io::{IsTerminal, Write};
 use std::time::Instant;
@@ -115,6 +115,8 @@ pub fn limits(
     Ok(lim)
 }
 
+/// Search for the seat minimising the weighted absorbed power, then print the optimum
+/// against the model's own seat (JSON or text).
 pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let amplitude = Amplitude::parse(r.input)?;
     let opts = PowerOptions {
@@ -137,6 +139,50 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         return Err("--restarts and --generations must be at least 1".into());
     }
     let tty = std::io::stderr().is_terminal();
+    let Search {
+        design,
+        evaluations,
+        wall,
+    } = search(&problem, r, tty);
+    let p = optimum_params(l, &problem, &design)?;
+    let objective = absorbed_power(&l.desc, &p, &grid, &opts).total();
+    let baseline = absorbed_power(&l.desc, &l.params, &grid, &opts).total();
+    let base_vals: Vec<f64> = problem
+        .variables
+        .iter()
+        .map(|v| l.params[l.desc.param_index(&v.param).unwrap()])
+        .collect();
+    let (base_eval, base_viol) = problem.assess(&base_vals);
+    let result = Outcome {
+        design: &design,
+        evaluations,
+        wall,
+        objective,
+        baseline,
+        base_vals: &base_vals,
+        base_eval: &base_eval,
+        base_viol,
+    };
+    let out = result_json(l, r, &problem, &result);
+    crate::validate::whole(&out)?;
+    if r.json {
+        println!("{out}");
+    } else {
+        print_text(l, r, &problem, &result);
+    }
+    Ok(())
+}
+
+/// The best design of the restarts, the evaluations spent and the wall time.
+struct Search {
+    design: Design,
+    evaluations: usize,
+    wall: f64,
+}
+
+/// `r.restarts` runs with seeds `seed, seed + 1, …`, keeping the best (feasible first);
+/// progress on stderr unless quiet (a bar on a terminal, deciles otherwise).
+fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Search {
     let mut last_decile = 0;
     let mut progress = |g: usize, max: usize, best: f64| {
         if r.quiet {
@@ -166,7 +212,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
             max_generations: r.generations,
             ..Default::default()
         };
-        let d = optimise(&problem, &settings, &mut progress);
+        let d = optimise(problem, &settings, &mut progress);
         evaluations += d.outcome.evaluations;
         let better = match &design {
             None => true,
@@ -184,6 +230,15 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     if !r.quiet && tty {
         eprintln!();
     }
+    Search {
+        design,
+        evaluations,
+        wall,
+    }
+}
+
+/// The model's parameters with the optimum's values, checked solvable.
+fn optimum_params(l: &Loaded, problem: &SeatProblem, design: &Design) -> Result<Vec<f64>, String> {
     // Report the objective through the same reference computation as `seatdyn power`.
     let mut p = l.params.clone();
     for (v, x) in problem.variables.iter().zip(&design.values) {
@@ -195,14 +250,33 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
             "the optimum found is not a solvable model ({msg}); narrow --vary"
         ));
     }
-    let objective = absorbed_power(&l.desc, &p, &grid, &opts).total();
-    let baseline = absorbed_power(&l.desc, &l.params, &grid, &opts).total();
-    let base_vals: Vec<f64> = problem
-        .variables
-        .iter()
-        .map(|v| l.params[l.desc.param_index(&v.param).unwrap()])
-        .collect();
-    let (base_eval, base_viol) = problem.assess(&base_vals);
+    Ok(p)
+}
+
+/// The optimum and the baseline (the model's own seat) it is compared with.
+struct Outcome<'a> {
+    design: &'a Design,
+    evaluations: usize,
+    wall: f64,
+    objective: f64,
+    baseline: f64,
+    base_vals: &'a [f64],
+    base_eval: &'a Evaluation,
+    base_viol: f64,
+}
+
+/// The JSON document of `seatdyn optimize --json`.
+fn result_json(l: &Loaded, r: &Request, problem: &SeatProblem, o: &Outcome) -> Value {
+    let Outcome {
+        design,
+        evaluations,
+        wall,
+        objective,
+        baseline,
+        base_vals,
+        base_eval,
+        base_viol,
+    } = *o;
     let names = problem.evaluator.varying_elements();
     let to_map = |v: &[f64]| {
         let mut m = Map::new();
@@ -217,7 +291,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     }
     let sens = |x: &[f64]| -> Value {
         Value::Array(
-            sensitivity(&problem, x)
+            sensitivity(problem, x)
                 .into_iter()
                 .map(|(n, s)| json!({"param": n, "dP_dlnx_w": s}))
                 .collect(),
@@ -228,7 +302,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         .iter()
         .map(|l| json!({"element": l.element, "kind": match l.kind { LimitKind::Static => "static", LimitKind::Travel => "travel" }, "max_m": l.max_m}))
         .collect();
-    let out = json!({
+    json!({
         "model": l.desc.name,
         "input": r.input,
         "constrained": !r.unconstrained,
@@ -249,7 +323,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         "baseline_static_deflection_m": to_map(&base_eval.static_deflection),
         "baseline_peak_travel_m": to_map(&base_eval.peak_travel),
         "baseline_feasible": base_viol <= seatdyn::optimize::FEASIBLE,
-        "sensitivity_baseline": sens(&base_vals),
+        "sensitivity_baseline": sens(base_vals),
         "sensitivity_optimum": sens(&design.values),
         "units": problem.variables.iter().map(|v| {
             let i = l.desc.param_index(&v.param).expect("validated variable");
@@ -258,35 +332,36 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         "at_bound": problem.variables.iter().zip(&design.values)
             .filter_map(|(v, x)| on_bound(v, *x).map(|b| (v.param.clone(), json!(b))))
             .collect::<serde_json::Map<_, _>>(),
-    });
-    crate::validate::whole(&out)?;
-    if r.json {
-        println!("{out}");
-    } else {
-        println!(
-            "{} {}: weighted absorbed power {:.4} W -> {:.4} W ({} evaluations, {:.2} s, {})",
-            l.desc.name,
-            r.input,
-            baseline,
-            objective,
-            evaluations,
-            wall,
-            if r.unconstrained {
-                "unconstrained"
-            } else if design.violation <= seatdyn::optimize::FEASIBLE {
-                "all limits met"
-            } else {
-                "LIMITS NOT MET"
-            }
-        );
-        print_parameters(l, &problem.variables, &design.values);
-        print_deflections(&names, &problem.limit_list, &base_eval, &design.evaluation);
-        println!("\nsensitivity at the optimum, dP/dln(x) [W]:");
-        for (n, s) in sensitivity(&problem, &design.values) {
-            println!("  {n:<10} {s:>12.5}");
+    })
+}
+
+/// The text summary: powers, parameters, deflections and sensitivities.
+fn print_text(l: &Loaded, r: &Request, problem: &SeatProblem, o: &Outcome) {
+    let names = problem.evaluator.varying_elements();
+    let (design, evaluations, wall) = (o.design, o.evaluations, o.wall);
+    let (objective, baseline, base_eval) = (o.objective, o.baseline, o.base_eval);
+    println!(
+        "{} {}: weighted absorbed power {:.4} W -> {:.4} W ({} evaluations, {:.2} s, {})",
+        l.desc.name,
+        r.input,
+        baseline,
+        objective,
+        evaluations,
+        wall,
+        if r.unconstrained {
+            "unconstrained"
+        } else if design.violation <= seatdyn::optimize::FEASIBLE {
+            "all limits met"
+        } else {
+            "LIMITS NOT MET"
         }
+    );
+    print_parameters(l, &problem.variables, &design.values);
+    print_deflections(&names, &problem.limit_list, base_eval, &design.evaluation);
+    println!("\nsensitivity at the optimum, dP/dln(x) [W]:");
+    for (n, s) in sensitivity(problem, &design.values) {
+        println!("  {n:<10} {s:>12.5}");
     }
-    Ok(())
 }
 
 /// Whether a value sits on one of its bounds (within 0.1 % in log terms, where a search in
