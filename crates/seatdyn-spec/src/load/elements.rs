@@ -1,7 +1,7 @@
-//! Elements: each kind of element declaration resolved, in its own file under
-//! `elements/`, into translational elements along an axis (a line of action between two
-//! ends) or rotational ones between two bodies, each with its stiffness, damping and
-//! weighting. A new kind is a new file there and one arm in [`Ctx::element`].
+//! Elements: each kind of element declaration is resolved, in its own file under
+//! `elements/`, into translational elements — a [`LineOfAction`] (two ends and an axis)
+//! with a [`Law`] (stiffness, damping, weighting) — or rotational ones between two
+//! bodies. A new kind is a new file there and one arm in [`Ctx::element`].
 
 use super::{at, Ctx, PartWork, Result};
 use crate::decl::*;
@@ -14,6 +14,28 @@ mod contact;
 mod inclined;
 mod rotational;
 mod spring_damper;
+
+/// Which element: its name, its group (the declaration it comes from) and its part.
+struct Named<'n> {
+    name: String,
+    group: &'n str,
+    part: &'n str,
+}
+
+/// Where a translational element acts: between end `a` and end `b`, along the unit `axis`.
+struct LineOfAction {
+    a: End,
+    b: End,
+    axis: [f64; 2],
+}
+
+/// What a translational element does along its line: stiffness and damping parameters
+/// (either may be absent) and the weighting class of its power (default from the axis).
+struct Law<'d> {
+    k: &'d Option<S<String>>,
+    c: &'d Option<S<String>>,
+    weighting: &'d Option<S<String>>,
+}
 
 impl<'a, 'r> Ctx<'a, 'r> {
     /// Every part's elements, in declaration order, tagged with the part's role.
@@ -43,31 +65,28 @@ impl<'a, 'r> Ctx<'a, 'r> {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// Push a translational element acting along `line` with `law`; nothing if the law has
+    /// neither stiffness nor damping. The parameters resolve before the weighting, so the
+    /// first error in a declaration is the one reported.
     fn push_translational(
         &mut self,
         out: &mut Vec<ResolvedElement>,
-        name: String,
-        group: &str,
-        part: &str,
-        a: End,
-        b: End,
-        axis: [f64; 2],
-        k: &Option<S<String>>,
-        c: &Option<S<String>>,
-        w: &Option<S<String>>,
+        id: Named,
+        line: LineOfAction,
+        law: Law,
         loc: &Loc,
     ) -> Result<()> {
-        let stiffness = self.param(k, ParamRole::TranslationalStiffness)?;
-        let damping = self.param(c, ParamRole::TranslationalDamping)?;
+        let LineOfAction { a, b, axis } = line;
+        let stiffness = self.param(law.k, ParamRole::TranslationalStiffness)?;
+        let damping = self.param(law.c, ParamRole::TranslationalDamping)?;
         if stiffness.is_none() && damping.is_none() {
             return Ok(());
         }
-        let weighting = self.weighting(w, Self::default_weighting(axis))?;
+        let weighting = self.weighting(law.weighting, Self::default_weighting(axis))?;
         out.push(ResolvedElement {
-            name,
-            group: group.to_string(),
-            part: part.to_string(),
+            name: id.name,
+            group: id.group.to_string(),
+            part: id.part.to_string(),
             part_role: PartRole::Unassigned,
             geometry: ElementGeometry::Translational { a, b, axis },
             stiffness,

@@ -1,7 +1,7 @@
 //! A bushing joins a body point to another body (or an interface) with stiffness and
 //! damping along the world x and z axes (isotropic or per axis) and, optionally, in
 //! rotation.
-use super::ends;
+use super::{ends, Law, LineOfAction, Named};
 use crate::decl::*;
 use crate::error::Loc;
 use crate::load::{at, Ctx, Result};
@@ -47,28 +47,40 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let cz = d.cz.clone().or_else(|| d.c.clone());
         self.push_translational(
             out,
-            format!("{g}.x"),
-            g,
-            part,
-            a,
-            b,
-            [1.0, 0.0],
-            &kx,
-            &cx,
-            &w.and_then(|w| w.x.clone()),
+            Named {
+                name: format!("{g}.x"),
+                group: g,
+                part,
+            },
+            LineOfAction {
+                a,
+                b,
+                axis: [1.0, 0.0],
+            },
+            Law {
+                k: &kx,
+                c: &cx,
+                weighting: &w.and_then(|w| w.x.clone()),
+            },
             &loc,
         )?;
         self.push_translational(
             out,
-            format!("{g}.z"),
-            g,
-            part,
-            a,
-            b,
-            [0.0, 1.0],
-            &kz,
-            &cz,
-            &w.and_then(|w| w.z.clone()),
+            Named {
+                name: format!("{g}.z"),
+                group: g,
+                part,
+            },
+            LineOfAction {
+                a,
+                b,
+                axis: [0.0, 1.0],
+            },
+            Law {
+                k: &kz,
+                c: &cz,
+                weighting: &w.and_then(|w| w.z.clone()),
+            },
             &loc,
         )?;
         if d.kr.is_some() || d.cr.is_some() {

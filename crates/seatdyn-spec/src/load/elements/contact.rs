@@ -1,6 +1,6 @@
 //! A contact joins a body point to another body (or an interface) along one or more
 //! named axes of a frame (the interface's by default), each with its own law.
-use super::ends;
+use super::{ends, Law, LineOfAction, Named};
 use crate::decl::*;
 use crate::error::Loc;
 use crate::load::{at, Ctx, Result};
@@ -65,15 +65,17 @@ impl<'a, 'r> Ctx<'a, 'r> {
             let axis = [th.cos(), th.sin()];
             self.push_translational(
                 out,
-                format!("{g}.{}", ax.name.as_str()),
-                g,
-                part,
-                a,
-                b,
-                axis,
-                &ax.k,
-                &ax.c,
-                &ax.weighting,
+                Named {
+                    name: format!("{g}.{}", ax.name.as_str()),
+                    group: g,
+                    part,
+                },
+                LineOfAction { a, b, axis },
+                Law {
+                    k: &ax.k,
+                    c: &ax.c,
+                    weighting: &ax.weighting,
+                },
                 &self.l.loc(ax.span()),
             )?;
         }

@@ -1,6 +1,6 @@
 //! An inclined spring acts along an axis given by an angle in a frame or by two points
 //! it passes `through`.
-use super::{ends, unit};
+use super::{ends, unit, Law, LineOfAction, Named};
 use crate::decl::*;
 use crate::error::Loc;
 use crate::load::{at, Ctx, Result};
@@ -51,15 +51,17 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let (a, b) = ends(ab, p, t.anchor, t.position.unwrap_or(p));
         self.push_translational(
             out,
-            g.to_string(),
-            g,
-            part,
-            a,
-            b,
-            axis,
-            &d.k,
-            &d.c,
-            &d.weighting,
+            Named {
+                name: g.to_string(),
+                group: g,
+                part,
+            },
+            LineOfAction { a, b, axis },
+            Law {
+                k: &d.k,
+                c: &d.c,
+                weighting: &d.weighting,
+            },
             &loc,
         )?;
         Ok(())

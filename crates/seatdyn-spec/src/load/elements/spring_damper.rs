@@ -1,5 +1,5 @@
 //! A spring-damper acts along the line between its two points.
-use super::{ends, unit};
+use super::{ends, unit, Law, LineOfAction, Named};
 use crate::decl::*;
 use crate::error::Loc;
 use crate::load::{at, Ctx, Result};
@@ -32,15 +32,17 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let (a, b) = ends(ab, p, t.anchor, q);
         self.push_translational(
             out,
-            g.to_string(),
-            g,
-            part,
-            a,
-            b,
-            axis,
-            &d.k,
-            &d.c,
-            &d.weighting,
+            Named {
+                name: g.to_string(),
+                group: g,
+                part,
+            },
+            LineOfAction { a, b, axis },
+            Law {
+                k: &d.k,
+                c: &d.c,
+                weighting: &d.weighting,
+            },
             &loc,
         )?;
         Ok(())
