@@ -65,18 +65,7 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
 
 /// Log-log interpolation in a PSD table, zero outside it.
 pub(crate) fn table_fn(t: Vec<(f64, f64)>) -> impl Fn(f64) -> f64 {
-    move |f: f64| {
-        if f < t[0].0 || f > t[t.len() - 1].0 {
-            return 0.0;
-        }
-        let i = t.partition_point(|p| p.0 < f).clamp(1, t.len() - 1);
-        let (a, b) = (t[i - 1], t[i]);
-        if a.1 <= 0.0 || b.1 <= 0.0 {
-            return a.1 + (b.1 - a.1) * (f - a.0) / (b.0 - a.0);
-        }
-        let r = (f / a.0).ln() / (b.0 / a.0).ln();
-        (a.1.ln() + r * (b.1 / a.1).ln()).exp()
-    }
+    seatdyn::signal::log_log_table(t)
 }
 
 /// `t,ax,az` rows (s, m/s²) of a measured floor acceleration; returns (dt, ax, az).
@@ -114,39 +103,6 @@ fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
         return Err(format!("{path}: samples must be uniformly spaced in time"));
     }
     Ok((dt, ax, az))
-}
-
-/// Double integration of an acceleration record to displacement with mean and linear-trend
-/// removal (the usual drift control for measured records).
-fn integrate(a: &[f64], dt: f64) -> Vec<f64> {
-    let detrend = |v: &mut Vec<f64>| {
-        let n = v.len() as f64;
-        let mx = (n - 1.0) / 2.0;
-        let my = v.iter().sum::<f64>() / n;
-        let sxy: f64 = v
-            .iter()
-            .enumerate()
-            .map(|(i, y)| (i as f64 - mx) * (y - my))
-            .sum();
-        let sxx: f64 = (0..v.len()).map(|i| (i as f64 - mx).powi(2)).sum();
-        let b = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-        for (i, y) in v.iter_mut().enumerate() {
-            *y -= my + b * (i as f64 - mx);
-        }
-    };
-    let mut acc = a.to_vec();
-    detrend(&mut acc);
-    let mut v = vec![0.0; a.len()];
-    for k in 1..a.len() {
-        v[k] = v[k - 1] + 0.5 * (acc[k] + acc[k - 1]) * dt;
-    }
-    detrend(&mut v);
-    let mut x = vec![0.0; a.len()];
-    for k in 1..a.len() {
-        x[k] = x[k - 1] + 0.5 * (v[k] + v[k - 1]) * dt;
-    }
-    detrend(&mut x);
-    x
 }
 
 /// Evaluate the ride: the floor motion (measured, or a synthetic road with its exact PSD),
@@ -314,7 +270,10 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
     let (spec, x0, z0, dt) = match r.floor_accel {
         Some(path) => {
             let (dt, ax, az) = read_accel(path)?;
-            let (x0, z0) = (integrate(&ax, dt), integrate(&az, dt));
+            let (x0, z0) = (
+                seatdyn::signal::displacement_from_acceleration(&ax, dt),
+                seatdyn::signal::displacement_from_acceleration(&az, dt),
+            );
             measured_floor = Some([ax, az]);
             (None, x0, z0, dt)
         }

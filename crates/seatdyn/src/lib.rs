@@ -26,7 +26,8 @@
 //! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
-//! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record.
+//! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record;
+//! - [`signal`]: double integration of a measured record and log-log PSD tables.
 //!
 //! Pure functions: no I/O.
 
@@ -49,6 +50,7 @@ pub mod power;
 pub mod record;
 pub mod ride;
 pub mod road;
+pub mod signal;
 pub mod spectral_power;
 pub mod system;
 pub mod weighting;
