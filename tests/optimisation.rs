@@ -1,7 +1,7 @@
 //! Seat optimisation (thesis chapter 5): reproducible, near the best a long multi-start
 //! search finds, and physically constrained.
 
-use seatdyn::design::{default_limits, optimise, SeatProblem};
+use seatdyn::design::{default_limits, optimize, SeatProblem};
 use seatdyn::optimize::{Settings, FEASIBLE};
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
 
@@ -36,7 +36,7 @@ const PROBLEMS: [(&str, Amplitude); 4] = [
 #[test]
 fn same_seed_same_result_bit_for_bit_whatever_the_threads() {
     let (_, p) = problem("case3-21", Amplitude::Acceleration(1.0), true);
-    let a = optimise(
+    let a = optimize(
         &p,
         &Settings {
             seed: 42,
@@ -45,7 +45,7 @@ fn same_seed_same_result_bit_for_bit_whatever_the_threads() {
         },
         &mut |_, _, _| {},
     );
-    let b = optimise(
+    let b = optimize(
         &p,
         &Settings {
             seed: 42,
@@ -56,7 +56,7 @@ fn same_seed_same_result_bit_for_bit_whatever_the_threads() {
     );
     assert_eq!(a.values, b.values);
     assert_eq!(a.evaluation.power.to_bits(), b.evaluation.power.to_bits());
-    let c = optimise(
+    let c = optimize(
         &p,
         &Settings {
             seed: 43,
@@ -72,7 +72,7 @@ fn default_run_is_within_a_tenth_of_a_percent_of_a_multistart_reference() {
     for (name, amp) in PROBLEMS {
         for constrained in [true, false] {
             let (d, p) = problem(name, amp, constrained);
-            let run = optimise(&p, &Settings::default(), &mut |_, _, _| {});
+            let run = optimize(&p, &Settings::default(), &mut |_, _, _| {});
             assert!(run.violation <= FEASIBLE);
             // Reference: independent seeds, larger populations, longer runs.
             let mut best = f64::INFINITY;
@@ -84,7 +84,7 @@ fn default_run_is_within_a_tenth_of_a_percent_of_a_multistart_reference() {
                     tol: 1e-10,
                     ..Default::default()
                 };
-                let r = optimise(&p, &s, &mut |_, _, _| {});
+                let r = optimize(&p, &s, &mut |_, _, _| {});
                 if r.violation <= FEASIBLE {
                     best = best.min(r.evaluation.power);
                 }
@@ -118,8 +118,8 @@ fn unconstrained_optimum_sags_beyond_the_limits_constrained_one_does_not() {
     for (name, amp) in PROBLEMS {
         let (_, free) = problem(name, amp, false);
         let (_, limited) = problem(name, amp, true);
-        let u = optimise(&free, &Settings::default(), &mut |_, _, _| {});
-        let c = optimise(&limited, &Settings::default(), &mut |_, _, _| {});
+        let u = optimize(&free, &Settings::default(), &mut |_, _, _| {});
+        let c = optimize(&limited, &Settings::default(), &mut |_, _, _| {});
         // Judge the unconstrained design by the limits it ignored.
         let (_, v_u) = limited.assess(&u.values);
         let (_, v_c) = limited.assess(&c.values);

@@ -544,7 +544,7 @@ fn thesis_report(out: &Path, quiet: bool, list_files: bool) -> Result<(), String
 /// `seatdyn optimize`: the numbers are checked before the model is loaded.
 fn optimize(model: &ModelArgs, req: &optimize_cmd::Request) -> Result<(), String> {
     validate::amplitude("--input", req.input)?;
-    validate::optimiser(req.population, req.generations, req.restarts)?;
+    validate::optimizer(req.population, req.generations, req.restarts)?;
     let l = model::load(&model.model, &model.params)?;
     optimize_cmd::run(&l, req)
 }

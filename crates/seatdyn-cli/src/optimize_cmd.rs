@@ -2,7 +2,7 @@
 
 use crate::model::Loaded;
 use seatdyn::design::{
-    default_limits, optimise, sensitivity, Design, Limit, LimitKind, SeatProblem, Variable,
+    default_limits, optimize, sensitivity, Design, Limit, LimitKind, SeatProblem, Variable,
 };
 use seatdyn::optimize::Settings;
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, Evaluation, PowerOptions};
@@ -212,7 +212,7 @@ fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Search {
             max_generations: r.generations,
             ..Default::default()
         };
-        let d = optimise(problem, &settings, &mut progress);
+        let d = optimize(problem, &settings, &mut progress);
         evaluations += d.outcome.evaluations;
         let better = match &design {
             None => true,

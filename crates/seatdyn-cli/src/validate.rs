@@ -144,7 +144,7 @@ pub fn limit_mm(option: &str, whole: &str, mm: &str) -> Result<f64, String> {
 }
 
 /// Optimiser settings: population (0 means automatic), generations and restarts.
-pub fn optimiser(population: usize, generations: usize, restarts: u64) -> Result<(), String> {
+pub fn optimizer(population: usize, generations: usize, restarts: u64) -> Result<(), String> {
     let (lo, hi) = POPULATION_RANGE;
     if population != 0 && !(lo..=hi).contains(&population) {
         return Err(format!(
@@ -314,9 +314,9 @@ mod tests {
 
     #[test]
     fn settings_bounds() {
-        assert!(optimiser(0, 300, 1).is_ok());
-        assert!(optimiser(1, 300, 1).is_err());
-        assert!(optimiser(usize::MAX, 300, 1).is_err());
+        assert!(optimizer(0, 300, 1).is_ok());
+        assert!(optimizer(1, 300, 1).is_err());
+        assert!(optimizer(usize::MAX, 300, 1).is_err());
         assert!(limit_mm("--limit", "a:static=-5", "-5").is_err());
         assert!(limit_mm("--limit", "a:static=nan", "nan").is_err());
         assert!(limit_mm("--limit", "a:static=inf", "inf").is_err());

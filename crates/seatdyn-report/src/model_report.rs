@@ -9,7 +9,7 @@ use crate::document::{fx, series_csv, Figure, Table};
 use crate::html;
 use crate::{Document, ReportError};
 use seatdyn::biodynamic::biodynamics;
-use seatdyn::design::{declared_variables, default_limits, optimise, SeatProblem};
+use seatdyn::design::{declared_variables, default_limits, optimize, SeatProblem};
 use seatdyn::frf::{grid, FrfSolver, Input};
 use seatdyn::optimize::Settings;
 use seatdyn::power::{absorbed_power, Amplitude, PowerOptions};
@@ -275,7 +275,7 @@ fn optimum_table(d: &ModelDescription) -> Result<Option<Table>, ReportError> {
     let f = grid(1.0, 20.0, 1.0);
     let problem = SeatProblem::new(d, &base, vars.clone(), &f, &opts, limits)
         .map_err(analysis("optimisation"))?;
-    let design = optimise(&problem, &Settings::default(), &mut |_, _, _| {});
+    let design = optimize(&problem, &Settings::default(), &mut |_, _, _| {});
     let before = absorbed_power(d, &base, &f, &opts).total();
     let mut rows: Vec<Vec<String>> = vars
         .iter()

@@ -117,8 +117,8 @@ fn ride(c: &mut Criterion) {
     g.finish();
 }
 
-fn optimise(c: &mut Criterion) {
-    use seatdyn::design::{default_limits, optimise, SeatProblem};
+fn optimize(c: &mut Criterion) {
+    use seatdyn::design::{default_limits, optimize, SeatProblem};
     use seatdyn::optimize::Settings;
     let mut g = c.benchmark_group("optimise");
     g.sample_size(10);
@@ -162,12 +162,12 @@ fn optimise(c: &mut Criterion) {
                     default_limits(&d, &vars),
                 )
                 .unwrap();
-                black_box(optimise(&p, &Settings::default(), &mut |_, _, _| {}))
+                black_box(optimize(&p, &Settings::default(), &mut |_, _, _| {}))
             })
         });
     }
     g.finish();
 }
 
-criterion_group!(benches, frf, power, ride, optimise);
+criterion_group!(benches, frf, power, ride, optimize);
 criterion_main!(benches);

@@ -12,7 +12,7 @@
 //! design variables its spec declares, within the seat parts' limits:
 //!
 //! ```
-//! use seatdyn::design::{declared_variables, default_limits, optimise, SeatProblem};
+//! use seatdyn::design::{declared_variables, default_limits, optimize, SeatProblem};
 //! use seatdyn::optimize::Settings;
 //! use seatdyn::power::{thesis_grid, Amplitude, PowerOptions};
 //!
@@ -22,7 +22,7 @@
 //!                           ..Default::default() };
 //! let limits = default_limits(&d, &vars);
 //! let problem = SeatProblem::new(&d, &d.defaults(), vars, &thesis_grid(), &opts, limits).unwrap();
-//! let best = optimise(&problem, &Settings { max_generations: 40, ..Default::default() },
+//! let best = optimize(&problem, &Settings { max_generations: 40, ..Default::default() },
 //!                     &mut |_, _, _| {});
 //! let baseline = seatdyn::power::absorbed_power(&d, &d.defaults(), &thesis_grid(), &opts);
 //! assert!(best.evaluation.power < baseline.total());
@@ -247,7 +247,7 @@ pub struct Design {
     pub outcome: Outcome,
 }
 
-pub fn optimise(
+pub fn optimize(
     problem: &SeatProblem,
     settings: &Settings,
     progress: &mut dyn FnMut(usize, usize, f64),

@@ -4,7 +4,7 @@
 
 mod biodynamics;
 mod modes;
-mod optimisation;
+mod optimization;
 mod power;
 mod ride;
 mod transmissibility;
@@ -27,7 +27,7 @@ pub struct Contents {
 #[derive(Default)]
 pub struct Findings {
     /// Constrained optima for acceleration input: (case prefix, parameter values).
-    pub optimised: Vec<(String, Overrides)>,
+    pub optimized: Vec<(String, Overrides)>,
 }
 
 /// One section of the report.
@@ -50,7 +50,7 @@ pub const SECTIONS: [&Section; 6] = [
     &transmissibility::SECTION,
     &biodynamics::SECTION,
     &power::SECTION,
-    &optimisation::SECTION,
+    &optimization::SECTION,
     &ride::SECTION,
     &modes::SECTION,
 ];

@@ -34,13 +34,13 @@ fn designs(findings: &Findings) -> Vec<(String, String, Overrides)> {
         ("Case 1, original".into(), "case1-21".into(), Vec::new()),
         ("Case 2, original".into(), "case2-21".into(), Vec::new()),
     ];
-    for (case, vals) in &findings.optimised {
+    for (case, vals) in &findings.optimized {
         if case == "case2" {
             designs.push(("Case 2, optimised".into(), "case2-21".into(), vals.clone()));
         }
     }
     designs.push(("Case 3, original".into(), "case3-21".into(), Vec::new()));
-    for (case, vals) in &findings.optimised {
+    for (case, vals) in &findings.optimized {
         if case == "case3" {
             designs.push(("Case 3, optimised".into(), "case3-21".into(), vals.clone()));
         }

@@ -9,7 +9,7 @@ use crate::thesis_data::{
     design_variables, limits, model, optimisation_tables, printed_optimum_power, Bound, INPUTS,
 };
 use crate::{Inputs, ReportError};
-use seatdyn::design::{optimise, sensitivity, Design, SeatProblem, Variable};
+use seatdyn::design::{optimize, sensitivity, Design, SeatProblem, Variable};
 use seatdyn::optimize::{Settings, FEASIBLE};
 use seatdyn::power::{absorbed_power, thesis_grid, AbsorbedPower, PowerOptions};
 use seatdyn_chart::{BarChart, LineChart, Scale, Series};
@@ -125,7 +125,7 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             if ii == 1 {
                 let vals = p.vars.iter().map(|v| v.param.clone());
                 let vals = vals.zip(s.dc.values.iter().copied()).collect();
-                findings.optimised.push((case.to_string(), vals));
+                findings.optimized.push((case.to_string(), vals));
             }
             for (lab, ap) in DESIGNS.iter().zip(&s.power) {
                 curves.push(Series {
@@ -187,8 +187,8 @@ fn solve(p: &CaseProblem, ii: usize, fgrid: &[f64]) -> Result<Solved, ReportErro
         SeatProblem::new(d, base, vars.clone(), fgrid, &opts, limits(d, vars)).map_err(analysis)?;
     let free =
         SeatProblem::new(d, base, vars.clone(), fgrid, &opts, Vec::new()).map_err(analysis)?;
-    let dc = optimise(&constrained, &Settings::default(), &mut |_, _, _| {});
-    let du = optimise(&free, &Settings::default(), &mut |_, _, _| {});
+    let dc = optimize(&constrained, &Settings::default(), &mut |_, _, _| {});
+    let du = optimize(&free, &Settings::default(), &mut |_, _, _| {});
     let power = [
         absorbed_power(d, base, fgrid, &opts),
         absorbed_power(d, &p.with(&dc.values), fgrid, &opts),
