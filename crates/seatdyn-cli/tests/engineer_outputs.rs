@@ -233,3 +233,24 @@ fn optimize_says_units_and_which_values_sit_on_their_bounds() {
         }
     }
 }
+
+#[test]
+fn spectral_power_refuses_bands_it_cannot_integrate() {
+    // A band over hundreds of decades once never finished; it is refused at once, naming
+    // the option and the range.
+    let (ok, _, err) = seatdyn(&[
+        "power",
+        "case3-21",
+        "--spectrum",
+        "white:1",
+        "--band",
+        "1e-300:1e300",
+    ]);
+    assert!(
+        !ok && err.contains("--band") && err.contains("1e7"),
+        "{err}"
+    );
+    let v = json(&["power", "case3-21", "--spectrum", "white:0.1", "--json"]);
+    assert!(v["mean_power_w"].as_f64().unwrap() > 0.0);
+    assert!(v["relative_change"].as_f64().unwrap() < 1e-5);
+}

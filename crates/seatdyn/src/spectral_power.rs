@@ -79,11 +79,12 @@ pub struct Band {
 }
 
 impl Band {
-    /// `0 < lo < hi`, both finite.
+    /// `1e-6 Hz ≤ lo < hi ≤ 1e7 Hz`: beyond those, ω⁴ and the responses leave the range
+    /// where the integral means anything (and a grid over hundreds of decades would not end).
     pub fn new(lo: f64, hi: f64) -> Result<Self, Error> {
-        if !(lo > 0.0 && hi > lo && hi.is_finite()) {
+        if !(lo >= 1e-6 && hi > lo && hi <= 1e7) {
             return Err(Error::from(format!(
-                "band must satisfy 0 < low < high (Hz), got {lo} to {hi}"
+                "band must satisfy 1e-6 <= low < high <= 1e7 (Hz), got {lo:e} to {hi:e}"
             )));
         }
         Ok(Band { lo, hi })
