@@ -102,10 +102,11 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Every table and figure of thesis chapters 3-5 on the built-in models: HTML report,
-    /// figures as SVG, PNG and CSV (PNG only in builds with the default `png` feature).
+    /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
+    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the default `png`
+    /// feature), tables as CSV.
     #[command(
-        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n\nBuilt with --no-default-features (no `png` feature), the report writes SVG, CSV and HTML only."
+        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nBuilt with --no-default-features (no `png` feature), the report writes SVG, CSV and HTML only."
     )]
     Report {
         /// Output folder: new, empty or a previous report (replaced whole when the run
@@ -224,9 +225,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Absorbed power of the body (thesis chapter 4), x0 and z0 applied independently.
+    /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
+    /// independently) or, with --spectrum, the mean power for a random floor motion.
     #[command(
-        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all"
+        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
     )]
     Power {
         #[command(flatten)]
