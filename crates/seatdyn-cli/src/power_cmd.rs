@@ -75,7 +75,7 @@ fn spectrum<'a>(s: &str, axes: [f64; 2]) -> Result<Spectrum<'a>, String> {
     }
     let table = crate::ride_cmd::read_psd(s)?;
     let f = |k: f64| {
-        let a = crate::ride_cmd::table_fn(table.clone());
+        let a = seatdyn::signal::log_log_table(table.clone());
         move |f: f64| k * a(f) / (2.0 * std::f64::consts::PI * f).powi(4)
     };
     Ok(Spectrum::displacement(

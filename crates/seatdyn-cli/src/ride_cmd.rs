@@ -63,11 +63,6 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
     Ok(v)
 }
 
-/// Log-log interpolation in a PSD table, zero outside it.
-pub(crate) fn table_fn(t: Vec<(f64, f64)>) -> impl Fn(f64) -> f64 {
-    seatdyn::signal::log_log_table(t)
-}
-
 /// `t,ax,az` rows (s, m/s²) of a measured floor acceleration; returns (dt, ax, az).
 fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
@@ -262,7 +257,7 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
         Some(p) => Some(read_psd(p)?),
         None => None,
     };
-    let fore_fn = fore.clone().map(table_fn);
+    let fore_fn = fore.clone().map(seatdyn::signal::log_log_table);
     let zero = |_: f64| 0.0;
     let z_fn = |f: f64| road.temporal(f, v);
     // Inputs: a measured floor record, or a synthetic road (with its exact PSD).

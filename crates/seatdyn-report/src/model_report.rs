@@ -151,15 +151,12 @@ fn power_table(d: &ModelDescription) -> Result<Table, ReportError> {
     let white = Spectrum::white_acceleration(0.1, [1.0, 1.0]);
     let band = Band::new(0.5, 80.0).map_err(analysis("power"))?;
     let mean = mean_absorbed_power(d, &p, &white, band, &opts, 1e-5).map_err(analysis("power"))?;
+    let mean_by_body = mean.by_body();
     let mut rows: Vec<Vec<String>> = tones
         .by_body()
         .into_iter()
         .map(|(b, w)| {
-            let m = mean
-                .by_body()
-                .into_iter()
-                .find(|x| x.0 == b)
-                .map_or(0.0, |x| x.1);
+            let m = mean_by_body.iter().find(|x| x.0 == b).map_or(0.0, |x| x.1);
             vec![b, fx(w, 4), fx(m, 5)]
         })
         .collect();

@@ -227,6 +227,37 @@ fn trapz(f: &[f64], y: &[f64]) -> f64 {
         .sum()
 }
 
+/// Acceleration PSD ((m/s²)²/Hz) of a motion along `axis` under uncorrelated floor inputs
+/// with displacement PSDs `s = (S_x0, S_z0)`, from the DOF responses `h = (H_x0, H_z0)`.
+fn motion_accel_psd(
+    motion: &Motion,
+    axis: usize,
+    grid: &[f64],
+    h: (&DMatrix<C64>, &DMatrix<C64>),
+    s: (&[f64], &[f64]),
+) -> Vec<f64> {
+    let zero = C64::new(0.0, 0.0);
+    (0..grid.len())
+        .map(|j| {
+            let w4 = (2.0 * PI * grid[j]).powi(4);
+            let (gx, gz) = match motion.row(axis) {
+                None => {
+                    let one = C64::new(1.0, 0.0);
+                    if axis == 0 {
+                        (one, zero)
+                    } else {
+                        (zero, one)
+                    }
+                }
+                Some(row) => row.iter().fold((zero, zero), |(gx, gz), &(d, k)| {
+                    (gx + h.0[(d, j)] * k, gz + h.1[(d, j)] * k)
+                }),
+            };
+            w4 * (gx.norm_sqr() * s.0[j] + gz.norm_sqr() * s.1[j])
+        })
+        .collect()
+}
+
 /// Response PSDs, weighted accelerations, vibration total value and absorbed power.
 pub fn spectrum(
     desc: &ModelDescription,
@@ -246,25 +277,7 @@ pub fn spectrum(
     let mut a_w = Vec::new();
     let mut a_rms = Vec::new();
     for c in &ch {
-        let psd: Vec<f64> = (0..grid.len())
-            .map(|j| {
-                let w4 = (2.0 * PI * grid[j]).powi(4);
-                let (gx, gz) = match c.motion.row(c.axis) {
-                    None => {
-                        if c.axis == 0 {
-                            (C64::new(1.0, 0.0), C64::new(0.0, 0.0))
-                        } else {
-                            (C64::new(0.0, 0.0), C64::new(1.0, 0.0))
-                        }
-                    }
-                    Some(row) => row.iter().fold(
-                        (C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
-                        |(gx, gz), &(d, k)| (gx + hx[(d, j)] * k, gz + hz[(d, j)] * k),
-                    ),
-                };
-                w4 * (gx.norm_sqr() * sx[j] + gz.norm_sqr() * sz[j])
-            })
-            .collect();
+        let psd = motion_accel_psd(&c.motion, c.axis, grid, (&hx, &hz), (&sx, &sz));
         let weighted: Vec<f64> = psd
             .iter()
             .zip(grid)
@@ -309,21 +322,10 @@ pub fn spectrum(
         .unwrap_or(Motion::Ground);
     let mut floor_a_w = [0.0; 2];
     for c in ch.iter().filter(|c| c.location == Location::SeatSurface) {
-        let psd: Vec<f64> = (0..grid.len())
-            .map(|j| {
-                let w4 = (2.0 * PI * grid[j]).powi(4);
-                let (gx, gz) = match floor.row(c.axis) {
-                    None => [(1.0, 0.0), (0.0, 1.0)][c.axis],
-                    Some(row) => {
-                        let (gx, gz) = row.iter().fold(
-                            (C64::new(0.0, 0.0), C64::new(0.0, 0.0)),
-                            |(gx, gz), &(d, k)| (gx + hx[(d, j)] * k, gz + hz[(d, j)] * k),
-                        );
-                        (gx.norm_sqr(), gz.norm_sqr())
-                    }
-                };
-                w4 * (gx * sx[j] + gz * sz[j]) * c.weighting.magnitude_squared(grid[j])
-            })
+        let psd: Vec<f64> = motion_accel_psd(&floor, c.axis, grid, (&hx, &hz), (&sx, &sz))
+            .iter()
+            .zip(grid)
+            .map(|(s, f)| s * c.weighting.magnitude_squared(*f))
             .collect();
         floor_a_w[c.axis] = trapz(grid, &psd).sqrt();
     }

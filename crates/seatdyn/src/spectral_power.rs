@@ -107,14 +107,7 @@ pub struct SpectralPower {
 impl SpectralPower {
     /// Totals by body, in first-appearance order.
     pub fn by_body(&self) -> Vec<(String, f64)> {
-        let mut out: Vec<(String, f64)> = Vec::new();
-        for (_, b, v) in &self.per_damper {
-            match out.iter_mut().find(|(n, _)| n == b) {
-                Some(slot) => slot.1 += v,
-                None => out.push((b.clone(), *v)),
-            }
-        }
-        out
+        crate::power::sum_by_body(self.per_damper.iter().map(|(_, b, v)| (b.as_str(), *v)))
     }
 }
 

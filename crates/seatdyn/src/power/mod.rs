@@ -260,16 +260,25 @@ impl AbsorbedPower {
     }
     /// Totals by body part, in first-appearance order.
     pub fn by_body(&self) -> Vec<(String, f64)> {
-        let mut out: Vec<(String, f64)> = Vec::new();
-        for (i, b) in self.bodies.iter().enumerate() {
-            let v = self.per_damper.row(i).sum();
-            match out.iter_mut().find(|(n, _)| n == b) {
-                Some(slot) => slot.1 += v,
-                None => out.push((b.clone(), v)),
-            }
-        }
-        out
+        sum_by_body(
+            self.bodies
+                .iter()
+                .enumerate()
+                .map(|(i, b)| (b.as_str(), self.per_damper.row(i).sum())),
+        )
     }
+}
+
+/// Sums `(body, watts)` pairs per body, in first-appearance order (the "by body" tables).
+pub fn sum_by_body<'a>(items: impl Iterator<Item = (&'a str, f64)>) -> Vec<(String, f64)> {
+    let mut out: Vec<(String, f64)> = Vec::new();
+    for (b, v) in items {
+        match out.iter_mut().find(|(n, _)| n == b) {
+            Some(slot) => slot.1 += v,
+            None => out.push((b.to_string(), v)),
+        }
+    }
+    out
 }
 
 /// Absorbed power of the selected dampers on a frequency grid (exact, any topology).
