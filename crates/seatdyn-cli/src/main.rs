@@ -4,6 +4,7 @@
 
 mod analysis;
 mod bio_cmd;
+mod export_cmd;
 mod iso2631_cmd;
 mod model;
 mod models_cmd;
@@ -271,6 +272,27 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Write the model for another tool, parameters kept symbolic with the spec's defaults (or
+    /// the --param values): Octave/MATLAB function files, a numpy Python module, an FMI 2.0
+    /// FMU (model exchange and co-simulation; needs a C compiler, `cc` or $CC), or the
+    /// matrices and state space with names and units as JSON or long-format CSV.
+    #[command(after_help = "Examples:
+  seatdyn export case3-21 --format matlab --out octave/      # case3_21_matrices.m, case3_21_state_space.m, case3_21_params.m
+  seatdyn export case3-21 --format python --out case3_21.py  # matrices(**params), state_space(**params), DOF_NAMES, PARAMS
+  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 x0_dot z0_dot, outputs every DOF and site
+  seatdyn export case3-21 --format json --out -              # names, units, M C K f_c, A B C D, symbolic entries
+  seatdyn export case3-21 --format csv --out case3_21.csv    # matrix,row,col,row_name,col_name,value,unit")]
+    Export {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// matlab, python, fmu, json or csv.
+        #[arg(long)]
+        format: String,
+        /// A folder for matlab; a file (or a folder, for the default name `<model>.<ext>`)
+        /// for the others; `-` writes python, json or csv to stdout.
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
     /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
     Matrices {
@@ -455,6 +477,10 @@ fn run(cli: Cli) -> Result<(), String> {
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
+        Command::Export { model, format, out } => {
+            export_cmd::run(&model.model, &model.params, &format, &out)
+                .map(|paths| paths.iter().for_each(|p| println!("{}", p.display())))
+        }
     }
 }
 

@@ -1,0 +1,228 @@
+//! `seatdyn export`: the model for another tool (Octave/MATLAB, Python, an FMI 2.0 FMU, JSON,
+//! CSV). The emitters are pure (`seatdyn-export`); this module derives the model, writes the
+//! files and, for an FMU, compiles its C source with the system's C compiler.
+
+use seatdyn_export::{fmu, matlab, python, tables, Export, INPUT_NAMES, INPUT_UNITS};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+pub const FORMATS: &str = "matlab, python, fmu, json or csv";
+
+/// Export `model` (with `--param` overrides as the defaults) as `format` into `out`; returns
+/// the paths written.
+pub fn run(
+    model: &str,
+    params: &[String],
+    format: &str,
+    out: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    if !["matlab", "python", "fmu", "json", "csv"].contains(&format) {
+        return Err(format!("--format: `{format}` is not one of {FORMATS}"));
+    }
+    let loaded = crate::model::load(model, params)?;
+    let derived = derive(model)?;
+    let same = derived.description.params.len() == loaded.desc.params.len()
+        && derived
+            .description
+            .params
+            .iter()
+            .zip(&loaded.desc.params)
+            .all(|(a, b)| a.name == b.name);
+    if !same {
+        return Err(format!(
+            "model `{model}`: the compiled model and its embedded spec disagree (run `cargo xtask codegen`)"
+        ));
+    }
+    let e = Export {
+        derived: &derived,
+        values: loaded.params,
+        generator: format!("seatdyn {}", env!("CARGO_PKG_VERSION")),
+    };
+    let m = e.module_name();
+    match format {
+        "matlab" => {
+            if out == Path::new("-") {
+                return Err("--out: matlab writes three function files; name a folder".into());
+            }
+            std::fs::create_dir_all(out)
+                .map_err(|err| format!("--out {}: {err}", out.display()))?;
+            matlab::files(&e)
+                .into_iter()
+                .map(|(name, text)| write(&out.join(name), text.as_bytes()))
+                .collect()
+        }
+        "python" => emit(out, &format!("{m}.py"), python::module(&e).as_bytes()),
+        "json" => {
+            let text = serde_json::to_string_pretty(&to_json(&e)).map_err(|err| err.to_string())?;
+            emit(out, &format!("{m}.json"), format!("{text}\n").as_bytes())
+        }
+        "csv" => emit(
+            out,
+            &format!("{m}.csv"),
+            tables::csv(&tables::tables(&e)).as_bytes(),
+        ),
+        _ => {
+            if out == Path::new("-") {
+                return Err("--out: an FMU is a binary archive; name a file".into());
+            }
+            let bytes = build_fmu(&e)?;
+            let path = target(out, &format!("{m}.fmu"));
+            write(&path, &bytes).map(|p| vec![p])
+        }
+    }
+}
+
+/// The derivation of a built-in model (from its embedded spec) or of a spec file.
+fn derive(model: &str) -> Result<seatdyn_derive::Derived, String> {
+    let resolved = match crate::specs::model_path(model) {
+        Some(p) => seatdyn_spec::load_model_with(Path::new(&p), &crate::specs::read),
+        None => seatdyn_spec::load_model_with(Path::new(model), &crate::specs::read_disk_first),
+    }
+    .map_err(|err| err.to_string())?;
+    seatdyn_derive::derive(&resolved).map_err(|err| err.to_string())
+}
+
+/// `out` itself, or `out/default` when `out` is a folder.
+fn target(out: &Path, default: &str) -> PathBuf {
+    if out.is_dir() {
+        out.join(default)
+    } else {
+        out.to_path_buf()
+    }
+}
+
+/// Write a one-file export to `out` (`-`: standard output).
+fn emit(out: &Path, default: &str, bytes: &[u8]) -> Result<Vec<PathBuf>, String> {
+    if out == Path::new("-") {
+        use std::io::Write;
+        std::io::stdout()
+            .write_all(bytes)
+            .map_err(|err| format!("stdout: {err}"))?;
+        return Ok(Vec::new());
+    }
+    write(&target(out, default), bytes).map(|p| vec![p])
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
+    std::fs::write(path, bytes).map_err(|err| format!("--out {}: {err}", path.display()))?;
+    Ok(path.to_path_buf())
+}
+
+/// The FMU: C source and description from `seatdyn-export`, the library compiled by `cc`
+/// (or `$CC`) in a temporary folder.
+fn build_fmu(e: &Export) -> Result<Vec<u8>, String> {
+    let src = fmu::sources(e);
+    let os = std::env::consts::OS;
+    let ext = fmu::library_extension(os);
+    let dir = std::env::temp_dir().join(format!(
+        "seatdyn-fmu-{}-{}",
+        std::process::id(),
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos())
+    ));
+    std::fs::create_dir_all(&dir).map_err(|err| format!("{}: {err}", dir.display()))?;
+    let result = compile(&src, &dir, ext);
+    let _ = std::fs::remove_dir_all(&dir);
+    let library = result?;
+    fmu::package(&src, &fmu::platform(os, usize::BITS as usize), ext, library)
+        .map_err(|_| "the FMU would exceed the ZIP format's 4 GiB".to_string())
+}
+
+fn compile(src: &fmu::Sources, dir: &Path, ext: &str) -> Result<Vec<u8>, String> {
+    let c = dir.join(format!("{}.c", src.id));
+    let lib = dir.join(format!("{}.{ext}", src.id));
+    std::fs::write(&c, &src.c_source).map_err(|err| format!("{}: {err}", c.display()))?;
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".to_string());
+    let run = std::process::Command::new(&cc)
+        .args(["-shared", "-fPIC", "-O2", "-o"])
+        .arg(&lib)
+        .arg(&c)
+        .arg("-lm")
+        .output()
+        .map_err(|err| {
+            format!(
+                "--format fmu compiles the model's C source at export time, but the C compiler `{cc}` could not be run ({err}); install one (e.g. gcc) or name it in CC"
+            )
+        })?;
+    if !run.status.success() {
+        return Err(format!(
+            "--format fmu: the C compiler `{cc}` failed on the generated source:\n{}",
+            String::from_utf8_lossy(&run.stderr)
+        ));
+    }
+    std::fs::read(&lib).map_err(|err| format!("{}: {err}", lib.display()))
+}
+
+fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
+            .collect(),
+    )
+}
+
+/// The JSON export: names, units, parameters, M, C, K, f_c, the state space and the
+/// symbolic matrices (docs/json.md, "seatdyn export --format json").
+fn to_json(e: &Export) -> Value {
+    let desc = e.desc();
+    let outputs = e.outputs();
+    let tables = tables::tables(e);
+    let mut numeric = serde_json::Map::new();
+    let mut state_space = serde_json::Map::new();
+    let mut units = serde_json::Map::new();
+    for t in &tables {
+        match t.name.strip_prefix("state_space.") {
+            Some(k) => state_space.insert(k.to_string(), rows(&t.values)),
+            None => numeric.insert(t.name.to_string(), rows(&t.values)),
+        };
+        units.insert(t.name.to_string(), json!(t.units));
+    }
+    let mut symbolic = serde_json::Map::new();
+    for (name, sym) in e.symbolic() {
+        let entries: Vec<Value> = sym
+            .entries
+            .iter()
+            .map(|en| {
+                json!({
+                    "row": en.row,
+                    "col": en.col,
+                    "terms": en.terms.iter().map(|(p, c)| json!({"param": desc.params[*p].name, "coef": c})).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        symbolic.insert(
+            name.to_string(),
+            json!({"rows": sym.rows, "cols": sym.cols, "entries": entries}),
+        );
+    }
+    let mut out = json!({
+        "model": desc.name,
+        "description": desc.description,
+        "source": desc.source,
+        "generator": e.generator,
+        "convention": "M q'' + C q' + K q = f_c u; x' = A x + B u, y = C x + D u; x = [q; q'], u = [x0, z0, x0_dot, z0_dot]; A = [[0, I], [-M^-1 K, -M^-1 C]], B = [[0], [M^-1 f_c]], D = 0 (thesis eq. 3.5)",
+        "dof": e.dof_names(),
+        "dof_units": e.state_units()[..e.n()],
+        "inputs": INPUT_NAMES,
+        "input_units": INPUT_UNITS,
+        "states": e.state_names(),
+        "state_units": e.state_units(),
+        "outputs": outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>(),
+        "output_units": outputs.iter().map(|o| o.unit).collect::<Vec<_>>(),
+        "params": e.params().map(|(p, v)| json!({
+            "name": p.name,
+            "value": v,
+            "default": p.default,
+            "unit": p.role.si_unit(),
+            "role": p.role.describe(),
+            "description": p.description,
+        })).collect::<Vec<_>>(),
+    });
+    let obj = out.as_object_mut().expect("an object");
+    obj.extend(numeric);
+    obj.insert("state_space".into(), Value::Object(state_space));
+    obj.insert("units".into(), Value::Object(units));
+    obj.insert("symbolic".into(), Value::Object(symbolic));
+    out
+}
