@@ -198,9 +198,10 @@ fn crate_dependencies_follow_the_pipeline() {
         "seatdyn",
         "seatdyn-chart",
         "seatdyn-report",
+        "seatdyn-export",
         "seatdyn-cli",
     ];
-    let must_not: [(&str, &[&str]); 7] = [
+    let must_not: [(&str, &[&str]); 8] = [
         ("seatdyn-core", &all),
         ("seatdyn-chart", &all),
         (
@@ -212,6 +213,7 @@ fn crate_dependencies_follow_the_pipeline() {
                 "seatdyn",
                 "seatdyn-report",
                 "seatdyn-chart",
+                "seatdyn-export",
                 "seatdyn-cli",
             ],
         ),
@@ -223,6 +225,7 @@ fn crate_dependencies_follow_the_pipeline() {
                 "seatdyn",
                 "seatdyn-report",
                 "seatdyn-chart",
+                "seatdyn-export",
                 "seatdyn-cli",
             ],
         ),
@@ -235,6 +238,7 @@ fn crate_dependencies_follow_the_pipeline() {
                 "seatdyn-models",
                 "seatdyn-report",
                 "seatdyn-chart",
+                "seatdyn-export",
                 "seatdyn-cli",
             ],
         ),
@@ -244,6 +248,18 @@ fn crate_dependencies_follow_the_pipeline() {
                 "seatdyn-spec",
                 "seatdyn-derive",
                 "seatdyn-codegen",
+                "seatdyn-export",
+                "seatdyn-cli",
+            ],
+        ),
+        (
+            "seatdyn-export",
+            &[
+                "seatdyn-spec",
+                "seatdyn-codegen",
+                "seatdyn-models",
+                "seatdyn-report",
+                "seatdyn-chart",
                 "seatdyn-cli",
             ],
         ),

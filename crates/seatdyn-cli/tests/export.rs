@@ -1,0 +1,591 @@
+//! `seatdyn export`: every format is run in the tool it is for — the Python module imported
+//! by python3 (numpy), the function files run by GNU Octave, the FMU validated and simulated
+//! by FMPy — and the numbers it gives there are compared with seatdyn's own (`matrices
+//! --json`, `frf`). A missing tool fails the test (`.ci/run` installs them); none is skipped.
+
+mod common;
+
+use common::{json, seatdyn};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A fresh temporary folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("seatdyn-export-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs an outside tool; a tool that is not installed fails the test, naming it.
+fn tool(program: &str, args: &[&str], dir: &Path) -> String {
+    let out = Command::new(program)
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!("`{program}` is needed for this test and could not be run ({e}); .ci/run installs it")
+        });
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(
+        out.status.success(),
+        "{program} {args:?} failed:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    stdout
+}
+
+fn export(model: &str, format: &str, out: &Path, extra: &[&str]) -> Vec<String> {
+    let mut args = vec![
+        "export",
+        model,
+        "--format",
+        format,
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    let (ok, stdout, err) = seatdyn(&args);
+    assert!(ok, "seatdyn {args:?}: {err}");
+    stdout.lines().map(String::from).collect()
+}
+
+fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        })
+        .collect()
+}
+
+/// `got` equals `want` to `tol` relative to the largest entry of `want`.
+fn assert_close(what: &str, got: &[Vec<f64>], want: &[Vec<f64>], tol: f64) {
+    assert_eq!(got.len(), want.len(), "{what}: rows");
+    let scale = want
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()))
+        .max(f64::MIN_POSITIVE);
+    for (i, (g, w)) in got.iter().zip(want).enumerate() {
+        assert_eq!(g.len(), w.len(), "{what}: columns of row {i}");
+        for (j, (a, b)) in g.iter().zip(w).enumerate() {
+            assert!(
+                (a - b).abs() <= tol * scale,
+                "{what}[{i}][{j}]: {a} vs {b} (scale {scale})"
+            );
+        }
+    }
+}
+
+/// The first parameter of a role (`models --json` does not list parameters; the JSON
+/// export does, from the spec).
+fn param_of(export_json: &Value, role: &str) -> (String, f64) {
+    let p = export_json["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["role"] == role)
+        .unwrap();
+    (
+        p["name"].as_str().unwrap().to_string(),
+        p["default"].as_f64().unwrap(),
+    )
+}
+
+/// The cases each tool is checked on: defaults, and a stiffness and a mass changed.
+fn cases(model: &str, dir: &Path) -> (Value, Vec<Vec<String>>) {
+    let j = dir.join(format!("{model}.json"));
+    export(model, "json", &j, &[]);
+    let e: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    let (k, kv) = param_of(&e, "translational stiffness");
+    let (m, mv) = param_of(&e, "mass");
+    let overrides = vec![
+        vec![],
+        vec![format!("{k}={}", kv * 0.37), format!("{m}={}", mv * 1.9)],
+    ];
+    (e, overrides)
+}
+
+/// seatdyn's matrices and (through the JSON export) state space for these overrides.
+fn reference(model: &str, overrides: &[String], dir: &Path) -> (Value, Value) {
+    let mut args = vec!["matrices", model, "--json"];
+    for o in overrides {
+        args.extend(["--param", o.as_str()]);
+    }
+    let m = json(&args);
+    let j = dir.join("ref.json");
+    let extra: Vec<&str> = overrides
+        .iter()
+        .flat_map(|o| ["--param", o.as_str()])
+        .collect();
+    export(model, "json", &j, &extra);
+    let e = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    (m, e)
+}
+
+/// The tool's printout `NAME` then rows of numbers, as matrices by name.
+fn parse_dump(text: &str) -> std::collections::HashMap<String, Vec<Vec<f64>>> {
+    let mut out = std::collections::HashMap::new();
+    let mut cur: Option<String> = None;
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if let Some(name) = line.strip_prefix("== ") {
+            cur = Some(name.to_string());
+            out.insert(name.to_string(), Vec::new());
+        } else if let Some(c) = &cur {
+            let row: Vec<f64> = line
+                .split_whitespace()
+                .map(|x| x.parse().unwrap_or_else(|_| panic!("{c}: `{x}`")))
+                .collect();
+            out.get_mut(c).unwrap().push(row);
+        }
+    }
+    out
+}
+
+fn check_against_seatdyn(tool_name: &str, dump: &str, m: &Value, e: &Value) {
+    let got = parse_dump(dump);
+    for k in ["M", "C", "K", "f_c"] {
+        assert_close(&format!("{tool_name} {k}"), &got[k], &matrix(&m[k]), 1e-12);
+    }
+    for k in ["A", "B", "C", "D"] {
+        let g = &got[&format!("ss_{k}")];
+        let w = matrix(&e["state_space"][k]);
+        if w.iter().flatten().all(|x| *x == 0.0) {
+            assert!(
+                g.iter().flatten().all(|x| *x == 0.0),
+                "{tool_name} {k} is zero"
+            );
+        } else {
+            assert_close(&format!("{tool_name} state space {k}"), g, &w, 1e-12);
+        }
+    }
+}
+
+const PY_DUMP: &str = r#"
+import sys, importlib
+sys.path.insert(0, ".")
+mod = importlib.import_module(sys.argv[1])
+kw = {a.split("=")[0]: float(a.split("=")[1]) for a in sys.argv[2:]}
+m = mod.matrices(**kw)
+ss = dict(zip("ABCD", mod.state_space(**kw)))
+for k in ["M", "C", "K", "f_c"]:
+    print("==", k)
+    for row in m[k]:
+        print(" ".join(repr(float(x)) for x in row))
+for k, v in ss.items():
+    print("== ss_" + k)
+    for row in v:
+        print(" ".join(repr(float(x)) for x in row))
+"#;
+
+#[test]
+fn python_module_matches_seatdyn() {
+    let dir = scratch("python");
+    std::fs::write(dir.join("dump.py"), PY_DUMP).unwrap();
+    for model in ["case3-21", "boileau-rakheja4-suspension", "coermann1-hard"] {
+        let (e0, overrides) = cases(model, &dir);
+        let written = export(model, "python", &dir, &[]);
+        let module = Path::new(&written[0])
+            .file_stem()
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
+        for o in &overrides {
+            let (m, e) = reference(model, o, &dir);
+            let mut args = vec!["dump.py", module.as_str()];
+            args.extend(o.iter().map(String::as_str));
+            let dump = tool("python3", &args, &dir);
+            check_against_seatdyn("python", &dump, &m, &e);
+        }
+        // The contract's names, the defaults, and a clear error for an unknown parameter.
+        let check = format!(
+            "import sys; sys.path.insert(0, '.'); import {module} as m\n\
+             assert list(m.DOF_NAMES) == {dofs}, m.DOF_NAMES\n\
+             assert m.PARAMS == {{{params}}}, m.PARAMS\n\
+             assert list(m.OUTPUT_NAMES) == {outputs}\n\
+             try:\n    m.matrices(no_such_param=1.0)\n    raise SystemExit('no error')\n\
+             except TypeError as err:\n    assert 'no_such_param' in str(err), err\n    print('ok')\n",
+            dofs = e0["dof"],
+            outputs = e0["outputs"],
+            params = e0["params"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| format!("{}: {:?}", p["name"], p["default"].as_f64().unwrap()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        std::fs::write(dir.join("check.py"), check).unwrap();
+        assert_eq!(tool("python3", &["check.py"], &dir).trim(), "ok", "{model}");
+    }
+}
+
+/// An Octave script printing the matrices and the state space of `module` for the struct
+/// built from `overrides`.
+fn octave_dump(module: &str, overrides: &[String]) -> String {
+    let mut s = String::from("p = struct();\n");
+    for o in overrides {
+        let (k, v) = o.split_once('=').unwrap();
+        s.push_str(&format!("p.{k} = {v};\n"));
+    }
+    s.push_str(&format!(
+        "[M, C, K, f_c] = {module}_matrices(p);\n[A, B, Cy, D, names] = {module}_state_space(p);\n"
+    ));
+    for (name, var) in [
+        ("M", "M"),
+        ("C", "C"),
+        ("K", "K"),
+        ("f_c", "f_c"),
+        ("ss_A", "A"),
+        ("ss_B", "B"),
+        ("ss_C", "Cy"),
+        ("ss_D", "D"),
+    ] {
+        s.push_str(&format!(
+            "printf('== {name}\\n'); for i = 1:rows({var}), printf('%.17g ', {var}(i, :)); printf('\\n'); end\n"
+        ));
+    }
+    s.push_str("printf('== outputs\\n'); printf('%s\\n', names.OutputName{:});\n");
+    s
+}
+
+#[test]
+fn octave_functions_match_seatdyn() {
+    let dir = scratch("octave");
+    for model in ["case3-21", "allen2-suspension", "wei-griffin1-hard"] {
+        let (e0, overrides) = cases(model, &dir);
+        let written = export(model, "matlab", &dir, &[]);
+        assert_eq!(written.len(), 3, "{written:?}");
+        let module = seatdyn_module(model);
+        for o in &overrides {
+            let (m, e) = reference(model, o, &dir);
+            std::fs::write(dir.join("dump.m"), octave_dump(&module, o)).unwrap();
+            let out = tool("octave-cli", &["--no-gui", "--quiet", "dump.m"], &dir);
+            let (numbers, names) = out.split_once("== outputs").unwrap();
+            check_against_seatdyn("octave", numbers, &m, &e);
+            let want: Vec<&str> = e0["outputs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_str().unwrap())
+                .collect();
+            assert_eq!(names.split_whitespace().collect::<Vec<_>>(), want);
+        }
+        // An empty struct and no argument give the defaults; an unknown field is an error.
+        std::fs::write(
+            dir.join("errors.m"),
+            format!(
+                "a = {module}_matrices(struct()); b = {module}_matrices(); assert(isequal(a, b));\n\
+                 try\n  {module}_matrices(struct('no_such_param', 1)); disp('no error');\n\
+                 catch err\n  disp(err.message);\nend\n"
+            ),
+        )
+        .unwrap();
+        let out = tool("octave-cli", &["--no-gui", "--quiet", "errors.m"], &dir);
+        assert!(out.contains("has no parameter no_such_param"), "{out}");
+    }
+}
+
+fn seatdyn_module(model: &str) -> String {
+    model.replace('-', "_")
+}
+
+const FMPY: &str = r#"
+import json, sys, zipfile
+import numpy as np
+import fmpy
+from fmpy.validation import validate_fmu
+
+path, f_hz, outputs = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(",")
+start = json.loads(sys.argv[4])
+names = zipfile.ZipFile(path).namelist()
+problems = validate_fmu(path)
+w, amp, stop = 2 * np.pi * f_hz, 1e-3, 40.0
+t = np.linspace(0.0, stop, int(stop * 1000) + 1)
+u = np.zeros(len(t), dtype=[("time", float), ("x0", float), ("z0", float), ("x0_dot", float), ("z0_dot", float)])
+u["time"] = t
+u["z0"] = amp * np.sin(w * t)
+u["z0_dot"] = amp * w * np.cos(w * t)
+result = {"files": names, "problems": problems}
+for kind in ["ModelExchange", "CoSimulation"]:
+    r = fmpy.simulate_fmu(path, fmi_type=kind, stop_time=stop, output_interval=1e-3, input=u,
+                          output=outputs, start_values=start)
+    sel = r["time"] >= stop - 10.0
+    tt = r["time"][sel]
+    X = np.column_stack([np.sin(w * tt), np.cos(w * tt), np.ones(len(tt))])
+    result[kind] = {}
+    for o in outputs:
+        c = np.linalg.lstsq(X, r[o][sel], rcond=None)[0]
+        result[kind][o] = float(np.hypot(c[0], c[1]) / amp)
+print(json.dumps(result))
+"#;
+
+/// |H| of `dof` to z0 at `f_hz` from `seatdyn frf`.
+fn frf_magnitude(model: &str, f_hz: f64, dof: &str, params: &[&str]) -> f64 {
+    let grid = format!("{f_hz}:{f_hz}:1");
+    let mut args = vec![
+        "frf",
+        model,
+        "--input",
+        "z0",
+        "--freq",
+        grid.as_str(),
+        "--json",
+    ];
+    for p in params {
+        args.extend(["--param", p]);
+    }
+    let v = json(&args);
+    let c = &v["response"][dof][0];
+    c[0].as_f64().unwrap().hypot(c[1].as_f64().unwrap())
+}
+
+#[test]
+fn fmu_validates_and_its_sine_response_matches_frf() {
+    let dir = scratch("fmu");
+    std::fs::write(dir.join("sim.py"), FMPY).unwrap();
+    // The thesis's Case 3 and a literature occupant; a changed stiffness as a tunable parameter.
+    for (model, f_hz, dofs, start) in [
+        ("case3-21", 4.0, "z4,x1,z_st", None),
+        ("boileau-rakheja4-suspension", 2.5, "z1,z3", None),
+        ("case3-21", 2.0, "z4,z_st", Some(("K_sv1", 4000.0))),
+    ] {
+        let fmu = dir.join(format!("{}.fmu", seatdyn_module(model)));
+        export(model, "fmu", &fmu, &[]);
+        let start_json = match start {
+            Some((k, v)) => format!("{{\"{k}\": {v}}}"),
+            None => "{}".into(),
+        };
+        let out = tool(
+            "python3",
+            &[
+                "sim.py",
+                fmu.to_str().unwrap(),
+                &f_hz.to_string(),
+                dofs,
+                &start_json,
+            ],
+            &dir,
+        );
+        let r: Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+        assert_eq!(
+            r["problems"],
+            serde_json::json!([]),
+            "{model}: fmpy.validate_fmu"
+        );
+        let files: Vec<&str> = r["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f.as_str().unwrap())
+            .collect();
+        let id = seatdyn_module(model);
+        for f in [
+            "modelDescription.xml".to_string(),
+            format!("sources/{id}.c"),
+            format!("binaries/linux64/{id}.so"),
+        ] {
+            assert!(files.contains(&f.as_str()), "{model}: {f} in {files:?}");
+        }
+        let param = start.map(|(k, v)| format!("{k}={v}"));
+        let params: Vec<&str> = param.iter().map(String::as_str).collect();
+        for dof in dofs.split(',') {
+            let want = frf_magnitude(model, f_hz, dof, &params);
+            for kind in ["ModelExchange", "CoSimulation"] {
+                let got = r[kind][dof].as_f64().unwrap();
+                assert!(
+                    ((got - want) / want).abs() < 0.005,
+                    "{model} {kind} {dof} at {f_hz} Hz: FMU {got} vs frf {want}"
+                );
+            }
+        }
+    }
+}
+
+/// The JSON export's state space is eq. 3.5 of its own M, C, K, f_c (M·A₂₁ = −K, M·A₂₂ = −C,
+/// M·B₂ = f_c, A₁₂ = I), its sites' output rows are their kinematics, and its CSV holds the
+/// same numbers with units.
+#[test]
+fn json_and_csv_hold_the_state_space_with_names_and_units() {
+    let dir = scratch("json");
+    let model = "case3-21";
+    let j = dir.join("m.json");
+    export(model, "json", &j, &[]);
+    let e: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    let m = json(&["matrices", model, "--json"]);
+    assert_eq!(e["dof"], m["dof"]);
+    for k in ["M", "C", "K", "f_c"] {
+        assert_eq!(e[k], m[k], "{k} as `seatdyn matrices` prints it");
+    }
+    let n = e["dof"].as_array().unwrap().len();
+    let (mm, a, b) = (
+        matrix(&e["M"]),
+        matrix(&e["state_space"]["A"]),
+        matrix(&e["state_space"]["B"]),
+    );
+    let times_m = |x: &[Vec<f64>], col0: usize, cols: usize| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|i| {
+                (0..cols)
+                    .map(|j| (0..n).map(|k| mm[i][k] * x[n + k][col0 + j]).sum())
+                    .collect()
+            })
+            .collect()
+    };
+    let neg = |x: Vec<Vec<f64>>| -> Vec<Vec<f64>> {
+        x.into_iter()
+            .map(|r| r.into_iter().map(|v| -v).collect())
+            .collect()
+    };
+    assert_close("M A21", &times_m(&a, 0, n), &neg(matrix(&e["K"])), 1e-12);
+    assert_close("M A22", &times_m(&a, n, n), &neg(matrix(&e["C"])), 1e-12);
+    assert_close("M B2", &times_m(&b, 0, 4), &matrix(&e["f_c"]), 1e-12);
+    for (i, row) in a.iter().take(n).enumerate() {
+        for jj in 0..n {
+            assert_eq!(row[n + jj], if i == jj { 1.0 } else { 0.0 });
+            assert_eq!(row[jj], 0.0);
+        }
+    }
+    assert_eq!(
+        e["inputs"],
+        serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"])
+    );
+    assert_eq!(e["states"].as_array().unwrap().len(), 2 * n);
+    // Units follow the DOF kinds: th1 is a rotation, z1 a translation.
+    let th1 = e["dof"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|d| d == "th1")
+        .unwrap();
+    let z1 = e["dof"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|d| d == "z1")
+        .unwrap();
+    assert_eq!(e["units"]["K"][th1][th1], "N m/rad");
+    assert_eq!(e["units"]["K"][z1][z1], "N/m");
+    assert_eq!(e["units"]["M"][th1][th1], "kg m^2");
+    assert_eq!(e["units"]["C"][z1][z1], "N s/m");
+    assert_eq!(e["units"]["f_c"][z1][3], "N s/m");
+    // The symbolic entries give M, C, K, f_c again at the defaults.
+    let defaults: Vec<f64> = e["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["default"].as_f64().unwrap())
+        .collect();
+    let names: Vec<&str> = e["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    for k in ["M", "C", "K", "f_c"] {
+        let sym = &e["symbolic"][k];
+        let mut dense = vec![vec![0.0; sym["cols"].as_u64().unwrap() as usize]; n];
+        for en in sym["entries"].as_array().unwrap() {
+            let v: f64 = en["terms"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|t| {
+                    let i = names.iter().position(|p| *p == t["param"]).unwrap();
+                    t["coef"].as_f64().unwrap() * defaults[i]
+                })
+                .sum();
+            dense[en["row"].as_u64().unwrap() as usize][en["col"].as_u64().unwrap() as usize] = v;
+        }
+        assert_close(&format!("symbolic {k}"), &dense, &matrix(&e[k]), 1e-13);
+    }
+
+    let c = dir.join("m.csv");
+    export(model, "csv", &c, &[]);
+    let text = std::fs::read_to_string(&c).unwrap();
+    assert!(text.is_ascii());
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("matrix,row,col,row_name,col_name,value,unit")
+    );
+    let mut count = 0;
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 7, "{line}");
+        let (i, jj): (usize, usize) = (f[1].parse().unwrap(), f[2].parse().unwrap());
+        let v: f64 = f[5].parse().unwrap();
+        let want = match f[0].strip_prefix("state_space.") {
+            Some(k) => &e["state_space"][k],
+            None => &e[f[0]],
+        };
+        // serde_json's default parser may round the last bit (no `float_roundtrip`), so one
+        // ulp apart is the same number here; Rust's own parse of the CSV text is exact.
+        let w = want[i - 1][jj - 1].as_f64().unwrap();
+        assert!((v - w).abs() <= 2.0 * f64::EPSILON * w.abs(), "{line}: {w}");
+        let unit_key = f[0];
+        assert_eq!(f[6], e["units"][unit_key][i - 1][jj - 1], "{line}");
+        count += 1;
+    }
+    let outputs = e["outputs"].as_array().unwrap().len();
+    assert_eq!(
+        count,
+        3 * n * n + 4 * n + 4 * n * n + 8 * n + outputs * (2 * n + 4)
+    );
+}
+
+#[test]
+fn bad_requests_get_clear_errors() {
+    let dir = scratch("errors");
+    let out = dir.to_str().unwrap();
+    for (args, needle) in [
+        (
+            vec!["export", "case3-21", "--format", "simulink", "--out", out],
+            "--format",
+        ),
+        (
+            vec![
+                "export",
+                "no-such-model",
+                "--format",
+                "python",
+                "--out",
+                out,
+            ],
+            "neither a built-in model",
+        ),
+        (
+            vec![
+                "export", "case3-21", "--format", "json", "--out", out, "--param", "K_nope=1",
+            ],
+            "no parameter `K_nope`",
+        ),
+        (
+            vec!["export", "case3-21", "--format", "matlab", "--out", "-"],
+            "--out",
+        ),
+        (
+            vec!["export", "case3-21", "--format", "fmu", "--out", "-"],
+            "--out",
+        ),
+    ] {
+        let (ok, _, err) = seatdyn(&args);
+        assert!(!ok && err.contains(needle), "{args:?}: {err}");
+    }
+    // No C compiler: the FMU says what it needs instead of failing obscurely.
+    let o = Command::new(env!("CARGO_BIN_EXE_seatdyn"))
+        .args(["export", "case3-21", "--format", "fmu", "--out", out])
+        .env("CC", "/nonexistent/cc")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("C compiler"), "{err}");
+}
