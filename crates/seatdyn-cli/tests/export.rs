@@ -589,3 +589,99 @@ fn bad_requests_get_clear_errors() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && err.contains("C compiler"), "{err}");
 }
+
+const ALL_PY: &str = r#"
+import importlib, json, sys
+import numpy as np
+from fmpy.validation import validate_fmu
+sys.path.insert(0, ".")
+for name in sys.argv[1:]:
+    mod = importlib.import_module(name)
+    ref = json.load(open(name + ".json"))
+    got = mod.matrices()
+    for k in ["M", "C", "K", "f_c"]:
+        want = np.array(ref[k])
+        err = np.max(np.abs(got[k] - want)) / max(np.max(np.abs(want)), 1e-300)
+        assert err <= 1e-12, (name, k, err)
+    A, B, C, D = mod.state_space()
+    for k, v in zip("ABCD", (A, B, C, D)):
+        want = np.array(ref["state_space"][k])
+        err = np.max(np.abs(v - want)) / max(np.max(np.abs(want)), 1e-300)
+        assert err <= 1e-12 or not want.any() and not v.any(), (name, k, err)
+    problems = validate_fmu(name + ".fmu")
+    assert problems == [], (name, problems)
+print("ok", len(sys.argv) - 1)
+"#;
+
+/// Every built-in model, and one read from a spec in a temporary folder, exports in every
+/// format; the Python modules give the JSON export's numbers and every FMU validates.
+#[test]
+fn every_model_exports_in_every_format() {
+    let dir = scratch("every");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let copy = dir.join("specs");
+    copy_tree(&root.join("model-spec"), &copy);
+    let mut models: Vec<String> = json(&["models", "--json"])
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap().to_string())
+        .collect();
+    models.push(
+        copy.join("models/wei-griffin2-hard.yaml")
+            .to_string_lossy()
+            .into_owned(),
+    );
+    let mut modules = Vec::new();
+    for model in &models {
+        // A spec path exports under its model name, like a built-in.
+        let json_out = export(model, "json", &dir, &[]);
+        let module = Path::new(&json_out[0])
+            .file_stem()
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
+        for f in ["python", "fmu", "csv"] {
+            export(model, f, &dir, &[]);
+        }
+        export(model, "matlab", &dir.join("octave"), &[]);
+        modules.push(module);
+    }
+    // The temporary spec shadows the built-in of the same name: the same model.
+    assert_eq!(modules.last().unwrap(), "wei_griffin2_hard");
+    std::fs::write(dir.join("all.py"), ALL_PY).unwrap();
+    let mut args = vec!["all.py"];
+    args.extend(modules.iter().map(String::as_str));
+    let out = tool("python3", &args, &dir);
+    assert_eq!(out.trim(), format!("ok {}", models.len()));
+    let mut script = String::new();
+    for m in &modules {
+        script.push_str(&format!(
+            "ref = jsondecode(fileread('../{m}.json')); [M, C, K, f_c] = {m}_matrices(); \
+             assert(norm(K - ref.K, 1) <= 1e-12 * norm(ref.K, 1)); \
+             [A, B, Cy, D, names] = {m}_state_space(); \
+             assert(isequal(size(Cy), [numel(names.OutputName), 2 * size(M, 1)]));\n"
+        ));
+    }
+    script.push_str("disp('done');\n");
+    std::fs::write(dir.join("octave/check_every.m"), script).unwrap();
+    let out = tool(
+        "octave-cli",
+        &["--no-gui", "--quiet", "check_every.m"],
+        &dir.join("octave"),
+    );
+    assert_eq!(out.trim(), "done");
+}
+
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            copy_tree(&p, &to.join(e.file_name()));
+        } else {
+            std::fs::copy(&p, to.join(e.file_name())).unwrap();
+        }
+    }
+}
