@@ -621,6 +621,23 @@ fn every_model_exports_in_every_format() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let copy = dir.join("specs");
     copy_tree(&root.join("model-spec"), &copy);
+    // A description that would end or escape a C comment, a Python docstring, a MATLAB
+    // string or format, or an XML attribute, were it pasted in raw.
+    let spec = copy.join("models/wei-griffin2-hard.yaml");
+    let text = std::fs::read_to_string(&spec).unwrap();
+    let hostile = r#"description: 'W&G <2> it''s 100% */ """ \ back\slash θ'"#;
+    let text = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("description:") {
+                hostile
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&spec, text).unwrap();
     let mut models: Vec<String> = json(&["models", "--json"])
         .as_array()
         .unwrap()

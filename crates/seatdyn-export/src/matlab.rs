@@ -89,7 +89,7 @@ fn matrices(e: &Export) -> String {
     let _ = writeln!(
         s,
         "names = fieldnames(p);\nfor i = 1:numel(names)\n  if ~isfield(d, names{{i}})\n    error('{m}:unknownParameter', 'model {} has no parameter %s (it has: %s)', names{{i}}, strjoin(fieldnames(d)', ', '));\n  end\n  d.(names{{i}}) = p.(names{{i}});\nend\np = d;",
-        one_line(&e.desc().name).replace('\'', "''")
+        ascii(&e.desc().name).replace('\'', "''").replace('%', "%%")
     );
     for (name, sym) in e.symbolic() {
         let _ = writeln!(s, "{name} = zeros({}, {});", sym.rows, sym.cols);

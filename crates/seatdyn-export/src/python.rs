@@ -21,6 +21,20 @@ fn lit(s: &str) -> String {
     o
 }
 
+/// Text for the module docstring: one line, no quote or backslash that could end or
+/// escape it.
+fn doc(s: &str) -> String {
+    one_line(s)
+        .chars()
+        .map(|c| match c {
+            '\\' => '/',
+            '"' => '\'',
+            c if c.is_ascii() => c,
+            _ => '?',
+        })
+        .collect()
+}
+
 fn tuple<S: AsRef<str>>(items: &[S]) -> String {
     let mut s = String::from("(\n");
     for it in items {
@@ -44,10 +58,10 @@ State space (thesis eq. 3.5): x = [q; q'], A = [[0, I], [-M^-1 K, -M^-1 C]],\n\
 B = [[0], [M^-1 f_c]], y = C x (every DOF, then the tagged sites' x and z), D = 0.\n\
 All values SI. Parameters are keyword arguments named as in the spec; PARAMS holds\n\
 the defaults and PARAM_UNITS their units.\n\"\"\"",
-        one_line(&desc.name),
-        one_line(&desc.description),
-        one_line(&e.generator),
-        one_line(&desc.source)
+        doc(&desc.name),
+        doc(&desc.description),
+        doc(&e.generator),
+        doc(&desc.source)
     );
     s.push_str("\nimport numpy as np\n\n");
     let _ = writeln!(s, "MODEL = {}", lit(&desc.name));

@@ -12,6 +12,8 @@ fn cstr(s: &str) -> String {
         .collect::<String>()
         .replace('\\', "\\\\")
         .replace('"', "\\\"")
+        // Also used in comments, which `*/` would end.
+        .replace("*/", "* /")
 }
 
 /// The whole C file.
