@@ -33,7 +33,8 @@ const EXAMPLES: &str = "Examples:
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
   seatdyn power case3-21 --input acceleration:1 --weighted
-  seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json";
+  seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
+  seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv";
 
 #[derive(Parser)]
 #[command(name = "seatdyn", version, about = ABOUT, after_help = EXAMPLES)]
