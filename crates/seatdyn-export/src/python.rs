@@ -36,11 +36,20 @@ fn doc(s: &str) -> String {
 }
 
 fn tuple<S: AsRef<str>>(items: &[S]) -> String {
-    let mut s = String::from("(\n");
+    let mut s = String::from("(");
+    let mut line = String::new();
     for it in items {
-        let _ = writeln!(s, "    {},", lit(it.as_ref()));
+        let item = format!("{}, ", lit(it.as_ref()));
+        if 4 + line.len() + item.len() > 88 {
+            let _ = write!(s, "\n    {}", line.trim_end());
+            line.clear();
+        }
+        line.push_str(&item);
     }
-    s.push(')');
+    if !line.is_empty() {
+        let _ = write!(s, "\n    {}", line.trim_end());
+    }
+    s.push_str("\n)");
     s
 }
 

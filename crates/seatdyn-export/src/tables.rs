@@ -65,7 +65,13 @@ pub fn tables(e: &Export) -> Vec<Table> {
         values,
     };
     let state = |i: usize| units::state_dim(&kinds, i);
-    let output_dim = |i: usize| units::dof_dim(outputs[i].row_kind(&kinds));
+    let output_dim = |i: usize| {
+        units::dof_dim(if outputs[i].unit == "rad" {
+            DofKind::Theta
+        } else {
+            DofKind::X
+        })
+    };
     vec![
         mech("M", mats.m),
         mech("C", mats.c),
@@ -132,14 +138,4 @@ pub fn csv(tables: &[Table]) -> String {
         }
     }
     s
-}
-
-impl crate::Output {
-    /// The kind of coordinate the output measures (a rotation only for a θ DOF).
-    pub fn row_kind(&self, kinds: &[DofKind]) -> DofKind {
-        match self.row.as_slice() {
-            [(i, c)] if *c == 1.0 && self.unit == "rad" => kinds[*i],
-            _ => DofKind::X,
-        }
-    }
 }
