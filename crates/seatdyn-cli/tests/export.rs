@@ -308,7 +308,7 @@ path, f_hz, outputs = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(",")
 start = json.loads(sys.argv[4])
 names = zipfile.ZipFile(path).namelist()
 problems = validate_fmu(path)
-w, amp, stop = 2 * np.pi * f_hz, 1e-3, 40.0
+w, amp, stop = 2 * np.pi * f_hz, 1e-3, 30.0
 t = np.linspace(0.0, stop, int(stop * 1000) + 1)
 u = np.zeros(len(t), dtype=[("time", float), ("x0", float), ("z0", float), ("x0_dot", float), ("z0_dot", float)])
 u["time"] = t
@@ -318,7 +318,7 @@ result = {"files": names, "problems": problems}
 for kind in ["ModelExchange", "CoSimulation"]:
     r = fmpy.simulate_fmu(path, fmi_type=kind, stop_time=stop, output_interval=1e-3, input=u,
                           output=outputs, start_values=start)
-    sel = r["time"] >= stop - 10.0
+    sel = r["time"] >= stop - 8.0
     tt = r["time"][sel]
     X = np.column_stack([np.sin(w * tt), np.cos(w * tt), np.ones(len(tt))])
     result[kind] = {}
@@ -699,6 +699,42 @@ fn copy_tree(from: &Path, to: &Path) {
             copy_tree(&p, &to.join(e.file_name()));
         } else {
             std::fs::copy(&p, to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// The one-mass occupant of Wei & Griffin (1998), thesis §1.3 (m = 43.4 kg, k = 44130 N/m,
+/// c = 1485 N s/m on a rigid seat): the FMU's sine response against the closed-form base
+/// transmissibility |H| = √((k² + (cω)²) / ((k − mω²)² + (cω)²)), below, near and above
+/// resonance (f_n = 5.07 Hz).
+#[test]
+fn fmu_one_mass_occupant_matches_the_closed_form() {
+    let dir = scratch("fmu-closed-form");
+    std::fs::write(dir.join("sim.py"), FMPY).unwrap();
+    let fmu = dir.join("wg1.fmu");
+    export("wei-griffin1-hard", "fmu", &fmu, &[]);
+    let (m, k, c) = (43.4, 44130.0, 1485.0);
+    for f_hz in [2.0, 5.0, 9.0] {
+        let w = 2.0 * std::f64::consts::PI * f_hz;
+        let want = ((k * k + (c * w).powi(2)) / ((k - m * w * w).powi(2) + (c * w).powi(2))).sqrt();
+        let out = tool(
+            "python3",
+            &[
+                "sim.py",
+                fmu.to_str().unwrap(),
+                &f_hz.to_string(),
+                "z1",
+                "{}",
+            ],
+            &dir,
+        );
+        let r: Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+        for kind in ["ModelExchange", "CoSimulation"] {
+            let got = r[kind]["z1"].as_f64().unwrap();
+            assert!(
+                ((got - want) / want).abs() < 0.005,
+                "{kind} at {f_hz} Hz: FMU {got} vs closed form {want}"
+            );
         }
     }
 }

@@ -11,6 +11,13 @@
 //! communication step.
 
 mod c_source;
+
+/// Nominal values of the continuous states (m or rad, then m/s or rad/s). Seat vibration
+/// is millimetres, and an importer's absolute tolerance is `relTol × nominal` (FMI 2.0
+/// §2.2.7): FMI's default of 1 let FMPy's CVode (relTol 1e-5) make 0.7% amplitude errors on
+/// a 1 mm sine, 1 cm still 0.2%; 1 mm makes them 0.006%.
+pub const NOMINAL_DISPLACEMENT: f64 = 1e-3;
+pub const NOMINAL_RATE: f64 = 1e-2;
 mod xml;
 
 use crate::zip::{archive, Entry, TooLarge};

@@ -34,8 +34,10 @@ pub fn source(e: &Export, guid: &str) -> String {
     );
     let _ = writeln!(
         s,
-        "#include <math.h>\n#include <stdlib.h>\n#include <string.h>\n\n#define N {n}\n#define NP {np}\n#define NS {ns}\n#define VR_U NP\n#define VR_X (NP + 4)\n#define VR_DX (VR_X + 2 * N)\n#define VR_Y (VR_DX + 2 * N)\n#define NV (VR_Y + NS)\n#define GUID \"{guid}\"\n#define MODEL_NAME \"{}\"",
-        cstr(&desc.name)
+        "#include <math.h>\n#include <stdlib.h>\n#include <string.h>\n\n#define N {n}\n#define NP {np}\n#define NS {ns}\n#define VR_U NP\n#define VR_X (NP + 4)\n#define VR_DX (VR_X + 2 * N)\n#define VR_Y (VR_DX + 2 * N)\n#define NV (VR_Y + NS)\n#define GUID \"{guid}\"\n#define MODEL_NAME \"{}\"\n#define NOMINAL_Q {}\n#define NOMINAL_V {}",
+        cstr(&desc.name),
+        num(super::NOMINAL_DISPLACEMENT),
+        num(super::NOMINAL_RATE)
     );
     s.push_str(TYPES);
     s.push_str("\n/* Parameters: index, name, default (SI), unit. */\nstatic const double DEFAULTS[NP > 0 ? NP : 1] = {\n");
@@ -428,7 +430,7 @@ FMI2_EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real dx[], size_t
 FMI2_EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real z[], size_t nz) { (void)c; (void)z; return nz == 0 ? fmi2OK : fmi2Error; }
 FMI2_EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x[], size_t nx) {
     (void)c;
-    for (size_t i = 0; i < nx; i++) x[i] = 1.0;
+    for (size_t i = 0; i < nx; i++) x[i] = i < N ? NOMINAL_Q : NOMINAL_V;
     return fmi2OK;
 }
 

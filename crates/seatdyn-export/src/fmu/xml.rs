@@ -43,6 +43,7 @@ struct Var {
     start: Option<f64>,
     unit: String,
     derivative: Option<usize>,
+    nominal: Option<f64>,
     description: String,
 }
 
@@ -59,6 +60,7 @@ fn variables(e: &Export) -> Vec<Var> {
             start: Some(value),
             unit: p.role.si_unit().to_string(),
             derivative: None,
+            nominal: None,
             description: p.description.clone(),
         });
     }
@@ -77,6 +79,7 @@ fn variables(e: &Export) -> Vec<Var> {
             start: Some(0.0),
             unit: crate::INPUT_UNITS[k].to_string(),
             derivative: None,
+            nominal: None,
             description: what[k].to_string(),
         });
     }
@@ -91,6 +94,11 @@ fn variables(e: &Export) -> Vec<Var> {
             start: Some(0.0),
             unit: units[i].to_string(),
             derivative: None,
+            nominal: Some(if i < n {
+                super::NOMINAL_DISPLACEMENT
+            } else {
+                super::NOMINAL_RATE
+            }),
             description: format!(
                 "{} of body {}",
                 if i < n { "displacement" } else { "velocity" },
@@ -114,6 +122,7 @@ fn variables(e: &Export) -> Vec<Var> {
             unit,
             // 1-based index of the state in the variable list.
             derivative: Some(first_state + i + 1),
+            nominal: None,
             description: String::new(),
         });
     }
@@ -126,6 +135,7 @@ fn variables(e: &Export) -> Vec<Var> {
             start: None,
             unit: o.unit.to_string(),
             derivative: None,
+            nominal: None,
             description: o.description,
         });
     }
@@ -223,6 +233,9 @@ fn variable(s: &mut String, k: usize, v: &Var) {
     let mut real = format!("unit=\"{}\"", fmi_unit(&v.unit).0);
     if let Some(x) = v.start {
         let _ = write!(real, " start=\"{}\"", num(x));
+    }
+    if let Some(x) = v.nominal {
+        let _ = write!(real, " nominal=\"{}\"", num(x));
     }
     if let Some(d) = v.derivative {
         let _ = write!(real, " derivative=\"{d}\"");
