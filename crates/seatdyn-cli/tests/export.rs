@@ -328,8 +328,9 @@ for kind in ["ModelExchange", "CoSimulation"]:
 print(json.dumps(result))
 "#;
 
-/// |H| of `dof` to z0 at `f_hz` from `seatdyn frf`.
-fn frf_magnitude(model: &str, f_hz: f64, dof: &str, params: &[&str]) -> f64 {
+/// |H| to z0 at `f_hz` of an output: a DOF's from `seatdyn frf`; a site's from the DOFs'
+/// complex responses through the site's row of the exported output matrix.
+fn frf_magnitude(model: &str, f_hz: f64, output: &str, params: &[&str], dir: &Path) -> f64 {
     let grid = format!("{f_hz}:{f_hz}:1");
     let mut args = vec![
         "frf",
@@ -340,12 +341,37 @@ fn frf_magnitude(model: &str, f_hz: f64, dof: &str, params: &[&str]) -> f64 {
         grid.as_str(),
         "--json",
     ];
+    let mut extra = Vec::new();
     for p in params {
         args.extend(["--param", p]);
+        extra.extend(["--param", p]);
     }
     let v = json(&args);
-    let c = &v["response"][dof][0];
-    c[0].as_f64().unwrap().hypot(c[1].as_f64().unwrap())
+    let h = |dof: &str| {
+        let c = &v["response"][dof][0];
+        (c[0].as_f64().unwrap(), c[1].as_f64().unwrap())
+    };
+    if v["response"].get(output).is_some() {
+        let (re, im) = h(output);
+        return re.hypot(im);
+    }
+    let j = dir.join("outputs.json");
+    export(model, "json", &j, &extra);
+    let e: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    let k = e["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|o| o == output)
+        .unwrap_or_else(|| panic!("{model} has no output {output}"));
+    let row = matrix(&e["state_space"]["C"]).swap_remove(k);
+    let (mut re, mut im) = (0.0, 0.0);
+    for (j, d) in e["dof"].as_array().unwrap().iter().enumerate() {
+        let (a, b) = h(d.as_str().unwrap());
+        re += row[j] * a;
+        im += row[j] * b;
+    }
+    re.hypot(im)
 }
 
 #[test]
@@ -354,8 +380,8 @@ fn fmu_validates_and_its_sine_response_matches_frf() {
     std::fs::write(dir.join("sim.py"), FMPY).unwrap();
     // The thesis's Case 3 and a literature occupant; a changed stiffness as a tunable parameter.
     for (model, f_hz, dofs, start) in [
-        ("case3-21", 4.0, "z4,x1,z_st", None),
-        ("boileau-rakheja4-suspension", 2.5, "z1,z3", None),
+        ("case3-21", 4.0, "z4,x1,z_st,seat_pan_z,backrest_x", None),
+        ("boileau-rakheja4-suspension", 2.5, "z1,z3,seat_pan_z", None),
         ("case3-21", 2.0, "z4,z_st", Some(("K_sv1", 4000.0))),
     ] {
         let fmu = dir.join(format!("{}.fmu", seatdyn_module(model)));
@@ -398,7 +424,7 @@ fn fmu_validates_and_its_sine_response_matches_frf() {
         let param = start.map(|(k, v)| format!("{k}={v}"));
         let params: Vec<&str> = param.iter().map(String::as_str).collect();
         for dof in dofs.split(',') {
-            let want = frf_magnitude(model, f_hz, dof, &params);
+            let want = frf_magnitude(model, f_hz, dof, &params, &dir);
             for kind in ["ModelExchange", "CoSimulation"] {
                 let got = r[kind][dof].as_f64().unwrap();
                 assert!(
@@ -411,8 +437,8 @@ fn fmu_validates_and_its_sine_response_matches_frf() {
 }
 
 /// The JSON export's state space is eq. 3.5 of its own M, C, K, f_c (M·A₂₁ = −K, M·A₂₂ = −C,
-/// M·B₂ = f_c, A₁₂ = I), its sites' output rows are their kinematics, and its CSV holds the
-/// same numbers with units.
+/// M·B₂ = f_c, A₁₂ = I), its symbolic entries give its numbers, and its CSV holds the same
+/// numbers with units.
 #[test]
 fn json_and_csv_hold_the_state_space_with_names_and_units() {
     let dir = scratch("json");
