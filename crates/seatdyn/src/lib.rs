@@ -27,7 +27,9 @@
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
 //! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record;
-//! - [`signal`]: double integration of a measured record and log-log PSD tables.
+//! - [`signal`]: double integration of a measured record and log-log PSD tables;
+//! - [`transfer`]: poles, transmission zeros (system pencil) and gain of one floor input
+//!   to one output.
 //!
 //! Pure functions: no I/O.
 
@@ -53,6 +55,7 @@ pub mod road;
 pub mod signal;
 pub mod spectral_power;
 pub mod system;
+pub mod transfer;
 pub mod weighting;
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};

@@ -1,0 +1,289 @@
+//! Transfer functions of one floor input to one output: poles, transmission zeros and gain,
+//! `H(s) = k ∏(s − z) / ∏(s − p)` in SI units (thesis §3.2 used MATLAB's `ss2tf`).
+//!
+//! The floor displacement `u` (x0 or z0) enters `M q̈ + C q̇ + K q = f_k u + f_v u̇` with its
+//! rate. The single-input realization takes the state `x = [q; q̇ − M⁻¹ f_v u]`, so that
+//! `B` has no derivative term:
+//!
+//! ```text
+//! A = [[0, I], [−M⁻¹K, −M⁻¹C]],   B = [[M⁻¹ f_v], [M⁻¹ (f_k − C M⁻¹ f_v)]]
+//! ```
+//!
+//! and the output is a displacement `y = r·q + d u` (a DOF, or a site's x or z). The poles
+//! are the eigenvalues of `A`. The zeros are those of the Rosenbrock system pencil
+//! `[[A − sI, B], [C, D]]`, not roots of a numerator polynomial (which are ill-conditioned at
+//! 40 states): the single-input single-output case of the Emami-Naeini & Van Dooren (1982)
+//! reduction. While `D = 0`, a Householder reflection turns `C` into `[0 … 0 γ]`; the last
+//! state is then fixed by the output row, and deleting that row and column leaves the
+//! pencil of `(A₁₁, b₁, A₂₁, b₂)` with the same zeros and one state fewer (its gain is the
+//! old one over `γ`). Once `D ≠ 0`, the pencil is regular with an invertible corner and its
+//! zeros are the eigenvalues of `A − B D⁻¹ C`. The gain is `γ₁ ⋯ γᵣ D`, the Markov
+//! parameter of the relative degree `r`.
+
+use crate::system::{LinearSystem, C64};
+use nalgebra::{DMatrix, DVector};
+use seatdyn_core::{ModelDescription, SiteTag};
+
+/// `H(s) = gain · ∏(s − zeros) / ∏(s − poles)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TransferFunction {
+    /// Eigenvalues of `A` (rad/s), conjugate pairs adjacent, by modulus.
+    pub poles: Vec<C64>,
+    /// Transmission zeros (rad/s), conjugate pairs adjacent, by modulus; empty when
+    /// `gain` is 0 (the response is identically zero).
+    pub zeros: Vec<C64>,
+    pub gain: f64,
+}
+
+impl TransferFunction {
+    /// `H(s)` from the factored form.
+    pub fn eval(&self, s: C64) -> C64 {
+        let num: C64 = self.zeros.iter().map(|z| s - z).product();
+        let den: C64 = self.poles.iter().map(|p| s - p).product();
+        num / den * self.gain
+    }
+
+    /// Numerator coefficients, highest power first: `gain · poly(zeros)`.
+    pub fn numerator(&self) -> Vec<f64> {
+        poly(&self.zeros)
+            .into_iter()
+            .map(|c| c * self.gain)
+            .collect()
+    }
+
+    /// Denominator coefficients, highest power first (monic): `poly(poles)`.
+    pub fn denominator(&self) -> Vec<f64> {
+        poly(&self.poles)
+    }
+}
+
+/// Coefficients of `∏(s − r)`, highest power first; real when the roots come in
+/// conjugate pairs (the imaginary rounding residue is dropped).
+pub fn poly(roots: &[C64]) -> Vec<f64> {
+    let mut c = vec![C64::new(1.0, 0.0)];
+    for r in roots {
+        let mut next = vec![C64::new(0.0, 0.0); c.len() + 1];
+        for (i, ci) in c.iter().enumerate() {
+            next[i] += ci;
+            next[i + 1] -= ci * r;
+        }
+        c = next;
+    }
+    c.into_iter().map(|z| z.re).collect()
+}
+
+/// One displacement output over the DOFs: `y = row·q + feedthrough[input] · u`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutputRow {
+    pub row: DVector<f64>,
+    /// Direct part per floor input (x0, z0): a site on the ground moves with the floor.
+    pub feedthrough: [f64; 2],
+}
+
+/// The output a name means: a DOF name, or `SITE.x` / `SITE.z` for a tagged site
+/// (`seat_pan.z`, `head.x`), or `POINT.x` / `POINT.z` for a named point (`head.cg.z`).
+pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, String> {
+    let n = desc.n_dof();
+    if let Some(i) = desc.dof_index(name) {
+        let mut row = DVector::zeros(n);
+        row[i] = 1.0;
+        return Ok(OutputRow {
+            row,
+            feedthrough: [0.0, 0.0],
+        });
+    }
+    let dense = |sparse: &[(usize, f64)]| {
+        let mut row = DVector::zeros(n);
+        for &(i, k) in sparse {
+            row[i] += k;
+        }
+        row
+    };
+    if let Some((base, axis)) = name.rsplit_once('.') {
+        let axis = match axis {
+            "x" => Some(0),
+            "z" => Some(1),
+            _ => None,
+        };
+        if let Some(a) = axis {
+            if let Some(site) = SiteTag::from_name(base).and_then(|t| desc.site(t)) {
+                let mut feedthrough = [0.0, 0.0];
+                if site.on_ground() {
+                    feedthrough[a] = 1.0;
+                }
+                let sparse = if a == 0 { &site.x_row } else { &site.z_row };
+                return Ok(OutputRow {
+                    row: dense(sparse),
+                    feedthrough,
+                });
+            }
+            if let Some(p) = desc.point(base) {
+                let sparse = if a == 0 { &p.x_row } else { &p.z_row };
+                return Ok(OutputRow {
+                    row: dense(sparse),
+                    feedthrough: [0.0, 0.0],
+                });
+            }
+        }
+    }
+    let dofs: Vec<&str> = desc.dofs.iter().map(|d| d.name.as_str()).collect();
+    let sites: Vec<String> = desc
+        .sites
+        .iter()
+        .map(|s| format!("{}.x, {}.z", s.tag.name(), s.tag.name()))
+        .collect();
+    Err(format!(
+        "model `{}` has no output `{name}`: use a DOF ({}){}",
+        desc.name,
+        dofs.join(", "),
+        if sites.is_empty() {
+            String::new()
+        } else {
+            format!(", a site ({})", sites.join(", "))
+        }
+    ))
+}
+
+/// The single-input realization `(A, b)` of floor input `input` (0 = x0, 1 = z0).
+pub fn realization(sys: &LinearSystem, input: usize) -> Option<(DMatrix<f64>, DVector<f64>)> {
+    let n = sys.n;
+    let minv = sys.m.clone().try_inverse()?;
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n)).fill_with_identity();
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &sys.k));
+    a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &sys.c));
+    let fk = sys.fk.column(input).into_owned();
+    let fv = sys.fc.column(input).into_owned();
+    let top = &minv * &fv;
+    let bottom = &minv * (fk - &sys.c * &top);
+    let mut b = DVector::zeros(2 * n);
+    b.rows_mut(0, n).copy_from(&top);
+    b.rows_mut(n, n).copy_from(&bottom);
+    Some((a, b))
+}
+
+/// Relative size below which a computed `C B` (or a reduced output row) counts as zero:
+/// well above the rounding of the orthogonal steps, well below any physical coupling.
+pub const RANK_TOL: f64 = 1e-10;
+
+/// Transmission zeros and gain of the single-input single-output system `(A, b, c, d)`
+/// by the orthogonal reduction of the module docs. `None` when the Schur iteration fails.
+pub fn zeros_and_gain(
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    c: &DVector<f64>,
+    d: f64,
+) -> Option<(Vec<C64>, f64)> {
+    let (mut a, mut b, mut c, mut d) = (a.clone(), b.clone(), c.clone(), d);
+    let mut gain = 1.0;
+    let mut first = true;
+    loop {
+        let n = a.nrows();
+        let d_zero = if first {
+            d == 0.0
+        } else {
+            d.abs() <= RANK_TOL * (b.norm() + d.abs())
+        };
+        if !d_zero {
+            // Regular pencil with invertible D: zeros are the eigenvalues of A − b c / d.
+            let zeros = if n == 0 {
+                Vec::new()
+            } else {
+                crate::eig::eigenvalues(&(&a - &b * c.transpose() / d))?
+            };
+            return Some((zeros, gain * d));
+        }
+        let c_zero = if first {
+            c.iter().all(|&x| x == 0.0)
+        } else {
+            c.norm() <= RANK_TOL * a.norm().max(f64::MIN_POSITIVE)
+        };
+        if n == 0 || c_zero {
+            return Some((Vec::new(), 0.0));
+        }
+        // Householder reflection H (symmetric, orthogonal) with H cᵀ = γ e_n.
+        let gamma = -c[n - 1].signum() * c.norm();
+        let mut w = c.clone();
+        w[n - 1] -= gamma;
+        let h = DMatrix::identity(n, n) - &w * w.transpose() * (2.0 / w.norm_squared());
+        let at = &h * &a * &h;
+        let bt = &h * &b;
+        gain *= gamma;
+        // The last state is the output over γ: delete its row of the pencil and column.
+        let m = n - 1;
+        c = DVector::from_iterator(m, at.view((m, 0), (1, m)).iter().copied());
+        d = bt[m];
+        a = at.view((0, 0), (m, m)).into_owned();
+        b = bt.rows(0, m).into_owned();
+        first = false;
+    }
+}
+
+/// Whether any DOF `out` reads is coupled, through the nonzero entries of `M`, `C`, `K`, to
+/// a DOF the input drives. When none is (a vertical DOF of a model whose fore-aft and
+/// vertical motions are uncoupled, under x0), the response is identically zero, which no
+/// rounding-based rank decision can tell reliably.
+pub fn structurally_coupled(sys: &LinearSystem, input: usize, out: &OutputRow) -> bool {
+    let n = sys.n;
+    let mut reached: Vec<bool> = (0..n)
+        .map(|i| sys.fk[(i, input)] != 0.0 || sys.fc[(i, input)] != 0.0)
+        .collect();
+    let mut stack: Vec<usize> = (0..n).filter(|&i| reached[i]).collect();
+    while let Some(i) = stack.pop() {
+        for j in 0..n {
+            let linked = sys.m[(i, j)] != 0.0 || sys.c[(i, j)] != 0.0 || sys.k[(i, j)] != 0.0;
+            if linked && !reached[j] {
+                reached[j] = true;
+                stack.push(j);
+            }
+        }
+    }
+    (0..n).any(|i| reached[i] && out.row[i] != 0.0)
+}
+
+/// Poles, zeros and gain of floor input `input` (0 = x0, 1 = z0) to `out`.
+pub fn transfer_function(
+    sys: &LinearSystem,
+    input: usize,
+    out: &OutputRow,
+) -> crate::error::Result<TransferFunction> {
+    let fail = |what: &str| crate::Error::Numerical(format!("transfer function: {what}"));
+    let (mut a, mut b) =
+        realization(sys, input).ok_or_else(|| fail("the mass matrix is singular"))?;
+    let n = sys.n;
+    // State scaling x = diag(I, ω₀ I) x̃ with ω₀ = √‖M⁻¹K‖ (same poles and zeros): the
+    // blocks of A then have like sizes, and the rounding of the reduction, which is
+    // relative to ‖A‖, shrinks (by about ω₀ for these models).
+    let w0 = a.view((n, 0), (n, n)).norm().sqrt();
+    if w0.is_finite() && w0 > 0.0 {
+        a.view_mut((0, n), (n, n)).scale_mut(w0);
+        a.view_mut((n, 0), (n, n)).scale_mut(1.0 / w0);
+        b.rows_mut(n, n).scale_mut(1.0 / w0);
+    }
+    let mut c = DVector::zeros(2 * n);
+    c.rows_mut(0, n).copy_from(&out.row);
+    let poles =
+        crate::eig::eigenvalues(&a).ok_or_else(|| fail("the eigenvalues of A did not converge"))?;
+    let d = out.feedthrough[input];
+    let (zeros, gain) = if d == 0.0 && !structurally_coupled(sys, input, out) {
+        (Vec::new(), 0.0)
+    } else {
+        zeros_and_gain(&a, &b, &c, d)
+            .ok_or_else(|| fail("the eigenvalues of the reduced pencil did not converge"))?
+    };
+    if !gain.is_finite() || poles.iter().chain(&zeros).any(|z| !z.is_finite()) {
+        return Err(fail("not finite for these parameters"));
+    }
+    Ok(TransferFunction { poles, zeros, gain })
+}
+
+/// [`transfer_function`] of a model at parameters `p`, output named as in [`output_row`].
+pub fn of_model(
+    desc: &ModelDescription,
+    p: &[f64],
+    input: usize,
+    output: &str,
+) -> crate::error::Result<TransferFunction> {
+    let out = output_row(desc, output)?;
+    transfer_function(&LinearSystem::new(desc, p), input, &out)
+}
