@@ -14,6 +14,7 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod specs;
+mod tf_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -31,6 +32,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn matrices case3-21 --json
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
+  seatdyn tf case3-21 --input z0 --output z4 --json
   seatdyn power case3-21 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json";
 
@@ -271,6 +273,28 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Transfer function of one floor input to one output: poles, transmission zeros (from
+    /// the system pencil) and gain, H(s) = k prod(s - z) / prod(s - p), SI, s in rad/s.
+    #[command(after_help = "Examples:
+  seatdyn tf case3-21 --input z0 --output z4 --json
+  seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
+  seatdyn tf case1-21 --input x0 --output head.x")]
+    Tf {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Input: x0 (fore-aft floor displacement) or z0 (vertical).
+        #[arg(long, default_value = "z0")]
+        input: String,
+        /// A DOF (`seatdyn matrices` lists them), a tagged site's motion SITE.x or SITE.z
+        /// (seat_pan.z, head.x, ...) or a named point's (BODY.POINT.z).
+        #[arg(long)]
+        output: String,
+        /// Also the numerator and denominator coefficients (highest power first).
+        #[arg(long)]
+        coefficients: bool,
+        #[arg(long)]
+        json: bool,
+    },
     /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
     Matrices {
@@ -455,6 +479,23 @@ fn run(cli: Cli) -> Result<(), String> {
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
+        Command::Tf {
+            model,
+            input,
+            output,
+            coefficients,
+            json,
+        } => {
+            let l = model::load(&model.model, &model.params)?;
+            let req = tf_cmd::Request {
+                input: &input,
+                output: &output,
+                coefficients,
+                json,
+            };
+            print!("{}", tf_cmd::run(&l, &req)?);
+            Ok(())
+        }
     }
 }
 

@@ -72,6 +72,12 @@ fn run_every_command(model: &str, n_design: usize) {
     assert!(f.is_object(), "{model}: {f}");
     let (ok, out, err) = seatdyn(&["modes", model]);
     assert!(ok && out.contains("Hz"), "{model}: {err}");
+    let t = json(&["tf", model, "--output", "seat_pan.z", "--json"]);
+    assert_eq!(t["poles"].as_array().unwrap().len(), 2 * n, "{model}: {t}");
+    assert!(
+        finite(&t["gain"]) != 0.0,
+        "{model}: the seat pan moves with z0"
+    );
     let p = json(&[
         "power",
         model,
