@@ -1,0 +1,136 @@
+"""The Python package against the `seatdyn` CLI's --json output (same numbers), and its
+state space against python-control.
+
+The CLI is run from the repository (cargo run --release), or as $SEATDYN_BIN when set.
+"""
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import control
+import numpy as np
+import pytest
+
+import seatdyn
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def cli(*args):
+    exe = os.environ.get("SEATDYN_BIN")
+    cmd = [exe] if exe else ["cargo", "run", "--quiet", "--release", "-p", "seatdyn-cli", "--"]
+    out = subprocess.run(cmd + list(args), cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def test_models_and_dof_names_match_the_cli():
+    listed = [m["name"] for m in cli("models", "--json")]
+    assert seatdyn.models() == listed
+    m = seatdyn.load("case3-21")
+    assert m.dof_names == cli("matrices", "case3-21", "--json")["dof"]
+    assert m.inputs == ["x0", "z0", "xd0", "zd0"]
+
+
+@pytest.mark.parametrize("model", ["case1-21", "case3-21", "boileau-rakheja4-suspension"])
+def test_matrices_are_the_cli_matrices(model):
+    ours = seatdyn.load(model).matrices()
+    theirs = cli("matrices", model, "--json")
+    for k in ("M", "C", "K", "f_c"):
+        assert ours[k].shape == np.array(theirs[k]).shape
+        np.testing.assert_array_equal(ours[k], np.array(theirs[k]))
+
+
+def test_parameter_overrides_are_the_cli_overrides():
+    ours = seatdyn.load("case3-21").matrices(K_sv1=4000.0)
+    theirs = cli("matrices", "case3-21", "--param", "K_sv1=4000", "--json")
+    np.testing.assert_array_equal(ours["K"], np.array(theirs["K"]))
+    with pytest.raises(ValueError, match="no parameter"):
+        seatdyn.load("case3-21").matrices(K_nope=1.0)
+
+
+def test_a_spec_path_loads_like_its_built_in_model():
+    m = seatdyn.load(str(ROOT / "model-spec/models/case2-21.yaml"))
+    b = seatdyn.load("case2-21")
+    np.testing.assert_allclose(m.matrices()["K"], b.matrices()["K"], rtol=1e-12, atol=1e-9)
+    with pytest.raises(ValueError, match="neither a built-in model"):
+        seatdyn.load("no-such-model")
+
+
+@pytest.mark.parametrize("inp", ["x0", "z0"])
+def test_frf_is_the_cli_frf(inp):
+    m = seatdyn.load("case3-21")
+    h = m.frf(np.array([0.5, 1.0, 4.0, 8.0, 20.0]), inp)
+    theirs = cli("frf", "case3-21", "--input", inp, "--freq", "0.5:20:0.5", "--json")
+    f = np.array(theirs["freq_hz"])
+    assert h.shape == (5, len(m.dof_names))
+    for j, hz in enumerate([0.5, 1.0, 4.0, 8.0, 20.0]):
+        k = int(np.argmin(abs(f - hz)))
+        for i, d in enumerate(m.dof_names):
+            re, im = theirs["response"][d][k]
+            assert h[j, i] == complex(re, im)
+
+
+def test_state_space_reproduces_the_frf_through_python_control():
+    m = seatdyn.load("case2-21")
+    A, B, C, D = m.state_space()
+    n = len(m.dof_names)
+    assert A.shape == (2 * n, 2 * n) and B.shape == (2 * n, 4)
+    assert C.shape == (n, 2 * n) and D.shape == (n, 4)
+    sys = control.ss(A, B, C, D)
+    f = np.array([0.7, 3.0, 11.0])
+    h = m.frf(f, "z0")
+    for j, hz in enumerate(f):
+        s = 2j * np.pi * hz
+        # Floor displacement z0 = 1 means inputs [x0, z0, ẋ0, ż0] = [0, 1, 0, s].
+        g = sys(s)
+        y = g[:, 1] + s * g[:, 3]
+        np.testing.assert_allclose(y, h[j], rtol=1e-8, atol=1e-12)
+
+
+def test_modes_are_the_cli_modes():
+    ours = seatdyn.load("case2-0").modes()
+    theirs = cli("modes", "case2-0", "--json")
+    np.testing.assert_array_equal(ours["undamped_hz"], np.array(theirs["undamped_hz"]))
+    np.testing.assert_array_equal(ours["damped"]["zeta"], [p["zeta"] for p in theirs["damped"]])
+    np.testing.assert_array_equal(ours["damped"]["re"], [p["re"] for p in theirs["damped"]])
+
+
+def test_power_is_the_cli_power():
+    ours = seatdyn.load("case3-21").power("acceleration:1", weighted=True)
+    theirs = cli("power", "case3-21", "--input", "acceleration:1", "--weighted", "--json")
+    assert ours["total_w"] == theirs["total_w"]
+    np.testing.assert_array_equal(ours["per_freq_w"], theirs["per_freq_w"])
+    assert ours["per_damper_w"] == theirs["per_damper_w"]
+    assert ours["per_body_w"] == theirs["per_body_w"]
+    g = seatdyn.load("case3-21").power("displacement:0.005", freq_hz="1:20:0.5")
+    t = cli("power", "case3-21", "--freq", "1:20:0.5", "--json")
+    assert g["total_w"] == t["total_w"]
+
+
+def test_optimize_is_the_cli_optimize():
+    ours = seatdyn.load("case3-21").optimize("acceleration:1", seed=3, generations=40)
+    theirs = cli("optimize", "case3-21", "--input", "acceleration:1", "--seed", "3",
+                 "--generations", "40", "--json", "--quiet")
+    assert ours["params"] == theirs["params"]
+    assert ours["objective_w"] == theirs["objective_w"]
+    assert ours["baseline_w"] == theirs["baseline_w"]
+    assert ours["feasible"] == theirs["feasible"]
+
+
+def test_tf_is_the_cli_tf():
+    ours = seatdyn.load("case3-21").tf("z0", "z4")
+    theirs = cli("tf", "case3-21", "--input", "z0", "--output", "z4", "--json")
+    assert ours["gain"] == theirs["gain"]
+    np.testing.assert_array_equal(ours["zeros"], [complex(a, b) for a, b in theirs["zeros"]])
+    np.testing.assert_array_equal(ours["poles"], [complex(a, b) for a, b in theirs["poles"]])
+
+
+def test_bad_input_is_a_value_error():
+    m = seatdyn.load("case3-21")
+    with pytest.raises(ValueError, match="x0 or z0"):
+        m.frf([1.0], "y0")
+    with pytest.raises(ValueError, match="positive"):
+        m.frf([-1.0], "z0")
