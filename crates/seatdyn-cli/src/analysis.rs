@@ -1,15 +1,15 @@
 //! `frf`, `modes` and `power` commands: JSON for programs, tables for people.
 
+use crate::csv_out::Out;
 use crate::model::Loaded;
-use seatdyn::frf::{grid, FrequencyResponse, Input};
+use seatdyn::frf::{FrequencyResponse, Input};
 use seatdyn::power::{absorbed_power, Amplitude, Combination, DamperSet, PowerOptions};
 use seatdyn_core::{PartRole, WeightingClass};
 use serde_json::{json, Map, Value};
 
-/// `--freq START:STOP:STEP` after the bounds check of [`crate::validate::freq_grid`].
+/// `--freq`: `START:STOP:STEP`, `log:START:STOP:N` or `F1,F2,…` ([`crate::grid`]).
 pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
-    let (start, stop, step) = crate::validate::freq_grid("--freq", s)?;
-    Ok(grid(start, stop, step))
+    crate::grid::parse("--freq", s)
 }
 
 pub fn parse_input(s: &str) -> Result<Input, String> {
@@ -20,7 +20,78 @@ pub fn parse_input(s: &str) -> Result<Input, String> {
     }
 }
 
-pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), String> {
+/// How `seatdyn frf` prints: JSON, CSV (magnitude and phase, or `complex` real and
+/// imaginary parts, of the `dofs` listed, default all) or a text table.
+pub struct FrfFormat<'a> {
+    pub json: bool,
+    pub csv: bool,
+    pub complex: bool,
+    pub dofs: Option<&'a str>,
+}
+
+/// `--dofs a,b,…` as indices (all DOFs without it).
+fn dof_selection(l: &Loaded, dofs: Option<&str>) -> Result<Vec<usize>, String> {
+    let Some(list) = dofs else {
+        return Ok((0..l.desc.n_dof()).collect());
+    };
+    list.split(',')
+        .map(|d| {
+            l.desc.dof_index(d.trim()).ok_or_else(|| {
+                let all: Vec<&str> = l.desc.dofs.iter().map(|d| d.name.as_str()).collect();
+                format!(
+                    "--dofs: model `{}` has no DOF `{d}` (it has: {})",
+                    l.desc.name,
+                    all.join(", ")
+                )
+            })
+        })
+        .collect()
+}
+
+/// The CSV of `seatdyn frf --csv`: `freq_hz`, then per DOF `<dof>_mag`, `<dof>_phase_deg`
+/// (or `<dof>_re`, `<dof>_im`), with `_rad_m` on a rotation's response per metre of input.
+fn frf_csv(
+    l: &Loaded,
+    f: &[f64],
+    r: &FrequencyResponse,
+    fmt: &FrfFormat,
+) -> Result<String, String> {
+    let sel = dof_selection(l, fmt.dofs)?;
+    let mut head = vec!["freq_hz".to_string()];
+    for &i in &sel {
+        let d = &l.desc.dofs[i];
+        let unit = if d.kind == seatdyn_core::DofKind::Theta {
+            "_rad_m"
+        } else {
+            ""
+        };
+        let n = crate::csv_out::name(&d.name);
+        if fmt.complex {
+            head.push(format!("{n}_re{unit}"));
+            head.push(format!("{n}_im{unit}"));
+        } else {
+            head.push(format!("{n}_mag{unit}"));
+            head.push(format!("{n}_phase_deg"));
+        }
+    }
+    let rows: Vec<Vec<f64>> = (0..f.len())
+        .map(|j| {
+            let mut row = vec![f[j]];
+            for &i in &sel {
+                let z = r.q[(i, j)];
+                if fmt.complex {
+                    row.extend([z.re, z.im]);
+                } else {
+                    row.extend([z.norm(), z.arg().to_degrees()]);
+                }
+            }
+            row
+        })
+        .collect();
+    crate::csv_out::table(&head, &rows)
+}
+
+pub fn frf(l: &Loaded, input: &str, freq: &str, fmt: &FrfFormat) -> Result<(), String> {
     let u = parse_input(input)?;
     let f = parse_grid(freq)?;
     let r = FrequencyResponse::compute(&l.desc, &l.params, &f, u);
@@ -30,7 +101,9 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
             f[j]
         ));
     }
-    if as_json {
+    if fmt.csv {
+        print!("{}", frf_csv(l, &f, &r, fmt)?);
+    } else if fmt.json {
         let mut resp = Map::new();
         for (i, d) in l.desc.dofs.iter().enumerate() {
             resp.insert(
@@ -64,7 +137,41 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
     Ok(())
 }
 
-pub fn modes(l: &Loaded, as_json: bool) -> Result<(), String> {
+/// `seatdyn modes --csv`: the undamped modes, or with `damped` the poles (eigenvalues of A).
+fn modes_csv(l: &Loaded, m: &seatdyn::modes::Modes, damped: bool) -> Result<String, String> {
+    let dof = |i: usize| crate::csv_out::name(&l.desc.dofs[i].name);
+    let mut s = String::new();
+    if damped {
+        s += "pole,re_1_s,im_rad_s,freq_hz,damped_hz,zeta,real,dominant_dof\n";
+        for (k, p) in m.damped.iter().enumerate() {
+            let cells =
+                [p.lambda.re, p.lambda.im, p.freq_hz, p.damped_hz, p.zeta].map(crate::csv_out::num);
+            let cells: Vec<String> = cells.into_iter().collect::<Result<_, _>>()?;
+            s += &format!(
+                "{},{},{},{}\n",
+                k + 1,
+                cells.join(","),
+                u8::from(p.real),
+                p.dominant.map(dof).unwrap_or_default()
+            );
+        }
+    } else {
+        s += "mode,freq_hz,dominant_dof,energy_share\n";
+        for (k, x) in m.undamped.iter().enumerate() {
+            s += &format!(
+                "{},{},{},{}\n",
+                k + 1,
+                crate::csv_out::num(x.freq_hz)?,
+                dof(x.dominant),
+                crate::csv_out::num(x.share)?
+            );
+        }
+    }
+    Ok(s)
+}
+
+pub fn modes(l: &Loaded, out: Out, damped: bool) -> Result<(), String> {
+    let as_json = out == Out::Json;
     let m = seatdyn::modes::modes(&l.desc, &l.params);
     let dof = |i: usize| l.desc.dofs[i].name.clone();
     let finite = m
@@ -79,6 +186,10 @@ pub fn modes(l: &Loaded, as_json: bool) -> Result<(), String> {
         });
     if !finite {
         return Err("the modes are not finite for these parameters; nothing was printed".into());
+    }
+    if out == Out::Csv {
+        print!("{}", modes_csv(l, &m, damped)?);
+        return Ok(());
     }
     if as_json {
         let und: Vec<f64> = m.undamped.iter().map(|x| x.freq_hz).collect();
@@ -251,10 +362,30 @@ pub fn power(
     opts: &PowerOptions,
     input: &str,
     freq: &str,
-    as_json: bool,
+    out_fmt: Out,
 ) -> Result<(), String> {
+    let as_json = out_fmt == Out::Json;
     let f = parse_grid(freq)?;
     let ap = absorbed_power(&l.desc, &l.params, &f, opts);
+    if out_fmt == Out::Csv {
+        // freq_hz, total_w, then each counted damper's power at that tone.
+        let mut head = vec!["freq_hz".to_string(), "total_w".to_string()];
+        head.extend(
+            ap.dampers
+                .iter()
+                .map(|d| format!("{}_w", crate::csv_out::name(d))),
+        );
+        let tot = ap.per_freq();
+        let rows: Vec<Vec<f64>> = (0..f.len())
+            .map(|j| {
+                let mut r = vec![f[j], tot[j]];
+                r.extend(ap.per_damper.column(j).iter());
+                r
+            })
+            .collect();
+        print!("{}", crate::csv_out::table(&head, &rows)?);
+        return Ok(());
+    }
     let split = per_axis(l, opts, &f);
     let mut per = Map::new();
     for (n, v) in ap.per_damper_total() {

@@ -4,6 +4,8 @@
 
 mod analysis;
 mod bio_cmd;
+mod csv_out;
+mod grid;
 mod iso2631_cmd;
 mod model;
 mod models_cmd;
@@ -101,8 +103,15 @@ enum Command {
         fs: f64,
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).
+        #[arg(long)]
+        csv: bool,
+        /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
+        /// channel's unweighted acceleration, e.g. seat_z_m_s2).
+        #[arg(long, value_name = "FILE")]
+        history: Option<String>,
     },
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
     /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the default `png`
@@ -173,11 +182,21 @@ enum Command {
         /// Input: x0 (fore-aft floor motion) or z0 (vertical).
         #[arg(long, default_value = "z0")]
         input: String,
-        /// Frequency grid START:STOP:STEP in Hz, within [0.01, 10000], at most 100000 points.
+        /// Frequency grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
+        /// log:START:STOP:N (N log-spaced points) or a list F1,F2,...
         #[arg(long, default_value = "0.5:20:0.5")]
         freq: String,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV: freq_hz, then per DOF <dof>_mag and <dof>_phase_deg (_rad_m on rotations).
+        #[arg(long)]
+        csv: bool,
+        /// With --csv: real and imaginary parts (<dof>_re, <dof>_im) instead.
+        #[arg(long, requires = "csv")]
+        complex: bool,
+        /// With --csv: only these DOFs, a comma list (default: all).
+        #[arg(long, requires = "csv")]
+        dofs: Option<String>,
     },
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
     /// spec's seat pan and head (per axis, magnitude and phase).
@@ -188,7 +207,7 @@ enum Command {
     Bio {
         #[command(flatten)]
         model: ModelArgs,
-        /// Frequency grid START:STOP:STEP in Hz.
+        /// Frequency grid in Hz: START:STOP:STEP, log:START:STOP:N or F1,F2,...
         #[arg(long, default_value = "0.5:20:0.5")]
         freq: String,
         #[arg(long, conflicts_with = "csv")]
@@ -220,12 +239,21 @@ enum Command {
         json: bool,
     },
     /// Undamped natural frequencies and damped poles (frequency, damping ratio).
-    #[command(after_help = "Example:\n  seatdyn modes case2-0 --json")]
+    #[command(
+        after_help = "Examples:\n  seatdyn modes case2-0 --json\n  seatdyn modes case3-21 --csv --damped"
+    )]
     Modes {
         #[command(flatten)]
         model: ModelArgs,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV of the undamped modes: mode, freq_hz, dominant_dof, energy_share.
+        #[arg(long)]
+        csv: bool,
+        /// With --csv: the damped poles instead (pole, re_1_s, im_rad_s, freq_hz, damped_hz,
+        /// zeta, real, dominant_dof).
+        #[arg(long, requires = "csv")]
+        damped: bool,
     },
     /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
     /// independently) or, with --spectrum, the mean power for a random floor motion.
@@ -243,7 +271,8 @@ enum Command {
         /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
         #[arg(long)]
         weighted: bool,
-        /// Tone grid START:STOP:STEP in Hz within [0.01, 10000], at most 100000 points (the
+        /// Tone grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
+        /// log:START:STOP:N or F1,F2,... (the
         /// thesis sums f = 1..20 Hz). The tone sum grows with the number of tones; --spectrum
         /// gives a grid-independent mean power.
         #[arg(long, default_value = "1:20:1")]
@@ -270,8 +299,12 @@ enum Command {
         /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
         #[arg(long = "weighting", value_name = "ELEMENT=CLASS")]
         weightings: Vec<String>,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV: per tone freq_hz, total_w and each damper's <damper>_w; with --spectrum,
+        /// damper, body, mean_power_w.
+        #[arg(long)]
+        csv: bool,
     },
     /// Transfer function of one floor input to one output: poles, transmission zeros (from
     /// the system pencil) and gain, H(s) = k prod(s - z) / prod(s - p), SI, s in rad/s.
@@ -382,11 +415,13 @@ fn run(cli: Cli) -> Result<(), String> {
             fs,
             seed,
             json,
+            csv,
+            history,
         } => ride(
             &model,
             vehicle.as_deref(),
             no_vehicle,
-            json,
+            csv_out::Out::from_flags(json, csv),
             &ride_cmd::Request {
                 road: &road,
                 road_psd: road_psd.as_deref(),
@@ -397,6 +432,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 fore_aft_psd: fore_aft_psd.as_deref(),
                 floor_accel: floor_accel.as_deref(),
                 exposure_h,
+                history: history.as_deref(),
             },
         ),
         Command::Report {
@@ -443,13 +479,27 @@ fn run(cli: Cli) -> Result<(), String> {
             input,
             freq,
             json,
+            csv,
+            complex,
+            dofs,
         } => {
             let l = model::load(&model.model, &model.params)?;
-            analysis::frf(&l, &input, &freq, json)
+            let fmt = analysis::FrfFormat {
+                json,
+                csv,
+                complex,
+                dofs: dofs.as_deref(),
+            };
+            analysis::frf(&l, &input, &freq, &fmt)
         }
-        Command::Modes { model, json } => {
+        Command::Modes {
+            model,
+            json,
+            csv,
+            damped,
+        } => {
             let l = model::load(&model.model, &model.params)?;
-            analysis::modes(&l, json)
+            analysis::modes(&l, csv_out::Out::from_flags(json, csv), damped)
         }
         Command::Power {
             model,
@@ -463,6 +513,7 @@ fn run(cli: Cli) -> Result<(), String> {
             combine,
             weightings,
             json,
+            csv,
         } => power(
             &model,
             &PowerArgs {
@@ -475,7 +526,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 dampers: &dampers,
                 combine: &combine,
                 weightings: &weightings,
-                json,
+                out: csv_out::Out::from_flags(json, csv),
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
@@ -520,7 +571,7 @@ fn ride(
     model: &ModelArgs,
     vehicle: Option<&str>,
     no_vehicle: bool,
-    json: bool,
+    out_fmt: csv_out::Out,
     req: &ride_cmd::Request,
 ) -> Result<(), String> {
     validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
@@ -532,10 +583,10 @@ fn ride(
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
     let out = ride_cmd::run(&l, req)?;
     validate::whole(&out)?;
-    if json {
-        println!("{out}");
-    } else {
-        print!("{}", ride_text::render(&out));
+    match out_fmt {
+        csv_out::Out::Json => println!("{out}"),
+        csv_out::Out::Csv => print!("{}", csv_out::leaves(&out)?),
+        csv_out::Out::Text => print!("{}", ride_text::render(&out)),
     }
     Ok(())
 }
@@ -603,7 +654,7 @@ struct PowerArgs<'a> {
     dampers: &'a str,
     combine: &'a str,
     weightings: &'a [String],
-    json: bool,
+    out: csv_out::Out,
 }
 
 /// `seatdyn power`: the tone sum, or the mean power for a `--spectrum`.
@@ -613,8 +664,8 @@ fn power(model: &ModelArgs, a: &PowerArgs) -> Result<(), String> {
         analysis::power_options(&l, a.input, a.weighted, a.dampers, a.combine, a.weightings)?;
     power_cmd::select_axis(&mut opts, a.axis)?;
     match a.spectrum {
-        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.json),
-        None => analysis::power(&l, &opts, a.input, a.freq, a.json),
+        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.out),
+        None => analysis::power(&l, &opts, a.input, a.freq, a.out),
     }
 }
 

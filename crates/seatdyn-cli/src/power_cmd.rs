@@ -93,13 +93,24 @@ pub fn mean_power(
     opts: &PowerOptions,
     spec: &str,
     band_arg: &str,
-    as_json: bool,
+    out: crate::csv_out::Out,
 ) -> Result<(), String> {
+    let as_json = out == crate::csv_out::Out::Json;
     // Per-axis amplitudes scale the PSDs by their square.
     let axes = opts.axis_scale.map(|s| s * s);
     let sp = spectrum(spec, axes)?;
     let b = band(band_arg)?;
     let r: SpectralPower = mean_absorbed_power(&l.desc, &l.params, &sp, b, opts, TOLERANCE)?;
+    if out == crate::csv_out::Out::Csv {
+        // One row per counted damper: its mean power for the spectrum.
+        let mut s = String::from("damper,body,mean_power_w\n");
+        for (n, b, v) in &r.per_damper {
+            let cell = |t: &str| crate::csv_out::name(t);
+            s += &format!("{},{},{}\n", cell(n), cell(b), crate::csv_out::num(*v)?);
+        }
+        print!("{s}");
+        return Ok(());
+    }
     if as_json {
         let mut per = Map::new();
         for (n, _, v) in &r.per_damper {

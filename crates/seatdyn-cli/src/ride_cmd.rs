@@ -24,6 +24,8 @@ pub struct Request<'a> {
     pub fore_aft_psd: Option<&'a str>,
     pub floor_accel: Option<&'a str>,
     pub exposure_h: f64,
+    /// `--history FILE`: write the simulated time histories there as CSV.
+    pub history: Option<&'a str>,
 }
 
 /// `f_hz,psd` rows (one-sided m²/Hz) from a CSV file; `#` comments and a header allowed.
@@ -127,6 +129,9 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     let sim = Simulator::new(&l.desc, &l.params, dt)?;
     let hist = sim.run(&x0, &z0)?;
     let fs = 1.0 / dt;
+    if let Some(path) = r.history {
+        write_history(path, &sim, &hist, &x0, &z0, dt)?;
+    }
     let ChannelMetrics {
         a_w,
         a_w_time,
@@ -325,6 +330,47 @@ struct ChannelMetrics {
     vdv_vals: Vec<(Channel, f64)>,
     /// Channels that do not move, so have no crest factor.
     still: Vec<String>,
+}
+
+/// `--history FILE`: the simulated time histories as CSV, `time_s`, the floor
+/// displacements `x0_m`, `z0_m`, then each ISO 2631-1 channel's unweighted acceleration
+/// (`seat_z_m_s2`, …).
+fn write_history(
+    path: &str,
+    sim: &Simulator,
+    hist: &History,
+    x0: &[f64],
+    z0: &[f64],
+    dt: f64,
+) -> Result<(), String> {
+    use crate::csv_out::{name, num};
+    let mut head = vec!["time_s".to_string(), "x0_m".into(), "z0_m".into()];
+    head.extend(
+        sim.channels()
+            .iter()
+            .map(|c| format!("{}_m_s2", name(&c.name))),
+    );
+    let mut s = head.join(",") + "\n";
+    let len = hist
+        .accel
+        .iter()
+        .map(Vec::len)
+        .fold(x0.len().min(z0.len()), usize::min);
+    // t_k = k / fs (correctly rounded: 0.007, not 7 × 0.001 = 0.007000000000000001).
+    let fs = 1.0 / dt;
+    let fs = if (fs.round() - fs).abs() <= 1e-9 * fs {
+        fs.round()
+    } else {
+        fs
+    };
+    for k in 0..len {
+        let mut row = vec![num(k as f64 / fs)?, num(x0[k])?, num(z0[k])?];
+        for a in &hist.accel {
+            row.push(num(a[k])?);
+        }
+        s += &(row.join(",") + "\n");
+    }
+    std::fs::write(path, s).map_err(|e| format!("--history {path}: {e}"))
 }
 
 fn channel_metrics(
