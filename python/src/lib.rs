@@ -13,6 +13,7 @@ use pyo3::types::{PyDict, PyTuple};
 use seatdyn_core::ModelDescription;
 
 mod analyses;
+mod ride;
 
 fn err(msg: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(msg.to_string())
@@ -26,6 +27,8 @@ fn array2<'py>(py: Python<'py>, m: &DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
 #[pyclass(module = "seatdyn", frozen)]
 struct Model {
     desc: ModelDescription,
+    /// What `load` was given: built-in name or spec path (for composing a vehicle).
+    source: String,
 }
 
 impl Model {
@@ -280,6 +283,29 @@ impl Model {
         Ok(d)
     }
 
+    /// The ride on an ISO 8608 road (`seatdyn ride --road R --speed-kmh V`, its
+    /// frequency-domain numbers); `vehicle=False` is `--no-vehicle`. Parameters apply to
+    /// the seat model (not the vehicle's).
+    #[pyo3(signature = (road = "C", speed_kmh = 60.0, vehicle = true, **params))]
+    fn ride<'py>(
+        &self,
+        py: Python<'py>,
+        road: &str,
+        speed_kmh: f64,
+        vehicle: bool,
+        params: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        if !vehicle {
+            return ride::ride(py, &self.desc, &self.params(params)?, road, speed_kmh);
+        }
+        let on = Model {
+            desc: ride::on_quarter_car(&self.source)?,
+            source: self.source.clone(),
+        };
+        let p = on.params(params)?;
+        ride::ride(py, &on.desc, &p, road, speed_kmh)
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "<seatdyn.Model {} ({} DOF)>",
@@ -293,7 +319,10 @@ impl Model {
 #[pyfunction]
 fn load(name_or_path: &str) -> PyResult<Model> {
     if let Some(desc) = seatdyn_models::by_name(name_or_path) {
-        return Ok(Model { desc });
+        return Ok(Model {
+            desc,
+            source: name_or_path.to_string(),
+        });
     }
     let path = std::path::Path::new(name_or_path);
     if !path.exists() {
@@ -304,7 +333,10 @@ fn load(name_or_path: &str) -> PyResult<Model> {
     }
     let model = seatdyn_spec::load_model(path).map_err(err)?;
     let desc = seatdyn_derive::derive(&model).map_err(err)?.description;
-    Ok(Model { desc })
+    Ok(Model {
+        desc,
+        source: name_or_path.to_string(),
+    })
 }
 
 /// The built-in model names.

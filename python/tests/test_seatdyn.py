@@ -134,3 +134,19 @@ def test_bad_input_is_a_value_error():
         m.frf([1.0], "y0")
     with pytest.raises(ValueError, match="positive"):
         m.frf([-1.0], "z0")
+
+
+@pytest.mark.parametrize("vehicle", [True, False])
+def test_ride_is_the_cli_ride_frequency_domain(vehicle):
+    m = seatdyn.load("case3-21")
+    ours = m.ride("D", 50.0, vehicle=vehicle)
+    args = ["ride", "case3-21", "--road", "D", "--speed-kmh", "50", "--duration-s", "2", "--json"]
+    theirs = cli(*(args + ([] if vehicle else ["--no-vehicle"])))
+    assert ours["a_w_m_s2"] == theirs["a_w_m_s2"]
+    assert ours["absorbed_power_w"] == theirs["absorbed_power_w"]
+    assert ours["dof_rms"] == theirs["dof_rms"]
+    assert ours["vtv_m_s2"] == pytest.approx(theirs["vtv_m_s2"], rel=1e-12)
+    assert ours["health_a_w_m_s2"] == pytest.approx(theirs["health_a_w_m_s2"], rel=1e-12)
+    for ax, v in theirs["seat_value_percent"].items():
+        if isinstance(v, float):
+            assert ours["seat_value_percent"][ax] == pytest.approx(v, rel=1e-12)
