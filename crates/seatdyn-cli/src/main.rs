@@ -5,6 +5,7 @@
 mod analysis;
 mod bio_cmd;
 mod csv_out;
+mod frf_cmd;
 mod grid;
 mod iso2631_cmd;
 mod model;
@@ -47,12 +48,12 @@ struct Cli {
 
 /// Arguments naming a model and its parameter overrides.
 #[derive(clap::Args)]
-struct ModelArgs {
+pub(crate) struct ModelArgs {
     /// Built-in model name (`seatdyn models` lists them) or a model spec file.
-    model: String,
+    pub(crate) model: String,
     /// Override a parameter, SI units (repeatable), e.g. --param K_cv1=15000.
     #[arg(long = "param", value_name = "NAME=VALUE")]
-    params: Vec<String>,
+    pub(crate) params: Vec<String>,
 }
 
 #[derive(Subcommand)]
@@ -65,7 +66,7 @@ enum Command {
     /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
     /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
     #[command(
-        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
+        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case3-21 --duration-s 60 --csv --history ride-history.csv\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
     )]
     Ride {
         #[command(flatten)]
@@ -175,29 +176,10 @@ enum Command {
         json: bool,
     },
     /// Frequency response of every DOF to unit floor displacement (complex, m/m).
-    #[command(after_help = "Example:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json")]
-    Frf {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Input: x0 (fore-aft floor motion) or z0 (vertical).
-        #[arg(long, default_value = "z0")]
-        input: String,
-        /// Frequency grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
-        /// log:START:STOP:N (N log-spaced points) or a list F1,F2,...
-        #[arg(long, default_value = "0.5:20:0.5")]
-        freq: String,
-        #[arg(long, conflicts_with = "csv")]
-        json: bool,
-        /// CSV: freq_hz, then per DOF <dof>_mag and <dof>_phase_deg (_rad_m on rotations).
-        #[arg(long)]
-        csv: bool,
-        /// With --csv: real and imaginary parts (<dof>_re, <dof>_im) instead.
-        #[arg(long, requires = "csv")]
-        complex: bool,
-        /// With --csv: only these DOFs, a comma list (default: all).
-        #[arg(long, requires = "csv")]
-        dofs: Option<String>,
-    },
+    #[command(
+        after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex"
+    )]
+    Frf(frf_cmd::Args),
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
     /// spec's seat pan and head (per axis, magnitude and phase).
     #[command(after_help = "Examples:
@@ -258,7 +240,7 @@ enum Command {
     /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
     /// independently) or, with --spectrum, the mean power for a random floor motion.
     #[command(
-        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
+        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --freq log:0.5:80:100 --csv\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
     )]
     Power {
         #[command(flatten)]
@@ -312,22 +294,7 @@ enum Command {
   seatdyn tf case3-21 --input z0 --output z4 --json
   seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
   seatdyn tf case1-21 --input x0 --output head.x")]
-    Tf {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Input: x0 (fore-aft floor displacement) or z0 (vertical).
-        #[arg(long, default_value = "z0")]
-        input: String,
-        /// A DOF (`seatdyn matrices` lists them), a tagged site's motion SITE.x or SITE.z
-        /// (seat_pan.z, head.x, ...) or a named point's (BODY.POINT.z).
-        #[arg(long)]
-        output: String,
-        /// Also the numerator and denominator coefficients (highest power first).
-        #[arg(long)]
-        coefficients: bool,
-        #[arg(long)]
-        json: bool,
-    },
+    Tf(tf_cmd::Args),
     /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
     Matrices {
@@ -474,24 +441,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 json,
             },
         ),
-        Command::Frf {
-            model,
-            input,
-            freq,
-            json,
-            csv,
-            complex,
-            dofs,
-        } => {
-            let l = model::load(&model.model, &model.params)?;
-            let fmt = analysis::FrfFormat {
-                json,
-                csv,
-                complex,
-                dofs: dofs.as_deref(),
-            };
-            analysis::frf(&l, &input, &freq, &fmt)
-        }
+        Command::Frf(a) => frf_cmd::main(&a),
         Command::Modes {
             model,
             json,
@@ -530,23 +480,7 @@ fn run(cli: Cli) -> Result<(), String> {
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
-        Command::Tf {
-            model,
-            input,
-            output,
-            coefficients,
-            json,
-        } => {
-            let l = model::load(&model.model, &model.params)?;
-            let req = tf_cmd::Request {
-                input: &input,
-                output: &output,
-                coefficients,
-                json,
-            };
-            print!("{}", tf_cmd::run(&l, &req)?);
-            Ok(())
-        }
+        Command::Tf(a) => tf_cmd::main(&a),
     }
 }
 

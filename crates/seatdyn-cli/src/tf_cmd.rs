@@ -6,6 +6,38 @@ use seatdyn::transfer::TransferFunction;
 use seatdyn::C64;
 use serde_json::{json, Value};
 
+/// The options of `seatdyn tf`.
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: crate::ModelArgs,
+    /// Input: x0 (fore-aft floor displacement) or z0 (vertical).
+    #[arg(long, default_value = "z0")]
+    input: String,
+    /// A DOF (`seatdyn matrices` lists them), a tagged site's motion SITE.x or SITE.z
+    /// (seat_pan.z, head.x, ...) or a named point's (BODY.POINT.z).
+    #[arg(long)]
+    output: String,
+    /// Also the numerator and denominator coefficients (highest power first).
+    #[arg(long)]
+    coefficients: bool,
+    #[arg(long)]
+    json: bool,
+}
+
+/// `seatdyn tf`: load the model, print the transfer function.
+pub fn main(a: &Args) -> Result<(), String> {
+    let l = crate::model::load(&a.model.model, &a.model.params)?;
+    let req = Request {
+        input: &a.input,
+        output: &a.output,
+        coefficients: a.coefficients,
+        json: a.json,
+    };
+    print!("{}", run(&l, &req)?);
+    Ok(())
+}
+
 /// What `seatdyn tf` was asked.
 pub struct Request<'a> {
     pub input: &'a str,
