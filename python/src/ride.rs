@@ -45,7 +45,7 @@ pub fn ride<'py>(
     speed_kmh: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let v = speed_kmh / 3.6;
-    if !(speed_kmh >= 1.0 && speed_kmh <= 500.0) {
+    if !(1.0..=500.0).contains(&speed_kmh) {
         return Err(err("speed_kmh must be in [1, 500]"));
     }
     let psd = RoadPsd::class(RoadClass::parse(road).map_err(err)?);
