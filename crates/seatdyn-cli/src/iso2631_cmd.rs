@@ -15,6 +15,8 @@ pub struct Request<'a> {
     pub site: &'a str,
     pub exposure_h: f64,
     pub json: bool,
+    /// CSV `quantity,value`: every number of the JSON under its path.
+    pub csv: bool,
 }
 
 struct Record {
@@ -250,10 +252,14 @@ pub fn run(r: &Request) -> Result<String, String> {
         "--axis {}: the record has no `a{}_m_s2` column",
         r.axis, r.axis
     ))?;
-    Ok(if r.json {
+    Ok(if r.json || r.csv {
         let v = to_json(r, &rec, &ev, pick);
         crate::validate::whole(&v)?;
-        v.to_string() + "\n"
+        if r.csv {
+            crate::csv_out::leaves(&v)?
+        } else {
+            v.to_string() + "\n"
+        }
     } else {
         text(r, &rec, &ev)
     })

@@ -203,7 +203,8 @@ enum Command {
     /// caution zone, comfort, MSDV.
     #[command(after_help = "Examples:
   seatdyn iso2631 drive.csv --axis z --json
-  seatdyn iso2631 backrest.csv --site backrest")]
+  seatdyn iso2631 backrest.csv --site backrest
+  seatdyn iso2631 drive.csv --csv > drive-iso2631.csv")]
     Iso2631 {
         /// CSV with a header naming its columns and units: time_s, then any of ax_m_s2,
         /// ay_m_s2, az_m_s2 (or ax_g, ay_g, az_g).
@@ -217,8 +218,11 @@ enum Command {
         /// Daily exposure (h) for A(8) and the health guidance caution zone.
         #[arg(long, default_value_t = 8.0)]
         exposure_h: f64,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path.
+        #[arg(long)]
+        csv: bool,
     },
     /// Undamped natural frequencies and damped poles (frequency, damping ratio).
     #[command(
@@ -351,6 +355,7 @@ fn run(cli: Cli) -> Result<(), String> {
             site,
             exposure_h,
             json,
+            csv,
         } => {
             print!(
                 "{}",
@@ -360,6 +365,7 @@ fn run(cli: Cli) -> Result<(), String> {
                     site: &site,
                     exposure_h,
                     json,
+                    csv,
                 })?
             );
             Ok(())

@@ -292,3 +292,19 @@ fn bad_grids_and_csv_options_are_named() {
         assert!(!ok && err.contains(what), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn iso2631_csv_has_every_json_number() {
+    let rec = "examples/records/cab-floor.csv";
+    let j = json(&["iso2631", rec, "--json"]);
+    let (head, rows) = csv(&["iso2631", rec, "--csv"]);
+    assert_eq!(head, ["quantity", "value"]);
+    let mut want = Vec::new();
+    leaves(&j, "", &mut want);
+    assert_eq!(rows.len(), want.len());
+    for (r, (k, v)) in rows.iter().zip(&want) {
+        assert_eq!(&r[0], k);
+        assert_same(number(&r[1]), *v, k);
+    }
+    assert!(rows.iter().any(|r| r[0] == "axes.z.a_w_m_s2"));
+}
