@@ -60,8 +60,11 @@ pub(crate) struct ModelArgs {
 enum Command {
     /// List the built-in models: DOFs, part roles, measurement sites, design variables.
     Models {
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV: name, dof, roles, sites, design_variables (lists joined by ;), description.
+        #[arg(long)]
+        csv: bool,
     },
     /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
     /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
@@ -370,8 +373,8 @@ fn run(cli: Cli) -> Result<(), String> {
             );
             Ok(())
         }
-        Command::Models { json } => {
-            models_cmd::run(json);
+        Command::Models { json, csv } => {
+            models_cmd::run(json, csv);
             Ok(())
         }
         Command::Ride {

@@ -31,8 +31,36 @@ fn entry(d: &ModelDescription) -> Value {
     })
 }
 
-pub fn run(json_out: bool) {
+/// `seatdyn models --csv`: one row per model; lists joined by `;`, the description quoted
+/// (RFC 4180), anything outside ASCII replaced by `?`.
+fn csv(models: &[ModelDescription]) -> String {
+    let mut s = String::from("name,dof,roles,sites,design_variables,description\n");
+    for d in models {
+        let design: Vec<&str> = d.design.iter().map(|b| b.param.as_str()).collect();
+        let desc: String = d
+            .description
+            .chars()
+            .map(|c| if c.is_ascii() { c } else { '?' })
+            .collect();
+        s += &format!(
+            "{},{},{},{},{},\"{}\"\n",
+            d.name,
+            d.n_dof(),
+            roles(d).join(";"),
+            sites(d).join(";"),
+            design.join(";"),
+            desc.replace('"', "\"\"")
+        );
+    }
+    s
+}
+
+pub fn run(json_out: bool, csv_out: bool) {
     let models: Vec<ModelDescription> = seatdyn_models::MODELS.iter().map(|(_, f)| f()).collect();
+    if csv_out {
+        print!("{}", csv(&models));
+        return;
+    }
     if json_out {
         let v: Vec<Value> = models.iter().map(entry).collect();
         println!("{}", Value::Array(v));

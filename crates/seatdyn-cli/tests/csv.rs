@@ -308,3 +308,34 @@ fn iso2631_csv_has_every_json_number() {
     }
     assert!(rows.iter().any(|r| r[0] == "axes.z.a_w_m_s2"));
 }
+
+#[test]
+fn models_csv_lists_the_json_models() {
+    let j = json(&["models", "--json"]);
+    let (ok, out, err) = seatdyn(&["models", "--csv"]);
+    assert!(ok && out.is_ascii(), "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("name,dof,roles,sites,design_variables,description")
+    );
+    let list = |v: &Value| {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_str().unwrap())
+            .collect::<Vec<_>>()
+            .join(";")
+    };
+    for (line, m) in lines.zip(j.as_array().unwrap()) {
+        // The description is the last, quoted cell: split the five before it.
+        let cells: Vec<&str> = line.splitn(6, ',').collect();
+        assert_eq!(cells[0], m["name"].as_str().unwrap());
+        assert_eq!(number(cells[1]), m["dof"].as_f64().unwrap());
+        assert_eq!(cells[2], list(&m["roles"]));
+        assert_eq!(cells[3], list(&m["sites"]));
+        assert_eq!(cells[4], list(&m["design_variables"]));
+        let d = m["description"].as_str().unwrap().replace('"', "\"\"");
+        assert_eq!(cells[5], format!("\"{d}\""));
+    }
+}
