@@ -188,3 +188,29 @@ fn sites_are_outputs_too() {
     let err = seatdyn::transfer::of_model(&desc, &p, 1, "nowhere.z").unwrap_err();
     assert!(err.to_string().contains("no output `nowhere.z`"), "{err}");
 }
+
+#[test]
+fn an_undamped_seat_raises_the_relative_degree_and_still_matches() {
+    // With the seat's dampers at zero, f_v has no seat term: the occupant's DOFs now see
+    // the floor through springs only, and C B of the seat DOFs vanishes exactly.
+    let desc = seatdyn_models::by_name("case3-21").unwrap();
+    let mut p = desc.defaults();
+    for (i, q) in desc.params.iter().enumerate() {
+        if q.role.is_damping() && q.part_role == seatdyn_core::PartRole::Seat {
+            p[i] = 0.0;
+        }
+    }
+    let sys = LinearSystem::new(&desc, &p);
+    let damped = seatdyn::transfer::of_model(&desc, &desc.defaults(), 1, "z_st").unwrap();
+    for d in &desc.dofs {
+        let tf = seatdyn::transfer::of_model(&desc, &p, 1, &d.name).unwrap();
+        assert_matches(&d.name, worst_against_direct(&desc, &sys, 1, &d.name, &tf));
+    }
+    let tf = seatdyn::transfer::of_model(&desc, &p, 1, "z_st").unwrap();
+    assert!(
+        tf.zeros.len() < damped.zeros.len(),
+        "relative degree {} with the seat undamped vs {} damped",
+        tf.poles.len() - tf.zeros.len(),
+        damped.poles.len() - damped.zeros.len()
+    );
+}
