@@ -5,6 +5,9 @@
 mod analysis;
 mod bio_cmd;
 mod export_cmd;
+mod csv_out;
+mod frf_cmd;
+mod grid;
 mod iso2631_cmd;
 mod model;
 mod models_cmd;
@@ -15,6 +18,7 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod specs;
+mod tf_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +36,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn matrices case3-21 --json
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
+  seatdyn tf case3-21 --input z0 --output z4 --json
   seatdyn power case3-21 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
   seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv";
@@ -45,25 +50,28 @@ struct Cli {
 
 /// Arguments naming a model and its parameter overrides.
 #[derive(clap::Args)]
-struct ModelArgs {
+pub(crate) struct ModelArgs {
     /// Built-in model name (`seatdyn models` lists them) or a model spec file.
-    model: String,
+    pub(crate) model: String,
     /// Override a parameter, SI units (repeatable), e.g. --param K_cv1=15000.
     #[arg(long = "param", value_name = "NAME=VALUE")]
-    params: Vec<String>,
+    pub(crate) params: Vec<String>,
 }
 
 #[derive(Subcommand)]
 enum Command {
     /// List the built-in models: DOFs, part roles, measurement sites, design variables.
     Models {
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV: name, dof, roles, sites, design_variables (lists joined by ;), description.
+        #[arg(long)]
+        csv: bool,
     },
     /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
     /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
     #[command(
-        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
+        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case3-21 --duration-s 60 --csv --history ride-history.csv\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
     )]
     Ride {
         #[command(flatten)]
@@ -101,8 +109,15 @@ enum Command {
         fs: f64,
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).
+        #[arg(long)]
+        csv: bool,
+        /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
+        /// channel's unweighted acceleration, e.g. seat_z_m_s2).
+        #[arg(long, value_name = "FILE")]
+        history: Option<String>,
     },
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
     /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the default `png`
@@ -166,19 +181,10 @@ enum Command {
         json: bool,
     },
     /// Frequency response of every DOF to unit floor displacement (complex, m/m).
-    #[command(after_help = "Example:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json")]
-    Frf {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Input: x0 (fore-aft floor motion) or z0 (vertical).
-        #[arg(long, default_value = "z0")]
-        input: String,
-        /// Frequency grid START:STOP:STEP in Hz, within [0.01, 10000], at most 100000 points.
-        #[arg(long, default_value = "0.5:20:0.5")]
-        freq: String,
-        #[arg(long)]
-        json: bool,
-    },
+    #[command(
+        after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex"
+    )]
+    Frf(frf_cmd::Args),
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
     /// spec's seat pan and head (per axis, magnitude and phase).
     #[command(after_help = "Examples:
@@ -188,7 +194,7 @@ enum Command {
     Bio {
         #[command(flatten)]
         model: ModelArgs,
-        /// Frequency grid START:STOP:STEP in Hz.
+        /// Frequency grid in Hz: START:STOP:STEP, log:START:STOP:N or F1,F2,...
         #[arg(long, default_value = "0.5:20:0.5")]
         freq: String,
         #[arg(long, conflicts_with = "csv")]
@@ -202,7 +208,8 @@ enum Command {
     /// caution zone, comfort, MSDV.
     #[command(after_help = "Examples:
   seatdyn iso2631 drive.csv --axis z --json
-  seatdyn iso2631 backrest.csv --site backrest")]
+  seatdyn iso2631 backrest.csv --site backrest
+  seatdyn iso2631 drive.csv --csv > drive-iso2631.csv")]
     Iso2631 {
         /// CSV with a header naming its columns and units: time_s, then any of ax_m_s2,
         /// ay_m_s2, az_m_s2 (or ax_g, ay_g, az_g).
@@ -216,21 +223,33 @@ enum Command {
         /// Daily exposure (h) for A(8) and the health guidance caution zone.
         #[arg(long, default_value_t = 8.0)]
         exposure_h: f64,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path.
+        #[arg(long)]
+        csv: bool,
     },
     /// Undamped natural frequencies and damped poles (frequency, damping ratio).
-    #[command(after_help = "Example:\n  seatdyn modes case2-0 --json")]
+    #[command(
+        after_help = "Examples:\n  seatdyn modes case2-0 --json\n  seatdyn modes case3-21 --csv --damped"
+    )]
     Modes {
         #[command(flatten)]
         model: ModelArgs,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV of the undamped modes: mode, freq_hz, dominant_dof, energy_share.
+        #[arg(long)]
+        csv: bool,
+        /// With --csv: the damped poles instead (pole, re_1_s, im_rad_s, freq_hz, damped_hz,
+        /// zeta, real, dominant_dof).
+        #[arg(long, requires = "csv")]
+        damped: bool,
     },
     /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
     /// independently) or, with --spectrum, the mean power for a random floor motion.
     #[command(
-        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
+        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --freq log:0.5:80:100 --csv\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
     )]
     Power {
         #[command(flatten)]
@@ -243,7 +262,8 @@ enum Command {
         /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
         #[arg(long)]
         weighted: bool,
-        /// Tone grid START:STOP:STEP in Hz within [0.01, 10000], at most 100000 points (the
+        /// Tone grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
+        /// log:START:STOP:N or F1,F2,... (the
         /// thesis sums f = 1..20 Hz). The tone sum grows with the number of tones; --spectrum
         /// gives a grid-independent mean power.
         #[arg(long, default_value = "1:20:1")]
@@ -270,8 +290,12 @@ enum Command {
         /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
         #[arg(long = "weighting", value_name = "ELEMENT=CLASS")]
         weightings: Vec<String>,
-        #[arg(long)]
+        #[arg(long, conflicts_with = "csv")]
         json: bool,
+        /// CSV: per tone freq_hz, total_w and each damper's <damper>_w; with --spectrum,
+        /// damper, body, mean_power_w.
+        #[arg(long)]
+        csv: bool,
     },
     /// Write the model for another tool, parameters kept symbolic with the spec's defaults (or
     /// the --param values): Octave/MATLAB function files, a numpy Python module, an FMI 2.0
@@ -294,6 +318,13 @@ enum Command {
         #[arg(long)]
         out: std::path::PathBuf,
     },
+    /// Transfer function of one floor input to one output: poles, transmission zeros (from
+    /// the system pencil) and gain, H(s) = k prod(s - z) / prod(s - p), SI, s in rad/s.
+    #[command(after_help = "Examples:
+  seatdyn tf case3-21 --input z0 --output z4 --json
+  seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
+  seatdyn tf case1-21 --input x0 --output head.x")]
+    Tf(tf_cmd::Args),
     /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
     Matrices {
@@ -350,6 +381,7 @@ fn run(cli: Cli) -> Result<(), String> {
             site,
             exposure_h,
             json,
+            csv,
         } => {
             print!(
                 "{}",
@@ -359,12 +391,13 @@ fn run(cli: Cli) -> Result<(), String> {
                     site: &site,
                     exposure_h,
                     json,
+                    csv,
                 })?
             );
             Ok(())
         }
-        Command::Models { json } => {
-            models_cmd::run(json);
+        Command::Models { json, csv } => {
+            models_cmd::run(json, csv);
             Ok(())
         }
         Command::Ride {
@@ -381,11 +414,13 @@ fn run(cli: Cli) -> Result<(), String> {
             fs,
             seed,
             json,
+            csv,
+            history,
         } => ride(
             &model,
             vehicle.as_deref(),
             no_vehicle,
-            json,
+            csv_out::Out::from_flags(json, csv),
             &ride_cmd::Request {
                 road: &road,
                 road_psd: road_psd.as_deref(),
@@ -396,6 +431,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 fore_aft_psd: fore_aft_psd.as_deref(),
                 floor_accel: floor_accel.as_deref(),
                 exposure_h,
+                history: history.as_deref(),
             },
         ),
         Command::Report {
@@ -437,18 +473,15 @@ fn run(cli: Cli) -> Result<(), String> {
                 json,
             },
         ),
-        Command::Frf {
+        Command::Frf(a) => frf_cmd::main(&a),
+        Command::Modes {
             model,
-            input,
-            freq,
             json,
+            csv,
+            damped,
         } => {
             let l = model::load(&model.model, &model.params)?;
-            analysis::frf(&l, &input, &freq, json)
-        }
-        Command::Modes { model, json } => {
-            let l = model::load(&model.model, &model.params)?;
-            analysis::modes(&l, json)
+            analysis::modes(&l, csv_out::Out::from_flags(json, csv), damped)
         }
         Command::Power {
             model,
@@ -462,6 +495,7 @@ fn run(cli: Cli) -> Result<(), String> {
             combine,
             weightings,
             json,
+            csv,
         } => power(
             &model,
             &PowerArgs {
@@ -474,7 +508,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 dampers: &dampers,
                 combine: &combine,
                 weightings: &weightings,
-                json,
+                out: csv_out::Out::from_flags(json, csv),
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
@@ -482,6 +516,7 @@ fn run(cli: Cli) -> Result<(), String> {
             export_cmd::run(&model.model, &model.params, &format, &out)
                 .map(|paths| paths.iter().for_each(|p| println!("{}", p.display())))
         }
+        Command::Tf(a) => tf_cmd::main(&a),
     }
 }
 
@@ -506,7 +541,7 @@ fn ride(
     model: &ModelArgs,
     vehicle: Option<&str>,
     no_vehicle: bool,
-    json: bool,
+    out_fmt: csv_out::Out,
     req: &ride_cmd::Request,
 ) -> Result<(), String> {
     validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
@@ -518,10 +553,10 @@ fn ride(
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
     let out = ride_cmd::run(&l, req)?;
     validate::whole(&out)?;
-    if json {
-        println!("{out}");
-    } else {
-        print!("{}", ride_text::render(&out));
+    match out_fmt {
+        csv_out::Out::Json => println!("{out}"),
+        csv_out::Out::Csv => print!("{}", csv_out::leaves(&out)?),
+        csv_out::Out::Text => print!("{}", ride_text::render(&out)),
     }
     Ok(())
 }
@@ -589,7 +624,7 @@ struct PowerArgs<'a> {
     dampers: &'a str,
     combine: &'a str,
     weightings: &'a [String],
-    json: bool,
+    out: csv_out::Out,
 }
 
 /// `seatdyn power`: the tone sum, or the mean power for a `--spectrum`.
@@ -599,8 +634,8 @@ fn power(model: &ModelArgs, a: &PowerArgs) -> Result<(), String> {
         analysis::power_options(&l, a.input, a.weighted, a.dampers, a.combine, a.weightings)?;
     power_cmd::select_axis(&mut opts, a.axis)?;
     match a.spectrum {
-        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.json),
-        None => analysis::power(&l, &opts, a.input, a.freq, a.json),
+        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.out),
+        None => analysis::power(&l, &opts, a.input, a.freq, a.out),
     }
 }
 
