@@ -109,14 +109,14 @@ elements:
       to: seat_pan
       axes:
         - {name: h1, axis: x, k: K_h1, c: C_h1, weighting: Wd}
-        - {name: v1, axis: z, k: K_v1, c: C_v1, weighting: Wk}
+        - {name: v1, axis: z, k: K_v1, c: C_v1, weighting: Wk, normal: true}
   - contact:
       name: c2
       point: pelvis.c2
       to: seat_pan
       axes:
         - {name: h2, axis: x, k: K_h2, c: C_h2, weighting: Wd}
-        - {name: v2, axis: z, k: K_v2, c: C_v2, weighting: Wk}
+        - {name: v2, axis: z, k: K_v2, c: C_v2, weighting: Wk, normal: true}
   # Backrest frame: x is the backrest normal (cos a, sin a), z runs along the backrest.
   # As in the thesis's printed matrices, K_h3 acts along the normal and K_v3 along the
   # backrest. The thesis text and eq. 2.8-2.9 say the opposite; to use that reading swap
@@ -126,7 +126,7 @@ elements:
       point: torso.c3
       to: backrest
       axes:
-        - {name: h3, axis: x, k: K_h3, c: C_h3, weighting: Wc}
+        - {name: h3, axis: x, k: K_h3, c: C_h3, weighting: Wc, normal: true}
         - {name: v3, axis: z, k: K_v3, c: C_v3, weighting: Wc}
   # Viscera springs act along fixed lines through G5 (the printed moment arms are those of
   # lines through G5). Figure 2.2, which gave the angles, is missing from the text; the

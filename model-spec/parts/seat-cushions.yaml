@@ -34,7 +34,7 @@ elements:
       frame: world
       axes:
         - {name: ch1, axis: x, k: K_ch1, c: C_ch1}
-        - {name: cv1, axis: z, k: K_cv1, c: C_cv1}
+        - {name: cv1, axis: z, k: K_cv1, c: C_cv1, normal: true}
   # Same convention as the torso contact: "h" along the backrest normal.
   - contact:
       name: backrest_cushion
@@ -42,7 +42,7 @@ elements:
       to: seat_frame
       frame: backrest
       axes:
-        - {name: ch2, axis: x, k: K_ch2, c: C_ch2}
+        - {name: ch2, axis: x, k: K_ch2, c: C_ch2, normal: true}
         - {name: cv2, axis: z, k: K_cv2, c: C_cv2}
 
 # Design limits (docs/optimisation.md): a seat cushion or a backrest cushion compressed by

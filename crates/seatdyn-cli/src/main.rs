@@ -14,6 +14,7 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod specs;
+mod statics_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -39,6 +40,10 @@ const EXAMPLES: &str = "Examples:
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Linearise about the static equilibrium under gravity (9.80665 m/s^2 on every body)
+    /// instead of the drawn, unloaded reference (the thesis's convention); any model command.
+    #[arg(long, global = true)]
+    gravity: bool,
 }
 
 /// Arguments naming a model and its parameter overrides.
@@ -53,6 +58,17 @@ struct ModelArgs {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Static equilibrium under gravity: displacement of every DOF, deflection and force of
+    /// every element, warnings for contacts that pull and implausible postures.
+    #[command(
+        after_help = "Examples:\n  seatdyn statics case3-21\n  seatdyn statics case1-0 --json"
+    )]
+    Statics {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[arg(long)]
+        json: bool,
+    },
     /// List the built-in models: DOFs, part roles, measurement sites, design variables.
     Models {
         #[arg(long)]
@@ -314,7 +330,9 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 
 /// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
+    model::set_gravity(cli.gravity);
     match cli.command {
+        Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
         Command::Bio {
             model,
             freq,
@@ -592,6 +610,7 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
             "K": rows(&m.k),
             "f_c": rows(&m.f_c),
         });
+        let out = statics_cmd::with_q_static(out, &l.desc);
         validate::print_json(&out, false)?;
     } else {
         println!(

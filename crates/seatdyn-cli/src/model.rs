@@ -1,6 +1,19 @@
 //! Model arguments: a built-in model name or a path to a model spec, plus `--param` overrides.
 
 use seatdyn_core::ModelDescription;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// `--gravity` (a global flag): every model loaded is linearised about its static
+/// equilibrium under gravity. The one place the flag acts, so every command gets it.
+static GRAVITY: AtomicBool = AtomicBool::new(false);
+
+pub fn set_gravity(on: bool) {
+    GRAVITY.store(on, Ordering::Relaxed);
+}
+
+pub fn gravity_requested() -> bool {
+    GRAVITY.load(Ordering::Relaxed)
+}
 
 /// A model ready for analysis: its description and parameter vector (SI).
 pub struct Loaded {
@@ -53,8 +66,18 @@ pub fn load_on_vehicle(
     finish(desc, overrides)
 }
 
-/// Resolve `arg` (built-in name or spec path) and apply `NAME=VALUE` overrides (SI units).
+/// Resolve `arg` (built-in name or spec path) and apply `NAME=VALUE` overrides (SI units);
+/// linearised about the loaded equilibrium with `--gravity` or `gravity: true`.
 pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
+    let l = load_reference(arg, overrides)?;
+    if l.desc.gravity || gravity_requested() {
+        return linearise_loaded(l.desc, l.params);
+    }
+    Ok(l)
+}
+
+/// As [`load`], but always about the drawn reference (for `seatdyn statics`).
+pub fn load_reference(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
     let desc = match seatdyn_models::by_name(arg) {
         Some(d) => d,
         None => {
@@ -72,7 +95,7 @@ pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
                 .description
         }
     };
-    finish(desc, overrides)
+    finish_reference(desc, overrides)
 }
 
 /// Above this many DOF a command takes long enough that the user should know why.
@@ -100,7 +123,16 @@ fn check_size(desc: &ModelDescription) -> Result<(), String> {
     Ok(())
 }
 
+/// `load_on_vehicle`'s end: overrides, then the loaded equilibrium if asked for.
 fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String> {
+    let l = finish_reference(desc, overrides)?;
+    if l.desc.gravity || gravity_requested() {
+        return linearise_loaded(l.desc, l.params);
+    }
+    Ok(l)
+}
+
+fn finish_reference(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String> {
     check_size(&desc)?;
     let mut params = desc.defaults();
     for o in overrides {
@@ -151,6 +183,18 @@ fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String
             "model `{}` with these parameters: {msg}",
             desc.name
         ));
+    }
+    Ok(Loaded { desc, params })
+}
+
+/// The model linearised about its static equilibrium under standard gravity, warnings
+/// (pulling contacts, implausible postures) on stderr.
+fn linearise_loaded(desc: ModelDescription, params: Vec<f64>) -> Result<Loaded, String> {
+    let g = seatdyn::statics::STANDARD_GRAVITY;
+    let (desc, eq) = seatdyn::statics::linearise(&desc, &params, g)
+        .map_err(|e| format!("model `{}` under gravity: {e}", desc.name))?;
+    for w in &eq.warnings {
+        eprintln!("warning: model `{}` under gravity: {w}", desc.name);
     }
     Ok(Loaded { desc, params })
 }

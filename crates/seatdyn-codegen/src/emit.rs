@@ -3,7 +3,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use seatdyn_core::{
-    DofKind, ElementKind, ModelDescription, ParamRole, PartRole, SiteTag, WeightingClass,
+    DofKind, ElementKind, Line, ModelDescription, ParamRole, PartRole, SiteTag, WeightingClass,
 };
 use seatdyn_derive::{Derived, SymMatrix};
 
@@ -236,7 +236,7 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
 
         use nalgebra::SMatrix;
         #[allow(unused_imports)]
-        use seatdyn_core::{Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass};
+        use seatdyn_core::{Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line, ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass};
 
         /// Model name (the CLI's model argument).
         pub const NAME: &str = #name;
@@ -423,9 +423,16 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         let s = pair(e.input_row);
         let (b0, b1) = (&e.bodies[0], &e.bodies[1]);
         let pr = part_role(e.part_role);
+        let ends = e.ends.map(pair);
+        let normal = e.normal;
+        let line = match e.line {
+            Line::World => quote!(Line::World),
+            Line::WithTo => quote!(Line::WithTo),
+            Line::EndToEnd => quote!(Line::EndToEnd),
+        };
         quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
             stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
-            bodies: [#b0.into(), #b1.into()] })
+            bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal })
     });
     let points = desc.points.iter().map(|p| {
         let (nm, b) = (&p.name, &p.body);
@@ -437,6 +444,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
 
     let [sites, limits, design, carried] = analysis_tokens(desc);
     let description = &desc.description;
+    let gravity = desc.gravity;
     quote! {
         /// The runtime description: DOFs, parameters, bodies, element table, output points,
         /// measurement sites, limits, design variables and carried masses.
@@ -454,6 +462,8 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
                 limits: vec![#(#limits),*],
                 design: vec![#(#design),*],
                 carried: vec![#(#carried),*],
+                gravity: #gravity,
+                operating_point: None,
             }
         }
     }

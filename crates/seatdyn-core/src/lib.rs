@@ -271,6 +271,49 @@ pub enum ElementKind {
     Rotational,
 }
 
+/// How a translational element's line of action behaves when the bodies rotate by finite
+/// angles (the nonlinear statics, `seatdyn::statics`). The linear model about the reference
+/// is the same for every choice; the static equilibrium under gravity and the geometric
+/// stiffness are not. docs/spec.md §2.6 gives the choice of each element kind and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Line {
+    /// `axis` stays fixed in the world: `Δ = n · (p_a − p_b) − n · (P_a − P_b)` (bushing
+    /// axes, inclined springs; rotational elements, which have no line).
+    #[default]
+    World,
+    /// `axis` turns with the body at the second (`to`) end, the surface a contact rests on:
+    /// `n = R(θ_b) n₀` (fixed where that end is the ground or a body without rotation).
+    WithTo,
+    /// The line between the two end points (spring-damper): `Δ = L₀ − |p_b − p_a|`.
+    EndToEnd,
+}
+
+impl Line {
+    pub fn name(self) -> &'static str {
+        match self {
+            Line::World => "world",
+            Line::WithTo => "with_to",
+            Line::EndToEnd => "end_to_end",
+        }
+    }
+}
+
+/// The linear model's operating point when it is linearised about a loaded static
+/// equilibrium rather than the drawn reference (`seatdyn::statics::linearise`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OperatingPoint {
+    /// Gravitational acceleration (m/s², acting in −z) the equilibrium carries.
+    pub g: f64,
+    /// Displacement of every DOF at the equilibrium from the reference (m, rad).
+    pub q_static: Vec<f64>,
+    /// The parameter vector the equilibrium was solved for.
+    pub params: Vec<f64>,
+    /// Geometric stiffness `Σ F_e ∂²Δ_e/∂q²` of the preloaded elements, `n × n`, added to K.
+    pub k_geo: DMatrix<f64>,
+    /// `−Σ F_e ∂²Δ_e/∂q∂[x0, z0]`, `n × 2`, added to the first two columns of `f_c`.
+    pub f_geo: DMatrix<f64>,
+}
+
 /// ISO 2631-1 frequency weighting class an element's absorbed power is weighted with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum WeightingClass {
@@ -344,6 +387,15 @@ pub struct Element {
     /// element is declared on (bushing `at`, contact `point`, `from`), to which reports
     /// attribute the element's absorbed power.
     pub bodies: [String; 2],
+    /// Reference positions (m) of the material points at the two ends (`[0, 0]` for
+    /// rotational elements): with the bodies' CGs, the geometry of the nonlinear statics.
+    pub ends: [[f64; 2]; 2],
+    /// How the line of action behaves under finite rotation.
+    pub line: Line,
+    /// A contact axis declared the surface normal (`normal: true`), its axis pointing from
+    /// the surface to the point resting on it: it can push but not pull, so the statics
+    /// warn when it ends up in tension.
+    pub normal: bool,
 }
 
 impl Element {
@@ -401,6 +453,12 @@ pub struct ModelDescription {
     pub design: Vec<DesignBound>,
     /// Masses carried rigidly by a body or the ground.
     pub carried: Vec<CarriedMass>,
+    /// The spec asks for the linear model about the static equilibrium under gravity
+    /// (`gravity: true` in the model file).
+    pub gravity: bool,
+    /// Set when this description has been linearised about a loaded equilibrium: the
+    /// element rows are then the gradients there, and K and f_c gain the geometric terms.
+    pub operating_point: Option<OperatingPoint>,
 }
 
 impl ModelDescription {
@@ -491,12 +549,29 @@ impl ModelDescription {
                 }
             }
         }
+        if let Some(op) = &self.operating_point {
+            k += &op.k_geo;
+            for i in 0..n {
+                for col in 0..2 {
+                    f_c[(i, col)] += op.f_geo[(i, col)];
+                }
+            }
+        }
         Matrices {
             m: self.mass_matrix(p),
             c,
             k,
             f_c,
         }
+    }
+
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// Weight (kg) each body's translations carry: its own mass plus what it carries.
+    pub fn weight_mass(&self, bi: usize, p: &[f64]) -> f64 {
+        self.translational_mass(bi, p)
     }
 
     /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z.

@@ -148,6 +148,8 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         limits: model.limits.clone(),
         design: model.design.clone(),
         carried: carried(model),
+        gravity: model.gravity,
+        operating_point: None,
     };
     let mm = mass_terms(&description);
     let (cm, km, fm) = element_terms(&description);
@@ -323,6 +325,12 @@ fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> 
         dof_row,
         input_row: [clean(input[0]), clean(input[1])],
         bodies: end_bodies(model, &e.geometry),
+        ends: match &e.geometry {
+            ElementGeometry::Translational { a, b, .. } => [a.position, b.position],
+            ElementGeometry::Rotational { .. } => [[0.0; 2]; 2],
+        },
+        line: e.line,
+        normal: e.normal,
     }
 }
 

@@ -56,6 +56,9 @@ pub struct ModelFile {
     /// Design variables of this model; replaces those its parts declare.
     #[serde(default)]
     pub design: Option<S<Ordered<S<BoundDecl>>>>,
+    /// `true`: linearise about the static equilibrium under gravity.
+    #[serde(default)]
+    pub gravity: Option<S<String>>,
 }
 
 #[derive(Deserialize, Debug)]
@@ -333,6 +336,9 @@ pub struct AxisDecl {
     pub c: Option<S<String>>,
     #[serde(default)]
     pub weighting: Option<S<String>>,
+    /// `true`: this axis is the contact's surface normal (it can only push).
+    #[serde(default)]
+    pub normal: Option<S<String>>,
 }
 
 #[derive(Deserialize, Debug)]

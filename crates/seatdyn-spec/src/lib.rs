@@ -20,7 +20,9 @@ mod units;
 
 pub use error::{Loc, SpecError};
 pub use load::{load_model, load_model_composed, load_model_with};
-pub use seatdyn_core::{DesignBound, ElementLimit, ParamRole, PartRole, SiteTag, WeightingClass};
+pub use seatdyn_core::{
+    DesignBound, ElementLimit, Line, ParamRole, PartRole, SiteTag, WeightingClass,
+};
 pub use units::{length_factor, param_unit};
 
 /// A parameter after unit conversion.
@@ -91,6 +93,10 @@ pub struct ResolvedElement {
     pub part: String,
     pub part_role: PartRole,
     pub geometry: ElementGeometry,
+    /// How a translational element's line behaves under finite rotation.
+    pub line: Line,
+    /// A contact's surface-normal axis (`normal: true`): it can push, not pull.
+    pub normal: bool,
     pub stiffness: Option<usize>,
     pub damping: Option<usize>,
     pub weighting: WeightingClass,
@@ -119,6 +125,8 @@ pub struct ResolvedModel {
     pub design: Vec<DesignBound>,
     /// Masses carried rigidly by a body or the ground.
     pub carried: Vec<ResolvedCarried>,
+    /// `gravity: true`: the model is linearised about its static equilibrium under gravity.
+    pub gravity: bool,
 }
 
 /// A measurement site: the material point of `anchor` at `position`.

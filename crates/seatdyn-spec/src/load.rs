@@ -164,6 +164,19 @@ impl<'r> Loader<'r> {
         cx.params_used()?;
         validate::bodies_connected(&rbodies, &elements)?;
         let dof_order = self.dof_order(&mf, &rbodies)?;
+        let gravity = match &mf.gravity {
+            None => false,
+            Some(g) => match g.as_str().trim() {
+                "true" => true,
+                "false" => false,
+                other => {
+                    return self.err(
+                        g.span(),
+                        format!("gravity: `{other}` is not `true` or `false`"),
+                    )
+                }
+            },
+        };
 
         Ok(ResolvedModel {
             name: mf.model.as_str().to_string(),
@@ -178,6 +191,7 @@ impl<'r> Loader<'r> {
             limits: analysis.limits,
             design: analysis.design,
             carried: analysis.carried,
+            gravity,
         })
     }
 

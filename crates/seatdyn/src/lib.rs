@@ -27,7 +27,8 @@
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
 //! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record;
-//! - [`signal`]: double integration of a measured record and log-log PSD tables.
+//! - [`signal`]: double integration of a measured record and log-log PSD tables;
+//! - [`statics`]: nonlinear static equilibrium under gravity and the linear model about it.
 //!
 //! Pure functions: no I/O.
 
@@ -52,6 +53,7 @@ pub mod ride;
 pub mod road;
 pub mod signal;
 pub mod spectral_power;
+pub mod statics;
 pub mod system;
 pub mod weighting;
 

@@ -20,7 +20,7 @@ elements:
       point: upper_body
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
   - contact:
       name: s2
       point: head

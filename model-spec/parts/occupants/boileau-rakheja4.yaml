@@ -30,7 +30,7 @@ elements:
       point: pelvis
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
   - contact:
       name: s2
       point: lower_torso

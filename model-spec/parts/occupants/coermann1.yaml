@@ -17,6 +17,6 @@ elements:
       point: whole_body
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
 sites:
   seat_pan: {support_of: s1, description: seat surface under the body}

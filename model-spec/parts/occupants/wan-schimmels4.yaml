@@ -34,7 +34,7 @@ elements:
       point: lower_torso
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
   - contact:
       name: s2
       point: viscera

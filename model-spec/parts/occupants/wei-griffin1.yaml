@@ -20,6 +20,6 @@ elements:
       point: upper_body
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
 sites:
   seat_pan: {support_of: s1, description: seat surface}

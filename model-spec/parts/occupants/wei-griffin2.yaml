@@ -27,13 +27,13 @@ elements:
       point: upper_body
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k1, c: C1}
+        - {name: z, axis: z, k: k1, c: C1, normal: true}
   - contact:
       name: s2
       point: head
       to: seat_pan
       axes:
-        - {name: z, axis: z, k: k2, c: C2}
+        - {name: z, axis: z, k: k2, c: C2, normal: true}
 sites:
   seat_pan: {support_of: [s1, s2], description: "seat surface: both sets rest on the seat-borne mass"}
   head: {point: head}

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -432,6 +432,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [-1.0, 0.0],
                 bodies: ["cushion".into(), "ground".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -446,6 +449,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["cushion".into(), "ground".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -460,6 +466,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, 0.9335804264972017), (3, 0.35836794954530027)],
                 input_row: [-0.9335804264972017, -0.35836794954530027],
                 bodies: ["backrest_cushion".into(), "ground".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -474,6 +483,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -0.35836794954530027), (3, 0.9335804264972017)],
                 input_row: [0.35836794954530027, -0.9335804264972017],
                 bodies: ["backrest_cushion".into(), "ground".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s1.z".into(),
@@ -488,6 +500,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (4, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_body".into(), "cushion".into()],
+                ends: [[0.0, 0.3], [0.0, 0.3]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -502,6 +517,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(4, -1.0), (5, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_body".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -587,5 +605,7 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

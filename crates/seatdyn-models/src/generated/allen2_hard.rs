@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -226,6 +226,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["upper_body".into(), "ground".into()],
+                ends: [[0.0, 0.3], [0.0, 0.3]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -240,6 +243,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (1, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_body".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -279,5 +285,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

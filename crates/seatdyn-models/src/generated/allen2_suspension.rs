@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -542,6 +542,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -556,6 +559,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -570,6 +576,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -584,6 +593,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (3, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -603,6 +615,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -622,6 +637,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s1.z".into(),
@@ -636,6 +654,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_body".into(), "cushion".into()],
+                ends: [[0.0, 0.3], [0.0, 0.3]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -650,6 +671,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, -1.0), (7, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_body".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -762,5 +786,7 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

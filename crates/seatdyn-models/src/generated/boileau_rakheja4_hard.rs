@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -351,6 +351,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
+                ends: [[0.0, 0.1], [0.0, 0.1]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -365,6 +368,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (1, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["lower_torso".into(), "pelvis".into()],
+                ends: [[0.0, 0.25], [0.0, 0.25]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s3.z".into(),
@@ -379,6 +385,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s4.z".into(),
@@ -393,6 +402,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -1.0), (3, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -446,5 +458,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -667,6 +667,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -681,6 +684,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -695,6 +701,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -709,6 +718,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (3, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -728,6 +740,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -747,6 +762,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s1.z".into(),
@@ -761,6 +779,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "cushion".into()],
+                ends: [[0.0, 0.1], [0.0, 0.1]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -775,6 +796,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, -1.0), (7, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["lower_torso".into(), "pelvis".into()],
+                ends: [[0.0, 0.25], [0.0, 0.25]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s3.z".into(),
@@ -789,6 +813,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(7, -1.0), (8, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s4.z".into(),
@@ -803,6 +830,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(8, -1.0), (9, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -929,5 +959,7 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -1074,6 +1074,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
                 input_row: [-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J1.z".into(),
@@ -1088,6 +1091,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0), (2, 0.196)],
                 input_row: [0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J1.rot".into(),
@@ -1102,6 +1108,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.x".into(),
@@ -1121,6 +1130,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[-0.017, 0.084], [-0.017, 0.084]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.z".into(),
@@ -1140,6 +1152,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[-0.017, 0.084], [-0.017, 0.084]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.rot".into(),
@@ -1154,6 +1169,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -1.0), (5, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.x".into(),
@@ -1173,6 +1191,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[-0.084, 0.139], [-0.084, 0.139]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.z".into(),
@@ -1192,6 +1213,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[-0.084, 0.139], [-0.084, 0.139]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.rot".into(),
@@ -1206,6 +1230,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(5, -1.0), (8, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.x".into(),
@@ -1225,6 +1252,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [
+                    [-0.008021417299229894, 0.6260193271018946],
+                    [-0.008021417299229894, 0.6260193271018946],
+                ],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.z".into(),
@@ -1244,6 +1277,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [
+                    [-0.008021417299229894, 0.6260193271018946],
+                    [-0.008021417299229894, 0.6260193271018946],
+                ],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.rot".into(),
@@ -1258,6 +1297,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(8, -1.0), (11, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "c1.h1".into(),
@@ -1272,6 +1314,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0), (2, 0.07)],
                 input_row: [-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.133, 0.0], [0.133, 0.0]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "c1.v1".into(),
@@ -1286,6 +1331,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.133, 0.0], [0.133, 0.0]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c2.h2".into(),
@@ -1300,6 +1348,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, 1.0), (5, 0.097)],
                 input_row: [-1.0, 0.0],
                 bodies: ["pelvis".into(), "ground".into()],
+                ends: [[-0.019, 0.0], [-0.019, 0.0]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "c2.v2".into(),
@@ -1314,6 +1365,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(4, 1.0), (5, 0.004)],
                 input_row: [0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
+                ends: [[-0.019, 0.0], [-0.019, 0.0]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c3.h3".into(),
@@ -1328,6 +1382,12 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, 1.0), (8, 0.0879613131134182)],
                 input_row: [-1.0, 0.0],
                 bodies: ["torso".into(), "ground".into()],
+                ends: [
+                    [-0.05697982272153723, 0.3860240676934951],
+                    [-0.05697982272153723, 0.3860240676934951],
+                ],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c3.v3".into(),
@@ -1342,6 +1402,12 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(7, 1.0), (8, -0.02840945961054521)],
                 input_row: [0.0, -1.0],
                 bodies: ["torso".into(), "ground".into()],
+                ends: [
+                    [-0.05697982272153723, 0.3860240676934951],
+                    [-0.05697982272153723, 0.3860240676934951],
+                ],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "v5".into(),
@@ -1362,6 +1428,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "pelvis".into()],
+                ends: [
+                    [-0.027000820726281544, 0.23698118983826694],
+                    [-0.027000820726281544, 0.23698118983826694],
+                ],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "h5".into(),
@@ -1382,6 +1454,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "torso".into()],
+                ends: [
+                    [-0.027000820726281544, 0.23698118983826694],
+                    [-0.027000820726281544, 0.23698118983826694],
+                ],
+                line: Line::World,
+                normal: false,
             },
         ],
         points: vec![
@@ -1507,5 +1585,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

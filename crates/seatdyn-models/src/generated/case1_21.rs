@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -1105,6 +1105,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
                 input_row: [-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J1.z".into(),
@@ -1119,6 +1122,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0), (2, 0.196)],
                 input_row: [0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J1.rot".into(),
@@ -1133,6 +1139,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.x".into(),
@@ -1152,6 +1161,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[-0.017, 0.084], [-0.017, 0.084]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.z".into(),
@@ -1171,6 +1183,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[-0.017, 0.084], [-0.017, 0.084]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J2.rot".into(),
@@ -1185,6 +1200,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -1.0), (5, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.x".into(),
@@ -1199,6 +1217,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, -1.0), (5, 0.04200000000000001), (6, 1.0), (8, 0.3326)],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[-0.084, 0.139], [-0.084, 0.139]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.z".into(),
@@ -1218,6 +1239,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[-0.084, 0.139], [-0.084, 0.139]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J3.rot".into(),
@@ -1232,6 +1256,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(5, -1.0), (8, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.x".into(),
@@ -1246,6 +1273,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, -1.0), (8, 0.1493), (9, 1.0), (11, 0.09999999999999998)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.z".into(),
@@ -1265,6 +1295,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "J4.rot".into(),
@@ -1279,6 +1312,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(8, -1.0), (11, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
+                ends: [[0.0, 0.0], [0.0, 0.0]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "c1.h1".into(),
@@ -1293,6 +1329,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0), (2, 0.07)],
                 input_row: [-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.133, 0.0], [0.133, 0.0]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "c1.v1".into(),
@@ -1307,6 +1346,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
+                ends: [[0.133, 0.0], [0.133, 0.0]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c2.h2".into(),
@@ -1321,6 +1363,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, 1.0), (5, 0.097)],
                 input_row: [-1.0, 0.0],
                 bodies: ["pelvis".into(), "ground".into()],
+                ends: [[-0.019, 0.0], [-0.019, 0.0]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "c2.v2".into(),
@@ -1335,6 +1380,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(4, 1.0), (5, 0.004)],
                 input_row: [0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
+                ends: [[-0.019, 0.0], [-0.019, 0.0]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c3.h3".into(),
@@ -1353,6 +1401,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [-0.9335804264972017, -0.35836794954530027],
                 bodies: ["torso".into(), "ground".into()],
+                ends: [
+                    [-0.14730000000000001, 0.3793],
+                    [-0.14730000000000001, 0.3793],
+                ],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "c3.v3".into(),
@@ -1371,6 +1425,12 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.35836794954530027, -0.9335804264972017],
                 bodies: ["torso".into(), "ground".into()],
+                ends: [
+                    [-0.14730000000000001, 0.3793],
+                    [-0.14730000000000001, 0.3793],
+                ],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "v5".into(),
@@ -1391,6 +1451,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "pelvis".into()],
+                ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
+                line: Line::World,
+                normal: false,
             },
             Element {
                 name: "h5".into(),
@@ -1411,6 +1474,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "torso".into()],
+                ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
+                line: Line::World,
+                normal: false,
             },
         ],
         points: vec![
@@ -1536,5 +1602,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -161,6 +161,9 @@ pub fn description() -> ModelDescription {
             dof_row: vec![(0, 1.0)],
             input_row: [0.0, -1.0],
             bodies: ["whole_body".into(), "ground".into()],
+            ends: [[0.0, 0.3], [0.0, 0.3]],
+            line: Line::WithTo,
+            normal: true,
         }],
         points: vec![OutputPoint {
             name: "whole_body.cg".into(),
@@ -180,5 +183,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -241,6 +241,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["lower_torso".into(), "ground".into()],
+                ends: [[0.0, 0.15], [0.0, 0.15]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s3.z".into(),
@@ -255,6 +258,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (1, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "lower_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -300,5 +306,7 @@ pub fn description() -> ModelDescription {
             mass: 1,
             carrier: Some(0),
         }],
+        gravity: false,
+        operating_point: None,
     }
 }

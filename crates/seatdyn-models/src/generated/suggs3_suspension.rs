@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -555,6 +555,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -569,6 +572,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
+                ends: [[0.0, -0.08], [0.0, -0.08]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -583,6 +589,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -597,6 +606,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (3, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -616,6 +628,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -635,6 +650,9 @@ pub fn description() -> ModelDescription {
                 ],
                 input_row: [0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s1.z".into(),
@@ -649,6 +667,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["lower_torso".into(), "cushion".into()],
+                ends: [[0.0, 0.15], [0.0, 0.15]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s3.z".into(),
@@ -663,6 +684,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, -1.0), (7, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "lower_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -781,5 +805,7 @@ pub fn description() -> ModelDescription {
             mass: 16,
             carrier: Some(3),
         }],
+        gravity: false,
+        operating_point: None,
     }
 }

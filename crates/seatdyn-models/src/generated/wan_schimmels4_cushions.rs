@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -583,6 +583,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [-1.0, 0.0],
                 bodies: ["cushion".into(), "ground".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -597,6 +600,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["cushion".into(), "ground".into()],
+                ends: [[0.057, -0.02], [0.057, -0.02]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -611,6 +617,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, 0.9335804264972017), (3, 0.35836794954530027)],
                 input_row: [-0.9335804264972017, -0.35836794954530027],
                 bodies: ["backrest_cushion".into(), "ground".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -625,6 +634,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -0.35836794954530027), (3, 0.9335804264972017)],
                 input_row: [0.35836794954530027, -0.9335804264972017],
                 bodies: ["backrest_cushion".into(), "ground".into()],
+                ends: [[-0.17, 0.385], [-0.17, 0.385]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s1.z".into(),
@@ -639,6 +651,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (4, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["lower_torso".into(), "cushion".into()],
+                ends: [[0.0, 0.15], [0.0, 0.15]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -653,6 +668,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(4, -1.0), (5, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "lower_torso".into()],
+                ends: [[0.0, 0.3], [0.0, 0.3]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s3.z".into(),
@@ -667,6 +685,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(5, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "viscera".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s4.z".into(),
@@ -681,6 +702,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(4, -1.0), (6, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s5.z".into(),
@@ -695,6 +719,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(6, -1.0), (7, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -794,5 +821,7 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

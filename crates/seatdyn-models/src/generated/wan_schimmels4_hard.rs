@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -381,6 +381,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, 1.0)],
                 input_row: [0.0, -1.0],
                 bodies: ["lower_torso".into(), "ground".into()],
+                ends: [[0.0, 0.15], [0.0, 0.15]],
+                line: Line::WithTo,
+                normal: true,
             },
             Element {
                 name: "s2.z".into(),
@@ -395,6 +398,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (1, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["viscera".into(), "lower_torso".into()],
+                ends: [[0.0, 0.3], [0.0, 0.3]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s3.z".into(),
@@ -409,6 +415,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(1, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "viscera".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s4.z".into(),
@@ -423,6 +432,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
+                ends: [[0.0, 0.45], [0.0, 0.45]],
+                line: Line::WithTo,
+                normal: false,
             },
             Element {
                 name: "s5.z".into(),
@@ -437,6 +449,9 @@ pub fn description() -> ModelDescription {
                 dof_row: vec![(2, -1.0), (3, 1.0)],
                 input_row: [0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
+                ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
+                line: Line::WithTo,
+                normal: false,
             },
         ],
         points: vec![
@@ -490,5 +505,7 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        gravity: false,
+        operating_point: None,
     }
 }

@@ -10,7 +10,7 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
     ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
 };
 /// Model name (the CLI's model argument).
@@ -174,6 +174,9 @@ pub fn description() -> ModelDescription {
             dof_row: vec![(0, 1.0)],
             input_row: [0.0, -1.0],
             bodies: ["upper_body".into(), "ground".into()],
+            ends: [[0.0, 0.3], [0.0, 0.3]],
+            line: Line::WithTo,
+            normal: true,
         }],
         points: vec![OutputPoint {
             name: "upper_body.cg".into(),
@@ -199,5 +202,7 @@ pub fn description() -> ModelDescription {
             mass: 0,
             carrier: None,
         }],
+        gravity: false,
+        operating_point: None,
     }
 }

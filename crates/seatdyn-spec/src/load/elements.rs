@@ -27,6 +27,10 @@ struct LineOfAction {
     a: End,
     b: End,
     axis: [f64; 2],
+    /// How the line behaves under finite rotation (docs/spec.md §2.6).
+    line: Line,
+    /// A contact's surface normal.
+    normal: bool,
 }
 
 /// What a translational element does along its line: stiffness and damping parameters
@@ -76,7 +80,13 @@ impl<'a, 'r> Ctx<'a, 'r> {
         law: Law,
         loc: &Loc,
     ) -> Result<()> {
-        let LineOfAction { a, b, axis } = line;
+        let LineOfAction {
+            a,
+            b,
+            axis,
+            line,
+            normal,
+        } = line;
         let stiffness = self.param(law.k, ParamRole::TranslationalStiffness)?;
         let damping = self.param(law.c, ParamRole::TranslationalDamping)?;
         if stiffness.is_none() && damping.is_none() {
@@ -89,6 +99,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
             part: id.part.to_string(),
             part_role: PartRole::Unassigned,
             geometry: ElementGeometry::Translational { a, b, axis },
+            line,
+            normal,
             stiffness,
             damping,
             weighting,

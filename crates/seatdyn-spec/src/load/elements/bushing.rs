@@ -56,6 +56,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 a,
                 b,
                 axis: [1.0, 0.0],
+                line: Line::World,
+                normal: false,
             },
             Law {
                 k: &kx,
@@ -75,6 +77,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 a,
                 b,
                 axis: [0.0, 1.0],
+                line: Line::World,
+                normal: false,
             },
             Law {
                 k: &kz,
@@ -104,6 +108,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     a: Anchor::Body(ab),
                     b: rb,
                 },
+                line: Line::World,
+                normal: false,
                 stiffness,
                 damping,
                 weighting,

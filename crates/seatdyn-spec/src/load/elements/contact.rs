@@ -61,6 +61,19 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     ),
                 ));
             }
+            let normal = match &ax.normal {
+                None => false,
+                Some(v) => match v.as_str().trim() {
+                    "true" => true,
+                    "false" => false,
+                    other => {
+                        return Err(at(
+                            &self.l.loc(v.span()),
+                            format!("normal: `{other}` is not `true` or `false`"),
+                        ))
+                    }
+                },
+            };
             let th = frame + local;
             let axis = [th.cos(), th.sin()];
             self.push_translational(
@@ -70,7 +83,13 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     group: g,
                     part,
                 },
-                LineOfAction { a, b, axis },
+                LineOfAction {
+                    a,
+                    b,
+                    axis,
+                    line: Line::WithTo,
+                    normal,
+                },
                 Law {
                     k: &ax.k,
                     c: &ax.c,

@@ -56,7 +56,13 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 group: g,
                 part,
             },
-            LineOfAction { a, b, axis },
+            LineOfAction {
+                a,
+                b,
+                axis,
+                line: Line::World,
+                normal: false,
+            },
             Law {
                 k: &d.k,
                 c: &d.c,

@@ -54,6 +54,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 a: Anchor::Body(ab),
                 b: tb.anchor,
             },
+            line: Line::World,
+            normal: false,
             stiffness,
             damping,
             weighting,
