@@ -7,7 +7,7 @@ length_unit: mm
 variables:
   cg_x: 500
   cg_z: 0
-  k_rot: 800
+  k_rot: 80
 parameters:
   m_b: {value: 10, unit: kg}
   I_b: {value: 0.4, unit: kg*m^2}

@@ -5,8 +5,10 @@ use crate::Error;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use seatdyn_core::{ElementKind, ModelDescription};
 
-/// Newton iterations before the search is declared failed.
-const MAX_ITERATIONS: usize = 100;
+/// Newton iterations of one load step before the step is halved.
+const MAX_ITERATIONS: usize = 30;
+/// Smallest fraction of the weight a load step may add.
+const MIN_LOAD_STEP: f64 = 1e-4;
 /// A rotation beyond this (rad) from the drawn posture is reported as implausible.
 const PLAUSIBLE_ROTATION: f64 = 0.5;
 /// A contact or joint deflection beyond this (m) is reported as implausible.
@@ -115,20 +117,59 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
     let n = desc.n_dof();
     let geo = Geometry::new(desc);
     let w = weights(desc, p, g);
-    let scale = w.amax().max(1e-300);
+    // Load stepping: the weight is applied in fractions λ → 1 (the whole weight at once
+    // first), each solved by Newton from the last; a fraction that does not converge is
+    // halved. The path follows the stable branch from the drawn posture, as the occupant
+    // is lowered onto the seat.
     let mut q = DVector::zeros(n);
+    let (mut lambda, mut dl) = (0.0_f64, 1.0_f64);
+    let mut iterations = 0;
     let mut ev = evaluate(&geo, p, &w, &q);
+    while lambda < 1.0 {
+        let target = (lambda + dl).min(1.0);
+        match newton(&geo, p, &(&w * target), &q) {
+            Some((q_new, ev_new, it)) => {
+                iterations += it;
+                q = q_new;
+                ev = ev_new;
+                lambda = target;
+                dl = (2.0 * dl).min(1.0);
+            }
+            None => {
+                dl *= 0.5;
+                if dl < MIN_LOAD_STEP {
+                    return Err(Error::Numerical(format!(
+                        "no static equilibrium under gravity: Newton's method stops converging at {:.1} % of the weight (residual force {:.3e} N); the springs cannot carry the rest of it",
+                        100.0 * lambda,
+                        ev.grad.amax()
+                    )));
+                }
+            }
+        }
+    }
+    check_stable(desc, p, &ev.tangent)?;
+    Ok(finish(desc, p, g, q, ev, iterations))
+}
+
+/// Newton's method for the load `w` from `q0`: the equilibrium, its evaluation and the
+/// iterations taken, or `None` if it does not converge in [`MAX_ITERATIONS`].
+fn newton(
+    geo: &Geometry,
+    p: &[f64],
+    w: &DVector<f64>,
+    q0: &DVector<f64>,
+) -> Option<(DVector<f64>, Eval, usize)> {
+    let scale = w.amax().max(1e-300);
+    let mut q = q0.clone();
+    let mut ev = evaluate(geo, p, w, &q);
     let mut iterations = 0;
     while ev.grad.amax() > 1e-12 * scale {
         if iterations == MAX_ITERATIONS {
-            return Err(Error::Numerical(format!(
-                "no static equilibrium under gravity: Newton's method did not converge in {MAX_ITERATIONS} iterations (residual force {:.3e} N); the springs may not carry the weight",
-                ev.grad.amax()
-            )));
+            return None;
         }
         iterations += 1;
         let step = newton_step(&ev)?;
-        let (q_new, ev_new) = line_search(&geo, p, &w, &q, &ev, &step);
+        let (q_new, ev_new) = line_search(geo, p, w, &q, &ev, &step);
         let moved = (&q_new - &q).amax();
         q = q_new;
         ev = ev_new;
@@ -136,8 +177,7 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
             break;
         }
     }
-    check_stable(desc, p, &ev.tangent)?;
-    Ok(finish(desc, p, g, q, ev, iterations))
+    Some((q, ev, iterations))
 }
 
 /// The generalised nonlinear force `−∂V/∂q` (N, N m) at displacement `q`: element forces
@@ -151,14 +191,12 @@ pub fn residual(desc: &ModelDescription, p: &[f64], g: f64, q: &[f64]) -> Vec<f6
 
 /// `−K_T⁻¹ ∇V`, by Cholesky while the tangent is positive definite, else by LU (the line
 /// search then decides whether the step is a descent).
-fn newton_step(ev: &Eval) -> Result<DVector<f64>, Error> {
+fn newton_step(ev: &Eval) -> Option<DVector<f64>> {
     let rhs = -&ev.grad;
     if let Some(ch) = ev.tangent.clone().cholesky() {
-        return Ok(ch.solve(&rhs));
+        return Some(ch.solve(&rhs));
     }
-    ev.tangent.clone().lu().solve(&rhs).ok_or_else(|| {
-        Error::Numerical("no static equilibrium under gravity: the tangent stiffness became singular during the search".into())
-    })
+    ev.tangent.clone().lu().solve(&rhs)
 }
 
 /// Halve the step until the energy does not increase (at most 40 times; a step that never
