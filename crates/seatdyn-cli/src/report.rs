@@ -12,6 +12,9 @@ pub fn expected_files() -> Vec<String> {
 
 /// Run every analysis and write the report into `out`.
 pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
+    if crate::model::gravity_requested() {
+        return Err("--gravity: the thesis report keeps the thesis's unloaded convention (its `gravity` section compares both); use `report --model NAME --gravity` for one model about its loaded equilibrium".into());
+    }
     let start = Instant::now();
     let progress = |what: &str| {
         if !quiet {
