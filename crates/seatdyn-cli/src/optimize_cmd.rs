@@ -127,6 +127,9 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let vars = variables(l, r.vary)?;
     crate::validate::design_box(l, &vars)?;
     let lim = limits(l, &vars, r.unconstrained, r.limits)?;
+    if l.desc.operating_point.is_some() && !r.quiet {
+        eprintln!("note: under gravity the model is linearised once, about the equilibrium of the starting parameters, and that operating point is kept while the seat varies (docs/decisions.md); `seatdyn statics --param ...` gives the optimum's own equilibrium");
+    }
     if !r.unconstrained && lim.is_empty() && !r.quiet {
         eprintln!(
             "warning: no default sag or travel limit applies to the elements of `{}` (the defaults name the thesis seat's elements); the optimum may be a seat that sags without bound — give limits with --limit ELEMENT:static=MM",

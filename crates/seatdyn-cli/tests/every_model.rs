@@ -68,6 +68,8 @@ fn run_every_command(model: &str, n_design: usize) {
     let m = json(&["matrices", model, "--json"]);
     let n = m["dof"].as_array().unwrap().len();
     assert!(n > 0, "{model}");
+    let s = json(&["statics", model, "--json"]);
+    assert_eq!(s["q_static"].as_object().unwrap().len(), n, "{model}");
     let f = json(&["frf", model, "--input", "z0", "--freq", "1:20:1", "--json"]);
     assert!(f.is_object(), "{model}: {f}");
     let (ok, out, err) = seatdyn(&["modes", model]);

@@ -112,9 +112,23 @@ fn every_analysis_command_takes_gravity() {
         "--gravity",
         "--generations",
         "5",
-        "--quiet",
     ]);
     assert!(ok, "{err}");
+    assert!(err.contains("operating point is kept"), "{err}");
+    // One model's report about its loaded equilibrium.
+    let out = temp_dir("report").join("r");
+    let out_s = out.to_string_lossy().into_owned();
+    let (ok, _, err) = seatdyn(&[
+        "report",
+        "--model",
+        "case2-21",
+        "--gravity",
+        "--out",
+        &out_s,
+        "--quiet",
+    ]);
+    assert!(ok && out.join("index.html").exists(), "{err}");
+    std::fs::remove_dir_all(out.parent().unwrap()).ok();
 }
 
 #[test]

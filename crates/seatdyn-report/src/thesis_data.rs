@@ -92,6 +92,23 @@ pub const BODIES: [(&str, &str); 5] = [
     ("5", "viscera"),
 ];
 
+/// DOFs whose static displacement the gravity section tabulates: (DOF, column label).
+pub const GRAVITY_DOFS: [(&str, &str); 6] = [
+    ("z_c", "seat cushion z_c"),
+    ("z_st", "suspension z_st"),
+    ("z2", "pelvis z2"),
+    ("z4", "head z4"),
+    ("th2", "pelvis θ2"),
+    ("th3", "torso θ3"),
+];
+
+/// Responses whose transmissibility from z0 the gravity section compares: (DOF, label).
+pub const GRAVITY_RESPONSES: [(&str, &str); 3] =
+    [("z4", "head z4"), ("z2", "pelvis z2"), ("x4", "head x4")];
+
+/// The seat cushion's vertical DOF (its static sag at the optima).
+pub const CUSHION_Z: &str = "z_c";
+
 /// The floor inputs of chapters 4–5: short name, amplitude, label.
 pub const INPUTS: [(&str, Amplitude, &str); 2] = [
     (

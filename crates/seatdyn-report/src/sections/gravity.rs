@@ -4,7 +4,10 @@
 
 use super::{ids, Contents, Findings, Section};
 use crate::document::{fx, Table};
-use crate::thesis_data::{design_variables, limits, model, INPUTS, THESIS_MODELS};
+use crate::thesis_data::{
+    design_variables, limits, model, CUSHION_Z, GRAVITY_DOFS, GRAVITY_RESPONSES, INPUTS,
+    THESIS_MODELS,
+};
 use crate::{Inputs, ReportError};
 use seatdyn::design::{optimize, SeatProblem};
 use seatdyn::frf::{grid, FrfSolver, Input};
@@ -105,7 +108,7 @@ fn statics_table(pairs: &[Pair]) -> Table {
                 .map(|&i| format!("{} ({:.0} N)", d.elements[i].name, eq.force[i]))
                 .collect();
             let mut row = vec![p.name.to_string()];
-            for dof in ["z_c", "z_st", "z2", "z4", "th2", "th3"] {
+            for (dof, _) in GRAVITY_DOFS {
                 row.push(dof_value(d, &eq.q, dof));
             }
             row.push(format!("{big} {}", fx(defl * 1000.0, 1)));
@@ -120,8 +123,9 @@ fn statics_table(pairs: &[Pair]) -> Table {
     Table {
         id: "table-gravity-statics".into(),
         caption: "Static equilibrium under gravity: sags (mm, negative down) and rotations (°, counter-clockwise = backwards), the largest element deflection (mm) and the contacts whose surface-normal spring ends up in tension".into(),
-        header: ["model", "seat cushion z_c", "suspension z_st", "pelvis z2", "head z4", "pelvis θ2", "torso θ3", "largest deflection", "contacts pulling"]
-            .iter()
+        header: std::iter::once("model")
+            .chain(GRAVITY_DOFS.iter().map(|(_, l)| *l))
+            .chain(["largest deflection", "contacts pulling"])
             .map(|s| s.to_string())
             .collect(),
         rows,
@@ -172,7 +176,7 @@ fn transmissibility_table(pairs: &[Pair]) -> Table {
     let f = grid(0.1, 20.0, 0.05);
     let mut rows = Vec::new();
     for p in pairs {
-        for (dof, label) in [("z4", "head z4"), ("z2", "pelvis z2"), ("x4", "head x4")] {
+        for (dof, label) in GRAVITY_RESPONSES {
             let (Some(a), Some(b)) = (peak(&p.unloaded, dof, &f), peak(&p.loaded, dof, &f)) else {
                 continue;
             };
@@ -293,7 +297,7 @@ fn optimum_table(findings: &Findings) -> Result<Table, ReportError> {
         ]);
         let sag = |pv: &[f64]| {
             seatdyn::statics::solve(&d, pv, STANDARD_GRAVITY)
-                .map(|eq| dof_value(&d, &eq.q, "z_c"))
+                .map(|eq| dof_value(&d, &eq.q, CUSHION_Z))
                 .unwrap_or_else(|e| format!("no equilibrium: {e}"))
         };
         rows.push(vec![
