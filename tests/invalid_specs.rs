@@ -110,6 +110,16 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("no-parts", "no-parts.yaml:1:8", "the model lists no parts"),
     (
+        "normal-not-bool",
+        "parts/normal-not-bool.yaml:9:",
+        "normal: `yes` is not `true` or `false`",
+    ),
+    (
+        "gravity-not-bool",
+        "gravity-not-bool.yaml:2:10",
+        "gravity: `9.81` is not `true` or `false`",
+    ),
+    (
         "axis-without-spring",
         "parts/axis-without-spring.yaml:9:",
         "axis `z` of contact `mount` has neither `k` nor `c`",

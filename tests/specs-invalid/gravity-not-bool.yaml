@@ -1,0 +1,4 @@
+model: gravity-not-bool
+gravity: 9.81
+parts:
+  - file: parts/gravity-box.yaml

@@ -1,0 +1,3 @@
+model: normal-not-bool
+parts:
+  - file: parts/normal-not-bool.yaml
