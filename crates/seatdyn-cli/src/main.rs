@@ -32,6 +32,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn matrices case3-21 --json
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
+  seatdyn statics case3-21               # the equilibrium under gravity; --gravity on any command
   seatdyn power case3-21 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json";
 
@@ -66,6 +67,7 @@ enum Command {
     Statics {
         #[command(flatten)]
         model: ModelArgs,
+        /// JSON: q_static (DOF -> m or rad), elements (deflection, force, line, pulling), warnings.
         #[arg(long)]
         json: bool,
     },
