@@ -45,13 +45,42 @@ impl<'a> Potential<'a> {
 
     fn energy(&self, q: &[f64]) -> f64 {
         let m = self.m;
+        let mut v: f64 = self
+            .m
+            .elements
+            .iter()
+            .zip(self.deflections(q, [0.0, 0.0]))
+            .filter_map(|(e, d)| e.stiffness.map(|k| 0.5 * self.p[k] * d * d))
+            .sum();
+        let mut st = vec![[0.0; 3]; m.bodies.len()];
+        for (i, &(b, k)) in self.coords.iter().enumerate() {
+            st[b][k] = q[i];
+        }
+        for (bi, b) in m.bodies.iter().enumerate() {
+            if !b.dof_slots.contains(&1) {
+                continue;
+            }
+            let carried: f64 = m
+                .carried
+                .iter()
+                .filter(|c| c.carrier == Anchor::Body(bi))
+                .map(|c| self.p[c.mass])
+                .sum();
+            v += (self.p[b.mass] + carried) * G * st[bi][1];
+        }
+        v
+    }
+
+    /// Every element's deflection at DOFs `q` and floor displacement `u = [x0, z0]`.
+    fn deflections(&self, q: &[f64], u: [f64; 2]) -> Vec<f64> {
+        let m = self.m;
         let mut st = vec![[0.0; 3]; m.bodies.len()];
         for (i, &(b, k)) in self.coords.iter().enumerate() {
             st[b][k] = q[i];
         }
         let pos = |a: Anchor, pt: [f64; 2]| -> [f64; 2] {
             match a {
-                Anchor::Ground => pt,
+                Anchor::Ground => [pt[0] + u[0], pt[1] + u[1]],
                 Anchor::Body(bi) => {
                     let g = m.bodies[bi].cg;
                     let [x, z, th] = st[bi];
@@ -68,9 +97,8 @@ impl<'a> Potential<'a> {
             Anchor::Ground => 0.0,
             Anchor::Body(bi) => st[bi][2],
         };
-        let mut v = 0.0;
+        let mut out = Vec::with_capacity(m.elements.len());
         for e in &m.elements {
-            let Some(k) = e.stiffness else { continue };
             let delta = match &e.geometry {
                 ElementGeometry::Rotational { a, b } => theta(*a) - theta(*b),
                 ElementGeometry::Translational { a, b, axis } => {
@@ -89,21 +117,9 @@ impl<'a> Potential<'a> {
                     }
                 }
             };
-            v += 0.5 * self.p[k] * delta * delta;
+            out.push(delta);
         }
-        for (bi, b) in m.bodies.iter().enumerate() {
-            if !b.dof_slots.contains(&1) {
-                continue;
-            }
-            let carried: f64 = m
-                .carried
-                .iter()
-                .filter(|c| c.carrier == Anchor::Body(bi))
-                .map(|c| self.p[c.mass])
-                .sum();
-            v += (self.p[b.mass] + carried) * G * st[bi][1];
-        }
-        v
+        out
     }
 
     fn gradient(&self, q: &[f64], h: f64) -> Vec<f64> {
@@ -256,6 +272,95 @@ fn tangent_stiffness_matches_finite_differences_of_the_nonlinear_forces() {
             "{}: linearised K differs from the tangent",
             spec.display()
         );
+    }
+}
+
+#[test]
+fn damping_and_input_matrices_are_the_hessians_at_the_equilibrium() {
+    // C = ∂²D/∂q̇² = Σ c ∇Δ ∇Δᵀ and f_c = −∂²V/∂q∂u, −∂²D/∂q̇∂u̇ at q*, with ∇Δ from central
+    // differences of the independently written deflections; the K part of f_c adds the
+    // preload term Σ F ∂²Δ/∂q∂u, differenced the same way.
+    for spec in specs() {
+        let resolved = resolve_spec(&spec);
+        let desc = derive_spec(&spec).description;
+        let p = desc.defaults();
+        let pot = Potential::new(&resolved, &desc);
+        let (lin, eq) = statics::linearise(&desc, &p, G).unwrap();
+        let mats = lin.matrices(&p);
+        let n = desc.n_dof();
+        let h = 1e-6;
+        // Columns 0..n: ∂Δ/∂q_j; n, n+1: ∂Δ/∂x0, ∂Δ/∂z0 — per element.
+        let diff = |j: usize, q: &[f64]| -> Vec<f64> {
+            let (mut qp, mut qm) = (q.to_vec(), q.to_vec());
+            let (mut up, mut um) = ([0.0; 2], [0.0; 2]);
+            if j < n {
+                qp[j] += h;
+                qm[j] -= h;
+            } else {
+                up[j - n] += h;
+                um[j - n] -= h;
+            }
+            let (a, b) = (pot.deflections(&qp, up), pot.deflections(&qm, um));
+            a.iter().zip(&b).map(|(x, y)| (x - y) / (2.0 * h)).collect()
+        };
+        let grads: Vec<Vec<f64>> = (0..n + 2).map(|j| diff(j, &eq.q)).collect();
+        let scale_c = max_abs(&mats.c).max(1.0);
+        let scale_f = max_abs(&mats.f_c).max(1.0);
+        for i in 0..n {
+            for j in 0..n + 2 {
+                let (mut c, mut fk) = (0.0, 0.0);
+                for (ei, e) in resolved.elements.iter().enumerate() {
+                    let gg = grads[i][ei] * grads[j][ei];
+                    c += e.damping.map_or(0.0, |k| p[k] * gg);
+                    fk -= e.stiffness.map_or(0.0, |k| p[k] * gg);
+                }
+                if j < n {
+                    let got = mats.c[(i, j)];
+                    assert!(
+                        (got - c).abs() <= 1e-6 * scale_c,
+                        "{}: C({i},{j}) {got} vs {c}",
+                        spec.display()
+                    );
+                } else {
+                    let col = j - n;
+                    let cd = -c;
+                    let got_c = mats.f_c[(i, col + 2)];
+                    assert!(
+                        (got_c - cd).abs() <= 1e-6 * scale_f,
+                        "{}: f_c({i},{}) {got_c} vs {cd}",
+                        spec.display(),
+                        col + 2
+                    );
+                    // Preload term: ∂/∂u of Σ F ∂Δ/∂q_i, by differencing ∂Δ/∂q_i in u.
+                    let (mut up, mut um) = ([0.0; 2], [0.0; 2]);
+                    up[col] += 1e-5;
+                    um[col] -= 1e-5;
+                    let mixed: f64 = resolved
+                        .elements
+                        .iter()
+                        .enumerate()
+                        .map(|(ei, e)| {
+                            let d = |u: [f64; 2]| {
+                                let (mut qp, mut qm) = (eq.q.clone(), eq.q.clone());
+                                qp[i] += h;
+                                qm[i] -= h;
+                                (pot.deflections(&qp, u)[ei] - pot.deflections(&qm, u)[ei])
+                                    / (2.0 * h)
+                            };
+                            e.stiffness
+                                .map_or(0.0, |k| p[k] * eq.deflection[ei] * (d(up) - d(um)) / 2e-5)
+                        })
+                        .sum();
+                    let fkk = fk - mixed;
+                    let got = mats.f_c[(i, col)];
+                    assert!(
+                        (got - fkk).abs() <= 1e-6 * scale_f,
+                        "{}: f_c({i},{col}) {got} vs {fkk}",
+                        spec.display()
+                    );
+                }
+            }
+        }
     }
 }
 
