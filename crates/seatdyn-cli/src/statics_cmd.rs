@@ -42,7 +42,7 @@ fn to_json(desc: &ModelDescription, eq: &Equilibrium) -> Value {
             json!({
                 "name": e.name,
                 "group": e.group,
-                "line": e.line.name(),
+                "line": if rot { "rotation" } else { e.line.name() },
                 "deflection": eq.deflection[i],
                 "deflection_unit": if rot { "rad" } else { "m" },
                 "force": eq.force[i],
