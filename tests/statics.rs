@@ -494,3 +494,17 @@ fn contacts_that_end_up_pulling_are_named() {
         "{normal} vs {total}"
     );
 }
+
+#[test]
+fn a_box_whose_weight_no_spring_can_hold_has_no_equilibrium() {
+    // The box's weight 20 g at 0.2 m from the hinge is a 39 N m moment; only k_r = 1 N m/rad
+    // resists the plate's rotation, and the contact's normal turns with the plate, so the
+    // box slides off before any spring carries it.
+    let d = pendulum("tipping-box.yaml");
+    let e = statics::solve(&d, &d.defaults(), G)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no static equilibrium"), "{e}");
+    // Without gravity it is an ordinary linear model.
+    assert!(statics::solve(&d, &d.defaults(), 0.0).is_ok());
+}

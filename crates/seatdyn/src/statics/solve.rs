@@ -9,6 +9,9 @@ use seatdyn_core::{ElementKind, ModelDescription};
 const MAX_ITERATIONS: usize = 30;
 /// Smallest fraction of the weight a load step may add.
 const MIN_LOAD_STEP: f64 = 1e-4;
+/// Newton iterations over all load steps before the search is declared failed (bounds the
+/// time of a pathological case to well under a second for the shipped model sizes).
+const MAX_TOTAL_ITERATIONS: usize = 2000;
 /// A rotation beyond this (rad) from the drawn posture is reported as implausible.
 const PLAUSIBLE_ROTATION: f64 = 0.5;
 /// A contact or joint deflection beyond this (m) is reported as implausible.
@@ -125,11 +128,14 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
     let (mut lambda, mut dl) = (0.0_f64, 1.0_f64);
     let mut iterations = 0;
     let mut ev = evaluate(&geo, p, &w, &q);
+    // Iterations spent, counting a failed step as its whole budget.
+    let mut spent = 0;
     while lambda < 1.0 {
         let target = (lambda + dl).min(1.0);
         match newton(&geo, p, &(&w * target), &q) {
             Some((q_new, ev_new, it)) => {
                 iterations += it;
+                spent += it;
                 q = q_new;
                 ev = ev_new;
                 lambda = target;
@@ -137,14 +143,14 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
             }
             None => {
                 dl *= 0.5;
-                if dl < MIN_LOAD_STEP {
-                    return Err(Error::Numerical(format!(
-                        "no static equilibrium under gravity: Newton's method stops converging at {:.1} % of the weight (residual force {:.3e} N); the springs cannot carry the rest of it",
-                        100.0 * lambda,
-                        ev.grad.amax()
-                    )));
-                }
+                spent += MAX_ITERATIONS;
             }
+        }
+        if lambda < 1.0 && (dl < MIN_LOAD_STEP || spent > MAX_TOTAL_ITERATIONS) {
+            return Err(Error::Numerical(format!(
+                "no static equilibrium: loading from the drawn posture, Newton's method stops converging at {:.1} % of the weight; the springs cannot carry the rest of it near that posture",
+                100.0 * lambda
+            )));
         }
     }
     check_stable(desc, p, &ev.tangent)?;
