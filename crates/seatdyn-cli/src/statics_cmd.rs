@@ -77,9 +77,16 @@ fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
         };
         let _ = writeln!(s, "{:<12} {:>10.3} {unit}", d.name, x);
     }
+    let w = desc
+        .elements
+        .iter()
+        .map(|e| e.name.len())
+        .max()
+        .unwrap_or(7)
+        .max(12);
     let _ = writeln!(
         s,
-        "\n{:<12} {:>14} {:>14}",
+        "\n{:<w$} {:>14} {:>14}",
         "element", "deflection", "force"
     );
     for (i, e) in desc.elements.iter().enumerate() {
@@ -94,7 +101,7 @@ fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
         };
         let _ = writeln!(
             s,
-            "{:<12} {:>10.3} {du:<3} {:>10.2} {fu}{flag}",
+            "{:<w$} {:>10.3} {du:<3} {:>10.2} {fu}{flag}",
             e.name, d, eq.force[i]
         );
     }
