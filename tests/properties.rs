@@ -11,7 +11,8 @@
 //!   computed from the element forces at the floor, not from the damper formula);
 //! - the FRF equals a direct dense solve of `(K − ω²M + iωC) q = f_c u`;
 //! - the well-posedness check accepts these ordinary models, and with hostile values
-//!   (1e-320 to 1e308) it either refuses or every FRF, power and mode is finite.
+//!   (1e-320 to 1e308) it either refuses or every FRF, power and mode is finite;
+//! - the statics under gravity reach an equilibrium with the exact tangent, or refuse.
 //!
 //! 256 seeded cases per property; the three properties take well under a second.
 
@@ -298,6 +299,44 @@ proptest! {
             let m = seatdyn::modes::modes(&d, &p);
             prop_assert!(m.undamped.iter().all(|x| x.freq_hz.is_finite()), "modes at {p:?}");
             prop_assert!(m.damped.iter().all(|x| x.freq_hz.is_finite() && x.zeta.is_finite()), "poles at {p:?}");
+        }
+    }
+
+    /// Statics under gravity on a random topology: an equilibrium whose residual force is at
+    /// rounding level and whose tangent matches differences of the nonlinear forces, or a
+    /// clear refusal (buckling, no equilibrium) — never a panic; without gravity the linear
+    /// model is the unloaded one bit for bit.
+    #[test]
+    fn statics_reach_an_equilibrium_or_refuse(t in topology()) {
+        use seatdyn::statics;
+        let d = derive(&t).map_err(TestCaseError::fail)?;
+        let p = d.defaults();
+        let g = statics::STANDARD_GRAVITY;
+        let (lin0, _) = statics::linearise(&d, &p, 0.0).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(d.matrices(&p), lin0.matrices(&p));
+        let eq = match statics::solve(&d, &p, g) {
+            Ok(eq) => eq,
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.contains("buckles") || msg.contains("no static equilibrium"), "{msg}");
+                return Ok(());
+            }
+        };
+        let weight: f64 = d.gravity_load(&p, g).iter().map(|f| f.abs()).sum();
+        let r = statics::residual(&d, &p, g, &eq.q);
+        prop_assert!(r.iter().all(|x| x.abs() <= 1e-9 * weight), "residual {r:?}");
+        let n = d.n_dof();
+        let scale = eq.tangent.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        for j in 0..n {
+            let h = 1e-7 * (1.0 + eq.q[j].abs());
+            let (mut qp, mut qm) = (eq.q.clone(), eq.q.clone());
+            qp[j] += h;
+            qm[j] -= h;
+            let (fp, fm) = (statics::residual(&d, &p, g, &qp), statics::residual(&d, &p, g, &qm));
+            for i in 0..n {
+                let fd = -(fp[i] - fm[i]) / (2.0 * h);
+                prop_assert!((fd - eq.tangent[(i, j)]).abs() <= 1e-5 * scale, "K_T({i},{j}) {} vs {fd}", eq.tangent[(i, j)]);
+            }
         }
     }
 }

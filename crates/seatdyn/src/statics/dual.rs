@@ -53,6 +53,11 @@ impl Hd {
         self.chain(c, -s, -c)
     }
 
+    pub fn recip(self) -> Hd {
+        let r = 1.0 / self.a;
+        self.chain(r, -r * r, 2.0 * r * r * r)
+    }
+
     pub fn sqrt(self) -> Hd {
         let r = self.a.sqrt();
         self.chain(r, 0.5 / r, -0.25 / (r * self.a))

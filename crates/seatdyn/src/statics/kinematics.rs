@@ -156,11 +156,22 @@ impl<'a> Geometry<'a> {
                 dn[0] * d0[0] + dn[1] * d0[1] + nt[0] * rel[0] + nt[1] * rel[1]
             }
             Line::EndToEnd => {
-                // Δ = L₀ − |P_b − P_a + u_b − u_a|.
+                // Δ = L₀ − |L₀ n − rel| with a = n·rel along the line and b = e·rel across
+                // it: Δ = a − b² / (L + L₀ − a), L = √((L₀ − a)² + b²). The first term is
+                // the linear row exactly; the second has no first derivative at rel = 0.
                 let d0 = [e.ends[1][0] - e.ends[0][0], e.ends[1][1] - e.ends[0][1]];
-                let l0 = (d0[0] * d0[0] + d0[1] * d0[1]).sqrt();
-                let d = [Hd::k(d0[0]) - rel[0], Hd::k(d0[1]) - rel[1]];
-                Hd::k(l0) - (d[0] * d[0] + d[1] * d[1]).sqrt()
+                let l0 = Hd::k((d0[0] * d0[0] + d0[1] * d0[1]).sqrt());
+                let along = n[0] * rel[0] + n[1] * rel[1];
+                let across = n[0] * rel[1] - n[1] * rel[0];
+                let la = l0 - along;
+                let l = (la * la + across * across).sqrt();
+                let den = l + la;
+                if den.a > 1e-12 * l0.a {
+                    along - across * across * den.recip()
+                } else {
+                    // Pushed through zero length and beyond: the direct form.
+                    l0 - l
+                }
             }
         }
     }
