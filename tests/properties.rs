@@ -299,6 +299,9 @@ proptest! {
             let m = seatdyn::modes::modes(&d, &p);
             prop_assert!(m.undamped.iter().all(|x| x.freq_hz.is_finite()), "modes at {p:?}");
             prop_assert!(m.damped.iter().all(|x| x.freq_hz.is_finite() && x.zeta.is_finite()), "poles at {p:?}");
+            if let Ok(eq) = seatdyn::statics::solve(&d, &p, seatdyn::statics::STANDARD_GRAVITY) {
+                prop_assert!(eq.q.iter().chain(&eq.force).all(|x| x.is_finite()), "statics at {p:?}");
+            }
         }
     }
 

@@ -169,8 +169,9 @@ fn newton(
     let mut q = q0.clone();
     let mut ev = evaluate(geo, p, w, &q);
     let mut iterations = 0;
-    while ev.grad.amax() > 1e-12 * scale {
-        if iterations == MAX_ITERATIONS {
+    // `!(x <= tol)`: a NaN never counts as converged.
+    while !(ev.grad.amax() <= 1e-12 * scale) {
+        if iterations == MAX_ITERATIONS || !finite(&ev) {
             return None;
         }
         iterations += 1;
@@ -183,7 +184,14 @@ fn newton(
             break;
         }
     }
-    Some((q, ev, iterations))
+    finite(&ev).then_some((q, ev, iterations))
+}
+
+/// Whether the energy, forces and tangent are finite (values the double range resolves).
+fn finite(ev: &Eval) -> bool {
+    ev.energy.is_finite()
+        && ev.grad.iter().all(|x| x.is_finite())
+        && ev.tangent.iter().all(|x| x.is_finite())
 }
 
 /// The generalised nonlinear force `−∂V/∂q` (N, N m) at displacement `q`: element forces
