@@ -19,6 +19,7 @@ mod ride_cmd;
 mod ride_text;
 mod specs;
 mod tf_cmd;
+mod statics_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +38,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
   seatdyn tf case3-21 --input z0 --output z4 --json
+  seatdyn statics case3-21               # the equilibrium under gravity; --gravity on any command
   seatdyn power case3-21 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
   seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv";
@@ -46,6 +48,10 @@ const EXAMPLES: &str = "Examples:
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Linearise about the static equilibrium under gravity (9.80665 m/s^2 on every body)
+    /// instead of the drawn, unloaded reference (the thesis's convention); any model command.
+    #[arg(long, global = true)]
+    gravity: bool,
 }
 
 /// Arguments naming a model and its parameter overrides.
@@ -60,6 +66,18 @@ pub(crate) struct ModelArgs {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Static equilibrium under gravity: displacement of every DOF, deflection and force of
+    /// every element, warnings for contacts that pull and implausible postures.
+    #[command(
+        after_help = "Examples:\n  seatdyn statics case3-21\n  seatdyn statics case1-0 --json"
+    )]
+    Statics {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// JSON: q_static (DOF -> m or rad), elements (deflection, force, line, pulling), warnings.
+        #[arg(long)]
+        json: bool,
+    },
     /// List the built-in models: DOFs, part roles, measurement sites, design variables.
     Models {
         #[arg(long, conflicts_with = "csv")]
@@ -368,7 +386,9 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 
 /// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
+    model::set_gravity(cli.gravity);
     match cli.command {
+        Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
         Command::Bio {
             model,
             freq,
@@ -654,6 +674,7 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
             "K": rows(&m.k),
             "f_c": rows(&m.f_c),
         });
+        let out = statics_cmd::with_q_static(out, &l.desc);
         validate::print_json(&out, false)?;
     } else {
         println!(

@@ -29,7 +29,8 @@
 //! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record;
 //! - [`signal`]: double integration of a measured record and log-log PSD tables;
 //! - [`transfer`]: poles, transmission zeros (system pencil) and gain of one floor input
-//!   to one output.
+//!   to one output;
+//! - [`statics`]: nonlinear static equilibrium under gravity and the linear model about it.
 //!
 //! Pure functions: no I/O.
 
@@ -54,6 +55,7 @@ pub mod ride;
 pub mod road;
 pub mod signal;
 pub mod spectral_power;
+pub mod statics;
 pub mod system;
 pub mod transfer;
 pub mod weighting;
