@@ -99,6 +99,21 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("is-a-part", "is-a-part.yaml:1:1", "this is a part file"),
     (
+        "expression-syntax",
+        "parts/expression-syntax.yaml:11:88",
+        "in `$tilt + * 2`: unexpected `*` (expected a number, `$variable` or `(`)",
+    ),
+    (
+        "expression-unknown-variable",
+        "parts/expression-unknown-variable.yaml:13:34",
+        "in `2 * $height`: unknown variable `$height`",
+    ),
+    (
+        "expression-division-by-zero",
+        "parts/expression-division-by-zero.yaml:8:19",
+        "in `1000 / $b`: division by zero",
+    ),
+    (
         "unknown-posture",
         "unknown-posture.yaml:4:14",
         "part `human` has no posture `slouched` (it declares: upright)",

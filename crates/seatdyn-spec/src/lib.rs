@@ -14,6 +14,7 @@
 
 mod decl;
 mod error;
+mod expr;
 mod load;
 mod schema;
 mod units;

@@ -181,28 +181,49 @@ impl<'r> Loader<'r> {
         })
     }
 
-    /// A scalar: a number, or `$var` / `-$var` referring to a part variable.
+    /// A scalar: a number, or an expression over numbers and part variables
+    /// (`$angle + 90`, `-$x / 2`); errors point at the offending character.
     fn number(&self, s: &S<String>, vars: &HashMap<String, f64>) -> Result<f64> {
         let t = s.as_str().trim();
-        let (neg, body) = match t.strip_prefix('-') {
-            Some(r) if r.starts_with('$') => (true, r),
-            _ => (false, t),
-        };
-        let v = if let Some(name) = body.strip_prefix('$') {
-            match vars.get(name) {
-                Some(v) => *v,
-                None => return self.err(s.span(), format!("unknown variable `${name}`")),
-            }
-        } else {
-            match t.parse::<f64>() {
+        // A plain number reads exactly as before (and `NaN`/`inf` are caught below).
+        let v = match t.parse::<f64>() {
+            Ok(v) => v,
+            Err(_) => match crate::expr::eval(t, vars) {
                 Ok(v) => v,
-                Err(_) => return self.err(s.span(), format!("`{t}` is not a number")),
-            }
+                Err(e) if e.offset == 0 && !t.contains(['$', '+', '-', '*', '/', '(', ')']) => {
+                    return self.err(s.span(), format!("`{t}` is not a number"))
+                }
+                Err(e) => {
+                    let lead = s.as_str().len() - s.as_str().trim_start().len();
+                    let loc = self.loc_in_scalar(s.span(), lead + e.offset);
+                    return Err(at(&loc, format!("in `{t}`: {}", e.message)));
+                }
+            },
         };
         if !v.is_finite() {
             return self.err(s.span(), format!("`{t}` is not a finite number"));
         }
-        Ok(if neg { -v } else { v })
+        Ok(v)
+    }
+
+    /// The location of character `offset` of a one-line scalar (after its opening quote,
+    /// if it is quoted).
+    fn loc_in_scalar(&self, span: &Span, offset: usize) -> Loc {
+        let mut loc = self.loc(span);
+        if loc.line == 0 {
+            return loc;
+        }
+        let quoted = span.start().and_then(|m| {
+            let line = self
+                .texts
+                .get(m.source())?
+                .lines()
+                .nth(m.line().checked_sub(1)?)?;
+            line.chars().nth(m.column().checked_sub(1)?)
+        });
+        let q = usize::from(matches!(quoted, Some('"' | '\'')));
+        loc.column += q + offset;
+        loc
     }
 
     fn coord_list(&self, c: &[S<String>], span: &Span, part: &PartWork) -> Result<[f64; 2]> {

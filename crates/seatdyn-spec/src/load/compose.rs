@@ -50,16 +50,15 @@ impl<'r> Loader<'r> {
                     ),
                 )
             })?;
-            let mut vars = HashMap::new();
-            for (k, v) in &decl.variables.0 {
-                let x = self.number(v, &HashMap::new())?;
-                if vars.insert(k.as_str().to_string(), x).is_some() {
-                    return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
-                }
-            }
             let empty = Ordered::default();
-            for (k, v) in &pref.map_or(&empty, |r| &r.set).0 {
-                if !vars.contains_key(k.as_str()) {
+            let set = &pref.map_or(&empty, |r| &r.set).0;
+            for (k, _) in set {
+                if !decl
+                    .variables
+                    .0
+                    .iter()
+                    .any(|(d, _)| d.as_str() == k.as_str())
+                {
                     return self.err(
                         k.span(),
                         format!(
@@ -70,7 +69,16 @@ impl<'r> Loader<'r> {
                         ),
                     );
                 }
-                let x = self.number(v, &HashMap::new())?;
+            }
+            // In declaration order: a value (or the model's `set` of it) may use the
+            // variables declared before it, so `b: $a + 90` follows a `set` of `a`.
+            let mut vars = HashMap::new();
+            for (k, v) in &decl.variables.0 {
+                if vars.contains_key(k.as_str()) {
+                    return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
+                }
+                let given = set.iter().rev().find(|(s, _)| s.as_str() == k.as_str());
+                let x = self.number(given.map_or(v, |(_, g)| g), &vars)?;
                 vars.insert(k.as_str().to_string(), x);
             }
             postures.push(pref.and_then(|r| r.posture.clone()));

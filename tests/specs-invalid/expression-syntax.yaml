@@ -1,0 +1,3 @@
+model: expression-syntax
+parts:
+  - file: parts/expression-syntax.yaml

@@ -1,0 +1,3 @@
+model: expression-unknown-variable
+parts:
+  - file: parts/expression-unknown-variable.yaml
