@@ -344,13 +344,12 @@ fn params_struct(desc: &ModelDescription) -> TokenStream {
 fn matrix_fns(d: &Derived) -> TokenStream {
     let desc = &d.description;
     let n_lit = Literal::usize_unsuffixed(desc.n_dof());
-    let mass = matrix_fn(
-        "mass",
-        " Mass matrix `M` (DOFs at the body CGs, so diagonal).",
-        &d.mass,
-        desc,
-        quote!(#n_lit),
-    );
+    let mass_doc = if desc.reduction.is_some() {
+        " Mass matrix `M` = Tᵀ M_bodies T in the coordinates left by the ideal joints."
+    } else {
+        " Mass matrix `M` (DOFs at the body CGs, so diagonal)."
+    };
+    let mass = matrix_fn("mass", mass_doc, &d.mass, desc, quote!(#n_lit));
     let damping = matrix_fn(
         "damping",
         " Damping matrix `C` = Σ c r rᵀ over the element table.",
@@ -381,18 +380,31 @@ fn matrix_fns(d: &Derived) -> TokenStream {
     }
 }
 
+fn dof_tokens(x: &seatdyn_core::Dof) -> TokenStream {
+    let nm = &x.name;
+    let b = &x.body;
+    let k = match x.kind {
+        DofKind::X => quote!(DofKind::X),
+        DofKind::Z => quote!(DofKind::Z),
+        DofKind::Theta => quote!(DofKind::Theta),
+    };
+    quote!(Dof { name: #nm.into(), body: #b.into(), kind: #k })
+}
+
 /// `description()`: the runtime description with the element table, as literals.
 fn description_fn(desc: &ModelDescription) -> TokenStream {
-    let dofs = desc.dofs.iter().map(|x| {
-        let nm = &x.name;
-        let b = &x.body;
-        let k = match x.kind {
-            DofKind::X => quote!(DofKind::X),
-            DofKind::Z => quote!(DofKind::Z),
-            DofKind::Theta => quote!(DofKind::Theta),
-        };
-        quote!(Dof { name: #nm.into(), body: #b.into(), kind: #k })
-    });
+    let dofs = desc.dofs.iter().map(dof_tokens);
+    let reduction = match &desc.reduction {
+        None => quote!(None),
+        Some(r) => {
+            let full = r.full_dofs.iter().map(dof_tokens);
+            let t = r.t.iter().map(|row| sparse(row));
+            quote!(Some(seatdyn_core::Reduction {
+                full_dofs: vec![#(#full),*],
+                t: vec![#(#t),*]
+            }))
+        }
+    };
     let params = desc.params.iter().map(|x| {
         let (nm, f, pa, de) = (&x.name, &x.field, &x.part, &x.description);
         let r = role(x.role);
@@ -454,6 +466,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
                 limits: vec![#(#limits),*],
                 design: vec![#(#design),*],
                 carried: vec![#(#carried),*],
+                reduction: #reduction,
             }
         }
     }

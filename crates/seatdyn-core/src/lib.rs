@@ -380,6 +380,18 @@ pub struct Matrices {
     pub f_c: DMatrix<f64>,
 }
 
+/// Ideal joints (exact constraints) reduce the bodies' coordinates to independent ones:
+/// `q_full = T q`. The bodies' `dofs` index `full_dofs`; everything else of the
+/// description (element rows, points, sites, `dofs`) is already in the reduced
+/// coordinates `q`, so only the mass matrix and the weight need `T`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reduction {
+    /// Every body coordinate before the constraints (x, z, θ of each body).
+    pub full_dofs: Vec<Dof>,
+    /// Row `i` of `T`: full coordinate `i` as `(reduced DOF, coefficient)` pairs.
+    pub t: Vec<Vec<(usize, f64)>>,
+}
+
 /// Everything the runtime needs about one linear model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelDescription {
@@ -401,6 +413,9 @@ pub struct ModelDescription {
     pub design: Vec<DesignBound>,
     /// Masses carried rigidly by a body or the ground.
     pub carried: Vec<CarriedMass>,
+    /// The constraint reduction `q_full = T q` of a model with ideal joints; `None` when
+    /// the DOFs are the bodies' own coordinates.
+    pub reduction: Option<Reduction>,
 }
 
 impl ModelDescription {
@@ -450,14 +465,39 @@ impl ModelDescription {
             .fold(own, |m, c| m + p[c.mass])
     }
 
-    /// Mass matrix for parameter vector `p` (diagonal: DOFs sit at the CGs).
+    /// Mass matrix for parameter vector `p`: diagonal (DOFs sit at the CGs), or `Tᵀ M T`
+    /// of the bodies' diagonal mass matrix for a model with ideal joints.
     pub fn mass_matrix(&self, p: &[f64]) -> DMatrix<f64> {
-        let n = self.n_dof();
-        let mut m = DMatrix::zeros(n, n);
+        let full = self.body_masses(p);
+        match &self.reduction {
+            None => DMatrix::from_diagonal(&nalgebra::DVector::from_vec(full)),
+            Some(r) => {
+                let n = self.n_dof();
+                let mut m = DMatrix::zeros(n, n);
+                for (i, row) in r.t.iter().enumerate() {
+                    for &(a, ta) in row {
+                        for &(b, tb) in row {
+                            m[(a, b)] += full[i] * (ta * tb);
+                        }
+                    }
+                }
+                m
+            }
+        }
+    }
+
+    /// The diagonal of the bodies' mass matrix, over the body coordinates (the DOFs, or
+    /// the reduction's `full_dofs`).
+    fn body_masses(&self, p: &[f64]) -> Vec<f64> {
+        let n = self
+            .reduction
+            .as_ref()
+            .map_or(self.n_dof(), |r| r.full_dofs.len());
+        let mut m = vec![0.0; n];
         for (bi, b) in self.bodies.iter().enumerate() {
             for (slot, dof) in b.dofs.iter().enumerate() {
                 if let Some(i) = dof {
-                    m[(*i, *i)] = if slot < 2 {
+                    m[*i] = if slot < 2 {
                         self.translational_mass(bi, p)
                     } else {
                         b.inertia.map_or(0.0, |j| p[j])
@@ -499,14 +539,30 @@ impl ModelDescription {
         }
     }
 
-    /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z.
+    /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z
+    /// (`Tᵀ` of the bodies' weights for a model with ideal joints).
     pub fn gravity_load(&self, p: &[f64], g: f64) -> Vec<f64> {
-        let mut f = vec![0.0; self.n_dof()];
+        let n = self
+            .reduction
+            .as_ref()
+            .map_or(self.n_dof(), |r| r.full_dofs.len());
+        let mut f = vec![0.0; n];
         for (bi, b) in self.bodies.iter().enumerate() {
             if let Some(iz) = b.dofs[1] {
                 f[iz] -= self.translational_mass(bi, p) * g;
             }
         }
-        f
+        match &self.reduction {
+            None => f,
+            Some(r) => {
+                let mut out = vec![0.0; self.n_dof()];
+                for (i, row) in r.t.iter().enumerate() {
+                    for &(a, ta) in row {
+                        out[a] += ta * f[i];
+                    }
+                }
+                out
+            }
+        }
     }
 }

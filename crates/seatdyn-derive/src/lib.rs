@@ -22,6 +22,7 @@ use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedElement, ResolvedModel}
 use std::collections::BTreeMap;
 use std::fmt;
 
+mod constraints;
 mod wellposed;
 pub use wellposed::{ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD};
 
@@ -131,7 +132,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         });
     }
     let (body_dofs, dofs) = number_dofs(model, &order);
-    let description = ModelDescription {
+    let mut description = ModelDescription {
         name: model.name.clone(),
         description: model.description.clone(),
         source: model.source.clone(),
@@ -148,8 +149,15 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         limits: model.limits.clone(),
         design: model.design.clone(),
         carried: carried(model),
+        reduction: None,
     };
-    let mm = mass_terms(&description);
+    let mut mm = mass_terms(&description);
+    if !model.joints.is_empty() {
+        let (red, kept) = constraints::reduction(model, &body_dofs, &description.dofs)?;
+        mm = constraints::project_terms(&mm, &red.t);
+        constraints::apply(&mut description, red, &kept);
+    }
+    let n = description.n_dof();
     let (cm, km, fm) = element_terms(&description);
     let derived = Derived {
         mass: SymMatrix::from_map(n, n, mm),
@@ -262,11 +270,16 @@ fn point_rows(
     (xr, zr)
 }
 
-/// One row of the element table: `Δ = r·q + s·[x0, z0]` of element `e`.
-fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> Element {
+/// The relative displacement `Δ = r·q + s·[x0, z0]` of a geometry: sparse `r` (zeros
+/// dropped) and `s`.
+fn geometry_row(
+    model: &ResolvedModel,
+    body_dofs: &BodyDofs,
+    geometry: &ElementGeometry,
+) -> (Vec<(usize, f64)>, [f64; 2]) {
     let mut row: BTreeMap<usize, f64> = BTreeMap::new();
     let mut input = [0.0; 2];
-    let kind = match &e.geometry {
+    match geometry {
         ElementGeometry::Translational { a, b, axis } => {
             let axis = [clean(axis[0]), clean(axis[1])];
             for (end, sign) in [(a, 1.0), (b, -1.0)] {
@@ -291,7 +304,6 @@ fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> 
                     }
                 }
             }
-            (ElementKind::Translational, axis)
         }
         ElementGeometry::Rotational { a, b } => {
             for (anchor, sign) in [(a, 1.0), (b, -1.0)] {
@@ -302,26 +314,37 @@ fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> 
                     }
                 }
             }
-            (ElementKind::Rotational, [0.0, 0.0])
         }
-    };
+    }
     let dof_row: Vec<(usize, f64)> = row
         .into_iter()
         .map(|(i, v)| (i, clean(v)))
         .filter(|(_, v)| *v != 0.0)
         .collect();
+    (dof_row, [clean(input[0]), clean(input[1])])
+}
+
+/// One row of the element table: `Δ = r·q + s·[x0, z0]` of element `e`.
+fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> Element {
+    let (kind, axis) = match &e.geometry {
+        ElementGeometry::Translational { axis, .. } => {
+            (ElementKind::Translational, [clean(axis[0]), clean(axis[1])])
+        }
+        ElementGeometry::Rotational { .. } => (ElementKind::Rotational, [0.0, 0.0]),
+    };
+    let (dof_row, input_row) = geometry_row(model, body_dofs, &e.geometry);
     Element {
         name: e.name.clone(),
         group: e.group.clone(),
         part: e.part.clone(),
         part_role: e.part_role,
-        kind: kind.0,
-        axis: kind.1,
+        kind,
+        axis,
         stiffness: e.stiffness,
         damping: e.damping,
         weighting: e.weighting,
         dof_row,
-        input_row: [clean(input[0]), clean(input[1])],
+        input_row,
         bodies: end_bodies(model, &e.geometry),
     }
 }

@@ -88,6 +88,9 @@ pub struct PartFile {
     pub interfaces: Ordered<S<InterfaceDecl>>,
     #[serde(default)]
     pub elements: Vec<S<ElementDecl>>,
+    /// Ideal joints: exact constraints between bodies (`pin`, `slider`, `weld`).
+    #[serde(default)]
+    pub joints: Vec<S<JointDecl>>,
     #[serde(default)]
     pub postures: Ordered<S<PostureDecl>>,
     /// Masses that move rigidly with a body, an interface or the ground.
@@ -265,6 +268,45 @@ pub enum ElementDecl {
     InclinedSpring(InclinedDecl),
     SpringDamper(SpringDamperDecl),
     RotationalSpringDamper(RotationalDecl),
+}
+
+/// An ideal joint: a pin (the points coincide), a slider (relative motion only along one
+/// axis) or a weld (no relative motion).
+#[derive(Deserialize, Debug)]
+#[serde(rename_all = "snake_case")]
+pub enum JointDecl {
+    Pin(PinDecl),
+    Slider(SliderDecl),
+    Weld(PinDecl),
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct PinDecl {
+    pub name: S<String>,
+    pub at: S<String>,
+    pub to: S<String>,
+    #[serde(default)]
+    pub description: Option<String>,
+}
+
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct SliderDecl {
+    pub name: S<String>,
+    pub at: S<String>,
+    pub to: S<String>,
+    #[serde(default)]
+    pub axis: Option<S<String>>,
+    #[serde(default)]
+    pub angle_deg: Option<S<String>>,
+    #[serde(default)]
+    pub frame: Option<S<String>>,
+    /// `locked` (a prismatic guide, the default) or `free` (a roller or pin in a slot).
+    #[serde(default)]
+    pub rotation: Option<S<String>>,
+    #[serde(default)]
+    pub description: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]

@@ -98,6 +98,33 @@ pub struct ResolvedElement {
     pub loc: Loc,
 }
 
+/// What an ideal joint holds fixed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointKind {
+    /// The two points coincide; relative rotation is free.
+    Pin,
+    /// Relative translation only along `axis` (a world unit vector); relative rotation
+    /// locked (a guide) or free (a roller in a slot).
+    Slider {
+        axis: [f64; 2],
+        rotation_locked: bool,
+    },
+    /// No relative motion.
+    Weld,
+}
+
+/// An ideal joint between the material point `a` of one body and the coincident material
+/// point `b` of another body (or the ground).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedJoint {
+    pub name: String,
+    pub part: String,
+    pub kind: JointKind,
+    pub a: End,
+    pub b: End,
+    pub loc: Loc,
+}
+
 /// A composed, validated model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ResolvedModel {
@@ -110,6 +137,8 @@ pub struct ResolvedModel {
     pub params: Vec<ResolvedParam>,
     pub bodies: Vec<ResolvedBody>,
     pub elements: Vec<ResolvedElement>,
+    /// Ideal joints (exact constraints), in part and declaration order.
+    pub joints: Vec<ResolvedJoint>,
     /// Explicit DOF order, if the model file gives one (validated to be a permutation).
     pub dof_order: Option<Vec<String>>,
     /// Tagged measurement sites.

@@ -20,6 +20,7 @@ mod compose;
 mod context;
 mod elements;
 mod interfaces;
+mod joints;
 mod params;
 mod read;
 mod validate;
@@ -160,9 +161,10 @@ impl<'r> Loader<'r> {
         let rbodies = cx.resolved_bodies(&parts)?;
         let elements = cx.elements(&parts)?;
         validate::element_names_unique(&elements)?;
+        let joints = cx.joints(&parts)?;
         let analysis = cx.analysis(&parts, &elements, mf.design.as_ref())?;
         cx.params_used()?;
-        validate::bodies_connected(&rbodies, &elements)?;
+        validate::bodies_connected(&rbodies, &elements, &joints)?;
         let dof_order = self.dof_order(&mf, &rbodies)?;
 
         Ok(ResolvedModel {
@@ -173,6 +175,7 @@ impl<'r> Loader<'r> {
             params,
             bodies: rbodies,
             elements,
+            joints,
             dof_order,
             sites: analysis.sites,
             limits: analysis.limits,

@@ -32,6 +32,18 @@ const NOUNS: &[(&str, &str)] = &[
         "an element (`bushing: {…}`, `contact: {…}`, …)",
     ),
     (
+        "JointDecl",
+        "a joint (`pin: {…}`, `slider: {…}` or `weld: {…}`)",
+    ),
+    (
+        "PinDecl",
+        "a pin or weld (a mapping with `name`, `at`, `to`)",
+    ),
+    (
+        "SliderDecl",
+        "a slider (a mapping with `name`, `at`, `to`, `axis`, …)",
+    ),
+    (
         "BushingDecl",
         "a bushing (a mapping with `name`, `at`, `to`, …)",
     ),

@@ -1,7 +1,8 @@
 //! Natural frequencies and mode shapes.
 //!
 //! Undamped modes solve the generalised symmetric problem `K φ = ω² M φ` (via the symmetric
-//! `M^{-1/2} K M^{-1/2}`, M being diagonal); damped poles are the eigenvalues of the state
+//! `M^{-1/2} K M^{-1/2}` when M is diagonal, `L⁻¹ K L⁻ᵀ` with the Cholesky factor of a
+//! reduced model's full M); damped poles are the eigenvalues of the state
 //! matrix, reported once per complex-conjugate pair with natural frequency `|λ|/2π` and
 //! damping ratio `−Re λ/|λ|`; real (overdamped) poles are reported singly.
 
@@ -52,14 +53,18 @@ fn dominant(m: &DMatrix<f64>, shape: impl Iterator<Item = f64>) -> (usize, f64) 
     (i, if total > 0.0 { v / total } else { 0.0 })
 }
 
-pub fn modes(desc: &ModelDescription, p: &[f64]) -> Modes {
-    let sys = LinearSystem::new(desc, p);
+fn is_diagonal(m: &DMatrix<f64>) -> bool {
+    (0..m.nrows()).all(|i| (0..m.ncols()).all(|j| i == j || m[(i, j)] == 0.0))
+}
+
+/// Undamped modes for a diagonal M (DOFs at the CGs): `M^{-1/2} K M^{-1/2}`.
+fn undamped_diagonal(sys: &LinearSystem) -> Vec<UndampedMode> {
     let n = sys.n;
     let s = DMatrix::from_fn(n, n, |i, j| {
         sys.k[(i, j)] / (sys.m[(i, i)] * sys.m[(j, j)]).sqrt()
     });
     let eig = SymmetricEigen::new(s);
-    let mut undamped: Vec<UndampedMode> = (0..n)
+    (0..n)
         .map(|k| {
             let w2 = eig.eigenvalues[k].max(0.0);
             let shape = DVector::from_fn(n, |i, _| eig.eigenvectors[(i, k)] / sys.m[(i, i)].sqrt());
@@ -71,7 +76,49 @@ pub fn modes(desc: &ModelDescription, p: &[f64]) -> Modes {
                 share,
             }
         })
-        .collect();
+        .collect()
+}
+
+/// Undamped modes for a full M (reduced coordinates of a model with ideal joints):
+/// `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (Cholesky), shapes `L⁻ᵀ v`. The dominant DOF is judged by
+/// the diagonal share `M_ii φ_i²`.
+fn undamped_general(sys: &LinearSystem) -> Vec<UndampedMode> {
+    let n = sys.n;
+    let Some(chol) = sys.m.clone().cholesky() else {
+        return Vec::new();
+    };
+    let l = chol.l();
+    let linv = l
+        .clone()
+        .try_inverse()
+        .unwrap_or_else(|| DMatrix::zeros(n, n));
+    let s = &linv * &sys.k * linv.transpose();
+    let s = (&s + s.transpose()) * 0.5;
+    let eig = SymmetricEigen::new(s);
+    let ltinv = linv.transpose();
+    (0..n)
+        .map(|k| {
+            let w2 = eig.eigenvalues[k].max(0.0);
+            let shape = &ltinv * eig.eigenvectors.column(k);
+            let (d, share) = dominant(&sys.m, shape.iter().cloned());
+            UndampedMode {
+                freq_hz: w2.sqrt() / (2.0 * PI),
+                shape,
+                dominant: d,
+                share,
+            }
+        })
+        .collect()
+}
+
+pub fn modes(desc: &ModelDescription, p: &[f64]) -> Modes {
+    let sys = LinearSystem::new(desc, p);
+    let n = sys.n;
+    let mut undamped = if is_diagonal(&sys.m) {
+        undamped_diagonal(&sys)
+    } else {
+        undamped_general(&sys)
+    };
     undamped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
 
     let ss = sys.state_space();

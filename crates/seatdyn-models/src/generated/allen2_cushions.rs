@@ -587,5 +587,6 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        reduction: None,
     }
 }

@@ -279,5 +279,6 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        reduction: None,
     }
 }

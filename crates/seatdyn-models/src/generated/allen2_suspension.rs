@@ -762,5 +762,6 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        reduction: None,
     }
 }

@@ -750,5 +750,6 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        reduction: None,
     }
 }

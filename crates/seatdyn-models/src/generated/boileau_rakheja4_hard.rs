@@ -446,5 +446,6 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        reduction: None,
     }
 }

@@ -1507,5 +1507,6 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        reduction: None,
     }
 }

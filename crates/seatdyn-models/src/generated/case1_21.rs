@@ -1536,5 +1536,6 @@ pub fn description() -> ModelDescription {
         limits: vec![],
         design: vec![],
         carried: vec![],
+        reduction: None,
     }
 }

@@ -1043,5 +1043,6 @@ pub fn description() -> ModelDescription {
             DesignBound { param : "C_cv2".into(), lower : 100.0, upper : 3000.0 }
         ],
         carried: vec![],
+        reduction: None,
     }
 }

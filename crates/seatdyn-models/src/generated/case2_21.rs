@@ -1109,5 +1109,6 @@ pub fn description() -> ModelDescription {
             DesignBound { param : "C_cv2".into(), lower : 100.0, upper : 3000.0 }
         ],
         carried: vec![],
+        reduction: None,
     }
 }

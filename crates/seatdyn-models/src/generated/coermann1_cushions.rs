@@ -495,5 +495,6 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        reduction: None,
     }
 }

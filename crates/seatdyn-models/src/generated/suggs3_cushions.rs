@@ -606,5 +606,6 @@ pub fn description() -> ModelDescription {
             mass: 11,
             carrier: Some(2),
         }],
+        reduction: None,
     }
 }

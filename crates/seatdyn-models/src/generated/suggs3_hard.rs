@@ -300,5 +300,6 @@ pub fn description() -> ModelDescription {
             mass: 1,
             carrier: Some(0),
         }],
+        reduction: None,
     }
 }

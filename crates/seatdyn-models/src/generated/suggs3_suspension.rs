@@ -781,5 +781,6 @@ pub fn description() -> ModelDescription {
             mass: 16,
             carrier: Some(3),
         }],
+        reduction: None,
     }
 }

@@ -973,5 +973,6 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        reduction: None,
     }
 }

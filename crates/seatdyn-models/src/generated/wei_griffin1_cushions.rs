@@ -514,5 +514,6 @@ pub fn description() -> ModelDescription {
             mass: 10,
             carrier: Some(0),
         }],
+        reduction: None,
     }
 }

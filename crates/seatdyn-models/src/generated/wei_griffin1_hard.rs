@@ -199,5 +199,6 @@ pub fn description() -> ModelDescription {
             mass: 0,
             carrier: None,
         }],
+        reduction: None,
     }
 }

@@ -690,5 +690,6 @@ pub fn description() -> ModelDescription {
             mass: 15,
             carrier: Some(1),
         }],
+        reduction: None,
     }
 }

@@ -298,5 +298,6 @@ pub fn description() -> ModelDescription {
             mass: 0,
             carrier: None,
         }],
+        reduction: None,
     }
 }

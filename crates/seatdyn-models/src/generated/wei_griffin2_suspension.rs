@@ -781,5 +781,6 @@ pub fn description() -> ModelDescription {
             mass: 15,
             carrier: Some(1),
         }],
+        reduction: None,
     }
 }

@@ -18,25 +18,30 @@ pub(super) fn element_names_unique(elements: &[ResolvedElement]) -> Result<()> {
     Ok(())
 }
 
-/// Every body is acted on by at least one element.
+/// Every body is acted on by at least one element or joint.
 pub(super) fn bodies_connected(
     rbodies: &[ResolvedBody],
     elements: &[ResolvedElement],
+    joints: &[ResolvedJoint],
 ) -> Result<()> {
     for (bi, b) in rbodies.iter().enumerate() {
-        let touches = elements.iter().any(|e| match &e.geometry {
-            ElementGeometry::Translational { a, b, .. } => {
-                a.anchor == Anchor::Body(bi) || b.anchor == Anchor::Body(bi)
-            }
-            ElementGeometry::Rotational { a, b } => {
-                *a == Anchor::Body(bi) || *b == Anchor::Body(bi)
-            }
-        });
+        let jointed = joints
+            .iter()
+            .any(|j| j.a.anchor == Anchor::Body(bi) || j.b.anchor == Anchor::Body(bi));
+        let touches = jointed
+            || elements.iter().any(|e| match &e.geometry {
+                ElementGeometry::Translational { a, b, .. } => {
+                    a.anchor == Anchor::Body(bi) || b.anchor == Anchor::Body(bi)
+                }
+                ElementGeometry::Rotational { a, b } => {
+                    *a == Anchor::Body(bi) || *b == Anchor::Body(bi)
+                }
+            });
         if !touches {
             return Err(at(
                 &b.loc,
                 format!(
-                    "body `{}` is not connected to anything: no element acts on it",
+                    "body `{}` is not connected to anything: no element or joint acts on it",
                     b.name
                 ),
             ));
