@@ -99,6 +99,46 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("is-a-part", "is-a-part.yaml:1:1", "this is a part file"),
     (
+        "joint-same-body",
+        "parts/joint-same-body.yaml:14:39",
+        "joint `hinge` must join two different bodies",
+    ),
+    (
+        "joint-points-apart",
+        "parts/joint-points-apart.yaml:14:39",
+        "a joint's two points must coincide",
+    ),
+    (
+        "slider-without-axis",
+        "parts/slider-without-axis.yaml:14:11",
+        "slider `guide`: give exactly one of `axis` or `angle_deg`",
+    ),
+    (
+        "slider-unknown-rotation",
+        "parts/slider-unknown-rotation.yaml:14:64",
+        "unknown rotation `fixed` (use locked or free)",
+    ),
+    (
+        "duplicate-joint",
+        "parts/duplicate-joint.yaml:15:20",
+        "duplicate joint name `hinge`",
+    ),
+    (
+        "joint-to-moving-ground",
+        "joint-to-moving-ground.yaml: ",
+        "joint `hinge` ties its x motion to the moving ground",
+    ),
+    (
+        "redundant-joints",
+        "redundant-joints.yaml: ",
+        "redundant joints: the x condition of joint `hinge` already follows from `glue`",
+    ),
+    (
+        "joints-fix-everything",
+        "joints-fix-everything.yaml: ",
+        "the joints fix every coordinate",
+    ),
+    (
         "expression-syntax",
         "parts/expression-syntax.yaml:11:88",
         "in `$tilt + * 2`: unexpected `*` (expected a number, `$variable` or `(`)",

@@ -262,3 +262,29 @@ fn every_command_on_a_model_written_only_in_yaml() {
     assert!(err.contains("role: occupant"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The spec-language examples in `model-spec/examples/` (not built in: run by path), with
+/// the number of design variables each declares.
+const EXAMPLES: &[(&str, usize)] = &[("scissor-pinned.yaml", 2), ("scissor-bushed.yaml", 2)];
+
+#[test]
+fn every_command_on_every_example() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../model-spec/examples");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().is_file())
+        .filter_map(|e| e.file_name().to_str().map(String::from))
+        .filter(|n| n.ends_with(".yaml"))
+        .collect();
+    files.sort();
+    let mut listed: Vec<String> = EXAMPLES.iter().map(|e| e.0.to_string()).collect();
+    listed.sort();
+    assert_eq!(
+        files, listed,
+        "every example is run (and only those that exist)"
+    );
+    for (file, n_design) in EXAMPLES {
+        run_every_command(&format!("model-spec/examples/{file}"), *n_design);
+    }
+}

@@ -1,4 +1,4 @@
-# A scissor-link seat suspension with ideal joints (docs/spec.md §2.9): two crossed links
+# A scissor-link seat suspension with ideal joints (docs/spec.md §2.10): two crossed links
 # between a base frame (on the cab floor mounts) and the seat top. Link `a` pivots on the
 # base at the rear and rolls under the top at the front; link `b` pivots under the top at
 # the rear and rolls on the base at the front; the links are pinned together at their

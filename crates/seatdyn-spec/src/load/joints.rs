@@ -13,13 +13,17 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let mut out: Vec<ResolvedJoint> = Vec::new();
         for part in parts {
             for j in &part.decl.joints {
-                let joint = self.joint(j, &part.name, &part.vars)?;
-                if let Some(o) = out.iter().find(|o| o.name == joint.name) {
+                let name = match &**j {
+                    JointDecl::Pin(d) | JointDecl::Weld(d) => &d.name,
+                    JointDecl::Slider(d) => &d.name,
+                };
+                if let Some(o) = out.iter().find(|o| o.name == name.as_str()) {
                     return Err(at(
-                        &joint.loc,
-                        format!("duplicate joint name `{}` (also at {})", joint.name, o.loc),
+                        &self.l.loc(name.span()),
+                        format!("duplicate joint name `{}` (also at {})", o.name, o.loc),
                     ));
                 }
+                let joint = self.joint(j, &part.name, &part.vars)?;
                 out.push(joint);
             }
         }

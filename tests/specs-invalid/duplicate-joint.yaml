@@ -1,0 +1,3 @@
+model: duplicate-joint
+parts:
+  - file: parts/duplicate-joint.yaml

@@ -1,0 +1,3 @@
+model: joint-points-apart
+parts:
+  - file: parts/joint-points-apart.yaml

@@ -1,0 +1,3 @@
+model: joint-same-body
+parts:
+  - file: parts/joint-same-body.yaml

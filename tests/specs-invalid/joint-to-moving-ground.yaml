@@ -1,0 +1,3 @@
+model: joint-to-moving-ground
+parts:
+  - file: parts/joint-to-moving-ground.yaml

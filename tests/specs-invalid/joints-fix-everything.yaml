@@ -1,0 +1,3 @@
+model: joints-fix-everything
+parts:
+  - file: parts/joints-fix-everything.yaml

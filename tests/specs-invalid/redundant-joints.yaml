@@ -1,0 +1,3 @@
+model: redundant-joints
+parts:
+  - file: parts/redundant-joints.yaml

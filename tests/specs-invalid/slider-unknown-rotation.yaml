@@ -1,0 +1,3 @@
+model: slider-unknown-rotation
+parts:
+  - file: parts/slider-unknown-rotation.yaml

@@ -1,0 +1,3 @@
+model: slider-without-axis
+parts:
+  - file: parts/slider-without-axis.yaml
