@@ -4,8 +4,10 @@
 //!
 //! Nothing here uses the derivation's element rows: it works from the resolved spec's bodies,
 //! points and element ends, builds the potential energy V(q, u) = Σ ½ k Δ² and the Rayleigh
-//! dissipation D(q̇, u̇) = Σ ½ c Δ̇² with Δ = n·(p_a − p_b), p = G + r + R(θ)(P − G), and
-//! takes K = ∂²V/∂q², C = ∂²D/∂q̇², f_c = −∂²V/∂q∂u | −∂²D/∂q̇∂u̇.
+//! dissipation D(q̇, u̇) = Σ ½ c Δ̇² with Δ = n·(p_a − p_b) − Δ_ref, p = G + r + R(θ)(P − G), and
+//! takes K = ∂²V/∂q², C = ∂²D/∂q̇², f_c = −∂²V/∂q∂u | −∂²D/∂q̇∂u̇. Models with ideal joints
+//! (`model-spec/examples/scissor-pinned.yaml`) are differentiated along the columns of
+//! their reduction `T`.
 
 use seatdyn_spec::{Anchor, ElementGeometry, ResolvedModel};
 use seatdyn_suite::*;
@@ -142,8 +144,12 @@ fn energies(m: &ResolvedModel, p: &[f64], s: &State) -> (Hd, Hd) {
                 let (pa, va) = point(m, s, a.anchor, a.position);
                 let (pb, vb) = point(m, s, b.anchor, b.position);
                 let n = [Hd::k(axis[0]), Hd::k(axis[1])];
+                // Springs are unloaded in the reference configuration: a spring_damper
+                // between two distinct points has its reference length there.
+                let d0 = axis[0] * (a.position[0] - b.position[0])
+                    + axis[1] * (a.position[1] - b.position[1]);
                 (
-                    n[0] * (pa[0] - pb[0]) + n[1] * (pa[1] - pb[1]),
+                    n[0] * (pa[0] - pb[0]) + n[1] * (pa[1] - pb[1]) - Hd::k(d0),
                     n[0] * (va[0] - vb[0]) + n[1] * (va[1] - vb[1]),
                 )
             }
@@ -201,31 +207,76 @@ const E2: Hd = Hd {
     d: 0.0,
 };
 
+/// The body coordinate slot of every coordinate the description names (its DOFs, or the
+/// full coordinates of a model with ideal joints).
+fn body_coords(resolved: &ResolvedModel, dofs: &[seatdyn_core::Dof]) -> Vec<Coord> {
+    dofs.iter()
+        .map(|d| {
+            let bi = resolved
+                .bodies
+                .iter()
+                .position(|b| b.name == d.body)
+                .unwrap();
+            let b = &resolved.bodies[bi];
+            let k = b.dof_names.iter().position(|x| *x == d.name).unwrap();
+            // The body's k-th DOF is coordinate slot dof_slots[k] (x, z or θ).
+            Coord::Dof(bi, b.dof_slots[k])
+        })
+        .collect()
+}
+
+/// Each DOF as a direction in the body coordinates: the coordinate itself, or for a model
+/// with ideal joints column `a` of `T` (`q_full = T q`). At the unloaded reference
+/// configuration the joints carry no force, so the second derivatives of V and D along
+/// the columns of `T` are the reduced K and C exactly.
+fn directions(
+    resolved: &ResolvedModel,
+    desc: &seatdyn_core::ModelDescription,
+) -> Vec<Vec<(Coord, f64)>> {
+    match &desc.reduction {
+        None => body_coords(resolved, &desc.dofs)
+            .into_iter()
+            .map(|c| vec![(c, 1.0)])
+            .collect(),
+        Some(r) => {
+            let full = body_coords(resolved, &r.full_dofs);
+            let mut dirs = vec![Vec::new(); desc.n_dof()];
+            for (i, row) in r.t.iter().enumerate() {
+                for &(a, v) in row {
+                    dirs[a].push((full[i], v));
+                }
+            }
+            dirs
+        }
+    }
+}
+
+/// Seeds moving along direction `dir` with dual unit `e` (positions or velocities).
+fn seeds(dir: &[(Coord, f64)], is_vel: bool, e: Hd) -> Vec<(Coord, bool, Hd)> {
+    dir.iter()
+        .map(|&(c, v)| (c, is_vel, Hd::k(v) * e))
+        .collect()
+}
+
+/// The shipped models and the spec-language examples (which have ideal joints).
+fn specs_to_check() -> Vec<std::path::PathBuf> {
+    let mut v = shipped_specs();
+    v.push("model-spec/examples/scissor-pinned.yaml".into());
+    v.push("model-spec/examples/scissor-bushed.yaml".into());
+    v
+}
+
 #[test]
 fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
-    for spec in shipped_specs() {
+    for spec in specs_to_check() {
         let resolved = resolve_spec(&spec);
         let derived = derive_spec(&spec);
         let desc = &derived.description;
         let p = desc.defaults();
         let mats = desc.matrices(&p);
         let n = desc.n_dof();
-        let coords: Vec<Coord> = desc
-            .dofs
-            .iter()
-            .map(|d| {
-                let bi = resolved
-                    .bodies
-                    .iter()
-                    .position(|b| b.name == d.body)
-                    .unwrap();
-                let b = &resolved.bodies[bi];
-                let k = b.dof_names.iter().position(|x| *x == d.name).unwrap();
-                // The body's k-th DOF is coordinate slot dof_slots[k] (x, z or θ).
-                Coord::Dof(bi, b.dof_slots[k])
-            })
-            .collect();
-        let inputs = [Coord::Ground(0), Coord::Ground(1)];
+        let dirs = directions(&resolved, desc);
+        let inputs = [vec![(Coord::Ground(0), 1.0)], vec![(Coord::Ground(1), 1.0)]];
         let (scale_k, scale_c, scale_f) = (max_abs(&mats.k), max_abs(&mats.c), max_abs(&mats.f_c));
         let close = |a: f64, b: f64, scale: f64| {
             (a - b).abs() <= 1e-8 * a.abs().max(b.abs()) + 1e-13 * scale
@@ -235,12 +286,18 @@ fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
                 let (v, _) = energies(
                     &resolved,
                     &p,
-                    &state(&resolved, &[(coords[i], false, E1), (coords[j], false, E2)]),
+                    &state(
+                        &resolved,
+                        &[seeds(&dirs[i], false, E1), seeds(&dirs[j], false, E2)].concat(),
+                    ),
                 );
                 let (_, d) = energies(
                     &resolved,
                     &p,
-                    &state(&resolved, &[(coords[i], true, E1), (coords[j], true, E2)]),
+                    &state(
+                        &resolved,
+                        &[seeds(&dirs[i], true, E1), seeds(&dirs[j], true, E2)].concat(),
+                    ),
                 );
                 assert!(
                     close(v.d, mats.k[(i, j)], scale_k),
@@ -261,12 +318,18 @@ fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
                 let (v, _) = energies(
                     &resolved,
                     &p,
-                    &state(&resolved, &[(coords[i], false, E1), (*u, false, E2)]),
+                    &state(
+                        &resolved,
+                        &[seeds(&dirs[i], false, E1), seeds(u, false, E2)].concat(),
+                    ),
                 );
                 let (_, d) = energies(
                     &resolved,
                     &p,
-                    &state(&resolved, &[(coords[i], true, E1), (*u, true, E2)]),
+                    &state(
+                        &resolved,
+                        &[seeds(&dirs[i], true, E1), seeds(u, true, E2)].concat(),
+                    ),
                 );
                 assert!(
                     close(-v.d, mats.f_c[(i, j)], scale_f),
@@ -287,7 +350,11 @@ fn linearisation_matches_exact_nonlinear_kinematics_for_every_model() {
         }
         // The reference configuration is an equilibrium of the unloaded springs (to the
         // rounding of coincident points' coordinates, ~1e-16 m, times the stiffness).
-        let (v0, _) = energies(&resolved, &p, &state(&resolved, &[(coords[0], false, E1)]));
+        let (v0, _) = energies(
+            &resolved,
+            &p,
+            &state(&resolved, &seeds(&dirs[0], false, E1)),
+        );
         assert!(
             v0.b.abs() < 1e-15 * scale_k && v0.a.abs() < 1e-12,
             "{}: V = {}, dV = {}",
