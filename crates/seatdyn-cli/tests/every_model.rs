@@ -265,7 +265,12 @@ fn every_command_on_a_model_written_only_in_yaml() {
 
 /// The spec-language examples in `model-spec/examples/` (not built in: run by path), with
 /// the number of design variables each declares.
-const EXAMPLES: &[(&str, usize)] = &[("scissor-pinned.yaml", 2), ("scissor-bushed.yaml", 2)];
+const EXAMPLES: &[(&str, usize)] = &[
+    ("scissor-pinned.yaml", 2),
+    ("scissor-bushed.yaml", 2),
+    ("bench-two-occupants.yaml", 2),
+    ("case3-21-shoes.yaml", 12),
+];
 
 #[test]
 fn every_command_on_every_example() {

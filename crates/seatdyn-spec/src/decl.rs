@@ -14,7 +14,7 @@ use std::marker::PhantomData;
 pub type S<T> = Spanned<T>;
 
 /// A mapping that keeps the order of its keys (parameter order is the generated struct's).
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Ordered<V>(pub Vec<(S<String>, V)>);
 
 impl<V> Default for Ordered<V> {
@@ -44,7 +44,7 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for Ordered<V> {
 }
 
 /// Top-level keys decide what a file is.
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ModelFile {
     pub model: S<String>,
@@ -58,17 +58,74 @@ pub struct ModelFile {
     pub design: Option<S<Ordered<S<BoundDecl>>>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct PartRef {
     pub file: S<String>,
+    /// Namespace: every name the part defines gets this prefix (`PREFIX_name`).
+    #[serde(default, rename = "as")]
+    pub prefix: Option<S<String>>,
+    /// Places the part uses but does not define, attached elsewhere: `seat_pan: left_seat_pan`.
+    #[serde(default)]
+    pub connect: Ordered<S<String>>,
     #[serde(default)]
     pub posture: Option<S<String>>,
     #[serde(default)]
     pub set: Ordered<S<String>>,
+    /// Model-level edits of the part (after the prefix): overrides, additions, removals.
+    #[serde(default)]
+    pub edit: Option<S<PartEdit>>,
 }
 
-#[derive(Deserialize, Debug)]
+/// What a model file changes in one part, in the part's (prefixed) names.
+#[derive(Deserialize, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct PartEdit {
+    /// New values (and units) of existing parameters, or new parameters (with a unit).
+    #[serde(default)]
+    pub parameters: Ordered<S<ParamEdit>>,
+    /// `body.point: [x, z]` (or `{at: …}`): moves an existing point (`body.cg` moves the
+    /// CG) or adds one.
+    #[serde(default)]
+    pub points: Ordered<S<PointDecl>>,
+    /// Bodies added to the part.
+    #[serde(default)]
+    pub bodies: Vec<S<BodyDecl>>,
+    /// Element declarations added to the part.
+    #[serde(default)]
+    pub elements: Vec<S<ElementDecl>>,
+    /// Element groups (declaration names) removed from the part.
+    #[serde(default)]
+    pub remove: Vec<S<String>>,
+    /// Element groups given a new `to` end.
+    #[serde(default)]
+    pub retarget: Ordered<S<RetargetDecl>>,
+    /// Site tags the part declares that this model does not take from it.
+    #[serde(default)]
+    pub remove_sites: Vec<S<String>>,
+    /// Sites added to the part or replacing one it declares.
+    #[serde(default)]
+    pub sites: Ordered<S<SiteDecl>>,
+}
+
+#[derive(Deserialize, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct ParamEdit {
+    #[serde(default)]
+    pub value: Option<S<String>>,
+    #[serde(default)]
+    pub unit: Option<S<String>>,
+    #[serde(default)]
+    pub description: Option<String>,
+}
+
+#[derive(Deserialize, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct RetargetDecl {
+    pub to: S<String>,
+}
+
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct PartFile {
     pub part: S<String>,
@@ -107,7 +164,7 @@ pub struct PartFile {
     pub design: Ordered<S<BoundDecl>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct CarriedDecl {
     pub name: S<String>,
@@ -121,7 +178,7 @@ pub struct CarriedDecl {
 /// A site is a material point (`point: body.point`) or the supporting surface of element
 /// groups (`support_of: c2`, or `[c2, c1]`: the material point of the first group's `to`
 /// end; together the groups are the contacts that rest on that surface).
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SiteDecl {
     #[serde(default)]
@@ -133,7 +190,7 @@ pub struct SiteDecl {
 }
 
 /// One name (its span is the enclosing value's) or a list of names.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub enum Names {
     One(String),
     Many(Vec<S<String>>),
@@ -162,7 +219,7 @@ impl<'de> Deserialize<'de> for Names {
     }
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct LimitDecl {
     #[serde(default)]
@@ -171,7 +228,7 @@ pub struct LimitDecl {
     pub travel_mm: Option<S<String>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct BoundDecl {
     pub min: S<String>,
@@ -180,7 +237,7 @@ pub struct BoundDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ParamDecl {
     #[serde(default)]
@@ -190,7 +247,7 @@ pub struct ParamDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct BodyDecl {
     pub name: S<String>,
@@ -211,7 +268,7 @@ pub struct BodyDecl {
 
 /// A point is either coordinates `[x, z]` or `{at: body.point}` (the same place as another
 /// point, resolved after postures are applied).
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub enum PointDecl {
     Coords(Vec<S<String>>),
     At(S<String>),
@@ -249,7 +306,7 @@ impl<'de> Deserialize<'de> for PointDecl {
     }
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct InterfaceDecl {
     pub body: S<String>,
@@ -259,7 +316,7 @@ pub struct InterfaceDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(rename_all = "snake_case")]
 #[allow(clippy::large_enum_variant)] // parsed once per element; boxing buys nothing here
 pub enum ElementDecl {
@@ -272,7 +329,7 @@ pub enum ElementDecl {
 
 /// An ideal joint: a pin (the points coincide), a slider (relative motion only along one
 /// axis) or a weld (no relative motion).
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(rename_all = "snake_case")]
 pub enum JointDecl {
     Pin(PinDecl),
@@ -280,7 +337,7 @@ pub enum JointDecl {
     Weld(PinDecl),
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct PinDecl {
     pub name: S<String>,
@@ -290,7 +347,7 @@ pub struct PinDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SliderDecl {
     pub name: S<String>,
@@ -309,7 +366,7 @@ pub struct SliderDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct BushingDecl {
     pub name: S<String>,
@@ -337,7 +394,7 @@ pub struct BushingDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct BushingWeighting {
     #[serde(default)]
@@ -348,7 +405,7 @@ pub struct BushingWeighting {
     pub rotation: Option<S<String>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ContactDecl {
     pub name: S<String>,
@@ -361,7 +418,7 @@ pub struct ContactDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct AxisDecl {
     pub name: S<String>,
@@ -377,7 +434,7 @@ pub struct AxisDecl {
     pub weighting: Option<S<String>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct InclinedDecl {
     pub name: S<String>,
@@ -399,7 +456,7 @@ pub struct InclinedDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct SpringDamperDecl {
     pub name: S<String>,
@@ -415,7 +472,7 @@ pub struct SpringDamperDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct RotationalDecl {
     pub name: S<String>,
@@ -431,7 +488,7 @@ pub struct RotationalDecl {
     pub description: Option<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct PostureDecl {
     #[serde(default)]
@@ -439,7 +496,7 @@ pub struct PostureDecl {
     pub steps: Vec<S<PostureStep>>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(rename_all = "snake_case")]
 pub enum PostureStep {
     /// Rigidly rotate bodies about a point (positive = counter-clockwise, x forward, z up).
@@ -449,7 +506,7 @@ pub enum PostureStep {
     Translate(TranslateStep),
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct RotateStep {
     pub bodies: Vec<S<String>>,
@@ -457,7 +514,7 @@ pub struct RotateStep {
     pub angle_deg: S<String>,
 }
 
-#[derive(Deserialize, Debug)]
+#[derive(Deserialize, Debug, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct TranslateStep {
     pub bodies: Vec<S<String>>,

@@ -14,6 +14,12 @@ const NOUNS: &[(&str, &str)] = &[
     ),
     ("PartRef", "a part reference (`{file: …}`)"),
     (
+        "PartEdit",
+        "a part edit (a mapping with `parameters`, `points`, `bodies`, `elements`, `remove`, `retarget`, `remove_sites`, `sites`)",
+    ),
+    ("ParamEdit", "a parameter edit (`{value: …}` or `{value: …, unit: …}`)"),
+    ("RetargetDecl", "a retarget (`{to: …}`)"),
+    (
         "PartFile",
         "a part file (a mapping with `part`, `bodies`, `elements`, …)",
     ),

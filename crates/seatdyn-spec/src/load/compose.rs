@@ -2,7 +2,7 @@
 //! each with its length unit, its variables overridden by the model's `set`, its role and
 //! the posture the model selects for it.
 
-use super::{at, list, Loader, PartWork, Result};
+use super::{at, is_ident, list, namespace, Loader, PartWork, Result};
 use crate::decl::*;
 use crate::error::SpecError;
 use crate::units::{length_factor, LENGTH_UNITS};
@@ -40,7 +40,13 @@ impl<'r> Loader<'r> {
                     None => Err(SpecError::in_file(self.files[pid].clone(), msg)),
                 };
             }
-            let decl: PartFile = self.decode(pid, &pnode)?;
+            let mut decl: PartFile = self.decode(pid, &pnode)?;
+            if let Some(r) = pref {
+                self.namespace(&mut decl, r)?;
+            }
+            if let Some(edit) = pref.and_then(|r| r.edit.as_ref()) {
+                self.apply_edit(&mut decl, edit)?;
+            }
             let length = length_factor(decl.length_unit.as_str()).ok_or_else(|| {
                 at(
                     &self.loc(decl.length_unit.span()),
@@ -103,5 +109,30 @@ impl<'r> Loader<'r> {
             });
         }
         Ok((parts, postures))
+    }
+
+    /// `as:` and `connect:` of a part reference.
+    fn namespace(&self, decl: &mut PartFile, r: &PartRef) -> Result<()> {
+        if let Some(prefix) = &r.prefix {
+            if !is_ident(prefix.as_str()) {
+                return self.err(
+                    prefix.span(),
+                    format!(
+                        "`as: {}`: a prefix must be letters, digits and `_`, starting with a letter",
+                        prefix.as_str()
+                    ),
+                );
+            }
+        }
+        let connect: Vec<(String, String)> = r
+            .connect
+            .0
+            .iter()
+            .map(|(k, v)| (k.as_str().to_string(), v.as_str().to_string()))
+            .collect();
+        if r.prefix.is_some() || !connect.is_empty() {
+            namespace::prefix_part(decl, r.prefix.as_ref().map(|p| p.as_str()), &connect);
+        }
+        Ok(())
     }
 }
