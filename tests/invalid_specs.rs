@@ -99,6 +99,56 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("is-a-part", "is-a-part.yaml:1:1", "this is a part file"),
     (
+        "bad-prefix",
+        "bad-prefix.yaml:4:9",
+        "`as: 2nd`: a prefix must be letters, digits and `_`",
+    ),
+    (
+        "edit-unknown-parameter",
+        "edit-unknown-parameter.yaml:6:9",
+        "part `box` has no parameter `kk` to change (it declares: m, k); a new parameter needs a `unit`",
+    ),
+    (
+        "edit-parameter-empty",
+        "edit-parameter-empty.yaml:6:12",
+        "edit of parameter `k` gives neither `value` nor `unit`",
+    ),
+    (
+        "edit-point-key",
+        "edit-point-key.yaml:6:9",
+        "`edge`: a point edit is keyed `body.point`",
+    ),
+    (
+        "edit-point-unknown-body",
+        "edit-point-unknown-body.yaml:6:9",
+        "part `box` has no body `lid` (its bodies: box)",
+    ),
+    (
+        "edit-cg-at",
+        "edit-cg-at.yaml:6:17",
+        "the `cg` of a body takes coordinates [x, z]",
+    ),
+    (
+        "edit-remove-unknown",
+        "edit-remove-unknown.yaml:5:16",
+        "part `box` has no element `mounting` (its elements: mount)",
+    ),
+    (
+        "edit-retarget-unknown",
+        "edit-retarget-unknown.yaml:6:9",
+        "part `box` has no element `mounting` (its elements: mount)",
+    ),
+    (
+        "edit-remove-unknown-site",
+        "edit-remove-unknown-site.yaml:5:22",
+        "part `box` declares no site `feet` (its sites: head)",
+    ),
+    (
+        "edit-added-element-error",
+        "edit-added-element-error.yaml:6:52",
+        "unknown body or interface `crate`",
+    ),
+    (
         "joint-same-body",
         "parts/joint-same-body.yaml:14:39",
         "joint `hinge` must join two different bodies",

@@ -1,0 +1,6 @@
+model: edit-parameter-empty
+parts:
+  - file: parts/edit-box.yaml
+    edit:
+      parameters:
+        k: {description: stiffer}

@@ -1,0 +1,5 @@
+model: edit-remove-unknown
+parts:
+  - file: parts/edit-box.yaml
+    edit:
+      remove: [mounting]

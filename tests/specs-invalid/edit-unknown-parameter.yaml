@@ -1,0 +1,6 @@
+model: edit-unknown-parameter
+parts:
+  - file: parts/edit-box.yaml
+    edit:
+      parameters:
+        kk: {value: 5}
