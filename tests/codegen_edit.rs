@@ -79,3 +79,46 @@ fn moving_the_backrest_contact_makes_every_generated_model_stale() {
     );
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+/// A model with ideal joints goes through codegen like any other: its module carries the
+/// reduction (the full coordinates and `T`) and the reduced matrices, formatted (so it
+/// parses) and naming only seatdyn-core.
+#[test]
+fn a_model_with_joints_is_emitted_with_its_reduction() {
+    let tmp: PathBuf =
+        std::env::temp_dir().join(format!("seatdyn-codegen-joints-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    copy_dir(&root().join("model-spec"), &tmp.join("model-spec"));
+    let text = std::fs::read_to_string(tmp.join("model-spec/examples/scissor-pinned.yaml"))
+        .unwrap()
+        .replace("file: parts/", "file: ../examples/parts/");
+    std::fs::write(tmp.join("model-spec/models/scissor-pinned.yaml"), text).unwrap();
+    let files = generate(&tmp).unwrap();
+    let module = files
+        .iter()
+        .find(|f| f.path.ends_with("scissor_pinned.rs"))
+        .expect("a module for the model with joints");
+    let code = &module.contents;
+    assert!(
+        code.contains("reduction: Some(seatdyn_core::Reduction"),
+        "{code}"
+    );
+    assert!(
+        code.contains("pub const N_DOF: usize = 7;"),
+        "7 reduced DOFs"
+    );
+    assert!(code.contains("Tᵀ M_bodies T"));
+    // Every other module keeps `reduction: None`.
+    let others = files
+        .iter()
+        .filter(|f| f.path.extension().is_some_and(|e| e == "rs"))
+        .filter(|f| !f.path.ends_with("scissor_pinned.rs") && !f.path.ends_with("mod.rs"));
+    for f in others {
+        assert!(
+            f.contents.contains("reduction: None"),
+            "{}",
+            f.path.display()
+        );
+    }
+    std::fs::remove_dir_all(&tmp).ok();
+}

@@ -34,7 +34,13 @@ fn vocabulary() -> BTreeSet<String> {
 fn shipped_names() -> BTreeSet<String> {
     let mut names = BTreeSet::new();
     let vehicle = root().join("model-spec/vehicles/quarter-car.yaml");
-    for rel in shipped_specs() {
+    // The spec-language examples (run by path, not built in) are shipped too.
+    let examples = std::fs::read_dir(root().join("model-spec/examples"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"));
+    for rel in shipped_specs().into_iter().chain(examples) {
         let path = root().join(&rel);
         for extra in [vec![], vec![vehicle.clone()]] {
             let m = seatdyn_spec::load_model_composed(&path, &extra, &|p: &Path| {
@@ -57,6 +63,9 @@ fn shipped_names() -> BTreeSet<String> {
             }
             for p in &m.params {
                 names.insert(p.part.clone());
+            }
+            for j in &m.joints {
+                names.insert(j.name.clone());
             }
         }
     }
