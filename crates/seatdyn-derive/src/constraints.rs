@@ -132,12 +132,8 @@ pub(crate) fn reduction(
         for p in &pivots {
             let f = g[p.col];
             if f != 0.0 {
-                for k in 0..n {
-                    g[k] -= f * p.row[k];
-                }
-                for k in 0..m {
-                    comb[k] -= f * p.comb[k];
-                }
+                sub_scaled(&mut g, f, &p.row);
+                sub_scaled(&mut comb, f, &p.comb);
             }
         }
         let Some(col) = choose_pivot(model, body_dofs, c, &g, scale) else {
@@ -150,12 +146,8 @@ pub(crate) fn reduction(
         for p in &mut pivots {
             let f = p.row[col];
             if f != 0.0 {
-                for k in 0..n {
-                    p.row[k] -= f * g[k];
-                }
-                for k in 0..m {
-                    p.comb[k] -= f * comb[k];
-                }
+                sub_scaled(&mut p.row, f, &g);
+                sub_scaled(&mut p.comb, f, &comb);
                 p.row[col] = 0.0;
             }
         }
@@ -188,6 +180,13 @@ pub(crate) fn reduction(
         t,
     };
     Ok((red, kept))
+}
+
+/// `y −= f x`.
+fn sub_scaled(y: &mut [f64], f: f64, x: &[f64]) {
+    for (a, b) in y.iter_mut().zip(x) {
+        *a -= f * b;
+    }
 }
 
 /// The column to eliminate for condition `c` (residual `g`): a coordinate of the joint's

@@ -331,6 +331,7 @@ pub enum ElementDecl {
 /// axis) or a weld (no relative motion).
 #[derive(Deserialize, Debug, Clone)]
 #[serde(rename_all = "snake_case")]
+#[allow(clippy::large_enum_variant)] // parsed once per joint; boxing buys nothing here
 pub enum JointDecl {
     Pin(PinDecl),
     Slider(SliderDecl),
