@@ -229,3 +229,62 @@ fn null_space(g: &DMatrix<f64>) -> DMatrix<f64> {
         .collect();
     DMatrix::from_fn(g.ncols(), cols.len(), |i, j| eig.eigenvectors[(i, cols[j])])
 }
+
+fn derive_text(part: &str) -> ModelDescription {
+    let model = "model: w\nparts:\n  - file: p.yaml\n";
+    let read = |p: &Path| -> std::io::Result<String> {
+        match p.to_str().unwrap() {
+            "m.yaml" => Ok(model.to_string()),
+            "p.yaml" => Ok(part.to_string()),
+            _ => Err(std::io::Error::other("no such file")),
+        }
+    };
+    let r =
+        seatdyn_spec::load_model_with(Path::new("m.yaml"), &read).unwrap_or_else(|e| panic!("{e}"));
+    seatdyn_derive::derive(&r)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .description
+}
+
+/// Two bodies welded together are one rigid body: mass m1 + m2 at the combined CG and,
+/// by the parallel-axis theorem, inertia I1 + I2 + m1 d1² + m2 d2² about it.
+#[test]
+fn a_weld_makes_one_rigid_body() {
+    let springs = "
+elements:
+  - bushing: {name: rear, at: ~R~, to: ground, kx: kx, kz: kz}
+  - bushing: {name: front, at: ~F~, to: ground, kz: kz2}
+";
+    let params = "
+parameters:
+  m1: {value: 3, unit: kg}
+  I1: {value: 0.04, unit: kg*m^2}
+  m2: {value: 5, unit: kg}
+  I2: {value: 0.02, unit: kg*m^2}
+  kx: {value: 20000, unit: N/m}
+  kz: {value: 30000, unit: N/m}
+  kz2: {value: 45000, unit: N/m}
+";
+    let welded = format!(
+        "part: p\nlength_unit: mm\n{params}bodies:\n  - {{name: a, mass: m1, inertia: I1, cg: [0, 0], points: {{r: [-200, -50]}}}}\n  - {{name: b, mass: m2, inertia: I2, cg: [300, 100], points: {{f: [400, -50], w: [150, 50]}}}}\n{}joints:\n  - weld: {{name: glue, at: b.w, to: a}}\n",
+        springs.replace("~R~", "a.r").replace("~F~", "b.f")
+    );
+    // The same as one body: CG at (m1 g1 + m2 g2)/(m1 + m2) = (187.5, 62.5) mm; inertia
+    // 0.04 + 0.02 + 3 (0.1875² + 0.0625²) + 5 (0.1125² + 0.0375²) = 0.2475 kg m².
+    let one = format!(
+        "part: p\nlength_unit: mm\n{}bodies:\n  - {{name: ab, mass: mt, inertia: It, cg: [187.5, 62.5], points: {{r: [-200, -50], f: [400, -50]}}}}\n{}",
+        "\nparameters:\n  mt: {value: 8, unit: kg}\n  It: {value: 0.2475, unit: kg*m^2}\n  kx: {value: 20000, unit: N/m}\n  kz: {value: 30000, unit: N/m}\n  kz2: {value: 45000, unit: N/m}\n",
+        springs.replace("~R~", "ab.r").replace("~F~", "ab.f")
+    );
+    let w = derive_text(&welded);
+    let o = derive_text(&one);
+    assert_eq!(w.n_dof(), 3);
+    let (mw, mo) = (w.matrices(&w.defaults()), o.matrices(&o.defaults()));
+    let e = max_rel(&freqs(&mw.m, &mw.k), &freqs(&mo.m, &mo.k));
+    assert!(
+        e < 1e-12,
+        "welded {:?} vs one body {:?}",
+        freqs(&mw.m, &mw.k),
+        freqs(&mo.m, &mo.k)
+    );
+}
