@@ -288,3 +288,45 @@ parameters:
         freqs(&mo.m, &mo.k)
     );
 }
+
+/// The occupant's response to floor motion (damped, through f_c) converges too: the
+/// penalty model's occupant DOFs approach the reduced model's as the bushings stiffen.
+#[test]
+fn the_penalty_models_frequency_response_converges_to_the_ideal_joints() {
+    use seatdyn::system::{LinearSystem, C64};
+    let pinned = derive_spec(Path::new(PINNED)).description;
+    let bushed = derive_spec(Path::new(BUSHED)).description;
+    let sp = LinearSystem::new(&pinned, &pinned.defaults());
+    let k = bushed.param_index("K_pin").unwrap();
+    let occupant = ["x_occ", "z_occ", "th_occ", "z_base"];
+    let mut errors = Vec::new();
+    for kp in [1e7, 1e8, 1e9] {
+        let mut p = bushed.defaults();
+        p[k] = kp;
+        let sb = LinearSystem::new(&bushed, &p);
+        let mut worst = 0.0_f64;
+        for f in [1.0, 2.0, 5.0, 10.0, 20.0] {
+            let w = 2.0 * std::f64::consts::PI * f;
+            for u in [
+                [C64::new(1.0, 0.0), C64::new(0.0, 0.0)],
+                [C64::new(0.0, 0.0), C64::new(1.0, 0.0)],
+            ] {
+                let (qp, qb) = (sp.solve(w, u).unwrap(), sb.solve(w, u).unwrap());
+                let scale = qp.iter().fold(0.0_f64, |a, x| a.max(x.norm()));
+                for name in occupant {
+                    let (i, j) = (
+                        pinned.dof_index(name).unwrap(),
+                        bushed.dof_index(name).unwrap(),
+                    );
+                    worst = worst.max((qp[i] - qb[j]).norm() / scale);
+                }
+            }
+        }
+        errors.push(worst);
+    }
+    assert!(
+        errors[1] < errors[0] / 5.0 && errors[2] < errors[1] / 5.0,
+        "{errors:?}"
+    );
+    assert!(errors[2] < 1e-3, "{errors:?}");
+}
