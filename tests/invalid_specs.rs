@@ -99,6 +99,21 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("is-a-part", "is-a-part.yaml:1:1", "this is a part file"),
     (
+        "expression-unclosed",
+        "parts/expression-unclosed.yaml:4:6",
+        "in `($a + 2 * 4`: unclosed `(`",
+    ),
+    (
+        "expression-unmatched",
+        "parts/expression-unmatched.yaml:4:12",
+        "in `$a + 2) * 4`: unmatched `)`",
+    ),
+    (
+        "expression-dangling",
+        "parts/expression-dangling.yaml:4:11",
+        "in `$a *`: the expression ends where a value is expected",
+    ),
+    (
         "bad-prefix",
         "bad-prefix.yaml:4:9",
         "`as: 2nd`: a prefix must be letters, digits and `_`",

@@ -1,0 +1,3 @@
+model: expression-dangling
+parts:
+  - file: parts/expression-dangling.yaml

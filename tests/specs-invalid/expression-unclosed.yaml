@@ -1,0 +1,3 @@
+model: expression-unclosed
+parts:
+  - file: parts/expression-unclosed.yaml

@@ -1,0 +1,3 @@
+model: expression-unmatched
+parts:
+  - file: parts/expression-unmatched.yaml
