@@ -99,6 +99,126 @@ const CASES: &[(&str, &str, &str)] = &[
     ),
     ("is-a-part", "is-a-part.yaml:1:1", "this is a part file"),
     (
+        "expression-unclosed",
+        "parts/expression-unclosed.yaml:4:6",
+        "in `($a + 2 * 4`: unclosed `(`",
+    ),
+    (
+        "expression-unmatched",
+        "parts/expression-unmatched.yaml:4:12",
+        "in `$a + 2) * 4`: unmatched `)`",
+    ),
+    (
+        "expression-dangling",
+        "parts/expression-dangling.yaml:4:11",
+        "in `$a *`: the expression ends where a value is expected",
+    ),
+    (
+        "bad-prefix",
+        "bad-prefix.yaml:4:9",
+        "`as: 2nd`: a prefix must be letters, digits and `_`",
+    ),
+    (
+        "edit-unknown-parameter",
+        "edit-unknown-parameter.yaml:6:9",
+        "part `box` has no parameter `kk` to change (it declares: m, k); a new parameter needs a `unit`",
+    ),
+    (
+        "edit-parameter-empty",
+        "edit-parameter-empty.yaml:6:12",
+        "edit of parameter `k` gives neither `value` nor `unit`",
+    ),
+    (
+        "edit-point-key",
+        "edit-point-key.yaml:6:9",
+        "`edge`: a point edit is keyed `body.point`",
+    ),
+    (
+        "edit-point-unknown-body",
+        "edit-point-unknown-body.yaml:6:9",
+        "part `box` has no body `lid` (its bodies: box)",
+    ),
+    (
+        "edit-cg-at",
+        "edit-cg-at.yaml:6:17",
+        "the `cg` of a body takes coordinates [x, z]",
+    ),
+    (
+        "edit-remove-unknown",
+        "edit-remove-unknown.yaml:5:16",
+        "part `box` has no element `mounting` (its elements: mount)",
+    ),
+    (
+        "edit-retarget-unknown",
+        "edit-retarget-unknown.yaml:6:9",
+        "part `box` has no element `mounting` (its elements: mount)",
+    ),
+    (
+        "edit-remove-unknown-site",
+        "edit-remove-unknown-site.yaml:5:22",
+        "part `box` declares no site `feet` (its sites: head)",
+    ),
+    (
+        "edit-added-element-error",
+        "edit-added-element-error.yaml:6:52",
+        "unknown body or interface `crate`",
+    ),
+    (
+        "joint-same-body",
+        "parts/joint-same-body.yaml:14:39",
+        "joint `hinge` must join two different bodies",
+    ),
+    (
+        "joint-points-apart",
+        "parts/joint-points-apart.yaml:14:39",
+        "a joint's two points must coincide",
+    ),
+    (
+        "slider-without-axis",
+        "parts/slider-without-axis.yaml:14:11",
+        "slider `guide`: give exactly one of `axis` or `angle_deg`",
+    ),
+    (
+        "slider-unknown-rotation",
+        "parts/slider-unknown-rotation.yaml:14:64",
+        "unknown rotation `fixed` (use locked or free)",
+    ),
+    (
+        "duplicate-joint",
+        "parts/duplicate-joint.yaml:15:20",
+        "duplicate joint name `hinge`",
+    ),
+    (
+        "joint-to-moving-ground",
+        "joint-to-moving-ground.yaml: ",
+        "joint `hinge` ties its x motion to the moving ground",
+    ),
+    (
+        "redundant-joints",
+        "redundant-joints.yaml: ",
+        "redundant joints: the x condition of joint `hinge` already follows from `glue`",
+    ),
+    (
+        "joints-fix-everything",
+        "joints-fix-everything.yaml: ",
+        "the joints fix every coordinate",
+    ),
+    (
+        "expression-syntax",
+        "parts/expression-syntax.yaml:11:88",
+        "in `$tilt + * 2`: unexpected `*` (expected a number, `$variable` or `(`)",
+    ),
+    (
+        "expression-unknown-variable",
+        "parts/expression-unknown-variable.yaml:13:34",
+        "in `2 * $height`: unknown variable `$height`",
+    ),
+    (
+        "expression-division-by-zero",
+        "parts/expression-division-by-zero.yaml:8:19",
+        "in `1000 / $b`: division by zero",
+    ),
+    (
         "unknown-posture",
         "unknown-posture.yaml:4:14",
         "part `human` has no posture `slouched` (it declares: upright)",

@@ -1587,5 +1587,6 @@ pub fn description() -> ModelDescription {
         carried: vec![],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -1604,5 +1604,6 @@ pub fn description() -> ModelDescription {
         carried: vec![],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -1223,5 +1223,6 @@ pub fn description() -> ModelDescription {
         carried: vec![],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -807,5 +807,6 @@ pub fn description() -> ModelDescription {
         }],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -507,5 +507,6 @@ pub fn description() -> ModelDescription {
         carried: vec![],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -713,5 +713,6 @@ pub fn description() -> ModelDescription {
         }],
         gravity: false,
         operating_point: None,
+        reduction: None,
     }
 }

@@ -2,7 +2,7 @@
 //! each with its length unit, its variables overridden by the model's `set`, its role and
 //! the posture the model selects for it.
 
-use super::{at, list, Loader, PartWork, Result};
+use super::{at, is_ident, list, namespace, Loader, PartWork, Result};
 use crate::decl::*;
 use crate::error::SpecError;
 use crate::units::{length_factor, LENGTH_UNITS};
@@ -40,7 +40,13 @@ impl<'r> Loader<'r> {
                     None => Err(SpecError::in_file(self.files[pid].clone(), msg)),
                 };
             }
-            let decl: PartFile = self.decode(pid, &pnode)?;
+            let mut decl: PartFile = self.decode(pid, &pnode)?;
+            if let Some(r) = pref {
+                self.namespace(&mut decl, r)?;
+            }
+            if let Some(edit) = pref.and_then(|r| r.edit.as_ref()) {
+                self.apply_edit(&mut decl, edit)?;
+            }
             let length = length_factor(decl.length_unit.as_str()).ok_or_else(|| {
                 at(
                     &self.loc(decl.length_unit.span()),
@@ -50,16 +56,15 @@ impl<'r> Loader<'r> {
                     ),
                 )
             })?;
-            let mut vars = HashMap::new();
-            for (k, v) in &decl.variables.0 {
-                let x = self.number(v, &HashMap::new())?;
-                if vars.insert(k.as_str().to_string(), x).is_some() {
-                    return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
-                }
-            }
             let empty = Ordered::default();
-            for (k, v) in &pref.map_or(&empty, |r| &r.set).0 {
-                if !vars.contains_key(k.as_str()) {
+            let set = &pref.map_or(&empty, |r| &r.set).0;
+            for (k, _) in set {
+                if !decl
+                    .variables
+                    .0
+                    .iter()
+                    .any(|(d, _)| d.as_str() == k.as_str())
+                {
                     return self.err(
                         k.span(),
                         format!(
@@ -70,7 +75,16 @@ impl<'r> Loader<'r> {
                         ),
                     );
                 }
-                let x = self.number(v, &HashMap::new())?;
+            }
+            // In declaration order: a value (or the model's `set` of it) may use the
+            // variables declared before it, so `b: $a + 90` follows a `set` of `a`.
+            let mut vars = HashMap::new();
+            for (k, v) in &decl.variables.0 {
+                if vars.contains_key(k.as_str()) {
+                    return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
+                }
+                let given = set.iter().rev().find(|(s, _)| s.as_str() == k.as_str());
+                let x = self.number(given.map_or(v, |(_, g)| g), &vars)?;
                 vars.insert(k.as_str().to_string(), x);
             }
             postures.push(pref.and_then(|r| r.posture.clone()));
@@ -95,5 +109,30 @@ impl<'r> Loader<'r> {
             });
         }
         Ok((parts, postures))
+    }
+
+    /// `as:` and `connect:` of a part reference.
+    fn namespace(&self, decl: &mut PartFile, r: &PartRef) -> Result<()> {
+        if let Some(prefix) = &r.prefix {
+            if !is_ident(prefix.as_str()) {
+                return self.err(
+                    prefix.span(),
+                    format!(
+                        "`as: {}`: a prefix must be letters, digits and `_`, starting with a letter",
+                        prefix.as_str()
+                    ),
+                );
+            }
+        }
+        let connect: Vec<(String, String)> = r
+            .connect
+            .0
+            .iter()
+            .map(|(k, v)| (k.as_str().to_string(), v.as_str().to_string()))
+            .collect();
+        if r.prefix.is_some() || !connect.is_empty() {
+            namespace::prefix_part(decl, r.prefix.as_ref().map(|p| p.as_str()), &connect);
+        }
+        Ok(())
     }
 }

@@ -117,6 +117,16 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
             "gravity {g} m/s^2: must be finite and not negative"
         )));
     }
+    if desc.reduction.is_some() {
+        // The joints are exact only as linearised constraints (q_full = T q); holding them
+        // under finite rotations needs their nonlinear form, which the reduction drops.
+        return Err(Error::Invalid(format!(
+            "model `{}` has ideal joints (pin, slider, weld): its static equilibrium under \
+             gravity is not available yet (the joints are kept only as linearised \
+             constraints); run it without --gravity, or model the joints as stiff bushings",
+            desc.name
+        )));
+    }
     let n = desc.n_dof();
     let geo = Geometry::new(desc);
     let w = weights(desc, p, g);
