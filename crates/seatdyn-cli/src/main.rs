@@ -4,8 +4,8 @@
 
 mod analysis;
 mod bio_cmd;
-mod export_cmd;
 mod csv_out;
+mod export_cmd;
 mod frf_cmd;
 mod grid;
 mod iso2631_cmd;
@@ -18,8 +18,8 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod specs;
-mod tf_cmd;
 mod statics_cmd;
+mod tf_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};

@@ -68,8 +68,17 @@ fn run_every_command(model: &str, n_design: usize) {
     let m = json(&["matrices", model, "--json"]);
     let n = m["dof"].as_array().unwrap().len();
     assert!(n > 0, "{model}");
-    let s = json(&["statics", model, "--json"]);
-    assert_eq!(s["q_static"].as_object().unwrap().len(), n, "{model}");
+    // Gravity statics hold ideal joints only as linearised constraints, so a jointed
+    // model is refused with that reason (docs/decisions.md); every other model solves.
+    // The shipped examples with pin/slider/weld joints (model-spec/examples/parts).
+    let jointed = model.ends_with("scissor-pinned.yaml");
+    if jointed {
+        let (ok, _, err) = seatdyn(&["statics", model, "--json"]);
+        assert!(!ok && err.contains("ideal joints"), "{model}: {err}");
+    } else {
+        let s = json(&["statics", model, "--json"]);
+        assert_eq!(s["q_static"].as_object().unwrap().len(), n, "{model}");
+    }
     let f = json(&["frf", model, "--input", "z0", "--freq", "1:20:1", "--json"]);
     assert!(f.is_object(), "{model}: {f}");
     let (ok, out, err) = seatdyn(&["modes", model]);
