@@ -234,6 +234,11 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
         "seatdyn matrices --json" => vec![
             vec!["matrices", "case1-21", "--json"],
             vec!["matrices", "boileau-rakheja4-hard", "--json"],
+            vec!["matrices", "case3-21", "--gravity", "--json"],
+        ],
+        "seatdyn statics --json" => vec![
+            vec!["statics", "case1-21", "--json"],
+            vec!["statics", "case3-21", "--json"],
         ],
         "seatdyn frf --json" => vec![vec!["frf", "case1-21", "--json"]],
         "seatdyn tf --json" => vec![
