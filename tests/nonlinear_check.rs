@@ -99,7 +99,7 @@ struct State {
 /// Absolute position and velocity of the material point of `anchor` at reference `p`.
 fn point(m: &ResolvedModel, s: &State, anchor: Anchor, p: [f64; 2]) -> ([Hd; 2], [Hd; 2]) {
     match anchor {
-        Anchor::Ground => (
+        Anchor::Ground | Anchor::Base(_) => (
             [Hd::k(p[0]) + s.ground[0], Hd::k(p[1]) + s.ground[1]],
             s.ground_vel,
         ),
@@ -127,7 +127,7 @@ fn energies(m: &ResolvedModel, p: &[f64], s: &State) -> (Hd, Hd) {
     let mut v = Hd::k(0.0);
     let mut d = Hd::k(0.0);
     let theta = |a: Anchor, pos: bool| match a {
-        Anchor::Ground => Hd::k(0.0),
+        Anchor::Ground | Anchor::Base(_) => Hd::k(0.0),
         Anchor::Body(bi) => {
             if pos {
                 s.pos[bi][2]

@@ -84,7 +84,7 @@ fn floor_power_equals_power_dissipated_in_all_dampers() {
                 (Input::z0(), None),
                 (Input::both(1.0, 1.0, 0.3 * k as f64), Some(0.3 * k as f64)),
             ] {
-                let input_power = floor_power(&d, &p, f, u);
+                let input_power = floor_power(&d, &p, f, u.clone());
                 // absorbed_power with a unit displacement amplitude and the same input
                 let opts = match comb {
                     Some(ph) => PowerOptions {

@@ -12,16 +12,32 @@ pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
     Ok(grid(start, stop, step))
 }
 
-pub fn parse_input(s: &str) -> Result<Input, String> {
+/// `--input NAME`: one of the model's inputs (`x0`, `z0` for a model that declares none);
+/// on a model with named inputs `x0`/`z0` mean every ground moving rigidly along x or z.
+pub fn parse_input(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Input, String> {
+    if let Some(j) = desc.input_index(s) {
+        return Ok(Input::unit(j));
+    }
     match s {
-        "x0" => Ok(Input::x0()),
-        "z0" => Ok(Input::z0()),
-        _ => Err(format!("--input `{s}`: use x0 or z0")),
+        "x0" => Ok(Input::rigid(desc, 0)),
+        "z0" => Ok(Input::rigid(desc, 1)),
+        _ => {
+            let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
+            Err(format!(
+                "--input `{s}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
+                names.join(", ")
+            ))
+        }
     }
 }
 
+/// Unit of input `s` (for the response's per-unit label).
+fn input_unit(desc: &seatdyn_core::ModelDescription, s: &str) -> &'static str {
+    desc.input_index(s).map_or("m", |j| desc.inputs[j].unit())
+}
+
 pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), String> {
-    let u = parse_input(input)?;
+    let u = parse_input(&l.desc, input)?;
     let f = parse_grid(freq)?;
     let r = FrequencyResponse::compute(&l.desc, &l.params, &f, u);
     if let Some(j) = (0..f.len()).find(|&j| r.q.column(j).iter().any(|z| !z.is_finite())) {
@@ -45,8 +61,9 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, as_json: bool) -> Result<(), Str
         )?;
     } else {
         println!(
-            "{}: |response| per unit {input} (m/m; rad/m for rotations)",
-            l.desc.name
+            "{}: |response| per unit {input} (m/{u}; rad/{u} for rotations)",
+            l.desc.name,
+            u = input_unit(&l.desc, input)
         );
         print!("{:>8}", "f [Hz]");
         for d in &l.desc.dofs {

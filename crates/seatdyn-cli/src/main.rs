@@ -168,7 +168,7 @@ enum Command {
     Frf {
         #[command(flatten)]
         model: ModelArgs,
-        /// Input: x0 (fore-aft floor motion) or z0 (vertical).
+        /// Input: one of the model's inputs by name (`matrices` lists them); x0 (fore-aft floor motion) or z0 (vertical) move every ground rigidly.
         #[arg(long, default_value = "z0")]
         input: String,
         /// Frequency grid START:STOP:STEP in Hz, within [0.01, 10000], at most 100000 points.
@@ -586,7 +586,7 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
         let out = json!({
             "model": l.desc.name,
             "dof": dof,
-            "inputs": seatdyn_core::INPUTS,
+            "inputs": l.desc.input_columns(),
             "M": rows(&m.m),
             "C": rows(&m.c),
             "K": rows(&m.k),
@@ -600,7 +600,7 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
             dof.len(),
             l.desc.description
         );
-        let inputs: Vec<String> = seatdyn_core::INPUTS.iter().map(|s| s.to_string()).collect();
+        let inputs = l.desc.input_columns();
         print_matrix("M [kg, kg m^2]", &m.m, &dof, &dof);
         print_matrix("C [SI]", &m.c, &dof, &dof);
         print_matrix("K [SI]", &m.k, &dof, &dof);

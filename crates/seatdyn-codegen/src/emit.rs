@@ -3,7 +3,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use seatdyn_core::{
-    DofKind, ElementKind, ModelDescription, ParamRole, PartRole, SiteTag, WeightingClass,
+    DofKind, ElementKind, InputKind, ModelDescription, ModelInput, ParamRole, PartRole, SiteTag,
+    WeightingClass,
 };
 use seatdyn_derive::{Derived, SymMatrix};
 
@@ -40,9 +41,20 @@ fn lit(x: f64) -> Literal {
 fn sum_expr(terms: &[(usize, f64)], desc: &ModelDescription) -> TokenStream {
     let mut out = TokenStream::new();
     for (k, (pi, c)) in terms.iter().enumerate() {
-        let f = format_ident!("{}", desc.params[*pi].field);
         let neg = *c < 0.0;
         let a = c.abs();
+        // A force input's generalised force: a constant without a parameter.
+        if *pi == seatdyn_derive::CONSTANT {
+            let l = lit(a);
+            out.extend(match (k, neg) {
+                (0, false) => quote!(#l),
+                (0, true) => quote!(-#l),
+                (_, false) => quote!(+ #l),
+                (_, true) => quote!(- #l),
+            });
+            continue;
+        }
+        let f = format_ident!("{}", desc.params[*pi].field);
         let term = if a == 1.0 {
             quote!(p.#f)
         } else {
@@ -158,8 +170,9 @@ fn analysis_tokens(desc: &ModelDescription) -> [Vec<TokenStream>; 4] {
             let x = sparse(&s.x_row);
             let z = sparse(&s.z_row);
             let g = s.groups.iter();
+            let (ix, iz) = (dense(&s.input_x), dense(&s.input_z));
             quote!(Site { tag: #t, body: #b.into(), position: #pos, x_row: #x, z_row: #z,
-                groups: vec![#(#g.into()),*] })
+                input_x: #ix, input_z: #iz, groups: vec![#(#g.into()),*] })
         })
         .collect();
     let limits = desc
@@ -213,6 +226,34 @@ fn sparse(row: &[(usize, f64)]) -> TokenStream {
     quote!(vec![#(#items),*])
 }
 
+fn dense(row: &[f64]) -> TokenStream {
+    let items = row.iter().map(|v| lit(*v));
+    quote!(vec![#(#items),*])
+}
+
+fn input_kind(k: InputKind) -> TokenStream {
+    match k {
+        InputKind::Displacement => quote!(InputKind::Displacement),
+        InputKind::Rotation => quote!(InputKind::Rotation),
+        InputKind::Force => quote!(InputKind::Force),
+    }
+}
+
+/// The declared inputs as `ModelInput` literals.
+fn inputs_tokens(desc: &ModelDescription) -> Vec<TokenStream> {
+    desc.inputs
+        .iter()
+        .map(|u| {
+            let (nm, b) = (&u.name, &u.body);
+            let k = input_kind(u.kind);
+            let (axis, pos) = (pair(u.axis), pair(u.position));
+            let f = sparse(&u.force_row);
+            quote!(ModelInput { name: #nm.into(), kind: #k, body: #b.into(), axis: #axis,
+                position: #pos, force_row: #f })
+        })
+        .collect()
+}
+
 fn pair(p: [f64; 2]) -> TokenStream {
     let a = lit(p[0]);
     let b = lit(p[1]);
@@ -231,12 +272,19 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
     let params = params_struct(desc);
     let matrices = matrix_fns(d);
     let description = description_fn(desc);
+    let columns = desc.input_columns();
+    let n_cols = Literal::usize_unsuffixed(columns.len());
+    let input_names = if desc.inputs == ModelInput::defaults() {
+        quote!(seatdyn_core::INPUTS)
+    } else {
+        quote!([#(#columns),*])
+    };
     let tokens = quote! {
         #![allow(clippy::all, clippy::pedantic)]
 
         use nalgebra::SMatrix;
         #[allow(unused_imports)]
-        use seatdyn_core::{Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass};
+        use seatdyn_core::{Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind, ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass};
 
         /// Model name (the CLI's model argument).
         pub const NAME: &str = #name;
@@ -246,8 +294,8 @@ pub fn model_module(d: &Derived, source: &str) -> Module {
         pub const N_DOF: usize = #n_lit;
         /// DOF names, in matrix order.
         pub const DOF_NAMES: [&str; #n_lit] = [#(#dof_names),*];
-        /// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
-        pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
+        /// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
+        pub const INPUT_NAMES: [&str; #n_cols] = #input_names;
         /// Parameter names as written in the spec, in [`Params`] field order.
         pub const PARAM_NAMES: [&str; #np_lit] = [#(#param_names),*];
 
@@ -365,12 +413,13 @@ fn matrix_fns(d: &Derived) -> TokenStream {
         desc,
         quote!(#n_lit),
     );
+    let cols = Literal::usize_unsuffixed(d.input.cols);
     let input = matrix_fn(
         "input",
-        " Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.",
+        " Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.",
         &d.input,
         desc,
-        quote!(4),
+        quote!(#cols),
     );
 
     quote! {
@@ -420,7 +469,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         let c = opt(e.damping);
         let w = weighting(e.weighting);
         let r = sparse(&e.dof_row);
-        let s = pair(e.input_row);
+        let s = dense(&e.input_row);
         let (b0, b1) = (&e.bodies[0], &e.bodies[1]);
         let pr = part_role(e.part_role);
         quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
@@ -436,6 +485,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
     });
 
     let [sites, limits, design, carried] = analysis_tokens(desc);
+    let inputs = inputs_tokens(desc);
     let description = &desc.description;
     quote! {
         /// The runtime description: DOFs, parameters, bodies, element table, output points,
@@ -454,6 +504,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
                 limits: vec![#(#limits),*],
                 design: vec![#(#design),*],
                 carried: vec![#(#carried),*],
+                inputs: vec![#(#inputs),*],
             }
         }
     }

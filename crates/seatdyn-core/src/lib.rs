@@ -24,8 +24,89 @@
 
 use nalgebra::DMatrix;
 
-/// Names of the thesis's input vector `X0` (columns of `f_c`).
+/// Names of the thesis's input vector `X0` (columns of `f_c` of a model that declares no
+/// inputs: the ground moving rigidly in x0 and z0).
 pub const INPUTS: [&str; 4] = ["x0", "z0", "xd0", "zd0"];
+
+/// What a prescribed input is physically; fixes its unit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum InputKind {
+    /// A ground (base) moving along a fixed world direction (m).
+    Displacement,
+    /// A ground (base) rotating about a point (rad, counter-clockwise).
+    Rotation,
+    /// A force on a body point along a fixed world direction (N).
+    Force,
+}
+
+impl InputKind {
+    /// The spelling used in specs (`kind: displacement`).
+    pub fn name(self) -> &'static str {
+        match self {
+            InputKind::Displacement => "displacement",
+            InputKind::Rotation => "rotation",
+            InputKind::Force => "force",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Self> {
+        Some(match s {
+            "displacement" => InputKind::Displacement,
+            "rotation" => InputKind::Rotation,
+            "force" => InputKind::Force,
+            _ => return None,
+        })
+    }
+
+    /// SI unit of the input signal.
+    pub fn unit(self) -> &'static str {
+        match self {
+            InputKind::Displacement => "m",
+            InputKind::Rotation => "rad",
+            InputKind::Force => "N",
+        }
+    }
+}
+
+/// One named prescribed input `u_j`: column `j` of `f_c` multiplies `u_j`, column `m + j`
+/// its rate `u̇_j` (zero for a force).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelInput {
+    pub name: String,
+    pub kind: InputKind,
+    /// The base (moving ground) a displacement or rotation moves (`ground` for the
+    /// default), or the body a force acts on.
+    pub body: String,
+    /// World direction of a displacement or force (unit vector; `[0, 0]` for a rotation).
+    pub axis: [f64; 2],
+    /// The rotation's centre, the force's point of application, or the base point's
+    /// position along the road (m; the wheelbase delay follows from the x coordinates).
+    pub position: [f64; 2],
+    /// Generalised force per unit force input (sparse over the DOFs); empty otherwise.
+    pub force_row: Vec<(usize, f64)>,
+}
+
+impl ModelInput {
+    /// Unit of the input signal (`m`, `rad` or `N`).
+    pub fn unit(&self) -> &'static str {
+        self.kind.unit()
+    }
+
+    /// The two inputs of a model that declares none: the ground moving in x (`x0`) and z (`z0`).
+    pub fn defaults() -> Vec<ModelInput> {
+        [("x0", [1.0, 0.0]), ("z0", [0.0, 1.0])]
+            .into_iter()
+            .map(|(n, axis)| ModelInput {
+                name: n.into(),
+                kind: InputKind::Displacement,
+                body: GROUND.into(),
+                axis,
+                position: [0.0, 0.0],
+                force_row: Vec::new(),
+            })
+            .collect()
+    }
+}
 
 /// What a parameter is physically; fixes its SI unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -168,15 +249,19 @@ pub struct Site {
     /// ground, whose motion is the input `x0, z0`).
     pub x_row: Vec<(usize, f64)>,
     pub z_row: Vec<(usize, f64)>,
+    /// On a (moving) ground: the point's x and z displacement per unit of each input
+    /// (`[1, 0]` and `[0, 1]` for the default ground); empty on a body.
+    pub input_x: Vec<f64>,
+    pub input_z: Vec<f64>,
     /// Element groups that rest on the site's surface (`support_of`): together they carry
     /// the seat-pan force of apparent mass. Empty for a point site.
     pub groups: Vec<String>,
 }
 
 impl Site {
-    /// Whether the site moves with the prescribed floor input rather than with DOFs.
+    /// Whether the site moves with the prescribed inputs rather than with DOFs.
     pub fn on_ground(&self) -> bool {
-        self.body == GROUND
+        !self.input_x.is_empty() || self.body == GROUND
     }
 }
 
@@ -338,8 +423,9 @@ pub struct Element {
     pub weighting: WeightingClass,
     /// Sparse row `r_e`: `(dof index, coefficient)`.
     pub dof_row: Vec<(usize, f64)>,
-    /// `s_e`: coefficients of `x0` and `z0`.
-    pub input_row: [f64; 2],
+    /// `s_e`: the coefficient of each input of [`ModelDescription::inputs`] (of `x0` and
+    /// `z0` for a model that declares none).
+    pub input_row: Vec<f64>,
     /// Bodies at the two ends (`ground` for the floor); the first is the body the spec
     /// element is declared on (bushing `at`, contact `point`, `from`), to which reports
     /// attribute the element's absorbed power.
@@ -376,7 +462,8 @@ pub struct Matrices {
     pub m: DMatrix<f64>,
     pub c: DMatrix<f64>,
     pub k: DMatrix<f64>,
-    /// `n × 4`, columns follow [`INPUTS`].
+    /// `n × 2m` for `m` inputs: displacement (or force) columns, then rate columns; for a
+    /// model that declares no inputs `n × 4`, columns following [`INPUTS`].
     pub f_c: DMatrix<f64>,
 }
 
@@ -401,6 +488,9 @@ pub struct ModelDescription {
     pub design: Vec<DesignBound>,
     /// Masses carried rigidly by a body or the ground.
     pub carried: Vec<CarriedMass>,
+    /// The prescribed inputs, in `f_c` column order ([`ModelInput::defaults`] unless the
+    /// spec declares some).
+    pub inputs: Vec<ModelInput>,
 }
 
 impl ModelDescription {
@@ -421,6 +511,69 @@ impl ModelDescription {
 
     pub fn dof_index(&self, name: &str) -> Option<usize> {
         self.dofs.iter().position(|d| d.name == name)
+    }
+
+    /// Number of prescribed inputs `m` (`f_c` has `2m` columns).
+    pub fn n_inputs(&self) -> usize {
+        self.inputs.len()
+    }
+
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.inputs.iter().position(|u| u.name == name)
+    }
+
+    /// Names of the `2m` columns of `f_c`: the inputs, then their rates (`x0, z0, xd0, zd0`
+    /// for a model that declares none; `NAME_rate` otherwise).
+    pub fn input_columns(&self) -> Vec<String> {
+        if self.inputs == ModelInput::defaults() {
+            return INPUTS.iter().map(|s| s.to_string()).collect();
+        }
+        let names = self.inputs.iter().map(|u| u.name.clone());
+        let rates = self.inputs.iter().map(|u| format!("{}_rate", u.name));
+        names.chain(rates).collect()
+    }
+
+    /// The input vector that moves every ground rigidly by a unit along world x
+    /// (`axis = 0`) or z (`axis = 1`): 1 on each displacement input along that axis, 0
+    /// elsewhere. For a model that declares no inputs, `x0` or `z0` alone; for two axle
+    /// inputs, both tied together.
+    pub fn rigid_input(&self, axis: usize) -> Vec<f64> {
+        self.inputs
+            .iter()
+            .map(|u| match u.kind {
+                InputKind::Displacement if u.axis[axis] == 1.0 => 1.0,
+                _ => 0.0,
+            })
+            .collect()
+    }
+
+    /// The model driven by its grounds moving rigidly together in world x and z: the two
+    /// default inputs `x0, z0`, every element's `s` projected on [`Self::rigid_input`]
+    /// (rotation and force inputs are held at zero). A model that declares no inputs is
+    /// returned unchanged. Analyses defined per floor axis (the thesis's x0 and z0, the
+    /// optimiser, apparent mass) run on this view.
+    pub fn rigid_axes(&self) -> ModelDescription {
+        if self.inputs == ModelInput::defaults() {
+            return self.clone();
+        }
+        let r = [self.rigid_input(0), self.rigid_input(1)];
+        let proj = |s: &[f64]| -> Vec<f64> {
+            r.iter()
+                .map(|rj| s.iter().zip(rj).map(|(a, b)| a * b).sum())
+                .collect()
+        };
+        let mut d = self.clone();
+        for e in &mut d.elements {
+            e.input_row = proj(&e.input_row);
+        }
+        for s in &mut d.sites {
+            if !s.input_x.is_empty() {
+                s.input_x = proj(&s.input_x);
+                s.input_z = proj(&s.input_z);
+            }
+        }
+        d.inputs = ModelInput::defaults();
+        d
     }
 
     pub fn element_index(&self, name: &str) -> Option<usize> {
@@ -473,7 +626,8 @@ impl ModelDescription {
         let n = self.n_dof();
         let mut k = DMatrix::zeros(n, n);
         let mut c = DMatrix::zeros(n, n);
-        let mut f_c = DMatrix::zeros(n, 4);
+        let ni = self.n_inputs();
+        let mut f_c = DMatrix::zeros(n, 2 * ni);
         for e in &self.elements {
             let ke = e.stiffness.map_or(0.0, |i| p[i]);
             let ce = e.damping.map_or(0.0, |i| p[i]);
@@ -487,8 +641,13 @@ impl ModelDescription {
                 }
                 for (col, s) in e.input_row.iter().enumerate() {
                     f_c[(i, col)] -= ke * ri * s;
-                    f_c[(i, col + 2)] -= ce * ri * s;
+                    f_c[(i, col + ni)] -= ce * ri * s;
                 }
+            }
+        }
+        for (j, u) in self.inputs.iter().enumerate() {
+            for &(i, v) in &u.force_row {
+                f_c[(i, j)] += v;
             }
         }
         Matrices {

@@ -15,13 +15,14 @@
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use seatdyn_core::{
-    Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, OutputPoint, Param,
-    Site, GROUND,
+    Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, ModelInput,
+    OutputPoint, Param, Site,
 };
 use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedElement, ResolvedModel};
 use std::collections::BTreeMap;
 use std::fmt;
 
+mod inputs;
 mod wellposed;
 pub use wellposed::{ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD};
 
@@ -69,7 +70,11 @@ impl SymMatrix {
     pub fn eval(&self, p: &[f64]) -> DMatrix<f64> {
         let mut m = DMatrix::zeros(self.rows, self.cols);
         for e in &self.entries {
-            m[(e.row, e.col)] = e.terms.iter().map(|(i, c)| c * p[*i]).sum();
+            m[(e.row, e.col)] = e
+                .terms
+                .iter()
+                .map(|(i, c)| if *i == CONSTANT { *c } else { c * p[*i] })
+                .sum();
         }
         m
     }
@@ -86,7 +91,9 @@ pub struct Derived {
     pub mass: SymMatrix,
     pub damping: SymMatrix,
     pub stiffness: SymMatrix,
-    /// `n × 4` input matrix `f_c`, columns x0, z0, ẋ0, ż0.
+    /// `n × 2m` input matrix `f_c`: the `m` inputs, then their rates (x0, z0, ẋ0, ż0 for
+    /// a model that declares no inputs). A force input's entries are constants: terms
+    /// with parameter index [`CONSTANT`].
     pub input: SymMatrix,
 }
 
@@ -108,6 +115,9 @@ impl std::error::Error for DeriveError {}
 /// Sparse displacement row of a point coordinate: `(dof, coef)` for the body's translation
 /// and rotation (`usize::MAX` marks a missing rotation DOF).
 type PointRow = [(usize, f64); 2];
+
+/// Parameter index of a constant term (a force input's generalised force has no parameter).
+pub const CONSTANT: usize = usize::MAX;
 
 /// Geometric coefficients below this are exact zeros spoiled by rounding (e.g. cos 90°).
 const ZERO: f64 = 1e-14;
@@ -131,6 +141,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         });
     }
     let (body_dofs, dofs) = number_dofs(model, &order);
+    let model_inputs = inputs::model_inputs(model, &body_dofs);
     let description = ModelDescription {
         name: model.name.clone(),
         description: model.description.clone(),
@@ -141,13 +152,14 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         elements: model
             .elements
             .iter()
-            .map(|e| element(model, &body_dofs, e))
+            .map(|e| element(model, &body_dofs, &model_inputs, e))
             .collect(),
         points: output_points(model, &body_dofs),
-        sites: sites(model, &body_dofs),
+        sites: sites(model, &body_dofs, &model_inputs),
         limits: model.limits.clone(),
         design: model.design.clone(),
         carried: carried(model),
+        inputs: model_inputs,
     };
     let mm = mass_terms(&description);
     let (cm, km, fm) = element_terms(&description);
@@ -155,7 +167,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         mass: SymMatrix::from_map(n, n, mm),
         damping: SymMatrix::from_map(n, n, cm),
         stiffness: SymMatrix::from_map(n, n, km),
-        input: SymMatrix::from_map(n, 4, fm),
+        input: SymMatrix::from_map(n, 2 * description.n_inputs(), fm),
         description,
     };
     check_well_posed(&derived, &model.source)?;
@@ -262,19 +274,28 @@ fn point_rows(
     (xr, zr)
 }
 
-/// One row of the element table: `Δ = r·q + s·[x0, z0]` of element `e`.
-fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> Element {
+/// One row of the element table: `Δ = r·q + s·u` of element `e` (`u = [x0, z0]` for a
+/// model that declares no inputs).
+fn element(
+    model: &ResolvedModel,
+    body_dofs: &BodyDofs,
+    model_inputs: &[ModelInput],
+    e: &ResolvedElement,
+) -> Element {
     let mut row: BTreeMap<usize, f64> = BTreeMap::new();
-    let mut input = [0.0; 2];
+    let mut input = vec![0.0; model_inputs.len()];
     let kind = match &e.geometry {
         ElementGeometry::Translational { a, b, axis } => {
             let axis = [clean(axis[0]), clean(axis[1])];
             for (end, sign) in [(a, 1.0), (b, -1.0)] {
                 let End { anchor, position } = *end;
                 match anchor {
-                    Anchor::Ground => {
-                        input[0] += sign * axis[0];
-                        input[1] += sign * axis[1];
+                    Anchor::Ground | Anchor::Base(_) => {
+                        let base = inputs::base_name(model, anchor);
+                        let [mx, mz] = inputs::base_motion(model_inputs, &base, position);
+                        for (j, s) in input.iter_mut().enumerate() {
+                            *s += sign * (axis[0] * mx[j] + axis[1] * mz[j]);
+                        }
                     }
                     Anchor::Body(bi) => {
                         let (xr, zr) = point_rows(model, body_dofs, bi, position);
@@ -295,10 +316,20 @@ fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> 
         }
         ElementGeometry::Rotational { a, b } => {
             for (anchor, sign) in [(a, 1.0), (b, -1.0)] {
-                // A body without a rotation DOF does not rotate (like the ground).
-                if let Anchor::Body(bi) = anchor {
-                    if let Some(th) = body_dofs[*bi][2] {
-                        *row.entry(th).or_default() += sign;
+                // A body without a rotation DOF does not rotate (nor does a ground
+                // without a rotation input).
+                match anchor {
+                    Anchor::Body(bi) => {
+                        if let Some(th) = body_dofs[*bi][2] {
+                            *row.entry(th).or_default() += sign;
+                        }
+                    }
+                    a => {
+                        let base = inputs::base_name(model, *a);
+                        let rot = inputs::base_rotation(model_inputs, &base);
+                        for (s, r) in input.iter_mut().zip(rot) {
+                            *s += sign * r;
+                        }
                     }
                 }
             }
@@ -321,7 +352,7 @@ fn element(model: &ResolvedModel, body_dofs: &BodyDofs, e: &ResolvedElement) -> 
         damping: e.damping,
         weighting: e.weighting,
         dof_row,
-        input_row: [clean(input[0]), clean(input[1])],
+        input_row: input.into_iter().map(clean).collect(),
         bodies: end_bodies(model, &e.geometry),
     }
 }
@@ -352,16 +383,26 @@ fn output_points(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<OutputPoint
 }
 
 /// The measurement sites, with their displacement rows.
-fn sites(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<Site> {
+fn sites(model: &ResolvedModel, body_dofs: &BodyDofs, model_inputs: &[ModelInput]) -> Vec<Site> {
     model
         .sites
         .iter()
         .map(|s| {
-            let (body, x_row, z_row) = match s.anchor {
-                Anchor::Ground => (GROUND.to_string(), Vec::new(), Vec::new()),
+            let (body, x_row, z_row, [input_x, input_z]) = match s.anchor {
                 Anchor::Body(bi) => {
                     let (xr, zr) = point_rows(model, body_dofs, bi, s.position);
-                    (model.bodies[bi].name.clone(), keep(xr), keep(zr))
+                    let none = [Vec::new(), Vec::new()];
+                    (model.bodies[bi].name.clone(), keep(xr), keep(zr), none)
+                }
+                a => {
+                    let base = inputs::base_name(model, a);
+                    let motion = inputs::base_motion(model_inputs, &base, s.position);
+                    (
+                        base,
+                        Vec::new(),
+                        Vec::new(),
+                        motion.map(|v| v.into_iter().map(clean).collect()),
+                    )
                 }
             };
             Site {
@@ -370,6 +411,8 @@ fn sites(model: &ResolvedModel, body_dofs: &BodyDofs) -> Vec<Site> {
                 position: s.position,
                 x_row,
                 z_row,
+                input_x,
+                input_z,
                 groups: s.groups.clone(),
             }
         })
@@ -387,7 +430,7 @@ fn carried(model: &ResolvedModel) -> Vec<CarriedMass> {
             part_role: c.part_role,
             mass: c.mass,
             carrier: match c.carrier {
-                Anchor::Ground => None,
+                Anchor::Ground | Anchor::Base(_) => None,
                 Anchor::Body(bi) => Some(bi),
             },
         })
@@ -422,8 +465,9 @@ fn element_terms(description: &ModelDescription) -> (Terms, Terms, Terms) {
     let mut cm = BTreeMap::new();
     let mut km = BTreeMap::new();
     let mut fm = BTreeMap::new();
+    let ni = description.n_inputs();
     for e in &description.elements {
-        for (param, target, col0) in [(e.stiffness, &mut km, 0usize), (e.damping, &mut cm, 2)] {
+        for (param, target, col0) in [(e.stiffness, &mut km, 0usize), (e.damping, &mut cm, ni)] {
             let Some(p) = param else { continue };
             for &(i, ri) in &e.dof_row {
                 for &(j, rj) in &e.dof_row {
@@ -435,6 +479,11 @@ fn element_terms(description: &ModelDescription) -> (Terms, Terms, Terms) {
                     }
                 }
             }
+        }
+    }
+    for (j, u) in description.inputs.iter().enumerate() {
+        for &(i, v) in &u.force_row {
+            *fm.entry((i, j, CONSTANT)).or_insert(0.0) += v;
         }
     }
     (cm, km, fm)
@@ -451,10 +500,7 @@ fn dof_name(b: &seatdyn_spec::ResolvedBody, k: usize) -> &str {
 }
 
 fn end_bodies(model: &ResolvedModel, g: &ElementGeometry) -> [String; 2] {
-    let name = |a: Anchor| match a {
-        Anchor::Ground => GROUND.to_string(),
-        Anchor::Body(i) => model.bodies[i].name.clone(),
-    };
+    let name = |a: Anchor| inputs::base_name(model, a);
     match g {
         ElementGeometry::Translational { a, b, .. } => [name(a.anchor), name(b.anchor)],
         ElementGeometry::Rotational { a, b } => [name(*a), name(*b)],

@@ -49,7 +49,7 @@ fn transmissibility(d: &ModelDescription) -> Vec<Figure> {
     let f = grid(0.1, 20.0, 0.05);
     let sys = LinearSystem::new(d, &d.defaults());
     let solver = FrfSolver::new(&sys);
-    let r = solver.sweep_many(&f, &[Input::x0(), Input::z0()]);
+    let r = solver.sweep_many(&f, &[Input::rigid(d, 0), Input::rigid(d, 1)]);
     let mut figures = Vec::new();
     for (axis, (kind, input)) in [(DofKind::X, "x0"), (DofKind::Z, "z0")].iter().enumerate() {
         let series: Vec<Series> = d

@@ -102,6 +102,34 @@ pub struct PartFile {
     /// Design variables: parameter name → bounds (SI).
     #[serde(default)]
     pub design: Ordered<S<BoundDecl>>,
+    /// Named prescribed inputs: input name → declaration.
+    #[serde(default)]
+    pub inputs: Ordered<S<InputDecl>>,
+}
+
+/// A prescribed input: a ground (base) moving along an axis, a ground rotating about a
+/// point, or a force at a body point.
+#[derive(Deserialize, Debug)]
+#[serde(deny_unknown_fields)]
+pub struct InputDecl {
+    pub kind: S<String>,
+    /// The base it moves (displacement, rotation); `ground` by default.
+    #[serde(default)]
+    pub ground: Option<S<String>>,
+    /// The body point a force acts at.
+    #[serde(default)]
+    pub point: Option<S<String>>,
+    /// `x` or `z` (world), for a displacement or a force.
+    #[serde(default)]
+    pub axis: Option<S<String>>,
+    /// Direction (world, degrees), instead of `axis`.
+    #[serde(default)]
+    pub angle_deg: Option<S<String>>,
+    /// Rotation centre, or the base point's position (its x sets the wheelbase delay).
+    #[serde(default)]
+    pub at: Option<S<Vec<S<String>>>>,
+    #[serde(default)]
+    pub description: Option<String>,
 }
 
 #[derive(Deserialize, Debug)]

@@ -20,7 +20,9 @@ mod units;
 
 pub use error::{Loc, SpecError};
 pub use load::{load_model, load_model_composed, load_model_with};
-pub use seatdyn_core::{DesignBound, ElementLimit, ParamRole, PartRole, SiteTag, WeightingClass};
+pub use seatdyn_core::{
+    DesignBound, ElementLimit, InputKind, ParamRole, PartRole, SiteTag, WeightingClass,
+};
 pub use units::{length_factor, param_unit};
 
 /// A parameter after unit conversion.
@@ -66,6 +68,9 @@ pub enum Anchor {
     Ground,
     /// Index into [`ResolvedModel::bodies`].
     Body(usize),
+    /// A named base (a ground point moved by its own inputs): index into
+    /// [`ResolvedModel::bases`].
+    Base(usize),
 }
 
 /// One end of a translational element: the material point of `anchor` at `position`.
@@ -119,6 +124,25 @@ pub struct ResolvedModel {
     pub design: Vec<DesignBound>,
     /// Masses carried rigidly by a body or the ground.
     pub carried: Vec<ResolvedCarried>,
+    /// Named bases (moving ground points) that declared inputs move.
+    pub bases: Vec<String>,
+    /// Declared inputs in declaration order; empty: the default `x0, z0` of the ground.
+    pub inputs: Vec<ResolvedInput>,
+}
+
+/// A declared input after resolution (metres, world directions).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedInput {
+    pub name: String,
+    pub kind: InputKind,
+    /// The base a displacement or rotation moves (`Ground` or `Base`), or the body a force
+    /// acts on.
+    pub anchor: Anchor,
+    /// World unit direction (displacement, force); `[0, 0]` for a rotation.
+    pub axis: [f64; 2],
+    /// Rotation centre, force point, or the base point's position (`[0, 0]` if not given).
+    pub position: [f64; 2],
+    pub loc: Loc,
 }
 
 /// A measurement site: the material point of `anchor` at `position`.

@@ -19,6 +19,7 @@ mod bodies;
 mod compose;
 mod context;
 mod elements;
+mod inputs;
 mod interfaces;
 mod params;
 mod read;
@@ -145,7 +146,8 @@ impl<'r> Loader<'r> {
         self.apply_postures(&parts, &postures, &mut bodies)?;
         let final_points = self.final_points(&bodies)?;
         let (bodies, body_ix) = bodies;
-        let interfaces = self.interfaces(&parts, &body_ix, mid)?;
+        let bases = self.bases(&parts, &body_ix)?;
+        let interfaces = self.interfaces(&parts, &body_ix, &bases, mid)?;
 
         let mut cx = Ctx {
             l: self,
@@ -156,11 +158,14 @@ impl<'r> Loader<'r> {
             body_ix: &body_ix,
             points: &final_points,
             interfaces: &interfaces,
+            bases: &bases,
         };
         let rbodies = cx.resolved_bodies(&parts)?;
         let elements = cx.elements(&parts)?;
         validate::element_names_unique(&elements)?;
         let analysis = cx.analysis(&parts, &elements, mf.design.as_ref())?;
+        let inputs = cx.inputs(&parts)?;
+        validate::bases_used(&inputs, &elements, &analysis.sites)?;
         cx.params_used()?;
         validate::bodies_connected(&rbodies, &elements)?;
         let dof_order = self.dof_order(&mf, &rbodies)?;
@@ -178,6 +183,8 @@ impl<'r> Loader<'r> {
             limits: analysis.limits,
             design: analysis.design,
             carried: analysis.carried,
+            bases: base_names(&bases),
+            inputs,
         })
     }
 
@@ -221,6 +228,13 @@ impl<'r> Loader<'r> {
     fn coords(&self, c: &S<Vec<S<String>>>, part: &PartWork) -> Result<[f64; 2]> {
         self.coord_list(c, c.span(), part)
     }
+}
+
+/// Base names in index order.
+fn base_names(bases: &HashMap<String, usize>) -> Vec<String> {
+    let mut v: Vec<(usize, String)> = bases.iter().map(|(n, i)| (*i, n.clone())).collect();
+    v.sort();
+    v.into_iter().map(|(_, n)| n).collect()
 }
 
 fn at(loc: &Loc, msg: impl Into<String>) -> SpecError {

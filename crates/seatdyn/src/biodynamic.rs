@@ -54,7 +54,7 @@ pub fn apparent_mass(
     axis: usize,
     freq_hz: &[f64],
 ) -> Vec<C64> {
-    let input = if axis == 0 { Input::x0() } else { Input::z0() };
+    let input = Input::rigid(desc, axis);
     interface_force(desc, p, groups, axis, freq_hz, input)
         .into_iter()
         .zip(freq_hz)
@@ -73,7 +73,7 @@ pub fn impedance(
     axis: usize,
     freq_hz: &[f64],
 ) -> Vec<C64> {
-    let input = if axis == 0 { Input::x0() } else { Input::z0() };
+    let input = Input::rigid(desc, axis);
     interface_force(desc, p, groups, axis, freq_hz, input)
         .into_iter()
         .zip(freq_hz)
@@ -90,7 +90,7 @@ pub fn seat_to_head(
     seat: Option<&str>,
     freq_hz: &[f64],
 ) -> Option<Vec<C64>> {
-    let r = crate::frf::FrequencyResponse::compute(desc, p, freq_hz, Input::z0());
+    let r = crate::frf::FrequencyResponse::compute(desc, p, freq_hz, Input::rigid(desc, 1));
     let h = r.point(desc, head, 1)?;
     let s = match seat {
         Some(s) => r.point(desc, s, 1)?,
@@ -159,9 +159,17 @@ pub struct Biodynamics {
 }
 
 /// Motion of a site along `axis` for DOF response `q` and floor input `u`.
-fn site_motion(site: &Site, axis: usize, q: &[C64], u: [C64; 2]) -> C64 {
+fn site_motion(site: &Site, axis: usize, q: &[C64], u: &[C64]) -> C64 {
     if site.on_ground() {
-        return u[axis];
+        let r = if axis == 0 {
+            &site.input_x
+        } else {
+            &site.input_z
+        };
+        if r.is_empty() {
+            return u[axis];
+        }
+        return r.iter().zip(u).map(|(r, u)| u * *r).sum();
     }
     let row = if axis == 0 { &site.x_row } else { &site.z_row };
     row.iter().map(|&(i, k)| q[i] * k).sum()
@@ -173,6 +181,9 @@ pub fn biodynamics(
     p: &[f64],
     freq_hz: &[f64],
 ) -> Result<Biodynamics, BioError> {
+    // Per floor axis: named inputs move together.
+    let rigid = desc.rigid_axes();
+    let desc = &rigid;
     let seat = desc
         .site(SiteTag::SeatPan)
         .filter(|s| !s.groups.is_empty())
@@ -205,7 +216,8 @@ pub fn biodynamics(
     };
     let k_lu = sys.k.clone().lu();
     for b in 0..2 {
-        let u = [Input::x0(), Input::z0()][b].as_array();
+        let ub = [Input::x0(), Input::z0()];
+        let u = ub[b].as_array();
         // The quasi-static response q_s = K⁻¹ f_k u (the model riding the floor rigidly).
         // Solving for the motion relative to it keeps the small element deflections of
         // low frequencies free of the cancellation that `q − u` would suffer.

@@ -1,6 +1,7 @@
 //! Frequency response and transmissibility (thesis eq. 3.11–3.15).
 //!
-//! The response to floor motion `u = [x0, z0]` at `ω` solves `Z(ω) q = (f_k + iω f_c) u`.
+//! The response to the prescribed inputs `u` (floor motion `[x0, z0]` for a model that
+//! declares no inputs) at `ω` solves `Z(ω) q = (f_k + iω f_c) u`.
 //! [`FrfSolver`] computes the 2n complex modes once so that each frequency costs one modal
 //! sum, `q(ω) = Σ_k φ_k (g_k + iω h_k) / (iω − λ_k)`, with `g, h` the modal images of the
 //! two input matrices (see [`crate::eig::QuadraticModes`]). If the modes are not
@@ -28,38 +29,63 @@ use nalgebra::{DMatrix, DVector};
 use seatdyn_core::ModelDescription;
 use std::f64::consts::PI;
 
-/// Floor motion: complex amplitudes of x0 and z0 (m), e.g. `x0` alone or both with a phase.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Prescribed motion: the complex amplitude of each of the model's inputs, in
+/// [`ModelDescription::inputs`] order (x0 and z0, m, for a model that declares none).
+/// Inputs beyond the given amplitudes are zero.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Input {
-    pub x0: C64,
-    pub z0: C64,
+    pub u: Vec<C64>,
 }
 
 impl Input {
-    /// Unit fore-aft floor displacement: the thesis's H(f) = x/x0.
+    /// Unit fore-aft floor displacement of a model with the default inputs: the thesis's
+    /// H(f) = x/x0.
     pub fn x0() -> Self {
-        Input {
-            x0: C64::new(1.0, 0.0),
-            z0: C64::new(0.0, 0.0),
-        }
+        Input::unit(0)
     }
-    /// Unit vertical floor displacement: the thesis's V(f) = z/z0.
+    /// Unit vertical floor displacement of a model with the default inputs: the thesis's
+    /// V(f) = z/z0.
     pub fn z0() -> Self {
-        Input {
-            x0: C64::new(0.0, 0.0),
-            z0: C64::new(1.0, 0.0),
-        }
+        Input::unit(1)
     }
-    /// Both at once: amplitudes (m) and the phase of z0 relative to x0 (rad).
+    /// Both default inputs at once: amplitudes (m) and the phase of z0 relative to x0 (rad).
     pub fn both(ax: f64, az: f64, phase_rad: f64) -> Self {
         Input {
-            x0: C64::new(ax, 0.0),
-            z0: C64::from_polar(az, phase_rad),
+            u: vec![C64::new(ax, 0.0), C64::from_polar(az, phase_rad)],
         }
     }
-    pub fn as_array(&self) -> [C64; 2] {
-        [self.x0, self.z0]
+    /// A unit amplitude of input `j` alone.
+    pub fn unit(j: usize) -> Self {
+        let mut u = vec![C64::new(0.0, 0.0); j + 1];
+        u[j] = C64::new(1.0, 0.0);
+        Input { u }
     }
+    /// Real amplitudes of the inputs, e.g. [`ModelDescription::rigid_input`].
+    pub fn real(v: &[f64]) -> Self {
+        Input {
+            u: v.iter().map(|x| C64::new(*x, 0.0)).collect(),
+        }
+    }
+    /// Every ground moving rigidly by a unit along world x (`axis = 0`) or z (`axis = 1`):
+    /// [`Input::x0`] or [`Input::z0`] for a model that declares no inputs.
+    pub fn rigid(desc: &ModelDescription, axis: usize) -> Self {
+        Input::real(&desc.rigid_input(axis))
+    }
+    pub fn as_array(&self) -> &[C64] {
+        &self.u
+    }
+}
+
+/// `Σ_j a_j u_j` over the inputs both have.
+#[inline]
+pub(crate) fn dot(a: &[C64], u: &[C64]) -> C64 {
+    a.iter().zip(u).map(|(a, u)| a * u).sum()
+}
+
+/// `Σ_j conj(a_j) u_j`.
+#[inline]
+fn dot_conj(a: &[C64], u: &[C64]) -> C64 {
+    a.iter().zip(u).map(|(a, u)| a.conj() * u).sum()
 }
 
 /// Precomputed solver for many frequencies and inputs of one system.
@@ -76,9 +102,9 @@ struct Term {
     /// Re and Im of φ (Im is zero for real poles).
     vr: Vec<f64>,
     vi: Vec<f64>,
-    /// φᵀ f_k[:, j] / a and φᵀ f_c[:, j] / a for the two input columns.
-    g: [C64; 2],
-    h: [C64; 2],
+    /// φᵀ f_k[:, j] / a and φᵀ f_c[:, j] / a for each input column `j`.
+    g: Vec<C64>,
+    h: Vec<C64>,
 }
 
 struct Modal {
@@ -105,8 +131,8 @@ impl FrfSolver {
                         real: lam.im == 0.0,
                         vr: v.iter().map(|z| z.re).collect(),
                         vi: v.iter().map(|z| z.im).collect(),
-                        g: [proj(&sys.fk, 0), proj(&sys.fk, 1)],
-                        h: [proj(&sys.fc, 0), proj(&sys.fc, 1)],
+                        g: (0..sys.fk.ncols()).map(|j| proj(&sys.fk, j)).collect(),
+                        h: (0..sys.fc.ncols()).map(|j| proj(&sys.fc, j)).collect(),
                     });
                     k += if lam.im == 0.0 { 1 } else { 2 };
                 }
@@ -147,7 +173,7 @@ impl FrfSolver {
         for wk in picks {
             // One factorisation per check frequency serves both inputs.
             let lu = self.sys.dynamic_stiffness(wk).lu();
-            for u in [Input::x0(), Input::z0()] {
+            for u in (0..self.sys.fk.ncols()).map(Input::unit) {
                 let Some(d) = lu.solve(&self.sys.load(wk, u.as_array())) else {
                     return false;
                 };
@@ -218,8 +244,8 @@ impl FrfSolver {
             let d1 = C64::new(1.0, 0.0) / (iw - t.lam);
             if t.real {
                 for (b, u) in inputs.iter().enumerate() {
-                    let gu = t.g[0] * u.x0 + t.g[1] * u.z0;
-                    let hu = t.h[0] * u.x0 + t.h[1] * u.z0;
+                    let gu = dot(&t.g, &u.u);
+                    let hu = dot(&t.h, &u.u);
                     let a = (gu + iw * hu) * d1;
                     let (r, i2) = (&mut re[b * n..(b + 1) * n], &mut im[b * n..(b + 1) * n]);
                     for i in 0..n {
@@ -230,10 +256,10 @@ impl FrfSolver {
             } else {
                 let d2 = C64::new(1.0, 0.0) / (iw - t.lam.conj());
                 for (b, u) in inputs.iter().enumerate() {
-                    let gu = t.g[0] * u.x0 + t.g[1] * u.z0;
-                    let hu = t.h[0] * u.x0 + t.h[1] * u.z0;
-                    let gc = t.g[0].conj() * u.x0 + t.g[1].conj() * u.z0;
-                    let hc = t.h[0].conj() * u.x0 + t.h[1].conj() * u.z0;
+                    let gu = dot(&t.g, &u.u);
+                    let hu = dot(&t.h, &u.u);
+                    let gc = dot_conj(&t.g, &u.u);
+                    let hc = dot_conj(&t.h, &u.u);
                     let c1 = (gu + iw * hu) * d1;
                     let c2 = (gc + iw * hc) * d2;
                     let a = c1 + c2;
@@ -303,10 +329,10 @@ impl FrfSolver {
             .flat_map(|term| {
                 inputs.iter().map(move |u| {
                     [
-                        term.g[0] * u.x0 + term.g[1] * u.z0,
-                        term.h[0] * u.x0 + term.h[1] * u.z0,
-                        term.g[0].conj() * u.x0 + term.g[1].conj() * u.z0,
-                        term.h[0].conj() * u.x0 + term.h[1].conj() * u.z0,
+                        dot(&term.g, &u.u),
+                        dot(&term.h, &u.u),
+                        dot_conj(&term.g, &u.u),
+                        dot_conj(&term.h, &u.u),
                     ]
                 })
             })
@@ -380,8 +406,8 @@ impl FrequencyResponse {
         let solver = FrfSolver::new(&sys);
         FrequencyResponse {
             freq_hz: freq_hz.to_vec(),
-            input,
             q: solver.sweep(freq_hz, &input),
+            input,
         }
     }
 

@@ -227,45 +227,37 @@ fn trapz(f: &[f64], y: &[f64]) -> f64 {
         .sum()
 }
 
-/// Acceleration PSD ((m/s²)²/Hz) of a motion along `axis` under uncorrelated floor inputs
-/// with displacement PSDs `s = (S_x0, S_z0)`, from the DOF responses `h = (H_x0, H_z0)`.
-fn motion_accel_psd(
-    motion: &Motion,
-    axis: usize,
-    grid: &[f64],
-    h: (&DMatrix<C64>, &DMatrix<C64>),
-    s: (&[f64], &[f64]),
-) -> Vec<f64> {
+/// Acceleration PSD ((m/s²)²/Hz) of a motion along `axis` under independent sources
+/// `Σ_k |G_k|² S_k`, from each source's DOF responses (or its ground motion on the ground).
+fn motion_accel_psd(motion: &Motion, axis: usize, grid: &[f64], src: &[Source]) -> Vec<f64> {
     let zero = C64::new(0.0, 0.0);
     (0..grid.len())
         .map(|j| {
             let w4 = (2.0 * PI * grid[j]).powi(4);
-            let (gx, gz) = match motion.row(axis) {
-                None => {
-                    let one = C64::new(1.0, 0.0);
-                    if axis == 0 {
-                        (one, zero)
-                    } else {
-                        (zero, one)
-                    }
-                }
-                Some(row) => row.iter().fold((zero, zero), |(gx, gz), &(d, k)| {
-                    (gx + h.0[(d, j)] * k, gz + h.1[(d, j)] * k)
-                }),
-            };
-            w4 * (gx.norm_sqr() * s.0[j] + gz.norm_sqr() * s.1[j])
+            let sum = src.iter().fold(0.0, |acc, sk| {
+                let g = match motion.row(axis) {
+                    None => sk.ground[axis],
+                    Some(row) => row.iter().fold(zero, |g, &(d, k)| g + sk.h[(d, j)] * k),
+                };
+                acc + g.norm_sqr() * sk.s[j]
+            });
+            w4 * sum
         })
         .collect()
 }
 
 /// Response PSDs, weighted accelerations, vibration total value and absorbed power.
+///
+/// The two spectra drive the floor axes: a model with named inputs moves them together
+/// ([`ModelDescription::rigid_axes`]); [`road_spectrum`] gives the wheelbase delay.
 pub fn spectrum(
     desc: &ModelDescription,
     p: &[f64],
     input: &RandomInput,
     grid: &[f64],
 ) -> Result<RideSpectrum, Error> {
-    let ch = channels(desc)?;
+    let rigid = desc.rigid_axes();
+    let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
     let solver = FrfSolver::new(&sys);
     let mut r = solver.sweep_many(grid, &[Input::x0(), Input::z0()]);
@@ -273,11 +265,121 @@ pub fn spectrum(
     let hx = r.pop().unwrap();
     let sx: Vec<f64> = grid.iter().map(|f| (input.x0)(*f).max(0.0)).collect();
     let sz: Vec<f64> = grid.iter().map(|f| (input.z0)(*f).max(0.0)).collect();
+    let one = C64::new(1.0, 0.0);
+    let zero = C64::new(0.0, 0.0);
+    let sources = [
+        Source {
+            h: hx,
+            s: sx,
+            u: vec![Input::x0().u; grid.len()],
+            ground: [one, zero],
+        },
+        Source {
+            h: hz,
+            s: sz,
+            u: vec![Input::z0().u; grid.len()],
+            ground: [zero, one],
+        },
+    ];
+    spectrum_of_sources(desc, p, &sources, grid)
+}
+
+/// A vehicle on one road track: every vertical displacement input (a wheel) sees the same
+/// road profile, the ones behind the most forward wheel later by `Δx / v` — coherent
+/// inputs with cross-spectra `S_ij(f) = S_road(f) e^{−iω(τ_i − τ_j)}`, not a sum of powers.
+/// `road` is the temporal displacement PSD (m²/Hz) at the wheels' speed `speed_m_s`; the
+/// delays follow from the inputs' `x` positions (the wheelbase).
+pub fn road_spectrum(
+    desc: &ModelDescription,
+    p: &[f64],
+    road: &dyn Fn(f64) -> f64,
+    speed_m_s: f64,
+    grid: &[f64],
+) -> Result<RideSpectrum, Error> {
+    let delays = wheel_delays(desc, speed_m_s)?;
+    let sys = LinearSystem::new(desc, p);
+    let solver = FrfSolver::new(&sys);
+    let wheels: Vec<usize> = (0..delays.len()).filter(|j| delays[*j].is_some()).collect();
+    let units: Vec<Input> = wheels.iter().map(|j| Input::unit(*j)).collect();
+    let hs = solver.sweep_many(grid, &units);
+    let n = sys.n;
+    let zero = C64::new(0.0, 0.0);
+    let mut h = DMatrix::from_element(n, grid.len(), zero);
+    let mut u = vec![vec![zero; delays.len()]; grid.len()];
+    for (j, f) in grid.iter().enumerate() {
+        let w = 2.0 * PI * f;
+        for (hw, &k) in hs.iter().zip(&wheels) {
+            let a = C64::from_polar(1.0, -w * delays[k].unwrap_or(0.0));
+            u[j][k] = a;
+            for i in 0..n {
+                h[(i, j)] += hw[(i, j)] * a;
+            }
+        }
+    }
+    let s: Vec<f64> = grid.iter().map(|f| road(*f).max(0.0)).collect();
+    let source = Source {
+        h,
+        s,
+        u,
+        ground: [zero, C64::new(1.0, 0.0)],
+    };
+    spectrum_of_sources(desc, p, std::slice::from_ref(&source), grid)
+}
+
+/// Per input: the road delay (s) of a vertical displacement input (a wheel) behind the most
+/// forward one, `None` for the others. A model that declares no inputs has one wheel, `z0`.
+pub fn wheel_delays(desc: &ModelDescription, speed_m_s: f64) -> Result<Vec<Option<f64>>, Error> {
+    if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
+        return Err(Error::from(format!(
+            "speed must be positive, got {speed_m_s}"
+        )));
+    }
+    let z = desc.rigid_input(1);
+    let lead = desc
+        .inputs
+        .iter()
+        .zip(&z)
+        .filter(|(_, k)| **k != 0.0)
+        .map(|(u, _)| u.position[0])
+        .fold(f64::NEG_INFINITY, f64::max);
+    if lead == f64::NEG_INFINITY {
+        return Err(Error::from(format!(
+            "model `{}` has no vertical displacement input for the road",
+            desc.name
+        )));
+    }
+    Ok(desc
+        .inputs
+        .iter()
+        .zip(&z)
+        .map(|(u, k)| (*k != 0.0).then(|| (lead - u.position[0]) / speed_m_s))
+        .collect())
+}
+
+/// One independent random source: the DOF responses to it (`n × grid`), its displacement
+/// PSD, the input amplitudes it drives at each frequency, and how it moves the ground (x, z).
+struct Source {
+    h: DMatrix<C64>,
+    s: Vec<f64>,
+    u: Vec<Vec<C64>>,
+    ground: [C64; 2],
+}
+
+/// Channels, weighted accelerations and absorbed power under independent sources (their
+/// PSDs add; each one may drive several inputs coherently).
+fn spectrum_of_sources(
+    desc: &ModelDescription,
+    p: &[f64],
+    src: &[Source],
+    grid: &[f64],
+) -> Result<RideSpectrum, Error> {
+    let ch = channels(desc)?;
+    let n = desc.n_dof();
     let mut accel_psd = Vec::new();
     let mut a_w = Vec::new();
     let mut a_rms = Vec::new();
     for c in &ch {
-        let psd = motion_accel_psd(&c.motion, c.axis, grid, (&hx, &hz), (&sx, &sz));
+        let psd = motion_accel_psd(&c.motion, c.axis, grid, src);
         let weighted: Vec<f64> = psd
             .iter()
             .zip(grid)
@@ -298,22 +400,23 @@ pub fn spectrum(
         .zip(&a_w)
         .filter_map(|(c, a)| c.k_health.map(|k| k * a))
         .fold(0.0, f64::max);
-    // Absorbed power: Σ_e c_e ∫ ω² (|Δ_x|² S_x + |Δ_z|² S_z) df over the thesis's dampers.
+    // Absorbed power: Σ_e c_e ∫ ω² Σ_k |Δ_k|² S_k df over the thesis's dampers.
     let mut integrand = vec![0.0; grid.len()];
     let set = DamperSet::Thesis;
-    let mut qx = vec![C64::new(0.0, 0.0); sys.n];
-    let mut qz = vec![C64::new(0.0, 0.0); sys.n];
+    let mut q = vec![vec![C64::new(0.0, 0.0); n]; src.len()];
     for (j, f) in grid.iter().enumerate() {
         let w2 = (2.0 * PI * f).powi(2);
-        for i in 0..sys.n {
-            qx[i] = hx[(i, j)];
-            qz[i] = hz[(i, j)];
+        for (qk, sk) in q.iter_mut().zip(src) {
+            for i in 0..n {
+                qk[i] = sk.h[(i, j)];
+            }
         }
         for e in desc.elements.iter().filter(|e| set.selects(e)) {
             let c = p[e.damping.unwrap()];
-            let dx = element_delta(e, &qx, Input::x0().as_array());
-            let dz = element_delta(e, &qz, Input::z0().as_array());
-            integrand[j] += c * w2 * (dx.norm_sqr() * sx[j] + dz.norm_sqr() * sz[j]);
+            let sum = q.iter().zip(src).fold(0.0, |acc, (qk, sk)| {
+                acc + element_delta(e, qk, &sk.u[j]).norm_sqr() * sk.s[j]
+            });
+            integrand[j] += c * w2 * sum;
         }
     }
     let floor = desc
@@ -322,17 +425,20 @@ pub fn spectrum(
         .unwrap_or(Motion::Ground);
     let mut floor_a_w = [0.0; 2];
     for c in ch.iter().filter(|c| c.location == Location::SeatSurface) {
-        let psd: Vec<f64> = motion_accel_psd(&floor, c.axis, grid, (&hx, &hz), (&sx, &sz))
+        let psd: Vec<f64> = motion_accel_psd(&floor, c.axis, grid, src)
             .iter()
             .zip(grid)
             .map(|(s, f)| s * c.weighting.magnitude_squared(*f))
             .collect();
         floor_a_w[c.axis] = trapz(grid, &psd).sqrt();
     }
-    let dof_rms = (0..sys.n)
+    let dof_rms = (0..n)
         .map(|i| {
             let disp: Vec<f64> = (0..grid.len())
-                .map(|j| hx[(i, j)].norm_sqr() * sx[j] + hz[(i, j)].norm_sqr() * sz[j])
+                .map(|j| {
+                    src.iter()
+                        .fold(0.0, |acc, sk| acc + sk.h[(i, j)].norm_sqr() * sk.s[j])
+                })
                 .collect();
             let acc: Vec<f64> = disp
                 .iter()
@@ -377,7 +483,7 @@ pub struct Simulator {
 }
 
 /// A damper's coefficient and the rows of its rate `Δ̇ = r·y + s·u̇` over the state.
-type DamperRate = (f64, Vec<(usize, f64)>, [f64; 2]);
+type DamperRate = (f64, Vec<(usize, f64)>, Vec<f64>);
 
 /// Time-domain results of [`Simulator::run`].
 #[derive(Clone, Debug)]
@@ -393,6 +499,9 @@ impl Simulator {
         if !(dt > 0.0 && dt.is_finite()) {
             return Err(Error::from(format!("time step must be positive, got {dt}")));
         }
+        // The two histories drive the floor axes: named inputs move together.
+        let rigid = desc.rigid_axes();
+        let desc = &rigid;
         let ch = channels(desc)?;
         let sys = LinearSystem::new(desc, p);
         let ss = sys.state_space();
@@ -448,7 +557,7 @@ impl Simulator {
                 (
                     p[e.damping.unwrap()],
                     e.dof_row.iter().map(|(i, c)| (n + i, *c)).collect(),
-                    e.input_row,
+                    e.input_row.clone(),
                 )
             })
             .collect();

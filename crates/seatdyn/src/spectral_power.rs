@@ -159,6 +159,9 @@ pub fn mean_absorbed_power(
     opts: &PowerOptions,
     tol: f64,
 ) -> Result<SpectralPower, Error> {
+    // The spectra drive the floor axes: named inputs move together.
+    let rigid = desc.rigid_axes();
+    let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
     let n_dof = sys.n;
     let solver = FrfSolver::new(&sys);

@@ -13,19 +13,20 @@ pub struct LinearSystem {
     pub m: DMatrix<f64>,
     pub c: DMatrix<f64>,
     pub k: DMatrix<f64>,
-    /// Columns of `f_c` multiplying x0, z0.
+    /// Columns of `f_c` multiplying the inputs (x0, z0 by default).
     pub fk: DMatrix<f64>,
-    /// Columns of `f_c` multiplying ẋ0, ż0.
+    /// Columns of `f_c` multiplying their rates (ẋ0, ż0 by default).
     pub fc: DMatrix<f64>,
 }
 
 impl LinearSystem {
     pub fn new(desc: &ModelDescription, p: &[f64]) -> Self {
         let mats = desc.matrices(p);
+        let ni = desc.n_inputs();
         LinearSystem {
             n: desc.n_dof(),
-            fk: mats.f_c.columns(0, 2).into_owned(),
-            fc: mats.f_c.columns(2, 2).into_owned(),
+            fk: mats.f_c.columns(0, ni).into_owned(),
+            fc: mats.f_c.columns(ni, ni).into_owned(),
             m: mats.m,
             c: mats.c,
             k: mats.k,
@@ -39,17 +40,24 @@ impl LinearSystem {
         })
     }
 
-    /// Generalised force for floor motion `u = [x0, z0]` (complex amplitudes): `(f_k + iω f_c) u`.
-    pub fn load(&self, w: f64, u: [C64; 2]) -> DVector<C64> {
+    /// Number of inputs `m`.
+    pub fn n_inputs(&self) -> usize {
+        self.fk.ncols()
+    }
+
+    /// Generalised force for input amplitudes `u` (complex; `[x0, z0]` by default; missing
+    /// ones are zero): `(f_k + iω f_c) u`.
+    pub fn load(&self, w: f64, u: &[C64]) -> DVector<C64> {
+        let m = self.n_inputs().min(u.len());
         DVector::from_fn(self.n, |i, _| {
-            (0..2)
+            (0..m)
                 .map(|j| C64::new(self.fk[(i, j)], w * self.fc[(i, j)]) * u[j])
                 .sum()
         })
     }
 
     /// Steady-state complex DOF amplitudes by a direct solve at `ω` (robust reference path).
-    pub fn solve(&self, w: f64, u: [C64; 2]) -> Option<DVector<C64>> {
+    pub fn solve(&self, w: f64, u: &[C64]) -> Option<DVector<C64>> {
         self.dynamic_stiffness(w).lu().solve(&self.load(w, u))
     }
 
@@ -65,9 +73,10 @@ impl LinearSystem {
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &self.k));
         a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &self.c));
-        let mut b = DMatrix::zeros(2 * n, 4);
-        b.view_mut((n, 0), (n, 2)).copy_from(&(&minv * &self.fk));
-        b.view_mut((n, 2), (n, 2)).copy_from(&(&minv * &self.fc));
+        let ni = self.n_inputs();
+        let mut b = DMatrix::zeros(2 * n, 2 * ni);
+        b.view_mut((n, 0), (n, ni)).copy_from(&(&minv * &self.fk));
+        b.view_mut((n, ni), (n, ni)).copy_from(&(&minv * &self.fc));
         StateSpace { n, a, b, minv }
     }
 }
@@ -100,7 +109,8 @@ impl StateSpace {
     ) -> (DMatrix<f64>, DMatrix<f64>) {
         let n = self.n;
         let mut c = DMatrix::zeros(rows.len(), 2 * n);
-        let mut d = DMatrix::zeros(rows.len(), 4);
+        let ni = sys.n_inputs();
+        let mut d = DMatrix::zeros(rows.len(), 2 * ni);
         for (i, r) in rows.iter().enumerate() {
             match q {
                 Quantity::Displacement => c.view_mut((i, 0), (1, n)).copy_from(&r.transpose()),
@@ -111,8 +121,8 @@ impl StateSpace {
                     c.row_mut(i).copy_from(&(r.transpose() * lower));
                     let fk = r.transpose() * &self.minv * &sys.fk;
                     let fc = r.transpose() * &self.minv * &sys.fc;
-                    d.view_mut((i, 0), (1, 2)).copy_from(&fk);
-                    d.view_mut((i, 2), (1, 2)).copy_from(&fc);
+                    d.view_mut((i, 0), (1, ni)).copy_from(&fk);
+                    d.view_mut((i, ni), (1, ni)).copy_from(&fc);
                 }
             }
         }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "allen2-suspension";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/allen2-suspension.yaml";
 pub const N_DOF: usize = 8;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 8] = ["x_st", "z_st", "x_c", "z_c", "x_bc", "z_bc", "z1", "z2"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 21] = [
@@ -231,7 +232,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 8, 8> {
     m[(7, 7)] = p.k2;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 8, 4> {
     let mut m = SMatrix::<f64, 8, 4>::zeros();
     m[(0, 0)] = p.k_sh1;
@@ -540,7 +541,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -554,7 +555,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -568,7 +569,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -582,7 +583,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -601,7 +602,7 @@ pub fn description() -> ModelDescription {
                     (4, 0.9335804264972017),
                     (5, 0.35836794954530027),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -620,7 +621,7 @@ pub fn description() -> ModelDescription {
                     (4, -0.35836794954530027),
                     (5, 0.9335804264972017),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -634,7 +635,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(18),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_body".into(), "cushion".into()],
             },
             Element {
@@ -648,7 +649,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(20),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (7, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "upper_body".into()],
             },
         ],
@@ -696,6 +697,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.3],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec!["s1".into()],
             },
             Site {
@@ -704,6 +707,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(7, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
@@ -762,5 +767,23 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "boileau-rakheja4-cushions";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/boileau-rakheja4-cushions.yaml";
 pub const N_DOF: usize = 8;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 8] = ["x_c", "z_c", "x_bc", "z_bc", "z1", "z2", "z3", "z4"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 22] = [
@@ -215,7 +216,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 8, 8> {
     m[(7, 7)] = p.k4;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 8, 4> {
     let mut m = SMatrix::<f64, 8, 4>::zeros();
     m[(0, 0)] = p.k_ch1;
@@ -551,7 +552,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(3),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["cushion".into(), "ground".into()],
             },
             Element {
@@ -565,7 +566,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(5),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["cushion".into(), "ground".into()],
             },
             Element {
@@ -579,7 +580,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(7),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(2, 0.9335804264972017), (3, 0.35836794954530027)],
-                input_row: [-0.9335804264972017, -0.35836794954530027],
+                input_row: vec![-0.9335804264972017, -0.35836794954530027],
                 bodies: ["backrest_cushion".into(), "ground".into()],
             },
             Element {
@@ -593,7 +594,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(9),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(2, -0.35836794954530027), (3, 0.9335804264972017)],
-                input_row: [0.35836794954530027, -0.9335804264972017],
+                input_row: vec![0.35836794954530027, -0.9335804264972017],
                 bodies: ["backrest_cushion".into(), "ground".into()],
             },
             Element {
@@ -607,7 +608,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(15),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (4, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "cushion".into()],
             },
             Element {
@@ -621,7 +622,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(17),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, -1.0), (5, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["lower_torso".into(), "pelvis".into()],
             },
             Element {
@@ -635,7 +636,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(19),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(5, -1.0), (6, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
             },
             Element {
@@ -649,7 +650,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(21),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (7, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
             },
         ],
@@ -704,6 +705,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.1],
                 x_row: vec![(0, 1.0)],
                 z_row: vec![(1, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec!["s1".into()],
             },
             Site {
@@ -712,6 +715,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(7, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
@@ -750,5 +755,23 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "boileau-rakheja4-hard";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/boileau-rakheja4-hard.yaml";
 pub const N_DOF: usize = 4;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 4] = ["z1", "z2", "z3", "z4"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 12] = [
@@ -153,7 +154,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 4, 4> {
     m[(3, 3)] = p.k4;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 4, 4> {
     let mut m = SMatrix::<f64, 4, 4>::zeros();
     m[(0, 1)] = p.k1;
@@ -349,7 +350,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(5),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
             },
             Element {
@@ -363,7 +364,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(7),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, -1.0), (1, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["lower_torso".into(), "pelvis".into()],
             },
             Element {
@@ -377,7 +378,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(9),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
             },
             Element {
@@ -391,7 +392,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(11),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(2, -1.0), (3, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
             },
         ],
@@ -432,6 +433,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.1],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["s1".into()],
             },
             Site {
@@ -440,11 +443,31 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(3, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
         limits: vec![],
         design: vec![],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "boileau-rakheja4-suspension";
@@ -23,7 +24,7 @@ pub const N_DOF: usize = 10;
 pub const DOF_NAMES: [&str; 10] = [
     "x_st", "z_st", "x_c", "z_c", "x_bc", "z_bc", "z1", "z2", "z3", "z4",
 ];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 27] = [
@@ -273,7 +274,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 10, 10> {
     m[(9, 9)] = p.k4;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 10, 4> {
     let mut m = SMatrix::<f64, 10, 4>::zeros();
     m[(0, 0)] = p.k_sh1;
@@ -665,7 +666,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -679,7 +680,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -693,7 +694,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -707,7 +708,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -726,7 +727,7 @@ pub fn description() -> ModelDescription {
                     (4, 0.9335804264972017),
                     (5, 0.35836794954530027),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -745,7 +746,7 @@ pub fn description() -> ModelDescription {
                     (4, -0.35836794954530027),
                     (5, 0.9335804264972017),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -759,7 +760,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(20),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "cushion".into()],
             },
             Element {
@@ -773,7 +774,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(22),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (7, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["lower_torso".into(), "pelvis".into()],
             },
             Element {
@@ -787,7 +788,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(24),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(7, -1.0), (8, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
             },
             Element {
@@ -801,7 +802,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(8, -1.0), (9, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
             },
         ],
@@ -863,6 +864,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.1],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec!["s1".into()],
             },
             Site {
@@ -871,6 +874,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(9, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
@@ -929,5 +934,23 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case1-0";
@@ -23,7 +24,7 @@ pub const N_DOF: usize = 14;
 pub const DOF_NAMES: [&str; 14] = [
     "x1", "z1", "th1", "x2", "z2", "th2", "x3", "z3", "th3", "x4", "z4", "th4", "x5", "z5",
 ];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 41] = [
@@ -531,7 +532,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 14, 14> {
     m[(13, 13)] = 0.00000037315629282352385 * p.k_h5 + 0.9989835532554001 * p.k_v5;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 14, 4> {
     let mut m = SMatrix::<f64, 14, 4>::zeros();
     m[(0, 0)] = p.k_h1 + p.k_1;
@@ -1072,7 +1073,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(33),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1086,7 +1087,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(33),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0), (2, 0.196)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1100,7 +1101,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(37),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1119,7 +1120,7 @@ pub fn description() -> ModelDescription {
                     (3, 1.0),
                     (5, 0.012999999999999998),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1138,7 +1139,7 @@ pub fn description() -> ModelDescription {
                     (4, 1.0),
                     (5, 0.005999999999999998),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1152,7 +1153,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(38),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, -1.0), (5, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1171,7 +1172,7 @@ pub fn description() -> ModelDescription {
                     (6, 1.0),
                     (8, 0.3349853808069133),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1190,7 +1191,7 @@ pub fn description() -> ModelDescription {
                     (7, 1.0),
                     (8, -0.05542963688900798),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1204,7 +1205,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(39),
                 weighting: WeightingClass::We,
                 dof_row: vec![(5, -1.0), (8, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1223,7 +1224,7 @@ pub fn description() -> ModelDescription {
                     (9, 1.0),
                     (11, 0.09999999999999998),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1242,7 +1243,7 @@ pub fn description() -> ModelDescription {
                     (10, 1.0),
                     (11, -0.026099999999999984),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1256,7 +1257,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(40),
                 weighting: WeightingClass::We,
                 dof_row: vec![(8, -1.0), (11, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1270,7 +1271,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(25),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.07)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1284,7 +1285,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1298,7 +1299,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(27),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, 1.0), (5, 0.097)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["pelvis".into(), "ground".into()],
             },
             Element {
@@ -1312,7 +1313,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(28),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, 1.0), (5, 0.004)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
             },
             Element {
@@ -1326,7 +1327,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(29),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![(6, 1.0), (8, 0.0879613131134182)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["torso".into(), "ground".into()],
             },
             Element {
@@ -1340,7 +1341,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(30),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![(7, 1.0), (8, -0.02840945961054521)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["torso".into(), "ground".into()],
             },
             Element {
@@ -1360,7 +1361,7 @@ pub fn description() -> ModelDescription {
                     (12, -0.03188176194315262),
                     (13, -0.9994916474165255),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["viscera".into(), "pelvis".into()],
             },
             Element {
@@ -1380,7 +1381,7 @@ pub fn description() -> ModelDescription {
                     (12, 0.9999998134218362),
                     (13, -0.0006108652002066609),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["viscera".into(), "torso".into()],
             },
         ],
@@ -1477,6 +1478,8 @@ pub fn description() -> ModelDescription {
                 position: [-0.019, 0.0],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["c2".into(), "c1".into()],
             },
             Site {
@@ -1485,6 +1488,8 @@ pub fn description() -> ModelDescription {
                 position: [-0.05697982272153723, 0.3860240676934951],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["c3".into()],
             },
             Site {
@@ -1493,6 +1498,8 @@ pub fn description() -> ModelDescription {
                 position: [0.329, 0.052000000000000005],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["J1".into()],
             },
             Site {
@@ -1501,11 +1508,31 @@ pub fn description() -> ModelDescription {
                 position: [0.01807858270077009, 0.7260193271018945],
                 x_row: vec![(9, 1.0)],
                 z_row: vec![(10, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
         limits: vec![],
         design: vec![],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case1-21";
@@ -23,7 +24,7 @@ pub const N_DOF: usize = 14;
 pub const DOF_NAMES: [&str; 14] = [
     "x1", "z1", "th1", "x2", "z2", "th2", "x3", "z3", "th3", "x4", "z4", "th4", "x5", "z5",
 ];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 41] = [
@@ -559,7 +560,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 14, 14> {
     m[(13, 13)] = 0.12801911604491675 * p.k_h5 + 0.8921392635833475 * p.k_v5;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 14, 4> {
     let mut m = SMatrix::<f64, 14, 4>::zeros();
     m[(0, 0)] = p.k_h1 + p.k_1;
@@ -1103,7 +1104,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(33),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1117,7 +1118,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(33),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0), (2, 0.196)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1131,7 +1132,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(37),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1150,7 +1151,7 @@ pub fn description() -> ModelDescription {
                     (3, 1.0),
                     (5, 0.012999999999999998),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1169,7 +1170,7 @@ pub fn description() -> ModelDescription {
                     (4, 1.0),
                     (5, 0.005999999999999998),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1183,7 +1184,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(38),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, -1.0), (5, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["pelvis".into(), "thighs".into()],
             },
             Element {
@@ -1197,7 +1198,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(35),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, -1.0), (5, 0.04200000000000001), (6, 1.0), (8, 0.3326)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1216,7 +1217,7 @@ pub fn description() -> ModelDescription {
                     (7, 1.0),
                     (8, 0.06830000000000001),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1230,7 +1231,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(39),
                 weighting: WeightingClass::We,
                 dof_row: vec![(5, -1.0), (8, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["torso".into(), "pelvis".into()],
             },
             Element {
@@ -1244,7 +1245,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(36),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(6, -1.0), (8, 0.1493), (9, 1.0), (11, 0.09999999999999998)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1263,7 +1264,7 @@ pub fn description() -> ModelDescription {
                     (10, 1.0),
                     (11, -0.026099999999999984),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1277,7 +1278,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(40),
                 weighting: WeightingClass::We,
                 dof_row: vec![(8, -1.0), (11, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "torso".into()],
             },
             Element {
@@ -1291,7 +1292,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(25),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.07)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1305,7 +1306,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["thighs".into(), "ground".into()],
             },
             Element {
@@ -1319,7 +1320,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(27),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, 1.0), (5, 0.097)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["pelvis".into(), "ground".into()],
             },
             Element {
@@ -1333,7 +1334,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(28),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, 1.0), (5, 0.004)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["pelvis".into(), "ground".into()],
             },
             Element {
@@ -1351,7 +1352,7 @@ pub fn description() -> ModelDescription {
                     (7, 0.35836794954530027),
                     (8, 0.08796131311341822),
                 ],
-                input_row: [-0.9335804264972017, -0.35836794954530027],
+                input_row: vec![-0.9335804264972017, -0.35836794954530027],
                 bodies: ["torso".into(), "ground".into()],
             },
             Element {
@@ -1369,7 +1370,7 @@ pub fn description() -> ModelDescription {
                     (7, 0.9335804264972017),
                     (8, -0.0284094596105452),
                 ],
-                input_row: [0.35836794954530027, -0.9335804264972017],
+                input_row: vec![0.35836794954530027, -0.9335804264972017],
                 bodies: ["torso".into(), "ground".into()],
             },
             Element {
@@ -1389,7 +1390,7 @@ pub fn description() -> ModelDescription {
                     (12, 0.32842158335994387),
                     (13, -0.9445312401309697),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["viscera".into(), "pelvis".into()],
             },
             Element {
@@ -1409,7 +1410,7 @@ pub fn description() -> ModelDescription {
                     (12, 0.9337991668207266),
                     (13, 0.35779759088752505),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["viscera".into(), "torso".into()],
             },
         ],
@@ -1506,6 +1507,8 @@ pub fn description() -> ModelDescription {
                 position: [-0.019, 0.0],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["c2".into(), "c1".into()],
             },
             Site {
@@ -1514,6 +1517,8 @@ pub fn description() -> ModelDescription {
                 position: [-0.14730000000000001, 0.3793],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["c3".into()],
             },
             Site {
@@ -1522,6 +1527,8 @@ pub fn description() -> ModelDescription {
                 position: [0.329, 0.052000000000000005],
                 x_row: vec![],
                 z_row: vec![],
+                input_x: vec![1.0, 0.0],
+                input_z: vec![0.0, 1.0],
                 groups: vec!["J1".into()],
             },
             Site {
@@ -1530,11 +1537,31 @@ pub fn description() -> ModelDescription {
                 position: [-0.1615, 0.7209],
                 x_row: vec![(9, 1.0)],
                 z_row: vec![(10, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
         limits: vec![],
         design: vec![],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

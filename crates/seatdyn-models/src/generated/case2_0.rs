@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "case2-0";
@@ -24,7 +25,7 @@ pub const DOF_NAMES: [&str; 18] = [
     "x_c", "z_c", "x_bc", "z_bc", "x1", "z1", "th1", "x2", "z2", "th2", "x3", "z3", "th3", "x4",
     "z4", "th4", "x5", "z5",
 ];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 51] = [
@@ -631,7 +632,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 18, 18> {
     m[(17, 17)] = 0.00000037315629282352385 * p.k_h5 + 0.9989835532554001 * p.k_v5;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 18, 4> {
     let mut m = SMatrix::<f64, 18, 4>::zeros();
     m[(0, 0)] = p.k_ch1;
@@ -853,128 +854,129 @@ pub fn description() -> ModelDescription {
             "cushions".into(), part_role : PartRole::Seat, kind :
             ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(2), damping :
             Some(3), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
-            : [- 1.0, 0.0], bodies : ["cushion".into(), "ground".into()] }, Element {
+            : vec![- 1.0, 0.0], bodies : ["cushion".into(), "ground".into()] }, Element {
             name : "cushion.cv1".into(), group : "cushion".into(), part : "cushions"
             .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
             : [0.0, 1.0], stiffness : Some(4), damping : Some(5), weighting :
-            WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row : [0.0, - 1.0],
+            WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row : vec![0.0, - 1.0],
             bodies : ["cushion".into(), "ground".into()] }, Element { name :
             "backrest_cushion.ch2".into(), group : "backrest_cushion".into(), part :
             "cushions".into(), part_role : PartRole::Seat, kind :
             ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(6), damping :
             Some(7), weighting : WeightingClass::Wd, dof_row : vec![(2, 1.0)], input_row
-            : [- 1.0, 0.0], bodies : ["backrest_cushion".into(), "ground".into()] },
+            : vec![- 1.0, 0.0], bodies : ["backrest_cushion".into(), "ground".into()] },
             Element { name : "backrest_cushion.cv2".into(), group : "backrest_cushion"
             .into(), part : "cushions".into(), part_role : PartRole::Seat, kind :
             ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(8), damping :
             Some(9), weighting : WeightingClass::Wk, dof_row : vec![(3, 1.0)], input_row
-            : [0.0, - 1.0], bodies : ["backrest_cushion".into(), "ground".into()] },
+            : vec![0.0, - 1.0], bodies : ["backrest_cushion".into(), "ground".into()] },
             Element { name : "J1.x".into(), group : "J1".into(), part : "human".into(),
             part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
             [1.0, 0.0], stiffness : Some(27), damping : Some(43), weighting :
             WeightingClass::Wd, dof_row : vec![(4, 1.0), (6, 0.018000000000000002)],
-            input_row : [- 1.0, 0.0], bodies : ["thighs".into(), "ground".into()] },
+            input_row : vec![- 1.0, 0.0], bodies : ["thighs".into(), "ground".into()] },
             Element { name : "J1.z".into(), group : "J1".into(), part : "human".into(),
             part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
             [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
-            WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)], input_row : [0.0, -
-            1.0], bodies : ["thighs".into(), "ground".into()] }, Element { name :
-            "J1.rot".into(), group : "J1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)], input_row :
+            vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()] }, Element {
+            name : "J1.rot".into(), group : "J1".into(), part : "human".into(), part_role
+            : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
             stiffness : Some(31), damping : Some(47), weighting : WeightingClass::We,
-            dof_row : vec![(6, 1.0)], input_row : [0.0, 0.0], bodies : ["thighs".into(),
-            "ground".into()] }, Element { name : "J2.x".into(), group : "J2".into(), part
-            : "human".into(), part_role : PartRole::Occupant, kind :
+            dof_row : vec![(6, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs"
+            .into(), "ground".into()] }, Element { name : "J2.x".into(), group : "J2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(28), damping
             : Some(44), weighting : WeightingClass::Wd, dof_row : vec![(4, - 1.0), (6,
             0.013999999999999999), (7, 1.0), (9, 0.012999999999999998)], input_row :
-            [0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name :
-            "J2.z".into(), group : "J2".into(), part : "human".into(), part_role :
+            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] }, Element { name
+            : "J2.z".into(), group : "J2".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
             stiffness : Some(28), damping : Some(44), weighting : WeightingClass::Wk,
             dof_row : vec![(5, - 1.0), (6, 0.15000000000000002), (8, 1.0), (9,
-            0.005999999999999998)], input_row : [0.0, 0.0], bodies : ["pelvis".into(),
-            "thighs".into()] }, Element { name : "J2.rot".into(), group : "J2".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
+            0.005999999999999998)], input_row : vec![0.0, 0.0], bodies : ["pelvis"
+            .into(), "thighs".into()] }, Element { name : "J2.rot".into(), group : "J2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
             ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(32), damping :
             Some(48), weighting : WeightingClass::We, dof_row : vec![(6, - 1.0), (9,
-            1.0)], input_row : [0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()] },
-            Element { name : "J3.x".into(), group : "J3".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [1.0, 0.0], stiffness : Some(29), damping : Some(45), weighting :
-            WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9, 0.04200000000000001), (10,
-            1.0), (12, 0.3349853808069133)], input_row : [0.0, 0.0], bodies : ["torso"
-            .into(), "pelvis".into()] }, Element { name : "J3.z".into(), group : "J3"
-            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(29), damping
-            : Some(45), weighting : WeightingClass::Wk, dof_row : vec![(8, - 1.0), (9,
-            0.061000000000000006), (11, 1.0), (12, - 0.05542963688900798)], input_row :
-            [0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name :
-            "J3.rot".into(), group : "J3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(33), damping : Some(49), weighting : WeightingClass::We,
-            dof_row : vec![(9, - 1.0), (12, 1.0)], input_row : [0.0, 0.0], bodies :
-            ["torso".into(), "pelvis".into()] }, Element { name : "J4.x".into(), group :
-            "J4".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(30), damping
-            : Some(46), weighting : WeightingClass::Wd, dof_row : vec![(10, - 1.0), (12,
-            0.15203394629498124), (13, 1.0), (15, 0.09999999999999998)], input_row :
-            [0.0, 0.0], bodies : ["head".into(), "torso".into()] }, Element { name :
-            "J4.z".into(), group : "J4".into(), part : "human".into(), part_role :
+            1.0)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs"
+            .into()] }, Element { name : "J3.x".into(), group : "J3".into(), part :
+            "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(29), damping
+            : Some(45), weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
+            0.04200000000000001), (10, 1.0), (12, 0.3349853808069133)], input_row :
+            vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()] }, Element { name
+            : "J3.z".into(), group : "J3".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(30), damping : Some(46), weighting : WeightingClass::Wk,
-            dof_row : vec![(11, - 1.0), (12, - 0.02054894581176213), (14, 1.0), (15, -
-            0.026099999999999984)], input_row : [0.0, 0.0], bodies : ["head".into(),
-            "torso".into()] }, Element { name : "J4.rot".into(), group : "J4".into(),
+            stiffness : Some(29), damping : Some(45), weighting : WeightingClass::Wk,
+            dof_row : vec![(8, - 1.0), (9, 0.061000000000000006), (11, 1.0), (12, -
+            0.05542963688900798)], input_row : vec![0.0, 0.0], bodies : ["torso".into(),
+            "pelvis".into()] }, Element { name : "J3.rot".into(), group : "J3".into(),
             part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(34), damping :
-            Some(50), weighting : WeightingClass::We, dof_row : vec![(12, - 1.0), (15,
-            1.0)], input_row : [0.0, 0.0], bodies : ["head".into(), "torso".into()] },
-            Element { name : "c1.h1".into(), group : "c1".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [1.0, 0.0], stiffness : Some(19), damping : Some(35), weighting :
-            WeightingClass::Wd, dof_row : vec![(0, - 1.0), (4, 1.0), (6, 0.07)],
-            input_row : [0.0, 0.0], bodies : ["thighs".into(), "cushion".into()] },
-            Element { name : "c1.v1".into(), group : "c1".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(20), damping : Some(36), weighting :
-            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (5, 1.0)], input_row : [0.0,
-            0.0], bodies : ["thighs".into(), "cushion".into()] }, Element { name :
-            "c2.h2".into(), group : "c2".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(21), damping : Some(37), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 1.0), (7, 1.0), (9, 0.097)], input_row : [0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()] }, Element { name : "c2.v2"
-            .into(), group : "c2".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(22), damping : Some(38), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)], input_row : [0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()] }, Element { name : "c3.h3"
+            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(33), damping :
+            Some(49), weighting : WeightingClass::We, dof_row : vec![(9, - 1.0), (12,
+            1.0)], input_row : vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()]
+            }, Element { name : "J4.x".into(), group : "J4".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], stiffness : Some(30), damping : Some(46), weighting :
+            WeightingClass::Wd, dof_row : vec![(10, - 1.0), (12, 0.15203394629498124),
+            (13, 1.0), (15, 0.09999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["head".into(), "torso".into()] }, Element { name : "J4.z".into(), group :
+            "J4".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(30), damping
+            : Some(46), weighting : WeightingClass::Wk, dof_row : vec![(11, - 1.0), (12,
+            - 0.02054894581176213), (14, 1.0), (15, - 0.026099999999999984)], input_row :
+            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()] }, Element { name :
+            "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            stiffness : Some(34), damping : Some(50), weighting : WeightingClass::We,
+            dof_row : vec![(12, - 1.0), (15, 1.0)], input_row : vec![0.0, 0.0], bodies :
+            ["head".into(), "torso".into()] }, Element { name : "c1.h1".into(), group :
+            "c1".into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(19), damping
+            : Some(35), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (4,
+            1.0), (6, 0.07)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(),
+            "cushion".into()] }, Element { name : "c1.v1".into(), group : "c1".into(),
+            part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(20), damping
+            : Some(36), weighting : WeightingClass::Wk, dof_row : vec![(1, - 1.0), (5,
+            1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()] }, Element { name : "c2.h2".into(), group : "c2".into(), part :
+            "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(21), damping
+            : Some(37), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (7,
+            1.0), (9, 0.097)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(),
+            "cushion".into()] }, Element { name : "c2.v2".into(), group : "c2".into(),
+            part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(22), damping
+            : Some(38), weighting : WeightingClass::Wk, dof_row : vec![(1, - 1.0), (8,
+            1.0), (9, 0.004)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(),
+            "cushion".into()] }, Element { name : "c3.h3".into(), group : "c3".into(),
+            part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(23), damping
+            : Some(39), weighting : WeightingClass::Wc, dof_row : vec![(2, - 1.0), (10,
+            1.0), (12, 0.0879613131134182)], input_row : vec![0.0, 0.0], bodies :
+            ["torso".into(), "backrest_cushion".into()] }, Element { name : "c3.v3"
             .into(), group : "c3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(23), damping : Some(39), weighting : WeightingClass::Wc,
-            dof_row : vec![(2, - 1.0), (10, 1.0), (12, 0.0879613131134182)], input_row :
-            [0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element {
-            name : "c3.v3".into(), group : "c3".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
             stiffness : Some(24), damping : Some(40), weighting : WeightingClass::Wc,
             dof_row : vec![(3, - 1.0), (11, 1.0), (12, - 0.02840945961054521)], input_row
-            : [0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()] }, Element
-            { name : "v5".into(), group : "v5".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [-
+            : vec![0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()] },
+            Element { name : "v5".into(), group : "v5".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis : [-
             0.03188176194315262, - 0.9994916474165255], stiffness : Some(26), damping :
             Some(42), weighting : WeightingClass::Wk, dof_row : vec![(7,
             0.03188176194315262), (8, 0.9994916474165255), (9, - 0.008461633869672202),
-            (16, - 0.03188176194315262), (17, - 0.9994916474165255)], input_row : [0.0,
-            0.0], bodies : ["viscera".into(), "pelvis".into()] }, Element { name : "h5"
-            .into(), group : "h5".into(), part : "human".into(), part_role :
+            (16, - 0.03188176194315262), (17, - 0.9994916474165255)], input_row :
+            vec![0.0, 0.0], bodies : ["viscera".into(), "pelvis".into()] }, Element {
+            name : "h5".into(), group : "h5".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis :
             [0.9999998134218362, - 0.0006108652002066609], stiffness : Some(25), damping
             : Some(41), weighting : WeightingClass::Wd, dof_row : vec![(10, -
             0.9999998134218362), (11, 0.0006108652002066609), (12, -
             0.23700318797001657), (16, 0.9999998134218362), (17, -
-            0.0006108652002066609)], input_row : [0.0, 0.0], bodies : ["viscera".into(),
-            "torso".into()] }
+            0.0006108652002066609)], input_row : vec![0.0, 0.0], bodies : ["viscera"
+            .into(), "torso".into()] }
         ],
         points: vec![
             OutputPoint { name : "cushion.cg".into(), body : "cushion".into(), position :
@@ -1014,15 +1016,17 @@ pub fn description() -> ModelDescription {
         ],
         sites: vec![
             Site { tag : SiteTag::SeatPan, body : "cushion".into(), position : [- 0.019,
-            0.0], x_row : vec![(0, 1.0)], z_row : vec![(1, 1.0)], groups : vec!["c2"
-            .into(), "c1".into()] }, Site { tag : SiteTag::Backrest, body :
-            "backrest_cushion".into(), position : [- 0.05697982272153723,
-            0.3860240676934951], x_row : vec![(2, 1.0)], z_row : vec![(3, 1.0)], groups :
-            vec!["c3".into()] }, Site { tag : SiteTag::Feet, body : "ground".into(),
-            position : [0.329, 0.052000000000000005], x_row : vec![], z_row : vec![],
-            groups : vec!["J1".into()] }, Site { tag : SiteTag::Head, body : "head"
-            .into(), position : [0.01807858270077009, 0.7260193271018945], x_row :
-            vec![(13, 1.0)], z_row : vec![(14, 1.0)], groups : vec![] }
+            0.0], x_row : vec![(0, 1.0)], z_row : vec![(1, 1.0)], input_x : vec![],
+            input_z : vec![], groups : vec!["c2".into(), "c1".into()] }, Site { tag :
+            SiteTag::Backrest, body : "backrest_cushion".into(), position : [-
+            0.05697982272153723, 0.3860240676934951], x_row : vec![(2, 1.0)], z_row :
+            vec![(3, 1.0)], input_x : vec![], input_z : vec![], groups : vec!["c3"
+            .into()] }, Site { tag : SiteTag::Feet, body : "ground".into(), position :
+            [0.329, 0.052000000000000005], x_row : vec![], z_row : vec![], input_x :
+            vec![1.0, 0.0], input_z : vec![0.0, 1.0], groups : vec!["J1".into()] }, Site
+            { tag : SiteTag::Head, body : "head".into(), position : [0.01807858270077009,
+            0.7260193271018945], x_row : vec![(13, 1.0)], z_row : vec![(14, 1.0)],
+            input_x : vec![], input_z : vec![], groups : vec![] }
         ],
         limits: vec![
             ElementLimit { element : "cushion.cv1".into(), static_m : Some(0.04),
@@ -1043,5 +1047,12 @@ pub fn description() -> ModelDescription {
             DesignBound { param : "C_cv2".into(), lower : 100.0, upper : 3000.0 }
         ],
         carried: vec![],
+        inputs: vec![
+            ModelInput { name : "x0".into(), kind : InputKind::Displacement, body :
+            "ground".into(), axis : [1.0, 0.0], position : [0.0, 0.0], force_row : vec![]
+            }, ModelInput { name : "z0".into(), kind : InputKind::Displacement, body :
+            "ground".into(), axis : [0.0, 1.0], position : [0.0, 0.0], force_row : vec![]
+            }
+        ],
     }
 }

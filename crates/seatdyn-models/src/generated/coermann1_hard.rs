@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "coermann1-hard";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/coermann1-hard.yaml";
 pub const N_DOF: usize = 1;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 1] = ["z1"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 3] = ["m1", "k1", "C1"];
@@ -91,7 +92,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 1, 1> {
     m[(0, 0)] = p.k1;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 1, 4> {
     let mut m = SMatrix::<f64, 1, 4>::zeros();
     m[(0, 1)] = p.k1;
@@ -159,7 +160,7 @@ pub fn description() -> ModelDescription {
             damping: Some(2),
             weighting: WeightingClass::Wk,
             dof_row: vec![(0, 1.0)],
-            input_row: [0.0, -1.0],
+            input_row: vec![0.0, -1.0],
             bodies: ["whole_body".into(), "ground".into()],
         }],
         points: vec![OutputPoint {
@@ -175,10 +176,30 @@ pub fn description() -> ModelDescription {
             position: [0.0, 0.3],
             x_row: vec![],
             z_row: vec![],
+            input_x: vec![1.0, 0.0],
+            input_z: vec![0.0, 1.0],
             groups: vec!["s1".into()],
         }],
         limits: vec![],
         design: vec![],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "coermann1-suspension";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/coermann1-suspension.yaml";
 pub const N_DOF: usize = 7;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 7] = ["x_st", "z_st", "x_c", "z_c", "x_bc", "z_bc", "z1"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 18] = [
@@ -212,7 +213,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 7, 7> {
     m[(6, 6)] = p.k1;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 7, 4> {
     let mut m = SMatrix::<f64, 7, 4>::zeros();
     m[(0, 0)] = p.k_sh1;
@@ -480,7 +481,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -494,7 +495,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
             },
             Element {
@@ -508,7 +509,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -522,7 +523,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
             },
             Element {
@@ -541,7 +542,7 @@ pub fn description() -> ModelDescription {
                     (4, 0.9335804264972017),
                     (5, 0.35836794954530027),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -560,7 +561,7 @@ pub fn description() -> ModelDescription {
                     (4, -0.35836794954530027),
                     (5, 0.9335804264972017),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
             },
             Element {
@@ -574,7 +575,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(17),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["whole_body".into(), "cushion".into()],
             },
         ],
@@ -614,6 +615,8 @@ pub fn description() -> ModelDescription {
             position: [0.0, 0.3],
             x_row: vec![(2, 1.0)],
             z_row: vec![(3, 1.0)],
+            input_x: vec![],
+            input_z: vec![],
             groups: vec!["s1".into()],
         }],
         limits: vec![
@@ -671,5 +674,23 @@ pub fn description() -> ModelDescription {
             },
         ],
         carried: vec![],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "wei-griffin1-cushions";
@@ -21,7 +22,7 @@ pub const SOURCE: &str = "model-spec/models/wei-griffin1-cushions.yaml";
 pub const N_DOF: usize = 5;
 /// DOF names, in matrix order.
 pub const DOF_NAMES: [&str; 5] = ["x_c", "z_c", "x_bc", "z_bc", "z1"];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 14] = [
@@ -161,7 +162,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 5, 5> {
     m[(4, 4)] = p.k1;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 5, 4> {
     let mut m = SMatrix::<f64, 5, 4>::zeros();
     m[(0, 0)] = p.k_ch1;
@@ -382,7 +383,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(3),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["cushion".into(), "ground".into()],
             },
             Element {
@@ -396,7 +397,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(5),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["cushion".into(), "ground".into()],
             },
             Element {
@@ -410,7 +411,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(7),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(2, 0.9335804264972017), (3, 0.35836794954530027)],
-                input_row: [-0.9335804264972017, -0.35836794954530027],
+                input_row: vec![-0.9335804264972017, -0.35836794954530027],
                 bodies: ["backrest_cushion".into(), "ground".into()],
             },
             Element {
@@ -424,7 +425,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(9),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(2, -0.35836794954530027), (3, 0.9335804264972017)],
-                input_row: [0.35836794954530027, -0.9335804264972017],
+                input_row: vec![0.35836794954530027, -0.9335804264972017],
                 bodies: ["backrest_cushion".into(), "ground".into()],
             },
             Element {
@@ -438,7 +439,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(13),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (4, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_body".into(), "cushion".into()],
             },
         ],
@@ -471,6 +472,8 @@ pub fn description() -> ModelDescription {
             position: [0.0, 0.3],
             x_row: vec![(0, 1.0)],
             z_row: vec![(1, 1.0)],
+            input_x: vec![],
+            input_z: vec![],
             groups: vec!["s1".into()],
         }],
         limits: vec![
@@ -514,5 +517,23 @@ pub fn description() -> ModelDescription {
             mass: 10,
             carrier: Some(0),
         }],
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

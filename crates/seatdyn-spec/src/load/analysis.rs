@@ -194,7 +194,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
     fn site_point(&self, p: &S<String>) -> Result<(Anchor, [f64; 2])> {
         let t = self.target(p)?;
         let position = match t.anchor {
-            Anchor::Ground => [0.0, 0.0],
+            Anchor::Ground | Anchor::Base(_) => [0.0, 0.0],
             Anchor::Body(bi) => t.position.unwrap_or(self.points[bi][0].1),
         };
         Ok((t.anchor, position))

@@ -18,6 +18,8 @@ pub(super) struct Ctx<'a, 'r> {
     pub body_ix: &'a HashMap<String, usize>,
     pub points: &'a [Vec<(String, [f64; 2])>],
     pub interfaces: &'a HashMap<String, Interface>,
+    /// Named bases (moving ground points) of the declared inputs.
+    pub bases: &'a HashMap<String, usize>,
 }
 
 /// A resolved element end reference.
@@ -85,7 +87,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         }
     }
 
-    /// Resolve `ground`, an interface, `body` or `body.point`.
+    /// Resolve `ground`, a base, an interface, `body` or `body.point`.
     pub(super) fn target(&self, s: &S<String>) -> Result<Target> {
         let r = s.as_str();
         let loc = self.l.loc(s.span());
@@ -97,15 +99,25 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 rotates: false,
             });
         }
+        if let Some(&b) = self.bases.get(r) {
+            return Ok(Target {
+                anchor: Anchor::Base(b),
+                position: None,
+                frame: None,
+                rotates: false,
+            });
+        }
         if let Some(itf) = self.interfaces.get(r) {
             let anchor = if itf.target == "ground" {
                 Anchor::Ground
+            } else if let Some(&b) = self.bases.get(&itf.target) {
+                Anchor::Base(b)
             } else {
                 Anchor::Body(self.body_ix[&itf.target])
             };
             let rotates = match anchor {
                 Anchor::Body(i) => self.bodies[i].inertia.is_some(),
-                Anchor::Ground => false,
+                Anchor::Ground | Anchor::Base(_) => false,
             };
             return Ok(Target {
                 anchor,

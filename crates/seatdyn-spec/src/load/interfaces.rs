@@ -11,6 +11,7 @@ impl<'r> Loader<'r> {
         &self,
         parts: &[PartWork],
         body_ix: &HashMap<String, usize>,
+        bases: &HashMap<String, usize>,
         mid: usize,
     ) -> Result<HashMap<String, Interface>> {
         let mut interfaces: HashMap<String, Interface> = HashMap::new();
@@ -68,7 +69,7 @@ impl<'r> Loader<'r> {
             let mut t = interfaces[&name].target.clone();
             let loc = interfaces[&name].target_loc.clone();
             let mut seen = vec![name.clone()];
-            while t != "ground" && !body_ix.contains_key(&t) {
+            while t != "ground" && !body_ix.contains_key(&t) && !bases.contains_key(&t) {
                 match interfaces.get(&t) {
                     Some(_) if seen.contains(&t) => {
                         seen.push(t.clone());

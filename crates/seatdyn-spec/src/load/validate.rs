@@ -104,3 +104,29 @@ impl<'r> Loader<'r> {
         })
     }
 }
+
+/// Every base an input moves is attached to: an input that drives nothing is a mistake.
+pub(super) fn bases_used(
+    inputs: &[ResolvedInput],
+    elements: &[ResolvedElement],
+    sites: &[ResolvedSite],
+) -> Result<()> {
+    for u in inputs {
+        let Anchor::Base(b) = u.anchor else { continue };
+        let on = |a: Anchor| a == Anchor::Base(b);
+        let used = elements.iter().any(|e| match &e.geometry {
+            ElementGeometry::Translational { a, b, .. } => on(a.anchor) || on(b.anchor),
+            ElementGeometry::Rotational { a, b } => on(*a) || on(*b),
+        }) || sites.iter().any(|s| on(s.anchor));
+        if !used {
+            return Err(at(
+                &u.loc,
+                format!(
+                    "input `{}` moves a ground that no element attaches to (use its `ground:` name as an element's `to:`)",
+                    u.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -191,7 +191,8 @@ fn freq_data(
                 None => rh[h_dofs.iter().position(|x| x == i).unwrap()] += *c,
             }
         }
-        let mut a0 = [C64::new(e.input_row[0], 0.0), C64::new(e.input_row[1], 0.0)];
+        let s = &e.input_row;
+        let mut a0 = [C64::new(s[0], 0.0), C64::new(s[1], 0.0)];
         for (hi, r) in rh.iter().enumerate() {
             if *r != 0.0 {
                 a0[0] += g[(hi, 0)] * *r;
@@ -245,6 +246,9 @@ impl PowerEvaluator {
         freq_hz: &[f64],
         opts: &PowerOptions,
     ) -> Self {
+        // The optimiser's excitations are the floor axes: named inputs move together.
+        let rigid = desc.rigid_axes();
+        let desc = &rigid;
         let n = desc.n_dof();
         let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
         // DOFs touched by what changes.
@@ -307,7 +311,7 @@ impl PowerEvaluator {
                     .iter()
                     .map(|(i, c)| (local(*i).unwrap(), *c))
                     .collect(),
-                s: e.input_row,
+                s: [e.input_row[0], e.input_row[1]],
             })
             .collect();
         let chosen: Vec<&Element> = desc

@@ -205,7 +205,8 @@ pub(crate) fn class_of(opts: &PowerOptions, e: &Element) -> WeightingClass {
         .unwrap_or(e.weighting)
 }
 
-/// Unit input vectors whose responses are combined (powers add across them).
+/// Unit input vectors whose responses are combined (powers add across them), over the
+/// default inputs `x0, z0` (of [`ModelDescription::rigid_axes`]).
 pub(crate) fn unit_inputs(opts: &PowerOptions) -> Vec<[C64; 2]> {
     let [sx, sz] = opts.axis_scale;
     let zero = C64::new(0.0, 0.0);
@@ -222,10 +223,10 @@ pub(crate) fn unit_inputs(opts: &PowerOptions) -> Vec<[C64; 2]> {
     }
 }
 
-/// Relative displacement `Δ = r·q + s·u` of an element.
-pub fn element_delta(e: &Element, q: &[C64], u: [C64; 2]) -> C64 {
+/// Relative displacement `Δ = r·q + s·u` of an element (inputs beyond `u` are zero).
+pub fn element_delta(e: &Element, q: &[C64], u: &[C64]) -> C64 {
     let mut d: C64 = e.dof_row.iter().map(|(i, c)| q[*i] * *c).sum();
-    d += u[0] * e.input_row[0] + u[1] * e.input_row[1];
+    d += u.iter().zip(&e.input_row).map(|(u, s)| u * *s).sum::<C64>();
     d
 }
 
@@ -288,6 +289,9 @@ pub fn absorbed_power(
     freq_hz: &[f64],
     opts: &PowerOptions,
 ) -> AbsorbedPower {
+    // The excitations are the floor axes: named inputs move together.
+    let rigid = desc.rigid_axes();
+    let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
     let solver = FrfSolver::new(&sys);
     let chosen: Vec<&Element> = desc
@@ -303,8 +307,7 @@ pub fn absorbed_power(
         let a = opts.amplitude.displacement(w);
         for u in &inputs {
             let inp = Input {
-                x0: u[0] * a,
-                z0: u[1] * a,
+                u: vec![u[0] * a, u[1] * a],
             };
             solver.response_into(w, &inp, &mut q);
             for (i, e) in chosen.iter().enumerate() {
@@ -330,18 +333,20 @@ pub fn floor_power(desc: &ModelDescription, p: &[f64], f_hz: f64, u: Input) -> f
     let w = 2.0 * PI * f_hz;
     let q = FrfSolver::direct(&sys).response(f_hz, &u);
     let ua = u.as_array();
-    let mut force = [C64::new(0.0, 0.0); 2];
+    let m = ua.len().min(desc.n_inputs());
+    let mut force = vec![C64::new(0.0, 0.0); m];
     for e in &desc.elements {
         let z = C64::new(
             e.stiffness.map_or(0.0, |i| p[i]),
             w * e.damping.map_or(0.0, |i| p[i]),
         );
         let t = z * element_delta(e, q.as_slice(), ua);
-        force[0] += t * e.input_row[0];
-        force[1] += t * e.input_row[1];
+        for (f, s) in force.iter_mut().zip(&e.input_row) {
+            *f += t * *s;
+        }
     }
     let iw = C64::new(0.0, w);
-    0.5 * (0..2)
+    0.5 * (0..m)
         .map(|j| (force[j] * (iw * ua[j]).conj()).re)
         .sum::<f64>()
 }
