@@ -7,8 +7,8 @@ use seatdyn::iso2631::Location;
 use seatdyn::iso2631::{self, Rule};
 use seatdyn::metrics;
 use seatdyn::ride::{
-    random_grid, seat_values, spectrum, weight_history, Channel, History, RandomInput,
-    RideSpectrum, Simulator,
+    random_grid, road_spectrum, seat_values, spectrum, weight_history, wheel_delays, Channel,
+    History, RandomInput, RideSpectrum, Simulator,
 };
 use seatdyn::road::{synthesize, RoadClass, RoadPsd};
 use serde_json::{json, Map, Value};
@@ -123,9 +123,22 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         z0,
         dt,
         measured_floor,
+        wheels,
     } = floor_input(l, r, v)?;
-    let sim = Simulator::new(&l.desc, &l.params, dt)?;
-    let hist = sim.run(&x0, &z0)?;
+    let (sim, hist) = match &wheels {
+        // Named inputs: every wheel on the road, the later ones delayed by the wheelbase.
+        Some(u) => {
+            let sim = Simulator::with_inputs(&l.desc, &l.params, dt)?;
+            let refs: Vec<&[f64]> = u.iter().map(|h| h.as_slice()).collect();
+            let hist = sim.run_inputs(&refs)?;
+            (sim, hist)
+        }
+        None => {
+            let sim = Simulator::new(&l.desc, &l.params, dt)?;
+            let hist = sim.run(&x0, &z0)?;
+            (sim, hist)
+        }
+    };
     let fs = 1.0 / dt;
     let ChannelMetrics {
         a_w,
@@ -243,6 +256,9 @@ struct FloorInput {
     dt: f64,
     /// The measured floor acceleration `[ax, az]`, if the ride replays one.
     measured_floor: Option<[Vec<f64>; 2]>,
+    /// A model with named inputs on a road: one history per input (the wheels the road
+    /// profile, delayed by the wheelbase over the speed; the other inputs at rest).
+    wheels: Option<Vec<Vec<f64>>>,
 }
 
 /// Inputs: a measured floor record, or a synthetic road (with its exact PSD) at speed `v`
@@ -260,6 +276,15 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
     let fore_fn = fore.clone().map(seatdyn::signal::log_log_table);
     let zero = |_: f64| 0.0;
     let z_fn = |f: f64| road.temporal(f, v);
+    if r.floor_accel.is_none() && l.desc.inputs != seatdyn_core::ModelInput::defaults() {
+        if r.fore_aft_psd.is_some() {
+            return Err(format!(
+                "--fore-aft-psd: model `{}` declares its own inputs; the road drives its vertical wheel inputs only",
+                l.desc.name
+            ));
+        }
+        return wheel_input(l, r, v, &road, &grid);
+    }
     // Inputs: a measured floor record, or a synthetic road (with its exact PSD).
     let mut measured_floor = None;
     let (spec, x0, z0, dt) = match r.floor_accel {
@@ -308,6 +333,47 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
         z0,
         dt,
         measured_floor,
+        wheels: None,
+    })
+}
+
+/// The road under a model with named inputs: the exact coherent spectrum (cross-spectra
+/// from the wheelbase delays) and one synthetic history per input, the road profile seen
+/// by each wheel `τ = Δx / v` after the most forward one.
+fn wheel_input(
+    l: &Loaded,
+    r: &Request,
+    v: f64,
+    road: &RoadPsd,
+    grid: &[f64],
+) -> Result<FloorInput, String> {
+    let z_fn = |f: f64| road.temporal(f, v);
+    let spec = road_spectrum(&l.desc, &l.params, &z_fn, v, grid)?;
+    let delays = wheel_delays(&l.desc, v)?;
+    let dt = 1.0 / r.fs_hz;
+    let lag: Vec<Option<usize>> = delays
+        .iter()
+        .map(|d| d.map(|t| (t / dt).round() as usize))
+        .collect();
+    let max_lag = lag.iter().flatten().copied().max().unwrap_or(0);
+    let profile = synthesize(road, v, r.duration_s + max_lag as f64 * dt, dt, r.seed)?;
+    let n = profile.len().saturating_sub(max_lag);
+    // Sample k of a wheel lagging by d samples is the lead wheel's sample k − d.
+    let wheels: Vec<Vec<f64>> = lag
+        .iter()
+        .map(|d| match d {
+            Some(d) => profile[max_lag - d..max_lag - d + n].to_vec(),
+            None => vec![0.0; n],
+        })
+        .collect();
+    let lead = lag.iter().position(|d| *d == Some(0)).unwrap_or(0);
+    Ok(FloorInput {
+        spec: Some(spec),
+        x0: vec![0.0; n],
+        z0: wheels[lead].clone(),
+        dt,
+        measured_floor: None,
+        wheels: Some(wheels),
     })
 }
 

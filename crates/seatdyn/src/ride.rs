@@ -46,6 +46,9 @@ use std::f64::consts::PI;
 pub enum Motion {
     /// The prescribed input (x0, z0).
     Ground,
+    /// A point on a ground that named inputs move: its x and z displacement per unit of
+    /// each input.
+    Inputs { x: Vec<f64>, z: Vec<f64> },
     /// A material point: sparse rows of its x and z displacement over the DOFs.
     Point {
         x: Vec<(usize, f64)>,
@@ -55,8 +58,15 @@ pub enum Motion {
 
 impl Motion {
     fn of(site: &Site) -> Motion {
-        if site.on_ground() {
+        let default =
+            site.input_x.is_empty() || (site.input_x == [1.0, 0.0] && site.input_z == [0.0, 1.0]);
+        if site.on_ground() && default {
             Motion::Ground
+        } else if site.on_ground() {
+            Motion::Inputs {
+                x: site.input_x.clone(),
+                z: site.input_z.clone(),
+            }
         } else {
             Motion::Point {
                 x: site.x_row.clone(),
@@ -68,8 +78,22 @@ impl Motion {
     /// The DOF row of one axis (0 = x, 1 = z); `None` on the ground.
     pub fn row(&self, axis: usize) -> Option<&[(usize, f64)]> {
         match self {
-            Motion::Ground => None,
+            Motion::Ground | Motion::Inputs { .. } => None,
             Motion::Point { x, z } => Some(if axis == 0 { x } else { z }),
+        }
+    }
+
+    /// On the ground: the motion along `axis` per unit of each input (`x0`, `z0` for the
+    /// default ground); `None` on a body.
+    pub fn input_row(&self, axis: usize) -> Option<Vec<f64>> {
+        match self {
+            Motion::Ground => Some(if axis == 0 {
+                vec![1.0, 0.0]
+            } else {
+                vec![0.0, 1.0]
+            }),
+            Motion::Inputs { x, z } => Some(if axis == 0 { x.clone() } else { z.clone() }),
+            Motion::Point { .. } => None,
         }
     }
 }
@@ -235,9 +259,13 @@ fn motion_accel_psd(motion: &Motion, axis: usize, grid: &[f64], src: &[Source]) 
         .map(|j| {
             let w4 = (2.0 * PI * grid[j]).powi(4);
             let sum = src.iter().fold(0.0, |acc, sk| {
-                let g = match motion.row(axis) {
-                    None => sk.ground[axis],
-                    Some(row) => row.iter().fold(zero, |g, &(d, k)| g + sk.h[(d, j)] * k),
+                let g = match (motion, motion.row(axis)) {
+                    (Motion::Inputs { x, z }, _) => {
+                        let c = if axis == 0 { x } else { z };
+                        c.iter().zip(&sk.u[j]).fold(zero, |g, (c, u)| g + u * *c)
+                    }
+                    (_, None) => sk.ground[axis],
+                    (_, Some(row)) => row.iter().fold(zero, |g, &(d, k)| g + sk.h[(d, j)] * k),
                 };
                 acc + g.norm_sqr() * sk.s[j]
             });
@@ -466,17 +494,19 @@ fn spectrum_of_sources(
 /// inputs linear over each step (see [`Simulator::new`]).
 pub struct Simulator {
     n2: usize,
-    /// Column-major Φ (2n × 2n) and Γ (2n × 4) of the first-order-hold discretisation:
+    /// Column-major Φ (2n × 2n) and Γ (2n × 2m) of the first-order-hold discretisation:
     /// columns for the input u and for its rate over the step.
     phi: Vec<f64>,
     gamma: Vec<f64>,
-    /// Per channel: output row over the state (2n) and over the input (4), giving the
-    /// acceleration `(A y + B u)` of the DOF, or `None` for ground channels.
-    out: Vec<Option<(Vec<f64>, Vec<f64>)>>,
+    /// Number of inputs `m`.
+    ni: usize,
+    /// Per channel: output row over the state (2n) and over the input (2m), giving the
+    /// acceleration `(A y + B u)` of the DOF, or the ground's motion per input.
+    out: Vec<ChannelOut>,
     channels: Vec<Channel>,
     /// Thesis dampers: damping coefficient and the rows giving Δ̇ = r·q̇ + s·u̇.
     dampers: Vec<DamperRate>,
-    /// `K⁻¹ f_k`: the static displacement per unit floor displacement (n × 2), to start a
+    /// `K⁻¹ f_k`: the static displacement per unit input (n × m), to start a
     /// record in equilibrium with its first input sample rather than with a step.
     statics: DMatrix<f64>,
     pub dt: f64,
@@ -495,32 +525,39 @@ pub struct History {
 }
 
 impl Simulator {
+    /// The simulator of the floor axes: `x0`, `z0` histories (named inputs move together,
+    /// [`ModelDescription::rigid_axes`]).
     pub fn new(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, Error> {
+        Simulator::with_inputs(&desc.rigid_axes(), p, dt)
+    }
+
+    /// The simulator of every input of `desc` ([`Simulator::run_inputs`] takes one history
+    /// per input, in [`ModelDescription::inputs`] order).
+    pub fn with_inputs(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, Error> {
         if !(dt > 0.0 && dt.is_finite()) {
             return Err(Error::from(format!("time step must be positive, got {dt}")));
         }
-        // The two histories drive the floor axes: named inputs move together.
-        let rigid = desc.rigid_axes();
-        let desc = &rigid;
         let ch = channels(desc)?;
         let sys = LinearSystem::new(desc, p);
         let ss = sys.state_space();
         let n2 = 2 * sys.n;
+        let ni = sys.n_inputs();
         // The floor enters with its rate (ẏ = A y + B0 u + B1 u̇: dampers to the floor), so a
         // zero-order hold on u and u̇ would be inconsistent within a step. A first-order hold
         // is exact for inputs linear over each step, with u̇ = (u_{k+1} − u_k)/dt constant:
         // the augmented state [y; u; w], u̇ = w, ẇ = 0 gives
         // exp([[A, B0, B1], [0, 0, I], [0, 0, 0]] dt) = [[Φ, Γu, Γw], …] and
         // y_{k+1} = Φ y_k + Γu u_k + Γw (u_{k+1} − u_k)/dt.
-        let b0 = ss.b.columns(0, 2).into_owned();
-        let b1 = ss.b.columns(2, 2).into_owned();
-        let m = n2 + 4;
+        let b0 = ss.b.columns(0, ni).into_owned();
+        let b1 = ss.b.columns(ni, ni).into_owned();
+        let m = n2 + 2 * ni;
         let mut aug = DMatrix::zeros(m, m);
         aug.view_mut((0, 0), (n2, n2)).copy_from(&(&ss.a * dt));
-        aug.view_mut((0, n2), (n2, 2)).copy_from(&(&b0 * dt));
-        aug.view_mut((0, n2 + 2), (n2, 2)).copy_from(&(&b1 * dt));
-        aug[(n2, n2 + 2)] = dt;
-        aug[(n2 + 1, n2 + 3)] = dt;
+        aug.view_mut((0, n2), (n2, ni)).copy_from(&(&b0 * dt));
+        aug.view_mut((0, n2 + ni), (n2, ni)).copy_from(&(&b1 * dt));
+        for j in 0..ni {
+            aug[(n2 + j, n2 + ni + j)] = dt;
+        }
         let e = aug.exp();
         if !e.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(
@@ -528,15 +565,15 @@ impl Simulator {
             ));
         }
         let phi: Vec<f64> = e.view((0, 0), (n2, n2)).iter().copied().collect();
-        // Γ (2n × 4): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
-        let gamma: Vec<f64> = e.view((0, n2), (n2, 4)).iter().copied().collect();
+        // Γ (2n × 2m): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
+        let gamma: Vec<f64> = e.view((0, n2), (n2, 2 * ni)).iter().copied().collect();
         let n = sys.n;
         let out = ch
             .iter()
-            .map(|c| {
-                c.motion.row(c.axis).map(|row| {
+            .map(|c| match c.motion.row(c.axis) {
+                Some(row) => {
                     let mut a = vec![0.0; n2];
-                    let mut b = vec![0.0; 4];
+                    let mut b = vec![0.0; 2 * ni];
                     for &(d, k) in row {
                         for (o, v) in a.iter_mut().zip(ss.a.row(n + d).iter()) {
                             *o += v * k;
@@ -545,8 +582,9 @@ impl Simulator {
                             *o += v * k;
                         }
                     }
-                    (a, b)
-                })
+                    ChannelOut::State(a, b)
+                }
+                None => ChannelOut::Input(c.motion.input_row(c.axis).unwrap_or_default()),
             })
             .collect();
         let dampers = desc
@@ -569,6 +607,7 @@ impl Simulator {
             .ok_or_else(|| Error::Numerical("singular stiffness matrix".into()))?;
         Ok(Simulator {
             n2,
+            ni,
             phi,
             gamma,
             out,
@@ -589,7 +628,23 @@ impl Simulator {
         if x0.len() != z0.len() {
             return Err(Error::from("x0 and z0 histories differ in length"));
         }
-        let n = x0.len();
+        self.run_inputs(&[x0, z0])
+    }
+
+    /// Simulate one displacement (or force) history per input (sampled at `dt`, same
+    /// length), from static equilibrium with the first samples.
+    pub fn run_inputs(&self, u_hist: &[&[f64]]) -> Result<History, Error> {
+        let ni = self.ni;
+        if u_hist.len() != ni {
+            return Err(Error::from(format!(
+                "the model has {ni} inputs, but {} histories were given",
+                u_hist.len()
+            )));
+        }
+        let n = u_hist.first().map_or(0, |h| h.len());
+        if u_hist.iter().any(|h| h.len() != n) {
+            return Err(Error::from("input histories differ in length"));
+        }
         let n2 = self.n2;
         let dt = self.dt;
         let vel = |s: &[f64], k: usize| -> f64 {
@@ -613,30 +668,31 @@ impl Simulator {
         // Start in static equilibrium with the first input sample, at rest.
         let mut y = vec![0.0; n2];
         if n > 0 {
-            for i in 0..n2 / 2 {
-                y[i] = self.statics[(i, 0)] * x0[0] + self.statics[(i, 1)] * z0[0];
+            for (i, yi) in y.iter_mut().enumerate().take(n2 / 2) {
+                *yi = (0..ni).fold(0.0, |a, j| a + self.statics[(i, j)] * u_hist[j][0]);
             }
         }
         let mut next = vec![0.0; n2];
         let mut outs = vec![Vec::with_capacity(n); self.channels.len()];
         let mut energy = 0.0;
+        let mut u = vec![0.0; 2 * ni];
+        let mut hold = vec![0.0; 2 * ni];
         for k in 0..n {
-            let u = [x0[k], z0[k], vel(x0, k), vel(z0, k)];
-            for (ci, c) in self.channels.iter().enumerate() {
-                let a = match &self.out[ci] {
-                    None => {
-                        if c.axis == 0 {
-                            acc(x0, k)
-                        } else {
-                            acc(z0, k)
-                        }
-                    }
-                    Some((ra, rb)) => {
+            for j in 0..ni {
+                u[j] = u_hist[j][k];
+                u[ni + j] = vel(u_hist[j], k);
+            }
+            for (ci, o) in self.out.iter().enumerate() {
+                let a = match o {
+                    ChannelOut::Input(c) => c.iter().zip(u_hist).fold(0.0, |a, (c, h)| {
+                        a + if *c == 0.0 { 0.0 } else { c * acc(h, k) }
+                    }),
+                    ChannelOut::State(ra, rb) => {
                         let mut s = 0.0;
                         for i in 0..n2 {
                             s += ra[i] * y[i];
                         }
-                        for i in 0..4 {
+                        for i in 0..2 * ni {
                             s += rb[i] * u[i];
                         }
                         s
@@ -645,7 +701,7 @@ impl Simulator {
                 outs[ci].push(a);
             }
             for (c, row, sr) in &self.dampers {
-                let mut d = sr[0] * u[2] + sr[1] * u[3];
+                let mut d = sr.iter().zip(&u[ni..]).fold(0.0, |a, (s, v)| a + s * v);
                 for (i, r) in row {
                     d += y[*i] * r;
                 }
@@ -661,12 +717,14 @@ impl Simulator {
                 }
             }
             // First-order hold: the input and its slope over [k, k+1].
-            let slope = if k + 1 < n {
-                [(x0[k + 1] - x0[k]) / dt, (z0[k + 1] - z0[k]) / dt]
-            } else {
-                [0.0, 0.0]
-            };
-            let hold = [u[0], u[1], slope[0], slope[1]];
+            for j in 0..ni {
+                hold[j] = u[j];
+                hold[ni + j] = if k + 1 < n {
+                    (u_hist[j][k + 1] - u_hist[j][k]) / dt
+                } else {
+                    0.0
+                };
+            }
             for (j, uj) in hold.iter().enumerate() {
                 let col = &self.gamma[j * n2..(j + 1) * n2];
                 for i in 0..n2 {
@@ -680,6 +738,13 @@ impl Simulator {
             absorbed_power_w: if n > 0 { energy / n as f64 } else { 0.0 },
         })
     }
+}
+
+/// How a channel's acceleration is formed: from the state and the inputs (a point on a
+/// body), or from the inputs alone (a point on a ground), per unit of each input.
+enum ChannelOut {
+    State(Vec<f64>, Vec<f64>),
+    Input(Vec<f64>),
 }
 
 /// Weight a channel's acceleration history with its ISO 2631-1 digital filter.
