@@ -159,6 +159,52 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/carried-on-rotating-body.yaml:12:",
         "carried mass `lid`: `box` rotates",
     ),
+    // Named inputs.
+    (
+        "input-unknown-kind",
+        "parts/input-unknown-kind.yaml:9:18",
+        "unknown input kind `velocity` (use displacement, rotation or force)",
+    ),
+    (
+        "input-without-axis",
+        "parts/input-without-axis.yaml:9:3",
+        "input `z_road`: give exactly one of `axis` or `angle_deg`",
+    ),
+    (
+        "input-rotation-without-centre",
+        "parts/input-rotation-without-centre.yaml:10:3",
+        "input `pitch`: a rotation needs `at: [x, z]`, its centre",
+    ),
+    (
+        "input-force-without-point",
+        "parts/input-force-without-point.yaml:10:3",
+        "input `push`: a force needs `point: body.point`",
+    ),
+    (
+        "input-point-on-displacement",
+        "parts/input-point-on-displacement.yaml:9:62",
+        "input `z_road`: `point` is for forces; a displacement moves a `ground`",
+    ),
+    (
+        "input-redundant",
+        "parts/input-redundant.yaml:10:3",
+        "input `z_again` moves the same ground in the same way as input `z_road`",
+    ),
+    (
+        "input-ground-is-a-body",
+        "parts/input-ground-is-a-body.yaml:10:39",
+        "ground `box` has the name of a body",
+    ),
+    (
+        "input-ground-unused",
+        "parts/input-ground-unused.yaml:10:3",
+        "input `z_kerb` moves a ground that no element attaches to",
+    ),
+    (
+        "input-duplicate",
+        "parts/input-duplicate-2.yaml:4:3",
+        "duplicate input name `z_road`",
+    ),
 ];
 
 fn dir() -> PathBuf {

@@ -1,0 +1,3 @@
+model: input-force-without-point
+parts:
+  - file: parts/input-force-without-point.yaml

@@ -1,0 +1,3 @@
+model: input-ground-is-a-body
+parts:
+  - file: parts/input-ground-is-a-body.yaml

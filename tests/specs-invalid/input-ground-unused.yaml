@@ -1,0 +1,3 @@
+model: input-ground-unused
+parts:
+  - file: parts/input-ground-unused.yaml

@@ -1,0 +1,3 @@
+model: input-redundant
+parts:
+  - file: parts/input-redundant.yaml

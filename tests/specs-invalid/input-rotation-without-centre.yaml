@@ -1,0 +1,3 @@
+model: input-rotation-without-centre
+parts:
+  - file: parts/input-rotation-without-centre.yaml

@@ -1,0 +1,3 @@
+model: input-unknown-kind
+parts:
+  - file: parts/input-unknown-kind.yaml

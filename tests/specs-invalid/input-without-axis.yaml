@@ -1,0 +1,3 @@
+model: input-without-axis
+parts:
+  - file: parts/input-without-axis.yaml
