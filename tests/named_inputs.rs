@@ -358,3 +358,48 @@ fn delayed_road_simulation_agrees_with_the_coherent_spectrum() {
         "{tied} vs {rms_freq}"
     );
 }
+
+#[test]
+fn mean_power_of_the_delayed_road_matches_the_bar_closed_form() {
+    use seatdyn::power::{DamperSet, PowerOptions};
+    use seatdyn::spectral_power::{mean_absorbed_power, Band, Spectrum};
+    let d = derive(MODEL, &bar(1200.0, -1200.0));
+    let v = 15.0;
+    let tau = 2.0 * L / v;
+    let opts = PowerOptions {
+        dampers: DamperSet::All,
+        ..PowerOptions::default()
+    };
+    // Inside the ISO 8608 PSD's spatial band at 15 m/s (no kink of the PSD in the integral).
+    let band = Band::new(0.2, 40.0).unwrap();
+    let sp = Spectrum::road(&d, road, v, "road").unwrap();
+    let r = mean_absorbed_power(&d, &d.defaults(), &sp, band, &opts, 1e-6).unwrap();
+    // Closed form: Δ_f = z + Lθ − u_f, Δ_r = z − Lθ − u_r with the bounce and pitch
+    // responses of the first test; P = c ∫ ω² (|Δ_f|² + |Δ_r|²) S df (trapezoid in ln f).
+    let n = 200_001;
+    let (a, b) = (0.2f64.ln(), 40f64.ln());
+    let h = (b - a) / (n - 1) as f64;
+    let mut p = 0.0;
+    for i in 0..n {
+        let f = (a + h * i as f64).exp();
+        let w = 2.0 * PI * f;
+        let zk = C64::new(K, w * C);
+        let (uf, ur) = (C64::new(1.0, 0.0), C64::from_polar(1.0, -w * tau));
+        let z = zk * (uf + ur) / (2.0 * zk - w * w * M);
+        let th = L * zk * (uf - ur) / (2.0 * L * L * zk - w * w * I);
+        let df = z + L * th - uf;
+        let dr = z - L * th - ur;
+        let end = if i == 0 || i == n - 1 { 0.5 } else { 1.0 };
+        p += end * h * f * C * w * w * (df.norm_sqr() + dr.norm_sqr()) * road(f);
+    }
+    assert!((r.total_w - p).abs() < 2e-5 * p, "{} vs {p}", r.total_w);
+    assert_eq!(r.per_source_w.len(), 1);
+    // Independent equal spectra on the two supports of the symmetric bar: equal shares.
+    let psds: Vec<(usize, Box<dyn Fn(f64) -> f64>)> =
+        vec![(0, Box::new(road)), (1, Box::new(road))];
+    let ind = Spectrum::per_input(&d, psds, "independent");
+    let r2 = mean_absorbed_power(&d, &d.defaults(), &ind, band, &opts, 1e-7).unwrap();
+    let (f, b) = (r2.per_source_w[0].1, r2.per_source_w[1].1);
+    assert!((f - b).abs() < 1e-9 * f, "{f} vs {b}");
+    assert_eq!(r2.per_source_w[0].0, "z_f");
+}

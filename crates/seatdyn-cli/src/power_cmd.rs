@@ -38,8 +38,72 @@ fn band(s: &str) -> Result<Band, String> {
     Band::new(num(a)?, num(b)?).map_err(|e| format!("--band: {e}"))
 }
 
-/// `white:S_A`, `road:CLASS:KMH` or a CSV of floor acceleration PSD.
-fn spectrum<'a>(s: &str, axes: [f64; 2]) -> Result<Spectrum<'a>, String> {
+/// One spectrum per named input: `NAME=white:S,NAME=CSV,…` — `white:S` a white
+/// acceleration PSD ((unit/s²)²/Hz; a force's PSD itself, N²/Hz), a CSV `f_hz,psd` the
+/// input's acceleration (force) PSD. The inputs are independent.
+fn per_input<'a>(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Spectrum<'a>, String> {
+    let mut psds: Vec<(usize, Box<dyn Fn(f64) -> f64>)> = Vec::new();
+    for item in s.split(',') {
+        let (name, spec) = item
+            .split_once('=')
+            .ok_or(format!("--spectrum `{item}`: expected NAME=SPEC"))?;
+        let j = desc.input_index(name.trim()).ok_or_else(|| {
+            let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
+            format!(
+                "--spectrum: model `{}` has no input `{name}` (its inputs: {})",
+                desc.name,
+                names.join(", ")
+            )
+        })?;
+        if psds.iter().any(|(k, _)| *k == j) {
+            return Err(format!("--spectrum: input `{name}` is given twice"));
+        }
+        let force = desc.inputs[j].kind == seatdyn_core::InputKind::Force;
+        // Acceleration PSD to the displacement PSD the integral takes (a force stays as it is).
+        let to_disp = move |f: f64, a: f64| {
+            if force {
+                a
+            } else {
+                a / (2.0 * std::f64::consts::PI * f).powi(4)
+            }
+        };
+        let psd: Box<dyn Fn(f64) -> f64> = match spec.strip_prefix("white:") {
+            Some(v) => {
+                let s_a: f64 = v
+                    .parse()
+                    .map_err(|_| format!("--spectrum {name}=white:{v}: `{v}` is not a number"))?;
+                if !(s_a > 0.0 && s_a.is_finite()) {
+                    return Err(format!(
+                        "--spectrum {name}=white:{v}: the PSD must be positive"
+                    ));
+                }
+                Box::new(move |f| to_disp(f, s_a))
+            }
+            None => {
+                let a = seatdyn::signal::log_log_table(crate::ride_cmd::read_psd(spec)?);
+                Box::new(move |f| to_disp(f, a(f)))
+            }
+        };
+        psds.push((j, psd));
+    }
+    Ok(Spectrum::per_input(
+        desc,
+        psds,
+        format!("independent input spectra {s}"),
+    ))
+}
+
+/// `white:S_A`, `road:CLASS:KMH` or a CSV of floor acceleration PSD; on a model with named
+/// inputs also `NAME=SPEC,…` (one spectrum per input), and `road:` drives every wheel with
+/// the wheelbase delay.
+fn spectrum<'a>(
+    desc: &'a seatdyn_core::ModelDescription,
+    s: &str,
+    axes: [f64; 2],
+) -> Result<Spectrum<'a>, String> {
+    if s.contains('=') {
+        return per_input(desc, s);
+    }
     if let Some(v) = s.strip_prefix("white:") {
         let s_a: f64 = v
             .parse()
@@ -66,6 +130,13 @@ fn spectrum<'a>(s: &str, axes: [f64; 2]) -> Result<Spectrum<'a>, String> {
             return Err("--spectrum road excites z0 only; use --axis z or both".into());
         }
         let v = speed / 3.6;
+        if desc.inputs != seatdyn_core::ModelInput::defaults() {
+            let label = format!(
+                "ISO 8608 class {class} road at {speed} km/h under every wheel (wheelbase delay)"
+            );
+            return Spectrum::road(desc, move |f| road.temporal(f, v), v, label)
+                .map_err(|e| format!("--spectrum road: {e}"));
+        }
         let label = format!("ISO 8608 class {class} road at {speed} km/h (vertical)");
         return Ok(Spectrum::displacement(
             |_| 0.0,
@@ -97,7 +168,7 @@ pub fn mean_power(
 ) -> Result<(), String> {
     // Per-axis amplitudes scale the PSDs by their square.
     let axes = opts.axis_scale.map(|s| s * s);
-    let sp = spectrum(spec, axes)?;
+    let sp = spectrum(&l.desc, spec, axes)?;
     let b = band(band_arg)?;
     let r: SpectralPower = mean_absorbed_power(&l.desc, &l.params, &sp, b, opts, TOLERANCE)?;
     if as_json {
@@ -112,8 +183,9 @@ pub fn mean_power(
         let out = json!({"model": l.desc.name, "weighted": opts.weighted, "spectrum": sp.label,
                 "band_hz": [b.lo, b.hi], "mean_power_w": r.total_w, "total_w": r.total_w,
                 "per_axis_w": {"x": r.per_axis_w[0], "z": r.per_axis_w[1]},
+                "per_source_w": r.per_source_w.iter().map(|(n, v)| (n.clone(), json!(v))).collect::<Map<String, serde_json::Value>>(),
                 "per_damper_w": per, "per_body_w": body,
-                "definition": "mean absorbed power for the spectrum (uncorrelated x0 and z0), integrated until it changes by less than 1e-5 on refining the grid",
+                "definition": "mean absorbed power for the spectrum (independent sources: x0 and z0, or one per named input, or one road coherent under every wheel), integrated until it changes by less than 1e-5 on refining the grid",
                 "grid_points": r.points, "relative_change": r.relative_change});
         crate::validate::whole(&out)?;
         println!("{out}");
@@ -131,9 +203,17 @@ pub fn mean_power(
         b.lo,
         b.hi
     );
+    let parts: Vec<String> = r
+        .per_source_w
+        .iter()
+        .map(|(n, v)| format!("{n} {v:.6} W"))
+        .collect();
     println!(
-        "total {:.6} W (x0 {:.6} W, z0 {:.6} W); converged on {} points (last change {:.1e})",
-        r.total_w, r.per_axis_w[0], r.per_axis_w[1], r.points, r.relative_change
+        "total {:.6} W ({}); converged on {} points (last change {:.1e})",
+        r.total_w,
+        parts.join(", "),
+        r.points,
+        r.relative_change
     );
     println!("by body:");
     for (n, v) in r.by_body() {

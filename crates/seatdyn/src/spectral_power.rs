@@ -36,22 +36,67 @@ use crate::system::{LinearSystem, C64};
 use seatdyn_core::{Element, ModelDescription};
 use std::f64::consts::PI;
 
-/// Floor displacement PSDs (m²/Hz, one-sided) of x0 and z0.
+/// Input PSDs (one-sided): independent sources, each driving one or several inputs
+/// coherently — the floor axes x0 and z0 ([`Spectrum::displacement`]), one spectrum per
+/// named input ([`Spectrum::per_input`]) or one road under every wheel with the wheelbase
+/// delay ([`Spectrum::road`]).
 pub struct Spectrum<'a> {
-    psd: [Box<dyn Fn(f64) -> f64 + 'a>; 2],
+    sources: Vec<Source<'a>>,
+    /// The sources drive the floor axes x0, z0 ([`ModelDescription::rigid_axes`]).
+    rigid: bool,
     /// What the spectrum is, for reports.
     pub label: String,
 }
 
+/// One independent source: its PSD (input unit² / Hz) and the inputs it drives, input `j`
+/// with amplitude `amp_j e^{−iω delay_j}`.
+struct Source<'a> {
+    name: String,
+    psd: Box<dyn Fn(f64) -> f64 + 'a>,
+    amp: Vec<f64>,
+    delay: Vec<f64>,
+}
+
+impl Source<'_> {
+    fn input(&self, w: f64) -> Input {
+        Input {
+            u: self
+                .amp
+                .iter()
+                .zip(&self.delay)
+                .map(|(a, d)| {
+                    if *d == 0.0 {
+                        C64::new(*a, 0.0)
+                    } else {
+                        C64::from_polar(*a, -w * d)
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
 impl<'a> Spectrum<'a> {
-    /// From displacement PSD functions of x0 and z0.
+    /// From displacement PSD functions of x0 and z0 (the floor axes; a model with named
+    /// inputs moves its grounds together).
     pub fn displacement(
         x0: impl Fn(f64) -> f64 + 'a,
         z0: impl Fn(f64) -> f64 + 'a,
         label: impl Into<String>,
     ) -> Self {
+        let axis = |name: &str, psd: Box<dyn Fn(f64) -> f64 + 'a>, j: usize| Source {
+            name: name.into(),
+            psd,
+            amp: if j == 0 {
+                vec![1.0, 0.0]
+            } else {
+                vec![0.0, 1.0]
+            },
+            delay: vec![0.0, 0.0],
+        };
         Spectrum {
-            psd: [Box::new(x0), Box::new(z0)],
+            sources: vec![axis("x0", Box::new(x0), 0), axis("z0", Box::new(z0), 1)],
+            rigid: true,
             label: label.into(),
         }
     }
@@ -60,14 +105,65 @@ impl<'a> Spectrum<'a> {
     /// `[0, 1]` for vertical alone).
     pub fn white_acceleration(s_a: f64, axes: [f64; 2]) -> Self {
         let f = move |k: f64| move |f: f64| k * s_a / (2.0 * PI * f).powi(4);
+        let mut s = Spectrum::displacement(f(axes[0]), f(axes[1]), "");
+        s.label = format!("white floor acceleration {s_a} (m/s2)^2/Hz");
+        s
+    }
+
+    /// Independent spectra of named inputs: `(input index, PSD in the input's unit²/Hz)`.
+    pub fn per_input(
+        desc: &ModelDescription,
+        psds: Vec<(usize, Box<dyn Fn(f64) -> f64 + 'a>)>,
+        label: impl Into<String>,
+    ) -> Self {
+        let m = desc.n_inputs();
+        let sources = psds
+            .into_iter()
+            .map(|(j, psd)| {
+                let mut amp = vec![0.0; m];
+                amp[j] = 1.0;
+                Source {
+                    name: desc.inputs[j].name.clone(),
+                    psd,
+                    amp,
+                    delay: vec![0.0; m],
+                }
+            })
+            .collect();
         Spectrum {
-            psd: [Box::new(f(axes[0])), Box::new(f(axes[1]))],
-            label: format!("white floor acceleration {s_a} (m/s2)^2/Hz"),
+            sources,
+            rigid: false,
+            label: label.into(),
         }
     }
 
-    fn at(&self, axis: usize, f: f64) -> f64 {
-        (self.psd[axis])(f).max(0.0)
+    /// One road (temporal displacement PSD at `speed_m_s`) under every vertical wheel input,
+    /// each delayed by its distance behind the most forward one over the speed: coherent
+    /// inputs, `S_ij = S_road e^{−iω(τ_i − τ_j)}` ([`crate::ride::wheel_delays`]).
+    pub fn road(
+        desc: &ModelDescription,
+        road: impl Fn(f64) -> f64 + 'a,
+        speed_m_s: f64,
+        label: impl Into<String>,
+    ) -> Result<Self, Error> {
+        let d = crate::ride::wheel_delays(desc, speed_m_s)?;
+        Ok(Spectrum {
+            sources: vec![Source {
+                name: "road".into(),
+                psd: Box::new(road),
+                amp: d
+                    .iter()
+                    .map(|t| if t.is_some() { 1.0 } else { 0.0 })
+                    .collect(),
+                delay: d.iter().map(|t| t.unwrap_or(0.0)).collect(),
+            }],
+            rigid: false,
+            label: label.into(),
+        })
+    }
+
+    fn at(&self, k: usize, f: f64) -> f64 {
+        (self.sources[k].psd)(f).max(0.0)
     }
 }
 
@@ -95,8 +191,10 @@ impl Band {
 #[derive(Clone, Debug)]
 pub struct SpectralPower {
     pub total_w: f64,
-    /// Contribution of the x0 and z0 spectra.
+    /// Contribution of the x0 and z0 spectra (of the first two sources otherwise).
     pub per_axis_w: [f64; 2],
+    /// Contribution of each independent source, by name (`x0`, `z0`; an input's name; `road`).
+    pub per_source_w: Vec<(String, f64)>,
     /// Per counted damper: name, body it is declared on, W.
     pub per_damper: Vec<(String, String, f64)>,
     /// Grid points of the last refinement and the relative change from the one before.
@@ -111,7 +209,7 @@ impl SpectralPower {
     }
 }
 
-/// Per damper and axis: `∫ c ω² |Δ|² S |W|² df` by the trapezoid rule in `ln f` on `n`
+/// Per damper and source: `∫ c ω² |Δ|² S |W|² df` by the trapezoid rule in `ln f` on `n`
 /// log-spaced points.
 fn integrate(
     solver: &FrfSolver,
@@ -121,17 +219,25 @@ fn integrate(
     band: Band,
     opts: &PowerOptions,
     n: usize,
-) -> Vec<[f64; 2]> {
+) -> Vec<Vec<f64>> {
     let (a, b) = (band.lo.ln(), band.hi.ln());
     let h = (b - a) / (n - 1) as f64;
-    let mut acc = vec![[0.0; 2]; chosen.len()];
-    let mut q = vec![C64::new(0.0, 0.0); 2 * n_dof];
-    let inputs = [Input::x0(), Input::z0()];
+    let ns = spectrum.sources.len();
+    let mut acc = vec![vec![0.0; ns]; chosen.len()];
+    let mut q = vec![C64::new(0.0, 0.0); ns * n_dof];
+    let fixed = spectrum
+        .sources
+        .iter()
+        .all(|s| s.delay.iter().all(|d| *d == 0.0));
+    let mut inputs: Vec<Input> = spectrum.sources.iter().map(|s| s.input(0.0)).collect();
     for i in 0..n {
         let f = (a + h * i as f64).exp();
         let w = 2.0 * PI * f;
         let end = if i == 0 || i == n - 1 { 0.5 } else { 1.0 };
         let nq = n_dof;
+        if !fixed {
+            inputs = spectrum.sources.iter().map(|s| s.input(w)).collect();
+        }
         solver.responses_into(w, &inputs, &mut q);
         for (k, (e, c)) in chosen.iter().enumerate() {
             let wt = weight_squared(class_of(opts, e), f);
@@ -161,7 +267,7 @@ pub fn mean_absorbed_power(
 ) -> Result<SpectralPower, Error> {
     // The spectra drive the floor axes: named inputs move together.
     let rigid = desc.rigid_axes();
-    let desc = &rigid;
+    let desc = if spectrum.rigid { &rigid } else { desc };
     let sys = LinearSystem::new(desc, p);
     let n_dof = sys.n;
     let solver = FrfSolver::new(&sys);
@@ -171,7 +277,7 @@ pub fn mean_absorbed_power(
         .filter(|e| opts.dampers.selects(e))
         .map(|e| (e, p[e.damping.expect("selected dampers have damping")]))
         .collect();
-    let sum = |v: &[[f64; 2]]| v.iter().map(|x| x[0] + x[1]).sum::<f64>();
+    let sum = |v: &[Vec<f64>]| v.iter().map(|x| x.iter().sum::<f64>()).sum::<f64>();
     // Points per decade start at 100 and double until the total settles.
     let decades = (band.hi / band.lo).log10().max(1.0);
     let mut n = (100.0 * decades) as usize + 1;
@@ -194,17 +300,26 @@ pub fn mean_absorbed_power(
              (last change {change:e}); narrow the band"
         )));
     }
+    let per_source: Vec<f64> = (0..spectrum.sources.len())
+        .map(|k| prev.iter().map(|x| x[k]).sum())
+        .collect();
     let per_axis_w = [
-        prev.iter().map(|x| x[0]).sum(),
-        prev.iter().map(|x| x[1]).sum(),
+        per_source.first().copied().unwrap_or(0.0),
+        per_source.get(1).copied().unwrap_or(0.0),
     ];
     Ok(SpectralPower {
-        total_w: per_axis_w[0] + per_axis_w[1],
+        total_w: per_source.iter().sum(),
         per_axis_w,
+        per_source_w: spectrum
+            .sources
+            .iter()
+            .map(|s| s.name.clone())
+            .zip(per_source)
+            .collect(),
         per_damper: chosen
             .iter()
             .zip(&prev)
-            .map(|((e, _), v)| (e.name.clone(), e.bodies[0].clone(), v[0] + v[1]))
+            .map(|((e, _), v)| (e.name.clone(), e.bodies[0].clone(), v.iter().sum()))
             .collect(),
         points: n,
         relative_change: change,
