@@ -18,6 +18,14 @@ pub fn load_on_vehicle(
     let Some(v) = vehicle else {
         return load(arg, overrides);
     };
+    // A model that already stands on its own vehicle (a half car with axle inputs) is not
+    // put on the default quarter car as well.
+    if v.is_empty() {
+        let own = load(arg, overrides)?;
+        if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
+            return Ok(own);
+        }
+    }
     let model_path = match crate::specs::model_path(arg) {
         Some(p) => p,
         None if std::path::Path::new(arg).exists() => arg.to_string(),
