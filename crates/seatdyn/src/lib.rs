@@ -26,6 +26,8 @@
 //! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
+//! - [`wheels`]: several wheel inputs on one road track, the wheelbase delay as coherent
+//!   inputs;
 //! - [`record`]: ISO 2631-1 evaluation of a measured acceleration record;
 //! - [`signal`]: double integration of a measured record and log-log PSD tables.
 //!
@@ -54,6 +56,7 @@ pub mod signal;
 pub mod spectral_power;
 pub mod system;
 pub mod weighting;
+pub mod wheels;
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};
 pub use error::Error;

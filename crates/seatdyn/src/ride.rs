@@ -41,6 +41,8 @@ use nalgebra::DMatrix;
 use seatdyn_core::{ModelDescription, Site, SiteTag};
 use std::f64::consts::PI;
 
+pub use crate::wheels::{road_spectrum, wheel_delays};
+
 /// Where a measurement location's motion comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Motion {
@@ -312,90 +314,18 @@ pub fn spectrum(
     spectrum_of_sources(desc, p, &sources, grid)
 }
 
-/// A vehicle on one road track: every vertical displacement input (a wheel) sees the same
-/// road profile, the ones behind the most forward wheel later by `Δx / v` — coherent
-/// inputs with cross-spectra `S_ij(f) = S_road(f) e^{−iω(τ_i − τ_j)}`, not a sum of powers.
-/// `road` is the temporal displacement PSD (m²/Hz) at the wheels' speed `speed_m_s`; the
-/// delays follow from the inputs' `x` positions (the wheelbase).
-pub fn road_spectrum(
-    desc: &ModelDescription,
-    p: &[f64],
-    road: &dyn Fn(f64) -> f64,
-    speed_m_s: f64,
-    grid: &[f64],
-) -> Result<RideSpectrum, Error> {
-    let delays = wheel_delays(desc, speed_m_s)?;
-    let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
-    let wheels: Vec<usize> = (0..delays.len()).filter(|j| delays[*j].is_some()).collect();
-    let units: Vec<Input> = wheels.iter().map(|j| Input::unit(*j)).collect();
-    let hs = solver.sweep_many(grid, &units);
-    let n = sys.n;
-    let zero = C64::new(0.0, 0.0);
-    let mut h = DMatrix::from_element(n, grid.len(), zero);
-    let mut u = vec![vec![zero; delays.len()]; grid.len()];
-    for (j, f) in grid.iter().enumerate() {
-        let w = 2.0 * PI * f;
-        for (hw, &k) in hs.iter().zip(&wheels) {
-            let a = C64::from_polar(1.0, -w * delays[k].unwrap_or(0.0));
-            u[j][k] = a;
-            for i in 0..n {
-                h[(i, j)] += hw[(i, j)] * a;
-            }
-        }
-    }
-    let s: Vec<f64> = grid.iter().map(|f| road(*f).max(0.0)).collect();
-    let source = Source {
-        h,
-        s,
-        u,
-        ground: [zero, C64::new(1.0, 0.0)],
-    };
-    spectrum_of_sources(desc, p, std::slice::from_ref(&source), grid)
-}
-
-/// Per input: the road delay (s) of a vertical displacement input (a wheel) behind the most
-/// forward one, `None` for the others. A model that declares no inputs has one wheel, `z0`.
-pub fn wheel_delays(desc: &ModelDescription, speed_m_s: f64) -> Result<Vec<Option<f64>>, Error> {
-    if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
-        return Err(Error::from(format!(
-            "speed must be positive, got {speed_m_s}"
-        )));
-    }
-    let z = desc.rigid_input(1);
-    let lead = desc
-        .inputs
-        .iter()
-        .zip(&z)
-        .filter(|(_, k)| **k != 0.0)
-        .map(|(u, _)| u.position[0])
-        .fold(f64::NEG_INFINITY, f64::max);
-    if lead == f64::NEG_INFINITY {
-        return Err(Error::from(format!(
-            "model `{}` has no vertical displacement input for the road",
-            desc.name
-        )));
-    }
-    Ok(desc
-        .inputs
-        .iter()
-        .zip(&z)
-        .map(|(u, k)| (*k != 0.0).then(|| (lead - u.position[0]) / speed_m_s))
-        .collect())
-}
-
 /// One independent random source: the DOF responses to it (`n × grid`), its displacement
 /// PSD, the input amplitudes it drives at each frequency, and how it moves the ground (x, z).
-struct Source {
-    h: DMatrix<C64>,
-    s: Vec<f64>,
-    u: Vec<Vec<C64>>,
-    ground: [C64; 2],
+pub(crate) struct Source {
+    pub h: DMatrix<C64>,
+    pub s: Vec<f64>,
+    pub u: Vec<Vec<C64>>,
+    pub ground: [C64; 2],
 }
 
 /// Channels, weighted accelerations and absorbed power under independent sources (their
 /// PSDs add; each one may drive several inputs coherently).
-fn spectrum_of_sources(
+pub(crate) fn spectrum_of_sources(
     desc: &ModelDescription,
     p: &[f64],
     src: &[Source],
