@@ -395,7 +395,7 @@ fn mean_power_of_the_delayed_road_matches_the_bar_closed_form() {
     assert!((r.total_w - p).abs() < 2e-5 * p, "{} vs {p}", r.total_w);
     assert_eq!(r.per_source_w.len(), 1);
     // Independent equal spectra on the two supports of the symmetric bar: equal shares.
-    let psds: Vec<(usize, Box<dyn Fn(f64) -> f64>)> =
+    let psds: Vec<(usize, seatdyn::spectral_power::Psd)> =
         vec![(0, Box::new(road)), (1, Box::new(road))];
     let ind = Spectrum::per_input(&d, psds, "independent");
     let r2 = mean_absorbed_power(&d, &d.defaults(), &ind, band, &opts, 1e-7).unwrap();

@@ -42,7 +42,7 @@ fn band(s: &str) -> Result<Band, String> {
 /// acceleration PSD ((unit/s²)²/Hz; a force's PSD itself, N²/Hz), a CSV `f_hz,psd` the
 /// input's acceleration (force) PSD. The inputs are independent.
 fn per_input<'a>(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Spectrum<'a>, String> {
-    let mut psds: Vec<(usize, Box<dyn Fn(f64) -> f64>)> = Vec::new();
+    let mut psds: Vec<(usize, seatdyn::spectral_power::Psd)> = Vec::new();
     for item in s.split(',') {
         let (name, spec) = item
             .split_once('=')

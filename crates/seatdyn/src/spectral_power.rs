@@ -48,11 +48,14 @@ pub struct Spectrum<'a> {
     pub label: String,
 }
 
+/// A one-sided PSD as a function of frequency (Hz).
+pub type Psd<'a> = Box<dyn Fn(f64) -> f64 + 'a>;
+
 /// One independent source: its PSD (input unit² / Hz) and the inputs it drives, input `j`
 /// with amplitude `amp_j e^{−iω delay_j}`.
 struct Source<'a> {
     name: String,
-    psd: Box<dyn Fn(f64) -> f64 + 'a>,
+    psd: Psd<'a>,
     amp: Vec<f64>,
     delay: Vec<f64>,
 }
@@ -84,7 +87,7 @@ impl<'a> Spectrum<'a> {
         z0: impl Fn(f64) -> f64 + 'a,
         label: impl Into<String>,
     ) -> Self {
-        let axis = |name: &str, psd: Box<dyn Fn(f64) -> f64 + 'a>, j: usize| Source {
+        let axis = |name: &str, psd: Psd<'a>, j: usize| Source {
             name: name.into(),
             psd,
             amp: if j == 0 {
@@ -113,7 +116,7 @@ impl<'a> Spectrum<'a> {
     /// Independent spectra of named inputs: `(input index, PSD in the input's unit²/Hz)`.
     pub fn per_input(
         desc: &ModelDescription,
-        psds: Vec<(usize, Box<dyn Fn(f64) -> f64 + 'a>)>,
+        psds: Vec<(usize, Psd<'a>)>,
         label: impl Into<String>,
     ) -> Self {
         let m = desc.n_inputs();
