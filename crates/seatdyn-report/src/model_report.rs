@@ -217,12 +217,17 @@ fn ride_table(v: &ModelDescription) -> Result<Table, ReportError> {
         for kmh in [40.0, 70.0, 100.0] {
             let speed = kmh / 3.6;
             let z = |f: f64| road.temporal(f, speed);
-            let s = spectrum(
-                v,
-                &v.defaults(),
-                &RandomInput { x0: &zero, z0: &z },
-                &grid_f,
-            )
+            // A vehicle with its own wheel inputs gets the road under each, delayed.
+            let s = if v.inputs == seatdyn_core::ModelInput::defaults() {
+                spectrum(
+                    v,
+                    &v.defaults(),
+                    &RandomInput { x0: &zero, z0: &z },
+                    &grid_f,
+                )
+            } else {
+                seatdyn::ride::road_spectrum(v, &v.defaults(), &z, speed, &grid_f)
+            }
             .map_err(analysis("ride"))?;
             let seat_z = s
                 .channels
