@@ -79,7 +79,8 @@ enum Command {
         /// at most 16777216 samples, i.e. duration × fs <= 16777216 (16777 s at 1000 Hz).
         #[arg(long, default_value_t = 600.0)]
         duration_s: f64,
-        /// Vehicle part file composed below the seat (default: the built-in quarter car).
+        /// Vehicle part file composed below the seat (default: the built-in quarter car, unless
+        /// the model has its own vehicle); its wheel inputs see the road a wheelbase apart.
         #[arg(long)]
         vehicle: Option<String>,
         /// No vehicle: the road moves the floor directly.
@@ -163,8 +164,10 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Frequency response of every DOF to unit floor displacement (complex, m/m).
-    #[command(after_help = "Example:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json")]
+    /// Frequency response of every DOF to a unit input (complex; m/m for floor motion).
+    #[command(
+        after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf model-spec/examples/half-car-seat.yaml --input z_rear"
+    )]
     Frf {
         #[command(flatten)]
         model: ModelArgs,
@@ -251,8 +254,9 @@ enum Command {
         axis: String,
         /// Mean absorbed power for a random floor motion instead of the tone sum:
         /// white:S_A (floor acceleration PSD, (m/s2)^2/Hz, on each excited axis),
-        /// road:CLASS:KMH (ISO 8608 road, vertical), or a CSV `f_hz,psd_m2_s4_per_hz` of
-        /// floor acceleration.
+        /// road:CLASS:KMH (ISO 8608 road, vertical; under every wheel with the wheelbase
+        /// delay on a model with named inputs), a CSV `f_hz,psd_m2_s4_per_hz` of floor
+        /// acceleration, or NAME=SPEC,... one independent spectrum per named input.
         #[arg(long)]
         spectrum: Option<String>,
         /// Band of the mean-power integral, LOW:HIGH in Hz.
