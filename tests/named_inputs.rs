@@ -403,3 +403,54 @@ fn mean_power_of_the_delayed_road_matches_the_bar_closed_form() {
     assert!((f - b).abs() < 1e-9 * f, "{f} vs {b}");
     assert_eq!(r2.per_source_w[0].0, "z_f");
 }
+
+#[test]
+fn mangled_input_declarations_never_panic() {
+    // Random edits to the half car's part file (its inputs, grounds and the elements on
+    // them): every result is a model or an error, never a panic.
+    let dir = root().join("model-spec/examples");
+    let part = std::fs::read_to_string(dir.join("half-car.yaml")).unwrap();
+    let start = part.find("inputs:").unwrap();
+    let end = part.find("sites:").unwrap();
+    let alphabet: &[u8] = b" :-[]{},.#\n0123456789xzkindgroundatpoint_";
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut below = |n: usize| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % n as u64) as usize
+    };
+    let mut rejected = 0;
+    for _ in 0..300 {
+        let mut bytes = part.clone().into_bytes();
+        for _ in 0..1 + below(3) {
+            let i = start + below(end - start);
+            match below(3) {
+                0 => {
+                    bytes.remove(i);
+                }
+                1 => bytes.insert(i, alphabet[below(alphabet.len())]),
+                _ => bytes[i] = alphabet[below(alphabet.len())],
+            }
+        }
+        let text = String::from_utf8_lossy(&bytes).into_owned();
+        let read = |p: &Path| -> std::io::Result<String> {
+            if p.ends_with("half-car.yaml") {
+                Ok(text.clone())
+            } else {
+                std::fs::read_to_string(p)
+            }
+        };
+        let ok = std::panic::catch_unwind(|| {
+            seatdyn_spec::load_model_with(&dir.join("half-car-seat.yaml"), &read)
+                .ok()
+                .map(|m| seatdyn_derive::derive(&m).is_ok())
+                .unwrap_or(false)
+        })
+        .unwrap_or_else(|_| panic!("panicked on:\n{text}"));
+        if !ok {
+            rejected += 1;
+        }
+    }
+    assert!(rejected > 100, "most edits break the spec ({rejected})");
+}
