@@ -359,10 +359,15 @@ fn wheel_input(
     let profile = synthesize(road, v, r.duration_s + max_lag as f64 * dt, dt, r.seed)?;
     let n = profile.len().saturating_sub(max_lag);
     // Sample k of a wheel lagging by d samples is the lead wheel's sample k − d.
+    let sign = l.desc.rigid_input(1);
     let wheels: Vec<Vec<f64>> = lag
         .iter()
-        .map(|d| match d {
-            Some(d) => profile[max_lag - d..max_lag - d + n].to_vec(),
+        .zip(&sign)
+        .map(|(d, s)| match d {
+            Some(d) => profile[max_lag - d..max_lag - d + n]
+                .iter()
+                .map(|x| s * x)
+                .collect(),
             None => vec![0.0; n],
         })
         .collect();

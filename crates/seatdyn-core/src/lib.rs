@@ -534,14 +534,14 @@ impl ModelDescription {
     }
 
     /// The input vector that moves every ground rigidly by a unit along world x
-    /// (`axis = 0`) or z (`axis = 1`): 1 on each displacement input along that axis, 0
-    /// elsewhere. For a model that declares no inputs, `x0` or `z0` alone; for two axle
-    /// inputs, both tied together.
+    /// (`axis = 0`) or z (`axis = 1`): ±1 on each displacement input along that axis (−1
+    /// for one declared along −x or −z), 0 elsewhere. For a model that declares no inputs,
+    /// `x0` or `z0` alone; for two axle inputs, both tied together.
     pub fn rigid_input(&self, axis: usize) -> Vec<f64> {
         self.inputs
             .iter()
             .map(|u| match u.kind {
-                InputKind::Displacement if u.axis[axis] == 1.0 => 1.0,
+                InputKind::Displacement if u.axis[1 - axis] == 0.0 => u.axis[axis],
                 _ => 0.0,
             })
             .collect()

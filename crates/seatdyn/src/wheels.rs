@@ -26,6 +26,8 @@ pub fn road_spectrum(
     let sys = LinearSystem::new(desc, p);
     let solver = FrfSolver::new(&sys);
     let wheels: Vec<usize> = (0..delays.len()).filter(|j| delays[*j].is_some()).collect();
+    // A wheel input declared along −z moves by −1 per unit of road.
+    let sign = desc.rigid_input(1);
     let units: Vec<Input> = wheels.iter().map(|j| Input::unit(*j)).collect();
     let hs = solver.sweep_many(grid, &units);
     let n = sys.n;
@@ -35,7 +37,7 @@ pub fn road_spectrum(
     for (j, f) in grid.iter().enumerate() {
         let w = 2.0 * PI * f;
         for (hw, &k) in hs.iter().zip(&wheels) {
-            let a = C64::from_polar(1.0, -w * delays[k].unwrap_or(0.0));
+            let a = C64::from_polar(sign[k], -w * delays[k].unwrap_or(0.0));
             u[j][k] = a;
             for i in 0..n {
                 h[(i, j)] += hw[(i, j)] * a;
