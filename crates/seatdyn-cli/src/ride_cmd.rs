@@ -242,6 +242,16 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         out["road"] = json!(r.road_psd.unwrap_or(r.road));
         out["speed_kmh"] = json!(r.speed_kmh);
     }
+    if wheels.is_some() {
+        // Each wheel input's road delay behind the most forward wheel (s).
+        let mut d = Map::new();
+        for (u, t) in l.desc.inputs.iter().zip(wheel_delays(&l.desc, v)?) {
+            if let Some(t) = t {
+                d.insert(u.name.clone(), json!(t));
+            }
+        }
+        out["wheel_delays_s"] = Value::Object(d);
+    }
     Ok(out)
 }
 

@@ -118,6 +118,10 @@ fn ride_delays_the_rear_axle_and_the_record_agrees_with_the_spectrum() {
         let t = r["a_w_time_domain_m_s2"][ch].as_f64().unwrap();
         assert!((f - t).abs() < 0.05 * f, "{ch}: {f} vs {t}");
     }
+    // 2.8 m of wheelbase at 70 km/h.
+    let tau = r["wheel_delays_s"]["z_rear"].as_f64().unwrap();
+    assert!((tau - 2.8 / (70.0 / 3.6)).abs() < 1e-12, "{tau}");
+    assert_eq!(r["wheel_delays_s"]["z_front"].as_f64(), Some(0.0));
     // The same vehicle composed below a built-in seat gives the same ride.
     let v = json(&[
         "ride",
