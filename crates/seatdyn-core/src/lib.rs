@@ -4,10 +4,11 @@
 //! modules and the runtime consume: named degrees of freedom, named physical parameters,
 //! the mass terms and — the heart of it — the **element table**. Every spring/damper of
 //! the model is one [`Element`] whose relative displacement is a linear function of the
-//! DOFs and the floor inputs,
+//! DOFs and the prescribed inputs `u` ([`ModelDescription::inputs`]; the floor's `[x0, z0]`
+//! for a model that declares none),
 //!
 //! ```text
-//! Δ_e = r_e · q + s_e · [x0, z0]
+//! Δ_e = r_e · q + s_e · u
 //! ```
 //!
 //! so its force is `k Δ_e + c Δ̇_e` and its generalised force is `−r_eᵀ (k Δ_e + c Δ̇_e)`.
@@ -19,7 +20,8 @@
 //! f_c[:, 0..2] = −Σ k_e r_e s_eᵀ      f_c[:, 2..4] = −Σ c_e r_e s_eᵀ
 //! ```
 //!
-//! which is symmetric by construction for any topology. The same table gives the runtime
+//! which is symmetric by construction for any topology. With `m` named inputs `f_c` is
+//! `n × 2m`, `[−Σ k r sᵀ + F | −Σ c r sᵀ]`, `F` the generalised forces of force inputs. The same table gives the runtime
 //! per-element forces and absorbed power without one formula per damper.
 
 use nalgebra::DMatrix;

@@ -8,7 +8,8 @@
 //!
 //! Each element acts on `Δ = n · (u_a − u_b)` (translational, fixed axis `n`) or
 //! `Δ = θ_a − θ_b` (rotational), and applies `−(kΔ + cΔ̇)` to end `a` and the reaction to
-//! end `b`. Writing `Δ = r·q + s·[x0, z0]` turns every element into one row of the element
+//! end `b`. Writing `Δ = r·q + s·u` (`u = [x0, z0]` unless the spec declares inputs, see
+//! `inputs`) turns every element into one row of the element
 //! table; [`derive`] builds that table and the symbolic matrices, whose entries are sums of
 //! *(full-precision geometric coefficient × named parameter)*. K and C are `Σ k r rᵀ` and
 //! `Σ c r rᵀ`: symmetric for every spec.
