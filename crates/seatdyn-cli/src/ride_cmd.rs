@@ -125,20 +125,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         measured_floor,
         wheels,
     } = floor_input(l, r, v)?;
-    let (sim, hist) = match &wheels {
-        // Named inputs: every wheel on the road, the later ones delayed by the wheelbase.
-        Some(u) => {
-            let sim = Simulator::with_inputs(&l.desc, &l.params, dt)?;
-            let refs: Vec<&[f64]> = u.iter().map(|h| h.as_slice()).collect();
-            let hist = sim.run_inputs(&refs)?;
-            (sim, hist)
-        }
-        None => {
-            let sim = Simulator::new(&l.desc, &l.params, dt)?;
-            let hist = sim.run(&x0, &z0)?;
-            (sim, hist)
-        }
-    };
+    let (sim, hist) = simulate(l, dt, &x0, &z0, wheels.as_deref())?;
     let fs = 1.0 / dt;
     let ChannelMetrics {
         a_w,
@@ -243,16 +230,44 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         out["speed_kmh"] = json!(r.speed_kmh);
     }
     if wheels.is_some() {
-        // Each wheel input's road delay behind the most forward wheel (s).
-        let mut d = Map::new();
-        for (u, t) in l.desc.inputs.iter().zip(wheel_delays(&l.desc, v)?) {
-            if let Some(t) = t {
-                d.insert(u.name.clone(), json!(t));
-            }
-        }
-        out["wheel_delays_s"] = Value::Object(d);
+        out["wheel_delays_s"] = delays_json(l, v)?;
     }
     Ok(out)
+}
+
+/// The time-domain simulation: of the floor axes, or of every named input (each wheel on
+/// the road, the later ones delayed by the wheelbase).
+fn simulate(
+    l: &Loaded,
+    dt: f64,
+    x0: &[f64],
+    z0: &[f64],
+    wheels: Option<&[Vec<f64>]>,
+) -> Result<(Simulator, History), String> {
+    Ok(match wheels {
+        Some(u) => {
+            let sim = Simulator::with_inputs(&l.desc, &l.params, dt)?;
+            let refs: Vec<&[f64]> = u.iter().map(|h| h.as_slice()).collect();
+            let hist = sim.run_inputs(&refs)?;
+            (sim, hist)
+        }
+        None => {
+            let sim = Simulator::new(&l.desc, &l.params, dt)?;
+            let hist = sim.run(x0, z0)?;
+            (sim, hist)
+        }
+    })
+}
+
+/// Each wheel input's road delay behind the most forward wheel (s), by input name.
+fn delays_json(l: &Loaded, v: f64) -> Result<Value, String> {
+    let mut d = Map::new();
+    for (u, t) in l.desc.inputs.iter().zip(wheel_delays(&l.desc, v)?) {
+        if let Some(t) = t {
+            d.insert(u.name.clone(), json!(t));
+        }
+    }
+    Ok(Value::Object(d))
 }
 
 /// The floor motion the occupant rides on.
