@@ -6,7 +6,8 @@ use crate::ModelArgs;
 pub struct Args {
     #[command(flatten)]
     model: ModelArgs,
-    /// Input: x0 (fore-aft floor motion) or z0 (vertical).
+    /// Input: one of the model's inputs by name (`matrices` lists them); x0 (fore-aft floor
+    /// motion) or z0 (vertical) move every ground rigidly.
     #[arg(long, default_value = "z0")]
     input: String,
     /// Frequency grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,

@@ -17,7 +17,7 @@
 //! A condition that the earlier ones already imply is refused, naming the joints.
 
 use super::{clean, geometry_row, BodyDofs, DeriveError, Terms};
-use seatdyn_core::{Dof, ModelDescription, Reduction};
+use seatdyn_core::{Dof, ModelDescription, ModelInput, Reduction};
 use seatdyn_spec::{ElementGeometry, JointKind, ResolvedJoint, ResolvedModel};
 use std::collections::BTreeMap;
 
@@ -35,6 +35,7 @@ struct Condition {
 fn conditions(
     model: &ResolvedModel,
     body_dofs: &BodyDofs,
+    inputs: &[ModelInput],
     n: usize,
 ) -> Result<Vec<Condition>, DeriveError> {
     let mut out = Vec::new();
@@ -67,15 +68,15 @@ fn conditions(
             }
         };
         for (what, g) in list {
-            let (row, input) = geometry_row(model, body_dofs, &g);
-            if input != [0.0, 0.0] {
+            let (row, input) = geometry_row(model, body_dofs, inputs, &g);
+            if input.iter().any(|s| *s != 0.0) {
                 return Err(err(
                     model,
                     j,
                     format!(
-                        "joint `{}` ties its {what} motion to the moving ground (the input x0, z0): \
+                        "joint `{}` ties its {what} motion to a moving ground (a prescribed input): \
                          a body held to the prescribed floor would need the floor's acceleration \
-                         as an input, which f_c = [x0, z0, ẋ0, ż0] does not carry; put a base \
+                         as an input, which f_c = [u, u̇] does not carry; put a base \
                          body on mounts between the joint and the floor, or use a bushing",
                         j.name
                     ),
@@ -119,9 +120,10 @@ pub(crate) fn reduction(
     model: &ResolvedModel,
     body_dofs: &BodyDofs,
     full: &[Dof],
+    inputs: &[ModelInput],
 ) -> Result<(Reduction, Vec<usize>), DeriveError> {
     let n = full.len();
-    let conds = conditions(model, body_dofs, n)?;
+    let conds = conditions(model, body_dofs, inputs, n)?;
     let m = conds.len();
     let mut pivots: Vec<Pivot> = Vec::new();
     for (ci, c) in conds.iter().enumerate() {
@@ -209,7 +211,7 @@ fn choose_pivot(
     let any = best(&mut (0..g.len()))?;
     let own: Vec<usize> = match model.joints[c.joint].a.anchor {
         seatdyn_spec::Anchor::Body(bi) => body_dofs[bi].iter().flatten().copied().collect(),
-        seatdyn_spec::Anchor::Ground => Vec::new(),
+        seatdyn_spec::Anchor::Ground | seatdyn_spec::Anchor::Base(_) => Vec::new(),
     };
     match best(&mut own.into_iter()) {
         Some(o) if g[o].abs() >= 0.1 * g[any].abs() => Some(o),
@@ -293,5 +295,24 @@ pub(crate) fn apply(description: &mut ModelDescription, red: Reduction, kept: &[
         s.x_row = map_row(&s.x_row, t);
         s.z_row = map_row(&s.z_row, t);
     }
+    // A force input's generalised force is Tᵀ of its full-coordinate force.
+    for u in &mut description.inputs {
+        u.force_row = project_force(&u.force_row, t, kept.len());
+    }
     description.reduction = Some(red);
+}
+
+/// `Tᵀ f` of a sparse full-coordinate load `f` (rows of `T` are full coordinates).
+fn project_force(f: &[(usize, f64)], t: &[Vec<(usize, f64)>], n: usize) -> Vec<(usize, f64)> {
+    let mut out = vec![0.0; n];
+    for &(i, v) in f {
+        for &(j, tij) in &t[i] {
+            out[j] += tij * v;
+        }
+    }
+    out.into_iter()
+        .enumerate()
+        .map(|(j, v)| (j, clean(v)))
+        .filter(|(_, v)| *v != 0.0)
+        .collect()
 }

@@ -49,7 +49,7 @@ fn transmissibility(d: &ModelDescription) -> Vec<Figure> {
     let f = grid(0.1, 20.0, 0.05);
     let sys = LinearSystem::new(d, &d.defaults());
     let solver = FrfSolver::new(&sys);
-    let r = solver.sweep_many(&f, &[Input::x0(), Input::z0()]);
+    let r = solver.sweep_many(&f, &[Input::rigid(d, 0), Input::rigid(d, 1)]);
     let mut figures = Vec::new();
     for (axis, (kind, input)) in [(DofKind::X, "x0"), (DofKind::Z, "z0")].iter().enumerate() {
         let series: Vec<Series> = d
@@ -217,12 +217,17 @@ fn ride_table(v: &ModelDescription) -> Result<Table, ReportError> {
         for kmh in [40.0, 70.0, 100.0] {
             let speed = kmh / 3.6;
             let z = |f: f64| road.temporal(f, speed);
-            let s = spectrum(
-                v,
-                &v.defaults(),
-                &RandomInput { x0: &zero, z0: &z },
-                &grid_f,
-            )
+            // A vehicle with its own wheel inputs gets the road under each, delayed.
+            let s = if v.inputs == seatdyn_core::ModelInput::defaults() {
+                spectrum(
+                    v,
+                    &v.defaults(),
+                    &RandomInput { x0: &zero, z0: &z },
+                    &grid_f,
+                )
+            } else {
+                seatdyn::ride::road_spectrum(v, &v.defaults(), &z, speed, &grid_f)
+            }
             .map_err(analysis("ride"))?;
             let seat_z = s
                 .channels

@@ -22,7 +22,7 @@ mod units;
 pub use error::{Loc, SpecError};
 pub use load::{load_model, load_model_composed, load_model_with};
 pub use seatdyn_core::{
-    DesignBound, ElementLimit, Line, ParamRole, PartRole, SiteTag, WeightingClass,
+    DesignBound, ElementLimit, InputKind, Line, ParamRole, PartRole, SiteTag, WeightingClass,
 };
 pub use units::{length_factor, param_unit};
 
@@ -69,6 +69,9 @@ pub enum Anchor {
     Ground,
     /// Index into [`ResolvedModel::bodies`].
     Body(usize),
+    /// A named base (a ground point moved by its own inputs): index into
+    /// [`ResolvedModel::bases`].
+    Base(usize),
 }
 
 /// One end of a translational element: the material point of `anchor` at `position`.
@@ -157,6 +160,25 @@ pub struct ResolvedModel {
     pub carried: Vec<ResolvedCarried>,
     /// `gravity: true`: the model is linearised about its static equilibrium under gravity.
     pub gravity: bool,
+    /// Named bases (moving ground points) that declared inputs move.
+    pub bases: Vec<String>,
+    /// Declared inputs in declaration order; empty: the default `x0, z0` of the ground.
+    pub inputs: Vec<ResolvedInput>,
+}
+
+/// A declared input after resolution (metres, world directions).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResolvedInput {
+    pub name: String,
+    pub kind: InputKind,
+    /// The base a displacement or rotation moves (`Ground` or `Base`), or the body a force
+    /// acts on.
+    pub anchor: Anchor,
+    /// World unit direction (displacement, force); `[0, 0]` for a rotation.
+    pub axis: [f64; 2],
+    /// Rotation centre, force point, or the base point's position (`[0, 0]` if not given).
+    pub position: [f64; 2],
+    pub loc: Loc,
 }
 
 /// A measurement site: the material point of `anchor` at `position`.

@@ -41,11 +41,16 @@ use nalgebra::DMatrix;
 use seatdyn_core::{ModelDescription, Site, SiteTag};
 use std::f64::consts::PI;
 
+pub use crate::wheels::{road_spectrum, wheel_delays};
+
 /// Where a measurement location's motion comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Motion {
     /// The prescribed input (x0, z0).
     Ground,
+    /// A point on a ground that named inputs move: its x and z displacement per unit of
+    /// each input.
+    Inputs { x: Vec<f64>, z: Vec<f64> },
     /// A material point: sparse rows of its x and z displacement over the DOFs.
     Point {
         x: Vec<(usize, f64)>,
@@ -55,8 +60,15 @@ pub enum Motion {
 
 impl Motion {
     fn of(site: &Site) -> Motion {
-        if site.on_ground() {
+        let default =
+            site.input_x.is_empty() || (site.input_x == [1.0, 0.0] && site.input_z == [0.0, 1.0]);
+        if site.on_ground() && default {
             Motion::Ground
+        } else if site.on_ground() {
+            Motion::Inputs {
+                x: site.input_x.clone(),
+                z: site.input_z.clone(),
+            }
         } else {
             Motion::Point {
                 x: site.x_row.clone(),
@@ -68,8 +80,22 @@ impl Motion {
     /// The DOF row of one axis (0 = x, 1 = z); `None` on the ground.
     pub fn row(&self, axis: usize) -> Option<&[(usize, f64)]> {
         match self {
-            Motion::Ground => None,
+            Motion::Ground | Motion::Inputs { .. } => None,
             Motion::Point { x, z } => Some(if axis == 0 { x } else { z }),
+        }
+    }
+
+    /// On the ground: the motion along `axis` per unit of each input (`x0`, `z0` for the
+    /// default ground); `None` on a body.
+    pub fn input_row(&self, axis: usize) -> Option<Vec<f64>> {
+        match self {
+            Motion::Ground => Some(if axis == 0 {
+                vec![1.0, 0.0]
+            } else {
+                vec![0.0, 1.0]
+            }),
+            Motion::Inputs { x, z } => Some(if axis == 0 { x.clone() } else { z.clone() }),
+            Motion::Point { .. } => None,
         }
     }
 }
@@ -227,45 +253,41 @@ fn trapz(f: &[f64], y: &[f64]) -> f64 {
         .sum()
 }
 
-/// Acceleration PSD ((m/s²)²/Hz) of a motion along `axis` under uncorrelated floor inputs
-/// with displacement PSDs `s = (S_x0, S_z0)`, from the DOF responses `h = (H_x0, H_z0)`.
-fn motion_accel_psd(
-    motion: &Motion,
-    axis: usize,
-    grid: &[f64],
-    h: (&DMatrix<C64>, &DMatrix<C64>),
-    s: (&[f64], &[f64]),
-) -> Vec<f64> {
+/// Acceleration PSD ((m/s²)²/Hz) of a motion along `axis` under independent sources
+/// `Σ_k |G_k|² S_k`, from each source's DOF responses (or its ground motion on the ground).
+fn motion_accel_psd(motion: &Motion, axis: usize, grid: &[f64], src: &[Source]) -> Vec<f64> {
     let zero = C64::new(0.0, 0.0);
     (0..grid.len())
         .map(|j| {
             let w4 = (2.0 * PI * grid[j]).powi(4);
-            let (gx, gz) = match motion.row(axis) {
-                None => {
-                    let one = C64::new(1.0, 0.0);
-                    if axis == 0 {
-                        (one, zero)
-                    } else {
-                        (zero, one)
+            let sum = src.iter().fold(0.0, |acc, sk| {
+                let g = match (motion, motion.row(axis)) {
+                    (Motion::Inputs { x, z }, _) => {
+                        let c = if axis == 0 { x } else { z };
+                        c.iter().zip(&sk.u[j]).fold(zero, |g, (c, u)| g + u * *c)
                     }
-                }
-                Some(row) => row.iter().fold((zero, zero), |(gx, gz), &(d, k)| {
-                    (gx + h.0[(d, j)] * k, gz + h.1[(d, j)] * k)
-                }),
-            };
-            w4 * (gx.norm_sqr() * s.0[j] + gz.norm_sqr() * s.1[j])
+                    (_, None) => sk.ground[axis],
+                    (_, Some(row)) => row.iter().fold(zero, |g, &(d, k)| g + sk.h[(d, j)] * k),
+                };
+                acc + g.norm_sqr() * sk.s[j]
+            });
+            w4 * sum
         })
         .collect()
 }
 
 /// Response PSDs, weighted accelerations, vibration total value and absorbed power.
+///
+/// The two spectra drive the floor axes: a model with named inputs moves them together
+/// ([`ModelDescription::rigid_axes`]); [`road_spectrum`] gives the wheelbase delay.
 pub fn spectrum(
     desc: &ModelDescription,
     p: &[f64],
     input: &RandomInput,
     grid: &[f64],
 ) -> Result<RideSpectrum, Error> {
-    let ch = channels(desc)?;
+    let rigid = desc.rigid_axes();
+    let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
     let solver = FrfSolver::new(&sys);
     let mut r = solver.sweep_many(grid, &[Input::x0(), Input::z0()]);
@@ -273,11 +295,49 @@ pub fn spectrum(
     let hx = r.pop().unwrap();
     let sx: Vec<f64> = grid.iter().map(|f| (input.x0)(*f).max(0.0)).collect();
     let sz: Vec<f64> = grid.iter().map(|f| (input.z0)(*f).max(0.0)).collect();
+    let one = C64::new(1.0, 0.0);
+    let zero = C64::new(0.0, 0.0);
+    let sources = [
+        Source {
+            h: hx,
+            s: sx,
+            u: vec![Input::x0().u; grid.len()],
+            ground: [one, zero],
+        },
+        Source {
+            h: hz,
+            s: sz,
+            u: vec![Input::z0().u; grid.len()],
+            ground: [zero, one],
+        },
+    ];
+    spectrum_of_sources(desc, p, &sources, grid)
+}
+
+/// One independent random source: the DOF responses to it (`n × grid`), its displacement
+/// PSD, the input amplitudes it drives at each frequency, and how it moves the ground (x, z).
+pub(crate) struct Source {
+    pub h: DMatrix<C64>,
+    pub s: Vec<f64>,
+    pub u: Vec<Vec<C64>>,
+    pub ground: [C64; 2],
+}
+
+/// Channels, weighted accelerations and absorbed power under independent sources (their
+/// PSDs add; each one may drive several inputs coherently).
+pub(crate) fn spectrum_of_sources(
+    desc: &ModelDescription,
+    p: &[f64],
+    src: &[Source],
+    grid: &[f64],
+) -> Result<RideSpectrum, Error> {
+    let ch = channels(desc)?;
+    let n = desc.n_dof();
     let mut accel_psd = Vec::new();
     let mut a_w = Vec::new();
     let mut a_rms = Vec::new();
     for c in &ch {
-        let psd = motion_accel_psd(&c.motion, c.axis, grid, (&hx, &hz), (&sx, &sz));
+        let psd = motion_accel_psd(&c.motion, c.axis, grid, src);
         let weighted: Vec<f64> = psd
             .iter()
             .zip(grid)
@@ -298,22 +358,23 @@ pub fn spectrum(
         .zip(&a_w)
         .filter_map(|(c, a)| c.k_health.map(|k| k * a))
         .fold(0.0, f64::max);
-    // Absorbed power: Σ_e c_e ∫ ω² (|Δ_x|² S_x + |Δ_z|² S_z) df over the thesis's dampers.
+    // Absorbed power: Σ_e c_e ∫ ω² Σ_k |Δ_k|² S_k df over the thesis's dampers.
     let mut integrand = vec![0.0; grid.len()];
     let set = DamperSet::Thesis;
-    let mut qx = vec![C64::new(0.0, 0.0); sys.n];
-    let mut qz = vec![C64::new(0.0, 0.0); sys.n];
+    let mut q = vec![vec![C64::new(0.0, 0.0); n]; src.len()];
     for (j, f) in grid.iter().enumerate() {
         let w2 = (2.0 * PI * f).powi(2);
-        for i in 0..sys.n {
-            qx[i] = hx[(i, j)];
-            qz[i] = hz[(i, j)];
+        for (qk, sk) in q.iter_mut().zip(src) {
+            for i in 0..n {
+                qk[i] = sk.h[(i, j)];
+            }
         }
         for e in desc.elements.iter().filter(|e| set.selects(e)) {
             let c = p[e.damping.unwrap()];
-            let dx = element_delta(e, &qx, Input::x0().as_array());
-            let dz = element_delta(e, &qz, Input::z0().as_array());
-            integrand[j] += c * w2 * (dx.norm_sqr() * sx[j] + dz.norm_sqr() * sz[j]);
+            let sum = q.iter().zip(src).fold(0.0, |acc, (qk, sk)| {
+                acc + element_delta(e, qk, &sk.u[j]).norm_sqr() * sk.s[j]
+            });
+            integrand[j] += c * w2 * sum;
         }
     }
     let floor = desc
@@ -322,17 +383,20 @@ pub fn spectrum(
         .unwrap_or(Motion::Ground);
     let mut floor_a_w = [0.0; 2];
     for c in ch.iter().filter(|c| c.location == Location::SeatSurface) {
-        let psd: Vec<f64> = motion_accel_psd(&floor, c.axis, grid, (&hx, &hz), (&sx, &sz))
+        let psd: Vec<f64> = motion_accel_psd(&floor, c.axis, grid, src)
             .iter()
             .zip(grid)
             .map(|(s, f)| s * c.weighting.magnitude_squared(*f))
             .collect();
         floor_a_w[c.axis] = trapz(grid, &psd).sqrt();
     }
-    let dof_rms = (0..sys.n)
+    let dof_rms = (0..n)
         .map(|i| {
             let disp: Vec<f64> = (0..grid.len())
-                .map(|j| hx[(i, j)].norm_sqr() * sx[j] + hz[(i, j)].norm_sqr() * sz[j])
+                .map(|j| {
+                    src.iter()
+                        .fold(0.0, |acc, sk| acc + sk.h[(i, j)].norm_sqr() * sk.s[j])
+                })
                 .collect();
             let acc: Vec<f64> = disp
                 .iter()
@@ -360,24 +424,26 @@ pub fn spectrum(
 /// inputs linear over each step (see [`Simulator::new`]).
 pub struct Simulator {
     n2: usize,
-    /// Column-major Φ (2n × 2n) and Γ (2n × 4) of the first-order-hold discretisation:
+    /// Column-major Φ (2n × 2n) and Γ (2n × 2m) of the first-order-hold discretisation:
     /// columns for the input u and for its rate over the step.
     phi: Vec<f64>,
     gamma: Vec<f64>,
-    /// Per channel: output row over the state (2n) and over the input (4), giving the
-    /// acceleration `(A y + B u)` of the DOF, or `None` for ground channels.
-    out: Vec<Option<(Vec<f64>, Vec<f64>)>>,
+    /// Number of inputs `m`.
+    ni: usize,
+    /// Per channel: output row over the state (2n) and over the input (2m), giving the
+    /// acceleration `(A y + B u)` of the DOF, or the ground's motion per input.
+    out: Vec<ChannelOut>,
     channels: Vec<Channel>,
     /// Thesis dampers: damping coefficient and the rows giving Δ̇ = r·q̇ + s·u̇.
     dampers: Vec<DamperRate>,
-    /// `K⁻¹ f_k`: the static displacement per unit floor displacement (n × 2), to start a
+    /// `K⁻¹ f_k`: the static displacement per unit input (n × m), to start a
     /// record in equilibrium with its first input sample rather than with a step.
     statics: DMatrix<f64>,
     pub dt: f64,
 }
 
 /// A damper's coefficient and the rows of its rate `Δ̇ = r·y + s·u̇` over the state.
-type DamperRate = (f64, Vec<(usize, f64)>, [f64; 2]);
+type DamperRate = (f64, Vec<(usize, f64)>, Vec<f64>);
 
 /// Time-domain results of [`Simulator::run`].
 #[derive(Clone, Debug)]
@@ -389,7 +455,15 @@ pub struct History {
 }
 
 impl Simulator {
+    /// The simulator of the floor axes: `x0`, `z0` histories (named inputs move together,
+    /// [`ModelDescription::rigid_axes`]).
     pub fn new(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, Error> {
+        Simulator::with_inputs(&desc.rigid_axes(), p, dt)
+    }
+
+    /// The simulator of every input of `desc` ([`Simulator::run_inputs`] takes one history
+    /// per input, in [`ModelDescription::inputs`] order).
+    pub fn with_inputs(desc: &ModelDescription, p: &[f64], dt: f64) -> Result<Self, Error> {
         if !(dt > 0.0 && dt.is_finite()) {
             return Err(Error::from(format!("time step must be positive, got {dt}")));
         }
@@ -397,21 +471,23 @@ impl Simulator {
         let sys = LinearSystem::new(desc, p);
         let ss = sys.state_space();
         let n2 = 2 * sys.n;
+        let ni = sys.n_inputs();
         // The floor enters with its rate (ẏ = A y + B0 u + B1 u̇: dampers to the floor), so a
         // zero-order hold on u and u̇ would be inconsistent within a step. A first-order hold
         // is exact for inputs linear over each step, with u̇ = (u_{k+1} − u_k)/dt constant:
         // the augmented state [y; u; w], u̇ = w, ẇ = 0 gives
         // exp([[A, B0, B1], [0, 0, I], [0, 0, 0]] dt) = [[Φ, Γu, Γw], …] and
         // y_{k+1} = Φ y_k + Γu u_k + Γw (u_{k+1} − u_k)/dt.
-        let b0 = ss.b.columns(0, 2).into_owned();
-        let b1 = ss.b.columns(2, 2).into_owned();
-        let m = n2 + 4;
+        let b0 = ss.b.columns(0, ni).into_owned();
+        let b1 = ss.b.columns(ni, ni).into_owned();
+        let m = n2 + 2 * ni;
         let mut aug = DMatrix::zeros(m, m);
         aug.view_mut((0, 0), (n2, n2)).copy_from(&(&ss.a * dt));
-        aug.view_mut((0, n2), (n2, 2)).copy_from(&(&b0 * dt));
-        aug.view_mut((0, n2 + 2), (n2, 2)).copy_from(&(&b1 * dt));
-        aug[(n2, n2 + 2)] = dt;
-        aug[(n2 + 1, n2 + 3)] = dt;
+        aug.view_mut((0, n2), (n2, ni)).copy_from(&(&b0 * dt));
+        aug.view_mut((0, n2 + ni), (n2, ni)).copy_from(&(&b1 * dt));
+        for j in 0..ni {
+            aug[(n2 + j, n2 + ni + j)] = dt;
+        }
         let e = aug.exp();
         if !e.iter().all(|x| x.is_finite()) {
             return Err(Error::Numerical(
@@ -419,15 +495,15 @@ impl Simulator {
             ));
         }
         let phi: Vec<f64> = e.view((0, 0), (n2, n2)).iter().copied().collect();
-        // Γ (2n × 4): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
-        let gamma: Vec<f64> = e.view((0, n2), (n2, 4)).iter().copied().collect();
+        // Γ (2n × 2m): columns for u (x0, z0) then w (ẋ0, ż0 over the step).
+        let gamma: Vec<f64> = e.view((0, n2), (n2, 2 * ni)).iter().copied().collect();
         let n = sys.n;
         let out = ch
             .iter()
-            .map(|c| {
-                c.motion.row(c.axis).map(|row| {
+            .map(|c| match c.motion.row(c.axis) {
+                Some(row) => {
                     let mut a = vec![0.0; n2];
-                    let mut b = vec![0.0; 4];
+                    let mut b = vec![0.0; 2 * ni];
                     for &(d, k) in row {
                         for (o, v) in a.iter_mut().zip(ss.a.row(n + d).iter()) {
                             *o += v * k;
@@ -436,8 +512,9 @@ impl Simulator {
                             *o += v * k;
                         }
                     }
-                    (a, b)
-                })
+                    ChannelOut::State(a, b)
+                }
+                None => ChannelOut::Input(c.motion.input_row(c.axis).unwrap_or_default()),
             })
             .collect();
         let dampers = desc
@@ -448,7 +525,7 @@ impl Simulator {
                 (
                     p[e.damping.unwrap()],
                     e.dof_row.iter().map(|(i, c)| (n + i, *c)).collect(),
-                    e.input_row,
+                    e.input_row.clone(),
                 )
             })
             .collect();
@@ -460,6 +537,7 @@ impl Simulator {
             .ok_or_else(|| Error::Numerical("singular stiffness matrix".into()))?;
         Ok(Simulator {
             n2,
+            ni,
             phi,
             gamma,
             out,
@@ -480,7 +558,23 @@ impl Simulator {
         if x0.len() != z0.len() {
             return Err(Error::from("x0 and z0 histories differ in length"));
         }
-        let n = x0.len();
+        self.run_inputs(&[x0, z0])
+    }
+
+    /// Simulate one displacement (or force) history per input (sampled at `dt`, same
+    /// length), from static equilibrium with the first samples.
+    pub fn run_inputs(&self, u_hist: &[&[f64]]) -> Result<History, Error> {
+        let ni = self.ni;
+        if u_hist.len() != ni {
+            return Err(Error::from(format!(
+                "the model has {ni} inputs, but {} histories were given",
+                u_hist.len()
+            )));
+        }
+        let n = u_hist.first().map_or(0, |h| h.len());
+        if u_hist.iter().any(|h| h.len() != n) {
+            return Err(Error::from("input histories differ in length"));
+        }
         let n2 = self.n2;
         let dt = self.dt;
         let vel = |s: &[f64], k: usize| -> f64 {
@@ -504,30 +598,31 @@ impl Simulator {
         // Start in static equilibrium with the first input sample, at rest.
         let mut y = vec![0.0; n2];
         if n > 0 {
-            for i in 0..n2 / 2 {
-                y[i] = self.statics[(i, 0)] * x0[0] + self.statics[(i, 1)] * z0[0];
+            for (i, yi) in y.iter_mut().enumerate().take(n2 / 2) {
+                *yi = (0..ni).fold(0.0, |a, j| a + self.statics[(i, j)] * u_hist[j][0]);
             }
         }
         let mut next = vec![0.0; n2];
         let mut outs = vec![Vec::with_capacity(n); self.channels.len()];
         let mut energy = 0.0;
+        let mut u = vec![0.0; 2 * ni];
+        let mut hold = vec![0.0; 2 * ni];
         for k in 0..n {
-            let u = [x0[k], z0[k], vel(x0, k), vel(z0, k)];
-            for (ci, c) in self.channels.iter().enumerate() {
-                let a = match &self.out[ci] {
-                    None => {
-                        if c.axis == 0 {
-                            acc(x0, k)
-                        } else {
-                            acc(z0, k)
-                        }
-                    }
-                    Some((ra, rb)) => {
+            for j in 0..ni {
+                u[j] = u_hist[j][k];
+                u[ni + j] = vel(u_hist[j], k);
+            }
+            for (ci, o) in self.out.iter().enumerate() {
+                let a = match o {
+                    ChannelOut::Input(c) => c.iter().zip(u_hist).fold(0.0, |a, (c, h)| {
+                        a + if *c == 0.0 { 0.0 } else { c * acc(h, k) }
+                    }),
+                    ChannelOut::State(ra, rb) => {
                         let mut s = 0.0;
                         for i in 0..n2 {
                             s += ra[i] * y[i];
                         }
-                        for i in 0..4 {
+                        for i in 0..2 * ni {
                             s += rb[i] * u[i];
                         }
                         s
@@ -536,7 +631,7 @@ impl Simulator {
                 outs[ci].push(a);
             }
             for (c, row, sr) in &self.dampers {
-                let mut d = sr[0] * u[2] + sr[1] * u[3];
+                let mut d = sr.iter().zip(&u[ni..]).fold(0.0, |a, (s, v)| a + s * v);
                 for (i, r) in row {
                     d += y[*i] * r;
                 }
@@ -552,12 +647,14 @@ impl Simulator {
                 }
             }
             // First-order hold: the input and its slope over [k, k+1].
-            let slope = if k + 1 < n {
-                [(x0[k + 1] - x0[k]) / dt, (z0[k + 1] - z0[k]) / dt]
-            } else {
-                [0.0, 0.0]
-            };
-            let hold = [u[0], u[1], slope[0], slope[1]];
+            for j in 0..ni {
+                hold[j] = u[j];
+                hold[ni + j] = if k + 1 < n {
+                    (u_hist[j][k + 1] - u_hist[j][k]) / dt
+                } else {
+                    0.0
+                };
+            }
             for (j, uj) in hold.iter().enumerate() {
                 let col = &self.gamma[j * n2..(j + 1) * n2];
                 for i in 0..n2 {
@@ -571,6 +668,13 @@ impl Simulator {
             absorbed_power_w: if n > 0 { energy / n as f64 } else { 0.0 },
         })
     }
+}
+
+/// How a channel's acceleration is formed: from the state and the inputs (a point on a
+/// body), or from the inputs alone (a point on a ground), per unit of each input.
+enum ChannelOut {
+    State(Vec<f64>, Vec<f64>),
+    Input(Vec<f64>),
 }
 
 /// Weight a channel's acceleration history with its ISO 2631-1 digital filter.

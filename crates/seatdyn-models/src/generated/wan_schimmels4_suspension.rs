@@ -10,8 +10,9 @@
 use nalgebra::SMatrix;
 #[allow(unused_imports)]
 use seatdyn_core::{
-    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, Line,
-    ModelDescription, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag, WeightingClass,
+    Body, CarriedMass, DesignBound, Dof, DofKind, Element, ElementKind, ElementLimit, InputKind,
+    Line, ModelDescription, ModelInput, OutputPoint, Param, ParamRole, PartRole, Site, SiteTag,
+    WeightingClass,
 };
 /// Model name (the CLI's model argument).
 pub const NAME: &str = "wan-schimmels4-suspension";
@@ -23,7 +24,7 @@ pub const N_DOF: usize = 10;
 pub const DOF_NAMES: [&str; 10] = [
     "x_st", "z_st", "x_c", "z_c", "x_bc", "z_bc", "z1", "z2", "z3", "z4",
 ];
-/// Input names: the columns of [`input`] (`X0 = [x0, z0, ẋ0, ż0]`).
+/// Input names: the columns of [`input`] (the inputs, then their rates; `X0 = [x0, z0, ẋ0, ż0]` for a model that declares none).
 pub const INPUT_NAMES: [&str; 4] = seatdyn_core::INPUTS;
 /// Parameter names as written in the spec, in [`Params`] field order.
 pub const PARAM_NAMES: [&str; 29] = [
@@ -285,7 +286,7 @@ pub fn stiffness(p: &Params) -> SMatrix<f64, 10, 10> {
     m[(9, 9)] = p.k5;
     m
 }
-/// Input matrix `f_c` (columns x0, z0, ẋ0, ż0): `M q̈ + C q̇ + K q = f_c X0`.
+/// Input matrix `f_c` (columns [`INPUT_NAMES`]): `M q̈ + C q̇ + K q = f_c X0`.
 pub fn input(p: &Params) -> SMatrix<f64, 10, 4> {
     let mut m = SMatrix::<f64, 10, 4>::zeros();
     m[(0, 0)] = p.k_sh1;
@@ -695,7 +696,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
-                input_row: [-1.0, 0.0],
+                input_row: vec![-1.0, 0.0],
                 bodies: ["seat".into(), "ground".into()],
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
@@ -712,7 +713,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
-                input_row: [0.0, -1.0],
+                input_row: vec![0.0, -1.0],
                 bodies: ["seat".into(), "ground".into()],
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
@@ -729,7 +730,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
@@ -746,7 +747,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["cushion".into(), "seat".into()],
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
@@ -768,7 +769,7 @@ pub fn description() -> ModelDescription {
                     (4, 0.9335804264972017),
                     (5, 0.35836794954530027),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
@@ -790,7 +791,7 @@ pub fn description() -> ModelDescription {
                     (4, -0.35836794954530027),
                     (5, 0.9335804264972017),
                 ],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["backrest_cushion".into(), "seat".into()],
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
@@ -807,7 +808,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(20),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["lower_torso".into(), "cushion".into()],
                 ends: [[0.0, 0.15], [0.0, 0.15]],
                 line: Line::WithTo,
@@ -824,7 +825,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(22),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (7, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["viscera".into(), "lower_torso".into()],
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
@@ -841,7 +842,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(24),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(7, -1.0), (8, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_torso".into(), "viscera".into()],
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
@@ -858,7 +859,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(6, -1.0), (8, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["upper_torso".into(), "lower_torso".into()],
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
@@ -875,7 +876,7 @@ pub fn description() -> ModelDescription {
                 damping: Some(28),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(8, -1.0), (9, 1.0)],
-                input_row: [0.0, 0.0],
+                input_row: vec![0.0, 0.0],
                 bodies: ["head".into(), "upper_torso".into()],
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
@@ -940,6 +941,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.15],
                 x_row: vec![(2, 1.0)],
                 z_row: vec![(3, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec!["s1".into()],
             },
             Site {
@@ -948,6 +951,8 @@ pub fn description() -> ModelDescription {
                 position: [0.0, 0.7000000000000001],
                 x_row: vec![],
                 z_row: vec![(9, 1.0)],
+                input_x: vec![],
+                input_z: vec![],
                 groups: vec![],
             },
         ],
@@ -1009,5 +1014,23 @@ pub fn description() -> ModelDescription {
         gravity: false,
         operating_point: None,
         reduction: None,
+        inputs: vec![
+            ModelInput {
+                name: "x0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [1.0, 0.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+            ModelInput {
+                name: "z0".into(),
+                kind: InputKind::Displacement,
+                body: "ground".into(),
+                axis: [0.0, 1.0],
+                position: [0.0, 0.0],
+                force_row: vec![],
+            },
+        ],
     }
 }

@@ -45,7 +45,8 @@ pub fn linearise(
             .filter(|(_, v)| *v != 0.0)
             .collect();
         row.sort_by_key(|(i, _)| *i);
-        let mut input = [0.0; 2];
+        // `solve` refuses declared inputs, so the inputs are the default x0, z0.
+        let mut input = vec![0.0; 2];
         for &(i, v) in d.grad.iter().filter(|(i, _)| *i >= n) {
             input[i - n] = clean(v);
         }

@@ -127,6 +127,16 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
             desc.name
         )));
     }
+    if desc.inputs != seatdyn_core::ModelInput::defaults() {
+        // The kinematics move the ground rigidly by x0, z0; named grounds, rotations and
+        // force inputs would need their own finite motion.
+        return Err(Error::Invalid(format!(
+            "model `{}` declares named inputs: its static equilibrium under gravity is not \
+             available yet (the statics move the ground only by the default x0, z0); run it \
+             without --gravity",
+            desc.name
+        )));
+    }
     let n = desc.n_dof();
     let geo = Geometry::new(desc);
     let w = weights(desc, p, g);
