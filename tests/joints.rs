@@ -311,7 +311,7 @@ fn the_penalty_models_frequency_response_converges_to_the_ideal_joints() {
                 [C64::new(1.0, 0.0), C64::new(0.0, 0.0)],
                 [C64::new(0.0, 0.0), C64::new(1.0, 0.0)],
             ] {
-                let (qp, qb) = (sp.solve(w, u).unwrap(), sb.solve(w, u).unwrap());
+                let (qp, qb) = (sp.solve(w, &u).unwrap(), sb.solve(w, &u).unwrap());
                 let scale = qp.iter().fold(0.0_f64, |a, x| a.max(x.norm()));
                 for name in occupant {
                     let (i, j) = (

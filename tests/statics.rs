@@ -80,7 +80,7 @@ impl<'a> Potential<'a> {
         }
         let pos = |a: Anchor, pt: [f64; 2]| -> [f64; 2] {
             match a {
-                Anchor::Ground => [pt[0] + u[0], pt[1] + u[1]],
+                Anchor::Ground | Anchor::Base(_) => [pt[0] + u[0], pt[1] + u[1]],
                 Anchor::Body(bi) => {
                     let g = m.bodies[bi].cg;
                     let [x, z, th] = st[bi];
@@ -94,7 +94,7 @@ impl<'a> Potential<'a> {
             }
         };
         let theta = |a: Anchor| match a {
-            Anchor::Ground => 0.0,
+            Anchor::Ground | Anchor::Base(_) => 0.0,
             Anchor::Body(bi) => st[bi][2],
         };
         let mut out = Vec::with_capacity(m.elements.len());

@@ -124,7 +124,7 @@ fn worst_against_direct(
         let w = 2.0 * std::f64::consts::PI * f;
         let mut u = [C64::new(0.0, 0.0); 2];
         u[input] = C64::new(1.0, 0.0);
-        let q = sys.solve(w, u).unwrap();
+        let q = sys.solve(w, &u).unwrap();
         let h: C64 =
             q.iter().zip(r.row.iter()).map(|(q, r)| q * *r).sum::<C64>() + r.feedthrough[input];
         let t = tf.eval(C64::new(0.0, w));
@@ -159,7 +159,7 @@ fn every_model_input_and_dof_matches_the_frequency_response() {
                     // Identically zero: so must the direct response be.
                     let mut u = [C64::new(0.0, 0.0); 2];
                     u[input] = C64::new(1.0, 0.0);
-                    let q = sys.solve(2.0 * std::f64::consts::PI * 3.0, u).unwrap();
+                    let q = sys.solve(2.0 * std::f64::consts::PI * 3.0, &u).unwrap();
                     let i = desc.dof_index(&d.name).unwrap();
                     assert!(
                         q[i].norm() < 1e-12,
