@@ -14,6 +14,7 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod specs;
+mod sweep_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
   seatdyn modes case2-0
   seatdyn power case3-21 --input acceleration:1 --weighted
+  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json";
 
 #[derive(Parser)]
@@ -163,6 +165,12 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
+    /// variables) on every core: the best one, and every design as CSV.
+    #[command(
+        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --constrained --csv designs.csv\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
+    )]
+    Sweep(sweep_cmd::Args),
     /// Frequency response of every DOF to unit floor displacement (complex, m/m).
     #[command(after_help = "Example:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json")]
     Frf {
@@ -455,6 +463,7 @@ fn run(cli: Cli) -> Result<(), String> {
             },
         ),
         Command::Matrices { model, json } => matrices(&model, json),
+        Command::Sweep(a) => sweep_cmd::main(&a),
     }
 }
 

@@ -23,6 +23,8 @@
 //! - [`optimize`]: seeded, constraint-aware differential evolution with a gradient polish;
 //! - [`design`]: the seat-design problem of chapter 5 (variables, sag and travel limits,
 //!   sensitivities) on top of [`optimize`];
+//! - [`sweep`]: design-space sweeps (Sobol, Latin hypercube, grid) in parallel, and the
+//!   Pareto front of power against sag and travel;
 //! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
@@ -52,6 +54,7 @@ pub mod ride;
 pub mod road;
 pub mod signal;
 pub mod spectral_power;
+pub mod sweep;
 pub mod system;
 pub mod weighting;
 

@@ -1,0 +1,171 @@
+//! The non-dominated set of absorbed power against static sag and dynamic travel.
+//!
+//! A seat engineer trades comfort against how far the seat sinks under the occupant and
+//! how much suspension stroke it uses. Each point of the front is the optimum of the
+//! constrained problem with the static limits scaled by `a` and the travel limits by `b`,
+//! `(a, b)` on a `levels × levels` grid of `k/levels` (the ε-constraint method, Haimes et al.
+//! 1971); the optima that no other optimum beats in all three of power, sag use and travel
+//! use form the front. "Use" is the largest deflection over its limit among the elements
+//! that have a limit of that kind (metres, over every varying element, when none has one).
+
+use crate::design::{optimize, Limit, LimitKind, SeatProblem, Variable};
+use crate::optimize::{Settings, FEASIBLE};
+use crate::power::{Evaluation, PowerOptions};
+use seatdyn_core::ModelDescription;
+
+/// One design on the front.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrontPoint {
+    pub values: Vec<f64>,
+    /// Objective, sag and travel per varying element.
+    pub evaluation: Evaluation,
+    /// Largest static deflection over its limit (see the module's definition).
+    pub sag_use: f64,
+    /// Largest peak travel over its limit.
+    pub travel_use: f64,
+    /// The factors `(a, b)` on the static and travel limits of the run that found it.
+    pub limit_scale: [f64; 2],
+}
+
+/// Indices of the points no other point dominates (≤ in every objective, < in one);
+/// among exact duplicates the first is kept. Points with a non-finite objective never
+/// belong to the front.
+pub fn non_dominated<const K: usize>(objs: &[[f64; K]]) -> Vec<usize> {
+    let dominates = |a: &[f64; K], b: &[f64; K]| {
+        a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y)
+    };
+    (0..objs.len())
+        .filter(|&i| {
+            objs[i].iter().all(|x| x.is_finite())
+                && !(0..objs.len()).any(|j| {
+                    j != i
+                        && objs[j].iter().all(|x| x.is_finite())
+                        && (dominates(&objs[j], &objs[i]) || (j < i && objs[j] == objs[i]))
+                })
+        })
+        .collect()
+}
+
+/// Sag and travel use of an evaluation under `limits` (the module's definition).
+pub fn uses(problem: &SeatProblem, limits: &[Limit], e: &Evaluation) -> (f64, f64) {
+    let names = problem.evaluator.varying_elements();
+    let one = |kind: LimitKind, of: &[f64]| {
+        let mine: Vec<&Limit> = limits.iter().filter(|l| l.kind == kind).collect();
+        if mine.is_empty() {
+            return of.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        }
+        mine.iter()
+            .filter_map(|l| {
+                let k = names.iter().position(|n| *n == l.element)?;
+                Some(of[k].abs() / l.max_m)
+            })
+            .fold(0.0f64, f64::max)
+    };
+    (
+        one(LimitKind::Static, &e.static_deflection),
+        one(LimitKind::Travel, &e.peak_travel),
+    )
+}
+
+/// The problem a front is computed for.
+pub struct FrontProblem<'a> {
+    pub desc: &'a ModelDescription,
+    pub base: &'a [f64],
+    pub variables: &'a [Variable],
+    pub freq_hz: &'a [f64],
+    pub opts: &'a PowerOptions,
+    pub limits: &'a [Limit],
+}
+
+/// The Pareto front over `levels × levels` ε-constraint runs (fewer when the problem has
+/// limits of one kind only), sorted by increasing power. `progress(run, runs)` is called
+/// after each run.
+pub fn front(
+    p: &FrontProblem,
+    levels: usize,
+    settings: &Settings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Vec<FrontPoint>, String> {
+    if levels == 0 {
+        return Err("at least one level per limit kind".into());
+    }
+    let has = |k: LimitKind| p.limits.iter().any(|l| l.kind == k);
+    let steps = |k: LimitKind| if has(k) { levels } else { 1 };
+    let (ns, nt) = (steps(LimitKind::Static), steps(LimitKind::Travel));
+    let reference = SeatProblem::new(
+        p.desc,
+        p.base,
+        p.variables.to_vec(),
+        p.freq_hz,
+        p.opts,
+        p.limits.to_vec(),
+    )?;
+    let mut candidates = Vec::new();
+    for i in 0..ns {
+        for j in 0..nt {
+            let scale = [(i + 1) as f64 / ns as f64, (j + 1) as f64 / nt as f64];
+            let scaled: Vec<Limit> = p
+                .limits
+                .iter()
+                .map(|l| Limit {
+                    max_m: l.max_m
+                        * match l.kind {
+                            LimitKind::Static => scale[0],
+                            LimitKind::Travel => scale[1],
+                        },
+                    ..l.clone()
+                })
+                .collect();
+            let problem = SeatProblem::new(
+                p.desc,
+                p.base,
+                p.variables.to_vec(),
+                p.freq_hz,
+                p.opts,
+                scaled,
+            )?;
+            let d = optimize(&problem, settings, &mut |_, _, _| {});
+            progress(i * nt + j + 1, ns * nt);
+            if d.violation > FEASIBLE || !d.evaluation.power.is_finite() {
+                continue;
+            }
+            let (sag_use, travel_use) = uses(&reference, p.limits, &d.evaluation);
+            candidates.push(FrontPoint {
+                values: d.values,
+                evaluation: d.evaluation,
+                sag_use,
+                travel_use,
+                limit_scale: scale,
+            });
+        }
+    }
+    let objs: Vec<[f64; 3]> = candidates
+        .iter()
+        .map(|c| [c.evaluation.power, c.sag_use, c.travel_use])
+        .collect();
+    let keep = non_dominated(&objs);
+    let mut out: Vec<FrontPoint> = keep.into_iter().map(|i| candidates[i].clone()).collect();
+    out.sort_by(|a, b| a.evaluation.power.total_cmp(&b.evaluation.power));
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::non_dominated;
+
+    #[test]
+    fn dominance_by_hand() {
+        // (1,3) and (3,1) trade off; (2,2) too; (3,3) is beaten by (2,2); (1,3) twice
+        // keeps the first; NaN never belongs.
+        let pts = [
+            [1.0, 3.0],
+            [3.0, 1.0],
+            [2.0, 2.0],
+            [3.0, 3.0],
+            [1.0, 3.0],
+            [f64::NAN, 0.0],
+        ];
+        assert_eq!(non_dominated(&pts), vec![0, 1, 2]);
+        assert_eq!(non_dominated::<2>(&[]), Vec::<usize>::new());
+    }
+}
