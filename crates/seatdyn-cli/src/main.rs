@@ -9,10 +9,12 @@ mod model;
 mod models_cmd;
 mod optimize_cmd;
 mod outdir;
+mod pareto_cmd;
 mod power_cmd;
 mod report;
 mod ride_cmd;
 mod ride_text;
+mod robust_cmd;
 mod specs;
 mod sweep_cmd;
 mod validate;
@@ -164,6 +166,8 @@ enum Command {
         quiet: bool,
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        extra: optimize_cmd::Extra,
     },
     /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
     /// variables) on every core: the best one, and every design as CSV.
@@ -407,6 +411,7 @@ fn run(cli: Cli) -> Result<(), String> {
             vary,
             quiet,
             json,
+            extra,
         } => optimize(
             &model,
             &optimize_cmd::Request {
@@ -420,6 +425,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 vary: &vary,
                 quiet,
                 json,
+                extra: &extra,
             },
         ),
         Command::Frf {

@@ -21,6 +21,36 @@ pub struct Request<'a> {
     pub vary: &'a [String],
     pub quiet: bool,
     pub json: bool,
+    pub extra: &'a Extra,
+}
+
+/// The Pareto and robust options of `seatdyn optimize`.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct Extra {
+    /// The non-dominated seats of weighted power against static sag and peak travel
+    /// (ε-constraint runs: each limit kind tightened to k/LEVELS, k = 1..LEVELS, of what the
+    /// optimum within the full limits uses).
+    #[arg(long)]
+    pub pareto: bool,
+    /// Levels per limit kind of --pareto (1 to 10): LEVELS² constrained runs.
+    #[arg(long, default_value_t = 3)]
+    pub pareto_levels: usize,
+    /// Robust optimisation over occupants: comma list of p5, p50, p95 (the occupant's
+    /// masses scaled to 53.5, —, 100.5 kg body mass; p50 is the model's own occupant) or
+    /// mass factors (e.g. 0.8,1,1.2); every occupant must meet the limits.
+    #[arg(long, value_name = "LIST")]
+    pub occupants: Option<String>,
+    /// A further excitation for the robust objective (repeatable), as --input.
+    #[arg(long = "also-input", value_name = "AMPLITUDE")]
+    pub also_input: Vec<String>,
+    /// How the robust objective combines the cases: worst (largest power) or mean
+    /// (weighted mean, weights from --weights).
+    #[arg(long, default_value = "worst")]
+    pub robust: String,
+    /// Weights of the cases for --robust mean, comma list (default: equal), in the order
+    /// occupants × inputs (inputs varying fastest).
+    #[arg(long)]
+    pub weights: Option<String>,
 }
 
 /// Design variables: `--vary` if given, else those the spec declares (`design:`).
@@ -127,6 +157,38 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     let vars = variables(l, r.vary)?;
     crate::validate::design_box(l, &vars)?;
     let lim = limits(l, &vars, r.unconstrained, r.limits)?;
+    if r.restarts == 0 || r.generations == 0 {
+        return Err("--restarts and --generations must be at least 1".into());
+    }
+    let settings = Settings {
+        seed: r.seed,
+        population: r.population,
+        max_generations: r.generations,
+        ..Default::default()
+    };
+    if r.extra.pareto {
+        if r.extra.occupants.is_some() || !r.extra.also_input.is_empty() {
+            return Err(
+                "--pareto is for one occupant and one input; drop --occupants/--also-input".into(),
+            );
+        }
+        return crate::pareto_cmd::run(
+            l,
+            &crate::pareto_cmd::Request {
+                input: r.input,
+                opts: &opts,
+                variables: &vars,
+                limits: &lim,
+                levels: r.extra.pareto_levels,
+                settings,
+                quiet: r.quiet,
+                json: r.json,
+            },
+        );
+    }
+    if r.extra.occupants.is_some() || !r.extra.also_input.is_empty() {
+        return crate::robust_cmd::run(l, r, &vars, &lim, settings);
+    }
     if !r.unconstrained && lim.is_empty() && !r.quiet {
         eprintln!(
             "warning: no default sag or travel limit applies to the elements of `{}` (the defaults name the thesis seat's elements); the optimum may be a seat that sags without bound — give limits with --limit ELEMENT:static=MM",
@@ -135,9 +197,6 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     }
     let grid = thesis_grid();
     let problem = SeatProblem::new(&l.desc, &l.params, vars, &grid, &opts, lim)?;
-    if r.restarts == 0 || r.generations == 0 {
-        return Err("--restarts and --generations must be at least 1".into());
-    }
     let tty = std::io::stderr().is_terminal();
     let Search {
         design,
@@ -297,11 +356,7 @@ fn result_json(l: &Loaded, r: &Request, problem: &SeatProblem, o: &Outcome) -> V
                 .collect(),
         )
     };
-    let limits_json: Vec<Value> = problem
-        .limit_list
-        .iter()
-        .map(|l| json!({"element": l.element, "kind": match l.kind { LimitKind::Static => "static", LimitKind::Travel => "travel" }, "max_m": l.max_m}))
-        .collect();
+    let limits_json = limits_json(&problem.limit_list);
     json!({
         "model": l.desc.name,
         "input": r.input,
@@ -333,6 +388,14 @@ fn result_json(l: &Loaded, r: &Request, problem: &SeatProblem, o: &Outcome) -> V
             .filter_map(|(v, x)| on_bound(v, *x).map(|b| (v.param.clone(), json!(b))))
             .collect::<serde_json::Map<_, _>>(),
     })
+}
+
+/// The limits as JSON: element, kind (static or travel) and max_m.
+pub fn limits_json(limits: &[Limit]) -> Vec<Value> {
+    limits
+        .iter()
+        .map(|l| json!({"element": l.element, "kind": match l.kind { LimitKind::Static => "static", LimitKind::Travel => "travel" }, "max_m": l.max_m}))
+        .collect()
 }
 
 /// The text summary: powers, parameters, deflections and sensitivities.

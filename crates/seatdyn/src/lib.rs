@@ -25,6 +25,8 @@
 //!   sensitivities) on top of [`optimize`];
 //! - [`sweep`]: design-space sweeps (Sobol, Latin hypercube, grid) in parallel, and the
 //!   Pareto front of power against sag and travel;
+//! - [`robust`]: one seat for several occupants (mass percentiles) and inputs, worst case
+//!   or weighted mean, the same limits for all;
 //! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
@@ -52,6 +54,7 @@ pub mod power;
 pub mod record;
 pub mod ride;
 pub mod road;
+pub mod robust;
 pub mod signal;
 pub mod spectral_power;
 pub mod sweep;

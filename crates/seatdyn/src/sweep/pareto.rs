@@ -3,8 +3,9 @@
 //! A seat engineer trades comfort against how far the seat sinks under the occupant and
 //! how much suspension stroke it uses. Each point of the front is the optimum of the
 //! constrained problem with the static limits scaled by `a` and the travel limits by `b`,
-//! `(a, b)` on a `levels × levels` grid of `k/levels` (the ε-constraint method, Haimes et al.
-//! 1971); the optima that no other optimum beats in all three of power, sag use and travel
+//! `(a, b) = (u_s i/L, u_t j/L)`, `i, j = 1..L`, where `u_s, u_t` are the sag and travel
+//! use of the optimum within the full limits (the ε-constraint method, Haimes et al. 1971;
+//! a limit tightened above its use would not bind); the optima that no other optimum beats in all three of power, sag use and travel
 //! use form the front. "Use" is the largest deflection over its limit among the elements
 //! that have a limit of that kind (metres, over every varying element, when none has one).
 
@@ -100,43 +101,72 @@ pub fn front(
         p.opts,
         p.limits.to_vec(),
     )?;
-    let mut candidates = Vec::new();
-    for i in 0..ns {
-        for j in 0..nt {
-            let scale = [(i + 1) as f64 / ns as f64, (j + 1) as f64 / nt as f64];
-            let scaled: Vec<Limit> = p
-                .limits
-                .iter()
-                .map(|l| Limit {
-                    max_m: l.max_m
-                        * match l.kind {
-                            LimitKind::Static => scale[0],
-                            LimitKind::Travel => scale[1],
-                        },
-                    ..l.clone()
-                })
-                .collect();
-            let problem = SeatProblem::new(
-                p.desc,
-                p.base,
-                p.variables.to_vec(),
-                p.freq_hz,
-                p.opts,
-                scaled,
-            )?;
-            let d = optimize(&problem, settings, &mut |_, _, _| {});
-            progress(i * nt + j + 1, ns * nt);
-            if d.violation > FEASIBLE || !d.evaluation.power.is_finite() {
+    let run = |scale: [f64; 2]| -> Result<Option<FrontPoint>, String> {
+        let scaled: Vec<Limit> = p
+            .limits
+            .iter()
+            .map(|l| Limit {
+                max_m: l.max_m
+                    * match l.kind {
+                        LimitKind::Static => scale[0],
+                        LimitKind::Travel => scale[1],
+                    },
+                ..l.clone()
+            })
+            .collect();
+        let problem = SeatProblem::new(
+            p.desc,
+            p.base,
+            p.variables.to_vec(),
+            p.freq_hz,
+            p.opts,
+            scaled,
+        )?;
+        let d = optimize(&problem, settings, &mut |_, _, _| {});
+        if d.violation > FEASIBLE || !d.evaluation.power.is_finite() {
+            return Ok(None);
+        }
+        let (sag_use, travel_use) = uses(&reference, p.limits, &d.evaluation);
+        Ok(Some(FrontPoint {
+            values: d.values,
+            evaluation: d.evaluation,
+            sag_use,
+            travel_use,
+            limit_scale: scale,
+        }))
+    };
+    let runs = ns * nt;
+    // The optimum within the full limits sets how much of each limit is worth tightening:
+    // a limit it does not reach would not bind at any level above its use.
+    let Some(full) = run([1.0, 1.0])? else {
+        return Err("no design meets the limits".into());
+    };
+    progress(1, runs);
+    let top = [
+        if has(LimitKind::Static) {
+            full.sag_use.min(1.0)
+        } else {
+            1.0
+        },
+        if has(LimitKind::Travel) {
+            full.travel_use.min(1.0)
+        } else {
+            1.0
+        },
+    ];
+    let mut candidates = vec![full];
+    let mut done = 1;
+    for i in 1..=ns {
+        for j in 1..=nt {
+            if i == ns && j == nt {
                 continue;
             }
-            let (sag_use, travel_use) = uses(&reference, p.limits, &d.evaluation);
-            candidates.push(FrontPoint {
-                values: d.values,
-                evaluation: d.evaluation,
-                sag_use,
-                travel_use,
-                limit_scale: scale,
-            });
+            let scale = [top[0] * i as f64 / ns as f64, top[1] * j as f64 / nt as f64];
+            if let Some(pt) = run(scale)? {
+                candidates.push(pt);
+            }
+            done += 1;
+            progress(done, runs);
         }
     }
     let objs: Vec<[f64; 3]> = candidates
