@@ -124,14 +124,16 @@ pub fn run(
                 c.occupant
             ));
         }
-        problems.push(SeatProblem::new(
+        let mut sp = SeatProblem::new(
             &l.desc,
             &c.params,
             vars.to_vec(),
             &grid,
             &c.opts,
             lim.to_vec(),
-        )?);
+        )?;
+        sp.fast = true;
+        problems.push(sp);
     }
     let robust = RobustProblem {
         cases: problems,

@@ -179,7 +179,8 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
     } else {
         Vec::new()
     };
-    let problem = SeatProblem::new(&l.desc, &l.params, vars, &grid, &opts, lim)?;
+    let mut problem = SeatProblem::new(&l.desc, &l.params, vars, &grid, &opts, lim)?;
+    problem.fast = true;
     let mode = if r.constrained {
         Mode::Constrained
     } else {

@@ -120,6 +120,10 @@ pub struct SeatProblem {
     /// `(index into the evaluator's varying elements, kind, max)`.
     limits: Vec<(usize, LimitKind, f64)>,
     pub limit_list: Vec<Limit>,
+    /// Assess designs with the evaluator's fixed-size kernel
+    /// ([`PowerEvaluator::evaluate_fast`]); off by default, so the thesis optimisation keeps
+    /// its bit-for-bit results.
+    pub fast: bool,
 }
 
 impl SeatProblem {
@@ -173,6 +177,7 @@ impl SeatProblem {
             variables,
             limits: lim,
             limit_list: limits,
+            fast: false,
         })
     }
 
@@ -201,7 +206,11 @@ impl SeatProblem {
 
     /// Objective, violation and details of a design (physical values).
     pub fn assess(&self, x: &[f64]) -> (Evaluation, f64) {
-        let e = self.evaluator.evaluate(x);
+        let e = if self.fast {
+            self.evaluator.evaluate_fast(x)
+        } else {
+            self.evaluator.evaluate(x)
+        };
         let v = self.violation_of(&e);
         (e, v)
     }

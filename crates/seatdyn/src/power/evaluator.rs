@@ -407,6 +407,21 @@ impl PowerEvaluator {
         }
     }
 
+    /// [`evaluate`](Self::evaluate) through the fixed-size kernel of [`total`](Self::total)
+    /// where the condensed system is small (the sweeps' and the Pareto front's path): the
+    /// same quantities, equal to rounding, at little more than the cost of the power alone.
+    /// The thesis optimiser keeps the general path so that its report stays bit for bit.
+    pub fn evaluate_fast(&self, values: &[f64]) -> Evaluation {
+        let p = self.full(values);
+        let mut travel = vec![0.0; self.var_elems.len()];
+        let power = self.dispatch(&p, Some(&mut travel));
+        Evaluation {
+            power,
+            peak_travel: travel,
+            static_deflection: self.static_deflection(values),
+        }
+    }
+
     /// Objective and its exact gradient with respect to the varying parameters (adjoint
     /// method: one extra solve with `Zᴴ` per frequency and input).
     pub fn gradient(&self, values: &[f64]) -> (f64, Vec<f64>) {
@@ -547,21 +562,27 @@ impl PowerEvaluator {
     /// Total absorbed power for a full parameter vector (only `varying` entries may differ
     /// from the base the evaluator was built at).
     pub fn total_full(&self, p: &[f64]) -> f64 {
+        self.dispatch(p, None)
+    }
+
+    /// Power (and, if asked, peak travel per varying element) by the fixed-size kernel
+    /// where the condensed system is small, else by the general path.
+    fn dispatch(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
         // Fixed sizes let the compiler keep the small system in registers.
         match self.ns {
-            1 => self.total_fixed::<1>(p),
-            2 => self.total_fixed::<2>(p),
-            3 => self.total_fixed::<3>(p),
-            4 => self.total_fixed::<4>(p),
-            5 => self.total_fixed::<5>(p),
-            6 => self.total_fixed::<6>(p),
-            7 => self.total_fixed::<7>(p),
-            8 => self.total_fixed::<8>(p),
-            _ => self.solve_dynamic(p, None, None),
+            1 => self.total_fixed::<1>(p, travel),
+            2 => self.total_fixed::<2>(p, travel),
+            3 => self.total_fixed::<3>(p, travel),
+            4 => self.total_fixed::<4>(p, travel),
+            5 => self.total_fixed::<5>(p, travel),
+            6 => self.total_fixed::<6>(p, travel),
+            7 => self.total_fixed::<7>(p, travel),
+            8 => self.total_fixed::<8>(p, travel),
+            _ => self.solve_dynamic(p, travel, None),
         }
     }
 
-    fn total_fixed<const N: usize>(&self, p: &[f64]) -> f64 {
+    fn total_fixed<const N: usize>(&self, p: &[f64], mut travel: Option<&mut [f64]>) -> f64 {
         let ni = self.inputs.len();
         let zero = C64::new(0.0, 0.0);
         let mut total = 0.0;
@@ -665,8 +686,54 @@ impl PowerEvaluator {
                     }
                     total += scale * p[cnt.c] * fd.wsq[k] * d.norm_sqr();
                 }
+                if let Some(t) = travel.as_deref_mut() {
+                    for (slot, ve) in t.iter_mut().zip(&self.var_elems) {
+                        let mut d = u[0] * ve.s[0] + u[1] * ve.s[1];
+                        for &(i, r) in &ve.rs {
+                            d += v[i] * r;
+                        }
+                        *slot = slot.max(d.norm() * fd.amp);
+                    }
+                }
             }
         }
         total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::power::{thesis_grid, Amplitude};
+
+    /// The fixed-size kernel's travel and power agree with the general path (the
+    /// reference: one dense factorisation per frequency) on a Case 3 seat away from the
+    /// defaults.
+    #[test]
+    fn fast_evaluation_matches_the_general_path() {
+        let d = seatdyn_models::case3_21::description();
+        let opts = PowerOptions {
+            amplitude: Amplitude::Acceleration(1.0),
+            weighted: true,
+            ..Default::default()
+        };
+        let vars: Vec<usize> = d
+            .design
+            .iter()
+            .map(|b| d.param_index(&b.param).unwrap())
+            .collect();
+        let ev = PowerEvaluator::new(&d, &d.defaults(), &vars, &thesis_grid(), &opts);
+        assert!(ev.condensed_dofs() <= 8, "the fixed-size kernel applies");
+        let x: Vec<f64> = d
+            .design
+            .iter()
+            .map(|b| (b.lower * b.upper).sqrt())
+            .collect();
+        let (a, b) = (ev.evaluate(&x), ev.evaluate_fast(&x));
+        assert!((a.power - b.power).abs() <= 1e-12 * a.power);
+        assert_eq!(a.static_deflection, b.static_deflection);
+        for (s, t) in a.peak_travel.iter().zip(&b.peak_travel) {
+            assert!((s - t).abs() <= 1e-12 * s.abs().max(1e-12), "{s} vs {t}");
+        }
     }
 }

@@ -114,7 +114,7 @@ pub fn front(
                 ..l.clone()
             })
             .collect();
-        let problem = SeatProblem::new(
+        let mut problem = SeatProblem::new(
             p.desc,
             p.base,
             p.variables.to_vec(),
@@ -122,6 +122,7 @@ pub fn front(
             p.opts,
             scaled,
         )?;
+        problem.fast = true;
         let d = optimize(&problem, settings, &mut |_, _, _| {});
         if d.violation > FEASIBLE || !d.evaluation.power.is_finite() {
             return Ok(None);
