@@ -22,6 +22,8 @@
 //! assert!(q.iter().any(|x| x.norm() > 1.0));
 //! ```
 
+mod banded;
+
 use crate::eig::quadratic_modes;
 use crate::system::{LinearSystem, C64};
 use nalgebra::{DMatrix, DVector};
@@ -66,7 +68,23 @@ impl Input {
 pub struct FrfSolver {
     n: usize,
     modal: Option<Modal>,
+    /// Without modes: half-bandwidths `(kl, ku)` when a banded factorisation is cheaper
+    /// than a dense one.
+    band: Option<(usize, usize)>,
     sys: LinearSystem,
+}
+
+/// From this many DOFs on, [`FrfSolver::for_grid`] chooses its path by predicted cost;
+/// below, the modal path always (its set-up is well under a millisecond there, and the
+/// shipped models' figures stay bit for bit).
+pub const COST_AWARE_DOF: usize = 100;
+
+/// Which path a solver takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    Modal,
+    Dense,
+    Banded { kl: usize, ku: usize },
 }
 
 /// One conjugate pair (λ, λ̄) or one real pole of the modal expansion.
@@ -115,6 +133,7 @@ impl FrfSolver {
         let mut solver = FrfSolver {
             n,
             modal,
+            band: None,
             sys: sys.clone(),
         };
         if !solver.modal_agrees_with_direct() {
@@ -171,6 +190,41 @@ impl FrfSolver {
         self.modal.is_some()
     }
 
+    /// The path in use.
+    pub fn path(&self) -> Path {
+        match (&self.modal, self.band) {
+            (Some(_), _) => Path::Modal,
+            (None, Some((kl, ku))) => Path::Banded { kl, ku },
+            (None, None) => Path::Dense,
+        }
+    }
+
+    /// A solver for `n_freqs` frequencies, taking the path of least predicted cost (real
+    /// flops): modal, `≈ 200 n³` once (Schur form and eigenvectors of the 2n state matrix)
+    /// plus `8 n²` per frequency; dense, `≈ 8/3 n³` per frequency (complex LU); banded,
+    /// `≈ 8 n·kl·(kl + ku + 1)` per frequency. Below [`COST_AWARE_DOF`] DOFs: [`Self::new`].
+    pub fn for_grid(sys: &LinearSystem, n_freqs: usize) -> Self {
+        let n = sys.n;
+        if n < COST_AWARE_DOF {
+            return Self::new(sys);
+        }
+        let (nf, nn) = (n_freqs.max(1) as f64, n as f64);
+        let (kl, ku) = banded::bandwidth(sys);
+        let modal = 200.0 * nn.powi(3) + nf * 8.0 * nn * nn;
+        let dense = nf * (8.0 / 3.0) * nn.powi(3);
+        let band =
+            nf * 8.0 * nn * kl as f64 * (kl + ku + 1) as f64 + nf * 8.0 * nn * (kl + ku) as f64;
+        if modal < dense.min(band) {
+            return Self::new(sys);
+        }
+        FrfSolver {
+            n,
+            modal: None,
+            band: (band < dense).then_some((kl, ku)),
+            sys: sys.clone(),
+        }
+    }
+
     /// Complex DOF amplitudes for input `u` at `f_hz`.
     pub fn response(&self, f_hz: f64, u: &Input) -> DVector<C64> {
         let mut out = DVector::zeros(self.n);
@@ -191,13 +245,7 @@ impl FrfSolver {
     pub fn responses_into(&self, w: f64, inputs: &[Input], out: &mut [C64]) {
         let n = self.n;
         let Some(m) = &self.modal else {
-            for (b, u) in inputs.iter().enumerate() {
-                let q = self
-                    .sys
-                    .solve(w, u.as_array())
-                    .unwrap_or_else(|| DVector::from_element(n, C64::new(f64::NAN, f64::NAN)));
-                out[b * n..(b + 1) * n].copy_from_slice(q.as_slice());
-            }
+            self.direct_into(w, inputs, out);
             return;
         };
         let iw = C64::new(0.0, w);
@@ -248,6 +296,30 @@ impl FrfSolver {
         }
         for j in 0..n * ni {
             out[j] = C64::new(re[j], im[j]);
+        }
+    }
+
+    /// Direct solves at `ω`: one factorisation (banded or dense) shared by every input.
+    fn direct_into(&self, w: f64, inputs: &[Input], out: &mut [C64]) {
+        let n = self.n;
+        let nan = C64::new(f64::NAN, f64::NAN);
+        if let Some(band) = self.band {
+            let lu = banded::BandLu::new(&self.sys, w, band);
+            for (b, u) in inputs.iter().enumerate() {
+                let q = &mut out[b * n..(b + 1) * n];
+                q.copy_from_slice(self.sys.load(w, u.as_array()).as_slice());
+                if !lu.solve(q) {
+                    q.fill(nan);
+                }
+            }
+            return;
+        }
+        let lu = self.sys.dynamic_stiffness(w).lu();
+        for (b, u) in inputs.iter().enumerate() {
+            let q = lu
+                .solve(&self.sys.load(w, u.as_array()))
+                .unwrap_or_else(|| DVector::from_element(n, nan));
+            out[b * n..(b + 1) * n].copy_from_slice(q.as_slice());
         }
     }
 
@@ -360,6 +432,7 @@ impl FrfSolver {
         FrfSolver {
             n: sys.n,
             modal: None,
+            band: None,
             sys: sys.clone(),
         }
     }
@@ -377,7 +450,7 @@ pub struct FrequencyResponse {
 impl FrequencyResponse {
     pub fn compute(desc: &ModelDescription, p: &[f64], freq_hz: &[f64], input: Input) -> Self {
         let sys = LinearSystem::new(desc, p);
-        let solver = FrfSolver::new(&sys);
+        let solver = FrfSolver::for_grid(&sys, freq_hz.len());
         FrequencyResponse {
             freq_hz: freq_hz.to_vec(),
             input,

@@ -289,7 +289,7 @@ pub fn absorbed_power(
     opts: &PowerOptions,
 ) -> AbsorbedPower {
     let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
+    let solver = FrfSolver::for_grid(&sys, freq_hz.len());
     let chosen: Vec<&Element> = desc
         .elements
         .iter()

@@ -1,0 +1,140 @@
+//! A 600-DOF chain (200 rigid bodies on bushings, the spec written here into a temporary
+//! folder): the frequency response and the absorbed power take the banded direct path,
+//! agree with dense solves, balance the power the floor delivers, and cost no more than
+//! 1.5× of 20 dense complex solves.
+
+use seatdyn::frf::{FrfSolver, Input, Path as SolverPath};
+use seatdyn::power::{absorbed_power, floor_power, DamperSet, PowerOptions};
+use seatdyn::system::LinearSystem;
+use seatdyn_core::ModelDescription;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+const BODIES: usize = 200;
+
+/// The chain's spec: body i at x = 100 i mm, joined to body i − 1 (body 0 to the floor)
+/// by a bushing 50 mm behind its CG, translational and rotational springs and dampers.
+fn chain_spec(dir: &std::path::Path) -> std::path::PathBuf {
+    let mut part = String::from(
+        "part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n",
+    );
+    for i in 0..BODIES {
+        part += &format!(
+            "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
+            100 * i,
+            100 * i as i64 - 50
+        );
+    }
+    part +=
+        "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
+    for i in 1..BODIES {
+        part += &format!(
+            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: c, kr: kr, cr: cr}}\n",
+            i - 1
+        );
+    }
+    std::fs::create_dir_all(dir).unwrap();
+    std::fs::write(dir.join("chain-part.yaml"), part).unwrap();
+    let model = dir.join("chain.yaml");
+    std::fs::write(
+        &model,
+        "model: chain\ndescription: 200 rigid bodies on bushings\nparts:\n  - file: chain-part.yaml\n",
+    )
+    .unwrap();
+    model
+}
+
+fn chain() -> ModelDescription {
+    let dir = std::env::temp_dir().join(format!("seatdyn-chain-{}", std::process::id()));
+    let path = chain_spec(&dir);
+    let m = seatdyn_spec::load_model(&path).expect("the chain loads");
+    seatdyn_derive::derive(&m).expect("derives").description
+}
+
+#[test]
+fn chain_takes_the_banded_path_and_matches_dense_solves() {
+    let d = chain();
+    assert_eq!(d.n_dof(), 3 * BODIES);
+    let sys = LinearSystem::new(&d, &d.defaults());
+    let fast = FrfSolver::for_grid(&sys, 20);
+    assert!(
+        matches!(fast.path(), SolverPath::Banded { kl, ku } if kl <= 6 && ku <= 6),
+        "{:?}",
+        fast.path()
+    );
+    let dense = FrfSolver::direct(&sys);
+    for f in [0.7, 3.3, 19.0] {
+        for u in [Input::x0(), Input::z0()] {
+            let (a, b) = (fast.response(f, &u), dense.response(f, &u));
+            let err = (&a - &b).norm() / b.norm();
+            assert!(err < 1e-10, "{f} Hz: relative difference {err}");
+        }
+    }
+    // Many frequencies on a model this size: the modal set-up pays for itself only when
+    // the band is wide; this one stays banded.
+    assert!(matches!(
+        FrfSolver::for_grid(&sys, 100_000).path(),
+        SolverPath::Banded { .. }
+    ));
+}
+
+/// Energy balance: the dampers dissipate exactly what the floor delivers, computed
+/// independently from the floor's reaction forces (`floor_power`, dense solve).
+#[test]
+fn chain_power_balances_the_floor() {
+    let d = chain();
+    let p = d.defaults();
+    let opts = PowerOptions {
+        dampers: DamperSet::All,
+        ..Default::default()
+    };
+    let f = [1.0, 4.0, 13.0];
+    let ap = absorbed_power(&d, &p, &f, &opts);
+    for (j, hz) in f.iter().enumerate() {
+        let a = opts.amplitude.displacement(2.0 * PI * hz);
+        let delivered = floor_power(&d, &p, *hz, Input::both(a, 0.0, 0.0))
+            + floor_power(&d, &p, *hz, Input::both(0.0, a, 0.0));
+        let absorbed = ap.per_freq()[j];
+        assert!(
+            (absorbed - delivered).abs() <= 1e-9 * delivered,
+            "{hz} Hz: {absorbed} vs {delivered}"
+        );
+    }
+}
+
+/// 20 frequencies of the response and the power cost at most 1.5× of 20 dense complex
+/// LU solves of the same system (the reference path; numpy's figure is in
+/// docs/performance.md, measured by bench/peers.py).
+#[test]
+fn chain_costs_at_most_20_dense_solves() {
+    let d = chain();
+    let p = d.defaults();
+    let sys = LinearSystem::new(&d, &p);
+    let freqs: Vec<f64> = (1..=20).map(f64::from).collect();
+    let t = Instant::now();
+    for f in &freqs {
+        let w = 2.0 * PI * f;
+        let q = sys
+            .dynamic_stiffness(w)
+            .lu()
+            .solve(&sys.load(w, Input::z0().as_array()));
+        assert!(q.is_some());
+    }
+    let dense = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let r = seatdyn::frf::FrequencyResponse::compute(&d, &p, &freqs, Input::z0());
+    let frf = t.elapsed().as_secs_f64();
+    assert!(r.q.iter().all(|z| z.is_finite()));
+    let t = Instant::now();
+    let ap = absorbed_power(&d, &p, &freqs, &PowerOptions::default());
+    let power = t.elapsed().as_secs_f64();
+    assert!(ap.total() > 0.0);
+    assert!(
+        frf <= 1.5 * dense,
+        "frf {frf:.3} s vs 20 dense solves {dense:.3} s"
+    );
+    assert!(
+        power <= 1.5 * dense,
+        "power {power:.3} s vs 20 dense solves {dense:.3} s"
+    );
+}
