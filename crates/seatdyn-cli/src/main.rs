@@ -107,10 +107,10 @@ enum Command {
         json: bool,
     },
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
-    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the default `png`
+    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the `png`
     /// feature), tables as CSV.
     #[command(
-        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nBuilt with --no-default-features (no `png` feature), the report writes SVG, CSV and HTML only."
+        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nPNG copies of the figures need the `png` cargo feature (off by default: build with --features png); without it the report writes SVG, CSV and HTML only."
     )]
     Report {
         /// Output folder: new, empty or a previous report (replaced whole when the run

@@ -80,8 +80,9 @@ pub const LARGE_DOF: usize = 200;
 /// Beyond this the dense solvers (O(N³) time, O(N²) memory per frequency) need hours.
 pub const MAX_DOF: usize = 5000;
 
-/// Warn about (or refuse) models whose size makes the dense solvers slow: measured on one
-/// core, power and modes of a 600-DOF chain take 10–20 s and grow as N³.
+/// Warn about (or refuse) models whose size makes the dense solvers slow: `modes` of a
+/// 600-DOF chain takes 10–20 s on one core and grows as N³; the frequency response and the
+/// power choose a banded path where the DOF order allows (a chain: well under a second).
 fn check_size(desc: &ModelDescription) -> Result<(), String> {
     let n = desc.n_dof();
     if n > MAX_DOF {
@@ -93,7 +94,7 @@ fn check_size(desc: &ModelDescription) -> Result<(), String> {
     if n > LARGE_DOF {
         let secs = 15.0 * (n as f64 / 600.0).powi(3);
         eprintln!(
-            "warning: model `{}` has {n} DOF; modes, frequency response and power scale as N³ and may take about {secs:.0} s or more per command",
+            "warning: model `{}` has {n} DOF; modes scale as N³ and may take about {secs:.0} s or more (frequency response and power take a banded path where the DOF order allows)",
             desc.name
         );
     }

@@ -1,6 +1,6 @@
 //! The seatdyn report: every table and figure of thesis chapters 3–5 (and the seats on
 //! real roads) for the corrected models, as documents — `index.html`, each figure as SVG,
-//! CSV and (with the default `png` feature) PNG, each table as CSV.
+//! CSV and (with the `png` feature, off by default) PNG, each table as CSV.
 //!
 //! The report is a registry of [sections](sections::SECTIONS), one per chapter or topic.
 //! Each section declares the ids of its figures and tables and builds them as data
