@@ -75,6 +75,90 @@ fn power(c: &mut Criterion) {
     c.bench_function("power evaluator setup case3-21", |b| {
         b.iter(|| black_box(PowerEvaluator::new(&d, &base, &seat, &thesis_grid(), &opts)))
     });
+    // The constrained objective: power, peak travel and static sag of every varying element.
+    c.bench_function(
+        "constrained objective case3-21 (power + travel + sag, evaluate_fast)",
+        |b| b.iter(|| black_box(ev.evaluate_fast(black_box(&vals)))),
+    );
+    c.bench_function(
+        "constrained objective case3-21 (general path, evaluate)",
+        |b| b.iter(|| black_box(ev.evaluate(black_box(&vals)))),
+    );
+}
+
+/// The 600-DOF chain of tests/large_chain.rs: 200 rigid bodies on bushings.
+fn chain_model() -> seatdyn_core::ModelDescription {
+    let mut part = String::from("part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n");
+    for i in 0..200i64 {
+        part += &format!(
+            "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
+            100 * i,
+            100 * i - 50
+        );
+    }
+    part +=
+        "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
+    for i in 1..200 {
+        part += &format!(
+            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: c, kr: kr, cr: cr}}\n",
+            i - 1
+        );
+    }
+    let model = "model: chain\ndescription: chain\nparts:\n  - file: chain-part.yaml\n";
+    let read = |p: &std::path::Path| -> std::io::Result<String> {
+        Ok(if p.ends_with("chain-part.yaml") {
+            part.clone()
+        } else {
+            model.to_string()
+        })
+    };
+    let m = seatdyn_spec::load_model_with(std::path::Path::new("chain.yaml"), &read).unwrap();
+    seatdyn_derive::derive(&m).unwrap().description
+}
+
+fn chain(c: &mut Criterion) {
+    let d = chain_model();
+    let p = d.defaults();
+    let f = thesis_grid();
+    let mut g = c.benchmark_group("chain600");
+    g.sample_size(10);
+    g.bench_function("frf 20 freqs (cost-aware: banded)", |b| {
+        b.iter(|| {
+            black_box(seatdyn::frf::FrequencyResponse::compute(
+                &d,
+                &p,
+                &f,
+                Input::z0(),
+            ))
+        })
+    });
+    g.bench_function("power 20 freqs (cost-aware: banded)", |b| {
+        b.iter(|| {
+            black_box(seatdyn::power::absorbed_power(
+                &d,
+                &p,
+                &f,
+                &PowerOptions::default(),
+            ))
+        })
+    });
+    let sys = LinearSystem::new(&d, &p);
+    g.bench_function("20 dense complex LU solves (reference)", |b| {
+        b.iter(|| {
+            for hz in &f {
+                let w = 2.0 * std::f64::consts::PI * hz;
+                black_box(
+                    sys.dynamic_stiffness(w)
+                        .lu()
+                        .solve(&sys.load(w, Input::z0().as_array())),
+                );
+            }
+        })
+    });
+    g.bench_function("modes", |b| {
+        b.iter(|| black_box(seatdyn::modes::modes(&d, &p)))
+    });
+    g.finish();
 }
 
 fn ride(c: &mut Criterion) {
@@ -169,5 +253,5 @@ fn optimize(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, frf, power, ride, optimize);
+criterion_group!(benches, frf, power, ride, optimize, chain);
 criterion_main!(benches);

@@ -3,6 +3,7 @@
 //! ([`crate::files`], `seatdyn report --list-files`) and how `index.html` is laid out.
 
 mod biodynamics;
+mod design_space;
 mod modes;
 mod optimization;
 mod power;
@@ -46,13 +47,14 @@ pub struct Section {
 }
 
 /// Every section, in page order (and computation order: ride needs optimisation's findings).
-pub const SECTIONS: [&Section; 6] = [
+pub const SECTIONS: [&Section; 7] = [
     &transmissibility::SECTION,
     &biodynamics::SECTION,
     &power::SECTION,
     &optimization::SECTION,
     &ride::SECTION,
     &modes::SECTION,
+    &design_space::SECTION,
 ];
 
 /// `prefix` followed by two-digit numbers in `range`: `fig-3-03`, `fig-3-04`, …
