@@ -53,9 +53,10 @@ def criterion(filters):
             cwd=ROOT, capture_output=True, text=True)
         name = None
         for line in r.stdout.splitlines():
-            m = re.match(r"^(\S.*?)\s*time:\s+\[\S+ \S+ (\S+) (\S+) \S+ \S+\]", line)
+            m = re.match(r"^(?:(\S.*?)\s+)?\s*time:\s+\[\S+ \S+ (\S+) (\S+) \S+ \S+\]", line)
             if m:
-                out[(m.group(1) or name).strip()] = float(m.group(2)) * UNITS[m.group(3)]
+                label = (m.group(1) or name or "?").strip()
+                out[label] = float(m.group(2)) * UNITS[m.group(3)]
                 name = None
             elif line and not line.startswith(" ") and "time:" not in line:
                 name = line.strip()
@@ -129,6 +130,7 @@ def chain_peers(spec):
            "numpy eig of the 2n state matrix (values and vectors)": best_of(lambda: np.linalg.eig(A), 1)}
     for what, args in [("seatdyn frf (CLI, 20 freqs, incl. loading the spec)", ["frf", spec, "--freq", "1:20:1", "--json"]),
                        ("seatdyn power (CLI, incl. loading)", ["power", spec, "--json"]),
+                       ("seatdyn modes (CLI, incl. loading)", ["modes", spec, "--json"]),
                        ("seatdyn matrices (CLI: loading alone)", ["matrices", spec, "--json"])]:
         out[what] = best_of(lambda: cli(*args), 1)
     return out

@@ -132,7 +132,7 @@ enum Command {
     /// Seat stiffness and damping minimising the weighted absorbed power (thesis ch. 5),
     /// within sag and travel limits unless --unconstrained.
     #[command(
-        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000"
+        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000\n  seatdyn optimize case3-21 --input acceleration:1 --pareto --json\n  seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 --robust worst\n  seatdyn optimize case2-21 --input acceleration:1 --also-input displacement:0.005 --robust mean"
     )]
     Optimize {
         #[command(flatten)]

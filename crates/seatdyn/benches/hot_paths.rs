@@ -155,9 +155,6 @@ fn chain(c: &mut Criterion) {
             }
         })
     });
-    g.bench_function("modes", |b| {
-        b.iter(|| black_box(seatdyn::modes::modes(&d, &p)))
-    });
     g.finish();
 }
 
