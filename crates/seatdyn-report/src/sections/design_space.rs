@@ -290,6 +290,6 @@ fn robust_table(s: &Setup, findings: &Findings) -> Result<Table, ReportError> {
             .chain(s.vars.iter().map(|v| format!("robust {}", v.param)))
             .collect(),
         rows,
-        note: format!("Occupant masses × factor, inertias × factor^(5/3); p5 and p95 are ISO 7096's light (52-55 kg) and heavy (98-103 kg) test persons. The robust seat's parameters close each row. seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 gives it."),
+        note: "Occupant masses × factor, inertias × factor^(5/3); p5 and p95 are ISO 7096's light (52-55 kg) and heavy (98-103 kg) test persons. The robust seat's parameters close each row. seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 gives it.".into(),
     })
 }
