@@ -70,18 +70,8 @@ struct Case {
     opts: PowerOptions,
 }
 
-pub fn run(
-    l: &Loaded,
-    r: &Request,
-    vars: &[Variable],
-    lim: &[Limit],
-    settings: Settings,
-) -> Result<(), String> {
-    let combine = match r.extra.robust.as_str() {
-        "worst" => None,
-        "mean" => Some(()),
-        o => return Err(format!("--robust `{o}`: use worst or mean")),
-    };
+/// The cases: every occupant of `--occupants` × `--input` and every `--also-input`.
+fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
     let mut inputs = vec![r.input.to_string()];
     for a in &r.extra.also_input {
         crate::validate::amplitude("--also-input", a)?;
@@ -111,6 +101,22 @@ pub fn run(
             });
         }
     }
+    Ok(cases)
+}
+
+pub fn run(
+    l: &Loaded,
+    r: &Request,
+    vars: &[Variable],
+    lim: &[Limit],
+    settings: Settings,
+) -> Result<(), String> {
+    let combine = match r.extra.robust.as_str() {
+        "worst" => None,
+        "mean" => Some(()),
+        o => return Err(format!("--robust `{o}`: use worst or mean")),
+    };
+    let cases = cases(l, r)?;
     let combine = match combine {
         None => Combine::Worst,
         Some(()) => Combine::Mean(weights(r.extra.weights.as_deref(), cases.len())?),
