@@ -415,11 +415,71 @@ impl PowerEvaluator {
         let p = self.full(values);
         let mut travel = vec![0.0; self.var_elems.len()];
         let power = self.dispatch(&p, Some(&mut travel));
+        let static_deflection = match self.ns {
+            1 => self.static_fixed::<1>(&p),
+            2 => self.static_fixed::<2>(&p),
+            3 => self.static_fixed::<3>(&p),
+            4 => self.static_fixed::<4>(&p),
+            5 => self.static_fixed::<5>(&p),
+            6 => self.static_fixed::<6>(&p),
+            7 => self.static_fixed::<7>(&p),
+            8 => self.static_fixed::<8>(&p),
+            _ => self.static_deflection(values),
+        };
         Evaluation {
             power,
             peak_travel: travel,
-            static_deflection: self.static_deflection(values),
+            static_deflection,
         }
+    }
+
+    /// [`static_deflection`](Self::static_deflection) by a real fixed-size LU with partial
+    /// pivoting, on the stack, for a full parameter vector `p`.
+    fn static_fixed<const N: usize>(&self, p: &[f64]) -> Vec<f64> {
+        let mut a = [[0.0f64; N]; N];
+        let mut b = [0.0f64; N];
+        for i in 0..N {
+            a[i].copy_from_slice(&self.statics.kred[i * N..(i + 1) * N]);
+            b[i] = self.statics.fred[i];
+        }
+        for ve in &self.var_elems {
+            let k = ve.k.map_or(0.0, |i| p[i]);
+            for &(i, ri) in &ve.rs {
+                for &(j, rj) in &ve.rs {
+                    a[i][j] += k * ri * rj;
+                }
+            }
+        }
+        for (&(_, pm), dz) in self.var_masses.iter().zip(&self.statics.mass_z) {
+            if let Some(d) = dz {
+                b[*d] -= p[pm] * G;
+            }
+        }
+        for col in 0..N {
+            let piv = (col..N)
+                .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+                .unwrap_or(col);
+            a.swap(col, piv);
+            b.swap(col, piv);
+            for r in col + 1..N {
+                let f = a[r][col] / a[col][col];
+                for j in col + 1..N {
+                    a[r][j] -= f * a[col][j];
+                }
+                b[r] -= f * b[col];
+            }
+        }
+        for col in (0..N).rev() {
+            let mut s = b[col];
+            for j in col + 1..N {
+                s -= a[col][j] * b[j];
+            }
+            b[col] = s / a[col][col];
+        }
+        self.var_elems
+            .iter()
+            .map(|ve| ve.rs.iter().map(|&(i, r)| b[i] * r).sum())
+            .collect()
     }
 
     /// Objective and its exact gradient with respect to the varying parameters (adjoint
@@ -731,7 +791,9 @@ mod tests {
             .collect();
         let (a, b) = (ev.evaluate(&x), ev.evaluate_fast(&x));
         assert!((a.power - b.power).abs() <= 1e-12 * a.power);
-        assert_eq!(a.static_deflection, b.static_deflection);
+        for (s, t) in a.static_deflection.iter().zip(&b.static_deflection) {
+            assert!((s - t).abs() <= 1e-12 * s.abs().max(1e-12), "{s} vs {t}");
+        }
         for (s, t) in a.peak_travel.iter().zip(&b.peak_travel) {
             assert!((s - t).abs() <= 1e-12 * s.abs().max(1e-12), "{s} vs {t}");
         }
