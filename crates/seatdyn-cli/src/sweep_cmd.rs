@@ -73,6 +73,11 @@ pub fn main(a: &Args) -> Result<(), String> {
     run(&l, a)
 }
 
+/// Largest Latin hypercube, in designs × variables (4 bytes each).
+const MAX_LHS_CELLS: u64 = 250_000_000;
+/// Most worker threads.
+const MAX_THREADS: usize = 256;
+
 /// Most designs one sweep evaluates.
 const MAX_SAMPLES: u64 = 1 << 32;
 
@@ -165,6 +170,21 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
     let (vars, levels) = variables(l, &r.vary)?;
     crate::validate::design_box(l, &vars)?;
     let plan = plan(r, &levels)?;
+    if let Plan::Lhs { n, .. } = plan {
+        // The hypercube keeps one stratum index (4 bytes) per design and variable.
+        if n as u64 * vars.len() as u64 > MAX_LHS_CELLS {
+            return Err(format!(
+                "--samples {n} with {} variables: a Latin hypercube that size needs more than 1 GB; use --design sobol (no memory per design)",
+                vars.len()
+            ));
+        }
+    }
+    if r.threads > MAX_THREADS {
+        return Err(format!(
+            "--threads must be at most {MAX_THREADS}, got {}",
+            r.threads
+        ));
+    }
     let design = Design::new(&plan, vars.len())?;
     if design.len() as u64 > MAX_SAMPLES {
         return Err(format!(

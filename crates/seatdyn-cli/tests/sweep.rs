@@ -252,6 +252,14 @@ fn bad_options_get_clear_errors() {
         (vec!["--vary", "K_cv1=50000:5000"], "--vary"),
         (vec!["--limit", "cushion.cv1:static=10"], "--constrained"),
         (vec!["--input", "acceleration:-1"], "--input"),
+        (vec!["--samples", "4294967296"], "Latin hypercube"),
+        (
+            vec!["--samples", "4294967297", "--design", "sobol"],
+            "--samples",
+        ),
+        (vec!["--threads", "100000"], "--threads"),
+        (vec!["--vary", "m1=10:100"], "stiffness and damping"),
+        (vec!["--csv", "/nonexistent-dir/x.csv"], "--csv"),
     ] {
         let mut a = vec!["sweep", "case2-21", "--quiet"];
         a.extend(args.iter());
