@@ -35,9 +35,10 @@ pub struct Extra {
     /// Levels per limit kind of --pareto (1 to 10): LEVELS² constrained runs.
     #[arg(long, default_value_t = 3)]
     pub pareto_levels: usize,
-    /// Robust optimisation over occupants: comma list of p5, p50, p95 (the occupant's
-    /// masses scaled to 53.5, —, 100.5 kg body mass; p50 is the model's own occupant) or
-    /// mass factors (e.g. 0.8,1,1.2); every occupant must meet the limits.
+    /// Robust optimisation over occupants: comma list of p5 and p95 (the occupant's masses
+    /// scaled to a 53.5 kg or 100.5 kg body, ISO 7096's light and heavy test persons), p50
+    /// (the model's own occupant) or mass factors (e.g. 0.8,1,1.2); every occupant must
+    /// meet the limits.
     #[arg(long, value_name = "LIST")]
     pub occupants: Option<String>,
     /// A further excitation for the robust objective (repeatable), as --input.
