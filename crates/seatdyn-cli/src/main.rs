@@ -13,13 +13,16 @@ mod model;
 mod models_cmd;
 mod optimize_cmd;
 mod outdir;
+mod pareto_cmd;
 mod power_cmd;
 mod report;
 mod ride_cmd;
 mod ride_text;
+mod robust_cmd;
 mod specs;
 mod statics_cmd;
 mod tf_cmd;
+mod sweep_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -41,7 +44,8 @@ const EXAMPLES: &str = "Examples:
   seatdyn statics case3-21               # the equilibrium under gravity; --gravity on any command
   seatdyn power case3-21 --input acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
-  seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv";
+  seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv
+  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted";
 
 #[derive(Parser)]
 #[command(name = "seatdyn", version, about = ABOUT, after_help = EXAMPLES)]
@@ -139,10 +143,10 @@ enum Command {
         history: Option<String>,
     },
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
-    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the default `png`
+    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the `png`
     /// feature), tables as CSV.
     #[command(
-        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nBuilt with --no-default-features (no `png` feature), the report writes SVG, CSV and HTML only."
+        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nPNG copies of the figures need the `png` cargo feature (off by default: build with --features png); without it the report writes SVG, CSV and HTML only."
     )]
     Report {
         /// Output folder: new, empty or a previous report (replaced whole when the run
@@ -164,7 +168,7 @@ enum Command {
     /// Seat stiffness and damping minimising the weighted absorbed power (thesis ch. 5),
     /// within sag and travel limits unless --unconstrained.
     #[command(
-        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000"
+        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000\n  seatdyn optimize case3-21 --input acceleration:1 --pareto --json\n  seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 --robust worst\n  seatdyn optimize case2-21 --input acceleration:1 --also-input displacement:0.005 --robust mean"
     )]
     Optimize {
         #[command(flatten)]
@@ -198,12 +202,20 @@ enum Command {
         quiet: bool,
         #[arg(long)]
         json: bool,
+        #[command(flatten)]
+        extra: optimize_cmd::Extra,
     },
     /// Frequency response of every DOF to a unit input (complex; m/m for floor motion).
     #[command(
         after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex\n  seatdyn frf model-spec/examples/half-car-seat.yaml --input z_rear"
     )]
     Frf(frf_cmd::Args),
+    /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
+    /// variables) on every core: the best one, and every design as CSV.
+    #[command(
+        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --constrained --csv designs.csv\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
+    )]
+    Sweep(sweep_cmd::Args),
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
     /// spec's seat pan and head (per axis, magnitude and phase).
     #[command(after_help = "Examples:
@@ -480,6 +492,7 @@ fn run(cli: Cli) -> Result<(), String> {
             vary,
             quiet,
             json,
+            extra,
         } => optimize(
             &model,
             &optimize_cmd::Request {
@@ -493,6 +506,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 vary: &vary,
                 quiet,
                 json,
+                extra: &extra,
             },
         ),
         Command::Frf(a) => frf_cmd::main(&a),
@@ -539,6 +553,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 .map(|paths| paths.iter().for_each(|p| println!("{}", p.display())))
         }
         Command::Tf(a) => tf_cmd::main(&a),
+        Command::Sweep(a) => sweep_cmd::main(&a),
     }
 }
 

@@ -23,6 +23,10 @@
 //! - [`optimize`]: seeded, constraint-aware differential evolution with a gradient polish;
 //! - [`design`]: the seat-design problem of chapter 5 (variables, sag and travel limits,
 //!   sensitivities) on top of [`optimize`];
+//! - [`sweep`]: design-space sweeps (Sobol, Latin hypercube, grid) in parallel, and the
+//!   Pareto front of power against sag and travel;
+//! - [`robust`]: one seat for several occupants (mass percentiles) and inputs, worst case
+//!   or weighted mean, the same limits for all;
 //! - [`road`]: ISO 8608 road PSDs and seeded synthetic profiles;
 //! - [`ride`]: random road input in the frequency domain and first-order-hold time-domain
 //!   simulation, evaluated to ISO 2631-1, with the SEAT value;
@@ -55,9 +59,11 @@ pub mod power;
 pub mod record;
 pub mod ride;
 pub mod road;
+pub mod robust;
 pub mod signal;
 pub mod spectral_power;
 pub mod statics;
+pub mod sweep;
 pub mod system;
 pub mod transfer;
 pub mod weighting;

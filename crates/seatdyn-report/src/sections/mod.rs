@@ -4,6 +4,7 @@
 
 mod biodynamics;
 mod gravity;
+mod design_space;
 mod modes;
 mod optimization;
 mod power;
@@ -47,7 +48,7 @@ pub struct Section {
 }
 
 /// Every section, in page order (and computation order: ride needs optimisation's findings).
-pub const SECTIONS: [&Section; 7] = [
+pub const SECTIONS: [&Section; 8] = [
     &transmissibility::SECTION,
     &biodynamics::SECTION,
     &power::SECTION,
@@ -55,6 +56,7 @@ pub const SECTIONS: [&Section; 7] = [
     &ride::SECTION,
     &modes::SECTION,
     &gravity::SECTION,
+    &design_space::SECTION,
 ];
 
 /// `prefix` followed by two-digit numbers in `range`: `fig-3-03`, `fig-3-04`, …

@@ -293,7 +293,7 @@ pub fn absorbed_power(
     let rigid = desc.rigid_axes();
     let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
+    let solver = FrfSolver::for_grid(&sys, freq_hz.len());
     let chosen: Vec<&Element> = desc
         .elements
         .iter()
