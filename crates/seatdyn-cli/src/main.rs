@@ -21,8 +21,8 @@ mod ride_text;
 mod robust_cmd;
 mod specs;
 mod statics_cmd;
-mod tf_cmd;
 mod sweep_cmd;
+mod tf_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -402,38 +402,6 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 fn run(cli: Cli) -> Result<(), String> {
     model::set_gravity(cli.gravity);
     match cli.command {
-        Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
-        Command::Bio {
-            model,
-            freq,
-            json,
-            csv,
-        } => bio(&model, &freq, json, csv),
-        Command::Iso2631 {
-            record,
-            axis,
-            site,
-            exposure_h,
-            json,
-            csv,
-        } => {
-            print!(
-                "{}",
-                iso2631_cmd::run(&iso2631_cmd::Request {
-                    path: &record,
-                    axis: &axis,
-                    site: &site,
-                    exposure_h,
-                    json,
-                    csv,
-                })?
-            );
-            Ok(())
-        }
-        Command::Models { json, csv } => {
-            models_cmd::run(json, csv);
-            Ok(())
-        }
         Command::Ride {
             model,
             road,
@@ -468,18 +436,6 @@ fn run(cli: Cli) -> Result<(), String> {
                 history: history.as_deref(),
             },
         ),
-        Command::Report {
-            out,
-            quiet,
-            list_files,
-            model: Some(model),
-        } => model_report(&out, quiet, list_files, &model),
-        Command::Report {
-            out,
-            quiet,
-            list_files,
-            model: None,
-        } => thesis_report(&out, quiet, list_files),
         Command::Optimize {
             model,
             input,
@@ -509,16 +465,6 @@ fn run(cli: Cli) -> Result<(), String> {
                 extra: &extra,
             },
         ),
-        Command::Frf(a) => frf_cmd::main(&a),
-        Command::Modes {
-            model,
-            json,
-            csv,
-            damped,
-        } => {
-            let l = model::load(&model.model, &model.params)?;
-            analysis::modes(&l, csv_out::Out::from_flags(json, csv), damped)
-        }
         Command::Power {
             model,
             input,
@@ -547,6 +493,67 @@ fn run(cli: Cli) -> Result<(), String> {
                 out: csv_out::Out::from_flags(json, csv),
             },
         ),
+        other => run_simple(other),
+    }
+}
+
+/// The commands whose options pass straight through (`run` takes the ones with many).
+fn run_simple(command: Command) -> Result<(), String> {
+    match command {
+        Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
+        Command::Bio {
+            model,
+            freq,
+            json,
+            csv,
+        } => bio(&model, &freq, json, csv),
+        Command::Iso2631 {
+            record,
+            axis,
+            site,
+            exposure_h,
+            json,
+            csv,
+        } => {
+            print!(
+                "{}",
+                iso2631_cmd::run(&iso2631_cmd::Request {
+                    path: &record,
+                    axis: &axis,
+                    site: &site,
+                    exposure_h,
+                    json,
+                    csv,
+                })?
+            );
+            Ok(())
+        }
+        Command::Models { json, csv } => {
+            models_cmd::run(json, csv);
+            Ok(())
+        }
+        Command::Report {
+            out,
+            quiet,
+            list_files,
+            model: Some(model),
+        } => model_report(&out, quiet, list_files, &model),
+        Command::Report {
+            out,
+            quiet,
+            list_files,
+            model: None,
+        } => thesis_report(&out, quiet, list_files),
+        Command::Frf(a) => frf_cmd::main(&a),
+        Command::Modes {
+            model,
+            json,
+            csv,
+            damped,
+        } => {
+            let l = model::load(&model.model, &model.params)?;
+            analysis::modes(&l, csv_out::Out::from_flags(json, csv), damped)
+        }
         Command::Matrices { model, json } => matrices(&model, json),
         Command::Export { model, format, out } => {
             export_cmd::run(&model.model, &model.params, &format, &out)
@@ -554,6 +561,9 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Tf(a) => tf_cmd::main(&a),
         Command::Sweep(a) => sweep_cmd::main(&a),
+        Command::Ride { .. } | Command::Optimize { .. } | Command::Power { .. } => {
+            Err("internal error: this command is dispatched by `run`".into())
+        }
     }
 }
 

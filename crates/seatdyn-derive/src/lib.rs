@@ -168,7 +168,8 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
     };
     let mut mm = mass_terms(&description);
     if !model.joints.is_empty() {
-        let (red, kept) = constraints::reduction(model, &body_dofs, &description.dofs, &description.inputs)?;
+        let (red, kept) =
+            constraints::reduction(model, &body_dofs, &description.dofs, &description.inputs)?;
         mm = constraints::project_terms(&mm, &red.t);
         constraints::apply(&mut description, red, &kept);
     }

@@ -3,8 +3,8 @@
 //! ([`crate::files`], `seatdyn report --list-files`) and how `index.html` is laid out.
 
 mod biodynamics;
-mod gravity;
 mod design_space;
+mod gravity;
 mod modes;
 mod optimization;
 mod power;
