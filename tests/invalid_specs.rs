@@ -191,7 +191,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "joint-to-moving-ground",
         "joint-to-moving-ground.yaml: ",
-        "joint `hinge` ties its x motion to the moving ground",
+        "joint `hinge` ties its x motion to a moving ground",
     ),
     (
         "redundant-joints",

@@ -192,7 +192,8 @@ fn tied_axle_inputs_of_the_half_car_equal_one_moving_ground() {
     // f_c · [1, 1] and the frequency response to both axles together equal its z0's.
     let rel = Path::new("model-spec/examples/half-car-seat.yaml");
     let named = seatdyn_suite::derive_spec(rel).description;
-    let src = std::fs::read_to_string(root().join("model-spec/examples/half-car.yaml")).unwrap();
+    let src =
+        std::fs::read_to_string(root().join("model-spec/examples/parts/half-car.yaml")).unwrap();
     let start = src.find("inputs:").unwrap();
     let end = src.find("interfaces:").unwrap();
     let grounded = format!("{}{}", &src[..start], &src[end..])
@@ -409,7 +410,7 @@ fn mangled_input_declarations_never_panic() {
     // Random edits to the half car's part file (its inputs, grounds and the elements on
     // them): every result is a model or an error, never a panic.
     let dir = root().join("model-spec/examples");
-    let part = std::fs::read_to_string(dir.join("half-car.yaml")).unwrap();
+    let part = std::fs::read_to_string(dir.join("parts/half-car.yaml")).unwrap();
     let start = part.find("inputs:").unwrap();
     let end = part.find("sites:").unwrap();
     let alphabet: &[u8] = b" :-[]{},.#\n0123456789xzkindgroundatpoint_";

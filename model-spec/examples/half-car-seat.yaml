@@ -6,7 +6,7 @@
 model: half-car-seat
 description: "Case 3 seat and occupant in a pitch-plane half car, front and rear road inputs (25 DOF)"
 parts:
-  - file: half-car.yaml
+  - file: parts/half-car.yaml
   - file: ../parts/seat-suspension.yaml
   - file: ../parts/seat-cushions.yaml
     set: {backrest_angle_deg: 21}

@@ -11,7 +11,8 @@ use serde_json::{json, Value};
 pub struct Args {
     #[command(flatten)]
     model: crate::ModelArgs,
-    /// Input: x0 (fore-aft floor displacement) or z0 (vertical).
+    /// Input: one of the model's inputs by name, or x0 (fore-aft floor displacement) / z0
+    /// (vertical), every ground moving rigidly.
     #[arg(long, default_value = "z0")]
     input: String,
     /// A DOF (`seatdyn matrices` lists them), a tagged site's motion SITE.x or SITE.z
@@ -112,14 +113,22 @@ fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
 }
 
 pub fn run(l: &Loaded, req: &Request) -> Result<String, String> {
-    let input = match req.input {
-        "x0" => 0,
-        "z0" => 1,
-        other => return Err(format!("--input `{other}`: use x0 or z0")),
+    // A declared input by name; x0 / z0 move every ground rigidly (as `frf --input`).
+    let (desc, input) = match (l.desc.input_index(req.input), req.input) {
+        (Some(j), _) => (l.desc.clone(), j),
+        (None, "x0") => (l.desc.rigid_axes(), 0),
+        (None, "z0") => (l.desc.rigid_axes(), 1),
+        (None, other) => {
+            let names: Vec<&str> = l.desc.inputs.iter().map(|u| u.name.as_str()).collect();
+            return Err(format!(
+                "--input `{other}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
+                names.join(", ")
+            ));
+        }
     };
     let out =
-        seatdyn::transfer::output_row(&l.desc, req.output).map_err(|e| format!("--output: {e}"))?;
-    let sys = seatdyn::system::LinearSystem::new(&l.desc, &l.params);
+        seatdyn::transfer::output_row(&desc, req.output).map_err(|e| format!("--output: {e}"))?;
+    let sys = seatdyn::system::LinearSystem::new(&desc, &l.params);
     let tf = seatdyn::transfer::transfer_function(&sys, input, &out)?;
     if req.json {
         let v = to_json(l, req, &tf);

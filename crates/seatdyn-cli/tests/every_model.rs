@@ -72,9 +72,16 @@ fn run_every_command(model: &str, n_design: usize) {
     // model is refused with that reason (docs/decisions.md); every other model solves.
     // The shipped examples with pin/slider/weld joints (model-spec/examples/parts).
     let jointed = model.ends_with("scissor-pinned.yaml");
-    if jointed {
+    // ... and the one with named inputs (the statics move the ground only by x0, z0).
+    let named_inputs = model.ends_with("half-car-seat.yaml");
+    if jointed || named_inputs {
         let (ok, _, err) = seatdyn(&["statics", model, "--json"]);
-        assert!(!ok && err.contains("ideal joints"), "{model}: {err}");
+        let why = if jointed {
+            "ideal joints"
+        } else {
+            "named inputs"
+        };
+        assert!(!ok && err.contains(why), "{model}: {err}");
     } else {
         let s = json(&["statics", model, "--json"]);
         assert_eq!(s["q_static"].as_object().unwrap().len(), n, "{model}");
@@ -287,6 +294,7 @@ const EXAMPLES: &[(&str, usize)] = &[
     ("scissor-bushed.yaml", 2),
     ("bench-two-occupants.yaml", 2),
     ("case3-21-shoes.yaml", 12),
+    ("half-car-seat.yaml", 4),
 ];
 
 #[test]

@@ -127,7 +127,7 @@ fn ride_delays_the_rear_axle_and_the_record_agrees_with_the_spectrum() {
         "ride",
         "case3-21",
         "--vehicle",
-        "model-spec/examples/half-car.yaml",
+        "model-spec/examples/parts/half-car.yaml",
         "--road",
         "C",
         "--speed-kmh",

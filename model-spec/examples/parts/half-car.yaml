@@ -1,6 +1,6 @@
 # A pitch-plane half car under the seat: the road reaches the cab through a front and a
 # rear axle, two named inputs that see the same road profile a wheelbase apart
-# (`seatdyn ride --vehicle model-spec/examples/half-car.yaml`, or `half-car-seat.yaml`).
+# (`seatdyn ride --vehicle model-spec/examples/parts/half-car.yaml`, or `half-car-seat.yaml`).
 #
 # Values are representative of a light commercial vehicle, not a particular one: wheelbase
 # 2.8 m, body bounce near 1.2 Hz and pitch near 1.4 Hz, wheel hop near 11 Hz (the ranges of
