@@ -43,10 +43,15 @@ fn shipped_names() -> BTreeSet<String> {
     for rel in shipped_specs().into_iter().chain(examples) {
         let path = root().join(&rel);
         for extra in [vec![], vec![vehicle.clone()]] {
-            let m = seatdyn_spec::load_model_composed(&path, &extra, &|p: &Path| {
+            let loaded = seatdyn_spec::load_model_composed(&path, &extra, &|p: &Path| {
                 std::fs::read_to_string(p)
-            })
-            .unwrap_or_else(|e| panic!("{e}"));
+            });
+            let m = match loaded {
+                Ok(m) => m,
+                // A model with its own vehicle (the half car) takes no quarter car below it.
+                Err(_) if !extra.is_empty() => continue,
+                Err(e) => panic!("{e}"),
+            };
             names.insert(m.name.clone());
             for b in &m.bodies {
                 names.insert(b.name.clone());
