@@ -68,7 +68,7 @@ impl LinearSystem {
             .m
             .clone()
             .try_inverse()
-            .expect("M is diagonal with positive masses");
+            .expect("M is positive definite: the loader and validation refuse non-positive masses and inertias, and a reduction Tᵀ M T keeps it so");
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &self.k));
