@@ -281,13 +281,20 @@ proptest! {
     #[test]
     fn hostile_values_are_refused_or_give_finite_results(
         t in topology(),
-        exps in prop::collection::vec(prop_oneof![Just(None), (-320.0..308.0f64).prop_map(Some)], 40),
+        // Most parameters keep their defaults; a few are set anywhere in the f64 range
+        // (mostly refused) or scaled by up to 100× either way (mostly accepted), so that
+        // both branches below are exercised, not only the refusal.
+        exps in prop::collection::vec(prop_oneof![
+            12 => Just(None),
+            1 => (-320.0..308.0f64).prop_map(|e| Some((e, false))),
+            2 => (-2.0..2.0f64).prop_map(|e| Some((e, true))),
+        ], 40),
     ) {
         let d = derive(&t).map_err(TestCaseError::fail)?;
         let mut p = d.defaults();
         for (i, e) in exps.iter().enumerate().take(p.len()) {
-            if let Some(e) = e {
-                p[i] = 10f64.powf(*e);
+            if let Some((e, relative)) = e {
+                p[i] = if *relative { p[i] * 10f64.powf(*e) } else { 10f64.powf(*e) };
             }
         }
         if seatdyn_derive::ill_posed(&d, &p).is_none() {

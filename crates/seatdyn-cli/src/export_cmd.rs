@@ -19,6 +19,15 @@ pub fn run(
     if !["matlab", "python", "fmu", "json", "csv"].contains(&format) {
         return Err(format!("--format: `{format}` is not one of {FORMATS}"));
     }
+    if crate::model::gravity_requested() {
+        // The exporters write the symbolic matrices of the drawn reference; the loaded
+        // equilibrium's tangent is numeric and belongs to one parameter vector.
+        return Err(
+            "--gravity: export writes the linear model about the drawn reference, with the \
+             parameters symbolic; take the loaded model from `seatdyn matrices --gravity --json`"
+                .into(),
+        );
+    }
     let loaded = crate::model::load(model, params)?;
     let derived = derive(model)?;
     let same = derived.description.params.len() == loaded.desc.params.len()
@@ -31,6 +40,14 @@ pub fn run(
     if !same {
         return Err(format!(
             "model `{model}`: the compiled model and its embedded spec disagree (run `cargo xtask codegen`)"
+        ));
+    }
+    if derived.description.inputs != seatdyn_core::ModelInput::defaults() {
+        // The exporters write the fixed input vector x0, z0, x0_dot, z0_dot (the FMU's
+        // contract); a model with named inputs has other columns.
+        return Err(format!(
+            "model `{model}` declares named inputs: export writes the default floor inputs \
+             x0, z0 and their rates only; export a model without an `inputs:` section"
         ));
     }
     let e = Export {

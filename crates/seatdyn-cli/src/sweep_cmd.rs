@@ -344,15 +344,7 @@ fn result_json(
         best_json["static_deflection_m"] = map(&best.static_deflection);
         best_json["travel_m"] = map(&best.peak_travel);
     }
-    let limits: Vec<Value> = problem
-        .limit_list
-        .iter()
-        .map(|l| {
-            json!({"element": l.element, "kind": match l.kind {
-            seatdyn::design::LimitKind::Static => "static",
-            seatdyn::design::LimitKind::Travel => "travel" }, "max_m": l.max_m})
-        })
-        .collect();
+    let limits = crate::optimize_cmd::limits_json(&problem.limit_list);
     let variables: Vec<Value> = problem
         .variables
         .iter()

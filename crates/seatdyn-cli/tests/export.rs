@@ -602,6 +602,29 @@ fn bad_requests_get_clear_errors() {
             vec!["export", "case3-21", "--format", "fmu", "--out", "-"],
             "--out",
         ),
+        (
+            vec![
+                "--gravity",
+                "export",
+                "case3-21",
+                "--format",
+                "json",
+                "--out",
+                out,
+            ],
+            "--gravity",
+        ),
+        (
+            vec![
+                "export",
+                "model-spec/examples/half-car-seat.yaml",
+                "--format",
+                "json",
+                "--out",
+                out,
+            ],
+            "named inputs",
+        ),
     ] {
         let (ok, _, err) = seatdyn(&args);
         assert!(!ok && err.contains(needle), "{args:?}: {err}");

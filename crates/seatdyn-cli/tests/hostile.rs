@@ -328,6 +328,8 @@ fn f09_no_null_for_edge_numbers() {
         "--json",
     ]);
     let still = v["channels_without_motion"].as_array().unwrap();
+    // Without a vehicle the seat has no fore-aft floor input, so some channel is still.
+    assert!(!still.is_empty(), "{v}");
     for c in still {
         assert!(v["crest_factor_per_channel"]
             .get(c.as_str().unwrap())

@@ -135,29 +135,6 @@ pub fn check(root: &Path) -> Result<Vec<Stale>, CodegenError> {
     Ok(stale)
 }
 
-/// Write the generated files, removing generated files no spec produces any more.
-pub fn write(root: &Path) -> Result<Vec<PathBuf>, CodegenError> {
-    let files = generate(root)?;
-    std::fs::create_dir_all(root.join(GENERATED_DIR))
-        .map_err(|e| CodegenError::Io(e.to_string()))?;
-    let mut changed = Vec::new();
-    for f in &files {
-        let p = root.join(&f.path);
-        if std::fs::read_to_string(&p).ok().as_deref() != Some(f.contents.as_str()) {
-            std::fs::write(&p, &f.contents)
-                .map_err(|e| CodegenError::Io(format!("{}: {e}", p.display())))?;
-            changed.push(f.path.clone());
-        }
-    }
-    for s in check(root)? {
-        if let Stale::Extra(p) = s {
-            std::fs::remove_file(root.join(&p)).map_err(|e| CodegenError::Io(e.to_string()))?;
-            changed.push(p);
-        }
-    }
-    Ok(changed)
-}
-
 /// Tokens → validated syntax tree → pretty-printed → rustfmt-normalised source.
 fn format(file: &emit::Module) -> Result<String, CodegenError> {
     let tree: syn::File = syn::parse2(file.tokens.clone())

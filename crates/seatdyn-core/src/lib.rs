@@ -691,11 +691,6 @@ impl ModelDescription {
         self.bodies.iter().position(|b| b.name == name)
     }
 
-    /// Weight (kg) each body's translations carry: its own mass plus what it carries.
-    pub fn weight_mass(&self, bi: usize, p: &[f64]) -> f64 {
-        self.translational_mass(bi, p)
-    }
-
     /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z
     /// (`Tᵀ` of the bodies' weights for a model with ideal joints).
     pub fn gravity_load(&self, p: &[f64], g: f64) -> Vec<f64> {

@@ -297,22 +297,7 @@ pub(crate) fn apply(description: &mut ModelDescription, red: Reduction, kept: &[
     }
     // A force input's generalised force is Tᵀ of its full-coordinate force.
     for u in &mut description.inputs {
-        u.force_row = project_force(&u.force_row, t, kept.len());
+        u.force_row = map_row(&u.force_row, t);
     }
     description.reduction = Some(red);
-}
-
-/// `Tᵀ f` of a sparse full-coordinate load `f` (rows of `T` are full coordinates).
-fn project_force(f: &[(usize, f64)], t: &[Vec<(usize, f64)>], n: usize) -> Vec<(usize, f64)> {
-    let mut out = vec![0.0; n];
-    for &(i, v) in f {
-        for &(j, tij) in &t[i] {
-            out[j] += tij * v;
-        }
-    }
-    out.into_iter()
-        .enumerate()
-        .map(|(j, v)| (j, clean(v)))
-        .filter(|(_, v)| *v != 0.0)
-        .collect()
 }

@@ -562,8 +562,8 @@ fn check_well_posed(d: &Derived, file: &str) -> Result<(), DeriveError> {
 /// below 1e-13 of the stiffest one is free (rounding leaves a true free mode near 1e-16,
 /// while a stiff joint next to soft ones stays far above).
 pub fn free_mode(desc: &ModelDescription, p: &[f64]) -> Option<String> {
-    let m = desc.mass_matrix(p);
-    let k = desc.matrices(p).k;
+    let mats = desc.matrices(p);
+    let (m, k) = (mats.m, mats.k);
     let n = desc.n_dof();
     let s = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (m[(i, i)] * m[(j, j)]).sqrt());
     let eig = SymmetricEigen::new(s);

@@ -69,10 +69,10 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
             q.role.si_unit()
         ));
     }
-    let m = desc.mass_matrix(p);
+    let mats = desc.matrices(p);
+    let m = &mats.m;
     let n = desc.n_dof();
     let d: Vec<f64> = (0..n).map(|i| m[(i, i)].sqrt()).collect();
-    let mats = desc.matrices(p);
     let scale = |a: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| a[(i, j)] / d[i] / d[j]);
     let (ks, cs) = (scale(&mats.k), scale(&mats.c));
     if ks.iter().chain(cs.iter()).any(|x| !x.is_finite()) {

@@ -23,7 +23,7 @@ pub fn interface_force(
     input: Input,
 ) -> Vec<C64> {
     let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
+    let solver = FrfSolver::for_grid(&sys, freq_hz.len());
     freq_hz
         .iter()
         .map(|&f| {

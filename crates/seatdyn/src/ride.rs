@@ -289,7 +289,7 @@ pub fn spectrum(
     let rigid = desc.rigid_axes();
     let desc = &rigid;
     let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
+    let solver = FrfSolver::for_grid(&sys, grid.len());
     let mut r = solver.sweep_many(grid, &[Input::x0(), Input::z0()]);
     let hz = r.pop().unwrap();
     let hx = r.pop().unwrap();

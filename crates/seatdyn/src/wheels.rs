@@ -24,7 +24,7 @@ pub fn road_spectrum(
 ) -> Result<RideSpectrum, Error> {
     let delays = wheel_delays(desc, speed_m_s)?;
     let sys = LinearSystem::new(desc, p);
-    let solver = FrfSolver::new(&sys);
+    let solver = FrfSolver::for_grid(&sys, grid.len());
     let wheels: Vec<usize> = (0..delays.len()).filter(|j| delays[*j].is_some()).collect();
     // A wheel input declared along −z moves by −1 per unit of road.
     let sign = desc.rigid_input(1);

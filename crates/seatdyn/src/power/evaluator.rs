@@ -616,11 +616,7 @@ impl PowerEvaluator {
 
     /// Total absorbed power with the varying parameters set to `values` (in `varying` order).
     pub fn total(&self, values: &[f64]) -> f64 {
-        let mut p = self.base.clone();
-        for (i, v) in self.varying.iter().zip(values) {
-            p[*i] = *v;
-        }
-        self.total_full(&p)
+        self.total_full(&self.full(values))
     }
 
     /// Total absorbed power for a full parameter vector (only `varying` entries may differ

@@ -10,16 +10,7 @@
 use super::dual::Hd;
 use seatdyn_core::{Element, ElementKind, Line, ModelDescription, GROUND};
 
-/// Offsets below this are the rounding of coincident points (as in the derivation).
-const ZERO: f64 = 1e-14;
-
-fn clean(x: f64) -> f64 {
-    if x.abs() < ZERO {
-        0.0
-    } else {
-        x
-    }
-}
+use super::clean;
 
 /// First and second derivatives of one element's deflection over its local coordinates
 /// (indices into `[q, x0, z0]`).

@@ -1,20 +1,10 @@
 //! The linear model about the loaded equilibrium.
 
+use super::clean;
 use super::kinematics::Geometry;
 use super::solve::{solve, Equilibrium};
 use crate::Error;
 use seatdyn_core::{ModelDescription, OperatingPoint};
-
-/// Rounding-level coefficients are exact zeros (as in the derivation).
-const ZERO: f64 = 1e-14;
-
-fn clean(x: f64) -> f64 {
-    if x.abs() < ZERO {
-        0.0
-    } else {
-        x
-    }
-}
 
 /// `desc` linearised about its static equilibrium under gravity `g` for parameters `p`:
 /// element rows `∇Δ_e(q*)`, the rows of points on rotated bodies at `θ*`, and the geometric

@@ -25,3 +25,15 @@ pub use solve::{residual, solve, Equilibrium};
 
 /// Standard gravity (m/s²), ISO 80000-3.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// Offsets and coefficients below this are the rounding of exact zeros (coincident points,
+/// cos 90°), as in the derivation.
+const ZERO: f64 = 1e-14;
+
+fn clean(x: f64) -> f64 {
+    if x.abs() < ZERO {
+        0.0
+    } else {
+        x
+    }
+}
