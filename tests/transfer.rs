@@ -153,7 +153,8 @@ fn every_model_input_and_dof_matches_the_frequency_response() {
         let n = desc.n_dof();
         for input in 0..2 {
             for d in &desc.dofs {
-                let tf = seatdyn::transfer::of_model(&desc, &p, input, &d.name).unwrap();
+                let tf =
+                    seatdyn::transfer::of_model(&desc, &p, ["x0", "z0"][input], &d.name).unwrap();
                 assert_eq!(tf.poles.len(), 2 * n);
                 if tf.gain == 0.0 {
                     // Identically zero: so must the direct response be.
@@ -182,10 +183,10 @@ fn sites_are_outputs_too() {
     let p = desc.defaults();
     let sys = LinearSystem::new(&desc, &p);
     for out in ["seat_pan.z", "seat_pan.x", "head.z", "backrest.x"] {
-        let tf = seatdyn::transfer::of_model(&desc, &p, 1, out).unwrap();
+        let tf = seatdyn::transfer::of_model(&desc, &p, "z0", out).unwrap();
         assert_matches(out, worst_against_direct(&desc, &sys, 1, out, &tf));
     }
-    let err = seatdyn::transfer::of_model(&desc, &p, 1, "nowhere.z").unwrap_err();
+    let err = seatdyn::transfer::of_model(&desc, &p, "z0", "nowhere.z").unwrap_err();
     assert!(err.to_string().contains("no output `nowhere.z`"), "{err}");
 }
 
@@ -201,12 +202,12 @@ fn an_undamped_seat_raises_the_relative_degree_and_still_matches() {
         }
     }
     let sys = LinearSystem::new(&desc, &p);
-    let damped = seatdyn::transfer::of_model(&desc, &desc.defaults(), 1, "z_st").unwrap();
+    let damped = seatdyn::transfer::of_model(&desc, &desc.defaults(), "z0", "z_st").unwrap();
     for d in &desc.dofs {
-        let tf = seatdyn::transfer::of_model(&desc, &p, 1, &d.name).unwrap();
+        let tf = seatdyn::transfer::of_model(&desc, &p, "z0", &d.name).unwrap();
         assert_matches(&d.name, worst_against_direct(&desc, &sys, 1, &d.name, &tf));
     }
-    let tf = seatdyn::transfer::of_model(&desc, &p, 1, "z_st").unwrap();
+    let tf = seatdyn::transfer::of_model(&desc, &p, "z0", "z_st").unwrap();
     assert!(
         tf.zeros.len() < damped.zeros.len(),
         "relative degree {} with the seat undamped vs {} damped",

@@ -87,14 +87,6 @@ fn grid(freq: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     Ok(f)
 }
 
-fn input_index(input: &str) -> PyResult<usize> {
-    match input {
-        "x0" => Ok(0),
-        "z0" => Ok(1),
-        _ => Err(err(format!("input `{input}`: use x0 or z0"))),
-    }
-}
-
 #[pymethods]
 impl Model {
     #[getter]
@@ -175,10 +167,8 @@ impl Model {
         input: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
-        let u = match input_index(input)? {
-            0 => seatdyn::frf::Input::x0(),
-            _ => seatdyn::frf::Input::z0(),
-        };
+        let u = seatdyn::frf::Input::named(&self.desc, input)
+            .map_err(|e| err(format!("input {e}")))?;
         let f = grid(freq_hz)?;
         let r = seatdyn::frf::FrequencyResponse::compute(&self.desc, &self.params(params)?, &f, u);
         let out = Array2::from_shape_fn((f.len(), self.desc.n_dof()), |(j, i)| {
@@ -267,7 +257,7 @@ impl Model {
         let tf = seatdyn::transfer::of_model(
             &self.desc,
             &self.params(params)?,
-            input_index(input)?,
+            input,
             output,
         )
         .map_err(err)?;

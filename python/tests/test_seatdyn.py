@@ -150,3 +150,20 @@ def test_ride_is_the_cli_ride_frequency_domain(vehicle):
     for ax, v in theirs["seat_value_percent"].items():
         if isinstance(v, float):
             assert ours["seat_value_percent"][ax] == pytest.approx(v, rel=1e-12)
+
+
+def test_named_inputs_by_name_and_the_rigid_floor_by_superposition():
+    # The half car's axles by name give the CLI's numbers, and `z0` (every ground moving
+    # together) is their sum: the model is linear, so the responses superpose.
+    spec = str(ROOT / "model-spec" / "examples" / "half-car-seat.yaml")
+    m = seatdyn.load(spec)
+    f = np.array([1.0, 3.0, 7.0])
+    front, rear, both = (m.frf(f, u) for u in ("z_front", "z_rear", "z0"))
+    assert np.allclose(front + rear, both, rtol=1e-9, atol=1e-12)
+    theirs = cli("frf", spec, "--input", "z_rear", "--freq", "1,3,7", "--json")
+    for i, d in enumerate(m.dof_names):
+        for j in range(len(f)):
+            re, im = theirs["response"][d][j]
+            assert rear[j, i] == complex(re, im)
+    with pytest.raises(ValueError):
+        m.frf(f, "z_middle")

@@ -15,20 +15,7 @@ pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
 /// `--input NAME`: one of the model's inputs (`x0`, `z0` for a model that declares none);
 /// on a model with named inputs `x0`/`z0` mean every ground moving rigidly along x or z.
 pub fn parse_input(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Input, String> {
-    if let Some(j) = desc.input_index(s) {
-        return Ok(Input::unit(j));
-    }
-    match s {
-        "x0" => Ok(Input::rigid(desc, 0)),
-        "z0" => Ok(Input::rigid(desc, 1)),
-        _ => {
-            let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
-            Err(format!(
-                "--input `{s}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
-                names.join(", ")
-            ))
-        }
-    }
+    Input::named(desc, s).map_err(|e| format!("--input {e}"))
 }
 
 /// Unit of input `s` (for the response's per-unit label).

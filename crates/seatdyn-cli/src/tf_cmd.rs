@@ -114,18 +114,8 @@ fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
 
 pub fn run(l: &Loaded, req: &Request) -> Result<String, String> {
     // A declared input by name; x0 / z0 move every ground rigidly (as `frf --input`).
-    let (desc, input) = match (l.desc.input_index(req.input), req.input) {
-        (Some(j), _) => (l.desc.clone(), j),
-        (None, "x0") => (l.desc.rigid_axes(), 0),
-        (None, "z0") => (l.desc.rigid_axes(), 1),
-        (None, other) => {
-            let names: Vec<&str> = l.desc.inputs.iter().map(|u| u.name.as_str()).collect();
-            return Err(format!(
-                "--input `{other}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
-                names.join(", ")
-            ));
-        }
-    };
+    let (desc, input) =
+        seatdyn::transfer::input_view(&l.desc, req.input).map_err(|e| format!("--input {e}"))?;
     let out =
         seatdyn::transfer::output_row(&desc, req.output).map_err(|e| format!("--output: {e}"))?;
     let sys = seatdyn::system::LinearSystem::new(&desc, &l.params);

@@ -73,9 +73,32 @@ impl Input {
     pub fn rigid(desc: &ModelDescription, axis: usize) -> Self {
         Input::real(&desc.rigid_input(axis))
     }
+    /// The unit input called `name`: one of the model's inputs, or `x0` / `z0`, every
+    /// ground moving rigidly fore-aft / vertically (the default inputs themselves on a
+    /// model that declares none).
+    pub fn named(desc: &ModelDescription, name: &str) -> crate::error::Result<Self> {
+        match (desc.input_index(name), name) {
+            (Some(j), _) => Ok(Input::unit(j)),
+            (None, "x0") => Ok(Input::rigid(desc, 0)),
+            (None, "z0") => Ok(Input::rigid(desc, 1)),
+            (None, _) => Err(unknown_input(desc, name)),
+        }
+    }
     pub fn as_array(&self) -> &[C64] {
         &self.u
     }
+}
+
+/// The refusal of an input name the model does not have, listing the ones it has.
+pub(crate) fn unknown_input(desc: &ModelDescription, name: &str) -> crate::Error {
+    if desc.inputs == seatdyn_core::ModelInput::defaults() {
+        return crate::Error::Invalid(format!("`{name}`: use x0 or z0"));
+    }
+    let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
+    crate::Error::Invalid(format!(
+        "`{name}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
+        names.join(", ")
+    ))
 }
 
 /// `Σ_j a_j u_j` over the inputs both have.

@@ -281,9 +281,25 @@ pub fn transfer_function(
 pub fn of_model(
     desc: &ModelDescription,
     p: &[f64],
-    input: usize,
+    input: &str,
     output: &str,
 ) -> crate::error::Result<TransferFunction> {
-    let out = output_row(desc, output)?;
-    transfer_function(&LinearSystem::new(desc, p), input, &out)
+    let (desc, j) = input_view(desc, input)?;
+    let out = output_row(&desc, output)?;
+    transfer_function(&LinearSystem::new(&desc, p), j, &out)
+}
+
+/// The model as input `name` drives it, and that input's column: one of the model's
+/// inputs as declared, or `x0` / `z0` on the rigid view ([`ModelDescription::rigid_axes`]),
+/// as [`crate::frf::Input::named`] reads them.
+pub fn input_view(
+    desc: &ModelDescription,
+    name: &str,
+) -> crate::error::Result<(ModelDescription, usize)> {
+    match (desc.input_index(name), name) {
+        (Some(j), _) => Ok((desc.clone(), j)),
+        (None, "x0") => Ok((desc.rigid_axes(), 0)),
+        (None, "z0") => Ok((desc.rigid_axes(), 1)),
+        (None, _) => Err(crate::frf::unknown_input(desc, name)),
+    }
 }
