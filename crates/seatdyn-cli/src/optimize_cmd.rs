@@ -44,6 +44,11 @@ pub struct Extra {
     /// A further excitation for the robust objective (repeatable), as --input.
     #[arg(long = "also-input", value_name = "AMPLITUDE")]
     pub also_input: Vec<String>,
+    /// A road for the robust objective (repeatable): CLASS:KMH, an ISO 8608 road moving
+    /// the floor vertically at that speed; its case counts the mean weighted power (as
+    /// `power --spectrum road:CLASS:KMH --axis z --weighted`) and limits travel at 3σ.
+    #[arg(long = "also-road", value_name = "CLASS:KMH")]
+    pub also_road: Vec<String>,
     /// How the robust objective combines the cases: worst (largest power) or mean
     /// (weighted mean, weights from --weights).
     #[arg(long, default_value = "worst")]
@@ -171,9 +176,12 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         ..Default::default()
     };
     if r.extra.pareto {
-        if r.extra.occupants.is_some() || !r.extra.also_input.is_empty() {
+        if r.extra.occupants.is_some()
+            || !r.extra.also_input.is_empty()
+            || !r.extra.also_road.is_empty()
+        {
             return Err(
-                "--pareto is for one occupant and one input; drop --occupants/--also-input".into(),
+                "--pareto is for one occupant and one input; drop --occupants/--also-input/--also-road".into(),
             );
         }
         return crate::pareto_cmd::run(
@@ -190,7 +198,10 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
             },
         );
     }
-    if r.extra.occupants.is_some() || !r.extra.also_input.is_empty() {
+    if r.extra.occupants.is_some()
+        || !r.extra.also_input.is_empty()
+        || !r.extra.also_road.is_empty()
+    {
         return crate::robust_cmd::run(l, r, &vars, &lim, settings);
     }
     if !r.unconstrained && lim.is_empty() && !r.quiet {

@@ -26,7 +26,7 @@ pub fn select_axis(opts: &mut PowerOptions, axis: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn band(s: &str) -> Result<Band, String> {
+pub(crate) fn band(s: &str) -> Result<Band, String> {
     let (a, b) = s
         .split_once(':')
         .ok_or(format!("--band `{s}`: expected LOW:HIGH in Hz"))?;
@@ -96,7 +96,7 @@ fn per_input<'a>(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Spect
 /// `white:S_A`, `road:CLASS:KMH` or a CSV of floor acceleration PSD; on a model with named
 /// inputs also `NAME=SPEC,…` (one spectrum per input), and `road:` drives every wheel with
 /// the wheelbase delay.
-fn spectrum<'a>(
+pub(crate) fn spectrum<'a>(
     desc: &'a seatdyn_core::ModelDescription,
     s: &str,
     axes: [f64; 2],
@@ -114,35 +114,30 @@ fn spectrum<'a>(
         return Ok(Spectrum::white_acceleration(s_a, axes));
     }
     if let Some(v) = s.strip_prefix("road:") {
-        let (class, kmh) = v.split_once(':').ok_or(format!(
-            "--spectrum road:{v}: expected road:CLASS:KMH, e.g. road:C:60"
-        ))?;
-        let road = RoadPsd::class(RoadClass::parse(class)?);
-        let speed: f64 = kmh
-            .parse()
-            .map_err(|_| format!("--spectrum road: `{kmh}` is not a speed in km/h"))?;
-        if !(speed > 0.0 && speed <= 400.0) {
-            return Err(format!(
-                "--spectrum road: speed must be in (0, 400] km/h, got {kmh}"
-            ));
-        }
+        let Road {
+            psd: road,
+            class,
+            kmh: speed,
+            v,
+        } = road_at_speed(v)?;
         if axes[1] == 0.0 {
             return Err("--spectrum road excites z0 only; use --axis z or both".into());
         }
-        let v = speed / 3.6;
         if desc.inputs != seatdyn_core::ModelInput::defaults() {
             let label = format!(
                 "ISO 8608 class {class} road at {speed} km/h under every wheel (wheelbase delay)"
             );
+            let (lo, hi) = road.temporal_support(v);
             return Spectrum::road(desc, move |f| road.temporal(f, v), v, label)
+                .map(|s| s.with_support(lo, hi))
                 .map_err(|e| format!("--spectrum road: {e}"));
         }
         let label = format!("ISO 8608 class {class} road at {speed} km/h (vertical)");
-        return Ok(Spectrum::displacement(
-            |_| 0.0,
-            move |f| road.temporal(f, v),
-            label,
-        ));
+        let (lo, hi) = road.temporal_support(v);
+        return Ok(
+            Spectrum::displacement(|_| 0.0, move |f| road.temporal(f, v), label)
+                .with_support(lo, hi),
+        );
     }
     let table = crate::ride_cmd::read_psd(s)?;
     let f = |k: f64| {
@@ -156,8 +151,39 @@ fn spectrum<'a>(
     ))
 }
 
+/// An ISO 8608 class road driven at a speed.
+struct Road<'a> {
+    pub psd: RoadPsd,
+    pub class: &'a str,
+    pub kmh: f64,
+    /// m/s
+    pub v: f64,
+}
+
+/// `CLASS:KMH`: an ISO 8608 class road at a speed.
+fn road_at_speed(v: &str) -> Result<Road<'_>, String> {
+    let (class, kmh) = v.split_once(':').ok_or(format!(
+        "--spectrum road:{v}: expected road:CLASS:KMH, e.g. road:C:60"
+    ))?;
+    let road = RoadPsd::class(RoadClass::parse(class)?);
+    let speed: f64 = kmh
+        .parse()
+        .map_err(|_| format!("--spectrum road: `{kmh}` is not a speed in km/h"))?;
+    if !(speed > 0.0 && speed <= 400.0) {
+        return Err(format!(
+            "--spectrum road: speed must be in (0, 400] km/h, got {kmh}"
+        ));
+    }
+    Ok(Road {
+        psd: road,
+        class,
+        kmh: speed,
+        v: speed / 3.6,
+    })
+}
+
 /// Relative change below which the refined integral is taken as converged.
-const TOLERANCE: f64 = 1e-5;
+pub(crate) const TOLERANCE: f64 = 1e-5;
 
 pub fn mean_power(
     l: &Loaded,

@@ -5,8 +5,9 @@ use crate::model::Loaded;
 use crate::optimize_cmd::Request;
 use seatdyn::design::{Limit, SeatProblem, Variable};
 use seatdyn::optimize::{minimize, Settings};
-use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
+use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions, TravelStatistic};
 use seatdyn::robust::{all_feasible, occupant_mass, scaled_occupant, Combine, RobustProblem};
+use seatdyn::spectral_power::{equivalent_tones, first_level_points, mean_absorbed_power, Band};
 use serde_json::{json, Map, Value};
 use std::time::Instant;
 
@@ -60,7 +61,7 @@ fn occupants(l: &Loaded, list: Option<&str>) -> Result<Vec<Occupant>, String> {
         .collect()
 }
 
-/// One case: occupant × input, with its parameter overrides and problem.
+/// One case: occupant × excitation, with its parameter overrides and problem.
 struct Case {
     occupant: String,
     factor: f64,
@@ -68,20 +69,54 @@ struct Case {
     overrides: Vec<(usize, f64)>,
     params: Vec<f64>,
     opts: PowerOptions,
+    /// A road case's spectrum (`road:CLASS:KMH`, the floor moving vertically); tones else.
+    road: Option<String>,
 }
 
-/// The cases: every occupant of `--occupants` × `--input` and every `--also-input`.
-fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
-    let mut inputs = vec![r.input.to_string()];
+/// The excitations: `--input`, every `--also-input` (tones) and every `--also-road`.
+fn excitations(l: &Loaded, r: &Request) -> Result<Vec<(String, Option<String>)>, String> {
+    let mut out = vec![(r.input.to_string(), None)];
     for a in &r.extra.also_input {
         crate::validate::amplitude("--also-input", a)?;
-        inputs.push(a.clone());
+        out.push((a.clone(), None));
     }
+    if !r.extra.also_road.is_empty() && l.desc.inputs != seatdyn_core::ModelInput::defaults() {
+        return Err(format!(
+            "--also-road: model `{}` declares its own inputs; a robust road case moves the floor \
+             axes together, so it would drop the wheelbase delay (use `power --spectrum road:…` \
+             for that model)",
+            l.desc.name
+        ));
+    }
+    for road in &r.extra.also_road {
+        let spec = format!("road:{road}");
+        // Checked as `power --spectrum` checks it (class, speed).
+        crate::power_cmd::spectrum(&l.desc, &spec, [0.0, 1.0]).map_err(|e| {
+            format!(
+                "--also-road {road}: {}",
+                e.trim_start_matches("--spectrum ")
+            )
+        })?;
+        out.push((spec.clone(), Some(spec)));
+    }
+    Ok(out)
+}
+
+/// The cases: every occupant of `--occupants` × every excitation.
+fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
+    let inputs = excitations(l, r)?;
     let occ = occupants(l, r.extra.occupants.as_deref())?;
     let mut cases = Vec::new();
     for o in &occ {
-        for inp in &inputs {
-            let amplitude = Amplitude::parse(inp).map_err(|e| format!("--also-input: {e}"))?;
+        for (inp, road) in &inputs {
+            let (amplitude, axis_scale) = match road {
+                // A road drives z0 alone; its amplitudes come per frequency.
+                Some(_) => (Amplitude::Displacement(1.0), [0.0, 1.0]),
+                None => (
+                    Amplitude::parse(inp).map_err(|e| format!("--also-input: {e}"))?,
+                    [1.0, 1.0],
+                ),
+            };
             let overrides = scaled_occupant(&l.desc, &l.params, o.factor);
             let mut params = l.params.clone();
             for &(i, v) in &overrides {
@@ -96,8 +131,10 @@ fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
                 opts: PowerOptions {
                     amplitude,
                     weighted: true,
+                    axis_scale,
                     ..Default::default()
                 },
+                road: road.clone(),
             });
         }
     }
@@ -122,6 +159,7 @@ pub fn run(
         Some(()) => Combine::Mean(weights(r.extra.weights.as_deref(), cases.len())?),
     };
     let grid = thesis_grid();
+    let band = crate::power_cmd::band(ROAD_BAND)?;
     let mut problems = Vec::new();
     for c in &cases {
         if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &c.params) {
@@ -130,14 +168,24 @@ pub fn run(
                 c.occupant
             ));
         }
+        // A road case: the tones of the first level of `power --spectrum`'s integral.
+        let tones = match &c.road {
+            Some(road) => road_tones(l, road, band)?,
+            None => Vec::new(),
+        };
+        let freqs: Vec<f64> = tones.iter().map(|t| t.0).collect();
         let mut sp = SeatProblem::new(
             &l.desc,
             &c.params,
             vars.to_vec(),
-            &grid,
+            if c.road.is_some() { &freqs } else { &grid },
             &c.opts,
             lim.to_vec(),
         )?;
+        if c.road.is_some() {
+            let amps: Vec<f64> = tones.iter().map(|t| t.1).collect();
+            sp.evaluator.set_random_excitation(&amps);
+        }
         sp.fast = true;
         problems.push(sp);
     }
@@ -172,8 +220,12 @@ pub fn run(
         for (v, xv) in vars.iter().zip(&x) {
             full[l.desc.param_index(&v.param).expect("validated")] = *xv;
         }
-        // The same computation as `seatdyn power --param … --weighted`.
-        let w = absorbed_power(&l.desc, &full, &grid, &c.opts).total();
+        // The same computation as `seatdyn power --param … --weighted` (with `--spectrum
+        // road:… --axis z --band 0.5:80` for a road case).
+        let w = match &c.road {
+            Some(road) => road_power(l, &full, road, &c.opts, band)?,
+            None => absorbed_power(&l.desc, &full, &grid, &c.opts).total(),
+        };
         powers.push(w);
         let e = p.evaluator.evaluate(&x);
         let map = |v: &[f64]| -> Value {
@@ -199,6 +251,10 @@ pub fn run(
             "feasible": *viol <= seatdyn::optimize::FEASIBLE,
             "static_deflection_m": map(&e.static_deflection),
             "travel_m": map(&e.peak_travel),
+            "travel_statistic": match p.evaluator.travel_statistic() {
+                TravelStatistic::Peak => "peak",
+                TravelStatistic::ThreeSigma => "3 sigma",
+            },
         }));
     }
     let objective = robust.combine.of(&powers);
@@ -229,6 +285,36 @@ pub fn run(
     Ok(())
 }
 
+/// The band of a road case's mean power: `power --spectrum`'s default.
+const ROAD_BAND: &str = "0.5:80";
+
+/// The tones that stand for a road case in the optimiser: the trapezoid rule in ln f at
+/// `power --spectrum`'s first-level density (100 points per decade), on the part of the band
+/// where the road's PSD is not zero — its ends are jumps that the rule would smear.
+fn road_tones(l: &Loaded, road: &str, band: Band) -> Result<Vec<(f64, f64)>, String> {
+    let sp = crate::power_cmd::spectrum(&l.desc, road, [0.0, 1.0])?;
+    let band = sp.clip(band).map_err(|e| e.to_string())?;
+    Ok(equivalent_tones(
+        |f| sp.psd(1, f),
+        band,
+        first_level_points(band),
+    ))
+}
+
+/// A road case's mean weighted power, converged as `seatdyn power --spectrum` converges it.
+fn road_power(
+    l: &Loaded,
+    p: &[f64],
+    road: &str,
+    opts: &PowerOptions,
+    band: Band,
+) -> Result<f64, String> {
+    let sp = crate::power_cmd::spectrum(&l.desc, road, [0.0, 1.0])?;
+    mean_absorbed_power(&l.desc, p, &sp, band, opts, crate::power_cmd::TOLERANCE)
+        .map(|r| r.total_w)
+        .map_err(|e| format!("{road}: {e}"))
+}
+
 fn weights(list: Option<&str>, n: usize) -> Result<Vec<f64>, String> {
     let Some(list) = list else {
         return Ok(vec![1.0; n]);
@@ -245,7 +331,7 @@ fn weights(list: Option<&str>, n: usize) -> Result<Vec<f64>, String> {
         .collect::<Result<_, _>>()?;
     if w.len() != n {
         return Err(format!(
-            "--weights has {} values for {n} cases (occupants × inputs)",
+            "--weights has {} values for {n} cases (occupants × inputs and roads)",
             w.len()
         ));
     }

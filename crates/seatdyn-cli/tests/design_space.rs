@@ -225,3 +225,129 @@ fn robust_mean_over_inputs_is_the_weighted_mean() {
         assert!(!ok && err.contains(needle), "{a:?}: {err}");
     }
 }
+
+#[test]
+fn robust_over_a_road_is_honest_and_limits_its_three_sigma_travel() {
+    let out = json(&[
+        "optimize",
+        "case2-21",
+        "--input",
+        "acceleration:1",
+        "--also-road",
+        "C:60",
+        "--occupants",
+        "p5,p95",
+        "--limit",
+        "cushion.cv1:travel=6",
+        "--generations",
+        "40",
+        "--json",
+        "--quiet",
+    ]);
+    let cases = out["cases"].as_array().unwrap();
+    // occupants × (input, road), the excitations varying fastest.
+    let inputs: Vec<&str> = cases.iter().map(|c| c["input"].as_str().unwrap()).collect();
+    assert_eq!(
+        inputs,
+        ["acceleration:1", "road:C:60", "acceleration:1", "road:C:60"]
+    );
+    let design = pairs(&out["params"]);
+    let mut powers = Vec::new();
+    for c in cases {
+        let mut params = pairs(&c["param_overrides"]);
+        params.extend(design.iter().cloned());
+        let w = c["objective_w"].as_f64().unwrap();
+        let road = c["input"] == "road:C:60";
+        let again = if road {
+            // The road case's number is `power --spectrum`'s, re-evaluated.
+            let mut args: Vec<String> = vec!["power".into(), "case2-21".into()];
+            for (k, v) in &params {
+                args.push("--param".into());
+                args.push(format!("{k}={v}"));
+            }
+            args.extend(
+                [
+                    "--spectrum",
+                    "road:C:60",
+                    "--axis",
+                    "z",
+                    "--weighted",
+                    "--json",
+                ]
+                .map(String::from),
+            );
+            let a: Vec<&str> = args.iter().map(String::as_str).collect();
+            json(&a)["mean_power_w"].as_f64().unwrap()
+        } else {
+            power_of("case2-21", &params, "acceleration:1")
+        };
+        assert_eq!(again, w, "{}", c["input"]);
+        let stat = c["travel_statistic"].as_str().unwrap();
+        assert_eq!(stat, if road { "3 sigma" } else { "peak" });
+        let t = c["travel_m"]["cushion.cv1"].as_f64().unwrap();
+        // Within the limit to the optimiser's feasibility tolerance (FEASIBLE = 1e-6 relative).
+        assert!(t > 0.0 && t <= 0.006 * (1.0 + 1e-6), "{t}");
+        assert_eq!(c["feasible"], true);
+        powers.push(w);
+    }
+    assert_eq!(
+        out["objective_w"].as_f64().unwrap(),
+        powers.iter().copied().fold(0.0, f64::max)
+    );
+    // A road's 3σ cushion travel (about 3.6 and 5.2 mm here) cannot be kept within 2 mm by
+    // these bounds: said, not hidden.
+    let tight = json(&[
+        "optimize",
+        "case2-21",
+        "--input",
+        "acceleration:1",
+        "--also-road",
+        "C:60",
+        "--occupants",
+        "p5,p95",
+        "--limit",
+        "cushion.cv1:travel=2",
+        "--generations",
+        "20",
+        "--json",
+        "--quiet",
+    ]);
+    assert_eq!(tight["feasible"], false);
+    assert!(tight["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|c| c["input"] == "road:C:60"
+            && c["feasible"] == false
+            && c["travel_m"]["cushion.cv1"].as_f64().unwrap() > 0.002));
+    for (args, needle) in [
+        (vec!["case2-21", "--also-road", "Q:60"], "--also-road Q:60"),
+        (vec!["case2-21", "--also-road", "C:900"], "speed"),
+        (
+            vec![
+                "model-spec/examples/half-car-seat.yaml",
+                "--also-road",
+                "C:60",
+            ],
+            "declares its own inputs",
+        ),
+        (
+            vec![
+                "case2-21",
+                "--also-road",
+                "C:60",
+                "--robust",
+                "mean",
+                "--weights",
+                "1",
+            ],
+            "occupants × inputs and roads",
+        ),
+    ] {
+        let mut a = vec!["optimize"];
+        a.extend(args.iter());
+        a.push("--quiet");
+        let (ok, _, err) = seatdyn(&a);
+        assert!(!ok && err.contains(needle), "{a:?}: {err}");
+    }
+}

@@ -295,6 +295,7 @@ const EXAMPLES: &[(&str, usize)] = &[
     ("bench-two-occupants.yaml", 2),
     ("case3-21-shoes.yaml", 12),
     ("half-car-seat.yaml", 4),
+    ("case2-21-on-quarter-car.yaml", 8),
 ];
 
 #[test]

@@ -230,6 +230,14 @@ impl RoadPsd {
         (first, last)
     }
 
+    /// The temporal frequencies (Hz) where the PSD is not zero at speed `v` (m/s): the
+    /// spatial band times `v`. A quadrature over a band that crosses its ends meets a jump.
+    pub fn temporal_support(&self, speed_m_s: f64) -> (f64, f64) {
+        let lo = self.segments.first().map_or(0.0, |s| s.lo);
+        let hi = self.segments.last().map_or(0.0, |s| s.hi);
+        (lo * speed_m_s, hi * speed_m_s)
+    }
+
     /// One-sided displacement PSD `G_d(n)` in m³ at `n` cycles/m; 0 outside the band (and
     /// for `n < 0`, which a one-sided PSD does not have); NaN for NaN.
     pub fn spatial(&self, n: f64) -> f64 {

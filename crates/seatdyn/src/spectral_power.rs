@@ -44,6 +44,8 @@ pub struct Spectrum<'a> {
     sources: Vec<Source<'a>>,
     /// The sources drive the floor axes x0, z0 ([`ModelDescription::rigid_axes`]).
     rigid: bool,
+    /// Frequencies (Hz) outside which every PSD is zero, if known (a road's band).
+    support: Option<(f64, f64)>,
     /// What the spectrum is, for reports.
     pub label: String,
 }
@@ -100,6 +102,7 @@ impl<'a> Spectrum<'a> {
         Spectrum {
             sources: vec![axis("x0", Box::new(x0), 0), axis("z0", Box::new(z0), 1)],
             rigid: true,
+            support: None,
             label: label.into(),
         }
     }
@@ -136,6 +139,7 @@ impl<'a> Spectrum<'a> {
         Spectrum {
             sources,
             rigid: false,
+            support: None,
             label: label.into(),
         }
     }
@@ -161,12 +165,45 @@ impl<'a> Spectrum<'a> {
                 delay: d.iter().map(|t| t.unwrap_or(0.0)).collect(),
             }],
             rigid: false,
+            support: None,
             label: label.into(),
+        })
+    }
+
+    /// Declare that every PSD is zero outside `lo..=hi` Hz (a road's spatial band times the
+    /// speed, [`crate::road::RoadPsd::temporal_support`]). The integral then runs over the
+    /// overlap with its band: the ends of the support are jumps, which the trapezoid rule
+    /// resolves only to first order, so a 1e-5 tolerance could otherwise not be reached.
+    pub fn with_support(mut self, lo: f64, hi: f64) -> Self {
+        self.support = Some((lo, hi));
+        self
+    }
+
+    /// The part of `band` where the spectrum can be non-zero.
+    pub fn clip(&self, band: Band) -> Result<Band, Error> {
+        let Some((lo, hi)) = self.support else {
+            return Ok(band);
+        };
+        Band::new(band.lo.max(lo), band.hi.min(hi)).map_err(|_| {
+            Error::from(format!(
+                "{}: no content in the band {} to {} Hz (it is zero outside {lo:.3} to {hi:.3} Hz)",
+                self.label, band.lo, band.hi
+            ))
         })
     }
 
     fn at(&self, k: usize, f: f64) -> f64 {
         (self.sources[k].psd)(f).max(0.0)
+    }
+
+    /// One-sided PSD of source `k` at `f_hz` (for [`Spectrum::displacement`], source 0 is
+    /// x0 and 1 is z0, in m²/Hz); 0 for a source that does not exist.
+    pub fn psd(&self, k: usize, f_hz: f64) -> f64 {
+        if k < self.sources.len() {
+            self.at(k, f_hz)
+        } else {
+            0.0
+        }
     }
 }
 
@@ -210,6 +247,32 @@ impl SpectralPower {
     pub fn by_body(&self) -> Vec<(String, f64)> {
         crate::power::sum_by_body(self.per_damper.iter().map(|(_, b, v)| (b.as_str(), *v)))
     }
+}
+
+/// The tones that stand for a displacement PSD `S` (m²/Hz, one-sided) on `band`: `n`
+/// log-spaced frequencies `f_k` and amplitudes `A_k = √(2 S(f_k) w_k)`, `w_k` the weights
+/// of the trapezoid rule in `ln f` that [`mean_absorbed_power`] uses (`w_k = h f_k`, half
+/// at the ends). A tone absorbs `½ c ω² |Δ|² A²`, so the tone sum over them is that rule
+/// applied to the mean-power integral: with `n = 100 · decades + 1` it is the integral's
+/// first, unrefined level. The optimiser's road cases use them
+/// ([`crate::power::PowerEvaluator::set_random_excitation`]).
+pub fn equivalent_tones(psd: impl Fn(f64) -> f64, band: Band, n: usize) -> Vec<(f64, f64)> {
+    let n = n.max(2);
+    let (a, b) = (band.lo.ln(), band.hi.ln());
+    let h = (b - a) / (n - 1) as f64;
+    (0..n)
+        .map(|i| {
+            let f = (a + h * i as f64).exp();
+            let end = if i == 0 || i == n - 1 { 0.5 } else { 1.0 };
+            (f, (2.0 * psd(f) * end * h * f).max(0.0).sqrt())
+        })
+        .collect()
+}
+
+/// Points of the first level of [`mean_absorbed_power`]'s integral on `band`.
+pub fn first_level_points(band: Band) -> usize {
+    let decades = (band.hi / band.lo).log10().max(1.0);
+    (100.0 * decades) as usize + 1
 }
 
 /// Per damper and source: `∫ c ω² |Δ|² S |W|² df` by the trapezoid rule in `ln f` on `n`
@@ -268,6 +331,7 @@ pub fn mean_absorbed_power(
     opts: &PowerOptions,
     tol: f64,
 ) -> Result<SpectralPower, Error> {
+    let band = spectrum.clip(band)?;
     // The spectra drive the floor axes: named inputs move together.
     let rigid = desc.rigid_axes();
     let desc = if spectrum.rigid { &rigid } else { desc };
@@ -282,8 +346,7 @@ pub fn mean_absorbed_power(
         .collect();
     let sum = |v: &[Vec<f64>]| v.iter().map(|x| x.iter().sum::<f64>()).sum::<f64>();
     // Points per decade start at 100 and double until the total settles.
-    let decades = (band.hi / band.lo).log10().max(1.0);
-    let mut n = (100.0 * decades) as usize + 1;
+    let mut n = first_level_points(band);
     let mut prev = integrate(&solver, n_dof, &chosen, spectrum, band, opts, n);
     let mut change = f64::INFINITY;
     while n < 200_000 {

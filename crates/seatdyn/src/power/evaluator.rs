@@ -22,6 +22,8 @@ pub struct PowerEvaluator {
     counted: Vec<Counted>,
     freqs: Vec<FreqData>,
     statics: Statics,
+    /// How travel over the grid is summarised: the largest tone, or 3σ of a random input.
+    travel_stat: TravelStatistic,
 }
 
 /// The static problem `K q = F_gravity` condensed on the same DOFs (gravity on every mass).
@@ -43,7 +45,8 @@ pub struct Evaluation {
     /// Total absorbed power (W) of the counted dampers.
     pub power: f64,
     /// Per varying element: largest displacement amplitude `|Δ|` (m) over the grid and
-    /// the inputs, at the excitation amplitude.
+    /// the inputs, at the excitation amplitude; 3σ of Δ for a random excitation
+    /// ([`PowerEvaluator::set_random_excitation`]).
     pub peak_travel: Vec<f64>,
     /// Per varying element: static deflection `Δ` (m) under gravity.
     pub static_deflection: Vec<f64>,
@@ -347,6 +350,7 @@ impl PowerEvaluator {
             counted,
             freqs,
             statics,
+            travel_stat: TravelStatistic::Peak,
         }
     }
 
@@ -416,6 +420,9 @@ impl PowerEvaluator {
     /// same quantities, equal to rounding, at little more than the cost of the power alone.
     /// The thesis optimiser keeps the general path so that its report stays bit for bit.
     pub fn evaluate_fast(&self, values: &[f64]) -> Evaluation {
+        if self.travel_stat != TravelStatistic::Peak {
+            return self.evaluate(values);
+        }
         let p = self.full(values);
         let mut travel = vec![0.0; self.var_elems.len()];
         let power = self.dispatch(&p, Some(&mut travel));
@@ -583,7 +590,7 @@ impl PowerEvaluator {
                     .collect();
                 if let Some(t) = travel.as_deref_mut() {
                     for (slot, d) in t.iter_mut().zip(&deltas) {
-                        *slot = slot.max(d.norm() * fd.amp);
+                        self.travel_stat.add(slot, d.norm() * fd.amp);
                     }
                 }
                 if let Some(g) = grad.as_deref_mut() {
@@ -605,6 +612,9 @@ impl PowerEvaluator {
                     }
                 }
             }
+        }
+        if let Some(t) = travel {
+            self.travel_stat.finish(t);
         }
         total
     }
@@ -760,6 +770,10 @@ impl PowerEvaluator {
         total
     }
 }
+
+#[path = "evaluator_random.rs"]
+mod random;
+pub use random::TravelStatistic;
 
 #[cfg(test)]
 #[path = "evaluator_tests.rs"]

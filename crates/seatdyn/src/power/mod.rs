@@ -33,7 +33,7 @@ use crate::error::Error;
 mod evaluator;
 mod small_lu;
 
-pub use evaluator::{Evaluation, PowerEvaluator, G};
+pub use evaluator::{Evaluation, PowerEvaluator, TravelStatistic, G};
 
 use crate::frf::{FrfSolver, Input};
 use crate::system::{LinearSystem, C64};
