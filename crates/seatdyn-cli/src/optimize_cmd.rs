@@ -314,10 +314,7 @@ fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Search {
 /// The model's parameters with the optimum's values, checked solvable.
 fn optimum_params(l: &Loaded, problem: &SeatProblem, design: &Design) -> Result<Vec<f64>, String> {
     // Report the objective through the same reference computation as `seatdyn power`.
-    let mut p = l.params.clone();
-    for (v, x) in problem.variables.iter().zip(&design.values) {
-        p[l.desc.param_index(&v.param).expect("validated")] = *x;
-    }
+    let p = seatdyn::design::with_design(&l.desc, &l.params, &problem.variables, &design.values);
     // The box corners were checked; the optimum must pass the same check `power --param` does.
     if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
         return Err(format!(

@@ -102,12 +102,13 @@ fn point_json(
     grid: &[f64],
     pt: &FrontPoint,
 ) -> Result<Value, String> {
-    let mut p = l.params.clone();
-    let mut params = Map::new();
-    for (v, x) in r.variables.iter().zip(&pt.values) {
-        p[l.desc.param_index(&v.param).expect("validated")] = *x;
-        params.insert(v.param.clone(), json!(x));
-    }
+    let p = seatdyn::design::with_design(&l.desc, &l.params, r.variables, &pt.values);
+    let params: Map<String, Value> = r
+        .variables
+        .iter()
+        .zip(&pt.values)
+        .map(|(v, x)| (v.param.clone(), json!(x)))
+        .collect();
     if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
         return Err(format!(
             "a front design is not a solvable model ({msg}); narrow --vary"

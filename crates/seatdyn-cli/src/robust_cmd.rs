@@ -216,10 +216,7 @@ pub fn run(
     let mut powers = Vec::new();
     let mut rows = Vec::new();
     for ((c, p), (_, viol)) in cases.iter().zip(&robust.cases).zip(&per) {
-        let mut full = c.params.clone();
-        for (v, xv) in vars.iter().zip(&x) {
-            full[l.desc.param_index(&v.param).expect("validated")] = *xv;
-        }
+        let full = seatdyn::design::with_design(&l.desc, &c.params, vars, &x);
         // The same computation as `seatdyn power --param … --weighted` (with `--spectrum
         // road:… --axis z --band 0.5:80` for a road case).
         let w = match &c.road {

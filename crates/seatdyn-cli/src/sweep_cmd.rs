@@ -315,12 +315,13 @@ fn result_json(
         .best
         .as_ref()
         .ok_or("no design of the sweep has a finite objective; narrow --vary")?;
-    let mut p = l.params.clone();
-    let mut params = Map::new();
-    for (v, x) in problem.variables.iter().zip(&best.values) {
-        p[l.desc.param_index(&v.param).expect("validated")] = *x;
-        params.insert(v.param.clone(), json!(x));
-    }
+    let p = seatdyn::design::with_design(&l.desc, &l.params, &problem.variables, &best.values);
+    let params: Map<String, Value> = problem
+        .variables
+        .iter()
+        .zip(&best.values)
+        .map(|(v, x)| (v.param.clone(), json!(x)))
+        .collect();
     // The best design's objective through the same computation as `seatdyn power`.
     let objective = absorbed_power(&l.desc, &p, grid, opts).total();
     let names = problem.evaluator.varying_elements();

@@ -89,6 +89,24 @@ pub struct Variable {
     pub upper: f64,
 }
 
+/// The model's parameters `base` with the design variables set to `values` (in `variables`
+/// order): the full vector `seatdyn power --param …` evaluates.
+///
+/// # Panics
+/// If a variable names no parameter of `desc` (variables are validated when read).
+pub fn with_design(
+    desc: &ModelDescription,
+    base: &[f64],
+    variables: &[Variable],
+    values: &[f64],
+) -> Vec<f64> {
+    let mut p = base.to_vec();
+    for (v, x) in variables.iter().zip(values) {
+        p[desc.param_index(&v.param).expect("validated variable")] = *x;
+    }
+    p
+}
+
 /// The design variables the spec declares (`design:` in the model or its parts), in
 /// declaration order; empty when it declares none.
 pub fn declared_variables(desc: &ModelDescription) -> Vec<Variable> {
