@@ -701,7 +701,22 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
             "K": rows(&m.k),
             "f_c": rows(&m.f_c),
         });
-        let out = statics_cmd::with_q_static(out, &l.desc);
+        let mut out = statics_cmd::with_q_static(out, &l.desc);
+        if let Some(r) = &l.desc.reduction {
+            // q_full = T q: every body coordinate from the DOFs the joints leave.
+            let t: Vec<Vec<f64>> =
+                r.t.iter()
+                    .map(|row| {
+                        let mut v = vec![0.0; dof.len()];
+                        for &(j, c) in row {
+                            v[j] += c;
+                        }
+                        v
+                    })
+                    .collect();
+            out["coordinates"] = json!(r.full_dofs.iter().map(|d| &d.name).collect::<Vec<_>>());
+            out["T"] = json!(t);
+        }
         validate::print_json(&out, false)?;
     } else {
         println!(

@@ -200,3 +200,53 @@ fn report_lists_its_files_one_per_line() {
     );
     assert!(files.iter().all(|f| !f.is_empty() && !f.starts_with('/')));
 }
+
+#[test]
+fn matrices_of_a_jointed_model_give_the_coordinate_map() {
+    let m = json(&[
+        "matrices",
+        "model-spec/examples/scissor-pinned.yaml",
+        "--json",
+    ]);
+    let dof: Vec<&str> = m["dof"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap())
+        .collect();
+    let coords: Vec<&str> = m["coordinates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap())
+        .collect();
+    let t: Vec<Vec<f64>> = m["T"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            r.as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    // Five bodies' x, z, θ; the joints leave 7 DOFs (docs/spec.md §2.10).
+    assert_eq!((coords.len(), dof.len(), t.len()), (15, 7, 15));
+    // A DOF is one of the coordinates: its row of T is the unit vector.
+    for (j, d) in dof.iter().enumerate() {
+        let i = coords.iter().position(|c| c == d).unwrap();
+        for (k, x) in t[i].iter().enumerate() {
+            assert_eq!(*x, if k == j { 1.0 } else { 0.0 }, "{d}");
+        }
+    }
+    // The two scissor arms cross at their centres: those move together in x and z.
+    let row = |n: &str| &t[coords.iter().position(|c| *c == n).unwrap()];
+    for ax in ["x", "z"] {
+        let (a, b) = (row(&format!("{ax}_a")), row(&format!("{ax}_b")));
+        assert!(a.iter().zip(b).all(|(p, q)| (p - q).abs() < 1e-12), "{ax}");
+    }
+    // A model without joints has no map.
+    assert!(json(&["matrices", "case1-21", "--json"]).get("T").is_none());
+}

@@ -235,6 +235,11 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
             vec!["matrices", "case1-21", "--json"],
             vec!["matrices", "boileau-rakheja4-hard", "--json"],
             vec!["matrices", "case3-21", "--gravity", "--json"],
+            vec![
+                "matrices",
+                "model-spec/examples/scissor-pinned.yaml",
+                "--json",
+            ],
         ],
         "seatdyn statics --json" => vec![
             vec!["statics", "case1-21", "--json"],
