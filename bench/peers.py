@@ -2,13 +2,15 @@
 """The hot paths of seatdyn beside numpy and python-control, measured in one run on one
 machine (docs/performance.md). Usage, from the repository root:
 
-    python3 bench/peers.py [--quick] > /tmp/peers.md
+    python3 bench/peers.py [--quick] [--ttfr] > /tmp/peers.md
 
 Runs `cargo bench -p seatdyn --bench hot_paths` (criterion; the middle estimate of each
 bench), the numpy and python-control equivalents on the same matrices (from
 `seatdyn matrices --json`), the 600-DOF chain (spec generated here, as in
 tests/large_chain.rs) and a 10^6-design sweep of case3-21 through the CLI, and prints a
-Markdown table with the load average at the start and the end (the machine is shared)."""
+Markdown table with the load average at the start and the end (the machine is shared),
+then issue 15's targets against the figures of this run. `--ttfr` also times a clean clone
+building and running the README's main command (about 75 s)."""
 
 import json, os, re, subprocess, sys, tempfile, time
 import numpy as np
@@ -150,11 +152,76 @@ def main():
                          "acceleration:1", "--weighted", "--json", "--quiet"))
     rows.append((f"seatdyn sweep case3-21, {n} designs (CLI wall)", time.perf_counter() - t))
     rows.append((f"  its own wall_s", out["wall_s"]))
+    if "--ttfr" in sys.argv:
+        rows.append(("clean clone -> README main command (report), wall", time_to_first_result()))
     print(f"load average: {start} at the start, {load()} at the end; {os.cpu_count()} cores\n")
     print("| what | time |\n|---|---|")
     for k, v in rows:
-        unit = (v * 1e6, "µs") if v < 1e-3 else (v * 1e3, "ms") if v < 1 else (v, "s")
-        print(f"| {k} | {unit[0]:.3g} {unit[1]} |")
+        print(f"| {k} | {fmt(v)} |")
+    print()
+    targets(dict(rows))
+
+
+def fmt(v):
+    unit = (v * 1e6, "µs") if v < 1e-3 else (v * 1e3, "ms") if v < 1 else (v, "s")
+    return f"{unit[0]:.3g} {unit[1]}"
+
+
+def pick(rows, *needles):
+    """The first row whose name contains every needle (bench names carry their path)."""
+    for k, v in rows.items():
+        if all(n in k for n in needles):
+            return k, v
+    return None, None
+
+
+# Issue 15's targets: (what, our row, the bound's peer row or None, factor or absolute bound).
+TARGETS = [
+    ("10^6 designs of case3-21, weighted power, both inputs", ("its own wall_s",), None, 10.0),
+    ("600-DOF chain frf, 20 freqs, vs 20 dense solves", ("chain600/frf",), ("numpy 20 dense",), 1.5),
+    ("600-DOF chain power, 20 freqs, vs 20 dense solves", ("chain600/power",), ("numpy 20 dense",), 1.5),
+    ("600-DOF chain modes vs LAPACK eig (values and vectors)", ("chain600/modes", "classical damping"),
+     ("numpy eig of the 2n state matrix",), 1.5),
+    ("600-DOF chain modes, non-classical damping, vs LAPACK eig", ("chain600/modes", "non-classical"),
+     ("numpy eig", "non-classical"), 1.5),
+    ("case3-21 frf 1000 x 2 incl. modal setup", ("frf case3-21 1000 freqs x 2 inputs (setup + sweep)",),
+     None, 0.3e-3),
+    ("weighted power, case3-21, 1..20 Hz", ("weighted power case3-21",), None, 3e-6),
+    ("constrained objective vs unconstrained", ("constrained objective", "evaluate_fast"),
+     ("weighted power case3-21",), 2.0),
+    ("clean clone -> README main command", ("clean clone",), None, 75.0),
+]
+
+
+def targets(rows):
+    """Each target of issue 15 with the figures of this run and whether it is met."""
+    print("| target | ours | bound | met |\n|---|---|---|---|")
+    for what, ours, peer, bound in TARGETS:
+        _, v = pick(rows, *ours)
+        if v is None:
+            print(f"| {what} | not measured | | |")
+            continue
+        if peer is None:
+            limit, text = bound, f"{fmt(bound)}"
+        else:
+            pk, pv = pick(rows, *peer)
+            if pv is None:
+                print(f"| {what} | {fmt(v)} | peer not measured | |")
+                continue
+            limit, text = bound * pv, f"{bound} x {fmt(pv)} ({pk}) = {fmt(bound * pv)}"
+        print(f"| {what} | {fmt(v)} | {text} | {'yes' if v <= limit else '**no**'} |")
+
+
+def time_to_first_result():
+    """A fresh clone of HEAD with its own target directory, then the README's main command
+    (crates.io sources already fetched, as on any machine that has built once)."""
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run(["git", "clone", "-q", ROOT, d], check=True)
+        env = dict(os.environ, CARGO_TARGET_DIR=os.path.join(d, "target"))
+        t = time.perf_counter()
+        subprocess.run(["cargo", "run", "--release", "-q", "-p", "seatdyn-cli", "--", "report",
+                        "--out", os.path.join(d, "report"), "--quiet"], cwd=d, env=env, check=True)
+        return time.perf_counter() - t
 
 
 if __name__ == "__main__":
