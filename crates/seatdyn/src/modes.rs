@@ -5,6 +5,13 @@
 //! reduced model's full M); damped poles are the eigenvalues of the state
 //! matrix, reported once per complex-conjugate pair with natural frequency `|λ|/2π` and
 //! damping ratio `−Re λ/|λ|`; real (overdamped) poles are reported singly.
+//!
+//! From [`crate::frf::COST_AWARE_DOF`] DOFs on, a classically damped model (the undamped
+//! modes diagonalise C, checked on the computed modes) takes its poles mode by mode
+//! ([`classical`]) instead of from the dense Schur form; smaller models (every shipped one)
+//! always take the Schur path, so their figures stay bit for bit.
+
+mod classical;
 
 use crate::eig::{eigenvalues, schur_eigenvectors};
 use crate::system::{LinearSystem, C64};
@@ -113,14 +120,38 @@ fn undamped_general(sys: &LinearSystem) -> Vec<UndampedMode> {
 
 pub fn modes(desc: &ModelDescription, p: &[f64]) -> Modes {
     let sys = LinearSystem::new(desc, p);
-    let n = sys.n;
+    let undamped = undamped_modes(&sys);
+    if sys.n >= crate::frf::COST_AWARE_DOF {
+        if let Some(damped) = classical_poles(&sys, &undamped) {
+            return Modes { undamped, damped };
+        }
+    }
+    let damped = general_poles(&sys);
+    Modes { undamped, damped }
+}
+
+/// Undamped modes, sorted by frequency.
+pub fn undamped_modes(sys: &LinearSystem) -> Vec<UndampedMode> {
     let mut undamped = if is_diagonal(&sys.m) {
-        undamped_diagonal(&sys)
+        undamped_diagonal(sys)
     } else {
-        undamped_general(&sys)
+        undamped_general(sys)
     };
     undamped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+    undamped
+}
 
+/// Damped poles mode by mode, sorted by frequency, when `undamped` (of `sys`) diagonalise
+/// its damping matrix; `None` otherwise (see [`classical`] for the test and its tolerance).
+pub fn classical_poles(sys: &LinearSystem, undamped: &[UndampedMode]) -> Option<Vec<DampedPole>> {
+    let mut damped = classical::classical_poles(sys, undamped)?;
+    damped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+    Some(damped)
+}
+
+/// Damped poles from the eigen-decomposition of the 2n state matrix (any damping).
+pub fn general_poles(sys: &LinearSystem) -> Vec<DampedPole> {
+    let n = sys.n;
     let ss = sys.state_space();
     let (values, vectors) = match schur_eigenvectors(&ss.a) {
         Some((v, x)) => (v, Some(x)),
@@ -145,5 +176,5 @@ pub fn modes(desc: &ModelDescription, p: &[f64]) -> Modes {
         });
     }
     damped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
-    Modes { undamped, damped }
+    damped
 }
