@@ -121,12 +121,16 @@ fn all_poles(p: &[DampedPole]) -> Vec<C64> {
 /// double root that a perturbation δ of ω² splits by `2√δ` (into a pair or two real
 /// roots): they get `2√(10 ε s²)` on top.
 fn worst_mismatch(a: &[DampedPole], b: &[DampedPole]) -> f64 {
-    let (a, b) = (all_poles(a), all_poles(b));
+    worst_mismatch_values(&all_poles(a), &all_poles(b))
+}
+
+/// [`worst_mismatch`] on the full lists of 2n poles.
+fn worst_mismatch_values(a: &[C64], b: &[C64]) -> f64 {
     assert_eq!(a.len(), b.len(), "pole counts");
     let s = b.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let mut used = vec![false; b.len()];
     let mut worst = 0.0_f64;
-    for p in &a {
+    for p in a {
         let (j, d) = b
             .iter()
             .enumerate()
@@ -206,6 +210,12 @@ fn non_classical_chain_takes_the_general_path() {
     assert!(classical_poles(&sys, &undamped).is_none());
     let m = modes(&d, &d.defaults());
     assert_eq!(m.damped.len(), 600);
+    // The large-matrix eigen path (own Hessenberg + Francis QR) against nalgebra's Schur
+    // eigenvalues of the same state matrix.
+    let reference = seatdyn::eigenvalues(&sys.state_space().a).expect("nalgebra converges");
+    let ours: Vec<C64> = all_poles(&m.damped);
+    let worst = worst_mismatch_values(&ours, &reference);
+    assert!(worst <= 1.0, "worst relative pole difference {worst:e}");
     // Each pole makes λ²M + λC + K singular: its smallest singular value relative to
     // the largest is at the rounding level.
     let s = scale(&m.damped);
@@ -264,6 +274,10 @@ fn overdamped_classical_chain_has_exact_real_poles() {
         assert!(((fast_root * slow_root - c) / c).abs() < 1e-14);
     }
     assert!(fast.iter().filter(|p| p.real).count() > sys.n);
+    // The general path (the large-matrix eigen path at this size; nalgebra's Schur does not
+    // converge on this stiff state matrix) agrees.
+    let worst = worst_mismatch(&fast, &general_poles(&sys));
+    assert!(worst <= 1.0, "worst relative pole difference {worst:e}");
 }
 
 /// Two identical, uncoupled chains: every ω is double, and Φ is any basis of each

@@ -7,6 +7,11 @@
 //! LAPACK's trevc does) and takes exact conjugates for the partner of each complex pair, so
 //! real inputs give real outputs; [`quadratic_modes`] checks every eigenpair before use.
 
+mod francis;
+mod hessenberg;
+mod large;
+mod vectors;
+
 use crate::system::C64;
 use nalgebra::{DMatrix, DVector};
 
@@ -146,8 +151,16 @@ pub fn quadratic_modes(
 /// `A = Q T Qᵀ` by back substitution on the quasi-triangular `T` (as LAPACK's trevc does),
 /// then `x = Q y`. Complex pairs are adjacent, positive imaginary part first, the partner's
 /// vector the exact conjugate.
+///
+/// From [`large::LARGE_STATE`] rows on (state matrices of models with `COST_AWARE_DOF`
+/// DOFs or more) the decomposition is this crate's own ([`large`]), several times faster
+/// than nalgebra's generic `Schur` there; below, nalgebra's, so shipped models keep their
+/// bits.
 pub fn schur_eigenvectors(a: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
     let n = a.nrows();
+    if n >= large::LARGE_STATE {
+        return large::schur_eigenvectors(a);
+    }
     let (q, t) = nalgebra::linalg::Schur::try_new(a.clone(), 1e-14, 10_000)?.unpack();
     let tnorm = t
         .iter()
