@@ -7,7 +7,7 @@ machine (docs/performance.md). Usage, from the repository root:
 Runs `cargo bench -p seatdyn --bench hot_paths` (criterion; the middle estimate of each
 bench), the numpy and python-control equivalents on the same matrices (from
 `seatdyn matrices --json`), the 600-DOF chain (spec generated here, as in
-tests/large_chain.rs) and a 10^6-design sweep of case3-21 through the CLI, and prints a
+tests/large_chain.rs; also with one bushing's damping doubled, for `modes`' general path) and a 10^6-design sweep of case3-21 through the CLI, and prints a
 Markdown table with the load average at the start and the end (the machine is shared)."""
 
 import json, os, re, subprocess, sys, tempfile, time
@@ -99,16 +99,20 @@ def case3_peers():
             "numpy weighted-power equivalent (20 solves, 2 inputs, quadratic form)": best_of(power, r)}
 
 
-def chain_spec(d):
+def chain_spec(d, odd=None):
+    """The chain (C = 0.002 K, classically damped); `odd` = a bushing whose translational
+    damping is doubled (`c_odd`), which makes C non-classical."""
     part = ("part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n"
             "  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n"
             "  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n"
-            "  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n")
+            "  cr: {value: 1, unit: N*m*s/rad}\n"
+            + ("  c_odd: {value: 200, unit: N*s/m}\n" if odd is not None else "") + "bodies:\n")
     for i in range(200):
         part += f"  - {{name: b{i}, mass: m, inertia: I, cg: [{100*i}, 0], points: {{j: [{100*i-50}, 0]}}}}\n"
     part += "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n"
     for i in range(1, 200):
-        part += f"  - bushing: {{name: e{i}, at: b{i}.j, to: b{i-1}, k: k, c: c, kr: kr, cr: cr}}\n"
+        c = "c_odd" if i == odd else "c"
+        part += f"  - bushing: {{name: e{i}, at: b{i}.j, to: b{i-1}, k: k, c: {c}, kr: kr, cr: cr}}\n"
     open(os.path.join(d, "chain-part.yaml"), "w").write(part)
     p = os.path.join(d, "chain.yaml")
     open(p, "w").write("model: chain\ndescription: chain\nparts:\n  - file: chain-part.yaml\n")
@@ -136,6 +140,18 @@ def chain_peers(spec):
     return out
 
 
+def non_classical_chain_peers(spec):
+    """The chain with one bushing's damping doubled: `modes` takes the general path."""
+    M, C, K, F = matrices(spec)
+    n = len(M)
+    Minv = np.linalg.inv(M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+    return {"numpy eig of the non-classical chain's 2n state matrix (values and vectors)":
+            best_of(lambda: np.linalg.eig(A), 1),
+            "seatdyn modes, non-classical chain (CLI, incl. loading)":
+            best_of(lambda: cli("modes", spec, "--json"), 1)}
+
+
 def main():
     start = load()
     rows = []
@@ -144,6 +160,8 @@ def main():
     rows += list(case3_peers().items())
     with tempfile.TemporaryDirectory() as d:
         rows += list(chain_peers(chain_spec(d)).items())
+    with tempfile.TemporaryDirectory() as d:
+        rows += list(non_classical_chain_peers(chain_spec(d, odd=37)).items())
     n = "100000" if QUICK else "1000000"
     t = time.perf_counter()
     out = json.loads(cli("sweep", "case3-21", "--samples", n, "--seed", "1", "--input",

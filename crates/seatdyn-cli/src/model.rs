@@ -111,9 +111,11 @@ pub const LARGE_DOF: usize = 200;
 /// Beyond this the dense solvers (O(N³) time, O(N²) memory per frequency) need hours.
 pub const MAX_DOF: usize = 5000;
 
-/// Warn about (or refuse) models whose size makes the dense solvers slow: `modes` of a
-/// 600-DOF chain takes 10–20 s on one core and grows as N³; the frequency response and the
-/// power choose a banded path where the DOF order allows (a chain: well under a second).
+/// Warn about (or refuse) models whose size makes the dense solvers slow: `modes` grows as
+/// N³ and on a 600-DOF chain takes about a second when the damping is classical (poles
+/// mode by mode from the undamped modes) and 5–10 s otherwise (dense eigen-decomposition of
+/// the 2N state matrix); the frequency response and the power choose a banded path where
+/// the DOF order allows (a chain: well under a second).
 fn check_size(desc: &ModelDescription) -> Result<(), String> {
     let n = desc.n_dof();
     if n > MAX_DOF {
@@ -123,9 +125,10 @@ fn check_size(desc: &ModelDescription) -> Result<(), String> {
         ));
     }
     if n > LARGE_DOF {
-        let secs = 15.0 * (n as f64 / 600.0).powi(3);
+        let cube = (n as f64 / 600.0).powi(3);
+        let (classical, general) = (cube, 10.0 * cube);
         eprintln!(
-            "warning: model `{}` has {n} DOF; modes scale as N³ and may take about {secs:.0} s or more (frequency response and power take a banded path where the DOF order allows)",
+            "warning: model `{}` has {n} DOF; modes scale as N³ and may take about {classical:.1} s with classical (proportional) damping, {general:.0} s or more otherwise (frequency response and power take a banded path where the DOF order allows)",
             desc.name
         );
     }
