@@ -6,6 +6,7 @@
 use super::small_lu::SmallLu;
 use super::{class_of, unit_inputs, weight_squared, PowerOptions};
 use crate::system::{LinearSystem, C64};
+use lanes::LaneBlock;
 use nalgebra::DMatrix;
 use seatdyn_core::{Element, ModelDescription, WeightingClass};
 use std::f64::consts::PI;
@@ -21,6 +22,8 @@ pub struct PowerEvaluator {
     var_masses: Vec<(usize, usize)>,
     counted: Vec<Counted>,
     freqs: Vec<FreqData>,
+    /// `freqs` side by side for the lane kernel.
+    blocks: Vec<LaneBlock>,
     statics: Statics,
 }
 
@@ -336,8 +339,9 @@ impl PowerEvaluator {
         let freqs = freq_hz
             .iter()
             .map(|&f| freq_data(&sys, f, &part, &chosen, &counted, base, opts))
-            .collect();
+            .collect::<Vec<_>>();
         PowerEvaluator {
+            blocks: lanes::blocks(&freqs),
             varying: varying.to_vec(),
             base: base.to_vec(),
             ns,
@@ -630,136 +634,21 @@ impl PowerEvaluator {
     fn dispatch(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
         // Fixed sizes let the compiler keep the small system in registers.
         match self.ns {
-            1 => self.total_fixed::<1>(p, travel),
-            2 => self.total_fixed::<2>(p, travel),
-            3 => self.total_fixed::<3>(p, travel),
-            4 => self.total_fixed::<4>(p, travel),
-            5 => self.total_fixed::<5>(p, travel),
-            6 => self.total_fixed::<6>(p, travel),
-            7 => self.total_fixed::<7>(p, travel),
-            8 => self.total_fixed::<8>(p, travel),
+            1 => self.total_lanes::<1>(p, travel),
+            2 => self.total_lanes::<2>(p, travel),
+            3 => self.total_lanes::<3>(p, travel),
+            4 => self.total_lanes::<4>(p, travel),
+            5 => self.total_lanes::<5>(p, travel),
+            6 => self.total_lanes::<6>(p, travel),
+            7 => self.total_lanes::<7>(p, travel),
+            8 => self.total_lanes::<8>(p, travel),
             _ => self.solve_dynamic(p, travel, None),
         }
     }
-
-    fn total_fixed<const N: usize>(&self, p: &[f64], mut travel: Option<&mut [f64]>) -> f64 {
-        let ni = self.inputs.len();
-        let zero = C64::new(0.0, 0.0);
-        let mut total = 0.0;
-        for fd in &self.freqs {
-            let w = fd.w;
-            let mut a = [[zero; N]; N];
-            for i in 0..N {
-                a[i].copy_from_slice(&fd.zred[i * N..(i + 1) * N]);
-            }
-            // Right-hand sides, one column per input (at most 2).
-            let mut b = [[zero; 2]; N];
-            for (r, u) in self.inputs.iter().enumerate() {
-                for i in 0..N {
-                    b[i][r] = fd.fred[2 * i] * u[0] + fd.fred[2 * i + 1] * u[1];
-                }
-            }
-            for ve in &self.var_elems {
-                let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
-                let grounded = ve.s[0] != 0.0 || ve.s[1] != 0.0;
-                for &(i, ri) in &ve.rs {
-                    let zi = z * ri;
-                    for &(j, rj) in &ve.rs {
-                        a[i][j] += zi * rj;
-                    }
-                    if grounded {
-                        for (r, u) in self.inputs.iter().enumerate() {
-                            b[i][r] -= zi * (u[0] * ve.s[0] + u[1] * ve.s[1]);
-                        }
-                    }
-                }
-            }
-            for &(d, pm) in &self.var_masses {
-                a[d][d] -= C64::new(w * w * p[pm], 0.0);
-            }
-            // LU with partial pivoting, both right-hand sides at once.
-            let mut inv = [zero; N];
-            for col in 0..N {
-                let mut piv = col;
-                let mut best = a[col][col].norm_sqr();
-                for r in col + 1..N {
-                    let v = a[r][col].norm_sqr();
-                    if v > best {
-                        best = v;
-                        piv = r;
-                    }
-                }
-                if piv != col {
-                    a.swap(col, piv);
-                    b.swap(col, piv);
-                }
-                let iv = C64::new(1.0, 0.0) / a[col][col];
-                inv[col] = iv;
-                for r in col + 1..N {
-                    let f = a[r][col] * iv;
-                    for j in col + 1..N {
-                        let t = a[col][j];
-                        a[r][j] -= f * t;
-                    }
-                    let (b0, b1) = (b[col][0], b[col][1]);
-                    b[r][0] -= f * b0;
-                    b[r][1] -= f * b1;
-                }
-            }
-            for col in (0..N).rev() {
-                let (mut s0, mut s1) = (b[col][0], b[col][1]);
-                for j in col + 1..N {
-                    s0 -= a[col][j] * b[j][0];
-                    s1 -= a[col][j] * b[j][1];
-                }
-                b[col][0] = s0 * inv[col];
-                b[col][1] = s1 * inv[col];
-            }
-            let scale = 0.5 * w * w * fd.amp * fd.amp;
-            let nv = N + 2;
-            for (r, u) in self.inputs.iter().enumerate().take(ni) {
-                let mut v = [zero; 10];
-                for i in 0..N {
-                    v[i] = b[i][r];
-                }
-                v[N] = u[0];
-                v[N + 1] = u[1];
-                let mut acc = 0.0;
-                for i in 0..nv {
-                    let row = &fd.quad[i * nv..(i + 1) * nv];
-                    let vi = v[i];
-                    let mut s = zero;
-                    for j in i + 1..nv {
-                        s += row[j] * v[j];
-                    }
-                    acc += row[i].re * vi.norm_sqr() + 2.0 * (vi.conj() * s).re;
-                }
-                total += scale * acc;
-                for (k, cnt) in self.counted.iter().enumerate() {
-                    if !cnt.varying {
-                        continue;
-                    }
-                    let mut d = fd.d0[k][0] * u[0] + fd.d0[k][1] * u[1];
-                    let row = &fd.d1[k * N..(k + 1) * N];
-                    for l in 0..N {
-                        d += row[l] * v[l];
-                    }
-                    total += scale * p[cnt.c] * fd.wsq[k] * d.norm_sqr();
-                }
-                if let Some(t) = travel.as_deref_mut() {
-                    for (slot, ve) in t.iter_mut().zip(&self.var_elems) {
-                        let mut d = u[0] * ve.s[0] + u[1] * ve.s[1];
-                        for &(i, r) in &ve.rs {
-                            d += v[i] * r;
-                        }
-                        *slot = slot.max(d.norm() * fd.amp);
-                    }
-                }
-            }
-        }
-        total
-    }
 }
+
+#[path = "lanes.rs"]
+mod lanes;
 
 #[cfg(test)]
 #[path = "evaluator_tests.rs"]
