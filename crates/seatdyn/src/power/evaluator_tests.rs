@@ -185,6 +185,13 @@ fn lane_kernels<const N: usize>(
     let mut t = vec![0.0; nt];
     out.push(("portable", ev.total_lanes_portable::<N>(p, Some(&mut t)), t));
     #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx512f") {
+        let mut t = vec![0.0; nt];
+        // SAFETY: AVX-512F is present (checked just above).
+        let pw = unsafe { ev.total_lanes_avx512::<N>(p, Some(&mut t)) };
+        out.push(("avx512", pw, t));
+    }
+    #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx2") {
         let mut t = vec![0.0; nt];
         // SAFETY: AVX2 is present (checked just above).

@@ -14,8 +14,9 @@
 use super::{FreqData, PowerEvaluator};
 use crate::system::C64;
 
-/// Frequencies per lane block: one AVX2 register of `f64`.
-pub(super) const LANES: usize = 4;
+/// Frequencies per lane block: one AVX-512 register of `f64` (measured: 8 lanes beat 4
+/// with AVX-512 on the 20-frequency thesis grid, and tie with AVX2).
+pub(super) const LANES: usize = 8;
 
 type Lane = [f64; LANES];
 
@@ -167,17 +168,35 @@ pub(super) fn blocks(freqs: &[FreqData]) -> Vec<LaneBlock> {
 
 impl PowerEvaluator {
     /// Power (and, if asked, peak travel) by the lane kernel for condensed size `N`, in
-    /// the widest instruction set this processor has.
+    /// the widest instruction set this processor has (all copies give the same bits).
     pub(super) fn total_lanes<const N: usize>(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor supports AVX2 (checked just above).
-            return unsafe { self.total_lanes_avx2::<N>(p, travel) };
+        {
+            if std::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the processor supports AVX-512F (checked just above).
+                return unsafe { self.total_lanes_avx512::<N>(p, travel) };
+            }
+            if std::is_x86_feature_detected!("avx2") {
+                // SAFETY: the processor supports AVX2 (checked just above).
+                return unsafe { self.total_lanes_avx2::<N>(p, travel) };
+            }
         }
         self.total_lanes_portable::<N>(p, travel)
     }
 
-    /// The lane kernel compiled with AVX2 (and without FMA, which would change rounding).
+    /// The lane kernel with one AVX-512 register per lane vector (and without FMA, which
+    /// would change rounding).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,avx512f")]
+    pub(super) fn total_lanes_avx512<const N: usize>(
+        &self,
+        p: &[f64],
+        travel: Option<&mut [f64]>,
+    ) -> f64 {
+        self.lane_kernel::<N>(p, travel)
+    }
+
+    /// The lane kernel with two AVX2 registers per lane vector (no FMA either).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     pub(super) fn total_lanes_avx2<const N: usize>(
@@ -261,7 +280,8 @@ impl PowerEvaluator {
 
     /// Peak travel update: `max |Δ| · amp` per varying element, over the block's lanes.
     /// The maximum is exact and order-free here (`slot` starts at 0 and never holds NaN,
-    /// which `f64::max` skips), so the lane order matches the scalar kernel's result.
+    /// which `f64::max` skips), so the lane order matches the scalar kernel's result, and
+    /// skipping a value that is provably below it changes nothing.
     #[inline(always)]
     fn lane_travel(&self, blk: &LaneBlock, u: &[C64; 2], v: &[CLane; 10], t: &mut [f64]) {
         for (slot, ve) in t.iter_mut().zip(&self.var_elems) {
@@ -269,8 +289,18 @@ impl PowerEvaluator {
             for &(i, r) in &ve.rs {
                 d = d.add(v[i].scale(r));
             }
+            let nsq = d.norm_sqr();
+            let root = each(|l| nsq[l].sqrt());
             for l in 0..blk.valid {
-                *slot = slot.max(d.re[l].hypot(d.im[l]) * blk.amp[l]);
+                let amp = blk.amp[l];
+                // `hypot` is slow; `√(re² + im²)` is within a few ulps of it unless the
+                // squares overflow (then not finite) or underflow (covered by the 1e-150).
+                // A lane clearly below the running maximum cannot change it.
+                let bound = (root[l] * (1.0 + 1e-9) + 1e-150) * amp;
+                if root[l].is_finite() && amp > 0.0 && bound < *slot {
+                    continue;
+                }
+                *slot = slot.max(d.re[l].hypot(d.im[l]) * amp);
             }
         }
     }
