@@ -24,6 +24,7 @@
 //! ```
 
 mod banded;
+mod sweep;
 
 use crate::eig::quadratic_modes;
 use crate::system::{LinearSystem, C64};
@@ -382,8 +383,10 @@ impl FrfSolver {
     /// Responses to several inputs on one grid.
     ///
     /// The modal path evaluates the modal coefficients of every frequency and input first
-    /// and then forms all responses with one real matrix product, `[Re φ | Im φ] × coef`,
-    /// which the BLAS-like kernel behind nalgebra runs at full SIMD speed.
+    /// and then forms all responses with real matrix products, `[Re φ | Im φ] × coef`,
+    /// which the BLAS-like kernel behind nalgebra runs at full SIMD speed: in cache-sized
+    /// blocks of frequencies written straight into the outputs, and on two threads for
+    /// long grids (bit for bit the same as one product, see `frf/sweep.rs`).
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
         let n = self.n;
         let ni = inputs.len();
@@ -399,79 +402,11 @@ impl FrfSolver {
             }
             return outs;
         };
-        // Rows: Re φ of every term, then Im φ of every complex pair.
-        let pairs: Vec<usize> = (0..m.terms.len()).filter(|&t| !m.terms[t].real).collect();
-        let rows = m.terms.len() + pairs.len();
-        let mut v = DMatrix::<f64>::zeros(n, rows);
-        for (t, term) in m.terms.iter().enumerate() {
-            v.column_mut(t).copy_from_slice(&term.vr);
+        let sweep = sweep::ModalSweep::new(m, n, inputs);
+        if sweep.fast_layout_applies(nf) {
+            return sweep.run(freqs_hz, true);
         }
-        for (r, &t) in pairs.iter().enumerate() {
-            v.column_mut(m.terms.len() + r)
-                .copy_from_slice(&m.terms[t].vi);
-        }
-        let cols = 2 * ni * nf;
-        // Column-major coefficient storage, filled in one pass per frequency.
-        let mut coef = vec![0.0f64; rows * cols];
-        let recip = |re: f64, im: f64| {
-            let d = re * re + im * im;
-            C64::new(re / d, -im / d)
-        };
-        // Frequency-independent modal inputs per (term, input): g·u, h·u and their partners'.
-        let pre: Vec<[C64; 4]> = m
-            .terms
-            .iter()
-            .flat_map(|term| {
-                inputs.iter().map(move |u| {
-                    [
-                        dot(&term.g, &u.u),
-                        dot(&term.h, &u.u),
-                        dot_conj(&term.g, &u.u),
-                        dot_conj(&term.h, &u.u),
-                    ]
-                })
-            })
-            .collect();
-        for (j, f) in freqs_hz.iter().enumerate() {
-            let w = 2.0 * PI * f;
-            let mut pr = m.terms.len();
-            for (t, term) in m.terms.iter().enumerate() {
-                // 1 / (iω − λ) and 1 / (iω − λ̄) in real arithmetic.
-                let d1 = recip(-term.lam.re, w - term.lam.im);
-                let d2 = recip(-term.lam.re, w + term.lam.im);
-                for b in 0..ni {
-                    let [gu, hu, gc, hc] = pre[t * ni + b];
-                    let col = 2 * (j * ni + b);
-                    let (c_re, c_im) = (col * rows, (col + 1) * rows);
-                    // (g + iω h) / (iω − λ)
-                    let c1 = C64::new(gu.re - w * hu.im, gu.im + w * hu.re) * d1;
-                    if term.real {
-                        coef[c_re + t] = c1.re;
-                        coef[c_im + t] = c1.im;
-                    } else {
-                        let c2 = C64::new(gc.re - w * hc.im, gc.im + w * hc.re) * d2;
-                        coef[c_re + t] = c1.re + c2.re;
-                        coef[c_im + t] = c1.im + c2.im;
-                        // i (c1 − c2)
-                        coef[c_re + pr] = c2.im - c1.im;
-                        coef[c_im + pr] = c1.re - c2.re;
-                    }
-                }
-                if !term.real {
-                    pr += 1;
-                }
-            }
-        }
-        let coef = DMatrix::from_vec(rows, cols, coef);
-        let out = v * coef;
-        (0..ni)
-            .map(|b| {
-                DMatrix::from_fn(n, nf, |i, j| {
-                    let col = 2 * (j * ni + b);
-                    C64::new(out[(i, col)], out[(i, col + 1)])
-                })
-            })
-            .collect()
+        sweep.general(freqs_hz)
     }
 }
 
