@@ -127,7 +127,8 @@ pub fn quadratic_modes(
         if !(r <= 1e-7 * knorm * (1.0 + lam.norm_sqr() / scale)) {
             return Err(EigenError::NoConvergence);
         }
-        let a = dot(&v, &mv) * (lam * 2.0) + dot(&v, &cv);
+        // qa = φᵀMφ and qb = φᵀCφ from above: a = 2λ qa + qb.
+        let a = qa * (lam * 2.0) + qb;
         if !(a.norm() > 1e-12 * knorm / scale) {
             return Err(EigenError::IllConditioned(f64::INFINITY));
         }
@@ -263,19 +264,60 @@ pub fn schur_eigenvectors(a: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> 
     Some((values, vecs))
 }
 
+/// `A v` for real `A`, column by column: `out += v_j · A[:, j]`, real and imaginary parts
+/// in separate arrays over the column-major slice so that the loop vectorises; each part
+/// gets the same products and additions in the same order as the complex loop, so the
+/// eigenpairs keep their bits.
 fn matvec(a: &DMatrix<f64>, v: &DVector<C64>) -> DVector<C64> {
     let n = a.nrows();
-    let mut out = DVector::zeros(n);
-    for j in 0..a.ncols() {
-        let vj = v[j];
-        for i in 0..n {
-            out[i] += vj * a[(i, j)];
+    let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
+    if n > 0 {
+        for (col, vj) in a.as_slice().chunks_exact(n).zip(v.as_slice()) {
+            for ((r, i), aij) in re.iter_mut().zip(im.iter_mut()).zip(col) {
+                *r += vj.re * aij;
+                *i += vj.im * aij;
+            }
         }
     }
-    out
+    DVector::from_fn(n, |i, _| C64::new(re[i], im[i]))
 }
 
-/// Unconjugated dot product `xᵀ y`.
+/// Unconjugated dot product `xᵀ y`, summed from zero in order (as `Sum` does).
 fn dot(x: &DVector<C64>, y: &DVector<C64>) -> C64 {
-    x.iter().zip(y.iter()).map(|(a, b)| a * b).sum()
+    (x.as_slice().iter().zip(y.as_slice())).fold(C64::new(0.0, 0.0), |acc, (a, b)| acc + a * b)
+}
+
+#[cfg(test)]
+mod helper_tests {
+    use super::*;
+
+    /// The slice helpers give the bits of the nalgebra-iterator formulation they replaced.
+    #[test]
+    fn matvec_and_dot_keep_their_bits() {
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in [1, 3, 20, 33] {
+            let a = DMatrix::from_fn(n, n, |_, _| next() * 1e3);
+            let v = DVector::from_fn(n, |_, _| C64::new(next(), next() * 1e-3));
+            let mut reference = DVector::<C64>::zeros(n);
+            for j in 0..n {
+                for i in 0..n {
+                    reference[i] += v[j] * a[(i, j)];
+                }
+            }
+            let got = matvec(&a, &v);
+            let bits = |z: &C64| (z.re.to_bits(), z.im.to_bits());
+            assert!(got
+                .iter()
+                .zip(reference.iter())
+                .all(|(p, q)| bits(p) == bits(q)));
+            let d: C64 = v.iter().zip(got.iter()).map(|(p, q)| p * q).sum();
+            assert_eq!(bits(&dot(&v, &got)), bits(&d));
+        }
+    }
 }

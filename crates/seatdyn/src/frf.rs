@@ -164,9 +164,13 @@ impl FrfSolver {
                 let mut k = 0;
                 while k < 2 * n {
                     let lam = qm.values[k];
-                    let v = qm.vectors.column(k);
+                    let v = &qm.vectors.as_slice()[k * n..(k + 1) * n];
+                    // φᵀ f[:, j] / a, summed from zero in order (as `Sum` does), over the
+                    // column-major slices.
                     let proj = |f: &DMatrix<f64>, j: usize| -> C64 {
-                        (0..n).map(|i| v[i] * f[(i, j)]).sum::<C64>() * qm.inv_a[k]
+                        let col = &f.as_slice()[j * n..(j + 1) * n];
+                        let s = (v.iter().zip(col)).fold(C64::new(0.0, 0.0), |s, (x, y)| s + x * y);
+                        s * qm.inv_a[k]
                     };
                     terms.push(Term {
                         lam,
