@@ -629,19 +629,12 @@ impl PowerEvaluator {
         self.dispatch(p, None)
     }
 
-    /// Power (and, if asked, peak travel per varying element) by the fixed-size kernel
+    /// Power (and, if asked, peak travel per varying element) by the lane kernel
     /// where the condensed system is small, else by the general path.
     fn dispatch(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
-        // Fixed sizes let the compiler keep the small system in registers.
+        // Up to MAX_DOFS, lanes of frequencies keep the small systems in vector registers.
         match self.ns {
-            1 => self.total_lanes::<1>(p, travel),
-            2 => self.total_lanes::<2>(p, travel),
-            3 => self.total_lanes::<3>(p, travel),
-            4 => self.total_lanes::<4>(p, travel),
-            5 => self.total_lanes::<5>(p, travel),
-            6 => self.total_lanes::<6>(p, travel),
-            7 => self.total_lanes::<7>(p, travel),
-            8 => self.total_lanes::<8>(p, travel),
+            1..=lanes::MAX_DOFS => self.total_lanes(p, travel),
             _ => self.solve_dynamic(p, travel, None),
         }
     }

@@ -183,19 +183,19 @@ fn lane_kernels<const N: usize>(
     let nt = ev.var_elems.len();
     let mut out = Vec::new();
     let mut t = vec![0.0; nt];
-    out.push(("portable", ev.total_lanes_portable::<N>(p, Some(&mut t)), t));
+    out.push(("portable", ev.total_lanes_portable(p, Some(&mut t)), t));
     #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx512f") {
         let mut t = vec![0.0; nt];
         // SAFETY: AVX-512F is present (checked just above).
-        let pw = unsafe { ev.total_lanes_avx512::<N>(p, Some(&mut t)) };
+        let pw = unsafe { ev.total_lanes_avx512(p, Some(&mut t)) };
         out.push(("avx512", pw, t));
     }
     #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx2") {
         let mut t = vec![0.0; nt];
         // SAFETY: AVX2 is present (checked just above).
-        let pw = unsafe { ev.total_lanes_avx2::<N>(p, Some(&mut t)) };
+        let pw = unsafe { ev.total_lanes_avx2(p, Some(&mut t)) };
         out.push(("avx2", pw, t));
     }
     let mut t = vec![0.0; nt];
@@ -208,7 +208,7 @@ fn lane_kernels<const N: usize>(
 fn check_lanes<const N: usize>(ev: &PowerEvaluator, p: &[f64], what: &str) {
     let mut t_ref = vec![0.0; ev.var_elems.len()];
     let reference = ev.total_fixed::<N>(p, Some(&mut t_ref));
-    let no_travel = ev.total_lanes::<N>(p, None);
+    let no_travel = ev.total_lanes(p, None);
     let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
     assert!(
         same(no_travel, reference),

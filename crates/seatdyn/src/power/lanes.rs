@@ -1,4 +1,4 @@
-//! The evaluator's fixed-size kernel over frequencies in lanes: [`LANES`] frequencies at a
+//! The evaluator's small-system kernel over frequencies in lanes: [`LANES`] frequencies at a
 //! time, struct-of-arrays (the real parts of one matrix entry at every lane side by side,
 //! then the imaginary parts), so that each arithmetic step is one vector instruction.
 //!
@@ -19,6 +19,13 @@ use crate::system::C64;
 pub(super) const LANES: usize = 8;
 
 type Lane = [f64; LANES];
+
+/// Largest condensed system the lane kernel takes (larger ones take the general path).
+/// The size is a run-time loop bound, not a const generic: one copy of the kernel per
+/// instruction set instead of one per size keeps the build short, and each step is a
+/// whole lane vector anyway, so the loops cost little (2.64 µs against 2.56 µs for
+/// const-generic sizes on the thesis problem).
+pub(super) const MAX_DOFS: usize = 8;
 
 /// One complex number per lane.
 #[derive(Clone, Copy)]
@@ -167,57 +174,46 @@ pub(super) fn blocks(freqs: &[FreqData]) -> Vec<LaneBlock> {
 }
 
 impl PowerEvaluator {
-    /// Power (and, if asked, peak travel) by the lane kernel for condensed size `N`, in
-    /// the widest instruction set this processor has (all copies give the same bits).
-    pub(super) fn total_lanes<const N: usize>(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
+    /// Power (and, if asked, peak travel) by the lane kernel (at most [`MAX_DOFS`]
+    /// condensed DOFs), in the widest instruction set this processor has (all copies give
+    /// the same bits).
+    pub(super) fn total_lanes(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
         #[cfg(target_arch = "x86_64")]
         {
             if std::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the processor supports AVX-512F (checked just above).
-                return unsafe { self.total_lanes_avx512::<N>(p, travel) };
+                return unsafe { self.total_lanes_avx512(p, travel) };
             }
             if std::is_x86_feature_detected!("avx2") {
                 // SAFETY: the processor supports AVX2 (checked just above).
-                return unsafe { self.total_lanes_avx2::<N>(p, travel) };
+                return unsafe { self.total_lanes_avx2(p, travel) };
             }
         }
-        self.total_lanes_portable::<N>(p, travel)
+        self.total_lanes_portable(p, travel)
     }
 
     /// The lane kernel with one AVX-512 register per lane vector (and without FMA, which
     /// would change rounding).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f")]
-    pub(super) fn total_lanes_avx512<const N: usize>(
-        &self,
-        p: &[f64],
-        travel: Option<&mut [f64]>,
-    ) -> f64 {
-        self.lane_kernel::<N>(p, travel)
+    pub(super) fn total_lanes_avx512(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
+        self.lane_kernel(p, travel)
     }
 
     /// The lane kernel with two AVX2 registers per lane vector (no FMA either).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    pub(super) fn total_lanes_avx2<const N: usize>(
-        &self,
-        p: &[f64],
-        travel: Option<&mut [f64]>,
-    ) -> f64 {
-        self.lane_kernel::<N>(p, travel)
+    pub(super) fn total_lanes_avx2(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
+        self.lane_kernel(p, travel)
     }
 
     /// The lane kernel for the baseline instruction set.
-    pub(super) fn total_lanes_portable<const N: usize>(
-        &self,
-        p: &[f64],
-        travel: Option<&mut [f64]>,
-    ) -> f64 {
-        self.lane_kernel::<N>(p, travel)
+    pub(super) fn total_lanes_portable(&self, p: &[f64], travel: Option<&mut [f64]>) -> f64 {
+        self.lane_kernel(p, travel)
     }
 
     #[inline(always)]
-    fn lane_kernel<const N: usize>(&self, p: &[f64], mut travel: Option<&mut [f64]>) -> f64 {
+    fn lane_kernel(&self, p: &[f64], mut travel: Option<&mut [f64]>) -> f64 {
         let ni = self.inputs.len();
         let varying_counted: Vec<(usize, usize)> = (self.counted.iter().enumerate())
             .filter(|(_, c)| c.varying)
@@ -226,19 +222,28 @@ impl PowerEvaluator {
         let nk = varying_counted.len();
         // Per input, the quadratic form's power then each varying damper's, per lane.
         let mut terms = vec![[0.0; LANES]; 2 * (1 + nk)];
+        let n = self.ns;
+        assert!(
+            n <= MAX_DOFS,
+            "the lane kernel takes at most {MAX_DOFS} condensed DOFs"
+        );
+        // Scratch reused by every block: each block writes what it reads.
+        let mut a = [ZERO; MAX_DOFS * MAX_DOFS];
+        let mut inv = [ZERO; MAX_DOFS];
+        let mut b = [[ZERO; 2]; MAX_DOFS];
         let mut total = 0.0;
         for blk in &self.blocks {
-            let b = self.lane_solve::<N>(blk, p);
+            self.lane_solve(blk, p, &mut a, &mut inv, &mut b);
             let w = blk.w;
             let scale = each(|l| 0.5 * w[l] * w[l] * blk.amp[l] * blk.amp[l]);
-            let nv = N + 2;
+            let nv = n + 2;
             for (r, u) in self.inputs.iter().enumerate() {
-                let mut v = [ZERO; 10];
-                for i in 0..N {
+                let mut v = [ZERO; MAX_DOFS + 2];
+                for i in 0..n {
                     v[i] = b[i][r];
                 }
-                v[N] = CLane::splat(u[0]);
-                v[N + 1] = CLane::splat(u[1]);
+                v[n] = CLane::splat(u[0]);
+                v[n + 1] = CLane::splat(u[1]);
                 let mut acc = [0.0; LANES];
                 for i in 0..nv {
                     let row = &blk.quad[i * nv..(i + 1) * nv];
@@ -256,8 +261,8 @@ impl PowerEvaluator {
                     let u0 = CLane::splat(u[0]);
                     let u1 = CLane::splat(u[1]);
                     let mut d = blk.d0[k][0].mul(u0).add(blk.d0[k][1].mul(u1));
-                    let row = &blk.d1[k * N..(k + 1) * N];
-                    for l in 0..N {
+                    let row = &blk.d1[k * n..(k + 1) * n];
+                    for l in 0..n {
                         d = d.add(row[l].mul(v[l]));
                     }
                     let (nsq, wsq) = (d.norm_sqr(), blk.wsq[k]);
@@ -283,7 +288,7 @@ impl PowerEvaluator {
     /// which `f64::max` skips), so the lane order matches the scalar kernel's result, and
     /// skipping a value that is provably below it changes nothing.
     #[inline(always)]
-    fn lane_travel(&self, blk: &LaneBlock, u: &[C64; 2], v: &[CLane; 10], t: &mut [f64]) {
+    fn lane_travel(&self, blk: &LaneBlock, u: &[C64; 2], v: &[CLane; MAX_DOFS + 2], t: &mut [f64]) {
         for (slot, ve) in t.iter_mut().zip(&self.var_elems) {
             let mut d = CLane::splat(u[0] * ve.s[0] + u[1] * ve.s[1]);
             for &(i, r) in &ve.rs {
@@ -308,17 +313,22 @@ impl PowerEvaluator {
     /// The block's condensed systems with the varying parameters added, solved for both
     /// inputs' right-hand sides by LU with per-lane partial pivoting.
     #[inline(always)]
-    fn lane_solve<const N: usize>(&self, blk: &LaneBlock, p: &[f64]) -> [[CLane; 2]; N] {
+    fn lane_solve(
+        &self,
+        blk: &LaneBlock,
+        p: &[f64],
+        a: &mut [CLane; MAX_DOFS * MAX_DOFS],
+        inv: &mut [CLane; MAX_DOFS],
+        b: &mut [[CLane; 2]; MAX_DOFS],
+    ) {
         let w = blk.w;
-        let mut a = [[ZERO; N]; N];
-        for i in 0..N {
-            a[i].copy_from_slice(&blk.zred[i * N..(i + 1) * N]);
-        }
-        // Right-hand sides, one column per input (at most 2).
-        let mut b = [[ZERO; 2]; N];
+        let n = self.ns;
+        a[..n * n].copy_from_slice(&blk.zred[..n * n]);
+        // Right-hand sides, one column per input (at most 2; an unused one stays zero).
+        b[..n].fill([ZERO; 2]);
         for (r, u) in self.inputs.iter().enumerate() {
             let (u0, u1) = (CLane::splat(u[0]), CLane::splat(u[1]));
-            for i in 0..N {
+            for i in 0..n {
                 b[i][r] = blk.fred[2 * i].mul(u0).add(blk.fred[2 * i + 1].mul(u1));
             }
         }
@@ -332,7 +342,7 @@ impl PowerEvaluator {
             for &(i, ri) in &ve.rs {
                 let zi = z.scale(ri);
                 for &(j, rj) in &ve.rs {
-                    a[i][j] = a[i][j].add(zi.scale(rj));
+                    a[i * n + j] = a[i * n + j].add(zi.scale(rj));
                 }
                 if grounded {
                     for (r, u) in self.inputs.iter().enumerate() {
@@ -347,14 +357,13 @@ impl PowerEvaluator {
                 re: each(|l| w[l] * w[l] * p[pm]),
                 im: [0.0; LANES],
             };
-            a[d][d] = a[d][d].sub(m);
+            a[d * n + d] = a[d * n + d].sub(m);
         }
-        let mut inv = [ZERO; N];
-        for col in 0..N {
-            let mut best = a[col][col].norm_sqr();
+        for col in 0..n {
+            let mut best = a[col * n + col].norm_sqr();
             let mut piv = [col; LANES];
-            for r in col + 1..N {
-                let v = a[r][col].norm_sqr();
+            for r in col + 1..n {
+                let v = a[r * n + col].norm_sqr();
                 for l in 0..LANES {
                     if v[l] > best[l] {
                         best[l] = v[l];
@@ -363,39 +372,38 @@ impl PowerEvaluator {
                 }
             }
             // Columns left of `col` are never read again, so only the rest is swapped.
-            for r in col + 1..N {
+            for r in col + 1..n {
                 let m = piv.map(|x| x == r);
-                let (top, rest) = a.split_at_mut(r);
-                for j in col..N {
-                    top[col][j].swap_where(&mut rest[0][j], m);
+                let (top, rest) = a.split_at_mut(r * n);
+                for j in col..n {
+                    top[col * n + j].swap_where(&mut rest[j], m);
                 }
                 let (top, rest) = b.split_at_mut(r);
                 for c in 0..2 {
                     top[col][c].swap_where(&mut rest[0][c], m);
                 }
             }
-            let iv = a[col][col].recip();
+            let iv = a[col * n + col].recip();
             inv[col] = iv;
-            for r in col + 1..N {
-                let f = a[r][col].mul(iv);
-                for j in col + 1..N {
-                    let t = a[col][j];
-                    a[r][j] = a[r][j].sub(f.mul(t));
+            for r in col + 1..n {
+                let f = a[r * n + col].mul(iv);
+                for j in col + 1..n {
+                    let t = a[col * n + j];
+                    a[r * n + j] = a[r * n + j].sub(f.mul(t));
                 }
                 let (b0, b1) = (b[col][0], b[col][1]);
                 b[r][0] = b[r][0].sub(f.mul(b0));
                 b[r][1] = b[r][1].sub(f.mul(b1));
             }
         }
-        for col in (0..N).rev() {
+        for col in (0..n).rev() {
             let (mut s0, mut s1) = (b[col][0], b[col][1]);
-            for j in col + 1..N {
-                s0 = s0.sub(a[col][j].mul(b[j][0]));
-                s1 = s1.sub(a[col][j].mul(b[j][1]));
+            for j in col + 1..n {
+                s0 = s0.sub(a[col * n + j].mul(b[j][0]));
+                s1 = s1.sub(a[col * n + j].mul(b[j][1]));
             }
             b[col][0] = s0.mul(inv[col]);
             b[col][1] = s1.mul(inv[col]);
         }
-        b
     }
 }
