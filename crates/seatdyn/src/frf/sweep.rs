@@ -334,13 +334,14 @@ mod tests {
         ];
         let inputs = [Input::x0(), Input::z0(), Input::both(0.3, 1.2, 0.4)];
         let mut compared = 0;
-        for name in [
-            "case3-21",
-            "case2-0",
-            "allen2-suspension",
-            "wei-griffin2-cushions",
-        ] {
-            let d = seatdyn_models::by_name(name).unwrap();
+        use seatdyn_models as models;
+        let shipped = [
+            models::case3_21::description(),
+            models::case2_0::description(),
+            models::allen2_suspension::description(),
+            models::wei_griffin2_cushions::description(),
+        ];
+        for (name, d) in shipped.iter().enumerate() {
             let sys = LinearSystem::new(&d, &d.defaults());
             let solver = FrfSolver::new(&sys);
             let m = solver.modal.as_ref().expect("modal path");

@@ -268,13 +268,14 @@ fn lane_kernel_is_bit_identical_to_the_scalar_kernel() {
             ..Default::default()
         },
     ];
-    for name in [
-        "case3-21",
-        "case2-0",
-        "allen2-suspension",
-        "suggs3-cushions",
-    ] {
-        let d = seatdyn_models::by_name(name).unwrap();
+    use seatdyn_models as models;
+    let shipped = [
+        models::case3_21::description(),
+        models::case2_0::description(),
+        models::allen2_suspension::description(),
+        models::suggs3_cushions::description(),
+    ];
+    for (name, d) in shipped.iter().enumerate() {
         let base = d.defaults();
         let seat = crate::design::seat_parameters(&d);
         for len in 1..=seat.len() {
@@ -304,7 +305,7 @@ fn lane_kernel_is_bit_identical_to_the_scalar_kernel() {
 /// kernel does, without spoiling the peak travel of the other lanes (`max` skips NaN).
 #[test]
 fn lane_kernel_keeps_the_scalar_nan_path() {
-    let d = seatdyn_models::by_name("case2-0").unwrap();
+    let d = seatdyn_models::case2_0::description();
     let base = d.defaults();
     let seat = crate::design::seat_parameters(&d);
     let opts = PowerOptions::default();
