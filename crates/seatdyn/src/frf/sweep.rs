@@ -341,7 +341,7 @@ mod tests {
             models::allen2_suspension::description(),
             models::wei_griffin2_cushions::description(),
         ];
-        for (name, d) in shipped.iter().enumerate() {
+        for (name, d) in shipped.into_iter().enumerate() {
             let sys = LinearSystem::new(&d, &d.defaults());
             let solver = FrfSolver::new(&sys);
             let m = solver.modal.as_ref().expect("modal path");

@@ -275,7 +275,7 @@ fn lane_kernel_is_bit_identical_to_the_scalar_kernel() {
         models::allen2_suspension::description(),
         models::suggs3_cushions::description(),
     ];
-    for (name, d) in shipped.iter().enumerate() {
+    for (name, d) in shipped.into_iter().enumerate() {
         let base = d.defaults();
         let seat = crate::design::seat_parameters(&d);
         for len in 1..=seat.len() {
