@@ -372,8 +372,13 @@ impl PowerEvaluator {
                 }
             }
             // Columns left of `col` are never read again, so only the rest is swapped.
+            // A lane that keeps its diagonal pivot swaps nothing.
             for r in col + 1..n {
                 let m = piv.map(|x| x == r);
+                // Usually no lane picks row `r`: nothing to swap.
+                if !m.contains(&true) {
+                    continue;
+                }
                 let (top, rest) = a.split_at_mut(r * n);
                 for j in col..n {
                     top[col * n + j].swap_where(&mut rest[j], m);
