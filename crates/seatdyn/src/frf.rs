@@ -114,6 +114,10 @@ fn dot_conj(a: &[C64], u: &[C64]) -> C64 {
     a.iter().zip(u).map(|(a, u)| a.conj() * u).sum()
 }
 
+/// Whether [`FrfSolver::sweep_many`] splits long grids over two threads (same bits either
+/// way; off, see there).
+const SPLIT_GRID_ACROSS_CORES: bool = false;
+
 /// Precomputed solver for many frequencies and inputs of one system.
 pub struct FrfSolver {
     n: usize,
@@ -389,8 +393,11 @@ impl FrfSolver {
     /// The modal path evaluates the modal coefficients of every frequency and input first
     /// and then forms all responses with real matrix products, `[Re φ | Im φ] × coef`,
     /// which the BLAS-like kernel behind nalgebra runs at full SIMD speed: in cache-sized
-    /// blocks of frequencies written straight into the outputs, and on two threads for
-    /// long grids (bit for bit the same as one product, see `frf/sweep.rs`).
+    /// blocks of frequencies written straight into the outputs (bit for bit the same as
+    /// one product, see `frf/sweep.rs`). One thread: splitting the grid over the two cores
+    /// gives the same bits but measured 314 µs against ~300 µs on a quiet machine and
+    /// 877 µs against 375 µs beside another job, and the report's optimiser and sweeps
+    /// already use every core.
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
         let n = self.n;
         let ni = inputs.len();
@@ -408,7 +415,7 @@ impl FrfSolver {
         };
         let sweep = sweep::ModalSweep::new(m, n, inputs);
         if sweep.fast_layout_applies(nf) {
-            return sweep.run(freqs_hz, true);
+            return sweep.run(freqs_hz, SPLIT_GRID_ACROSS_CORES);
         }
         sweep.general(freqs_hz)
     }

@@ -9,7 +9,8 @@
 //! strides of B and C and however many columns one call gets, because it packs B and C
 //! tiles before its kernel runs. So coefficients can be stored frequency-contiguous, the
 //! products can write straight into the complex outputs (real part and imaginary part as
-//! two strided products), and halves of the grid can run on two threads.
+//! two strided products), and halves of the grid could run on two threads (tested; off in
+//! `FrfSolver::sweep_many`, where it lost beside other work).
 
 use super::{dot, dot_conj, Modal};
 use crate::system::C64;
