@@ -395,9 +395,9 @@ impl FrfSolver {
     /// which the BLAS-like kernel behind nalgebra runs at full SIMD speed: in cache-sized
     /// blocks of frequencies written straight into the outputs (bit for bit the same as
     /// one product, see `frf/sweep.rs`). One thread: splitting the grid over the two cores
-    /// gives the same bits but measured 314 µs against ~300 µs on a quiet machine and
-    /// 877 µs against 375 µs beside another job, and the report's optimiser and sweeps
-    /// already use every core.
+    /// gives the same bits, but beside another job it measured 877 µs against 375 µs on
+    /// one thread (314 µs at best when the other core was idle), and the report's
+    /// optimiser and sweeps already use every core.
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
         let n = self.n;
         let ni = inputs.len();
