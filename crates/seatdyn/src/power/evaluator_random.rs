@@ -54,6 +54,8 @@ impl PowerEvaluator {
         for (fd, a) in self.freqs.iter_mut().zip(amplitudes) {
             fd.amp = *a;
         }
+        // The lane kernel keeps its own copy of the grid, amplitudes included.
+        self.blocks = super::lanes::blocks(&self.freqs);
         self.travel_stat = TravelStatistic::ThreeSigma;
     }
 
