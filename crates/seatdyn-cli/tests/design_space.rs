@@ -7,14 +7,22 @@ use common::{json, seatdyn};
 use serde_json::Value;
 
 fn power_of(model: &str, params: &[(String, f64)], input: &str) -> f64 {
+    power_json(model, params, &["--input", input])["total_w"]
+        .as_f64()
+        .unwrap()
+}
+
+/// `seatdyn power MODEL --param … ARGS --weighted --json`.
+fn power_json(model: &str, params: &[(String, f64)], extra: &[&str]) -> Value {
     let mut args: Vec<String> = vec!["power".into(), model.into()];
     for (k, v) in params {
         args.push("--param".into());
         args.push(format!("{k}={v}"));
     }
-    args.extend(["--input", input, "--weighted", "--json"].map(String::from));
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.extend(["--weighted", "--json"].map(String::from));
     let a: Vec<&str> = args.iter().map(String::as_str).collect();
-    json(&a)["total_w"].as_f64().unwrap()
+    json(&a)
 }
 
 fn pairs(v: &Value) -> Vec<(String, f64)> {
@@ -228,22 +236,25 @@ fn robust_mean_over_inputs_is_the_weighted_mean() {
 
 #[test]
 fn robust_over_a_road_is_honest_and_limits_its_three_sigma_travel() {
-    let out = json(&[
-        "optimize",
-        "case2-21",
-        "--input",
-        "acceleration:1",
-        "--also-road",
-        "C:60",
-        "--occupants",
-        "p5,p95",
-        "--limit",
-        "cushion.cv1:travel=6",
-        "--generations",
-        "40",
-        "--json",
-        "--quiet",
-    ]);
+    let robust_on_road = |travel_mm: &str, generations: &str| {
+        json(&[
+            "optimize",
+            "case2-21",
+            "--input",
+            "acceleration:1",
+            "--also-road",
+            "C:60",
+            "--occupants",
+            "p5,p95",
+            "--limit",
+            &format!("cushion.cv1:travel={travel_mm}"),
+            "--generations",
+            generations,
+            "--json",
+            "--quiet",
+        ])
+    };
+    let out = robust_on_road("6", "40");
     let cases = out["cases"].as_array().unwrap();
     // occupants × (input, road), the excitations varying fastest.
     let inputs: Vec<&str> = cases.iter().map(|c| c["input"].as_str().unwrap()).collect();
@@ -260,24 +271,13 @@ fn robust_over_a_road_is_honest_and_limits_its_three_sigma_travel() {
         let road = c["input"] == "road:C:60";
         let again = if road {
             // The road case's number is `power --spectrum`'s, re-evaluated.
-            let mut args: Vec<String> = vec!["power".into(), "case2-21".into()];
-            for (k, v) in &params {
-                args.push("--param".into());
-                args.push(format!("{k}={v}"));
-            }
-            args.extend(
-                [
-                    "--spectrum",
-                    "road:C:60",
-                    "--axis",
-                    "z",
-                    "--weighted",
-                    "--json",
-                ]
-                .map(String::from),
-            );
-            let a: Vec<&str> = args.iter().map(String::as_str).collect();
-            json(&a)["mean_power_w"].as_f64().unwrap()
+            power_json(
+                "case2-21",
+                &params,
+                &["--spectrum", "road:C:60", "--axis", "z"],
+            )["mean_power_w"]
+                .as_f64()
+                .unwrap()
         } else {
             power_of("case2-21", &params, "acceleration:1")
         };
@@ -296,22 +296,7 @@ fn robust_over_a_road_is_honest_and_limits_its_three_sigma_travel() {
     );
     // A road's 3σ cushion travel (about 3.6 and 5.2 mm here) cannot be kept within 2 mm by
     // these bounds: said, not hidden.
-    let tight = json(&[
-        "optimize",
-        "case2-21",
-        "--input",
-        "acceleration:1",
-        "--also-road",
-        "C:60",
-        "--occupants",
-        "p5,p95",
-        "--limit",
-        "cushion.cv1:travel=2",
-        "--generations",
-        "20",
-        "--json",
-        "--quiet",
-    ]);
+    let tight = robust_on_road("2", "20");
     assert_eq!(tight["feasible"], false);
     assert!(tight["cases"]
         .as_array()

@@ -88,7 +88,22 @@ fn power(c: &mut Criterion) {
 
 /// The 600-DOF chain of tests/large_chain.rs: 200 rigid bodies on bushings.
 fn chain_model() -> seatdyn_core::ModelDescription {
-    let mut part = String::from("part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n");
+    chain_spec(None)
+}
+
+/// The chain with the translational damping of bushing `e37` doubled (`c_odd`): no longer
+/// classically damped, so `modes` takes the general path.
+fn non_classical_chain_model() -> seatdyn_core::ModelDescription {
+    chain_spec(Some(37))
+}
+
+/// The chain's spec, with bushing `odd`'s translational damping doubled if given.
+fn chain_spec(odd: Option<usize>) -> seatdyn_core::ModelDescription {
+    let mut part = String::from("part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\n");
+    if odd.is_some() {
+        part += "  c_odd: {value: 200, unit: N*s/m}\n";
+    }
+    part += "bodies:\n";
     for i in 0..200i64 {
         part += &format!(
             "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
@@ -99,8 +114,9 @@ fn chain_model() -> seatdyn_core::ModelDescription {
     part +=
         "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
     for i in 1..200 {
+        let c = if Some(i) == odd { "c_odd" } else { "c" };
         part += &format!(
-            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: c, kr: kr, cr: cr}}\n",
+            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: {c}, kr: kr, cr: cr}}\n",
             i - 1
         );
     }
@@ -156,38 +172,6 @@ fn chain(c: &mut Criterion) {
         })
     });
     g.finish();
-}
-
-/// The chain of [`chain_model`] with the translational damping of bushing `e37` doubled
-/// (`c_odd`): no longer classically damped, so `modes` takes the general path.
-fn non_classical_chain_model() -> seatdyn_core::ModelDescription {
-    let mut part = String::from("part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  c_odd: {value: 200, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n");
-    for i in 0..200i64 {
-        part += &format!(
-            "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
-            100 * i,
-            100 * i - 50
-        );
-    }
-    part +=
-        "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
-    for i in 1..200 {
-        let c = if i == 37 { "c_odd" } else { "c" };
-        part += &format!(
-            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: {c}, kr: kr, cr: cr}}\n",
-            i - 1
-        );
-    }
-    let model = "model: chain\ndescription: chain\nparts:\n  - file: chain-part.yaml\n";
-    let read = |p: &std::path::Path| -> std::io::Result<String> {
-        Ok(if p.ends_with("chain-part.yaml") {
-            part.clone()
-        } else {
-            model.to_string()
-        })
-    };
-    let m = seatdyn_spec::load_model_with(std::path::Path::new("chain.yaml"), &read).unwrap();
-    seatdyn_derive::derive(&m).unwrap().description
 }
 
 /// `modes` of the 600-DOF chain: classically damped (C = 0.002 K, poles mode by mode from
