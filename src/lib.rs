@@ -37,3 +37,26 @@ pub fn fixture(name: &str) -> String {
 pub fn max_abs(m: &nalgebra::DMatrix<f64>) -> f64 {
     m.iter().fold(0.0_f64, |a, x| a.max(x.abs()))
 }
+
+/// The default report as `seatdyn report` builds it, with the vehicle models read from the
+/// repository's specs (the CLI reads the same files, embedded).
+pub fn default_report() -> Vec<seatdyn_report::Document> {
+    let root = root();
+    let read = |p: &Path| std::fs::read_to_string(root.join(p));
+    let on_quarter_car = |name: &str| {
+        let model = seatdyn_spec::load_model_composed(
+            Path::new(&format!("model-spec/models/{name}.yaml")),
+            &[PathBuf::from("model-spec/vehicles/quarter-car.yaml")],
+            &read,
+        )
+        .map_err(|e| e.to_string())?;
+        Ok(seatdyn_derive::derive(&model)
+            .map_err(|e| e.to_string())?
+            .description)
+    };
+    seatdyn_report::build(&seatdyn_report::Inputs {
+        on_quarter_car: &on_quarter_car,
+        progress: &|_| {},
+    })
+    .unwrap_or_else(|e| panic!("report: {e}"))
+}

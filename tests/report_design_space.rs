@@ -4,32 +4,14 @@
 
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
 use seatdyn::robust::{occupant_mass, scaled_occupant};
-use seatdyn_suite::root;
-use std::path::{Path, PathBuf};
+use seatdyn_suite::default_report;
 
 fn report_csv() -> Vec<(String, String)> {
-    let root = root();
-    let read = |p: &Path| std::fs::read_to_string(root.join(p));
-    let on_quarter_car = |name: &str| {
-        let model = seatdyn_spec::load_model_composed(
-            Path::new(&format!("model-spec/models/{name}.yaml")),
-            &[PathBuf::from("model-spec/vehicles/quarter-car.yaml")],
-            &read,
-        )
-        .map_err(|e| e.to_string())?;
-        Ok(seatdyn_derive::derive(&model)
-            .map_err(|e| e.to_string())?
-            .description)
-    };
-    seatdyn_report::build(&seatdyn_report::Inputs {
-        on_quarter_car: &on_quarter_car,
-        progress: &|_| {},
-    })
-    .unwrap()
-    .into_iter()
-    .filter(|d| d.path.ends_with(".csv"))
-    .map(|d| (d.path, String::from_utf8(d.contents).unwrap()))
-    .collect()
+    default_report()
+        .into_iter()
+        .filter(|d| d.path.ends_with(".csv"))
+        .map(|d| (d.path, String::from_utf8(d.contents).unwrap()))
+        .collect()
 }
 
 fn table(docs: &[(String, String)], id: &str) -> (Vec<String>, Vec<Vec<String>>) {

@@ -7,34 +7,10 @@
 //! `SEATDYN_BLESS=1 cargo test --release --test report_expected`, and the diff shows
 //! every number that changed.
 
-use seatdyn_suite::root;
+use seatdyn_suite::{default_report, root};
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
 
 const EXPECTED: &str = "tests/fixtures/report-expected";
-
-/// The report as `seatdyn report` builds it, with the vehicle models read from the
-/// repository's specs (the CLI reads the same files, embedded).
-fn build_report() -> Vec<seatdyn_report::Document> {
-    let root = root();
-    let read = |p: &Path| std::fs::read_to_string(root.join(p));
-    let on_quarter_car = |name: &str| {
-        let model = seatdyn_spec::load_model_composed(
-            Path::new(&format!("model-spec/models/{name}.yaml")),
-            &[PathBuf::from("model-spec/vehicles/quarter-car.yaml")],
-            &read,
-        )
-        .map_err(|e| e.to_string())?;
-        Ok(seatdyn_derive::derive(&model)
-            .map_err(|e| e.to_string())?
-            .description)
-    };
-    seatdyn_report::build(&seatdyn_report::Inputs {
-        on_quarter_car: &on_quarter_car,
-        progress: &|_| {},
-    })
-    .unwrap_or_else(|e| panic!("report: {e}"))
-}
 
 fn first_difference(expected: &str, actual: &str) -> String {
     for (i, (e, a)) in expected.lines().zip(actual.lines()).enumerate() {
@@ -51,7 +27,7 @@ fn first_difference(expected: &str, actual: &str) -> String {
 
 #[test]
 fn default_report_tables_and_figure_data_are_unchanged() {
-    let docs = build_report();
+    let docs = default_report();
 
     let written: Vec<&str> = docs.iter().map(|d| d.path.as_str()).collect();
     assert_eq!(
