@@ -27,7 +27,9 @@
 use nalgebra::DMatrix;
 
 mod inputs;
+mod softest;
 pub use inputs::{InputKind, ModelInput, INPUTS};
+pub use softest::SoftestMode;
 
 /// What a parameter is physically; fixes its SI unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -14,10 +14,10 @@
 //! *(full-precision geometric coefficient × named parameter)*. K and C are `Σ k r rᵀ` and
 //! `Σ c r rᵀ`: symmetric for every spec.
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::DMatrix;
 use seatdyn_core::{
     Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, ModelInput,
-    OutputPoint, Param, Site,
+    OutputPoint, Param, Site, SoftestMode,
 };
 use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedElement, ResolvedModel};
 use std::collections::BTreeMap;
@@ -563,42 +563,17 @@ fn check_well_posed(d: &Derived, file: &str) -> Result<(), DeriveError> {
 /// while a stiff joint next to soft ones stays far above).
 pub fn free_mode(desc: &ModelDescription, p: &[f64]) -> Option<String> {
     let mats = desc.matrices(p);
-    let (m, k) = (mats.m, mats.k);
-    let n = desc.n_dof();
-    let s = DMatrix::from_fn(n, n, |i, j| k[(i, j)] / (m[(i, i)] * m[(j, j)]).sqrt());
-    let eig = SymmetricEigen::new(s);
-    if eig.eigenvalues.iter().any(|x| !x.is_finite()) {
+    let mode = SoftestMode::of(desc, &mats.m, &mats.k);
+    if mode.omega_sq.iter().any(|x| !x.is_finite()) {
         return Some("singular system: the mass-scaled stiffness matrix is not finite".into());
     }
-    let max = eig.eigenvalues.iter().cloned().fold(0.0_f64, f64::max);
-    let (imin, min) =
-        eig.eigenvalues
-            .iter()
-            .cloned()
-            .enumerate()
-            .fold(
-                (0, f64::INFINITY),
-                |a, (i, v)| if v < a.1 { (i, v) } else { a },
-            );
-    if max > 0.0 && min > 1e-13 * max {
+    let max = mode.omega_sq.iter().cloned().fold(0.0_f64, f64::max);
+    if max > 0.0 && mode.min > 1e-13 * max {
         return None;
     }
-    let v = eig.eigenvectors.column(imin);
-    let mut parts: Vec<(f64, &str)> = v
-        .iter()
-        .enumerate()
-        .map(|(i, x)| (x.abs() / m[(i, i)].sqrt(), desc.dofs[i].name.as_str()))
-        .collect();
-    parts.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let top = parts[0].0;
-    let names: Vec<&str> = parts
-        .iter()
-        .filter(|(x, _)| *x > 0.1 * top)
-        .map(|(_, n)| *n)
-        .collect();
     Some(format!(
         "singular system: the model has a free (zero-stiffness) mode moving {}; \
          connect those bodies to the rest of the model or to the floor",
-        names.join(", ")
+        mode.dofs.join(", ")
     ))
 }

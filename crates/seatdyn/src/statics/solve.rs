@@ -2,8 +2,8 @@
 
 use super::kinematics::{Derivs, Geometry};
 use crate::Error;
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
-use seatdyn_core::{ElementKind, ModelDescription};
+use nalgebra::{DMatrix, DVector};
+use seatdyn_core::{ElementKind, ModelDescription, SoftestMode};
 
 /// Newton iterations of one load step before the step is halved.
 const MAX_ITERATIONS: usize = 30;
@@ -266,37 +266,13 @@ fn line_search(
 /// Refuse an equilibrium whose tangent is not positive definite, naming the DOFs of the
 /// softest mode of `K_T φ = ω² M φ`.
 fn check_stable(desc: &ModelDescription, p: &[f64], kt: &DMatrix<f64>) -> Result<(), Error> {
-    let n = desc.n_dof();
-    let m = desc.mass_matrix(p);
-    let s = DMatrix::from_fn(n, n, |i, j| kt[(i, j)] / (m[(i, i)] * m[(j, j)]).sqrt());
-    let eig = SymmetricEigen::new(s);
-    let max = eig.eigenvalues.amax();
-    let (imin, min) =
-        eig.eigenvalues
-            .iter()
-            .copied()
-            .enumerate()
-            .fold(
-                (0, f64::INFINITY),
-                |a, (i, v)| if v < a.1 { (i, v) } else { a },
-            );
+    let mode = SoftestMode::of(desc, &desc.mass_matrix(p), kt);
+    let max = mode.omega_sq.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let (min, names) = (mode.min, &mode.dofs);
     if min > 1e-12 * max {
         return Ok(());
     }
-    let v = eig.eigenvectors.column(imin);
-    let mut parts: Vec<(f64, &str)> = v
-        .iter()
-        .enumerate()
-        .map(|(i, x)| (x.abs() / m[(i, i)].sqrt(), desc.dofs[i].name.as_str()))
-        .collect();
-    parts.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let top = parts[0].0;
-    let names: Vec<&str> = parts
-        .iter()
-        .filter(|(x, _)| *x > 0.1 * top)
-        .map(|(_, n)| *n)
-        .collect();
-    let kind = if eig.eigenvalues.iter().all(|&x| x < 0.0) {
+    let kind = if mode.omega_sq.iter().all(|&x| x < 0.0) {
         "negative definite"
     } else if min < 0.0 {
         "indefinite"
