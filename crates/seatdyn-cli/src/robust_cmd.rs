@@ -7,7 +7,9 @@ use seatdyn::design::{Limit, SeatProblem, Variable};
 use seatdyn::optimize::{minimize, Settings};
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions, TravelStatistic};
 use seatdyn::robust::{all_feasible, occupant_mass, scaled_occupant, Combine, RobustProblem};
-use seatdyn::spectral_power::{equivalent_tones, first_level_points, mean_absorbed_power, Band};
+use seatdyn::spectral_power::{
+    equivalent_tones, first_level_points, mean_absorbed_power, Band, Spectrum,
+};
 use serde_json::{json, Map, Value};
 use std::time::Instant;
 
@@ -69,16 +71,38 @@ struct Case {
     overrides: Vec<(usize, f64)>,
     params: Vec<f64>,
     opts: PowerOptions,
-    /// A road case's spectrum (`road:CLASS:KMH`, the floor moving vertically); tones else.
-    road: Option<String>,
+    /// Its excitation: an index into [`excitations`]' list.
+    excitation: usize,
+}
+
+/// One excitation of the robust objective: tones (`--input`, `--also-input`) or a road.
+struct Excitation<'a> {
+    label: String,
+    road: Option<RoadCase<'a>>,
+}
+
+/// A road (`road:CLASS:KMH`, the floor moving vertically): its spectrum, the band of its
+/// mean power and the tones that stand for it in the optimiser — the trapezoid rule in ln f
+/// at `power --spectrum`'s first-level density (100 points per decade), on the part of the
+/// band where the road's PSD is not zero (its ends are jumps that the rule would smear).
+struct RoadCase<'a> {
+    spectrum: Spectrum<'a>,
+    band: Band,
+    tones: Vec<(f64, f64)>,
 }
 
 /// The excitations: `--input`, every `--also-input` (tones) and every `--also-road`.
-fn excitations(l: &Loaded, r: &Request) -> Result<Vec<(String, Option<String>)>, String> {
-    let mut out = vec![(r.input.to_string(), None)];
+fn excitations<'a>(l: &'a Loaded, r: &Request) -> Result<Vec<Excitation<'a>>, String> {
+    let mut out = vec![Excitation {
+        label: r.input.to_string(),
+        road: None,
+    }];
     for a in &r.extra.also_input {
         crate::validate::amplitude("--also-input", a)?;
-        out.push((a.clone(), None));
+        out.push(Excitation {
+            label: a.clone(),
+            road: None,
+        });
     }
     if !r.extra.also_road.is_empty() && l.desc.inputs != seatdyn_core::ModelInput::defaults() {
         return Err(format!(
@@ -88,32 +112,43 @@ fn excitations(l: &Loaded, r: &Request) -> Result<Vec<(String, Option<String>)>,
             l.desc.name
         ));
     }
+    let band = crate::power_cmd::band(ROAD_BAND)?;
     for road in &r.extra.also_road {
-        let spec = format!("road:{road}");
-        // Checked as `power --spectrum` checks it (class, speed).
-        crate::power_cmd::spectrum(&l.desc, &spec, [0.0, 1.0]).map_err(|e| {
+        let label = format!("road:{road}");
+        // Read as `power --spectrum` reads it (class, speed).
+        let spectrum = crate::power_cmd::spectrum(&l.desc, &label, [0.0, 1.0]).map_err(|e| {
             format!(
                 "--also-road {road}: {}",
                 e.trim_start_matches("--spectrum ")
             )
         })?;
-        out.push((spec.clone(), Some(spec)));
+        let band = spectrum
+            .clip(band)
+            .map_err(|e| format!("--also-road {road}: {e}"))?;
+        let tones = equivalent_tones(|f| spectrum.psd(1, f), band, first_level_points(band));
+        out.push(Excitation {
+            label,
+            road: Some(RoadCase {
+                spectrum,
+                band,
+                tones,
+            }),
+        });
     }
     Ok(out)
 }
 
 /// The cases: every occupant of `--occupants` × every excitation.
-fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
-    let inputs = excitations(l, r)?;
+fn cases(l: &Loaded, r: &Request, inputs: &[Excitation]) -> Result<Vec<Case>, String> {
     let occ = occupants(l, r.extra.occupants.as_deref())?;
     let mut cases = Vec::new();
     for o in &occ {
-        for (inp, road) in &inputs {
-            let (amplitude, axis_scale) = match road {
+        for (excitation, ex) in inputs.iter().enumerate() {
+            let (amplitude, axis_scale) = match ex.road {
                 // A road drives z0 alone; its amplitudes come per frequency.
                 Some(_) => (Amplitude::Displacement(1.0), [0.0, 1.0]),
                 None => (
-                    Amplitude::parse(inp).map_err(|e| format!("--also-input: {e}"))?,
+                    Amplitude::parse(&ex.label).map_err(|e| format!("--also-input: {e}"))?,
                     [1.0, 1.0],
                 ),
             };
@@ -125,7 +160,7 @@ fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
             cases.push(Case {
                 occupant: o.label.clone(),
                 factor: o.factor,
-                input: inp.clone(),
+                input: ex.label.clone(),
                 overrides,
                 params,
                 opts: PowerOptions {
@@ -134,7 +169,7 @@ fn cases(l: &Loaded, r: &Request) -> Result<Vec<Case>, String> {
                     axis_scale,
                     ..Default::default()
                 },
-                road: road.clone(),
+                excitation,
             });
         }
     }
@@ -153,13 +188,13 @@ pub fn run(
         "mean" => Some(()),
         o => return Err(format!("--robust `{o}`: use worst or mean")),
     };
-    let cases = cases(l, r)?;
+    let inputs = excitations(l, r)?;
+    let cases = cases(l, r, &inputs)?;
     let combine = match combine {
         None => Combine::Worst,
         Some(()) => Combine::Mean(weights(r.extra.weights.as_deref(), cases.len())?),
     };
     let grid = thesis_grid();
-    let band = crate::power_cmd::band(ROAD_BAND)?;
     let mut problems = Vec::new();
     for c in &cases {
         if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &c.params) {
@@ -168,22 +203,21 @@ pub fn run(
                 c.occupant
             ));
         }
-        // A road case: the tones of the first level of `power --spectrum`'s integral.
-        let tones = match &c.road {
-            Some(road) => road_tones(l, road, band)?,
-            None => Vec::new(),
+        let road = inputs[c.excitation].road.as_ref();
+        let freqs: Vec<f64> = match road {
+            Some(rc) => rc.tones.iter().map(|t| t.0).collect(),
+            None => grid.clone(),
         };
-        let freqs: Vec<f64> = tones.iter().map(|t| t.0).collect();
         let mut sp = SeatProblem::new(
             &l.desc,
             &c.params,
             vars.to_vec(),
-            if c.road.is_some() { &freqs } else { &grid },
+            &freqs,
             &c.opts,
             lim.to_vec(),
         )?;
-        if c.road.is_some() {
-            let amps: Vec<f64> = tones.iter().map(|t| t.1).collect();
+        if let Some(rc) = road {
+            let amps: Vec<f64> = rc.tones.iter().map(|t| t.1).collect();
             sp.evaluator.set_random_excitation(&amps);
         }
         sp.fast = true;
@@ -219,8 +253,19 @@ pub fn run(
         let full = seatdyn::design::with_design(&l.desc, &c.params, vars, &x);
         // The same computation as `seatdyn power --param … --weighted` (with `--spectrum
         // road:… --axis z --band 0.5:80` for a road case).
-        let w = match &c.road {
-            Some(road) => road_power(l, &full, road, &c.opts, band)?,
+        let w = match &inputs[c.excitation].road {
+            Some(rc) => {
+                mean_absorbed_power(
+                    &l.desc,
+                    &full,
+                    &rc.spectrum,
+                    rc.band,
+                    &c.opts,
+                    crate::power_cmd::TOLERANCE,
+                )
+                .map_err(|e| format!("{}: {e}", c.input))?
+                .total_w
+            }
             None => absorbed_power(&l.desc, &full, &grid, &c.opts).total(),
         };
         powers.push(w);
@@ -284,33 +329,6 @@ pub fn run(
 
 /// The band of a road case's mean power: `power --spectrum`'s default.
 const ROAD_BAND: &str = "0.5:80";
-
-/// The tones that stand for a road case in the optimiser: the trapezoid rule in ln f at
-/// `power --spectrum`'s first-level density (100 points per decade), on the part of the band
-/// where the road's PSD is not zero — its ends are jumps that the rule would smear.
-fn road_tones(l: &Loaded, road: &str, band: Band) -> Result<Vec<(f64, f64)>, String> {
-    let sp = crate::power_cmd::spectrum(&l.desc, road, [0.0, 1.0])?;
-    let band = sp.clip(band).map_err(|e| e.to_string())?;
-    Ok(equivalent_tones(
-        |f| sp.psd(1, f),
-        band,
-        first_level_points(band),
-    ))
-}
-
-/// A road case's mean weighted power, converged as `seatdyn power --spectrum` converges it.
-fn road_power(
-    l: &Loaded,
-    p: &[f64],
-    road: &str,
-    opts: &PowerOptions,
-    band: Band,
-) -> Result<f64, String> {
-    let sp = crate::power_cmd::spectrum(&l.desc, road, [0.0, 1.0])?;
-    mean_absorbed_power(&l.desc, p, &sp, band, opts, crate::power_cmd::TOLERANCE)
-        .map(|r| r.total_w)
-        .map_err(|e| format!("{road}: {e}"))
-}
 
 fn weights(list: Option<&str>, n: usize) -> Result<Vec<f64>, String> {
     let Some(list) = list else {
