@@ -4,6 +4,8 @@
 //! what they check) and fixtures under `tests/fixtures/` (copies of the transcribed thesis
 //! data); nothing outside the repository.
 
+pub mod fixture_diff;
+
 use seatdyn_derive::Derived;
 use std::path::{Path, PathBuf};
 
