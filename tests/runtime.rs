@@ -513,6 +513,51 @@ fn state_space_outputs_reproduce_the_frequency_response() {
 }
 
 #[test]
+fn floor_state_space_driven_by_z0_alone_gives_the_frequency_response() {
+    // u = [x0, z0] only: H(jω) = C (jωI − A)⁻¹ B[:, z0] equals the direct solve, for the
+    // DOFs (displacement outputs) and their rates (velocity outputs with D = r G), on a
+    // model with dampers to the floor (Case 3's suspension and backrest) and on a hard seat.
+    use nalgebra::{DMatrix, DVector};
+    use seatdyn::system::Quantity;
+    for name in ["case3-21", "case1-0"] {
+        let d = seatdyn_models::by_name(name).unwrap();
+        let sys = LinearSystem::new(&d, &d.defaults());
+        let ss = sys.floor_state_space();
+        let n = d.n_dof();
+        assert_eq!(ss.b.ncols(), 2);
+        let rows: Vec<DVector<f64>> = (0..n)
+            .map(|i| DVector::from_fn(n, |j, _| if i == j { 1.0 } else { 0.0 }))
+            .collect();
+        for f in [0.7, 4.0, 13.0] {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let iw = C64::new(0.0, w);
+            let q = FrfSolver::direct(&sys).response(f, &Input::z0());
+            let a: DMatrix<C64> =
+                ss.a.map(|x| C64::new(-x, 0.0)) + DMatrix::from_diagonal_element(2 * n, 2 * n, iw);
+            let b: DVector<C64> = ss.b.column(1).map(|x| C64::new(x, 0.0));
+            let x = a.lu().solve(&b).expect("jω is not a pole");
+            for (quantity, factor) in [
+                (Quantity::Displacement, C64::new(1.0, 0.0)),
+                (Quantity::Velocity, iw),
+            ] {
+                let (c, dm) = ss.outputs(&rows, quantity).unwrap();
+                let got = c.map(|v| C64::new(v, 0.0)) * &x + dm.column(1).map(|v| C64::new(v, 0.0));
+                let scale = q.iter().fold(0.0_f64, |m, v| m.max(v.norm())) * factor.norm();
+                for i in 0..n {
+                    let want = q[i] * factor;
+                    assert!(
+                        (got[i] - want).norm() <= 1e-10 * scale,
+                        "{name} {quantity:?} {f} Hz DOF {i}: {} vs {want}",
+                        got[i]
+                    );
+                }
+            }
+        }
+        assert!(ss.outputs(&rows, Quantity::Acceleration).is_none());
+    }
+}
+
+#[test]
 fn impedance_and_seat_to_head_follow_their_definitions() {
     let d = seatdyn_models::by_name("case1-21").unwrap();
     let p = d.defaults();

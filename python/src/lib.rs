@@ -132,8 +132,11 @@ impl Model {
         Ok(d)
     }
 
-    /// `(A, B, C, D)`: state `[q; q̇]`, inputs `[x0, z0, ẋ0, ż0]`, outputs `q`, `D = 0`
-    /// (`seatdyn::system::LinearSystem::state_space`).
+    /// `(A, B, C, D)` with the floor displacements (or the model's named inputs) as the only
+    /// inputs, the floor's velocity absorbed into the state: `x = [q; v]`, `v = q̇ − G u`,
+    /// `G = M⁻¹ f_c,rate`; outputs `q`, `D = 0`
+    /// (`seatdyn::system::LinearSystem::floor_state_space`). Driving `z0` alone (as
+    /// `control.ss` does) gives the frequency response.
     #[pyo3(signature = (**params))]
     fn state_space<'py>(
         &self,
@@ -141,11 +144,11 @@ impl Model {
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
         let sys = seatdyn::system::LinearSystem::new(&self.desc, &self.params(params)?);
-        let ss = sys.state_space();
+        let ss = sys.floor_state_space();
         let n = sys.n;
         let mut c = DMatrix::zeros(n, 2 * n);
         c.view_mut((0, 0), (n, n)).fill_with_identity();
-        let d = DMatrix::zeros(n, 4);
+        let d = DMatrix::zeros(n, ss.b.ncols());
         PyTuple::new(
             py,
             [

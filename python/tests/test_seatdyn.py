@@ -73,21 +73,32 @@ def test_frf_is_the_cli_frf(inp):
             assert h[j, i] == complex(re, im)
 
 
-def test_state_space_reproduces_the_frf_through_python_control():
-    m = seatdyn.load("case2-21")
-    A, B, C, D = m.state_space()
-    n = len(m.dof_names)
-    assert A.shape == (2 * n, 2 * n) and B.shape == (2 * n, 4)
-    assert C.shape == (n, 2 * n) and D.shape == (n, 4)
-    sys = control.ss(A, B, C, D)
-    f = np.array([0.7, 3.0, 11.0])
-    h = m.frf(f, "z0")
-    for j, hz in enumerate(f):
-        s = 2j * np.pi * hz
-        # Floor displacement z0 = 1 means inputs [x0, z0, ẋ0, ż0] = [0, 1, 0, s].
-        g = sys(s)
-        y = g[:, 1] + s * g[:, 3]
-        np.testing.assert_allclose(y, h[j], rtol=1e-8, atol=1e-12)
+def test_state_space_driven_by_z0_alone_reproduces_the_frf_through_python_control():
+    # The inputs are the floor displacements only: driving z0 alone (the natural thing in
+    # python-control) must give the frequency response, with no rate input to remember.
+    for name in ["case2-21", "case3-21"]:
+        m = seatdyn.load(name)
+        A, B, C, D = m.state_space()
+        n = len(m.dof_names)
+        assert A.shape == (2 * n, 2 * n) and B.shape == (2 * n, 2)
+        assert C.shape == (n, 2 * n) and D.shape == (n, 2)
+        sys = control.ss(A, B, C, D)
+        f = np.array([0.7, 3.0, 11.0])
+        h = m.frf(f, "z0")
+        for j, hz in enumerate(f):
+            y = sys(2j * np.pi * hz)[:, 1]
+            np.testing.assert_allclose(y, h[j], rtol=1e-8, atol=1e-12)
+        # A time simulation with z0 alone: the steady-state amplitude of the seat DOF.
+        hz, amp = 3.0, 1e-3
+        t = np.linspace(0.0, 20.0, 20001)
+        u = np.zeros((2, len(t)))
+        u[1] = amp * np.sin(2 * np.pi * hz * t)
+        r = control.forced_response(sys, T=t, U=u)
+        k = m.dof_names.index("z1")
+        tail = t > 12.0
+        X = np.column_stack([np.sin(2 * np.pi * hz * t[tail]), np.cos(2 * np.pi * hz * t[tail])])
+        c = np.linalg.lstsq(X, r.outputs[k][tail], rcond=None)[0]
+        np.testing.assert_allclose(np.hypot(*c) / amp, abs(h[1, k]), rtol=2e-3)
 
 
 def test_modes_are_the_cli_modes():

@@ -2,7 +2,9 @@
 //! CSV). The emitters are pure (`seatdyn-export`); this module derives the model, writes the
 //! files and, for an FMU, compiles its C source with the system's C compiler.
 
-use seatdyn_export::{fmu, matlab, python, tables, Export, INPUT_NAMES, INPUT_UNITS};
+use seatdyn_export::{
+    fmu, matlab, python, tables, Export, F_C_COLUMNS, F_C_COLUMN_UNITS, INPUT_NAMES, INPUT_UNITS,
+};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -43,8 +45,8 @@ pub fn run(
         ));
     }
     if derived.description.inputs != seatdyn_core::ModelInput::defaults() {
-        // The exporters write the fixed input vector x0, z0, x0_dot, z0_dot (the FMU's
-        // contract); a model with named inputs has other columns.
+        // The exporters write the fixed inputs x0, z0 (the FMU's contract); a model with
+        // named inputs has other columns.
         return Err(format!(
             "model `{model}` declares named inputs: export writes the default floor inputs \
              x0, z0 and their rates only; export a model without an `inputs:` section"
@@ -218,11 +220,13 @@ fn to_json(e: &Export) -> Value {
         "description": desc.description,
         "source": desc.source,
         "generator": e.generator,
-        "convention": "M q'' + C q' + K q = f_c u; x' = A x + B u, y = C x + D u; x = [q; q'], u = [x0, z0, x0_dot, z0_dot]; A = [[0, I], [-M^-1 K, -M^-1 C]], B = [[0], [M^-1 f_c]], D = 0 (thesis eq. 3.5)",
+        "convention": "M q'' + C q' + K q = f_c [x0, z0, x0_dot, z0_dot]; x' = A x + B u, y = C x + D u; u = [x0, z0] (floor displacements); G = M^-1 f_c[:, x0_dot, z0_dot], x = [q; v], v = q' - G u; A = [[0, I], [-M^-1 K, -M^-1 C]], B = [[G], [M^-1 (f_c[:, x0, z0] - C G)]], D = 0",
         "dof": e.dof_names(),
         "dof_units": e.state_units()[..e.n()],
         "inputs": INPUT_NAMES,
         "input_units": INPUT_UNITS,
+        "f_c_columns": F_C_COLUMNS,
+        "f_c_column_units": F_C_COLUMN_UNITS,
         "states": e.state_names(),
         "state_units": e.state_units(),
         "outputs": outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>(),
@@ -238,6 +242,12 @@ fn to_json(e: &Export) -> Value {
     });
     let obj = out.as_object_mut().expect("an object");
     obj.extend(numeric);
+    state_space.insert("inputs".into(), json!(INPUT_NAMES));
+    state_space.insert("states".into(), json!(e.state_names()));
+    state_space.insert(
+        "outputs".into(),
+        json!(outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>()),
+    );
     obj.insert("state_space".into(), Value::Object(state_space));
     obj.insert("units".into(), Value::Object(units));
     obj.insert("symbolic".into(), Value::Object(symbolic));

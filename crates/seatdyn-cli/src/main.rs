@@ -336,7 +336,7 @@ enum Command {
     #[command(after_help = "Examples:
   seatdyn export case3-21 --format matlab --out octave/      # case3_21_matrices.m, case3_21_state_space.m, case3_21_params.m
   seatdyn export case3-21 --format python --out case3_21.py  # matrices(**params), state_space(**params), DOF_NAMES, PARAMS
-  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 x0_dot z0_dot, outputs every DOF and site
+  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 (floor displacements), outputs every DOF and site
   seatdyn export case3-21 --format json --out -              # names, units, M C K f_c, A B C D, symbolic entries
   seatdyn export case3-21 --format csv --out case3_21.csv    # matrix,row,col,row_name,col_name,value,unit")]
     Export {
@@ -686,6 +686,34 @@ fn power(model: &ModelArgs, a: &PowerArgs) -> Result<(), String> {
     }
 }
 
+/// The state space with the floor displacements (or the named inputs) as its inputs and the
+/// DOFs as its outputs (`seatdyn::system::LinearSystem::floor_state_space`).
+fn floor_state_space_json(desc: &seatdyn_core::ModelDescription, p: &[f64]) -> serde_json::Value {
+    let sys = seatdyn::system::LinearSystem::new(desc, p);
+    let ss = sys.floor_state_space();
+    let n = sys.n;
+    let rows_q: Vec<nalgebra::DVector<f64>> = (0..n)
+        .map(|i| nalgebra::DVector::from_fn(n, |j, _| if i == j { 1.0 } else { 0.0 }))
+        .collect();
+    let (c, d) = ss
+        .outputs(&rows_q, seatdyn::system::Quantity::Displacement)
+        .expect("displacement outputs are proper");
+    let dofs = desc.dofs.iter().map(|d| d.name.clone());
+    let states: Vec<String> = dofs
+        .clone()
+        .chain(desc.dofs.iter().map(|d| format!("{}_v", d.name)))
+        .collect();
+    json!({
+        "A": rows(&ss.a),
+        "B": rows(&ss.b),
+        "C": rows(&c),
+        "D": rows(&d),
+        "inputs": desc.inputs.iter().map(|u| u.name.as_str()).collect::<Vec<_>>(),
+        "states": states,
+        "outputs": dofs.collect::<Vec<_>>(),
+    })
+}
+
 /// `seatdyn matrices`: M, C, K and f_c as JSON or aligned text.
 fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
     let l = model::load(&model.model, &model.params)?;
@@ -700,6 +728,7 @@ fn matrices(model: &ModelArgs, json: bool) -> Result<(), String> {
             "C": rows(&m.c),
             "K": rows(&m.k),
             "f_c": rows(&m.f_c),
+            "state_space": floor_state_space_json(&l.desc, &l.params),
         });
         let mut out = statics_cmd::with_q_static(out, &l.desc);
         if let Some(r) = &l.desc.reduction {

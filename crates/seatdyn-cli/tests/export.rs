@@ -113,13 +113,41 @@ fn cases(model: &str, dir: &Path) -> (Value, Vec<Vec<String>>) {
     (e, overrides)
 }
 
-/// seatdyn's matrices and (through the JSON export) state space for these overrides.
-fn reference(model: &str, overrides: &[String], dir: &Path) -> (Value, Value) {
+/// The frequency at which each tool's state space, driven by `z0` alone, is checked against
+/// `seatdyn frf --input z0`.
+const CHECK_HZ: f64 = 3.0;
+
+/// seatdyn's matrices, (through the JSON export) state space, and `|frf|` to `z0` at
+/// [`CHECK_HZ`] of every DOF, for these overrides.
+fn reference(model: &str, overrides: &[String], dir: &Path) -> (Value, Value, Vec<f64>) {
     let mut args = vec!["matrices", model, "--json"];
     for o in overrides {
         args.extend(["--param", o.as_str()]);
     }
     let m = json(&args);
+    let grid = format!("{CHECK_HZ}:{CHECK_HZ}:1");
+    let mut fargs = vec![
+        "frf",
+        model,
+        "--input",
+        "z0",
+        "--freq",
+        grid.as_str(),
+        "--json",
+    ];
+    for o in overrides {
+        fargs.extend(["--param", o.as_str()]);
+    }
+    let f = json(&fargs);
+    let h: Vec<f64> = m["dof"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| {
+            let c = &f["response"][d.as_str().unwrap()][0];
+            c[0].as_f64().unwrap().hypot(c[1].as_f64().unwrap())
+        })
+        .collect();
     let j = dir.join("ref.json");
     let extra: Vec<&str> = overrides
         .iter()
@@ -127,7 +155,7 @@ fn reference(model: &str, overrides: &[String], dir: &Path) -> (Value, Value) {
         .collect();
     export(model, "json", &j, &extra);
     let e = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
-    (m, e)
+    (m, e, h)
 }
 
 /// The tool's printout `NAME` then rows of numbers, as matrices by name.
@@ -149,8 +177,21 @@ fn parse_dump(text: &str) -> std::collections::HashMap<String, Vec<Vec<f64>>> {
     out
 }
 
-fn check_against_seatdyn(tool_name: &str, dump: &str, m: &Value, e: &Value) {
+/// The tool's matrices and state space equal seatdyn's, and its state space driven by `z0`
+/// alone (`|C (jωI − A)⁻¹ B[:, z0]|`, computed by the tool as `ss_H`) gives `seatdyn frf`.
+fn check_against_seatdyn(tool_name: &str, dump: &str, m: &Value, e: &Value, frf: &[f64]) {
     let got = parse_dump(dump);
+    let h = &got["ss_H"][0];
+    // Norm-wise: `frf` takes the modal path, the tool a dense solve; a DOF that barely moves
+    // agrees to rounding of the largest response, not of its own.
+    let scale = frf.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    for (i, want) in frf.iter().enumerate() {
+        assert!(
+            (h[i] - want).abs() <= 1e-9 * scale,
+            "{tool_name}: state space driven by z0 alone, DOF {i}: {} vs frf {want}",
+            h[i]
+        );
+    }
     for k in ["M", "C", "K", "f_c"] {
         assert_close(&format!("{tool_name} {k}"), &got[k], &matrix(&m[k]), 1e-12);
     }
@@ -183,12 +224,21 @@ for k, v in ss.items():
     print("== ss_" + k)
     for row in v:
         print(" ".join(repr(float(x)) for x in row))
+A, B, C = ss["A"], ss["B"], ss["C"]
+s = 2j * np.pi * float(HZ)
+H = C @ np.linalg.solve(s * np.eye(A.shape[0]) - A, B[:, 1])
+print("== ss_H")
+print(" ".join(repr(float(abs(x))) for x in H))
 "#;
 
 #[test]
 fn python_module_matches_seatdyn() {
     let dir = scratch("python");
-    std::fs::write(dir.join("dump.py"), PY_DUMP).unwrap();
+    let script = PY_DUMP.replace("HZ", &CHECK_HZ.to_string()).replace(
+        "import sys, importlib",
+        "import sys, importlib\nimport numpy as np",
+    );
+    std::fs::write(dir.join("dump.py"), script).unwrap();
     for model in ["case3-21", "boileau-rakheja4-suspension", "coermann1-hard"] {
         let (e0, overrides) = cases(model, &dir);
         let written = export(model, "python", &dir, &[]);
@@ -199,11 +249,11 @@ fn python_module_matches_seatdyn() {
             .unwrap()
             .to_string();
         for o in &overrides {
-            let (m, e) = reference(model, o, &dir);
+            let (m, e, h) = reference(model, o, &dir);
             let mut args = vec!["dump.py", module.as_str()];
             args.extend(o.iter().map(String::as_str));
             let dump = tool("python3", &args, &dir);
-            check_against_seatdyn("python", &dump, &m, &e);
+            check_against_seatdyn("python", &dump, &m, &e, &h);
         }
         // The contract's names, the defaults, and a clear error for an unknown parameter.
         let check = format!(
@@ -253,6 +303,10 @@ fn octave_dump(module: &str, overrides: &[String]) -> String {
             "printf('== {name}\\n'); for i = 1:rows({var}), printf('%.17g ', {var}(i, :)); printf('\\n'); end\n"
         ));
     }
+    s.push_str(&format!(
+        "H = Cy * ((2i * pi * {CHECK_HZ} * eye(rows(A)) - A) \\ B(:, 2));\n\
+         printf('== ss_H\\n'); printf('%.17g ', abs(H)); printf('\\n');\n"
+    ));
     s.push_str("printf('== outputs\\n'); printf('%s\\n', names.OutputName{:});\n");
     s
 }
@@ -266,11 +320,11 @@ fn octave_functions_match_seatdyn() {
         assert_eq!(written.len(), 3, "{written:?}");
         let module = seatdyn_module(model);
         for o in &overrides {
-            let (m, e) = reference(model, o, &dir);
+            let (m, e, h) = reference(model, o, &dir);
             std::fs::write(dir.join("dump.m"), octave_dump(&module, o)).unwrap();
             let out = tool("octave-cli", &["--no-gui", "--quiet", "dump.m"], &dir);
             let (numbers, names) = out.split_once("== outputs").unwrap();
-            check_against_seatdyn("octave", numbers, &m, &e);
+            check_against_seatdyn("octave", numbers, &m, &e, &h);
             let want: Vec<&str> = e0["outputs"]
                 .as_array()
                 .unwrap()
@@ -310,10 +364,10 @@ names = zipfile.ZipFile(path).namelist()
 problems = validate_fmu(path)
 w, amp, stop = 2 * np.pi * f_hz, 1e-3, 30.0
 t = np.linspace(0.0, stop, int(stop * 1000) + 1)
-u = np.zeros(len(t), dtype=[("time", float), ("x0", float), ("z0", float), ("x0_dot", float), ("z0_dot", float)])
+# The floor displacement z0 alone: the FMU's only inputs are x0 and z0.
+u = np.zeros(len(t), dtype=[("time", float), ("x0", float), ("z0", float)])
 u["time"] = t
 u["z0"] = amp * np.sin(w * t)
-u["z0_dot"] = amp * w * np.cos(w * t)
 result = {"files": names, "problems": problems}
 for kind in ["ModelExchange", "CoSimulation"]:
     r = fmpy.simulate_fmu(path, fmi_type=kind, stop_time=stop, output_interval=1e-3, input=u,
@@ -473,17 +527,45 @@ fn json_and_csv_hold_the_state_space_with_names_and_units() {
     };
     assert_close("M A21", &times_m(&a, 0, n), &neg(matrix(&e["K"])), 1e-12);
     assert_close("M A22", &times_m(&a, n, n), &neg(matrix(&e["C"])), 1e-12);
-    assert_close("M B2", &times_m(&b, 0, 4), &matrix(&e["f_c"]), 1e-12);
+    // B = [[G], [M⁻¹ (F_d − C G)]], G = M⁻¹ F_r (f_c = [F_d, F_r]): M·G = F_r and
+    // M·B₂ + C·G = F_d.
+    let f_c = matrix(&e["f_c"]);
+    let cd = matrix(&e["C"]);
+    let m_g: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            (0..2)
+                .map(|j| (0..n).map(|k| mm[i][k] * b[k][j]).sum())
+                .collect()
+        })
+        .collect();
+    let f_r: Vec<Vec<f64>> = f_c.iter().map(|r| r[2..4].to_vec()).collect();
+    assert_close("M G", &m_g, &f_r, 1e-12);
+    let m_b2_c_g: Vec<Vec<f64>> = times_m(&b, 0, 2)
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| {
+            r.into_iter()
+                .enumerate()
+                .map(|(j, v)| v + (0..n).map(|k| cd[i][k] * b[k][j]).sum::<f64>())
+                .collect()
+        })
+        .collect();
+    let f_d: Vec<Vec<f64>> = f_c.iter().map(|r| r[0..2].to_vec()).collect();
+    assert_close("M B2 + C G", &m_b2_c_g, &f_d, 1e-12);
     for (i, row) in a.iter().take(n).enumerate() {
         for jj in 0..n {
             assert_eq!(row[n + jj], if i == jj { 1.0 } else { 0.0 });
             assert_eq!(row[jj], 0.0);
         }
     }
+    // The contract (issue 26): the state space's inputs are the floor displacements.
+    assert_eq!(e["inputs"], serde_json::json!(["x0", "z0"]));
+    assert_eq!(e["state_space"]["inputs"], serde_json::json!(["x0", "z0"]));
     assert_eq!(
-        e["inputs"],
+        e["f_c_columns"],
         serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"])
     );
+    assert_eq!(e["state_space"]["states"], e["states"]);
     assert_eq!(e["states"].as_array().unwrap().len(), 2 * n);
     // Units follow the DOF kinds: th1 is a rotation, z1 a translation.
     let th1 = e["dof"]
@@ -564,7 +646,7 @@ fn json_and_csv_hold_the_state_space_with_names_and_units() {
     let outputs = e["outputs"].as_array().unwrap().len();
     assert_eq!(
         count,
-        3 * n * n + 4 * n + 4 * n * n + 8 * n + outputs * (2 * n + 4)
+        3 * n * n + 4 * n + 4 * n * n + 4 * n + outputs * (2 * n + 2)
     );
 }
 

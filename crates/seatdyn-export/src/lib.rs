@@ -3,12 +3,16 @@
 //! Every emitter starts from the derivation's symbolic matrices ([`seatdyn_derive::Derived`]):
 //! each entry of `M, C, K, f_c` is `Σ coef · param` with the exact geometric coefficient,
 //! printed shortest-round-trip, so the parameters stay inputs of the emitted code with the
-//! spec's defaults (or the values the caller chose). The state space follows the runtime's
-//! convention (thesis eq. 3.5, [`seatdyn::system::LinearSystem::state_space`]):
+//! spec's defaults (or the values the caller chose). The state space takes the floor
+//! displacements as its only inputs ([`seatdyn::system::LinearSystem::floor_state_space`]),
+//! the floor's velocity absorbed into the state, so a tool that drives `z0` alone gets the
+//! frequency response (eq. 3.5's `[x0, z0, x0_dot, z0_dot]` inputs were silently wrong when
+//! the rates were left at zero):
 //!
 //! ```text
-//! x = [q; q̇]   u = [x0, z0, x0_dot, z0_dot]   A = [[0, I], [−M⁻¹K, −M⁻¹C]]
-//! B = [[0], [M⁻¹ f_c]]   y = C x: every DOF, then each tagged site's x and z   D = 0
+//! f_c = [F_d, F_r] (columns x0, z0 | x0_dot, z0_dot)   G = M⁻¹ F_r
+//! x = [q; v], v = q̇ − G u   u = [x0, z0]   A = [[0, I], [−M⁻¹K, −M⁻¹C]]
+//! B = [[G], [M⁻¹ (F_d − C G)]]   y = C x: every DOF, then each tagged site's x and z   D = 0
 //! ```
 //!
 //! The emitted code solves with M (never assumes it diagonal).
@@ -28,10 +32,15 @@ pub mod zip;
 use seatdyn_core::{DofKind, ModelDescription, Param};
 use seatdyn_derive::{Derived, SymMatrix};
 
-/// Names of the state-space inputs (the columns of `f_c`: the core's `x0, z0, xd0, zd0`).
-pub const INPUT_NAMES: [&str; 4] = ["x0", "z0", "x0_dot", "z0_dot"];
+/// Names of the columns of `f_c` (the core's `x0, z0, xd0, zd0`): the floor displacements
+/// and their rates.
+pub const F_C_COLUMNS: [&str; 4] = ["x0", "z0", "x0_dot", "z0_dot"];
+/// Units of [`F_C_COLUMNS`].
+pub const F_C_COLUMN_UNITS: [&str; 4] = ["m", "m", "m/s", "m/s"];
+/// Names of the state-space inputs: the floor displacements only.
+pub const INPUT_NAMES: [&str; 2] = ["x0", "z0"];
 /// Units of [`INPUT_NAMES`].
-pub const INPUT_UNITS: [&str; 4] = ["m", "m", "m/s", "m/s"];
+pub const INPUT_UNITS: [&str; 2] = ["m", "m"];
 
 /// One output of the state space: a sparse row over the DOFs (`y = row · q`).
 #[derive(Clone, Debug, PartialEq)]
@@ -90,10 +99,12 @@ impl<'a> Export<'a> {
         self.desc().dofs.iter().map(|d| d.name.clone()).collect()
     }
 
-    /// State names: the DOFs, then their rates (`x1`, …, `x1_dot`, …).
+    /// State names: the DOFs, then their velocity states `v = q̇ − G u` (`x1`, …, `x1_v`, …):
+    /// the rate of the DOF less the part the floor's velocity feeds through the dampers
+    /// directly (equal to the rate whenever the floor is still).
     pub fn state_names(&self) -> Vec<String> {
         let mut s = self.dof_names();
-        s.extend(self.desc().dofs.iter().map(|d| format!("{}_dot", d.name)));
+        s.extend(self.desc().dofs.iter().map(|d| format!("{}_v", d.name)));
         s
     }
 

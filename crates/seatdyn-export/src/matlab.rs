@@ -78,7 +78,7 @@ fn matrices(e: &Export) -> String {
 %{up}_MATRICES  M, C, K and f_c of M q'' + C q' + K q = f_c u.\n\
 %   [M, C, K, f_c] = {m}_matrices(p) for a struct p of parameter overrides (SI);\n\
 %   {m}_matrices() or {m}_matrices(struct()) gives the defaults. Rows follow the\n\
-%   DOFs {dofs}; f_c columns are u = [x0, z0, x0_dot, z0_dot] (m, m, m/s, m/s).\n",
+%   DOFs {dofs}; f_c columns are [x0, z0, x0_dot, z0_dot] (m, m, m/s, m/s).\n",
         up = m.to_uppercase(),
         dofs = one_line(&e.dof_names().join(", ")),
     );
@@ -109,10 +109,12 @@ fn state_space(e: &Export) -> String {
     let units: Vec<&str> = outputs.iter().map(|o| o.unit).collect();
     let mut s = format!(
         "function [A, B, C, D, names] = {m}_state_space(p)\n\
-%{up}_STATE_SPACE  x' = A x + B u, y = C x + D u (thesis eq. 3.5).\n\
+%{up}_STATE_SPACE  x' = A x + B u, y = C x + D u, u the floor displacements.\n\
 %   [A, B, C, D, names] = {m}_state_space(p) for a struct p of parameter overrides\n\
-%   (as {m}_matrices). x = [q; q'], u = [x0, z0, x0_dot, z0_dot], y = every DOF then\n\
-%   the tagged sites' x and z displacements; D = 0. names has the fields StateName,\n\
+%   (as {m}_matrices). u = [x0, z0], the floor displacements (driving z0 alone gives\n\
+%   the frequency response); x = [q; v], v = q' - G u, G = M \\ f_c(:, 3:4), the\n\
+%   floor's velocity absorbed into the state; y = every DOF then the tagged sites'\n\
+%   x and z displacements; D = 0. names has the fields StateName,\n\
 %   StateUnit, InputName, InputUnit, OutputName and OutputUnit (cell arrays), as ss() takes:\n\
 %     sys = ss(A, B, C, D, 'StateName', names.StateName, 'InputName', names.InputName, ...\n\
 %              'OutputName', names.OutputName);\n",
@@ -122,7 +124,7 @@ fn state_space(e: &Export) -> String {
     let _ = writeln!(
         s,
         "if nargin < 1\n  p = struct();\nend\n[M, Cd, K, f_c] = {m}_matrices(p);\nn = size(M, 1);\n\
-A = [zeros(n), eye(n); -(M \\ K), -(M \\ Cd)];\nB = [zeros(n, 4); M \\ f_c];\n\
+A = [zeros(n), eye(n); -(M \\ K), -(M \\ Cd)];\nG = M \\ f_c(:, 3:4);\nB = [G; M \\ (f_c(:, 1:2) - Cd * G)];\n\
 C = zeros({}, 2 * n);",
         outputs.len()
     );
@@ -131,7 +133,7 @@ C = zeros({}, 2 * n);",
             let _ = writeln!(s, "C({}, {}) = {};", k + 1, i + 1, num(c));
         }
     }
-    let _ = writeln!(s, "D = zeros({}, 4);", outputs.len());
+    let _ = writeln!(s, "D = zeros({}, 2);", outputs.len());
     let _ = writeln!(s, "names = struct();");
     let _ = writeln!(s, "names.StateName = {}';", cell(&e.state_names()));
     let _ = writeln!(s, "names.StateUnit = {}';", cell(&e.state_units()));

@@ -1,7 +1,7 @@
 //! The numeric matrices and state space at the export's parameter values, each entry named
 //! by its row and column and given its unit; and their long-format CSV.
 
-use crate::{num, units, Export, INPUT_NAMES};
+use crate::{num, units, Export, F_C_COLUMNS, INPUT_NAMES};
 use nalgebra::{DMatrix, DVector};
 use seatdyn::system::{LinearSystem, Quantity};
 use seatdyn_core::DofKind;
@@ -26,12 +26,14 @@ pub fn tables(e: &Export) -> Vec<Table> {
     let n = e.n();
     let kinds: Vec<DofKind> = desc.dofs.iter().map(|d| d.kind).collect();
     let dofs = e.dof_names();
+    let columns: Vec<String> = F_C_COLUMNS.iter().map(|s| s.to_string()).collect();
     let inputs: Vec<String> = INPUT_NAMES.iter().map(|s| s.to_string()).collect();
+    let ni = inputs.len();
     let states = e.state_names();
     let outputs = e.outputs();
     let out_names: Vec<String> = outputs.iter().map(|o| o.name.clone()).collect();
     let sys = LinearSystem::new(desc, &e.values);
-    let ss = sys.state_space();
+    let ss = sys.floor_state_space();
     let rows: Vec<DVector<f64>> = outputs
         .iter()
         .map(|o| {
@@ -42,7 +44,9 @@ pub fn tables(e: &Export) -> Vec<Table> {
             r
         })
         .collect();
-    let (c_out, d_out) = ss.outputs(&sys, &rows, Quantity::Displacement);
+    let (c_out, d_out) = ss
+        .outputs(&rows, Quantity::Displacement)
+        .expect("displacement outputs are proper");
     let mats = desc.matrices(&e.values);
     let grid = |r: usize, c: usize, f: &dyn Fn(usize, usize) -> String| -> Vec<Vec<String>> {
         (0..r).map(|i| (0..c).map(|j| f(i, j)).collect()).collect()
@@ -51,7 +55,7 @@ pub fn tables(e: &Export) -> Vec<Table> {
         name,
         rows: dofs.clone(),
         cols: if name == "f_c" {
-            inputs.clone()
+            columns.clone()
         } else {
             dofs.clone()
         },
@@ -90,7 +94,7 @@ pub fn tables(e: &Export) -> Vec<Table> {
             name: "state_space.B",
             rows: states.clone(),
             cols: inputs.clone(),
-            units: grid(2 * n, 4, &|i, j| {
+            units: grid(2 * n, ni, &|i, j| {
                 state(i).per_second(1).over(units::input_dim(j)).render()
             }),
             values: ss.b.clone(),
@@ -108,7 +112,7 @@ pub fn tables(e: &Export) -> Vec<Table> {
             name: "state_space.D",
             rows: out_names,
             cols: inputs,
-            units: grid(outputs.len(), 4, &|i, j| {
+            units: grid(outputs.len(), ni, &|i, j| {
                 output_dim(i).over(units::input_dim(j)).render()
             }),
             values: d_out,

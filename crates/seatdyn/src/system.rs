@@ -79,6 +79,69 @@ impl LinearSystem {
         b.view_mut((n, ni), (n, ni)).copy_from(&(&minv * &self.fc));
         StateSpace { n, a, b, minv }
     }
+
+    /// The state space with the floor displacements as its only inputs (what FMI tools,
+    /// `control.ss` and Simulink expect to drive): `x = [q; v]`, `v = q̇ − G u`,
+    /// `G = M⁻¹ f_c,rate`, so that `ẋ = A x + B u` with the same `A` as
+    /// [`LinearSystem::state_space`] and `B = [[G], [M⁻¹ (f_c,disp − C G)]]`. The floor's
+    /// velocity, which eq. 3.5 takes as a separate input, is absorbed into the state:
+    /// driving `u` alone gives the frequency response exactly, where eq. 3.5 driven by
+    /// `z0` alone (its rate left at zero) is silently wrong. `v = q̇` whenever the floor
+    /// is still.
+    pub fn floor_state_space(&self) -> FloorStateSpace {
+        let ss = self.state_space();
+        let n = self.n;
+        let g = &ss.minv * &self.fc;
+        let lower = &ss.minv * (&self.fk - &self.c * &g);
+        let ni = self.n_inputs();
+        let mut b = DMatrix::zeros(2 * n, ni);
+        b.view_mut((0, 0), (n, ni)).copy_from(&g);
+        b.view_mut((n, 0), (n, ni)).copy_from(&lower);
+        FloorStateSpace {
+            n,
+            a: ss.a,
+            b,
+            rate_gain: g,
+        }
+    }
+}
+
+/// `ẋ = A x + B u`, `x = [q; q̇ − G u]`, `u` = the floor displacements (`x0, z0` or the
+/// model's named inputs): [`LinearSystem::floor_state_space`].
+#[derive(Clone, Debug)]
+pub struct FloorStateSpace {
+    pub n: usize,
+    pub a: DMatrix<f64>,
+    pub b: DMatrix<f64>,
+    /// `G = M⁻¹ f_c,rate` (n × inputs): `q̇ = v + G u`.
+    pub rate_gain: DMatrix<f64>,
+}
+
+impl FloorStateSpace {
+    /// Output matrices `(C, D)` so that `out = C x + D u` for outputs given as rows over the
+    /// DOFs: displacements read `q` (`D = 0`), velocities `v + G u` (`D = r G`).
+    /// Accelerations need `u̇` and are not a proper output of displacement inputs: `None`.
+    pub fn outputs(
+        &self,
+        rows: &[DVector<f64>],
+        q: Quantity,
+    ) -> Option<(DMatrix<f64>, DMatrix<f64>)> {
+        let n = self.n;
+        let ni = self.b.ncols();
+        let mut c = DMatrix::zeros(rows.len(), 2 * n);
+        let mut d = DMatrix::zeros(rows.len(), ni);
+        for (i, r) in rows.iter().enumerate() {
+            match q {
+                Quantity::Displacement => c.view_mut((i, 0), (1, n)).copy_from(&r.transpose()),
+                Quantity::Velocity => {
+                    c.view_mut((i, n), (1, n)).copy_from(&r.transpose());
+                    d.row_mut(i).copy_from(&(r.transpose() * &self.rate_gain));
+                }
+                Quantity::Acceleration => return None,
+            }
+        }
+        Some((c, d))
+    }
 }
 
 /// What a state-space output measures.

@@ -64,12 +64,7 @@ fn variables(e: &Export) -> Vec<Var> {
             description: p.description.clone(),
         });
     }
-    let what = [
-        "fore-aft floor displacement",
-        "vertical floor displacement",
-        "fore-aft floor velocity (the rate of x0)",
-        "vertical floor velocity (the rate of z0)",
-    ];
+    let what = ["fore-aft floor displacement", "vertical floor displacement"];
     for (k, name) in INPUT_NAMES.iter().enumerate() {
         v.push(Var {
             name: name.to_string(),
@@ -101,7 +96,11 @@ fn variables(e: &Export) -> Vec<Var> {
             }),
             description: format!(
                 "{} of body {}",
-                if i < n { "displacement" } else { "velocity" },
+                if i < n {
+                    "displacement"
+                } else {
+                    "velocity less the floor velocity's direct feed through dampers (v = q' - G u)"
+                },
                 desc.dofs[i % n].body
             ),
         });
