@@ -59,6 +59,7 @@ pub fn default_report() -> Vec<seatdyn_report::Document> {
     seatdyn_report::build(&seatdyn_report::Inputs {
         on_quarter_car: &on_quarter_car,
         progress: &|_| {},
+        provenance: "seatdyn (acceptance tests)",
     })
     .unwrap_or_else(|e| panic!("report: {e}"))
 }

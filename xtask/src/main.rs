@@ -84,6 +84,7 @@ fn bless(root: &Path) -> ExitCode {
             "--test",
             "report_expected",
             "--",
+            "default_report_tables_and_figure_data_are_unchanged",
         ])
         .args(["--nocapture", "--test-threads", "1"])
         .status();

@@ -5,6 +5,33 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+/// What wrote the report, for its footer: version, commit (embedded at build time by
+/// `build.rs`) and today's date (UTC).
+pub fn provenance() -> String {
+    let days = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() / 86_400) as i64;
+    let (y, m, d) = civil_from_days(days);
+    format!(
+        "seatdyn {}, commit {}, {y:04}-{m:02}-{d:02}",
+        env!("CARGO_PKG_VERSION"),
+        env!("SEATDYN_COMMIT")
+    )
+}
+
+/// The proleptic Gregorian date of a day count from 1970-01-01 (H. Hinnant's algorithm).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
 /// Files the report writes, relative to the output folder (`seatdyn report --list-files`).
 pub fn expected_files() -> Vec<String> {
     seatdyn_report::files()
@@ -26,9 +53,11 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
             .map(|l| l.desc)
             .map_err(Into::into)
     };
+    let provenance = provenance();
     let docs = seatdyn_report::build(&seatdyn_report::Inputs {
         on_quarter_car: &on_quarter_car,
         progress: &progress,
+        provenance: &provenance,
     })
     .map_err(|e| e.to_string())?;
     write_documents(&docs, out, &progress)
@@ -69,6 +98,7 @@ pub fn run_model(m: &ModelReport, out: &Path, quiet: bool) -> Result<Vec<PathBuf
             desc: &m.loaded.desc,
             on_vehicle: m.on_vehicle.as_ref(),
             progress: &progress,
+            provenance: &provenance(),
         })
         .map_err(|e| e.to_string())?;
     write_documents(&docs, out, &progress)
@@ -94,4 +124,17 @@ fn write_documents(
         out.display()
     ));
     Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn civil_dates_follow_the_calendar() {
+        // 1970-01-01 is day 0; 2000-02-29 (a leap day of a century divisible by 400) is
+        // day 11 016; 2026-12-19 is day 20 806.
+        assert_eq!(super::civil_from_days(0), (1970, 1, 1));
+        assert_eq!(super::civil_from_days(11_016), (2000, 2, 29));
+        assert_eq!(super::civil_from_days(20_806), (2026, 12, 19));
+        assert_eq!(super::civil_from_days(-1), (1969, 12, 31));
+    }
 }

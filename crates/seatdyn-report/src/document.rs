@@ -22,26 +22,46 @@ pub struct Table {
 }
 
 impl Table {
+    /// The table for reading: long computed numbers rounded to [`READING_DIGITS`]
+    /// significant digits (the CSV keeps every digit), transcribed thesis values as printed,
+    /// text cells left-aligned and numbers right-aligned, backticked names as code.
     pub fn html(&self) -> String {
+        // The caption stands above the scrolling box, so a wide table never clips it.
         let mut s = format!(
-            "<div class=\"scroll\"><table id=\"{}\"><caption>{}</caption><thead><tr>",
-            self.id,
-            esc(&self.caption)
+            "<p class=\"caption\">{}</p><div class=\"scroll\"><table id=\"{}\"><thead><tr>",
+            prose(&self.caption),
+            self.id
         );
-        for h in &self.header {
-            let _ = write!(s, "<th>{}</th>", esc(h));
+        let text_col: Vec<bool> = (0..self.header.len())
+            .map(|j| {
+                self.rows
+                    .iter()
+                    .filter_map(|r| r.get(j))
+                    .any(|c| !is_numeric_cell(c))
+            })
+            .collect();
+        for (j, h) in self.header.iter().enumerate() {
+            let class = if text_col[j] { " class=\"t\"" } else { "" };
+            let _ = write!(s, "<th{class}>{}</th>", prose(h));
         }
         s.push_str("</tr></thead><tbody>");
         for r in &self.rows {
             s.push_str("<tr>");
-            for c in r {
-                let _ = write!(s, "<td>{}</td>", esc(c));
+            for (j, c) in r.iter().enumerate() {
+                let printed = self.header.get(j).is_some_and(|h| transcribed(h));
+                let shown = if printed { c.clone() } else { reading(c) };
+                let class = if is_numeric_cell(c) {
+                    ""
+                } else {
+                    " class=\"t\""
+                };
+                let _ = write!(s, "<td{class}>{}</td>", esc(&shown));
             }
             s.push_str("</tr>");
         }
         s.push_str("</tbody></table></div>");
         if !self.note.is_empty() {
-            let _ = write!(s, "<p class=\"note\">{}</p>", esc(&self.note));
+            let _ = write!(s, "<p class=\"note\">{}</p>", prose(&self.note));
         }
         s
     }
@@ -60,6 +80,125 @@ impl Table {
         }
         s
     }
+}
+
+/// Significant digits a long computed number is shown with in the HTML tables.
+pub const READING_DIGITS: usize = 4;
+
+/// Whether a column holds values transcribed from the thesis (shown as printed).
+pub fn transcribed(header: &str) -> bool {
+    let h = header.to_ascii_lowercase();
+    h.contains("printed") || h.contains("thesis")
+}
+
+/// A cell that reads as a number (with an optional trailing unit or `%`): right-aligned.
+fn is_numeric_cell(c: &str) -> bool {
+    let head = c.split_whitespace().next().unwrap_or("");
+    !head.is_empty() && head.trim_start_matches(['+', '-']).parse::<f64>().is_ok()
+}
+
+/// A cell for reading: a plain number printed with more than six significant digits (a
+/// raw computed float) is rounded to [`READING_DIGITS`]; a rounded negative zero loses its
+/// sign; anything else is shown as it is.
+pub fn reading(cell: &str) -> String {
+    let Ok(x) = cell.trim().parse::<f64>() else {
+        return strip_negative_zero(cell);
+    };
+    let digits = cell
+        .trim()
+        .split(['e', 'E'])
+        .next()
+        .unwrap_or("")
+        .chars()
+        .filter(char::is_ascii_digit)
+        .collect::<String>();
+    let significant = digits.trim_start_matches('0').len();
+    if significant <= 6 || !x.is_finite() || x == 0.0 {
+        return strip_negative_zero(cell);
+    }
+    significant_digits(x, READING_DIGITS)
+}
+
+/// `x` with `digits` significant digits, in plain notation from 1e-4 to 1e6, else
+/// scientific.
+pub fn significant_digits(x: f64, digits: usize) -> String {
+    let mag = x.abs().log10().floor() as i32;
+    if !(-4..6).contains(&mag) {
+        return format!("{:.*e}", digits.saturating_sub(1), x);
+    }
+    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
+    strip_negative_zero(&format!("{x:.decimals$}"))
+}
+
+/// `-0`, `-0.0`, `-0 %`, … (a negative number that rounded to zero) without the sign.
+fn strip_negative_zero(s: &str) -> String {
+    match s.strip_prefix('-') {
+        Some(rest)
+            if rest
+                .split_whitespace()
+                .next()
+                .is_some_and(|n| n.parse::<f64>() == Ok(0.0)) =>
+        {
+            rest.to_string()
+        }
+        _ => s.to_string(),
+    }
+}
+
+/// A percentage with a sign, `decimals` after the point; a change that rounds to zero is
+/// `0 %`, never `-0 %` or `+0 %`.
+pub fn signed_percent(x: f64, decimals: usize) -> String {
+    let s = format!("{x:+.decimals$}");
+    let zero = s[1..].parse::<f64>() == Ok(0.0);
+    if zero {
+        format!("{} %", &s[1..])
+    } else {
+        format!("{s} %")
+    }
+}
+
+/// Caption or note text as HTML: escaped, with `backticked` names set as code (the captions
+/// are written once for the HTML and the docs, in the docs' markdown).
+pub fn prose(s: &str) -> String {
+    code_spans(&esc(s))
+}
+
+/// HTML with `backticked` names set as `<code>`; an unpaired backtick stays as it is.
+pub fn code_spans(html: &str) -> String {
+    if html.matches('`').count() % 2 == 1 {
+        return html.to_string();
+    }
+    let mut out = String::with_capacity(html.len());
+    for (i, part) in html.split('`').enumerate() {
+        if i % 2 == 1 {
+            let _ = write!(out, "<code>{part}</code>");
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+/// What the DOF names of a model mean, for a table that names DOFs: each body's DOFs
+/// (`x1, z1, th1: pelvis`), then what x, z and th are.
+pub fn dof_legend(d: &seatdyn_core::ModelDescription) -> String {
+    let mut bodies: Vec<(&str, Vec<&str>)> = Vec::new();
+    for dof in &d.dofs {
+        match bodies.iter_mut().find(|(b, _)| *b == dof.body) {
+            Some((_, names)) => names.push(&dof.name),
+            None => bodies.push((&dof.body, vec![&dof.name])),
+        }
+    }
+    let list: Vec<String> = bodies
+        .iter()
+        .map(|(b, names)| format!("{}: {}", names.join(", "), b.replace('_', " ")))
+        .collect();
+    format!(
+        "DOFs ({}): {}. x is fore-aft and z vertical displacement of the body's centre of \
+         gravity (m), th its pitch rotation (rad).",
+        d.name,
+        list.join("; ")
+    )
 }
 
 /// CSV text in plain ASCII, so that a spreadsheet reads it right without a byte-order mark:
@@ -189,6 +328,38 @@ mod tests {
         assert_eq!(csv_field("Case 1"), "Case 1");
         assert_eq!(csv_field("a,b"), "\"a,b\"");
         assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
+    }
+
+    #[test]
+    fn long_computed_numbers_are_rounded_for_reading_only() {
+        assert_eq!(reading("58.99595001278165"), "59.00");
+        assert_eq!(reading("0.000123456789"), "0.0001235");
+        assert_eq!(reading("118.00000000000001"), "118.0");
+        assert_eq!(reading("3652.6"), "3652.6");
+        assert_eq!(reading("-0 %"), "0 %");
+        assert_eq!(reading("-0.00"), "0.00");
+        assert_eq!(reading("Case 1"), "Case 1");
+        assert_eq!(reading("1234567.891"), "1.235e6");
+        let t = Table {
+            id: "t".into(),
+            caption: "a `code` caption".into(),
+            header: vec!["name".into(), "thesis value".into(), "seatdyn (W)".into()],
+            rows: vec![vec!["x".into(), "3304.444123".into(), "3304.444123".into()]],
+            note: String::new(),
+        };
+        let h = t.html();
+        assert!(h.contains("<td>3304.444123</td><td>3304</td>"), "{h}");
+        assert!(h.contains("<code>code</code>") && !h.contains('`'), "{h}");
+        assert!(h.contains("<td class=\"t\">x</td>"), "{h}");
+        assert!(t.csv().contains("3304.444123,3304.444123"));
+    }
+
+    #[test]
+    fn signed_percent_has_no_signed_zero() {
+        assert_eq!(signed_percent(-0.3, 0), "0 %");
+        assert_eq!(signed_percent(0.04, 1), "0.0 %");
+        assert_eq!(signed_percent(-2.6, 0), "-3 %");
+        assert_eq!(signed_percent(12.0, 1), "+12.0 %");
     }
 
     #[test]

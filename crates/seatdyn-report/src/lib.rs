@@ -37,6 +37,9 @@ pub struct Inputs<'a> {
         &'a dyn Fn(&str) -> Result<ModelDescription, Box<dyn std::error::Error + Send + Sync>>,
     /// Called with a line saying what is being computed, before each step.
     pub progress: &'a dyn Fn(&str),
+    /// What wrote the report, for the page's footer (version, commit, date), e.g.
+    /// `seatdyn 0.1.0, commit 51ca3f5, 2026-12-19`: the caller knows, the report does no I/O.
+    pub provenance: &'a str,
 }
 
 /// One file of the report: its path relative to the output folder, and its bytes.
@@ -149,7 +152,7 @@ pub fn build(inputs: &Inputs) -> Result<Vec<Document>, ReportError> {
     });
     docs.push(Document {
         path: "index.html".into(),
-        contents: html::page(&parts, PNG).into_bytes(),
+        contents: html::page(&parts, PNG, inputs.provenance).into_bytes(),
     });
     Ok(docs)
 }

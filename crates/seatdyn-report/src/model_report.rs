@@ -26,6 +26,8 @@ pub struct ModelInputs<'a> {
     /// The model composed on the quarter car, for the ride section (`None`: no ride).
     pub on_vehicle: Option<&'a ModelDescription>,
     pub progress: &'a dyn Fn(&str),
+    /// What wrote the report, for the page's footer (version, commit, date).
+    pub provenance: &'a str,
 }
 
 /// One part of the page.
@@ -170,8 +172,8 @@ fn power_table(d: &ModelDescription) -> Result<Table, ReportError> {
         caption: format!("Weighted absorbed power of the occupant by body, {}", d.name),
         header: vec![
             "body".into(),
-            "tone sum, 1 m/s2 at 1..20 Hz (W)".into(),
-            "mean, white 0.1 (m/s2)^2/Hz, 0.5-80 Hz (W)".into(),
+            "tone sum, 1 m/s² at 1–20 Hz (W)".into(),
+            "mean, white 0.1 (m/s²)²/Hz, 0.5–80 Hz (W)".into(),
         ],
         rows,
         note: "Occupant translational dampers, x0 and z0 independent. The tone sum is the thesis's convention and grows with the number of tones; the mean power is grid-independent.".into(),
@@ -203,7 +205,7 @@ fn modes_table(d: &ModelDescription) -> Table {
             "energy share".into(),
         ],
         rows,
-        note: String::new(),
+        note: crate::document::dof_legend(d),
     }
 }
 
@@ -251,8 +253,8 @@ fn ride_table(v: &ModelDescription) -> Result<Table, ReportError> {
         header: vec![
             "road".into(),
             "km/h".into(),
-            "seat z a_w (m/s2)".into(),
-            "vibration total value (m/s2)".into(),
+            "seat z a_w (m/s²)".into(),
+            "vibration total value (m/s²)".into(),
             "SEAT z (%)".into(),
             "absorbed power (W)".into(),
         ],
@@ -390,7 +392,7 @@ pub fn build_model(inputs: &ModelInputs) -> Result<Vec<Document>, ReportError> {
     }
     docs.push(Document {
         path: "index.html".into(),
-        contents: html::model_page(inputs.desc, &parts, crate::PNG).into_bytes(),
+        contents: html::model_page(inputs.desc, &parts, crate::PNG, inputs.provenance).into_bytes(),
     });
     Ok(docs)
 }

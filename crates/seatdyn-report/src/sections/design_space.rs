@@ -24,10 +24,10 @@ pub const SECTION: Section = Section {
     heading: "Design space — sweeps, Pareto front, occupants",
     intro: "<p>The Case 3 seat (backrest at 21°) under 1 m/s² tones at 1–20 Hz, weighted \
 absorbed power, within the seat parts' sag and travel limits (docs/optimisation.md). The \
-parameters are printed in full so that <code>seatdyn power case3-21 --input acceleration:1 \
---weighted --param …</code> reproduces every power.</p>",
+parameters are rounded here for reading; each table's CSV holds them in full, so that <code>seatdyn power case3-21 --input acceleration:1 \
+--weighted --param …</code> with its values reproduces every power.</p>",
     figure_ids: || ids(&["fig-pareto"]),
-    table_ids: || ids(&["table-sweep", "table-pareto", "table-robust"]),
+    table_ids: || ids(&["table-sweep", "table-pareto", "table-robust", "table-robust-seat"]),
     build,
 };
 
@@ -106,7 +106,10 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
     let sweep = sweep_table(&s, &names)?;
     let (pareto, figure) = pareto_table(&s, &names)?;
     Ok(Contents {
-        tables: vec![sweep, pareto, robust_table(&s, findings)?],
+        tables: [vec![sweep, pareto], robust_tables(&s, findings)?]
+            .into_iter()
+            .flatten()
+            .collect(),
         figures: vec![figure],
     })
 }
@@ -208,7 +211,7 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
     .to_svg(760, 420);
     let fig = Figure {
         id: "fig-pareto".into(),
-        caption: "Pareto front of the Case 3 seat under 1 m/s²: weighted absorbed power against the largest static sag and peak travel over their limits (each seat of Table table-pareto is one point on each curve)".into(),
+        caption: "Pareto front of the Case 3 seat under 1 m/s²: weighted absorbed power against the largest static sag and peak travel over their limits (each seat of the Pareto table below is one point on each curve)".into(),
         svg,
         csv: series_csv("use", &series),
     };
@@ -222,7 +225,9 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
     Ok((table, fig))
 }
 
-fn robust_table(s: &Setup, findings: &Findings) -> Result<Table, ReportError> {
+/// The robust seat: power per occupant (table-robust) and its parameters beside the thesis
+/// occupant's optimum (table-robust-seat, one row per design variable, so the page fits).
+fn robust_tables(s: &Setup, findings: &Findings) -> Result<Vec<Table>, ReportError> {
     let own = occupant_mass(&s.d, &s.base);
     let bases: Vec<(String, f64, Vec<f64>)> = OCCUPANTS
         .iter()
@@ -278,18 +283,44 @@ fn robust_table(s: &Setup, findings: &Findings) -> Result<Table, ReportError> {
         }
         r.push(full(s.power(base, &x)));
         r.push(ok(&x).into());
-        r.extend(x.iter().map(|v| full(*v)));
         rows.push(r);
     }
-    Ok(Table {
+    let seat_rows = s
+        .vars
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            vec![
+                param_header(&s.d, &v.param),
+                nominal.get(i).map_or("-".into(), |y| full(*y)),
+                full(x[i]),
+            ]
+        })
+        .collect();
+    let seat = Table {
+        id: "table-robust-seat".into(),
+        caption: "The robust seat's parameters beside the optimum for the thesis occupant alone".into(),
+        header: vec!["parameter (unit)".into(), "optimum for p50".into(), "robust seat".into()],
+        rows: seat_rows,
+        note: "seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 gives the robust seat; the optimum for p50 is Table 5.2's constrained seatdyn column.".into(),
+    };
+    let power = Table {
         id: "table-robust".into(),
         caption: "One seat for light and heavy drivers: the optimum for the thesis occupant (Table 5.2, constrained) and the robust seat (worst case over the three occupants, every one within the limits), weighted absorbed power per occupant".into(),
         header: ["occupant", "mass (kg)", "mass factor", "optimum for p50 (W)", "within limits", "robust seat (W)", "within limits"]
             .iter()
             .map(|h| h.to_string())
-            .chain(s.vars.iter().map(|v| format!("robust {}", v.param)))
             .collect(),
         rows,
-        note: "Occupant masses × factor, inertias × factor^(5/3); p5 and p95 are ISO 7096's light (52-55 kg) and heavy (98-103 kg) test persons. The robust seat's parameters close each row. seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 gives it.".into(),
-    })
+        note: "Occupant masses × factor, inertias × factor^(5/3); p5 and p95 are ISO 7096's light (52-55 kg) and heavy (98-103 kg) test persons. The robust seat's parameters are in the next table.".into(),
+    };
+    Ok(vec![power, seat])
+}
+
+/// A design variable's column header with its unit (`K_sh1 (N/m)`).
+fn param_header(d: &seatdyn_core::ModelDescription, name: &str) -> String {
+    match d.params.iter().find(|p| p.name == name) {
+        Some(p) => format!("{name} ({})", p.role.si_unit()),
+        None => name.to_string(),
+    }
 }

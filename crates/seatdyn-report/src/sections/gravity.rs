@@ -146,7 +146,7 @@ fn modes_table(pairs: &[Pair]) -> Table {
                 p.unloaded.dofs[u.dominant].name.clone(),
                 fx(v.freq_hz, 3),
                 p.loaded.dofs[v.dominant].name.clone(),
-                format!("{:+.0} %", 100.0 * (v.freq_hz / u.freq_hz - 1.0)),
+                crate::document::signed_percent(100.0 * (v.freq_hz / u.freq_hz - 1.0), 0),
             ]);
         }
     }
@@ -219,7 +219,7 @@ fn power_table(pairs: &[Pair]) -> Table {
                 iname.to_string(),
                 fx(a, 4),
                 fx(b, 4),
-                format!("{:+.1} %", 100.0 * (b / a - 1.0)),
+                crate::document::signed_percent(100.0 * (b / a - 1.0), 1),
             ]);
         }
     }

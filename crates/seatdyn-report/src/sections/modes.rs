@@ -20,6 +20,13 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
     let mut descriptions = Vec::new();
     let mut mrows = Vec::new();
     let mut prows = Vec::new();
+    // The model with the most DOFs names every DOF the tables show (the others are subsets).
+    let widest = THESIS_MODELS
+        .iter()
+        .map(|n| model(n))
+        .max_by_key(|d| d.n_dof())
+        .expect("thesis models");
+    let legend = crate::document::dof_legend(&widest);
     for name in THESIS_MODELS {
         let d = model(name);
         // The model's name on each row; its description once, in the note.
@@ -54,14 +61,14 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
         caption: "Undamped modes of the thesis models: natural frequencies of K φ = ω² M φ and the DOF holding the largest share of each mode's kinetic energy".into(),
         header: vec!["model".into(), "mode".into(), "f (Hz)".into(), "dominant DOF".into(), "energy share".into()],
         rows: mrows,
-        note: format!("Models: {}.", descriptions.join("; ")),
+        note: format!("Models: {}. {legend}", descriptions.join("; ")),
     };
     let poles = Table {
         id: "table-poles".into(),
         caption: "Damped poles of the thesis models (eigenvalues of the state matrix): natural frequency |λ|/2π and damping ratio −Re λ/|λ|, one line per complex pair or real pole".into(),
         header: vec!["model".into(), "pole".into(), "f_n (Hz)".into(), "ζ".into(), "dominant DOF".into()],
         rows: prows,
-        note: format!("Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance. Models: {}.", descriptions.join("; ")),
+        note: format!("Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance. Models: {}. {legend}", descriptions.join("; ")),
     };
     Ok(Contents {
         tables: vec![modes, poles],
