@@ -6,6 +6,9 @@
 //! - `cargo xtask codegen --check` fails, naming every stale file, when a committed artifact
 //!   differs from what its sources produce (CI runs it);
 //! - `cargo xtask errata [--check]` does the same for the errata table only;
+//! - `cargo xtask test [ARGS…]` is the README's test command: it provides the outside tools
+//!   the tests run (a project venv for the Python ones, apt-get or a one-line instruction for
+//!   Octave, a C compiler and Chromium), then runs `cargo test --workspace --release ARGS…`;
 //! - `cargo xtask bless` re-records the report fixtures in `tests/fixtures/report-expected/`
 //!   after a deliberate change of content, printing per file how many numbers moved and the
 //!   largest relative change (it runs `tests/report_expected.rs` with `SEATDYN_BLESS=1`).
@@ -15,6 +18,7 @@
 
 mod artifacts;
 mod errata;
+mod test;
 
 use artifacts::{ensure_file_contents, Ensured};
 use std::path::{Path, PathBuf};
@@ -30,7 +34,7 @@ fn root() -> PathBuf {
 
 fn usage() -> ExitCode {
     eprintln!(
-        "usage: cargo xtask codegen [--check] | cargo xtask errata [--check] | cargo xtask bless"
+        "usage: cargo xtask codegen [--check] | cargo xtask errata [--check] | cargo xtask bless | cargo xtask test [CARGO TEST ARGS]"
     );
     ExitCode::from(2)
 }
@@ -70,42 +74,13 @@ fn run(root: &Path, scope: Scope, check: bool) -> Result<Vec<Ensured>, String> {
     Ok(outcomes)
 }
 
-/// Re-records the report fixtures: the acceptance test that holds invariant (d), in bless
-/// mode, prints what moved. Running the test (not a copy of it) keeps one comparison.
-fn bless(root: &Path) -> ExitCode {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = std::process::Command::new(cargo)
-        .current_dir(root)
-        .env("SEATDYN_BLESS", "1")
-        .args([
-            "test",
-            "--release",
-            "--quiet",
-            "--test",
-            "report_expected",
-            "--",
-            "default_report_tables_and_figure_data_are_unchanged",
-        ])
-        .args(["--nocapture", "--test-threads", "1"])
-        .status();
-    match status {
-        Ok(s) if s.success() => ExitCode::SUCCESS,
-        Ok(s) => {
-            eprintln!("error: the bless run failed ({s})");
-            ExitCode::FAILURE
-        }
-        Err(e) => {
-            eprintln!("error: could not run cargo: {e}");
-            ExitCode::FAILURE
-        }
-    }
-}
-
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    if args.as_slice() == ["bless"] {
-        return bless(&root());
+    match args.as_slice() {
+        ["bless"] => return test::bless(&root()),
+        ["test", rest @ ..] => return test::run(&root(), rest),
+        _ => {}
     }
     let (scope, check) = match args.as_slice() {
         ["codegen"] => (Scope::All, false),
