@@ -42,8 +42,9 @@ fn dof_selection(l: &Loaded, dofs: Option<&str>) -> Result<Vec<usize>, String> {
             l.desc.dof_index(d.trim()).ok_or_else(|| {
                 let all: Vec<&str> = l.desc.dofs.iter().map(|d| d.name.as_str()).collect();
                 format!(
-                    "--dofs: model `{}` has no DOF `{d}` (it has: {})",
+                    "--dofs: model `{}` has no DOF `{d}`{} (it has: {})",
                     l.desc.name,
+                    seatdyn_core::suggest::did_you_mean(d.trim(), all.iter().copied()),
                     all.join(", ")
                 )
             })

@@ -44,7 +44,8 @@ pub fn load_on_vehicle(
         None if std::path::Path::new(arg).exists() => arg.to_string(),
         None => {
             return Err(format!(
-                "`{arg}` is neither a built-in model ({}) nor a spec file",
+                "`{arg}` is neither a built-in model nor a spec file{}; built-in models: {}",
+                seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names()),
                 seatdyn_models::names().join(", ")
             ))
         }
@@ -92,7 +93,8 @@ pub fn load_reference(arg: &str, overrides: &[String]) -> Result<Loaded, String>
             let path = std::path::Path::new(arg);
             if !path.exists() {
                 return Err(format!(
-                    "`{arg}` is neither a built-in model ({}) nor a spec file",
+                    "`{arg}` is neither a built-in model nor a spec file{}; built-in models: {}",
+                    seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names()),
                     seatdyn_models::names().join(", ")
                 ));
             }
@@ -152,14 +154,12 @@ fn finish_reference(desc: ModelDescription, overrides: &[String]) -> Result<Load
             .split_once('=')
             .ok_or_else(|| format!("--param `{o}`: expected NAME=VALUE"))?;
         let i = desc.param_index(name.trim()).ok_or_else(|| {
+            let names: Vec<&str> = desc.params.iter().map(|p| p.name.as_str()).collect();
             format!(
-                "--param: model `{}` has no parameter `{name}` (it has: {})",
+                "--param: model `{}` has no parameter `{name}`{} (it has: {})",
                 desc.name,
-                desc.params
-                    .iter()
-                    .map(|p| p.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                seatdyn_core::suggest::did_you_mean(name.trim(), names.iter().copied()),
+                names.join(", ")
             )
         })?;
         let v: f64 = value

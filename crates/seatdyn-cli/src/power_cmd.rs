@@ -50,8 +50,9 @@ fn per_input<'a>(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Spect
         let j = desc.input_index(name.trim()).ok_or_else(|| {
             let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
             format!(
-                "--spectrum: model `{}` has no input `{name}` (its inputs: {})",
+                "--spectrum: model `{}` has no input `{name}`{} (its inputs: {})",
                 desc.name,
+                seatdyn_core::suggest::did_you_mean(name.trim(), names.iter().copied()),
                 names.join(", ")
             )
         })?;

@@ -165,6 +165,37 @@ fn bad_input_is_a_clear_error_not_a_panic() {
     }
 }
 
+/// A mistyped name gets the nearest right one (issue 26 item 5): models, subcommands,
+/// flags, parameters, DOFs and inputs; a name far from every candidate gets no guess.
+#[test]
+fn mistyped_names_get_a_did_you_mean() {
+    for (args, want) in [
+        (vec!["modes", "case3-12"], "did you mean `case3-21`?"),
+        (vec!["mdoes", "case3-21"], "'modes'"),
+        (vec!["frf", "case3-21", "--frq", "1:2:1"], "'--freq'"),
+        (
+            vec!["matrices", "case3-21", "--param", "K_vs1=1"],
+            "did you mean `K_sv1`?",
+        ),
+        (
+            vec!["frf", "case3-21", "--input", "zo", "--freq", "1:2:1"],
+            "did you mean `z0`?",
+        ),
+        (
+            vec![
+                "frf", "case3-21", "--freq", "1:2:1", "--csv", "--dofs", "z_sr",
+            ],
+            "did you mean `z_st`?",
+        ),
+    ] {
+        let (ok, _, err) = seatdyn(&args);
+        assert!(!ok, "{args:?} succeeded");
+        assert!(err.contains(want), "{args:?}: `{err}` lacks `{want}`");
+    }
+    let (_, _, err) = seatdyn(&["modes", "quarter-car-xyz"]);
+    assert!(!err.contains("did you mean"), "{err}");
+}
+
 #[test]
 fn every_spec_file_is_embedded() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");

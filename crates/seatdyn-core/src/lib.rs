@@ -28,6 +28,7 @@ use nalgebra::DMatrix;
 
 mod inputs;
 mod softest;
+pub mod suggest;
 pub use inputs::{InputKind, ModelInput, INPUTS};
 pub use softest::SoftestMode;
 

@@ -92,12 +92,13 @@ impl Input {
 
 /// The refusal of an input name the model does not have, listing the ones it has.
 pub(crate) fn unknown_input(desc: &ModelDescription, name: &str) -> crate::Error {
-    if desc.inputs == seatdyn_core::ModelInput::defaults() {
-        return crate::Error::Invalid(format!("`{name}`: use x0 or z0"));
-    }
     let names: Vec<&str> = desc.inputs.iter().map(|u| u.name.as_str()).collect();
+    let hint = seatdyn_core::suggest::did_you_mean(name, names.iter().copied().chain(["x0", "z0"]));
+    if desc.inputs == seatdyn_core::ModelInput::defaults() {
+        return crate::Error::Invalid(format!("`{name}`: use x0 or z0{hint}"));
+    }
     crate::Error::Invalid(format!(
-        "`{name}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly",
+        "`{name}`: use one of the model's inputs ({}), or x0 / z0 for the floor moving rigidly{hint}",
         names.join(", ")
     ))
 }
