@@ -167,8 +167,11 @@ def main():
         rows += list(non_classical_chain_peers(chain_spec(d, odd=37)).items())
     n = "100000" if QUICK else "1000000"
     t = time.perf_counter()
+    # Unconstrained: the power alone, as issue 15's 10^6-design target was set (the default
+    # sweep also checks sag and travel, about twice the work).
     out = json.loads(cli("sweep", "case3-21", "--samples", n, "--seed", "1", "--input",
-                         "acceleration:1", "--weighted", "--json", "--quiet"))
+                         "acceleration:1", "--weighted", "--unconstrained", "--json",
+                         "--quiet"))
     rows.append((f"seatdyn sweep case3-21, {n} designs (CLI wall)", time.perf_counter() - t))
     rows.append((f"  its own wall_s", out["wall_s"]))
     if "--ttfr" in sys.argv:

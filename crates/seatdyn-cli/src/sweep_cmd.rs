@@ -43,11 +43,16 @@ pub struct Args {
     /// Seed of the Latin hypercube (same seed, same designs).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Also compute each design's static sag and peak travel and check the spec's limits;
-    /// the best design is then the best one meeting them.
+    /// Skip the sag and travel limits: only the power is computed (about twice as fast), and
+    /// the best design is the lowest power whether or not the seat could be built. By
+    /// default each design's static sag and peak travel are checked against the spec's
+    /// limits and the best design is the best one meeting them.
     #[arg(long)]
+    unconstrained: bool,
+    /// Deprecated: the sweep is constrained by default (accepted, no effect).
+    #[arg(long, hide = true, conflicts_with = "unconstrained")]
     constrained: bool,
-    /// With --constrained: change a limit, ELEMENT:static=MM or ELEMENT:travel=MM (repeatable).
+    /// Change a limit, ELEMENT:static=MM or ELEMENT:travel=MM (repeatable).
     #[arg(long = "limit", value_name = "ELEMENT:KIND=MM")]
     limits: Vec<String>,
     /// What is evaluated: power (the tone-sum absorbed power of `seatdyn power`).
@@ -192,16 +197,17 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
             design.len()
         ));
     }
-    let lim = if r.constrained {
+    let constrained = !r.unconstrained;
+    let lim = if constrained {
         crate::optimize_cmd::limits(l, &vars, false, &r.limits)?
     } else if !r.limits.is_empty() {
-        return Err("--limit applies with --constrained".into());
+        return Err("--limit: no limits are checked with --unconstrained".into());
     } else {
         Vec::new()
     };
     let mut problem = SeatProblem::new(&l.desc, &l.params, vars, &grid, &opts, lim)?;
     problem.fast = true;
-    let mode = if r.constrained {
+    let mode = if constrained {
         Mode::Constrained
     } else {
         Mode::Power
@@ -339,7 +345,7 @@ fn result_json(
         "objective_w": objective,
         "sweep_objective_w": best.power,
     });
-    if r.constrained {
+    if !r.unconstrained {
         best_json["feasible"] = json!(best.feasible());
         best_json["violation"] = json!(best.violation);
         best_json["static_deflection_m"] = map(&best.static_deflection);
@@ -369,13 +375,16 @@ fn result_json(
         "evaluations": s.evaluations,
         "wall_s": wall,
         "designs_per_s": s.evaluations as f64 / wall.max(1e-9),
-        "constrained": r.constrained,
+        "constrained": !r.unconstrained,
         "limits": limits,
-        "feasible": s.feasible,
         "non_finite": s.non_finite,
         "variables": variables,
         "best": best_json,
     });
+    // An unconstrained sweep checks no limit, so it counts no feasible design.
+    if !r.unconstrained {
+        out["feasible"] = json!(s.feasible);
+    }
     if let Some(path) = &r.csv {
         out["csv"] = json!(path);
     }
@@ -384,8 +393,12 @@ fn result_json(
 
 fn print_text(out: &Value) {
     let best = &out["best"];
+    let limits = match out.get("feasible") {
+        Some(n) => format!("{n} within the sag and travel limits"),
+        None => "unconstrained: sag and travel not checked".into(),
+    };
     println!(
-        "{}: {} designs ({}, {}) in {:.3} s, {:.0} designs/s; {} feasible",
+        "{}: {} designs ({}, {}) in {:.3} s, {:.0} designs/s; {limits}",
         out["model"].as_str().unwrap_or(""),
         out["evaluations"],
         out["design"].as_str().unwrap_or(""),
@@ -396,7 +409,6 @@ fn print_text(out: &Value) {
         },
         out["wall_s"].as_f64().unwrap_or(0.0),
         out["designs_per_s"].as_f64().unwrap_or(0.0),
-        out["feasible"],
     );
     println!(
         "best design #{}: {:.6} W{}",

@@ -195,6 +195,7 @@ fn grid_reaches_the_bounds_and_multiplies_levels() {
         "K_cv1=5000:50000:4",
         "--vary",
         "C_cv1=100:1000:3",
+        "--unconstrained",
         "--csv",
         &path,
         "--json",
@@ -238,6 +239,50 @@ fn seeded_lhs_repeats_and_differs_by_seed() {
     assert_ne!(best("4"), best("5"));
 }
 
+/// The contract of issue 26: a sweep is constrained by default (its best design meets the
+/// spec's sag and travel limits, `feasible` counts the designs that do); `--unconstrained`
+/// checks no limit and then says so, never "feasible".
+#[test]
+fn constrained_by_default_and_unconstrained_says_so() {
+    fn run<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+        let mut a = vec![
+            "sweep",
+            "case3-21",
+            "--samples",
+            "400",
+            "--input",
+            "acceleration:1",
+            "--weighted",
+            "--quiet",
+        ];
+        a.extend(extra);
+        a
+    }
+    let c = json(&run(&["--json"]));
+    assert_eq!(c["constrained"], true);
+    let feasible = c["feasible"].as_u64().unwrap();
+    assert!(
+        feasible > 0 && feasible < 400,
+        "{feasible} of 400 within the limits"
+    );
+    assert_eq!(c["best"]["feasible"], true);
+    assert_eq!(json(&run(&["--constrained", "--json"]))["best"], c["best"]);
+    let u = json(&run(&["--unconstrained", "--json"]));
+    assert_eq!(u["constrained"], false);
+    assert!(u.get("feasible").is_none(), "{u}");
+    assert!(u["best"]["objective_w"].as_f64() <= c["best"]["objective_w"].as_f64());
+    let (ok, text, _) = seatdyn(&run(&["--unconstrained"]));
+    assert!(
+        ok && text.contains("unconstrained") && !text.contains("feasible"),
+        "{text}"
+    );
+    let (ok, text, _) = seatdyn(&run(&[]));
+    assert!(
+        ok && text.contains("within the sag and travel limits"),
+        "{text}"
+    );
+}
+
 #[test]
 fn bad_options_get_clear_errors() {
     for (args, needle) in [
@@ -250,7 +295,10 @@ fn bad_options_get_clear_errors() {
         (vec!["--vary", "K_cv1=5000:50000:0"], "--vary K_cv1"),
         (vec!["--objective", "travel"], "--objective"),
         (vec!["--vary", "K_cv1=50000:5000"], "--vary"),
-        (vec!["--limit", "cushion.cv1:static=10"], "--constrained"),
+        (
+            vec!["--unconstrained", "--limit", "cushion.cv1:static=10"],
+            "--unconstrained",
+        ),
         (vec!["--input", "acceleration:-1"], "--input"),
         (vec!["--samples", "4294967296"], "Latin hypercube"),
         (

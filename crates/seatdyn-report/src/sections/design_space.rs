@@ -144,7 +144,7 @@ fn sweep_table(s: &Setup, names: &[String]) -> Result<Table, ReportError> {
         caption: format!("Sobol sweep of the 12 seat parameters (first {SWEEP} points, log-uniform within Table 5.2's bounds): how many designs meet the sag and travel limits, and the best of them"),
         header,
         rows: vec![row],
-        note: "seatdyn sweep case3-21 --design sobol --samples 4096 --constrained --input acceleration:1 --weighted gives the same design. A sample this size lands a few per cent above the optimiser's seat (Table 5.2): the search is what the optimiser is for; the sweep maps the space.".into(),
+        note: "seatdyn sweep case3-21 --design sobol --samples 4096 --input acceleration:1 --weighted gives the same design. A sample this size lands a few per cent above the optimiser's seat (Table 5.2): the search is what the optimiser is for; the sweep maps the space.".into(),
     })
 }
 
