@@ -619,7 +619,13 @@ fn model_report(out: &Path, quiet: bool, list_files: bool, model: &str) -> Resul
     }
     let target = outdir::prepare(out, &m.files())?;
     match report::run_model(&m, target.dir(), quiet) {
-        Ok(_) => target.commit(),
+        Ok(_) => {
+            target.commit()?;
+            if !quiet {
+                eprintln!("report complete, moved into place: {}", out.display());
+            }
+            Ok(())
+        }
         Err(e) => {
             target.abandon();
             Err(e)

@@ -508,4 +508,10 @@ fn print_deflections(
             cell(lt)
         );
     }
+    // The same sag is shown differently by `statics` (issue 26): say which one this is.
+    println!(
+        "sag: linear statics about the drawn posture (K q = weight), as the limits are \
+         defined; `seatdyn statics` solves the nonlinear equilibrium (finite rotations), \
+         which sags more or less"
+    );
 }

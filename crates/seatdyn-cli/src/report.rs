@@ -118,11 +118,9 @@ fn write_documents(
         std::fs::write(&path, &doc.contents).map_err(|e| format!("{}: {e}", path.display()))?;
         written.push(path);
     }
-    progress(&format!(
-        "done: {} files in {}",
-        written.len(),
-        out.display()
-    ));
+    // `out` is the hidden folder the report is written into before it is moved into place;
+    // the caller names the real one once it is there.
+    progress(&format!("wrote {} files", written.len()));
     Ok(written)
 }
 

@@ -12,12 +12,14 @@ pub fn run(arg: &str, overrides: &[String], json: bool) -> Result<(), String> {
     let g = statics::STANDARD_GRAVITY;
     let eq = statics::solve(&l.desc, &l.params, g)
         .map_err(|e| format!("model `{}` under gravity: {e}", l.desc.name))?;
-    for w in &eq.warnings {
-        eprintln!("warning: model `{}` under gravity: {w}", l.desc.name);
-    }
     if json {
+        // The JSON holds the warnings too; stderr tells the person running the script.
+        for w in &eq.warnings {
+            eprintln!("warning: model `{}` under gravity: {w}", l.desc.name);
+        }
         validate::print_json(&to_json(&l.desc, &eq), false)
     } else {
+        // The text ends with the warnings, once (they were also on stderr before).
         print!("{}", text(&l.desc, &eq));
         Ok(())
     }

@@ -254,3 +254,32 @@ fn spectral_power_refuses_bands_it_cannot_integrate() {
     assert!(v["mean_power_w"].as_f64().unwrap() > 0.0);
     assert!(v["relative_change"].as_f64().unwrap() < 1e-5);
 }
+
+/// Outputs that misled (issue 26 item 6): `statics` says each warning once, `optimize` says
+/// its sag is the linear one the limits are defined on, and `report --model` names the
+/// folder the report ends up in, not the hidden one it was written into.
+#[test]
+fn outputs_say_what_they_are_once() {
+    let (ok, out, err) = seatdyn(&["statics", "case3-21"]);
+    assert!(ok, "{err}");
+    let all = format!("{out}{err}");
+    assert_eq!(all.matches("J3.x` deflects").count(), 1, "{all}");
+    let (ok, out, _) = seatdyn(&[
+        "optimize",
+        "case2-21",
+        "--input",
+        "acceleration:1",
+        "--generations",
+        "3",
+        "--restarts",
+        "1",
+    ]);
+    assert!(ok && out.contains("sag: linear statics"), "{out}");
+    let dir = std::env::temp_dir().join(format!("seatdyn-model-report-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let d = dir.to_str().unwrap();
+    let (ok, _, err) = seatdyn(&["report", "--model", "coermann1-hard", "--out", d]);
+    assert!(ok, "{err}");
+    assert!(!err.contains(".partial") && err.contains(d), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
