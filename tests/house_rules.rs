@@ -214,3 +214,40 @@ fn the_function_scanner_ignores_braces_in_literals() {
         "{f:?}"
     );
 }
+
+/// Guard rail (issue 21): `unsafe` is forbidden in every crate (the workspace lint) but the
+/// runtime, which denies it and allows it only on the modules of its vector kernels.
+#[test]
+fn unsafe_code_is_forbidden_but_in_the_runtime_kernels() {
+    let root = root();
+    let ws = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(ws.contains("[workspace.lints.rust]\nunsafe_code = \"forbid\""));
+    let mut manifests: Vec<PathBuf> = std::fs::read_dir(root.join("crates"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path().join("Cargo.toml"))
+        .collect();
+    manifests.push(root.join("xtask/Cargo.toml"));
+    manifests.push(root.join("Cargo.toml"));
+    for m in manifests {
+        let text = std::fs::read_to_string(&m).unwrap();
+        let runtime = m.ends_with("crates/seatdyn/Cargo.toml");
+        let ok = if runtime {
+            text.contains("[lints.rust]\nunsafe_code = \"deny\"")
+        } else {
+            text.contains("[lints]\nworkspace = true")
+        };
+        assert!(ok, "{} does not take the unsafe_code lint", shown(&m));
+    }
+    let allowed = ["frf.rs", "power/evaluator.rs"];
+    for f in sources() {
+        let text = std::fs::read_to_string(&f).unwrap();
+        if text.contains("#[allow(unsafe_code)]") {
+            let s = shown(&f);
+            assert!(
+                s.starts_with("crates/seatdyn/src/") && allowed.iter().any(|a| s.ends_with(a)),
+                "{s} allows unsafe code"
+            );
+        }
+    }
+}

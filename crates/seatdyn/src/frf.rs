@@ -24,6 +24,8 @@
 //! ```
 
 mod banded;
+// Vector kernels behind run-time CPU feature detection (the crate denies `unsafe`).
+#[allow(unsafe_code)]
 mod sweep;
 
 use crate::eig::quadratic_modes;

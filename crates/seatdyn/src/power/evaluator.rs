@@ -654,9 +654,12 @@ impl PowerEvaluator {
 mod random;
 pub use random::TravelStatistic;
 
+// Vector kernels behind run-time CPU feature detection (the crate denies `unsafe`).
+#[allow(unsafe_code)]
 #[path = "lanes.rs"]
 mod lanes;
 
 #[cfg(test)]
+#[allow(unsafe_code)] // calls the vector kernels directly to compare them
 #[path = "evaluator_tests.rs"]
 mod tests;
