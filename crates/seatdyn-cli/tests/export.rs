@@ -125,20 +125,8 @@ fn reference(model: &str, overrides: &[String], dir: &Path) -> (Value, Value, Ve
         args.extend(["--param", o.as_str()]);
     }
     let m = json(&args);
-    let grid = format!("{CHECK_HZ}:{CHECK_HZ}:1");
-    let mut fargs = vec![
-        "frf",
-        model,
-        "--input",
-        "z0",
-        "--freq",
-        grid.as_str(),
-        "--json",
-    ];
-    for o in overrides {
-        fargs.extend(["--param", o.as_str()]);
-    }
-    let f = json(&fargs);
+    let params: Vec<&str> = overrides.iter().map(String::as_str).collect();
+    let f = frf_z0(model, CHECK_HZ, &params);
     let h: Vec<f64> = m["dof"]
         .as_array()
         .unwrap()
@@ -382,9 +370,8 @@ for kind in ["ModelExchange", "CoSimulation"]:
 print(json.dumps(result))
 "#;
 
-/// |H| to z0 at `f_hz` of an output: a DOF's from `seatdyn frf`; a site's from the DOFs'
-/// complex responses through the site's row of the exported output matrix.
-fn frf_magnitude(model: &str, f_hz: f64, output: &str, params: &[&str], dir: &Path) -> f64 {
+/// `seatdyn frf MODEL --input z0` at one frequency with `--param` overrides, as JSON.
+fn frf_z0(model: &str, f_hz: f64, params: &[&str]) -> Value {
     let grid = format!("{f_hz}:{f_hz}:1");
     let mut args = vec![
         "frf",
@@ -395,12 +382,17 @@ fn frf_magnitude(model: &str, f_hz: f64, output: &str, params: &[&str], dir: &Pa
         grid.as_str(),
         "--json",
     ];
-    let mut extra = Vec::new();
     for p in params {
         args.extend(["--param", p]);
-        extra.extend(["--param", p]);
     }
-    let v = json(&args);
+    json(&args)
+}
+
+/// |H| to z0 at `f_hz` of an output: a DOF's from `seatdyn frf`; a site's from the DOFs'
+/// complex responses through the site's row of the exported output matrix.
+fn frf_magnitude(model: &str, f_hz: f64, output: &str, params: &[&str], dir: &Path) -> f64 {
+    let v = frf_z0(model, f_hz, params);
+    let extra: Vec<&str> = params.iter().flat_map(|p| ["--param", p]).collect();
     let h = |dof: &str| {
         let c = &v["response"][dof][0];
         (c[0].as_f64().unwrap(), c[1].as_f64().unwrap())
