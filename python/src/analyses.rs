@@ -15,7 +15,7 @@ pub fn modes<'py>(
     desc: &ModelDescription,
     p: &[f64],
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = seatdyn::modes::modes(desc, p);
+    let m = py.detach(|| seatdyn::modes::modes(desc, p));
     let dof = |i: usize| desc.dofs[i].name.clone();
     let d = PyDict::new(py);
     let und: Vec<f64> = m.undamped.iter().map(|x| x.freq_hz).collect();
@@ -87,7 +87,7 @@ pub fn power<'py>(
     f: &[f64],
     opts: &PowerOptions,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let ap = absorbed_power(desc, p, f, opts);
+    let ap = py.detach(|| absorbed_power(desc, p, f, opts));
     let d = PyDict::new(py);
     d.set_item("freq_hz", f.to_vec().into_pyarray(py))?;
     d.set_item("total_w", ap.total())?;
@@ -137,30 +137,35 @@ pub fn optimize<'py>(
         default_limits(desc, &vars)
     };
     let grid = thesis_grid();
-    let problem = SeatProblem::new(desc, p, vars, &grid, &opts, lim).map_err(err)?;
     if r.generations == 0 {
         return Err(err("generations must be at least 1"));
     }
+    let problem = py
+        .detach(|| SeatProblem::new(desc, p, vars, &grid, &opts, lim))
+        .map_err(err)?;
     let settings = Settings {
         seed: r.seed,
         population: r.population,
         max_generations: r.generations,
         ..Default::default()
     };
-    let design = py.detach(|| run_optimize(&problem, &settings, &mut |_, _, _| {}));
-    let mut best = p.to_vec();
+    let (design, objective, baseline) = py.detach(|| {
+        let design = run_optimize(&problem, &settings, &mut |_, _, _| {});
+        let mut best = p.to_vec();
+        for (v, x) in problem.variables.iter().zip(&design.values) {
+            best[desc.param_index(&v.param).expect("declared")] = *x;
+        }
+        let objective = absorbed_power(desc, &best, &grid, &opts).total();
+        (design, objective, absorbed_power(desc, p, &grid, &opts).total())
+    });
     let out = PyDict::new(py);
     let params = PyDict::new(py);
     for (v, x) in problem.variables.iter().zip(&design.values) {
-        best[desc.param_index(&v.param).expect("declared")] = *x;
         params.set_item(&v.param, *x)?;
     }
     out.set_item("params", params)?;
-    out.set_item(
-        "objective_w",
-        absorbed_power(desc, &best, &grid, &opts).total(),
-    )?;
-    out.set_item("baseline_w", absorbed_power(desc, p, &grid, &opts).total())?;
+    out.set_item("objective_w", objective)?;
+    out.set_item("baseline_w", baseline)?;
     out.set_item("optimizer_objective_w", design.evaluation.power)?;
     out.set_item("feasible", design.violation <= seatdyn::optimize::FEASIBLE)?;
     out.set_item("violation", design.violation)?;

@@ -13,7 +13,17 @@ use pyo3::types::{PyDict, PyTuple};
 use seatdyn_core::ModelDescription;
 
 mod analyses;
+mod batch;
 mod ride;
+mod source;
+
+// The CLI's embedded specs, compiled here from the same file (so built-in names compose
+// with the same quarter car the CLI uses, and spec paths are read with the CLI's bounds).
+#[path = "../../crates/seatdyn-cli/src/specs.rs"]
+#[allow(dead_code)]
+mod specs;
+
+use source::Source;
 
 fn err(msg: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(msg.to_string())
@@ -23,45 +33,80 @@ fn array2<'py>(py: Python<'py>, m: &DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
     Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
 }
 
-/// A model: its description, ready for any analysis at any parameters.
+/// A model: its description, ready for any analysis at any parameters. Pickles as its
+/// source (built-in name, or spec path with the recorded files) and parameter overrides.
 #[pyclass(module = "seatdyn", frozen)]
 struct Model {
     desc: ModelDescription,
-    /// What `load` was given: built-in name or spec path (for composing a vehicle).
-    source: String,
+    /// What `load` was given, with the files read (for pickling and composing a vehicle).
+    source: Source,
+    /// Parameter overrides of `with_params` (spec names, SI), in the order set.
+    overrides: Vec<(String, f64)>,
+    /// The spec's defaults with the overrides: the values every call starts from.
+    values: Vec<f64>,
+}
+
+/// The index of parameter `name` of `desc`, or the error `seatdyn --param` gives.
+fn param_index(desc: &ModelDescription, name: &str) -> Result<usize, String> {
+    desc.param_index(name)
+        .ok_or_else(|| format!("model `{}` has no parameter `{name}`", desc.name))
+}
+
+/// A parameter value as `seatdyn --param` accepts it: finite and not negative.
+fn check_value(name: &str, x: f64) -> Result<f64, String> {
+    if !x.is_finite() || x < 0.0 {
+        return Err(format!(
+            "parameter {name}={x}: must be finite and not negative"
+        ));
+    }
+    Ok(x)
+}
+
+/// Why the model cannot be solved at `p`, as the CLI says it.
+fn check_posed(desc: &ModelDescription, p: &[f64]) -> Result<(), String> {
+    match seatdyn_derive::ill_posed(desc, p) {
+        Some(msg) => Err(format!("model `{}` with these parameters: {msg}", desc.name)),
+        None => Ok(()),
+    }
 }
 
 impl Model {
-    /// The parameter vector: the spec's defaults with keyword overrides (SI), checked as
+    fn new(desc: ModelDescription, source: Source, overrides: Vec<(String, f64)>) -> PyResult<Self> {
+        let mut values = desc.defaults();
+        for (name, x) in &overrides {
+            values[param_index(&desc, name).map_err(err)?] = check_value(name, *x).map_err(err)?;
+        }
+        check_posed(&desc, &values).map_err(err)?;
+        Ok(Model {
+            desc,
+            source,
+            overrides,
+            values,
+        })
+    }
+
+    /// Keyword overrides as (name, value) pairs, each checked as `seatdyn --param` checks it.
+    fn overrides(&self, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, f64)>> {
+        let mut out = Vec::new();
+        for (k, v) in kw.into_iter().flat_map(|kw| kw.iter()) {
+            let name: String = k.extract()?;
+            param_index(&self.desc, &name).map_err(err)?;
+            let x: f64 = v
+                .extract()
+                .map_err(|_| err(format!("parameter {name}: not a number")))?;
+            out.push((name.clone(), check_value(&name, x).map_err(err)?));
+        }
+        Ok(out)
+    }
+
+    /// The parameter vector: the model's values with keyword overrides (SI), checked as
     /// `seatdyn --param` checks them.
     fn params(&self, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<f64>> {
-        let mut p = self.desc.defaults();
-        if let Some(kw) = kw {
-            for (k, v) in kw.iter() {
-                let name: String = k.extract()?;
-                let i = self.desc.param_index(&name).ok_or_else(|| {
-                    err(format!(
-                        "model `{}` has no parameter `{name}`",
-                        self.desc.name
-                    ))
-                })?;
-                let x: f64 = v
-                    .extract()
-                    .map_err(|_| err(format!("parameter {name}: not a number")))?;
-                if !x.is_finite() || x < 0.0 {
-                    return Err(err(format!(
-                        "parameter {name}={x}: must be finite and not negative"
-                    )));
-                }
-                p[i] = x;
-            }
+        let mut p = self.values.clone();
+        for (name, x) in self.overrides(kw)? {
+            p[param_index(&self.desc, &name).map_err(err)?] = x;
         }
-        if let Some(msg) = seatdyn_derive::ill_posed(&self.desc, &p) {
-            return Err(err(format!(
-                "model `{}` with these parameters: {msg}",
-                self.desc.name
-            )));
-        }
+        check_posed(&self.desc, &p).map_err(err)?;
         Ok(p)
     }
 }
@@ -123,7 +168,8 @@ impl Model {
         py: Python<'py>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let m = self.desc.matrices(&self.params(params)?);
+        let p = self.params(params)?;
+        let m = py.detach(|| self.desc.matrices(&p));
         let d = PyDict::new(py);
         d.set_item("M", array2(py, &m.m))?;
         d.set_item("C", array2(py, &m.c))?;
@@ -140,9 +186,11 @@ impl Model {
         py: Python<'py>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
-        let sys = seatdyn::system::LinearSystem::new(&self.desc, &self.params(params)?);
-        let ss = sys.state_space();
-        let n = sys.n;
+        let p = self.params(params)?;
+        let (ss, n) = py.detach(|| {
+            let sys = seatdyn::system::LinearSystem::new(&self.desc, &p);
+            (sys.state_space(), sys.n)
+        });
         let mut c = DMatrix::zeros(n, 2 * n);
         c.view_mut((0, 0), (n, n)).fill_with_identity();
         let d = DMatrix::zeros(n, 4);
@@ -170,10 +218,13 @@ impl Model {
         let u = seatdyn::frf::Input::named(&self.desc, input)
             .map_err(|e| err(format!("input {e}")))?;
         let f = grid(freq_hz)?;
-        let r = seatdyn::frf::FrequencyResponse::compute(&self.desc, &self.params(params)?, &f, u);
-        let out = Array2::from_shape_fn((f.len(), self.desc.n_dof()), |(j, i)| {
-            let z = r.q[(i, j)];
-            Complex64::new(z.re, z.im)
+        let p = self.params(params)?;
+        let out = py.detach(|| {
+            let r = seatdyn::frf::FrequencyResponse::compute(&self.desc, &p, &f, u);
+            Array2::from_shape_fn((f.len(), self.desc.n_dof()), |(j, i)| {
+                let z = r.q[(i, j)];
+                Complex64::new(z.re, z.im)
+            })
         });
         if out.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
             return Err(err("the response is not finite for these parameters"));
@@ -254,13 +305,10 @@ impl Model {
         output: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let tf = seatdyn::transfer::of_model(
-            &self.desc,
-            &self.params(params)?,
-            input,
-            output,
-        )
-        .map_err(err)?;
+        let p = self.params(params)?;
+        let tf = py
+            .detach(|| seatdyn::transfer::of_model(&self.desc, &p, input, output))
+            .map_err(err)?;
         let c = |v: &[seatdyn::C64]| -> Vec<Complex64> {
             v.iter().map(|z| Complex64::new(z.re, z.im)).collect()
         };
@@ -285,15 +333,150 @@ impl Model {
         vehicle: bool,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let road = ride::Road::new(road, speed_kmh)?;
         if !vehicle {
-            return ride::ride(py, &self.desc, &self.params(params)?, road, speed_kmh);
+            let p = self.params(params)?;
+            let s = py.detach(|| road.spectrum(&self.desc, &p)).map_err(err)?;
+            return ride::dict(py, &self.desc, &s);
         }
-        let on = Model {
-            desc: ride::on_quarter_car(&self.source)?,
-            source: self.source.clone(),
-        };
+        let on = self.on_quarter_car(py)?;
         let p = on.params(params)?;
-        ride::ride(py, &on.desc, &p, road, speed_kmh)
+        let s = py.detach(|| road.spectrum(&on.desc, &p)).map_err(err)?;
+        ride::dict(py, &on.desc, &s)
+    }
+
+    /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI), as a numpy
+    /// array: the same numbers as one `power(..., **row)` per row, the GIL released.
+    #[pyo3(signature = (x, names, input = "displacement:0.005", freq_hz = None, weighted = false, dampers = "thesis"))]
+    #[allow(clippy::too_many_arguments)]
+    fn power_batch<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        names: Vec<String>,
+        input: &str,
+        freq_hz: Option<&Bound<'py, PyAny>>,
+        weighted: bool,
+        dampers: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let d = batch::Designs::new(py, &self.desc, x, names)?;
+        let f = match freq_hz {
+            Some(f) => grid(f)?,
+            None => seatdyn::power::thesis_grid(),
+        };
+        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
+        let t = batch::power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
+        Ok(t.into_pyarray(py))
+    }
+
+    /// `ride(...)`'s scalars for every row of `X` (cases × `names`): a dict of numpy
+    /// arrays `a_w_m_s2.<channel>`, `vtv_m_s2`, `health_a_w_m_s2`, `absorbed_power_w`.
+    #[pyo3(signature = (x, names, road = "C", speed_kmh = 60.0, vehicle = true))]
+    fn ride_batch<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        names: Vec<String>,
+        road: &str,
+        speed_kmh: f64,
+        vehicle: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let road = ride::Road::new(road, speed_kmh)?;
+        let on;
+        let m = if vehicle {
+            on = self.on_quarter_car(py)?;
+            &on
+        } else {
+            self
+        };
+        let d = batch::Designs::new(py, &m.desc, x, names)?;
+        batch::ride_columns(py, &m.desc, &m.values, &d, &road)
+    }
+
+    /// One analysis (`fn`: "power" or "ride", with that call's options as keywords) for
+    /// every row of `X` (cases × `names`): a dict of numpy arrays, one per scalar of the
+    /// result (`total_w` for power; `ride_batch`'s columns for ride).
+    #[pyo3(signature = (x, names, r#fn = "power", **options))]
+    fn sweep<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        names: Vec<String>,
+        r#fn: &str,
+        options: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let o = batch::Options::new(r#fn, options);
+        let out = PyDict::new(py);
+        match r#fn {
+            "power" => {
+                let input: String = o.take("input", "displacement:0.005".to_string())?;
+                let freq = o.take_any("freq_hz")?;
+                let weighted = o.take("weighted", false)?;
+                let dampers: String = o.take("dampers", "thesis".to_string())?;
+                o.finish()?;
+                let t = self.power_batch(py, x, names, &input, freq.as_ref(), weighted, &dampers)?;
+                out.set_item("total_w", t)?;
+            }
+            "ride" => {
+                let road: String = o.take("road", "C".to_string())?;
+                let speed = o.take("speed_kmh", 60.0)?;
+                let vehicle = o.take("vehicle", true)?;
+                o.finish()?;
+                return self.ride_batch(py, x, names, &road, speed, vehicle);
+            }
+            other => {
+                return Err(err(format!(
+                    "fn `{other}`: expected \"power\" or \"ride\""
+                )))
+            }
+        }
+        Ok(out)
+    }
+
+    /// The current parameter values (the spec's defaults with `with_params` overrides).
+    #[getter(params)]
+    fn current_params<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (p, v) in self.desc.params.iter().zip(&self.values) {
+            d.set_item(&p.name, *v)?;
+        }
+        Ok(d)
+    }
+
+    /// The same model with these parameter values as its own (every call starts from
+    /// them, and they travel with it when pickled).
+    #[pyo3(signature = (**params))]
+    fn with_params(&self, params: Option<&Bound<'_, PyDict>>) -> PyResult<Model> {
+        let mut ov = self.overrides.clone();
+        ov.extend(self.overrides(params)?);
+        Model::new(self.desc.clone(), self.source.clone(), ov)
+    }
+
+    /// Pickling: the source (built-in name, or spec path with every file the loader read)
+    /// and the parameter overrides; a worker rebuilds the model from them.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
+        let restore = py.import("seatdyn")?.getattr("_restore")?;
+        let (kind, files) = match &self.source {
+            Source::Builtin(_) => ("builtin", Vec::new()),
+            Source::Spec { files, .. } => ("spec", files.clone()),
+        };
+        let state = (1u32, kind, self.source.given(), files, self.overrides.clone());
+        Ok((restore, (state.into_pyobject(py)?,)))
+    }
+
+    /// The inverse of `__reduce__`'s state (called by `seatdyn._restore`).
+    #[staticmethod]
+    #[allow(clippy::type_complexity)]
+    fn _from_state(
+        py: Python<'_>,
+        state: (u32, String, String, Vec<(String, String)>, Vec<(String, f64)>),
+    ) -> PyResult<Model> {
+        let (version, kind, given, files, overrides) = state;
+        if version != 1 {
+            return Err(err(format!("pickled model: unknown state version {version}")));
+        }
+        let (desc, source) = py.detach(|| source::source_from_state(&kind, given, files))?;
+        Model::new(desc, source, overrides)
     }
 
     fn __repr__(&self) -> String {
@@ -305,14 +488,21 @@ impl Model {
     }
 }
 
+impl Model {
+    /// This model composed with the built-in quarter car, with the same overrides (those
+    /// the composed model has: the seat's).
+    fn on_quarter_car(&self, py: Python<'_>) -> PyResult<Model> {
+        let desc = py.detach(|| self.source.on_quarter_car()).map_err(err)?;
+        let ov = self.overrides.clone();
+        Model::new(desc, self.source.clone(), ov)
+    }
+}
+
 /// A built-in model by name (`seatdyn.models()`), or a model spec file (YAML) by path.
 #[pyfunction]
-fn load(name_or_path: &str) -> PyResult<Model> {
+fn load(py: Python<'_>, name_or_path: &str) -> PyResult<Model> {
     if let Some(desc) = seatdyn_models::by_name(name_or_path) {
-        return Ok(Model {
-            desc,
-            source: name_or_path.to_string(),
-        });
+        return Model::new(desc, Source::Builtin(name_or_path.to_string()), Vec::new());
     }
     let path = std::path::Path::new(name_or_path);
     if !path.exists() {
@@ -321,12 +511,8 @@ fn load(name_or_path: &str) -> PyResult<Model> {
             seatdyn_models::names().join(", ")
         )));
     }
-    let model = seatdyn_spec::load_model(path).map_err(err)?;
-    let desc = seatdyn_derive::derive(&model).map_err(err)?.description;
-    Ok(Model {
-        desc,
-        source: name_or_path.to_string(),
-    })
+    let (desc, source) = py.detach(|| source::load_spec(name_or_path)).map_err(err)?;
+    Model::new(desc, source, Vec::new())
 }
 
 /// The built-in model names.
@@ -336,7 +522,7 @@ fn models() -> Vec<&'static str> {
 }
 
 #[pymodule]
-#[pyo3(name = "seatdyn")]
+#[pyo3(name = "_native")]
 fn seatdyn_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Model>()?;
     m.add_function(wrap_pyfunction!(load, m)?)?;

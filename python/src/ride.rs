@@ -8,59 +8,45 @@ use crate::err;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use seatdyn::ride::{random_grid, spectrum, RandomInput};
+use seatdyn::ride::{random_grid, spectrum, RandomInput, RideSpectrum};
 use seatdyn::road::{RoadClass, RoadPsd};
 use seatdyn_core::ModelDescription;
-use std::path::{Path, PathBuf};
 
-// The CLI's embedded specs, compiled here from the same file (so built-in names compose
-// with the same quarter car the CLI uses).
-#[path = "../../crates/seatdyn-cli/src/specs.rs"]
-#[allow(dead_code)]
-mod specs;
-
-/// The model composed with the built-in quarter car below the seat.
-pub fn on_quarter_car(name_or_path: &str) -> PyResult<ModelDescription> {
-    let builtin = specs::model_path(name_or_path);
-    let path = builtin.clone().unwrap_or_else(|| name_or_path.to_string());
-    let reader: &dyn Fn(&Path) -> std::io::Result<String> = if builtin.is_some() {
-        &specs::read
-    } else {
-        &specs::read_disk_first
-    };
-    let model = seatdyn_spec::load_model_composed(
-        Path::new(&path),
-        &[PathBuf::from(specs::QUARTER_CAR)],
-        reader,
-    )
-    .map_err(err)?;
-    Ok(seatdyn_derive::derive(&model).map_err(err)?.description)
+/// An ISO 8608 road class driven at a speed: the vertical floor input of `seatdyn ride`.
+pub struct Road {
+    psd: RoadPsd,
+    speed_m_s: f64,
 }
 
-pub fn ride<'py>(
-    py: Python<'py>,
-    desc: &ModelDescription,
-    p: &[f64],
-    road: &str,
-    speed_kmh: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let v = speed_kmh / 3.6;
-    if !(1.0..=500.0).contains(&speed_kmh) {
-        return Err(err("speed_kmh must be in [1, 500]"));
+impl Road {
+    pub fn new(road: &str, speed_kmh: f64) -> PyResult<Road> {
+        if !(1.0..=500.0).contains(&speed_kmh) {
+            return Err(err("speed_kmh must be in [1, 500]"));
+        }
+        Ok(Road {
+            psd: RoadPsd::class(RoadClass::parse(road).map_err(err)?),
+            speed_m_s: speed_kmh / 3.6,
+        })
     }
-    let psd = RoadPsd::class(RoadClass::parse(road).map_err(err)?);
-    let zero = |_: f64| 0.0;
-    let z_fn = |f: f64| psd.temporal(f, v);
-    let s = spectrum(
-        desc,
-        p,
-        &RandomInput {
+
+    /// The frequency-domain ride of the model at `p` on this road (the CLI's grid).
+    pub fn spectrum(&self, desc: &ModelDescription, p: &[f64]) -> Result<RideSpectrum, String> {
+        let zero = |_: f64| 0.0;
+        let z_fn = |f: f64| self.psd.temporal(f, self.speed_m_s);
+        let input = RandomInput {
             x0: &zero,
             z0: &z_fn,
-        },
-        &random_grid(400),
-    )
-    .map_err(err)?;
+        };
+        spectrum(desc, p, &input, &random_grid(400)).map_err(|e| e.to_string())
+    }
+}
+
+/// The ride's numbers as the package's dict.
+pub fn dict<'py>(
+    py: Python<'py>,
+    desc: &ModelDescription,
+    s: &RideSpectrum,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let a_w = PyDict::new(py);
     let a_rms = PyDict::new(py);

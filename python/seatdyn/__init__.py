@@ -1,0 +1,14 @@
+"""seatdyn: seated-occupant vibration models from Python (the Rust runtime through PyO3).
+
+`load`, `models` and `Model` come from the compiled extension `seatdyn._native`;
+`seatdyn.study` runs a table of cases on a Dask cluster (import it explicitly).
+"""
+
+from ._native import Model, load, models
+
+__all__ = ["Model", "load", "models"]
+
+
+def _restore(state):
+    """Rebuild a pickled `Model` from its state (the target of `Model.__reduce__`)."""
+    return Model._from_state(state)

@@ -1,0 +1,173 @@
+//! Batch entry points: a table of designs (a numpy array, cases × parameter names) through
+//! one analysis, the GIL released for the whole table. Each row's parameter vector is built
+//! and checked exactly as a single call builds it from keywords, and goes through the same
+//! runtime function, so every number equals the per-call one bit for bit.
+
+use crate::{check_posed, check_value, err, param_index, ride::Road};
+use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use seatdyn::power::{absorbed_power, PowerOptions};
+use seatdyn_core::ModelDescription;
+
+/// A design table with its columns resolved to parameter indices.
+pub struct Designs {
+    /// Row-major values, `n` rows of `cols.len()`.
+    x: Vec<f64>,
+    n: usize,
+    cols: Vec<(String, usize)>,
+}
+
+impl Designs {
+    /// `x` (anything numpy turns into a 2-D float array) with one column per name of
+    /// `names`, each a parameter of `desc`.
+    pub fn new(
+        py: Python<'_>,
+        desc: &ModelDescription,
+        x: &Bound<'_, PyAny>,
+        names: Vec<String>,
+    ) -> PyResult<Designs> {
+        let np = py.import("numpy")?;
+        let a = np
+            .call_method1("ascontiguousarray", (x, "float64"))
+            .map_err(|e| err(format!("X: not an array of numbers ({e})")))?;
+        let a = a
+            .cast_into::<PyArray2<f64>>()
+            .map_err(|_| err("X: expected a 2-D array (cases × parameters)"))?;
+        let (n, k) = (a.shape()[0], a.shape()[1]);
+        if k != names.len() {
+            return Err(err(format!(
+                "X has {k} columns but names has {} entries: one name per column",
+                names.len()
+            )));
+        }
+        let mut cols = Vec::new();
+        for name in names {
+            if cols.iter().any(|(c, _)| *c == name) {
+                return Err(err(format!("names: `{name}` appears twice")));
+            }
+            let i = param_index(desc, &name).map_err(|e| err(format!("names: {e}")))?;
+            cols.push((name, i));
+        }
+        let x = a.readonly().as_slice()?.to_vec();
+        Ok(Designs { x, n, cols })
+    }
+
+    /// Row `r`'s parameter vector: `base` with the row's values, checked as keyword
+    /// overrides are.
+    fn row(&self, desc: &ModelDescription, base: &[f64], r: usize) -> Result<Vec<f64>, String> {
+        let k = self.cols.len();
+        let mut p = base.to_vec();
+        for ((name, i), x) in self.cols.iter().zip(&self.x[r * k..(r + 1) * k]) {
+            p[*i] = check_value(name, *x).map_err(|e| format!("X row {r}: {e}"))?;
+        }
+        check_posed(desc, &p).map_err(|e| format!("X row {r}: {e}"))?;
+        Ok(p)
+    }
+
+    /// `f` of every row, in order, with the GIL released; the first bad row is the error.
+    pub fn map<T: Send>(
+        &self,
+        py: Python<'_>,
+        desc: &ModelDescription,
+        base: &[f64],
+        f: impl Fn(&[f64]) -> Result<T, String> + Send + Sync,
+    ) -> PyResult<Vec<T>> {
+        py.detach(|| {
+            (0..self.n)
+                .map(|r| f(&self.row(desc, base, r)?).map_err(|e| format!("X row {r}: {e}")))
+                .collect::<Result<Vec<T>, String>>()
+        })
+        .map_err(err)
+    }
+}
+
+/// `total_w` of every design: `Model.power(...)["total_w"]` per row.
+pub fn power_totals(
+    py: Python<'_>,
+    desc: &ModelDescription,
+    base: &[f64],
+    d: &Designs,
+    f: &[f64],
+    opts: &PowerOptions,
+) -> PyResult<Vec<f64>> {
+    d.map(py, desc, base, |p| Ok(absorbed_power(desc, p, f, opts).total()))
+}
+
+/// The ride's scalars of every design, by column: `a_w_m_s2.<channel>` per ISO 2631-1
+/// channel, `vtv_m_s2`, `health_a_w_m_s2`, `absorbed_power_w` (`Model.ride`'s numbers).
+pub fn ride_columns<'py>(
+    py: Python<'py>,
+    desc: &ModelDescription,
+    base: &[f64],
+    d: &Designs,
+    road: &Road,
+) -> PyResult<Bound<'py, PyDict>> {
+    let rows = d.map(py, desc, base, |p| road.spectrum(desc, p))?;
+    let out = PyDict::new(py);
+    let col = |f: &dyn Fn(&seatdyn::ride::RideSpectrum) -> f64| -> Vec<f64> {
+        rows.iter().map(f).collect()
+    };
+    if let Some(first) = rows.first() {
+        for (i, c) in first.channels.iter().enumerate() {
+            let v = col(&|s| s.a_w[i]);
+            out.set_item(format!("a_w_m_s2.{}", c.name), v.into_pyarray(py))?;
+        }
+    }
+    out.set_item("vtv_m_s2", col(&|s| s.vtv).into_pyarray(py))?;
+    out.set_item("health_a_w_m_s2", col(&|s| s.health_a_w).into_pyarray(py))?;
+    out.set_item("absorbed_power_w", col(&|s| s.absorbed_power_w).into_pyarray(py))?;
+    Ok(out)
+}
+
+/// `sweep`'s keyword options: each taken once, any other a `TypeError` naming it (as
+/// Python says for an unexpected keyword argument).
+pub struct Options<'a, 'py> {
+    fn_name: &'a str,
+    kw: Option<&'a Bound<'py, PyDict>>,
+}
+
+impl<'a, 'py> Options<'a, 'py> {
+    pub fn new(fn_name: &'a str, kw: Option<&'a Bound<'py, PyDict>>) -> Self {
+        Options { fn_name, kw }
+    }
+
+    /// Option `key` (removed from the keywords), or `default` when not given.
+    pub fn take<T: for<'b> FromPyObject<'b, 'py>>(&self, key: &str, default: T) -> PyResult<T> {
+        let Some(kw) = self.kw else {
+            return Ok(default);
+        };
+        match kw.get_item(key)? {
+            Some(v) => {
+                kw.del_item(key)?;
+                v.extract()
+                    .map_err(|_| err(format!("{key}: wrong type for sweep(fn=\"{}\")", self.fn_name)))
+            }
+            None => Ok(default),
+        }
+    }
+
+    /// The raw option `key`, if given (removed from the keywords).
+    pub fn take_any(&self, key: &str) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let Some(kw) = self.kw else {
+            return Ok(None);
+        };
+        let v = kw.get_item(key)?;
+        if v.is_some() {
+            kw.del_item(key)?;
+        }
+        Ok(v)
+    }
+
+    /// An error for the first keyword not taken.
+    pub fn finish(&self) -> PyResult<()> {
+        if let Some((k, _)) = self.kw.and_then(|kw| kw.iter().next()) {
+            return Err(PyTypeError::new_err(format!(
+                "sweep(fn=\"{}\") got an unexpected keyword argument '{k}'",
+                self.fn_name
+            )));
+        }
+        Ok(())
+    }
+}
