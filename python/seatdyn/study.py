@@ -26,9 +26,9 @@ from . import Model, load
 __all__ = ["run"]
 
 
-def _chunk(model, names, x, fn, options):
-    """One task: the chunk's designs through `fn` (runs on a worker)."""
-    return model.sweep(x, names, fn=fn, **options)
+def _chunk(model, names, x, fn, options, first=0):
+    """One task: the chunk's designs (rows `first`… of the table) through `fn`."""
+    return model.sweep(x, names, fn=fn, row_offset=first, **options)
 
 
 def _model(model):
@@ -100,11 +100,11 @@ def run(client, cases, model, fn="power", *, chunk_size=None, retries=3, quiet=F
     size = _chunk_size(n, chunk_size, workers)
     bounds = [(i, min(i + size, n)) for i in range(0, n, size)]
     if client is None:
-        parts = [_chunk(m, names, x[a:b], fn, dict(options)) for a, b in bounds]
+        parts = [_chunk(m, names, x[a:b], fn, dict(options), a) for a, b in bounds]
     else:
         token = uuid.uuid4().hex
         futures = [
-            client.submit(_chunk, m, names, x[a:b], fn, dict(options), retries=retries,
+            client.submit(_chunk, m, names, x[a:b], fn, dict(options), a, retries=retries,
                           pure=False, key=f"seatdyn-study-{token}-{k}")
             for k, (a, b) in enumerate(bounds)
         ]

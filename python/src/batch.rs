@@ -17,6 +17,8 @@ pub struct Designs {
     x: Vec<f64>,
     n: usize,
     cols: Vec<(String, usize)>,
+    /// The number errors give the first row (a chunk's place in a larger table).
+    pub row_offset: usize,
 }
 
 impl Designs {
@@ -51,7 +53,12 @@ impl Designs {
             cols.push((name, i));
         }
         let x = a.readonly().as_slice()?.to_vec();
-        Ok(Designs { x, n, cols })
+        Ok(Designs {
+            x,
+            n,
+            cols,
+            row_offset: 0,
+        })
     }
 
     /// Row `r`'s parameter vector: `base` with the row's values, checked as keyword
@@ -60,9 +67,9 @@ impl Designs {
         let k = self.cols.len();
         let mut p = base.to_vec();
         for ((name, i), x) in self.cols.iter().zip(&self.x[r * k..(r + 1) * k]) {
-            p[*i] = check_value(name, *x).map_err(|e| format!("X row {r}: {e}"))?;
+            p[*i] = check_value(name, *x)?;
         }
-        check_posed(desc, &p).map_err(|e| format!("X row {r}: {e}"))?;
+        check_posed(desc, &p)?;
         Ok(p)
     }
 
@@ -76,7 +83,11 @@ impl Designs {
     ) -> PyResult<Vec<T>> {
         py.detach(|| {
             (0..self.n)
-                .map(|r| f(&self.row(desc, base, r)?).map_err(|e| format!("X row {r}: {e}")))
+                .map(|r| {
+                    self.row(desc, base, r)
+                        .and_then(|p| f(&p))
+                        .map_err(|e| format!("X row {}: {e}", self.row_offset + r))
+                })
                 .collect::<Result<Vec<T>, String>>()
         })
         .map_err(err)

@@ -359,14 +359,12 @@ impl Model {
         weighted: bool,
         dampers: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let d = batch::Designs::new(py, &self.desc, x, names)?;
-        let f = match freq_hz {
-            Some(f) => grid(f)?,
-            None => seatdyn::power::thesis_grid(),
+        let rows = Rows {
+            x,
+            names,
+            row_offset: 0,
         };
-        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
-        let t = batch::power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
-        Ok(t.into_pyarray(py))
+        self.power_rows(py, rows, input, freq_hz, weighted, dampers)
     }
 
     /// `ride(...)`'s scalars for every row of `X` (cases × `names`): a dict of numpy
@@ -381,31 +379,31 @@ impl Model {
         speed_kmh: f64,
         vehicle: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let road = ride::Road::new(road, speed_kmh)?;
-        let on;
-        let m = if vehicle {
-            on = self.on_quarter_car(py)?;
-            &on
-        } else {
-            self
+        let rows = Rows {
+            x,
+            names,
+            row_offset: 0,
         };
-        let d = batch::Designs::new(py, &m.desc, x, names)?;
-        batch::ride_columns(py, &m.desc, &m.values, &d, &road)
+        self.ride_rows(py, rows, road, speed_kmh, vehicle)
     }
 
     /// One analysis (`fn`: "power" or "ride", with that call's options as keywords) for
     /// every row of `X` (cases × `names`): a dict of numpy arrays, one per scalar of the
-    /// result (`total_w` for power; `ride_batch`'s columns for ride).
-    #[pyo3(signature = (x, names, r#fn = "power", **options))]
+    /// result (`total_w` for power; `ride_batch`'s columns for ride). Errors number the
+    /// rows from `row_offset` (a chunk's place in its table).
+    #[pyo3(signature = (x, names, r#fn = "power", *, row_offset = 0, **options))]
+    #[allow(clippy::too_many_arguments)]
     fn sweep<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         names: Vec<String>,
         r#fn: &str,
+        row_offset: usize,
         options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let o = batch::Options::new(r#fn, options);
+        let rows = Rows { x, names, row_offset };
         let out = PyDict::new(py);
         match r#fn {
             "power" => {
@@ -414,7 +412,7 @@ impl Model {
                 let weighted = o.take("weighted", false)?;
                 let dampers: String = o.take("dampers", "thesis".to_string())?;
                 o.finish()?;
-                let t = self.power_batch(py, x, names, &input, freq.as_ref(), weighted, &dampers)?;
+                let t = self.power_rows(py, rows, &input, freq.as_ref(), weighted, &dampers)?;
                 out.set_item("total_w", t)?;
             }
             "ride" => {
@@ -422,7 +420,7 @@ impl Model {
                 let speed = o.take("speed_kmh", 60.0)?;
                 let vehicle = o.take("vehicle", true)?;
                 o.finish()?;
-                return self.ride_batch(py, x, names, &road, speed, vehicle);
+                return self.ride_rows(py, rows, &road, speed, vehicle);
             }
             other => {
                 return Err(err(format!(
@@ -488,7 +486,59 @@ impl Model {
     }
 }
 
+/// A batch's design table as given: `X`, its column names and the number of its first row.
+struct Rows<'a, 'py> {
+    x: &'a Bound<'py, PyAny>,
+    names: Vec<String>,
+    row_offset: usize,
+}
+
 impl Model {
+    fn designs(&self, py: Python<'_>, rows: Rows<'_, '_>) -> PyResult<batch::Designs> {
+        let mut d = batch::Designs::new(py, &self.desc, rows.x, rows.names)?;
+        d.row_offset = rows.row_offset;
+        Ok(d)
+    }
+
+    fn power_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: Rows<'_, 'py>,
+        input: &str,
+        freq_hz: Option<&Bound<'py, PyAny>>,
+        weighted: bool,
+        dampers: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let d = self.designs(py, rows)?;
+        let f = match freq_hz {
+            Some(f) => grid(f)?,
+            None => seatdyn::power::thesis_grid(),
+        };
+        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
+        let t = batch::power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
+        Ok(t.into_pyarray(py))
+    }
+
+    fn ride_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: Rows<'_, 'py>,
+        road: &str,
+        speed_kmh: f64,
+        vehicle: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let road = ride::Road::new(road, speed_kmh)?;
+        let on;
+        let m = if vehicle {
+            on = self.on_quarter_car(py)?;
+            &on
+        } else {
+            self
+        };
+        let d = m.designs(py, rows)?;
+        batch::ride_columns(py, &m.desc, &m.values, &d, &road)
+    }
+
     /// This model composed with the built-in quarter car, with the same overrides (those
     /// the composed model has: the seat's).
     fn on_quarter_car(&self, py: Python<'_>) -> PyResult<Model> {
