@@ -156,7 +156,11 @@ pub fn optimize<'py>(
             best[desc.param_index(&v.param).expect("declared")] = *x;
         }
         let objective = absorbed_power(desc, &best, &grid, &opts).total();
-        (design, objective, absorbed_power(desc, p, &grid, &opts).total())
+        (
+            design,
+            objective,
+            absorbed_power(desc, p, &grid, &opts).total(),
+        )
     });
     let out = PyDict::new(py);
     let params = PyDict::new(py);

@@ -3,8 +3,8 @@
 //! and checked exactly as a single call builds it from keywords, and goes through the same
 //! runtime function, so every number equals the per-call one bit for bit.
 
-use crate::{check_posed, check_value, err, param_index, ride::Road};
-use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
+use crate::{analyses, check_posed, check_value, err, grid, param_index, ride, ride::Road, Model};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -103,7 +103,9 @@ pub fn power_totals(
     f: &[f64],
     opts: &PowerOptions,
 ) -> PyResult<Vec<f64>> {
-    d.map(py, desc, base, |p| Ok(absorbed_power(desc, p, f, opts).total()))
+    d.map(py, desc, base, |p| {
+        Ok(absorbed_power(desc, p, f, opts).total())
+    })
 }
 
 /// The ride's scalars of every design, by column: `a_w_m_s2.<channel>` per ISO 2631-1
@@ -128,8 +130,65 @@ pub fn ride_columns<'py>(
     }
     out.set_item("vtv_m_s2", col(&|s| s.vtv).into_pyarray(py))?;
     out.set_item("health_a_w_m_s2", col(&|s| s.health_a_w).into_pyarray(py))?;
-    out.set_item("absorbed_power_w", col(&|s| s.absorbed_power_w).into_pyarray(py))?;
+    out.set_item(
+        "absorbed_power_w",
+        col(&|s| s.absorbed_power_w).into_pyarray(py),
+    )?;
     Ok(out)
+}
+
+/// A batch's design table as given: `X`, its column names and the number of its first row.
+pub struct Rows<'a, 'py> {
+    pub x: &'a Bound<'py, PyAny>,
+    pub names: Vec<String>,
+    pub row_offset: usize,
+}
+
+impl Model {
+    fn designs(&self, py: Python<'_>, rows: Rows<'_, '_>) -> PyResult<Designs> {
+        let mut d = Designs::new(py, &self.desc, rows.x, rows.names)?;
+        d.row_offset = rows.row_offset;
+        Ok(d)
+    }
+
+    pub fn power_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: Rows<'_, 'py>,
+        input: &str,
+        freq_hz: Option<&Bound<'py, PyAny>>,
+        weighted: bool,
+        dampers: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let d = self.designs(py, rows)?;
+        let f = match freq_hz {
+            Some(f) => grid(f)?,
+            None => seatdyn::power::thesis_grid(),
+        };
+        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
+        let t = power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
+        Ok(t.into_pyarray(py))
+    }
+
+    pub fn ride_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: Rows<'_, 'py>,
+        road: &str,
+        speed_kmh: f64,
+        vehicle: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let road = ride::Road::new(road, speed_kmh)?;
+        let on;
+        let m = if vehicle {
+            on = self.on_quarter_car(py)?;
+            &on
+        } else {
+            self
+        };
+        let d = m.designs(py, rows)?;
+        ride_columns(py, &m.desc, &m.values, &d, &road)
+    }
 }
 
 /// `sweep`'s keyword options: each taken once, any other a `TypeError` naming it (as
@@ -152,8 +211,12 @@ impl<'a, 'py> Options<'a, 'py> {
         match kw.get_item(key)? {
             Some(v) => {
                 kw.del_item(key)?;
-                v.extract()
-                    .map_err(|_| err(format!("{key}: wrong type for sweep(fn=\"{}\")", self.fn_name)))
+                v.extract().map_err(|_| {
+                    err(format!(
+                        "{key}: wrong type for sweep(fn=\"{}\")",
+                        self.fn_name
+                    ))
+                })
             }
             None => Ok(default),
         }

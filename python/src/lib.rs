@@ -65,13 +65,20 @@ fn check_value(name: &str, x: f64) -> Result<f64, String> {
 /// Why the model cannot be solved at `p`, as the CLI says it.
 fn check_posed(desc: &ModelDescription, p: &[f64]) -> Result<(), String> {
     match seatdyn_derive::ill_posed(desc, p) {
-        Some(msg) => Err(format!("model `{}` with these parameters: {msg}", desc.name)),
+        Some(msg) => Err(format!(
+            "model `{}` with these parameters: {msg}",
+            desc.name
+        )),
         None => Ok(()),
     }
 }
 
 impl Model {
-    fn new(desc: ModelDescription, source: Source, overrides: Vec<(String, f64)>) -> PyResult<Self> {
+    fn new(
+        desc: ModelDescription,
+        source: Source,
+        overrides: Vec<(String, f64)>,
+    ) -> PyResult<Self> {
         let mut values = desc.defaults();
         for (name, x) in &overrides {
             values[param_index(&desc, name).map_err(err)?] = check_value(name, *x).map_err(err)?;
@@ -215,8 +222,8 @@ impl Model {
         input: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
-        let u = seatdyn::frf::Input::named(&self.desc, input)
-            .map_err(|e| err(format!("input {e}")))?;
+        let u =
+            seatdyn::frf::Input::named(&self.desc, input).map_err(|e| err(format!("input {e}")))?;
         let f = grid(freq_hz)?;
         let p = self.params(params)?;
         let out = py.detach(|| {
@@ -359,7 +366,7 @@ impl Model {
         weighted: bool,
         dampers: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let rows = Rows {
+        let rows = batch::Rows {
             x,
             names,
             row_offset: 0,
@@ -379,7 +386,7 @@ impl Model {
         speed_kmh: f64,
         vehicle: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let rows = Rows {
+        let rows = batch::Rows {
             x,
             names,
             row_offset: 0,
@@ -403,7 +410,11 @@ impl Model {
         options: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let o = batch::Options::new(r#fn, options);
-        let rows = Rows { x, names, row_offset };
+        let rows = batch::Rows {
+            x,
+            names,
+            row_offset,
+        };
         let out = PyDict::new(py);
         match r#fn {
             "power" => {
@@ -422,11 +433,7 @@ impl Model {
                 o.finish()?;
                 return self.ride_rows(py, rows, &road, speed, vehicle);
             }
-            other => {
-                return Err(err(format!(
-                    "fn `{other}`: expected \"power\" or \"ride\""
-                )))
-            }
+            other => return Err(err(format!("fn `{other}`: expected \"power\" or \"ride\""))),
         }
         Ok(out)
     }
@@ -452,13 +459,22 @@ impl Model {
 
     /// Pickling: the source (built-in name, or spec path with every file the loader read)
     /// and the parameter overrides; a worker rebuilds the model from them.
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyTuple>,))> {
         let restore = py.import("seatdyn")?.getattr("_restore")?;
         let (kind, files) = match &self.source {
             Source::Builtin(_) => ("builtin", Vec::new()),
             Source::Spec { files, .. } => ("spec", files.clone()),
         };
-        let state = (1u32, kind, self.source.given(), files, self.overrides.clone());
+        let state = (
+            1u32,
+            kind,
+            self.source.given(),
+            files,
+            self.overrides.clone(),
+        );
         Ok((restore, (state.into_pyobject(py)?,)))
     }
 
@@ -467,11 +483,19 @@ impl Model {
     #[allow(clippy::type_complexity)]
     fn _from_state(
         py: Python<'_>,
-        state: (u32, String, String, Vec<(String, String)>, Vec<(String, f64)>),
+        state: (
+            u32,
+            String,
+            String,
+            Vec<(String, String)>,
+            Vec<(String, f64)>,
+        ),
     ) -> PyResult<Model> {
         let (version, kind, given, files, overrides) = state;
         if version != 1 {
-            return Err(err(format!("pickled model: unknown state version {version}")));
+            return Err(err(format!(
+                "pickled model: unknown state version {version}"
+            )));
         }
         let (desc, source) = py.detach(|| source::source_from_state(&kind, given, files))?;
         Model::new(desc, source, overrides)
@@ -486,59 +510,7 @@ impl Model {
     }
 }
 
-/// A batch's design table as given: `X`, its column names and the number of its first row.
-struct Rows<'a, 'py> {
-    x: &'a Bound<'py, PyAny>,
-    names: Vec<String>,
-    row_offset: usize,
-}
-
 impl Model {
-    fn designs(&self, py: Python<'_>, rows: Rows<'_, '_>) -> PyResult<batch::Designs> {
-        let mut d = batch::Designs::new(py, &self.desc, rows.x, rows.names)?;
-        d.row_offset = rows.row_offset;
-        Ok(d)
-    }
-
-    fn power_rows<'py>(
-        &self,
-        py: Python<'py>,
-        rows: Rows<'_, 'py>,
-        input: &str,
-        freq_hz: Option<&Bound<'py, PyAny>>,
-        weighted: bool,
-        dampers: &str,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let d = self.designs(py, rows)?;
-        let f = match freq_hz {
-            Some(f) => grid(f)?,
-            None => seatdyn::power::thesis_grid(),
-        };
-        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
-        let t = batch::power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
-        Ok(t.into_pyarray(py))
-    }
-
-    fn ride_rows<'py>(
-        &self,
-        py: Python<'py>,
-        rows: Rows<'_, 'py>,
-        road: &str,
-        speed_kmh: f64,
-        vehicle: bool,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let road = ride::Road::new(road, speed_kmh)?;
-        let on;
-        let m = if vehicle {
-            on = self.on_quarter_car(py)?;
-            &on
-        } else {
-            self
-        };
-        let d = m.designs(py, rows)?;
-        batch::ride_columns(py, &m.desc, &m.values, &d, &road)
-    }
-
     /// This model composed with the built-in quarter car, with the same overrides (those
     /// the composed model has: the seat's).
     fn on_quarter_car(&self, py: Python<'_>) -> PyResult<Model> {

@@ -35,7 +35,10 @@ impl Source {
             return None;
         };
         let key = p.to_string_lossy();
-        files.iter().find(|(f, _)| *f == key).map(|(_, t)| t.clone())
+        files
+            .iter()
+            .find(|(f, _)| *f == key)
+            .map(|(_, t)| t.clone())
     }
 
     /// The model composed with the built-in quarter car below the seat: a built-in seat from

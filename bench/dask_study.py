@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""A seatdyn study on a local Dask cluster: the speed-up of 2 worker processes over 1, and
+the per-case overhead of the Dask path (docs/performance.md, issue 25). Usage, from the
+repository root, after `pip install ./python` and `pip install "dask[distributed]" pandas`:
+
+    python3 bench/dask_study.py [--model case3-21] [--cases 100000] > /tmp/dask.md
+
+The study is `seatdyn.study.run(client, cases, model, fn="power", input="acceleration:1",
+weighted=True)` on a table of seat designs × occupants (the designs within case3-21's
+declared bounds, the occupants' masses scaled 0.8–1.25). It is timed in this process
+(`client=None`: the same chunks, no Dask), then on a `LocalCluster` of 1 and of 2 worker
+processes (one thread each, over loopback), cluster start-up excluded (each cluster first
+runs a small warm-up study). Every result is checked bit for bit against the in-process one.
+Prints a Markdown table with the load average at the start and the end (the machine is
+shared): on 2 cores, 2 workers can reach 2x only if nothing else runs.
+"""
+
+import argparse
+import logging
+import time
+
+import numpy as np
+import pandas as pd
+from dask.distributed import Client, LocalCluster
+
+import seatdyn
+import seatdyn.study
+
+
+def load():
+    return open("/proc/loadavg").read().split()[0]
+
+
+def table(model, n, seed=1):
+    rng = np.random.default_rng(seed)
+    bounds = {"K_sv1": (100, 10000), "C_sv1": (100, 5000), "K_cv1": (1000, 30000),
+              "C_cv1": (100, 5000)}
+    defaults = seatdyn.load(model).params_default
+    cols = {k: rng.uniform(lo, hi, n) for k, (lo, hi) in bounds.items() if k in defaults}
+    scale = rng.uniform(0.8, 1.25, n)
+    for k in ("m1", "m2", "m3", "m4", "m5"):
+        if k in defaults:
+            cols[k] = defaults[k] * scale
+    return pd.DataFrame(cols)
+
+
+def timed(client, cases, model, chunk_size):
+    t = time.perf_counter()
+    out = seatdyn.study.run(client, cases, model=model, fn="power", input="acceleration:1",
+                            weighted=True, chunk_size=chunk_size, quiet=True)
+    return time.perf_counter() - t, out["total_w"].to_numpy()
+
+
+def on_cluster(workers, cases, model, chunk_size):
+    with LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
+                      host="127.0.0.1", dashboard_address=None,
+                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+        timed(client, cases[:200], model, None)
+        return timed(client, cases, model, chunk_size)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", default="case3-21")
+    ap.add_argument("--cases", type=int, default=100_000)
+    ap.add_argument("--chunk-size", type=int, default=None,
+                    help="cases per task (default: the study's, a few chunks per worker)")
+    a = ap.parse_args()
+    cases = table(a.model, a.cases)
+    load0 = load()
+    t_here, ref = timed(None, cases, a.model, a.chunk_size)
+    t1, r1 = on_cluster(1, cases, a.model, a.chunk_size)
+    t2, r2 = on_cluster(2, cases, a.model, a.chunk_size)
+    assert r1.tobytes() == ref.tobytes() and r2.tobytes() == ref.tobytes(), "results differ"
+    n = len(cases)
+    print(f"`{a.model}`, {n} cases (weighted absorbed power, acceleration 1 m/s², thesis grid); "
+          f"load average {load0} at the start, {load()} at the end\n")
+    print("| run | wall | per case |\n|---|---|---|")
+    for name, t in (("one process, no Dask (`client=None`)", t_here),
+                    ("LocalCluster, 1 worker process", t1),
+                    ("LocalCluster, 2 worker processes", t2)):
+        print(f"| {name} | {t:.2f} s | {t / n * 1e6:.1f} µs |")
+    print(f"\nspeed-up of 2 workers over 1: {t1 / t2:.2f}x (goal 1.7x); "
+          f"Dask overhead per case (1 worker less one process): {(t1 - t_here) / n * 1e6:.1f} µs; "
+          f"results bit-identical: yes")
+
+
+if __name__ == "__main__":
+    main()
