@@ -28,8 +28,17 @@ impl Designs {
         py: Python<'_>,
         desc: &ModelDescription,
         x: &Bound<'_, PyAny>,
-        names: Vec<String>,
+        names: Option<Vec<String>>,
     ) -> PyResult<Designs> {
+        let names = match names {
+            Some(n) => n,
+            None if x.hasattr("columns")? => x
+                .getattr("columns")?
+                .try_iter()?
+                .map(|c| c.and_then(|c| c.str()).map(|c| c.to_string()))
+                .collect::<PyResult<_>>()?,
+            None => return Err(err("names: needed unless X is a DataFrame (its columns)")),
+        };
         let np = py.import("numpy")?;
         let a = np
             .call_method1("ascontiguousarray", (x, "float64"))
@@ -140,7 +149,7 @@ pub fn ride_columns<'py>(
 /// A batch's design table as given: `X`, its column names and the number of its first row.
 pub struct Rows<'a, 'py> {
     pub x: &'a Bound<'py, PyAny>,
-    pub names: Vec<String>,
+    pub names: Option<Vec<String>>,
     pub row_offset: usize,
 }
 

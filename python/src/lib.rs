@@ -352,15 +352,16 @@ impl Model {
         ride::dict(py, &on.desc, &s)
     }
 
-    /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI), as a numpy
-    /// array: the same numbers as one `power(..., **row)` per row, the GIL released.
-    #[pyo3(signature = (x, names, input = "displacement:0.005", freq_hz = None, weighted = false, dampers = "thesis"))]
+    /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI; `names` may
+    /// be left out when `X` is a DataFrame: its columns), as a numpy array: the same
+    /// numbers as one `power(..., **row)` per row, the GIL released.
+    #[pyo3(signature = (x, names = None, input = "displacement:0.005", freq_hz = None, weighted = false, dampers = "thesis"))]
     #[allow(clippy::too_many_arguments)]
     fn power_batch<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
-        names: Vec<String>,
+        names: Option<Vec<String>>,
         input: &str,
         freq_hz: Option<&Bound<'py, PyAny>>,
         weighted: bool,
@@ -376,12 +377,12 @@ impl Model {
 
     /// `ride(...)`'s scalars for every row of `X` (cases × `names`): a dict of numpy
     /// arrays `a_w_m_s2.<channel>`, `vtv_m_s2`, `health_a_w_m_s2`, `absorbed_power_w`.
-    #[pyo3(signature = (x, names, road = "C", speed_kmh = 60.0, vehicle = true))]
+    #[pyo3(signature = (x, names = None, road = "C", speed_kmh = 60.0, vehicle = true))]
     fn ride_batch<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
-        names: Vec<String>,
+        names: Option<Vec<String>>,
         road: &str,
         speed_kmh: f64,
         vehicle: bool,
@@ -398,13 +399,13 @@ impl Model {
     /// every row of `X` (cases × `names`): a dict of numpy arrays, one per scalar of the
     /// result (`total_w` for power; `ride_batch`'s columns for ride). Errors number the
     /// rows from `row_offset` (a chunk's place in its table).
-    #[pyo3(signature = (x, names, r#fn = "power", *, row_offset = 0, **options))]
+    #[pyo3(signature = (x, names = None, r#fn = "power", *, row_offset = 0, **options))]
     #[allow(clippy::too_many_arguments)]
     fn sweep<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
-        names: Vec<String>,
+        names: Option<Vec<String>>,
         r#fn: &str,
         row_offset: usize,
         options: Option<&Bound<'py, PyDict>>,

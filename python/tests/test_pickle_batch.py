@@ -118,6 +118,13 @@ def test_power_batch_is_the_per_call_power_bit_for_bit():
     assert got.tolist() == want
     assert m.sweep(x[:20], names, fn="power", freq_hz=f, dampers="all")["total_w"].tolist() \
         == want
+    # A DataFrame brings its own names.
+    import pandas as pd
+
+    df = pd.DataFrame(x[:20], columns=names)
+    assert m.power_batch(df, freq_hz=f, dampers="all").tolist() == want
+    with pytest.raises(ValueError, match="names: needed unless X is a DataFrame"):
+        m.power_batch(x)
 
 
 @pytest.mark.parametrize("vehicle", [True, False])

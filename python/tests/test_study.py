@@ -84,19 +84,34 @@ def test_ten_thousand_cases_on_the_cluster_are_the_single_process_loop(client, c
     assert here["total_w"].tolist() == want[:2000]
 
 
-def test_a_ride_study_and_a_spec_file_model(client):
-    table = cases("case3-21", 10, 4)
+def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
+    # design × occupant × input: the road class and speed are columns too, shuffled so
+    # each input's cases are scattered through the table.
+    inputs = pd.DataFrame({"road": ["C", "D", "C", "E"], "speed_kmh": [40.0, 50.0, 70.0, 30.0]})
+    table = cases("case3-21", 4, 3).merge(inputs, how="cross")
+    table = table.sample(frac=1.0, random_state=5).reset_index(drop=True)
     spec = os.path.join(os.path.dirname(__file__), "..", "..", "model-spec", "models",
                         "case3-21.yaml")
     m = seatdyn.load(spec).with_params(m_st=20.0)
-    out = seatdyn.study.run(client, table, model=m, fn="ride", road="D", speed_kmh=50.0,
-                            chunk_size=7, quiet=True)
+    out = seatdyn.study.run(client, table, model=m, fn="ride", chunk_size=5, quiet=True)
+    assert list(out.columns[:len(table.columns)]) == list(table.columns)
     for i, row in enumerate(table.to_dict("records")):
-        one = m.ride("D", 50.0, **row)
+        road, speed = row.pop("road"), row.pop("speed_kmh")
+        one = m.ride(road, speed, **row)
         assert out["vtv_m_s2"][i] == one["vtv_m_s2"]
+        assert out["health_a_w_m_s2"][i] == one["health_a_w_m_s2"]
         assert out["absorbed_power_w"][i] == one["absorbed_power_w"]
         for ch, v in one["a_w_m_s2"].items():
             assert out[f"a_w_m_s2.{ch}"][i] == v
+    # A bad case is named by its row of the table, wherever its input's chunk put it.
+    bad = table.copy()
+    bad.loc[29, "C_sv1"] = -1.0
+    with pytest.raises(ValueError, match="X row 29: parameter C_sv1=-1"):
+        seatdyn.study.run(None, bad, model=m, fn="ride", chunk_size=5)
+    with pytest.raises(ValueError, match="speed_kmh must be in"):
+        seatdyn.study.run(None, table.assign(speed_kmh=np.nan), model=m, fn="ride")
+    with pytest.raises(ValueError, match="both set it"):
+        seatdyn.study.run(None, table, model=m, fn="ride", road="C")
 
 
 def test_a_worker_killed_mid_study_is_recovered_and_the_result_is_identical(client):
