@@ -17,6 +17,7 @@ shared): on 2 cores, 2 workers can reach 2x only if nothing else runs.
 
 import argparse
 import logging
+import os
 import time
 
 import numpy as np
@@ -44,11 +45,24 @@ def table(model, n, seed=1):
     return pd.DataFrame(cols)
 
 
+def cpu(client):
+    """CPU seconds used so far by this process and by each worker process."""
+    here = time.process_time()
+    if client is None:
+        return here, []
+    return here, sorted(client.run(time.process_time).values())
+
+
 def timed(client, cases, model, chunk_size):
+    """Wall time, CPU seconds of this process and of each worker, and the results."""
+    c0 = cpu(client)
     t = time.perf_counter()
     out = seatdyn.study.run(client, cases, model=model, fn="power", input="acceleration:1",
                             weighted=True, chunk_size=chunk_size, quiet=True)
-    return time.perf_counter() - t, out["total_w"].to_numpy()
+    wall = time.perf_counter() - t
+    c1 = cpu(client)
+    workers = [b - a for a, b in zip(c0[1], c1[1])]
+    return wall, c1[0] - c0[0], workers, out["total_w"].to_numpy()
 
 
 def on_cluster(workers, cases, model, chunk_size):
@@ -68,20 +82,30 @@ def main():
     a = ap.parse_args()
     cases = table(a.model, a.cases)
     load0 = load()
-    t_here, ref = timed(None, cases, a.model, a.chunk_size)
-    t1, r1 = on_cluster(1, cases, a.model, a.chunk_size)
-    t2, r2 = on_cluster(2, cases, a.model, a.chunk_size)
+    t_here, c_here, _, ref = timed(None, cases, a.model, a.chunk_size)
+    t1, c1, w1, r1 = on_cluster(1, cases, a.model, a.chunk_size)
+    t2, c2, w2, r2 = on_cluster(2, cases, a.model, a.chunk_size)
     assert r1.tobytes() == ref.tobytes() and r2.tobytes() == ref.tobytes(), "results differ"
     n = len(cases)
+    us = 1e6 / n
     print(f"`{a.model}`, {n} cases (weighted absorbed power, acceleration 1 m/s², thesis grid); "
-          f"load average {load0} at the start, {load()} at the end\n")
-    print("| run | wall | per case |\n|---|---|---|")
-    for name, t in (("one process, no Dask (`client=None`)", t_here),
-                    ("LocalCluster, 1 worker process", t1),
-                    ("LocalCluster, 2 worker processes", t2)):
-        print(f"| {name} | {t:.2f} s | {t / n * 1e6:.1f} µs |")
-    print(f"\nspeed-up of 2 workers over 1: {t1 / t2:.2f}x (goal 1.7x); "
-          f"Dask overhead per case (1 worker less one process): {(t1 - t_here) / n * 1e6:.1f} µs; "
+          f"load average {load0} at the start, {load()} at the end; "
+          f"{os.cpu_count()} cores\n")
+    print("| run | wall | wall per case | CPU: this process | CPU: each worker |")
+    print("|---|---|---|---|---|")
+    for name, t, c, w in (("one process, no Dask (`client=None`)", t_here, c_here, []),
+                          ("LocalCluster, 1 worker process", t1, c1, w1),
+                          ("LocalCluster, 2 worker processes", t2, c2, w2)):
+        ws = ", ".join(f"{x:.2f} s" for x in w) or "–"
+        print(f"| {name} | {t:.2f} s | {t * us:.1f} µs | {c:.2f} s | {ws} |")
+    # CPU per case on the Dask path (workers and client) less the in-process CPU: the
+    # work Dask adds, whatever else the machine runs. The bound is the speed-up two free
+    # cores would give this split: all the 1-worker CPU over the busier of the 2 workers.
+    over = (sum(w1) + c1 - c_here) * us
+    print(f"\nspeed-up of 2 workers over 1 (wall): {t1 / t2:.2f}x (goal 1.7x); "
+          f"with two free cores this split allows {sum(w1) / max(w2):.2f}x "
+          f"(1-worker CPU over the busier 2-run worker's); Dask's CPU per case "
+          f"(workers and client, less one process): {over:.1f} µs; "
           f"results bit-identical: yes")
 
 
