@@ -65,12 +65,14 @@ def timed(client, cases, model, chunk_size):
     return wall, c1[0] - c0[0], workers, out["total_w"].to_numpy()
 
 
-def on_cluster(workers, cases, model, chunk_size):
-    with LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
-                      host="127.0.0.1", dashboard_address=None,
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
-        timed(client, cases[:200], model, None)
-        return timed(client, cases, model, chunk_size)
+def cluster(workers):
+    return LocalCluster(n_workers=workers, processes=True, threads_per_worker=1,
+                        host="127.0.0.1", dashboard_address=None, silence_logs=logging.ERROR)
+
+
+def best(runs):
+    """The run of least wall time."""
+    return min(runs, key=lambda r: r[0])
 
 
 def main():
@@ -79,18 +81,26 @@ def main():
     ap.add_argument("--cases", type=int, default=100_000)
     ap.add_argument("--chunk-size", type=int, default=None,
                     help="cases per task (default: the study's, a few chunks per worker)")
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="rounds of the three runs, interleaved; the best wall of each is shown")
     a = ap.parse_args()
     cases = table(a.model, a.cases)
     load0 = load()
-    t_here, c_here, _, ref = timed(None, cases, a.model, a.chunk_size)
-    t1, c1, w1, r1 = on_cluster(1, cases, a.model, a.chunk_size)
-    t2, c2, w2, r2 = on_cluster(2, cases, a.model, a.chunk_size)
-    assert r1.tobytes() == ref.tobytes() and r2.tobytes() == ref.tobytes(), "results differ"
+    with cluster(1) as k1, Client(k1) as one, cluster(2) as k2, Client(k2) as two:
+        for c in (one, two):
+            timed(c, cases[:200], a.model, None)  # warm-up: imports, the model's rebuild
+        runs = {None: [], 1: [], 2: []}
+        for _ in range(a.rounds):
+            for key, client in ((None, None), (1, one), (2, two)):
+                runs[key].append(timed(client, cases, a.model, a.chunk_size))
+    ref = runs[None][0][3].tobytes()
+    assert all(r[3].tobytes() == ref for rs in runs.values() for r in rs), "results differ"
+    (t_here, c_here, _, _), (t1, c1, w1, _), (t2, c2, w2, _) = (best(runs[k]) for k in runs)
     n = len(cases)
     us = 1e6 / n
     print(f"`{a.model}`, {n} cases (weighted absorbed power, acceleration 1 m/s², thesis grid); "
           f"load average {load0} at the start, {load()} at the end; "
-          f"{os.cpu_count()} cores\n")
+          f"{os.cpu_count()} cores; best wall of {a.rounds} interleaved round(s)\n")
     print("| run | wall | wall per case | CPU: this process | CPU: each worker |")
     print("|---|---|---|---|---|")
     for name, t, c, w in (("one process, no Dask (`client=None`)", t_here, c_here, []),
