@@ -81,6 +81,8 @@ def main():
     ap.add_argument("--cases", type=int, default=100_000)
     ap.add_argument("--chunk-size", type=int, default=None,
                     help="cases per task (default: the study's, a few chunks per worker)")
+    ap.add_argument("--tasks", type=int, default=1000,
+                    help="one-case tasks timed for the per-task overhead")
     ap.add_argument("--rounds", type=int, default=1,
                     help="rounds of the three runs, interleaved; the best wall of each is shown")
     a = ap.parse_args()
@@ -93,6 +95,10 @@ def main():
         for _ in range(a.rounds):
             for key, client in ((None, None), (1, one), (2, two)):
                 runs[key].append(timed(client, cases, a.model, a.chunk_size))
+        # Dask's cost per task: one-case tasks of the cheapest model, on 1 worker and here.
+        tiny = table("coermann1-hard", a.tasks)
+        t_task = min(timed(one, tiny, "coermann1-hard", 1)[0] for _ in range(a.rounds))
+        t_task_here = min(timed(None, tiny, "coermann1-hard", 1)[0] for _ in range(a.rounds))
     ref = runs[None][0][3].tobytes()
     assert all(r[3].tobytes() == ref for rs in runs.values() for r in rs), "results differ"
     (t_here, c_here, _, _), (t1, c1, w1, _), (t2, c2, w2, _) = (best(runs[k]) for k in runs)
@@ -117,6 +123,11 @@ def main():
           f"(1-worker CPU over the busier 2-run worker's); Dask's CPU per case "
           f"(workers and client, less one process): {over:.1f} µs; "
           f"results bit-identical: yes")
+    size = seatdyn.study._chunk_size(n, a.chunk_size, 1)
+    per_task = (t_task - t_task_here) / a.tasks
+    print(f"\nDask's cost per task ({a.tasks} one-case tasks of coermann1-hard, 1 worker, "
+          f"less the same chunks here): {per_task * 1e3:.2f} ms; per case at this study's "
+          f"{size}-case chunks on 1 worker: {per_task / size * 1e6:.2f} µs")
 
 
 if __name__ == "__main__":
