@@ -13,8 +13,7 @@ import pandas as pd
 import pytest
 from dask.distributed import Client, LocalCluster
 
-import seatdyn
-import seatdyn.study
+import seatdyn  # `seatdyn.study` comes with it
 
 
 @pytest.fixture(scope="module")
