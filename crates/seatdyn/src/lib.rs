@@ -36,7 +36,9 @@
 //! - [`signal`]: double integration of a measured record and log-log PSD tables;
 //! - [`transfer`]: poles, transmission zeros (system pencil) and gain of one floor input
 //!   to one output;
-//! - [`statics`]: nonlinear static equilibrium under gravity and the linear model about it.
+//! - [`statics`]: nonlinear static equilibrium under gravity and the linear model about it;
+//! - [`fit`]: comparison with measured or published biodynamic curves (ISO 5982) and the
+//!   fit of parameters to them, with confidence intervals.
 //!
 //! Pure functions: no I/O.
 
@@ -50,6 +52,7 @@ pub mod design;
 pub mod digital;
 mod eig;
 pub mod error;
+pub mod fit;
 pub mod frf;
 pub mod iso2631;
 pub mod metrics;

@@ -31,7 +31,7 @@
 
 use crate::error::Error;
 mod evaluator;
-mod small_lu;
+pub(crate) mod small_lu;
 
 pub use evaluator::{Evaluation, PowerEvaluator, TravelStatistic, G};
 

@@ -6,7 +6,7 @@ use crate::system::C64;
 /// factorisation serves several right-hand sides and the adjoint (`Zᴴ μ = g`) solve. A zero
 /// pivot yields NaN solutions (the caller's objective becomes NaN, which the optimiser ranks
 /// last), never a panic.
-pub(super) struct SmallLu {
+pub(crate) struct SmallLu {
     n: usize,
     /// L (unit, below the diagonal) and U (on and above it), row-major, rows permuted.
     lu: Vec<C64>,
@@ -15,7 +15,7 @@ pub(super) struct SmallLu {
 }
 
 impl SmallLu {
-    pub(super) fn new(mut a: Vec<C64>, n: usize) -> Self {
+    pub(crate) fn new(mut a: Vec<C64>, n: usize) -> Self {
         let mut perm: Vec<usize> = (0..n).collect();
         for col in 0..n {
             let mut piv = col;
@@ -50,7 +50,7 @@ impl SmallLu {
     }
 
     /// `x` with `A x = b`.
-    pub(super) fn solve(&self, b: &[C64]) -> Vec<C64> {
+    pub(crate) fn solve(&self, b: &[C64]) -> Vec<C64> {
         let n = self.n;
         let mut x: Vec<C64> = self.perm.iter().map(|&i| b[i]).collect();
         for i in 0..n {
@@ -70,7 +70,7 @@ impl SmallLu {
     }
 
     /// `x` with `Aᴴ x = b`: from `P A = L U`, `Aᴴ = Uᴴ Lᴴ P`.
-    pub(super) fn solve_adjoint(&self, b: &[C64]) -> Vec<C64> {
+    pub(crate) fn solve_adjoint(&self, b: &[C64]) -> Vec<C64> {
         let n = self.n;
         let mut w = b.to_vec();
         // Uᴴ w = b (lower triangular)

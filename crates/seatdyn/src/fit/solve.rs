@@ -1,0 +1,542 @@
+//! Fitting a model's parameters to target curves: a global start by the seeded
+//! differential evolution of [`crate::optimize`], then Levenberg–Marquardt on the exact
+//! Jacobian of [`super::response`], in log coordinates (parameters stay positive and their
+//! bounds span decades).
+//!
+//! The residual of target `t` at frequency `j` is `√w_t (H_model − H_target) / σ_tj`
+//! (real and imaginary parts, or the magnitudes when the target has no phase), with `σ_tj`
+//! the target's standard deviation when it gives one, else `rms|H_t| · √N_t`, so that a
+//! target without deviations adds `w_t · nrmse_t²`. Statistics are those of nonlinear least
+//! squares (Bates & Watts 1988): `s² = Σ r² / (m − n)`, covariance of the log-parameters
+//! `s² (JᵀJ)⁻¹`, 95 % intervals `exp(θ ± t₀.₉₇₅,ₘ₋ₙ σ)` — multiplicative, as for any
+//! positive parameter — and correlations from the same matrix. A parameter is flagged as
+//! not determined by the data when `JᵀJ` is singular along it, or when its interval spans
+//! more than a factor e (σ > 0.5 in log): the data leave it free (or nearly so) and its
+//! value is the start's, or any other.
+
+use super::measures::{measures, Comparison};
+use super::response::Probe;
+use super::Target;
+use crate::design::Variable;
+use crate::error::{Error, Result};
+use crate::optimize::{minimize, Problem, Settings as DeSettings};
+use nalgebra::{DMatrix, DVector};
+use seatdyn_core::{ModelDescription, PartRole};
+
+/// How the search runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub seed: u64,
+    /// DE population (0: 5 × the number of parameters, at least 20).
+    pub population: usize,
+    /// DE generations; 0 skips the global start (Levenberg–Marquardt from the model's
+    /// values alone).
+    pub generations: usize,
+    /// Frequencies per target the DE ranks candidates on (evenly picked; the polish uses
+    /// them all).
+    pub de_frequencies: usize,
+    /// Worker threads for DE (0: all cores).
+    pub threads: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            seed: 1,
+            population: 0,
+            generations: 40,
+            de_frequencies: 40,
+            threads: 0,
+        }
+    }
+}
+
+/// One target of a fit and its weight.
+#[derive(Clone, Debug)]
+pub struct Weighted {
+    pub target: Target,
+    pub weight: f64,
+}
+
+/// What the data say about one parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Estimate {
+    pub name: String,
+    pub value: f64,
+    /// 95 % confidence interval; the bounds when the data do not determine the parameter
+    /// at all.
+    pub ci95: [f64; 2],
+    /// Standard error of `ln value`.
+    pub log_sd: f64,
+    pub determined: bool,
+    pub at_bound: bool,
+}
+
+/// The fit's result.
+#[derive(Clone, Debug)]
+pub struct Fit {
+    pub estimates: Vec<Estimate>,
+    pub correlation: Vec<Vec<f64>>,
+    /// Minimised weighted sum of squared residuals.
+    pub residual: f64,
+    /// Sum of squared residuals at the model's own parameters (before).
+    pub residual_before: f64,
+    /// Each target at the fitted parameters.
+    pub targets: Vec<Comparison>,
+    /// Model curve evaluations on a target grid (DE's on its subset included; a
+    /// Jacobian counts as one).
+    pub evaluations: usize,
+    pub jacobians: usize,
+    /// Residuals and degrees of freedom `m − n`.
+    pub residuals: usize,
+    pub dof: usize,
+    /// The model's parameter vector with the fitted values.
+    pub params: Vec<f64>,
+    /// Plain-language warnings: undetermined parameters, values at a bound.
+    pub warnings: Vec<String>,
+}
+
+/// The default parameters to fit: every stiffness and damping of the occupant with a
+/// positive value, within a decade either side of it.
+pub fn default_variables(desc: &ModelDescription, p: &[f64]) -> Vec<Variable> {
+    desc.params
+        .iter()
+        .enumerate()
+        .filter(|(i, q)| {
+            q.part_role == PartRole::Occupant
+                && (q.role.is_stiffness() || q.role.is_damping())
+                && p[*i] > 0.0
+        })
+        .map(|(i, q)| Variable {
+            param: q.name.clone(),
+            lower: p[i] / 10.0,
+            upper: p[i] * 10.0,
+        })
+        .collect()
+}
+
+/// Student's t quantile `t₀.₉₇₅,ν` (Abramowitz & Stegun 26.7.5, to 1e-4 for ν ≥ 3).
+pub fn t975(nu: usize) -> f64 {
+    let z: f64 = 1.959_963_984_540_054;
+    let n = nu.max(1) as f64;
+    let g1 = (z.powi(3) + z) / 4.0;
+    let g2 = (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / 96.0;
+    let g3 = (3.0 * z.powi(7) + 19.0 * z.powi(5) + 17.0 * z.powi(3) - 15.0 * z) / 384.0;
+    let g4 = (79.0 * z.powi(9) + 776.0 * z.powi(7) + 1482.0 * z.powi(5)
+        - 1920.0 * z.powi(3)
+        - 945.0 * z)
+        / 92160.0;
+    z + g1 / n + g2 / n.powi(2) + g3 / n.powi(3) + g4 / n.powi(4)
+}
+
+/// One target prepared for the residual: its probe, point scales and DE subset.
+struct Term {
+    probe: Probe,
+    target: Target,
+    /// `√w / σ_j` per point.
+    scale: Vec<f64>,
+    subset: Vec<usize>,
+    sub_freq: Vec<f64>,
+}
+
+/// The least-squares problem in log coordinates.
+pub(super) struct Residual {
+    terms: Vec<Term>,
+    base: Vec<f64>,
+    vary: Vec<usize>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+}
+
+impl Residual {
+    fn new(desc: &ModelDescription, base: &[f64], targets: &[Weighted], vars: &[Variable], de_n: usize) -> Result<Self> {
+        let vary = check_variables(desc, vars)?;
+        let mut terms = Vec::new();
+        for w in targets {
+            if !(w.weight > 0.0 && w.weight.is_finite()) {
+                return Err(Error::Invalid(format!(
+                    "target `{}`: the weight must be positive and finite, got {}",
+                    w.target.name, w.weight
+                )));
+            }
+            let t = &w.target;
+            let n = t.freq_hz.len();
+            let rms = (t.value.iter().map(|z| z.norm_sqr()).sum::<f64>() / n as f64).sqrt();
+            let scale = (0..n)
+                .map(|j| match &t.sd {
+                    Some(sd) => w.weight.sqrt() / sd[j],
+                    None => w.weight.sqrt() / (rms.max(f64::MIN_POSITIVE) * (n as f64).sqrt()),
+                })
+                .collect();
+            let k = de_n.clamp(2, n);
+            let subset: Vec<usize> = (0..k).map(|i| i * (n - 1) / (k - 1)).collect();
+            terms.push(Term {
+                probe: Probe::new(desc, t.quantity)?,
+                sub_freq: subset.iter().map(|&j| t.freq_hz[j]).collect(),
+                subset,
+                scale,
+                target: t.clone(),
+            });
+        }
+        if terms.is_empty() {
+            return Err(Error::Invalid("fit: give at least one target".into()));
+        }
+        Ok(Residual {
+            lo: vars.iter().map(|v| v.lower.ln()).collect(),
+            hi: vars.iter().map(|v| v.upper.ln()).collect(),
+            terms,
+            base: base.to_vec(),
+            vary,
+        })
+    }
+
+    fn params(&self, theta: &[f64]) -> Vec<f64> {
+        let mut p = self.base.clone();
+        for (k, &i) in self.vary.iter().enumerate() {
+            p[i] = theta[k].exp();
+        }
+        p
+    }
+
+    /// Residuals on every point (or the DE subset) at `theta`.
+    fn residuals(&self, theta: &[f64], subset: bool) -> Result<Vec<f64>> {
+        let p = self.params(theta);
+        let mut r = Vec::new();
+        for t in &self.terms {
+            let (freq, idx): (&[f64], Vec<usize>) = if subset {
+                (&t.sub_freq, t.subset.clone())
+            } else {
+                (&t.target.freq_hz, (0..t.target.freq_hz.len()).collect())
+            };
+            let h = t.probe.response(&p, freq)?;
+            for (m, &j) in h.iter().zip(&idx) {
+                push_residual(&mut r, t, j, *m);
+            }
+        }
+        Ok(r)
+    }
+
+    /// Residuals and their Jacobian with respect to the log-parameters.
+    fn jacobian(&self, theta: &[f64]) -> Result<(Vec<f64>, DMatrix<f64>)> {
+        let p = self.params(theta);
+        let d = self.vary.len();
+        let mut r = Vec::new();
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        for t in &self.terms {
+            let s = t.probe.sensitive(&p, &t.target.freq_hz, &self.vary)?;
+            for (j, (h, dh)) in s.value.iter().zip(&s.jac).enumerate() {
+                push_residual(&mut r, t, j, *h);
+                let dtheta: Vec<_> = dh.iter().zip(&self.vary).map(|(g, &i)| g * p[i]).collect();
+                if t.target.has_phase {
+                    rows.push(dtheta.iter().map(|g| g.re * t.scale[j]).collect());
+                    rows.push(dtheta.iter().map(|g| g.im * t.scale[j]).collect());
+                } else {
+                    let m = h.norm().max(f64::MIN_POSITIVE);
+                    rows.push(dtheta.iter().map(|g| (h.conj() * g).re / m * t.scale[j]).collect());
+                }
+            }
+        }
+        let jac = DMatrix::from_fn(rows.len(), d, |i, k| rows[i][k]);
+        Ok((r, jac))
+    }
+}
+
+fn push_residual(r: &mut Vec<f64>, t: &Term, j: usize, m: crate::C64) {
+    let v = t.target.value[j];
+    if t.target.has_phase {
+        let e = (m - v) * t.scale[j];
+        r.push(e.re);
+        r.push(e.im);
+    } else {
+        r.push((m.norm() - v.norm()) * t.scale[j]);
+    }
+}
+
+fn sumsq(r: &[f64]) -> f64 {
+    r.iter().map(|x| x * x).sum()
+}
+
+/// Indices of the variables, refused with the reason when a name, a bound or a duplicate
+/// is wrong.
+fn check_variables(desc: &ModelDescription, vars: &[Variable]) -> Result<Vec<usize>> {
+    if vars.is_empty() {
+        return Err(Error::Invalid("fit: no parameter to vary".into()));
+    }
+    let mut idx = Vec::new();
+    for v in vars {
+        let i = desc.param_index(&v.param).ok_or_else(|| {
+            Error::Invalid(format!("--vary: model `{}` has no parameter `{}`", desc.name, v.param))
+        })?;
+        if idx.contains(&i) {
+            return Err(Error::Invalid(format!("--vary: `{}` is given twice", v.param)));
+        }
+        if !(v.lower > 0.0 && v.upper > v.lower && v.upper.is_finite()) {
+            return Err(Error::Invalid(format!(
+                "--vary {}: bounds must satisfy 0 < LO < HI < infinity, got {}:{}",
+                v.param, v.lower, v.upper
+            )));
+        }
+        idx.push(i);
+    }
+    Ok(idx)
+}
+
+impl Problem for Residual {
+    fn dim(&self) -> usize {
+        self.vary.len()
+    }
+    fn bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        (self.lo.clone(), self.hi.clone())
+    }
+    fn eval(&self, y: &[f64]) -> (f64, f64) {
+        (self.residuals(y, true).map_or(f64::INFINITY, |r| sumsq(&r)), 0.0)
+    }
+    fn gradient(&self, _y: &[f64]) -> Option<Vec<f64>> {
+        None
+    }
+}
+
+/// Counters of a run.
+#[derive(Default)]
+struct Count {
+    evaluations: usize,
+    jacobians: usize,
+}
+
+/// Levenberg–Marquardt (Marquardt's diagonal scaling, Nielsen's damping update) inside
+/// the box, from `theta`. Returns the point and its sum of squares.
+fn levenberg_marquardt(res: &Residual, theta0: &[f64], count: &mut Count) -> Result<(Vec<f64>, f64)> {
+    let d = theta0.len();
+    let mut theta = theta0.to_vec();
+    let (mut r, mut jac) = res.jacobian(&theta)?;
+    count.jacobians += 1;
+    count.evaluations += 1;
+    let mut cost = sumsq(&r);
+    let mut mu = -1.0;
+    let mut nu = 2.0;
+    for _ in 0..100 {
+        let a = jac.transpose() * &jac;
+        let g = jac.transpose() * DVector::from_column_slice(&r);
+        let dmax = (0..d).map(|k| a[(k, k)]).fold(0.0, f64::max);
+        if !(dmax > 0.0) || g.amax() <= 1e-15 * cost.max(1e-300).sqrt() * dmax.sqrt() {
+            break;
+        }
+        if mu < 0.0 {
+            mu = 1e-3;
+        }
+        // Active bounds: a parameter at a bound with the descent pushing out stays there.
+        let fixed: Vec<bool> = (0..d)
+            .map(|k| (theta[k] <= res.lo[k] && g[k] > 0.0) || (theta[k] >= res.hi[k] && g[k] < 0.0))
+            .collect();
+        let mut accepted = false;
+        while mu < 1e16 {
+            let mut lhs = a.clone();
+            for k in 0..d {
+                lhs[(k, k)] += mu * a[(k, k)].max(1e-12 * dmax);
+                if fixed[k] {
+                    for j in 0..d {
+                        lhs[(k, j)] = 0.0;
+                        lhs[(j, k)] = 0.0;
+                    }
+                    lhs[(k, k)] = 1.0;
+                }
+            }
+            let mut g = g.clone();
+            for k in (0..d).filter(|&k| fixed[k]) {
+                g[k] = 0.0;
+            }
+            let Some(ch) = lhs.cholesky() else {
+                mu *= nu;
+                nu *= 2.0;
+                continue;
+            };
+            let step = ch.solve(&(-&g));
+            let cand: Vec<f64> = (0..d)
+                .map(|k| (theta[k] + step[k]).clamp(res.lo[k], res.hi[k]))
+                .collect();
+            let rc = res.residuals(&cand, false);
+            count.evaluations += 1;
+            let cc = rc.as_ref().map_or(f64::INFINITY, |x| sumsq(x));
+            if cc < cost {
+                let taken = DVector::from_fn(d, |k, _| cand[k] - theta[k]);
+                let pred = -(taken.dot(&g) * 2.0 + (taken.transpose() * &a * &taken)[(0, 0)]);
+                let rho = if pred > 0.0 { (cost - cc) / pred } else { 0.0 };
+                mu *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
+                nu = 2.0;
+                let rel = (cost - cc) / cost.max(1e-300);
+                let moved = taken.amax();
+                theta = cand;
+                cost = cc;
+                let (r2, j2) = res.jacobian(&theta)?;
+                count.jacobians += 1;
+                count.evaluations += 1;
+                r = r2;
+                jac = j2;
+                accepted = rel > 1e-10 && moved > 1e-12;
+                break;
+            }
+            mu *= nu;
+            nu *= 2.0;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    Ok((theta, cost))
+}
+
+/// Fit `vars` of the model (other parameters at `base`) to the weighted targets.
+pub fn fit(
+    desc: &ModelDescription,
+    base: &[f64],
+    targets: &[Weighted],
+    vars: &[Variable],
+    s: &Settings,
+) -> Result<Fit> {
+    let res = Residual::new(desc, base, targets, vars, s.de_frequencies)?;
+    let d = vars.len();
+    let nominal: Vec<f64> = res
+        .vary
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| base[i].max(f64::MIN_POSITIVE).ln().clamp(res.lo[k], res.hi[k]))
+        .collect();
+    let mut count = Count::default();
+    let before = sumsq(&res.residuals(&nominal, false)?);
+    count.evaluations += 1;
+    let mut starts = vec![nominal];
+    if s.generations > 0 {
+        let de = DeSettings {
+            population: if s.population > 0 { s.population } else { (5 * d).max(20) },
+            max_generations: s.generations,
+            seed: s.seed,
+            threads: s.threads,
+            polish: false,
+            ..DeSettings::default()
+        };
+        let out = minimize(&res, &de, &mut |_, _, _| {});
+        count.evaluations += out.evaluations;
+        starts.push(out.y);
+    }
+    let mut best: Option<(Vec<f64>, f64)> = None;
+    for st in &starts {
+        let (th, c) = levenberg_marquardt(&res, st, &mut count)?;
+        if best.as_ref().is_none_or(|b| c < b.1) {
+            best = Some((th, c));
+        }
+    }
+    let (theta, cost) = best.expect("at least the nominal start");
+    statistics(&res, vars, &theta, cost, before, count)
+}
+
+/// Intervals, correlations and warnings at the optimum.
+fn statistics(
+    res: &Residual,
+    vars: &[Variable],
+    theta: &[f64],
+    cost: f64,
+    before: f64,
+    mut count: Count,
+) -> Result<Fit> {
+    let d = theta.len();
+    let (r, jac) = res.jacobian(theta)?;
+    count.jacobians += 1;
+    count.evaluations += 1;
+    let m = r.len();
+    if m <= d {
+        return Err(Error::Invalid(format!(
+            "fit: {m} residuals for {d} parameters; the targets need more frequencies than \
+             there are parameters"
+        )));
+    }
+    let dof = m - d;
+    let s2 = cost / dof as f64;
+    let eig = (jac.transpose() * &jac).symmetric_eigen();
+    let lmax = eig.eigenvalues.iter().copied().fold(0.0, f64::max);
+    let mut cov = DMatrix::zeros(d, d);
+    let mut null_weight = vec![0.0; d];
+    for (i, &l) in eig.eigenvalues.iter().enumerate() {
+        let v = eig.eigenvectors.column(i);
+        if l > 1e-10 * lmax && lmax > 0.0 {
+            cov += (v * v.transpose()) * (s2 / l);
+        } else {
+            for k in 0..d {
+                null_weight[k] += v[k] * v[k];
+            }
+        }
+    }
+    let t = t975(dof);
+    let p = res.params(theta);
+    let mut estimates = Vec::new();
+    let mut warnings = Vec::new();
+    for (k, v) in vars.iter().enumerate() {
+        let sd = cov[(k, k)].max(0.0).sqrt();
+        let free = null_weight[k] > 1e-2;
+        let value = p[res.vary[k]];
+        let at_bound = (theta[k] - res.lo[k]).abs() < 1e-9 || (res.hi[k] - theta[k]).abs() < 1e-9;
+        let determined = !free && sd <= 0.5;
+        let ci95 = if free {
+            [v.lower, v.upper]
+        } else {
+            [value * (-t * sd).exp(), value * (t * sd).exp()]
+        };
+        if !determined {
+            warnings.push(format!(
+                "`{}` is not determined by the data (its 95 % interval spans {}); fix it, or add \
+                 a target it affects",
+                v.param,
+                match (free, (2.0 * t * sd).exp()) {
+                    (true, _) => "the whole bound range".to_string(),
+                    (false, x) if x > 1e3 => "more than a factor 1000".to_string(),
+                    (false, x) => format!("a factor {x:.1}"),
+                }
+            ));
+        }
+        if at_bound {
+            warnings.push(format!(
+                "`{}` = {value} is at a bound of its range [{}, {}]: widen it with --vary {}=LO:HI",
+                v.param, v.lower, v.upper, v.param
+            ));
+        }
+        estimates.push(Estimate { name: v.param.clone(), value, ci95, log_sd: sd, determined, at_bound });
+    }
+    let correlation = (0..d)
+        .map(|i| {
+            (0..d)
+                .map(|j| {
+                    let den = (cov[(i, i)] * cov[(j, j)]).sqrt();
+                    if i == j {
+                        1.0
+                    } else if den > 0.0 {
+                        (cov[(i, j)] / den).clamp(-1.0, 1.0)
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let targets = res
+        .terms
+        .iter()
+        .map(|t| Ok(measures(&t.target, &t.probe.response(&p, &t.target.freq_hz)?)))
+        .collect::<Result<Vec<_>>>()?;
+    count.evaluations += res.terms.len();
+    Ok(Fit {
+        estimates,
+        correlation,
+        residual: cost,
+        residual_before: before,
+        targets,
+        evaluations: count.evaluations,
+        jacobians: count.jacobians,
+        residuals: m,
+        dof,
+        params: p,
+        warnings,
+    })
+}
+
+#[cfg(test)]
+#[path = "solve_tests.rs"]
+mod tests;
