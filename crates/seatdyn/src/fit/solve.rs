@@ -161,6 +161,14 @@ impl Residual {
             }
             let t = &w.target;
             let n = t.freq_hz.len();
+            if n == 0 || t.value.len() != n || t.sd.as_ref().is_some_and(|s| s.len() != n) {
+                return Err(Error::Invalid(format!(
+                    "target `{}`: {n} frequencies, {} values{}",
+                    t.name,
+                    t.value.len(),
+                    t.sd.as_ref().map_or(String::new(), |s| format!(", {} deviations", s.len()))
+                )));
+            }
             let rms = (t.value.iter().map(|z| z.norm_sqr()).sum::<f64>() / n as f64).sqrt();
             let scale = (0..n)
                 .map(|j| match &t.sd {
@@ -168,8 +176,8 @@ impl Residual {
                     None => w.weight.sqrt() / (rms.max(f64::MIN_POSITIVE) * (n as f64).sqrt()),
                 })
                 .collect();
-            let k = de_n.clamp(2, n);
-            let subset: Vec<usize> = (0..k).map(|i| i * (n - 1) / (k - 1)).collect();
+            let k = de_n.max(2).min(n);
+            let subset: Vec<usize> = (0..k).map(|i| i * (n - 1) / (k - 1).max(1)).collect();
             terms.push(Term {
                 probe: Probe::new(desc, t.quantity)?,
                 sub_freq: subset.iter().map(|&j| t.freq_hz[j]).collect(),

@@ -62,25 +62,108 @@ fn truth(d: &ModelDescription, names: &[&str]) -> (Vec<f64>, Vec<Variable>) {
     (p, vars)
 }
 
+fn both(d: &ModelDescription, p: &[f64], noise: f64, seed: u64) -> [Weighted; 2] {
+    [
+        synthetic(d, p, Quantity::Stht { head_axis: 1 }, noise, seed),
+        synthetic(d, p, Quantity::ApparentMass, noise, seed + 1),
+    ]
+}
+
+fn run(d: &ModelDescription, t: &[Weighted], vars: &[Variable]) -> Fit {
+    fit(d, &d.defaults(), t, vars, &Settings::default()).unwrap()
+}
+
+/// Student's t quantiles from the tables (e.g. Abramowitz & Stegun Table 26.10).
 #[test]
-fn explore() {
+fn t975_matches_tabulated_quantiles() {
+    for (nu, t, tol) in [(5, 2.570_582, 3e-3), (10, 2.228_139, 2e-4), (30, 2.042_272, 1e-5), (120, 1.979_930, 1e-6)] {
+        assert!((t975(nu) - t).abs() < tol, "nu {nu}: {} vs {t}", t975(nu));
+    }
+}
+
+/// Fitted to its own exact curves from the model's (wrong) values, the 14-DOF occupant
+/// returns the twelve parameters that made them.
+#[test]
+fn a_model_fitted_to_its_own_exact_curve_returns_its_parameters() {
     let d = seatdyn_models::case1_21::description();
     let (p, vars) = truth(&d, &TWELVE);
-    for noise in [0.0, 0.02] {
-        let t = [
-            synthetic(&d, &p, Quantity::Stht { head_axis: 1 }, noise, 7),
-        ];
-        let t0 = std::time::Instant::now();
-        let mut f = fit(&d, &d.defaults(), &t, &vars, &Settings { generations: 0, ..Settings::default() }).unwrap();
-        eprintln!("no DE {:?} {} {}", t0.elapsed(), f.residual, f.evaluations);
-        let t0 = std::time::Instant::now();
-        for g in [10, 20, 40] { let t0 = std::time::Instant::now(); f = fit(&d, &d.defaults(), &t, &vars, &Settings { generations: g, ..Settings::default() }).unwrap();
-        eprintln!("DE {g} {:?} {} {}", t0.elapsed(), f.residual, f.evaluations); }
-        eprintln!("noise {noise}: {:?} evals {} jac {} res {} before {}", t0.elapsed(), f.evaluations, f.jacobians, f.residual, f.residual_before);
-        for e in &f.estimates {
-            let i = d.param_index(&e.name).unwrap();
-            eprintln!("  {} true {} fit {} ci {:?} sd {} det {} bound {}", e.name, p[i], e.value, e.ci95, e.log_sd, e.determined, e.at_bound);
-        }
-        for w in &f.warnings { eprintln!("  w: {w}"); }
+    let f = run(&d, &both(&d, &p, 0.0, 1), &vars);
+    for e in &f.estimates {
+        let want = p[d.param_index(&e.name).unwrap()];
+        assert!((e.value / want - 1.0).abs() < 1e-6, "{}: {} vs {want}", e.name, e.value);
     }
+    assert!(f.residual < 1e-20 && f.residual_before > 1e-3, "{} {}", f.residual, f.residual_before);
+}
+
+/// With 2 % noise every true value lies inside its 95 % interval, and the one the data
+/// cannot see is flagged: the torso–pelvis spring K_3 (209 N/m here) sits in parallel
+/// with C_3, whose impedance ω C_3 is 3.9 kN/m already at 0.5 Hz — twenty times more.
+#[test]
+fn two_percent_noise_is_recovered_inside_the_95_percent_intervals() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &TWELVE);
+    let f = run(&d, &both(&d, &p, 0.02, 7), &vars);
+    for e in &f.estimates {
+        let want = p[d.param_index(&e.name).unwrap()];
+        assert!(e.ci95[0] <= want && want <= e.ci95[1], "{}: {want} outside {:?}", e.name, e.ci95);
+        assert_eq!(e.determined, e.name != "K_3", "{}: log sd {}", e.name, e.log_sd);
+    }
+    assert!(f.warnings.iter().any(|w| w.starts_with("`K_3` is not determined")), "{:?}", f.warnings);
+    // The residual is chi-square with m − n degrees of freedom: s² ≈ 1 within its spread.
+    let s2 = f.residual / f.dof as f64;
+    assert!((s2 - 1.0).abs() < 4.0 * (2.0 / f.dof as f64).sqrt(), "s² = {s2}");
+    // Correlations are a correlation matrix.
+    for (i, row) in f.correlation.iter().enumerate() {
+        assert_eq!(row[i], 1.0);
+        assert!(row.iter().all(|c| c.abs() <= 1.0));
+    }
+}
+
+/// The interval of a determined parameter is proportional to the noise (s scales with it,
+/// the Jacobian does not): four times the noise, four times the log-width.
+#[test]
+fn interval_width_scales_with_the_noise() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &TWELVE);
+    let small = run(&d, &both(&d, &p, 0.0025, 11), &vars);
+    let large = run(&d, &both(&d, &p, 0.01, 11), &vars);
+    for (a, b) in small.estimates.iter().zip(&large.estimates).filter(|(a, b)| a.determined && b.determined) {
+        let ratio = b.log_sd / a.log_sd;
+        assert!((3.4..4.6).contains(&ratio), "{}: {ratio}", a.name);
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_fit() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &TWELVE[..4]);
+    let t = both(&d, &p, 0.02, 3);
+    let a = run(&d, &t, &vars);
+    let b = run(&d, &t, &vars);
+    assert_eq!(a.params, b.params);
+    assert_eq!(a.evaluations, b.evaluations);
+}
+
+#[test]
+fn bad_requests_are_refused_with_the_reason() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &TWELVE[..2]);
+    let t = both(&d, &p, 0.0, 1);
+    let err = |t: &[Weighted], v: &[Variable]| {
+        fit(&d, &d.defaults(), t, v, &Settings::default()).unwrap_err().to_string()
+    };
+    assert!(err(&t, &[]).contains("no parameter to vary"));
+    let twice = [vars[0].clone(), vars[0].clone()];
+    assert!(err(&t, &twice).contains("`K_v1` is given twice"));
+    let bad = [Variable { upper: 1.0, ..vars[0].clone() }];
+    assert!(err(&t, &bad).contains("0 < LO < HI"));
+    let none = [Variable { param: "nope".into(), ..vars[0].clone() }];
+    assert!(err(&t, &none).contains("has no parameter `nope`"));
+    assert!(err(&[], &vars).contains("at least one target"));
+    let mut short = t[0].clone();
+    short.target.freq_hz.truncate(1);
+    short.target.value.truncate(1);
+    short.target.sd = None;
+    let many: Vec<Variable> = truth(&d, &TWELVE[..3]).1;
+    assert!(err(&[short], &many).contains("residuals for 3 parameters"));
 }
