@@ -4,8 +4,10 @@
 
 mod analysis;
 mod bio_cmd;
+mod compare_cmd;
 mod csv_out;
 mod export_cmd;
+mod fit_cmd;
 mod frf_cmd;
 mod grid;
 mod iso2631_cmd;
@@ -234,6 +236,19 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// A model's biodynamic curve against measured or published targets (ISO 5982 STHT):
+    /// normalised r.m.s. errors, peak frequency and value, an overlay figure.
+    #[command(after_help = "Examples:
+  seatdyn compare case1-21 --target iso5982-stht
+  seatdyn compare boileau-rakheja4-hard --target measured.csv --figure overlay.svg --json")]
+    Compare(compare_cmd::Args),
+    /// Identify parameters from target curves: global start (differential evolution), then
+    /// Levenberg-Marquardt on exact gradients; 95 % intervals, correlations, warnings.
+    #[command(after_help = "Examples:
+  seatdyn fit case1-21 --target iso5982-stht --vary K_v1 --vary C_v1 --vary K_4 --json
+  seatdyn fit wei-griffin2-hard --target apms.csv --target stht.csv --weight 1 --weight 2
+  seatdyn fit case1-21 --target iso5982-stht --write-edit case1-21-fit.yaml")]
+    Fit(fit_cmd::Args),
     /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
     /// caution zone, comfort, MSDV.
@@ -560,6 +575,8 @@ fn run_simple(command: Command) -> Result<(), String> {
                 .map(|paths| paths.iter().for_each(|p| println!("{}", p.display())))
         }
         Command::Tf(a) => tf_cmd::main(&a),
+        Command::Compare(a) => compare_cmd::main(&a),
+        Command::Fit(a) => fit_cmd::main(&a),
         Command::Sweep(a) => sweep_cmd::main(&a),
         Command::Ride { .. } | Command::Optimize { .. } | Command::Power { .. } => {
             Err("internal error: this command is dispatched by `run`".into())

@@ -196,8 +196,23 @@ pub fn read(p: &Path) -> std::io::Result<String> {
     let n = normalise(p);
     match FILES.iter().find(|(f, _)| Path::new(f) == n) {
         Some((_, text)) => Ok(text.to_string()),
+        None if !p.exists() => match FILES.iter().find(|(f, _)| n.ends_with(f)) {
+            // A shipped path written under another folder (a model file `seatdyn fit
+            // --write-edit` wrote for a built-in model): the embedded copy.
+            Some((_, text)) => Ok(text.to_string()),
+            None => read_bounded(p, MAX_SPEC_BYTES),
+        },
         None => read_bounded(p, MAX_SPEC_BYTES),
     }
+}
+
+/// The repository path of a shipped spec file `p` names (`model-spec/…`), if it does.
+pub fn shipped_path(p: &Path) -> Option<String> {
+    let n = normalise(p);
+    FILES
+        .iter()
+        .find(|(f, _)| n.ends_with(f))
+        .map(|(f, _)| f.to_string())
 }
 
 /// Read a spec the user named by path: the file on disk, however it is spelled (relative

@@ -18,6 +18,7 @@ mod expr;
 mod load;
 mod schema;
 mod units;
+pub mod write_edit;
 
 pub use error::{Loc, SpecError};
 pub use load::{load_model, load_model_composed, load_model_with};

@@ -10,6 +10,7 @@ mod optimization;
 mod power;
 mod ride;
 mod transmissibility;
+pub mod validation;
 
 use crate::document::{Figure, Table};
 use crate::{Inputs, ReportError};
@@ -48,9 +49,10 @@ pub struct Section {
 }
 
 /// Every section, in page order (and computation order: ride needs optimisation's findings).
-pub const SECTIONS: [&Section; 8] = [
+pub const SECTIONS: [&Section; 9] = [
     &transmissibility::SECTION,
     &biodynamics::SECTION,
+    &validation::SECTION,
     &power::SECTION,
     &optimization::SECTION,
     &ride::SECTION,

@@ -63,8 +63,8 @@ pub struct Weighted {
 pub struct Estimate {
     pub name: String,
     pub value: f64,
-    /// 95 % confidence interval; the bounds when the data do not determine the parameter
-    /// at all.
+    /// 95 % confidence interval; for a parameter the data do not determine, cut to the
+    /// search bounds (the bounds themselves when the data leave it free).
     pub ci95: [f64; 2],
     /// Standard error of `ln value`.
     pub log_sd: f64,
@@ -485,6 +485,9 @@ fn statistics(
         let determined = !free && sd <= 0.5;
         let ci95 = if free {
             [v.lower, v.upper]
+        } else if !determined {
+            // Beyond the search range the linearisation says nothing: the range bounds it.
+            [(value * (-t * sd).exp()).max(v.lower), (value * (t * sd).exp()).min(v.upper)]
         } else {
             [value * (-t * sd).exp(), value * (t * sd).exp()]
         };
