@@ -286,6 +286,14 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
             vec!["bio", "case1-21", "--json"],
             vec!["bio", "coermann1-hard", "--json"],
         ],
+        "seatdyn compare --json" => vec![
+            vec!["compare", "case1-21", "--target", "iso5982-stht", "--json"],
+            vec!["compare", "boileau-rakheja4-hard", "--target", "examples/targets/stht-magnitude.csv", "--json"],
+        ],
+        "seatdyn fit --json" => vec![vec![
+            "fit", "case1-21", "--target", "iso5982-stht", "--target", "examples/targets/stht-magnitude.csv",
+            "--vary", "K_v2", "--vary", "C_v5", "--generations", "3", "--json",
+        ]],
         "seatdyn iso2631 --json" => vec![
             vec!["iso2631", rec, "--json"],
             vec![
