@@ -311,6 +311,51 @@ struct Count {
     jacobians: usize,
 }
 
+/// The damped Gauss–Newton step `(A + μ diag A) δ = −g` over the parameters not held at a
+/// bound: a parameter at a bound whose step would leave the box is held there and the
+/// step recomputed without it (an active set), so the others move as if it were fixed.
+fn damped_step(
+    a: &DMatrix<f64>,
+    g: &DVector<f64>,
+    mu: f64,
+    dmax: f64,
+    theta: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+) -> Option<DVector<f64>> {
+    let d = theta.len();
+    let mut fixed: Vec<bool> = (0..d)
+        .map(|k| (theta[k] <= lo[k] && g[k] > 0.0) || (theta[k] >= hi[k] && g[k] < 0.0))
+        .collect();
+    for _ in 0..=d {
+        let mut lhs = a.clone();
+        let mut rhs = -g;
+        for k in 0..d {
+            lhs[(k, k)] += mu * a[(k, k)].max(1e-12 * dmax);
+        }
+        for k in (0..d).filter(|&k| fixed[k]) {
+            lhs.row_mut(k).fill(0.0);
+            lhs.column_mut(k).fill(0.0);
+            lhs[(k, k)] = 1.0;
+            rhs[k] = 0.0;
+        }
+        let step = lhs.cholesky()?.solve(&rhs);
+        let leaving: Vec<usize> = (0..d)
+            .filter(|&k| {
+                !fixed[k]
+                    && ((theta[k] <= lo[k] && step[k] < 0.0) || (theta[k] >= hi[k] && step[k] > 0.0))
+            })
+            .collect();
+        if leaving.is_empty() {
+            return Some(step);
+        }
+        for k in leaving {
+            fixed[k] = true;
+        }
+    }
+    None
+}
+
 /// Levenberg–Marquardt (Marquardt's diagonal scaling, Nielsen's damping update) inside
 /// the box, from `theta`. Returns the point and its sum of squares.
 fn levenberg_marquardt(res: &Residual, theta0: &[f64], count: &mut Count) -> Result<(Vec<f64>, f64)> {
@@ -332,33 +377,13 @@ fn levenberg_marquardt(res: &Residual, theta0: &[f64], count: &mut Count) -> Res
         if mu < 0.0 {
             mu = 1e-3;
         }
-        // Active bounds: a parameter at a bound with the descent pushing out stays there.
-        let fixed: Vec<bool> = (0..d)
-            .map(|k| (theta[k] <= res.lo[k] && g[k] > 0.0) || (theta[k] >= res.hi[k] && g[k] < 0.0))
-            .collect();
         let mut accepted = false;
         while mu < 1e16 {
-            let mut lhs = a.clone();
-            for k in 0..d {
-                lhs[(k, k)] += mu * a[(k, k)].max(1e-12 * dmax);
-                if fixed[k] {
-                    for j in 0..d {
-                        lhs[(k, j)] = 0.0;
-                        lhs[(j, k)] = 0.0;
-                    }
-                    lhs[(k, k)] = 1.0;
-                }
-            }
-            let mut g = g.clone();
-            for k in (0..d).filter(|&k| fixed[k]) {
-                g[k] = 0.0;
-            }
-            let Some(ch) = lhs.cholesky() else {
+            let Some(step) = damped_step(&a, &g, mu, dmax, &theta, &res.lo, &res.hi) else {
                 mu *= nu;
                 nu *= 2.0;
                 continue;
             };
-            let step = ch.solve(&(-&g));
             let cand: Vec<f64> = (0..d)
                 .map(|k| (theta[k] + step[k]).clamp(res.lo[k], res.hi[k]))
                 .collect();
