@@ -74,7 +74,14 @@ pub fn comparison_json(c: &Comparison) -> Value {
 pub fn comparison_text(rows: &[(&Target, &Comparison)]) -> String {
     let mut s = format!(
         "{:<28} {:>9} {:>9} {:>9} {:>11} {:>11} {:>10} {:>10}\n",
-        "target", "NRMSE", "|.| NRMSE", "cplx", "peak model", "peak target", "|H| model", "|H| target"
+        "target",
+        "NRMSE",
+        "|.| NRMSE",
+        "cplx",
+        "peak model",
+        "peak target",
+        "|H| model",
+        "|H| target"
     );
     for (t, c) in rows {
         let unit = match t.quantity.unit() {
@@ -86,7 +93,8 @@ pub fn comparison_text(rows: &[(&Target, &Comparison)]) -> String {
             c.name,
             c.nrmse,
             c.nrmse_magnitude,
-            c.nrmse_complex.map_or("-".to_string(), |x| format!("{x:.4}")),
+            c.nrmse_complex
+                .map_or("-".to_string(), |x| format!("{x:.4}")),
             c.peak_hz_model,
             c.peak_hz_target,
             c.peak_model,
@@ -131,7 +139,14 @@ pub fn main(a: &Args) -> Result<(), String> {
         });
         return crate::validate::print_json(&v, false);
     }
-    let rows: Vec<_> = targets.iter().zip(out.iter().map(|c| &c.comparison)).collect();
-    print!("{}: against the targets\n{}", l.desc.name, comparison_text(&rows));
+    let rows: Vec<_> = targets
+        .iter()
+        .zip(out.iter().map(|c| &c.comparison))
+        .collect();
+    print!(
+        "{}: against the targets\n{}",
+        l.desc.name,
+        comparison_text(&rows)
+    );
     Ok(())
 }

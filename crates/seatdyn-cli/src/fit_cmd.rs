@@ -56,9 +56,9 @@ fn variables(desc: &ModelDescription, p: &[f64], vary: &[String]) -> Result<Vec<
                 Some((n, r)) => (n.trim(), Some(r)),
                 None => (s.trim(), None),
             };
-            let i = desc
-                .param_index(name)
-                .ok_or_else(|| format!("--vary: model `{}` has no parameter `{name}`", desc.name))?;
+            let i = desc.param_index(name).ok_or_else(|| {
+                format!("--vary: model `{}` has no parameter `{name}`", desc.name)
+            })?;
             let (lower, upper) = match range {
                 Some(r) => {
                     let (lo, hi) = r
@@ -79,7 +79,11 @@ fn variables(desc: &ModelDescription, p: &[f64], vary: &[String]) -> Result<Vec<
                     ))
                 }
             };
-            Ok(Variable { param: name.to_string(), lower, upper })
+            Ok(Variable {
+                param: name.to_string(),
+                lower,
+                upper,
+            })
         })
         .collect()
 }
@@ -93,17 +97,25 @@ fn check(a: &Args) -> Result<(), String> {
         ));
     }
     if let Some(w) = a.weights.iter().find(|w| !(**w > 0.0 && w.is_finite())) {
-        return Err(format!("--weight {w}: a weight must be positive and finite"));
+        return Err(format!(
+            "--weight {w}: a weight must be positive and finite"
+        ));
     }
     crate::validate::optimizer(a.population, a.generations.max(1), 1)?;
     Ok(())
 }
 
 fn to_json(name: &str, f: &Fit, wall_s: f64) -> Value {
-    let params: serde_json::Map<String, Value> =
-        f.estimates.iter().map(|e| (e.name.clone(), json!(e.value))).collect();
-    let ci: serde_json::Map<String, Value> =
-        f.estimates.iter().map(|e| (e.name.clone(), json!(e.ci95))).collect();
+    let params: serde_json::Map<String, Value> = f
+        .estimates
+        .iter()
+        .map(|e| (e.name.clone(), json!(e.value)))
+        .collect();
+    let ci: serde_json::Map<String, Value> = f
+        .estimates
+        .iter()
+        .map(|e| (e.name.clone(), json!(e.ci95)))
+        .collect();
     json!({
         "model": name,
         "names": f.estimates.iter().map(|e| &e.name).collect::<Vec<_>>(),
@@ -155,7 +167,10 @@ fn text(name: &str, start: &[f64], f: &Fit, wall_s: f64) -> String {
     for w in &f.warnings {
         s += &format!("warning: {w}\n");
     }
-    s + &format!("{} curve evaluations ({} Jacobians), {wall_s:.2} s\n", f.evaluations, f.jacobians)
+    s + &format!(
+        "{} curve evaluations ({} Jacobians), {wall_s:.2} s\n",
+        f.evaluations, f.jacobians
+    )
 }
 
 /// Where the written file finds a part: the file on disk by its absolute path, else (a
@@ -168,21 +183,34 @@ fn relocate(p: &Path) -> String {
     }
 }
 
-fn write_edit(out: &Path, model: &str, l: &crate::model::Loaded, f: &Fit, targets: &[String]) -> Result<(), String> {
+fn write_edit(
+    out: &Path,
+    model: &str,
+    l: &crate::model::Loaded,
+    f: &Fit,
+    targets: &[String],
+) -> Result<(), String> {
     let desc = &l.desc;
     let (path, builtin) = match crate::specs::model_path(model) {
         Some(p) => (PathBuf::from(p), true),
         None => (PathBuf::from(model), false),
     };
-    let read: &dyn Fn(&Path) -> std::io::Result<String> =
-        if builtin { &crate::specs::read } else { &crate::specs::read_disk_first };
+    let read: &dyn Fn(&Path) -> std::io::Result<String> = if builtin {
+        &crate::specs::read
+    } else {
+        &crate::specs::read_disk_first
+    };
     // The fitted values, and the --param overrides the fit ran with.
     let values: Vec<_> = desc
         .params
         .iter()
         .zip(&l.params)
         .filter_map(|(p, &v0)| {
-            let fitted = f.estimates.iter().find(|e| e.name == p.name).map(|e| e.value);
+            let fitted = f
+                .estimates
+                .iter()
+                .find(|e| e.name == p.name)
+                .map(|e| e.value);
             let value = fitted.or((v0 != p.default).then_some(v0))?;
             Some(seatdyn_spec::write_edit::NewValue {
                 name: p.name.clone(),
@@ -200,8 +228,9 @@ fn write_edit(out: &Path, model: &str, l: &crate::model::Loaded, f: &Fit, target
         targets.join(", "),
         f.residual
     );
-    let text = seatdyn_spec::write_edit::parameter_edit(&path, read, &relocate, &name, &header, &values)
-        .map_err(|e| e.to_string())?;
+    let text =
+        seatdyn_spec::write_edit::parameter_edit(&path, read, &relocate, &name, &header, &values)
+            .map_err(|e| e.to_string())?;
     std::fs::write(out, text).map_err(|e| format!("--write-edit {}: {e}", out.display()))
 }
 
@@ -216,7 +245,10 @@ pub fn main(a: &Args) -> Result<(), String> {
         }
     }
     let vars = variables(&l.desc, &l.params, &a.vary)?;
-    let start: Vec<f64> = vars.iter().map(|v| l.params[l.desc.param_index(&v.param).expect("checked")]).collect();
+    let start: Vec<f64> = vars
+        .iter()
+        .map(|v| l.params[l.desc.param_index(&v.param).expect("checked")])
+        .collect();
     let settings = Settings {
         seed: a.seed,
         population: a.population,

@@ -282,15 +282,27 @@ fn coermann_target(name: &str, m: f64, k: f64, c: f64) -> std::path::PathBuf {
 #[test]
 fn compare_measures_coermann_against_its_closed_form() {
     let t = coermann_target("compare", 56.8 * 1.1, 75000.0 * 1.1, 3840.0 * 1.1);
-    let v = json(&["compare", "coermann1-hard", "--target", t.to_str().unwrap(), "--json"]);
+    let v = json(&[
+        "compare",
+        "coermann1-hard",
+        "--target",
+        t.to_str().unwrap(),
+        "--json",
+    ]);
     let c = &v["targets"][0];
     for key in ["nrmse", "nrmse_magnitude", "nrmse_complex"] {
         let x = c[key].as_f64().unwrap();
         assert!((x - (1.0 - 1.0 / 1.1)).abs() < 1e-9, "{key} {x}");
     }
-    let (pm, pt) = (c["peak_model"].as_f64().unwrap(), c["peak_target"].as_f64().unwrap());
+    let (pm, pt) = (
+        c["peak_model"].as_f64().unwrap(),
+        c["peak_target"].as_f64().unwrap(),
+    );
     assert!((pt / pm - 1.1).abs() < 1e-3, "{pm} {pt}");
-    let (fm, ft) = (c["peak_hz_model"].as_f64().unwrap(), c["peak_hz_target"].as_f64().unwrap());
+    let (fm, ft) = (
+        c["peak_hz_model"].as_f64().unwrap(),
+        c["peak_hz_target"].as_f64().unwrap(),
+    );
     assert!((fm - ft).abs() < 1e-9, "{fm} {ft}");
     let _ = std::fs::remove_file(t);
 }
@@ -304,11 +316,26 @@ fn fit_recovers_coermann_and_its_written_edit_reloads() {
     let edit = std::env::temp_dir().join(format!("seatdyn-fit-{}.yaml", std::process::id()));
     let (ts, es) = (t.to_str().unwrap(), edit.to_str().unwrap());
     let v = json(&[
-        "fit", "coermann1-hard", "--target", ts, "--vary", "k1", "--vary", "C1=100:20000",
-        "--json", "--write-edit", es,
+        "fit",
+        "coermann1-hard",
+        "--target",
+        ts,
+        "--vary",
+        "k1",
+        "--vary",
+        "C1=100:20000",
+        "--json",
+        "--write-edit",
+        es,
     ]);
-    assert!((v["params"]["k1"].as_f64().unwrap() / k - 1.0).abs() < 1e-6, "{v}");
-    assert!((v["params"]["C1"].as_f64().unwrap() / c - 1.0).abs() < 1e-6, "{v}");
+    assert!(
+        (v["params"]["k1"].as_f64().unwrap() / k - 1.0).abs() < 1e-6,
+        "{v}"
+    );
+    assert!(
+        (v["params"]["C1"].as_f64().unwrap() / c - 1.0).abs() < 1e-6,
+        "{v}"
+    );
     assert!(v["targets"][0]["nrmse"].as_f64().unwrap() < 1e-8);
     let ci = v["ci95"]["k1"].as_array().unwrap();
     assert!(ci[0].as_f64().unwrap() <= k && k <= ci[1].as_f64().unwrap());
@@ -320,8 +347,14 @@ fn fit_recovers_coermann_and_its_written_edit_reloads() {
     for (j, f) in [2.0, 5.0].iter().enumerate() {
         let (re, im) = coermann_apms(56.8, k, c, *f);
         let got = &b["driving_point"]["apparent_mass_kg"]["z"][j];
-        assert!((got[0].as_f64().unwrap() - re).abs() < 1e-6 * re.hypot(im), "{got}");
-        assert!((got[1].as_f64().unwrap() - im).abs() < 1e-6 * re.hypot(im), "{got}");
+        assert!(
+            (got[0].as_f64().unwrap() - re).abs() < 1e-6 * re.hypot(im),
+            "{got}"
+        );
+        assert!(
+            (got[1].as_f64().unwrap() - im).abs() < 1e-6 * re.hypot(im),
+            "{got}"
+        );
     }
     let _ = (std::fs::remove_file(t), std::fs::remove_file(edit));
 }
@@ -338,18 +371,42 @@ fn a_built_in_models_edit_reloads_outside_the_repository() {
             .current_dir(&dir)
             .output()
             .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
     };
     let v = run(&[
-        "fit", "case1-21", "--target", "iso5982-stht", "--vary", "K_v2", "--vary", "C_v5",
-        "--generations", "5", "--json", "--write-edit", "fitted.yaml",
+        "fit",
+        "case1-21",
+        "--target",
+        "iso5982-stht",
+        "--vary",
+        "K_v2",
+        "--vary",
+        "C_v5",
+        "--generations",
+        "5",
+        "--json",
+        "--write-edit",
+        "fitted.yaml",
     ]);
     let text = std::fs::read_to_string(dir.join("fitted.yaml")).unwrap();
     assert!(text.contains("file: model-spec/parts/human.yaml"), "{text}");
-    let r = run(&["compare", "fitted.yaml", "--target", "iso5982-stht", "--json"]);
+    let r = run(&[
+        "compare",
+        "fitted.yaml",
+        "--target",
+        "iso5982-stht",
+        "--json",
+    ]);
     let (a, b) = (&v["targets"][0]["nrmse"], &r["targets"][0]["nrmse"]);
-    assert!((a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-12, "{a} {b}");
+    assert!(
+        (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-12,
+        "{a} {b}"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -359,14 +416,41 @@ fn bad_targets_and_options_are_refused_with_their_place() {
     std::fs::write(&p, "freq_hz,stht_zz_mag\n1,1\n2,1.1\n2,1.2\n").unwrap();
     let ps = p.to_str().unwrap();
     let (ok, _, err) = seatdyn(&["compare", "case1-21", "--target", ps]);
-    assert!(!ok && err.contains(&format!("{ps}:4: duplicate frequency 2 Hz")), "{err}");
+    assert!(
+        !ok && err.contains(&format!("{ps}:4: duplicate frequency 2 Hz")),
+        "{err}"
+    );
     let (ok, _, err) = seatdyn(&["compare", "case1-21", "--target", "iso9999"]);
-    assert!(!ok && err.contains("neither a built-in curve (iso5982-stht) nor a file"), "{err}");
-    let (ok, _, err) =
-        seatdyn(&["fit", "case1-21", "--target", "iso5982-stht", "--weight", "1", "--weight", "2"]);
-    assert!(!ok && err.contains("--weight: 2 weights for 1 targets"), "{err}");
-    let (ok, _, err) = seatdyn(&["fit", "case1-21", "--target", "iso5982-stht", "--vary", "K_v1=5:1"]);
-    assert!(!ok && err.contains("--vary K_v1: bounds must satisfy 0 < LO < HI"), "{err}");
+    assert!(
+        !ok && err.contains("neither a built-in curve (iso5982-stht) nor a file"),
+        "{err}"
+    );
+    let (ok, _, err) = seatdyn(&[
+        "fit",
+        "case1-21",
+        "--target",
+        "iso5982-stht",
+        "--weight",
+        "1",
+        "--weight",
+        "2",
+    ]);
+    assert!(
+        !ok && err.contains("--weight: 2 weights for 1 targets"),
+        "{err}"
+    );
+    let (ok, _, err) = seatdyn(&[
+        "fit",
+        "case1-21",
+        "--target",
+        "iso5982-stht",
+        "--vary",
+        "K_v1=5:1",
+    ]);
+    assert!(
+        !ok && err.contains("--vary K_v1: bounds must satisfy 0 < LO < HI"),
+        "{err}"
+    );
     let (ok, _, err) = seatdyn(&["compare", "coermann1-hard", "--target", "iso5982-stht"]);
     assert!(!ok && err.contains("tags no head"), "{err}");
     let _ = std::fs::remove_file(p);

@@ -96,6 +96,14 @@ fn run_every_command(model: &str, n_design: usize) {
         finite(&t["gain"]) != 0.0,
         "{model}: the seat pan moves with z0"
     );
+    // Against the ISO 5982 curve: every model with a head site; the others say why.
+    let (ok, out, err) = seatdyn(&["compare", model, "--target", "iso5982-stht", "--json"]);
+    if ok {
+        let c: Value = serde_json::from_str(&out).unwrap();
+        assert!(finite(&c["targets"][0]["nrmse"]) > 0.0, "{model}: {c}");
+    } else {
+        assert!(err.contains("tags no head"), "{model}: {err}");
+    }
     let p = json(&[
         "power",
         model,

@@ -30,9 +30,10 @@ fn parse(shown: &str, text: &str) -> Result<Node, SpecError> {
 /// A scalar as YAML: plain when it reads back as itself, else double-quoted.
 fn scalar(s: &str) -> String {
     let plain = !s.is_empty()
-        && s.chars().all(|c| c.is_ascii_alphanumeric() || " _.+-$*/()^".contains(c))
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || " _.+-$*/()^".contains(c))
         && !s.starts_with([' ', '*'])
-        && !(s.starts_with('-') && !s[1..].starts_with(|c: char| c.is_ascii_digit() || c == '.'))
+        && (!s.starts_with('-') || s[1..].starts_with(|c: char| c.is_ascii_digit() || c == '.'))
         && !s.ends_with(' ');
     if plain {
         s.to_string()
@@ -66,9 +67,14 @@ fn flow(n: &Node) -> String {
 }
 
 /// The part name a part reference composes: the part file's `part:` with the `as:` prefix.
-fn part_name(file: &Path, prefix: Option<&str>, read: &dyn Fn(&Path) -> std::io::Result<String>) -> Result<String, SpecError> {
+fn part_name(
+    file: &Path,
+    prefix: Option<&str>,
+    read: &dyn Fn(&Path) -> std::io::Result<String>,
+) -> Result<String, SpecError> {
     let shown = file.display().to_string();
-    let text = read(file).map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
+    let text =
+        read(file).map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
     let node = parse(&shown, &text)?;
     let name = node
         .as_mapping()
@@ -99,9 +105,14 @@ fn part_entry(
     let path = dir.join(file.as_str());
     let prefix = m.get_scalar("as").map(|s| s.as_str());
     let name = part_name(&path, prefix, read)?;
-    let mine: Vec<usize> = (0..values.len()).filter(|&i| values[i].part == name).collect();
+    let mine: Vec<usize> = (0..values.len())
+        .filter(|&i| values[i].part == name)
+        .collect();
     let mut lines = vec![format!("  - file: {}", scalar(&relocate(&path)))];
-    for (k, v) in m.iter().filter(|(k, _)| !matches!(k.as_str(), "file" | "edit")) {
+    for (k, v) in m
+        .iter()
+        .filter(|(k, _)| !matches!(k.as_str(), "file" | "edit"))
+    {
         lines.push(format!("    {}: {}", scalar(k.as_str()), flow(v)));
     }
     let edit = m.get_mapping("edit");
@@ -123,7 +134,12 @@ fn part_entry(
     for &i in &mine {
         let v = &values[i];
         used[i] = true;
-        params.push(format!("{}: {{value: {}, unit: {}}}", scalar(&v.name), v.value, scalar(&v.unit)));
+        params.push(format!(
+            "{}: {{value: {}, unit: {}}}",
+            scalar(&v.name),
+            v.value,
+            scalar(&v.unit)
+        ));
     }
     if !params.is_empty() {
         parts.insert(0, format!("parameters: {{{}}}", params.join(", ")));
@@ -145,7 +161,8 @@ pub fn parameter_edit(
     values: &[NewValue],
 ) -> Result<String, SpecError> {
     let shown = model.display().to_string();
-    let text = read(model).map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
+    let text =
+        read(model).map_err(|e| SpecError::in_file(&shown, format!("cannot read file: {e}")))?;
     let node = parse(&shown, &text)?;
     let top = node.as_mapping().expect("a top-level mapping");
     let dir = model.parent().unwrap_or(Path::new(""));

@@ -48,7 +48,11 @@ pub fn overlay_svg(title: &str, target: &Target, models: &[(String, Vec<C64>)]) 
         "" => String::new(),
         u => format!(" ({u})"),
     };
-    let mut series = vec![Series::new(target.name.clone(), target.freq_hz.clone(), mag(&target.value))];
+    let mut series = vec![Series::new(
+        target.name.clone(),
+        target.freq_hz.clone(),
+        mag(&target.value),
+    )];
     for (n, h) in models {
         series.push(Series::new(n.clone(), target.freq_hz.clone(), mag(h)));
     }
@@ -94,12 +98,23 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
     let target = iso5982_target(&grid());
     let mut rows = Vec::new();
     let mut curves = Vec::new();
-    let occupants = std::iter::once((FIT_MODEL.to_string(), "Thesis 14-DOF (Case 1, 21°)"))
-        .chain(LITERATURE_OCCUPANTS.iter().map(|(n, l)| (format!("{n}-hard"), *l)));
+    let occupants = std::iter::once((FIT_MODEL.to_string(), "Thesis 14-DOF (Case 1, 21°)")).chain(
+        LITERATURE_OCCUPANTS
+            .iter()
+            .map(|(n, l)| (format!("{n}-hard"), *l)),
+    );
     for (name, label) in occupants {
         let d = model(&name);
         if d.site(seatdyn_core::SiteTag::Head).is_none() {
-            rows.push(vec![label.to_string(), "no head site".into(), "".into(), "".into(), "".into(), "".into(), "".into()]);
+            rows.push(vec![
+                label.to_string(),
+                "no head site".into(),
+                "".into(),
+                "".into(),
+                "".into(),
+                "".into(),
+                "".into(),
+            ]);
             continue;
         }
         let c = compare(&d, &d.defaults(), std::slice::from_ref(&target)).map_err(analysis)?;
@@ -116,8 +131,16 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
         rows,
         note: "NRMSE: √(Σ|H_model − H_ISO|² / Σ|H_ISO|²) (complex) and the same of the magnitudes; peaks refined by a parabola through the largest grid value.".into(),
     };
-    let mut series = vec![Series::new("ISO 5982", target.freq_hz.clone(), mag(&target.value))];
-    series.extend(curves.iter().map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))));
+    let mut series = vec![Series::new(
+        "ISO 5982",
+        target.freq_hz.clone(),
+        mag(&target.value),
+    )];
+    series.extend(
+        curves
+            .iter()
+            .map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))),
+    );
     let fig1 = Figure {
         id: "fig-val-01".into(),
         caption: "Vertical seat-to-head transmissibility of the built-in occupants on the hard seat against ISO 5982:2001".into(),
@@ -141,38 +164,47 @@ fn fitted(inputs: &Inputs, target: &Target) -> Result<(Table, Figure), ReportErr
         .iter()
         .map(|n| {
             let v = p0[d.param_index(n).expect("a parameter of the thesis human")];
-            Variable { param: n.to_string(), lower: v / 10.0, upper: v * 10.0 }
+            Variable {
+                param: n.to_string(),
+                lower: v / 10.0,
+                upper: v * 10.0,
+            }
         })
         .collect();
-    let targets = [Weighted { target: target.clone(), weight: 1.0 }];
+    let targets = [Weighted {
+        target: target.clone(),
+        weight: 1.0,
+    }];
     let f = fit(&d, &p0, &targets, &vars, &Settings::default()).map_err(analysis)?;
     let before = compare(&d, &p0, std::slice::from_ref(target)).map_err(analysis)?;
     let after = compare(&d, &f.params, std::slice::from_ref(target)).map_err(analysis)?;
-    let mut rows: Vec<Vec<String>> = f
-        .estimates
-        .iter()
-        .zip(&vars)
-        .map(|(e, v)| {
-            let unit = d.params[d.param_index(&e.name).expect("fitted")].role.si_unit();
-            vec![
-                e.name.clone(),
-                unit.to_string(),
-                fx(p0[d.param_index(&v.param).expect("fitted")], 1),
-                fx(e.value, 1),
-                fx(e.ci95[0], 1),
-                fx(e.ci95[1], 1),
-                (if e.determined { "yes" } else { "no" }).to_string(),
-            ]
-        })
-        .collect();
+    let mut rows = parameter_rows(&d, &p0, &f);
     let (b, a) = (&before[0].comparison, &after[0].comparison);
     for (what, x, y, dec) in [
         ("NRMSE complex", b.nrmse, a.nrmse, 4),
         ("NRMSE magnitude", b.nrmse_magnitude, a.nrmse_magnitude, 4),
-        ("peak frequency (Hz), ISO 5982 at 4.481", b.peak_hz_model, a.peak_hz_model, 3),
-        ("peak |STHT|, ISO 5982 at 1.502", b.peak_model, a.peak_model, 4),
+        (
+            "peak frequency (Hz), ISO 5982 at 4.481",
+            b.peak_hz_model,
+            a.peak_hz_model,
+            3,
+        ),
+        (
+            "peak |STHT|, ISO 5982 at 1.502",
+            b.peak_model,
+            a.peak_model,
+            4,
+        ),
     ] {
-        rows.push(vec![what.into(), "".into(), fx(x, dec), fx(y, dec), "".into(), "".into(), "".into()]);
+        rows.push(vec![
+            what.into(),
+            "".into(),
+            fx(x, dec),
+            fx(y, dec),
+            "".into(),
+            "".into(),
+            "".into(),
+        ]);
     }
     let table = Table {
         id: "table-val-2".into(),
@@ -192,8 +224,16 @@ fn fitted(inputs: &Inputs, target: &Target) -> Result<(Table, Figure), ReportErr
         ("thesis values".to_string(), before[0].model.clone()),
         ("fitted".to_string(), after[0].model.clone()),
     ];
-    let mut series = vec![Series::new("ISO 5982", target.freq_hz.clone(), mag(&target.value))];
-    series.extend(models.iter().map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))));
+    let mut series = vec![Series::new(
+        "ISO 5982",
+        target.freq_hz.clone(),
+        mag(&target.value),
+    )];
+    series.extend(
+        models
+            .iter()
+            .map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))),
+    );
     let figure = Figure {
         id: "fig-val-02".into(),
         caption: "The 14-DOF occupant fitted to the ISO 5982 STHT: before and after".into(),
@@ -201,4 +241,27 @@ fn fitted(inputs: &Inputs, target: &Target) -> Result<(Table, Figure), ReportErr
         svg: overlay_svg("14-DOF occupant fitted to ISO 5982", target, &models),
     };
     Ok((table, figure))
+}
+
+/// One row per fitted parameter: name, unit, thesis value, fitted, interval, determined.
+fn parameter_rows(
+    d: &seatdyn_core::ModelDescription,
+    p0: &[f64],
+    f: &seatdyn::fit::solve::Fit,
+) -> Vec<Vec<String>> {
+    f.estimates
+        .iter()
+        .map(|e| {
+            let i = d.param_index(&e.name).expect("a fitted parameter");
+            vec![
+                e.name.clone(),
+                d.params[i].role.si_unit().to_string(),
+                fx(p0[i], 1),
+                fx(e.value, 1),
+                fx(e.ci95[0], 1),
+                fx(e.ci95[1], 1),
+                (if e.determined { "yes" } else { "no" }).to_string(),
+            ]
+        })
+        .collect()
 }

@@ -135,7 +135,10 @@ mod tests {
             .map(|x| C64::new(5.0 - (x - 3.2_f64).powi(2), 0.0))
             .collect();
         let (fp, mp) = peak(&f, &h);
-        assert!((fp - 3.2).abs() < 1e-12 && (mp - 5.0).abs() < 1e-12, "{fp} {mp}");
+        assert!(
+            (fp - 3.2).abs() < 1e-12 && (mp - 5.0).abs() < 1e-12,
+            "{fp} {mp}"
+        );
     }
 
     /// A model 10 % above the target everywhere: both normalised errors are 0.1; a model
@@ -144,7 +147,10 @@ mod tests {
     #[test]
     fn normalised_errors_have_their_closed_forms() {
         let f: Vec<f64> = (1..=20).map(f64::from).collect();
-        let t: Vec<C64> = f.iter().map(|x| C64::from_polar(1.0 + 0.1 * x, -0.2 * x)).collect();
+        let t: Vec<C64> = f
+            .iter()
+            .map(|x| C64::from_polar(1.0 + 0.1 * x, -0.2 * x))
+            .collect();
         let up: Vec<C64> = t.iter().map(|z| z * 1.1).collect();
         let c = measures(&target(t.clone(), f.clone()), &up);
         assert!((c.nrmse_magnitude - 0.1).abs() < 1e-12);

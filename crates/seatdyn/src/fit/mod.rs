@@ -13,7 +13,7 @@
 //!   magnitude and of the complex difference, peak frequency and peak value);
 //! - [`solve`]: the fit — differential evolution ([`crate::optimize`]) for a global start,
 //!   then Levenberg–Marquardt on the exact Jacobian; 95 % intervals and correlations from
-//!   `s² (JᵀJ)⁻¹`, and which parameters the data do not determine.
+//!   `s² (JᵀJ)⁻¹` (`stats`), and which parameters the data do not determine.
 //!
 //! Every quantity is for vertical floor input (the ISO 5982 direction) at the spec's
 //! tagged `seat_pan` and `head` sites; the runtime knows no part names.
@@ -22,6 +22,7 @@ pub mod measures;
 pub mod reference;
 pub mod response;
 pub mod solve;
+mod stats;
 pub mod target_csv;
 
 use crate::system::C64;

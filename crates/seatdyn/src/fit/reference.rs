@@ -18,7 +18,8 @@ pub const ISO5982_K: f64 = 275.0;
 /// Numerator quadratic factors `(A_i, B_i)`.
 pub const ISO5982_NUM: [(f64, f64); 3] = [(13.16, 149.65), (4.24, 38.0), (3.62, 9.83)];
 /// Denominator quadratic factors `(C_j, D_j)`.
-pub const ISO5982_DEN: [(f64, f64); 4] = [(28.21, 324.0), (10.69, 121.0), (3.67, 30.25), (3.78, 12.96)];
+pub const ISO5982_DEN: [(f64, f64); 4] =
+    [(28.21, 324.0), (10.69, 121.0), (3.67, 30.25), (3.78, 12.96)];
 /// The band ISO 5982 gives the curve for (Hz).
 pub const ISO5982_BAND_HZ: (f64, f64) = (0.5, 20.0);
 
@@ -86,6 +87,9 @@ mod tests {
                 (fb, mb) = (f, m);
             }
         }
-        assert!((4.0..5.0).contains(&fb) && (1.47..1.52).contains(&mb), "{fb} {mb}");
+        assert!(
+            (4.0..5.0).contains(&fb) && (1.47..1.52).contains(&mb),
+            "{fb} {mb}"
+        );
     }
 }

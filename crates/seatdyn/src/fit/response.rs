@@ -222,8 +222,7 @@ impl Probe {
                 .map(|l| lu.solve(&self.rhs(l, &q, w)))
                 .collect();
             let (h, dh) = self.quantity_at(p, w, &q, &dq, &links, vary);
-            if !(h.re.is_finite() && h.im.is_finite()) || dh.iter().any(|d| !d.norm().is_finite())
-            {
+            if !(h.re.is_finite() && h.im.is_finite()) || dh.iter().any(|d| !d.norm().is_finite()) {
                 return Err(Error::Numerical(format!(
                     "model `{}`: the response at {f} Hz is not defined at these parameters \
                      (singular dynamic stiffness, or no seat-pan motion to divide by)",
@@ -281,7 +280,11 @@ impl Probe {
             .iter()
             .zip(links)
             .map(|(d, l)| {
-                let own = if l.carried { s * acc } else { C64::new(0.0, 0.0) };
+                let own = if l.carried {
+                    s * acc
+                } else {
+                    C64::new(0.0, 0.0)
+                };
                 own + self.seat.slope(d) * (carried * acc)
             })
             .collect();
@@ -292,8 +295,7 @@ impl Probe {
                 e.stiffness.map_or(0.0, |i| p[i]),
                 w * e.damping.map_or(0.0, |i| p[i]),
             );
-            let delta: C64 =
-                e.dof_row.iter().map(|&(i, c)| q[i] * c).sum::<C64>() + e.input_row[1];
+            let delta: C64 = e.dof_row.iter().map(|&(i, c)| q[i] * c).sum::<C64>() + e.input_row[1];
             f -= z * delta * ax;
             for (k, d) in dq.iter().enumerate() {
                 let dd: C64 = e.dof_row.iter().map(|&(i, c)| d[i] * c).sum();
@@ -382,7 +384,10 @@ mod tests {
             for (qty, want) in cases {
                 let got = Probe::new(&d, qty).unwrap().response(&p, &f).unwrap();
                 for (g, w) in got.iter().zip(want.iter()) {
-                    assert!((g - w).norm() <= 1e-9 * w.norm().max(1e-3), "{qty:?} {g} {w}");
+                    assert!(
+                        (g - w).norm() <= 1e-9 * w.norm().max(1e-3),
+                        "{qty:?} {g} {w}"
+                    );
                 }
             }
             // Seat transmissibility: apparent mass over floor / at seat.

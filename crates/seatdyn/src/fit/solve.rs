@@ -16,6 +16,8 @@
 
 use super::measures::{measures, Comparison};
 use super::response::Probe;
+use super::stats::{estimate, Covariance};
+pub use super::stats::{t975, Estimate};
 use super::Target;
 use crate::design::Variable;
 use crate::error::{Error, Result};
@@ -56,20 +58,6 @@ impl Default for Settings {
 pub struct Weighted {
     pub target: Target,
     pub weight: f64,
-}
-
-/// What the data say about one parameter.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Estimate {
-    pub name: String,
-    pub value: f64,
-    /// 95 % confidence interval; for a parameter the data do not determine, cut to the
-    /// search bounds (the bounds themselves when the data leave it free).
-    pub ci95: [f64; 2],
-    /// Standard error of `ln value`.
-    pub log_sd: f64,
-    pub determined: bool,
-    pub at_bound: bool,
 }
 
 /// The fit's result.
@@ -115,20 +103,6 @@ pub fn default_variables(desc: &ModelDescription, p: &[f64]) -> Vec<Variable> {
         .collect()
 }
 
-/// Student's t quantile `t₀.₉₇₅,ν` (Abramowitz & Stegun 26.7.5, to 1e-4 for ν ≥ 3).
-pub fn t975(nu: usize) -> f64 {
-    let z: f64 = 1.959_963_984_540_054;
-    let n = nu.max(1) as f64;
-    let g1 = (z.powi(3) + z) / 4.0;
-    let g2 = (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / 96.0;
-    let g3 = (3.0 * z.powi(7) + 19.0 * z.powi(5) + 17.0 * z.powi(3) - 15.0 * z) / 384.0;
-    let g4 = (79.0 * z.powi(9) + 776.0 * z.powi(7) + 1482.0 * z.powi(5)
-        - 1920.0 * z.powi(3)
-        - 945.0 * z)
-        / 92160.0;
-    z + g1 / n + g2 / n.powi(2) + g3 / n.powi(3) + g4 / n.powi(4)
-}
-
 /// One target prepared for the residual: its probe, point scales and DE subset.
 struct Term {
     probe: Probe,
@@ -149,7 +123,13 @@ pub(super) struct Residual {
 }
 
 impl Residual {
-    fn new(desc: &ModelDescription, base: &[f64], targets: &[Weighted], vars: &[Variable], de_n: usize) -> Result<Self> {
+    fn new(
+        desc: &ModelDescription,
+        base: &[f64],
+        targets: &[Weighted],
+        vars: &[Variable],
+        de_n: usize,
+    ) -> Result<Self> {
         let vary = check_variables(desc, vars)?;
         let mut terms = Vec::new();
         for w in targets {
@@ -166,7 +146,8 @@ impl Residual {
                     "target `{}`: {n} frequencies, {} values{}",
                     t.name,
                     t.value.len(),
-                    t.sd.as_ref().map_or(String::new(), |s| format!(", {} deviations", s.len()))
+                    t.sd.as_ref()
+                        .map_or(String::new(), |s| format!(", {} deviations", s.len()))
                 )));
             }
             let rms = (t.value.iter().map(|z| z.norm_sqr()).sum::<f64>() / n as f64).sqrt();
@@ -240,7 +221,12 @@ impl Residual {
                     rows.push(dtheta.iter().map(|g| g.im * t.scale[j]).collect());
                 } else {
                     let m = h.norm().max(f64::MIN_POSITIVE);
-                    rows.push(dtheta.iter().map(|g| (h.conj() * g).re / m * t.scale[j]).collect());
+                    rows.push(
+                        dtheta
+                            .iter()
+                            .map(|g| (h.conj() * g).re / m * t.scale[j])
+                            .collect(),
+                    );
                 }
             }
         }
@@ -273,10 +259,16 @@ fn check_variables(desc: &ModelDescription, vars: &[Variable]) -> Result<Vec<usi
     let mut idx = Vec::new();
     for v in vars {
         let i = desc.param_index(&v.param).ok_or_else(|| {
-            Error::Invalid(format!("--vary: model `{}` has no parameter `{}`", desc.name, v.param))
+            Error::Invalid(format!(
+                "--vary: model `{}` has no parameter `{}`",
+                desc.name, v.param
+            ))
         })?;
         if idx.contains(&i) {
-            return Err(Error::Invalid(format!("--vary: `{}` is given twice", v.param)));
+            return Err(Error::Invalid(format!(
+                "--vary: `{}` is given twice",
+                v.param
+            )));
         }
         if !(v.lower > 0.0 && v.upper > v.lower && v.upper.is_finite()) {
             return Err(Error::Invalid(format!(
@@ -297,7 +289,10 @@ impl Problem for Residual {
         (self.lo.clone(), self.hi.clone())
     }
     fn eval(&self, y: &[f64]) -> (f64, f64) {
-        (self.residuals(y, true).map_or(f64::INFINITY, |r| sumsq(&r)), 0.0)
+        (
+            self.residuals(y, true).map_or(f64::INFINITY, |r| sumsq(&r)),
+            0.0,
+        )
     }
     fn gradient(&self, _y: &[f64]) -> Option<Vec<f64>> {
         None
@@ -343,7 +338,8 @@ fn damped_step(
         let leaving: Vec<usize> = (0..d)
             .filter(|&k| {
                 !fixed[k]
-                    && ((theta[k] <= lo[k] && step[k] < 0.0) || (theta[k] >= hi[k] && step[k] > 0.0))
+                    && ((theta[k] <= lo[k] && step[k] < 0.0)
+                        || (theta[k] >= hi[k] && step[k] > 0.0))
             })
             .collect();
         if leaving.is_empty() {
@@ -358,7 +354,11 @@ fn damped_step(
 
 /// Levenberg–Marquardt (Marquardt's diagonal scaling, Nielsen's damping update) inside
 /// the box, from `theta`. Returns the point and its sum of squares.
-fn levenberg_marquardt(res: &Residual, theta0: &[f64], count: &mut Count) -> Result<(Vec<f64>, f64)> {
+fn levenberg_marquardt(
+    res: &Residual,
+    theta0: &[f64],
+    count: &mut Count,
+) -> Result<(Vec<f64>, f64)> {
     let d = theta0.len();
     let mut theta = theta0.to_vec();
     let (mut r, mut jac) = res.jacobian(&theta)?;
@@ -432,7 +432,12 @@ pub fn fit(
         .vary
         .iter()
         .enumerate()
-        .map(|(k, &i)| base[i].max(f64::MIN_POSITIVE).ln().clamp(res.lo[k], res.hi[k]))
+        .map(|(k, &i)| {
+            base[i]
+                .max(f64::MIN_POSITIVE)
+                .ln()
+                .clamp(res.lo[k], res.hi[k])
+        })
         .collect();
     let mut count = Count::default();
     let before = sumsq(&res.residuals(&nominal, false)?);
@@ -440,7 +445,11 @@ pub fn fit(
     let mut starts = vec![nominal];
     if s.generations > 0 {
         let de = DeSettings {
-            population: if s.population > 0 { s.population } else { (5 * d).max(20) },
+            population: if s.population > 0 {
+                s.population
+            } else {
+                (5 * d).max(20)
+            },
             max_generations: s.generations,
             seed: s.seed,
             threads: s.threads,
@@ -483,84 +492,31 @@ fn statistics(
         )));
     }
     let dof = m - d;
-    let s2 = cost / dof as f64;
-    let eig = (jac.transpose() * &jac).symmetric_eigen();
-    let lmax = eig.eigenvalues.iter().copied().fold(0.0, f64::max);
-    let mut cov = DMatrix::zeros(d, d);
-    let mut null_weight = vec![0.0; d];
-    for (i, &l) in eig.eigenvalues.iter().enumerate() {
-        let v = eig.eigenvectors.column(i);
-        if l > 1e-10 * lmax && lmax > 0.0 {
-            cov += (v * v.transpose()) * (s2 / l);
-        } else {
-            for k in 0..d {
-                null_weight[k] += v[k] * v[k];
-            }
-        }
-    }
+    let cov = Covariance::new(&jac, cost / dof as f64);
     let t = t975(dof);
     let p = res.params(theta);
     let mut estimates = Vec::new();
     let mut warnings = Vec::new();
     for (k, v) in vars.iter().enumerate() {
-        let sd = cov[(k, k)].max(0.0).sqrt();
-        let free = null_weight[k] > 1e-2;
-        let value = p[res.vary[k]];
         let at_bound = (theta[k] - res.lo[k]).abs() < 1e-9 || (res.hi[k] - theta[k]).abs() < 1e-9;
-        let determined = !free && sd <= 0.5;
-        let ci95 = if free {
-            [v.lower, v.upper]
-        } else if !determined {
-            // Beyond the search range the linearisation says nothing: the range bounds it.
-            [(value * (-t * sd).exp()).max(v.lower), (value * (t * sd).exp()).min(v.upper)]
-        } else {
-            [value * (-t * sd).exp(), value * (t * sd).exp()]
-        };
-        if !determined {
-            warnings.push(format!(
-                "`{}` is not determined by the data (its 95 % interval spans {}); fix it, or add \
-                 a target it affects",
-                v.param,
-                match (free, (2.0 * t * sd).exp()) {
-                    (true, _) => "the whole bound range".to_string(),
-                    (false, x) if x > 1e3 => "more than a factor 1000".to_string(),
-                    (false, x) => format!("a factor {x:.1}"),
-                }
-            ));
-        }
-        if at_bound {
-            warnings.push(format!(
-                "`{}` = {value} is at a bound of its range [{}, {}]: widen it with --vary {}=LO:HI",
-                v.param, v.lower, v.upper, v.param
-            ));
-        }
-        estimates.push(Estimate { name: v.param.clone(), value, ci95, log_sd: sd, determined, at_bound });
+        let (e, w) = estimate(v, p[res.vary[k]], &cov, k, t, at_bound);
+        estimates.push(e);
+        warnings.extend(w);
     }
-    let correlation = (0..d)
-        .map(|i| {
-            (0..d)
-                .map(|j| {
-                    let den = (cov[(i, i)] * cov[(j, j)]).sqrt();
-                    if i == j {
-                        1.0
-                    } else if den > 0.0 {
-                        (cov[(i, j)] / den).clamp(-1.0, 1.0)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
-        })
-        .collect();
     let targets = res
         .terms
         .iter()
-        .map(|t| Ok(measures(&t.target, &t.probe.response(&p, &t.target.freq_hz)?)))
+        .map(|t| {
+            Ok(measures(
+                &t.target,
+                &t.probe.response(&p, &t.target.freq_hz)?,
+            ))
+        })
         .collect::<Result<Vec<_>>>()?;
     count.evaluations += res.terms.len();
     Ok(Fit {
         estimates,
-        correlation,
+        correlation: cov.correlation(),
         residual: cost,
         residual_before: before,
         targets,

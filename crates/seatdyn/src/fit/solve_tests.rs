@@ -15,7 +15,9 @@ fn normal(rng: &mut Rng) -> f64 {
 }
 
 fn grid(n: usize) -> Vec<f64> {
-    (0..n).map(|i| 0.5 * (40.0_f64).powf(i as f64 / (n - 1) as f64)).collect()
+    (0..n)
+        .map(|i| 0.5 * (40.0_f64).powf(i as f64 / (n - 1) as f64))
+        .collect()
 }
 
 /// The curve of `q` at `p`, with complex noise of relative standard deviation `noise`
@@ -56,7 +58,11 @@ fn truth(d: &ModelDescription, names: &[&str]) -> (Vec<f64>, Vec<Variable>) {
             let i = d.param_index(n).unwrap();
             let v0 = p[i];
             p[i] *= if k % 2 == 0 { 1.4 } else { 0.7 };
-            Variable { param: n.to_string(), lower: v0 / 10.0, upper: v0 * 10.0 }
+            Variable {
+                param: n.to_string(),
+                lower: v0 / 10.0,
+                upper: v0 * 10.0,
+            }
         })
         .collect();
     (p, vars)
@@ -76,7 +82,12 @@ fn run(d: &ModelDescription, t: &[Weighted], vars: &[Variable]) -> Fit {
 /// Student's t quantiles from the tables (e.g. Abramowitz & Stegun Table 26.10).
 #[test]
 fn t975_matches_tabulated_quantiles() {
-    for (nu, t, tol) in [(5, 2.570_582, 3e-3), (10, 2.228_139, 2e-4), (30, 2.042_272, 1e-5), (120, 1.979_930, 1e-6)] {
+    for (nu, t, tol) in [
+        (5, 2.570_582, 3e-3),
+        (10, 2.228_139, 2e-4),
+        (30, 2.042_272, 1e-5),
+        (120, 1.979_930, 1e-6),
+    ] {
         assert!((t975(nu) - t).abs() < tol, "nu {nu}: {} vs {t}", t975(nu));
     }
 }
@@ -90,9 +101,19 @@ fn a_model_fitted_to_its_own_exact_curve_returns_its_parameters() {
     let f = run(&d, &both(&d, &p, 0.0, 1), &vars);
     for e in &f.estimates {
         let want = p[d.param_index(&e.name).unwrap()];
-        assert!((e.value / want - 1.0).abs() < 1e-6, "{}: {} vs {want}", e.name, e.value);
+        assert!(
+            (e.value / want - 1.0).abs() < 1e-6,
+            "{}: {} vs {want}",
+            e.name,
+            e.value
+        );
     }
-    assert!(f.residual < 1e-20 && f.residual_before > 1e-3, "{} {}", f.residual, f.residual_before);
+    assert!(
+        f.residual < 1e-20 && f.residual_before > 1e-3,
+        "{} {}",
+        f.residual,
+        f.residual_before
+    );
 }
 
 /// With 2 % noise every true value lies inside its 95 % interval, and the one the data
@@ -105,13 +126,33 @@ fn two_percent_noise_is_recovered_inside_the_95_percent_intervals() {
     let f = run(&d, &both(&d, &p, 0.02, 7), &vars);
     for e in &f.estimates {
         let want = p[d.param_index(&e.name).unwrap()];
-        assert!(e.ci95[0] <= want && want <= e.ci95[1], "{}: {want} outside {:?}", e.name, e.ci95);
-        assert_eq!(e.determined, e.name != "K_3", "{}: log sd {}", e.name, e.log_sd);
+        assert!(
+            e.ci95[0] <= want && want <= e.ci95[1],
+            "{}: {want} outside {:?}",
+            e.name,
+            e.ci95
+        );
+        assert_eq!(
+            e.determined,
+            e.name != "K_3",
+            "{}: log sd {}",
+            e.name,
+            e.log_sd
+        );
     }
-    assert!(f.warnings.iter().any(|w| w.starts_with("`K_3` is not determined")), "{:?}", f.warnings);
+    assert!(
+        f.warnings
+            .iter()
+            .any(|w| w.starts_with("`K_3` is not determined")),
+        "{:?}",
+        f.warnings
+    );
     // The residual is chi-square with m − n degrees of freedom: s² ≈ 1 within its spread.
     let s2 = f.residual / f.dof as f64;
-    assert!((s2 - 1.0).abs() < 4.0 * (2.0 / f.dof as f64).sqrt(), "s² = {s2}");
+    assert!(
+        (s2 - 1.0).abs() < 4.0 * (2.0 / f.dof as f64).sqrt(),
+        "s² = {s2}"
+    );
     // Correlations are a correlation matrix.
     for (i, row) in f.correlation.iter().enumerate() {
         assert_eq!(row[i], 1.0);
@@ -127,7 +168,12 @@ fn interval_width_scales_with_the_noise() {
     let (p, vars) = truth(&d, &TWELVE);
     let small = run(&d, &both(&d, &p, 0.0025, 11), &vars);
     let large = run(&d, &both(&d, &p, 0.01, 11), &vars);
-    for (a, b) in small.estimates.iter().zip(&large.estimates).filter(|(a, b)| a.determined && b.determined) {
+    for (a, b) in small
+        .estimates
+        .iter()
+        .zip(&large.estimates)
+        .filter(|(a, b)| a.determined && b.determined)
+    {
         let ratio = b.log_sd / a.log_sd;
         assert!((3.4..4.6).contains(&ratio), "{}: {ratio}", a.name);
     }
@@ -150,14 +196,22 @@ fn bad_requests_are_refused_with_the_reason() {
     let (p, vars) = truth(&d, &TWELVE[..2]);
     let t = both(&d, &p, 0.0, 1);
     let err = |t: &[Weighted], v: &[Variable]| {
-        fit(&d, &d.defaults(), t, v, &Settings::default()).unwrap_err().to_string()
+        fit(&d, &d.defaults(), t, v, &Settings::default())
+            .unwrap_err()
+            .to_string()
     };
     assert!(err(&t, &[]).contains("no parameter to vary"));
     let twice = [vars[0].clone(), vars[0].clone()];
     assert!(err(&t, &twice).contains("`K_v1` is given twice"));
-    let bad = [Variable { upper: 1.0, ..vars[0].clone() }];
+    let bad = [Variable {
+        upper: 1.0,
+        ..vars[0].clone()
+    }];
     assert!(err(&t, &bad).contains("0 < LO < HI"));
-    let none = [Variable { param: "nope".into(), ..vars[0].clone() }];
+    let none = [Variable {
+        param: "nope".into(),
+        ..vars[0].clone()
+    }];
     assert!(err(&t, &none).contains("has no parameter `nope`"));
     assert!(err(&[], &vars).contains("at least one target"));
     let mut short = t[0].clone();

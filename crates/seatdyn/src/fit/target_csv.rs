@@ -41,7 +41,10 @@ fn header(name: &str, line: usize, fields: &[&str]) -> Result<Vec<(Quantity, Col
         let why = if fields[0].trim().parse::<f64>().is_ok() {
             "no header: the first line must name the columns".to_string()
         } else {
-            format!("the first column must be `freq_hz`, not `{}`", fields[0].trim())
+            format!(
+                "the first column must be `freq_hz`, not `{}`",
+                fields[0].trim()
+            )
         };
         return Err(bad(name, line, format!("{why} ({})", accepted())));
     }
@@ -53,7 +56,11 @@ fn header(name: &str, line: usize, fields: &[&str]) -> Result<Vec<(Quantity, Col
             Some((*q, suffix))
         });
         let Some((q, suffix)) = hit else {
-            return Err(bad(name, line, format!("unknown column `{f}` ({})", accepted())));
+            return Err(bad(
+                name,
+                line,
+                format!("unknown column `{f}` ({})", accepted()),
+            ));
         };
         let k = match out.iter().position(|(x, _)| *x == q) {
             Some(k) => k,
@@ -69,7 +76,13 @@ fn header(name: &str, line: usize, fields: &[&str]) -> Result<Vec<(Quantity, Col
             "mag" => &mut c.mag,
             "phase_deg" => &mut c.phase,
             "sd" => &mut c.sd,
-            _ => return Err(bad(name, line, format!("unknown column `{f}` ({})", accepted()))),
+            _ => {
+                return Err(bad(
+                    name,
+                    line,
+                    format!("unknown column `{f}` ({})", accepted()),
+                ))
+            }
         };
         if slot.replace(j).is_some() {
             return Err(bad(name, line, format!("column `{f}` appears twice")));
@@ -95,18 +108,29 @@ fn header(name: &str, line: usize, fields: &[&str]) -> Result<Vec<(Quantity, Col
         }
     }
     if out.is_empty() {
-        return Err(bad(name, line, format!("no quantity column ({})", accepted())));
+        return Err(bad(
+            name,
+            line,
+            format!("no quantity column ({})", accepted()),
+        ));
     }
     Ok(out)
 }
 
 fn number(name: &str, line: usize, col: &str, s: &str) -> Result<f64> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| bad(name, line, format!("`{col}`: `{}` is not a number", s.trim())))?;
+    let v: f64 = s.trim().parse().map_err(|_| {
+        bad(
+            name,
+            line,
+            format!("`{col}`: `{}` is not a number", s.trim()),
+        )
+    })?;
     if !v.is_finite() {
-        return Err(bad(name, line, format!("`{col}`: {} is not a finite number", s.trim())));
+        return Err(bad(
+            name,
+            line,
+            format!("`{col}`: {} is not a finite number", s.trim()),
+        ));
     }
     Ok(v)
 }
@@ -120,7 +144,11 @@ pub fn parse(name: &str, text: &str) -> Result<Vec<Target>> {
         .map(|(i, l)| (i + 1, l))
         .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let Some((hline, h)) = lines.next() else {
-        return Err(bad(name, 1, format!("empty: no header and no data ({})", accepted())));
+        return Err(bad(
+            name,
+            1,
+            format!("empty: no header and no data ({})", accepted()),
+        ));
     };
     let head: Vec<&str> = h.split(',').collect();
     let quantities = header(name, hline, &head)?;
@@ -246,14 +274,21 @@ mod tests {
     #[test]
     fn complex_and_polar_columns_read_alike() {
         let a = parse("a", "freq_hz,stht_zz_re,stht_zz_im\n1,0,1\n2,1,0\n").unwrap();
-        let b = parse("b", "freq_hz,stht_zz_mag,stht_zz_phase_deg\n1,1,90\n2,1,0\n").unwrap();
+        let b = parse(
+            "b",
+            "freq_hz,stht_zz_mag,stht_zz_phase_deg\n1,1,90\n2,1,0\n",
+        )
+        .unwrap();
         assert_eq!(a[0].quantity, Quantity::Stht { head_axis: 1 });
         for (x, y) in a[0].value.iter().zip(&b[0].value) {
             assert!((x - y).norm() < 1e-15);
         }
         assert!(a[0].has_phase && b[0].has_phase);
-        let m = parse("m", "freq_hz,apparent_mass_kg_mag,apparent_mass_kg_sd\n1,50,2\n2,60,3\n")
-            .unwrap();
+        let m = parse(
+            "m",
+            "freq_hz,apparent_mass_kg_mag,apparent_mass_kg_sd\n1,50,2\n2,60,3\n",
+        )
+        .unwrap();
         assert!(!m[0].has_phase);
         assert_eq!(m[0].sd.as_deref(), Some(&[2.0, 3.0][..]));
     }
@@ -271,26 +306,54 @@ mod tests {
 
     #[test]
     fn bad_csvs_are_refused_with_the_line() {
-        assert!(err("1,2\n3,4\n").starts_with("t.csv:1: no header"), "{}", err("1,2\n"));
+        assert!(
+            err("1,2\n3,4\n").starts_with("t.csv:1: no header"),
+            "{}",
+            err("1,2\n")
+        );
         assert!(err("").starts_with("t.csv:1: empty"));
         let unsorted = err("freq_hz,stht_zz_mag\n1,1\n3,1\n2,1\n");
-        assert!(unsorted.starts_with("t.csv:4: frequencies must increase"), "{unsorted}");
+        assert!(
+            unsorted.starts_with("t.csv:4: frequencies must increase"),
+            "{unsorted}"
+        );
         let dup = err("freq_hz,stht_zz_mag\n1,1\n2,1\n2,1.1\n");
-        assert!(dup.starts_with("t.csv:4: duplicate frequency 2 Hz"), "{dup}");
+        assert!(
+            dup.starts_with("t.csv:4: duplicate frequency 2 Hz"),
+            "{dup}"
+        );
         let nan = err("freq_hz,stht_zz_mag\n1,1\n2,NaN\n");
-        assert!(nan.starts_with("t.csv:3: `stht_zz_mag`: NaN is not a finite"), "{nan}");
+        assert!(
+            nan.starts_with("t.csv:3: `stht_zz_mag`: NaN is not a finite"),
+            "{nan}"
+        );
         let one = err("freq_hz,stht_zz_mag\n1,1\n");
         assert!(one.starts_with("t.csv:2: 1 data row(s)"), "{one}");
         let word = err("freq_hz,stht_zz_mag\n1,x\n");
-        assert!(word.starts_with("t.csv:2: `stht_zz_mag`: `x` is not a number"), "{word}");
+        assert!(
+            word.starts_with("t.csv:2: `stht_zz_mag`: `x` is not a number"),
+            "{word}"
+        );
         let short = err("freq_hz,stht_zz_mag\n1\n");
-        assert!(short.starts_with("t.csv:2: 1 fields, the header has 2"), "{short}");
+        assert!(
+            short.starts_with("t.csv:2: 1 fields, the header has 2"),
+            "{short}"
+        );
         let unknown = err("freq_hz,head_mag\n1,1\n2,1\n");
-        assert!(unknown.starts_with("t.csv:1: unknown column `head_mag`"), "{unknown}");
+        assert!(
+            unknown.starts_with("t.csv:1: unknown column `head_mag`"),
+            "{unknown}"
+        );
         let half = err("freq_hz,stht_zz_re\n1,1\n2,1\n");
-        assert!(half.contains("needs either stht_zz_re and stht_zz_im"), "{half}");
+        assert!(
+            half.contains("needs either stht_zz_re and stht_zz_im"),
+            "{half}"
+        );
         let zero = err("freq_hz,stht_zz_mag\n0,1\n2,1\n");
-        assert!(zero.starts_with("t.csv:2: freq_hz must be positive"), "{zero}");
+        assert!(
+            zero.starts_with("t.csv:2: freq_hz must be positive"),
+            "{zero}"
+        );
         let sd = err("freq_hz,stht_zz_mag,stht_zz_sd\n1,1,0\n2,1,1\n");
         assert!(sd.contains("`stht_zz_sd` at 1 Hz must be positive"), "{sd}");
         let neg = err("freq_hz,stht_zz_mag\n1,-1\n2,1\n");
