@@ -35,7 +35,7 @@ pub fn load_targets(names: &[String], freq: &str) -> Result<Vec<Target>, String>
     let grid = crate::grid::parse("--freq", freq)?;
     let mut out = Vec::new();
     for n in names {
-        if let Some(t) = reference::builtin(n, &grid) {
+        if let Some(t) = reference::builtin(n, &grid).map_err(String::from)? {
             out.push(t);
             continue;
         }

@@ -451,7 +451,44 @@ fn bad_targets_and_options_are_refused_with_their_place() {
         !ok && err.contains("--vary K_v1: bounds must satisfy 0 < LO < HI"),
         "{err}"
     );
+    let (ok, _, err) = seatdyn(&[
+        "compare",
+        "case1-21",
+        "--target",
+        "iso5982-stht",
+        "--freq",
+        "log:0.1:20:50",
+    ]);
+    assert!(!ok && err.contains("0.5-20 Hz only"), "{err}");
     let (ok, _, err) = seatdyn(&["compare", "coermann1-hard", "--target", "iso5982-stht"]);
     assert!(!ok && err.contains("tags no head"), "{err}");
     let _ = std::fs::remove_file(p);
+}
+
+/// `--figure` overlays target and model, one panel per target, as one SVG.
+#[test]
+fn compare_draws_the_overlay() {
+    let svg = std::env::temp_dir().join(format!("seatdyn-overlay-{}.svg", std::process::id()));
+    let (ok, out, err) = seatdyn(&[
+        "compare",
+        "case1-21",
+        "--target",
+        "iso5982-stht",
+        "--target",
+        "examples/targets/stht-magnitude.csv",
+        "--figure",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("iso5982-stht") && out.contains("stht-magnitude.csv"),
+        "{out}"
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.matches("<svg").count() == 3,
+        "two panels"
+    );
+    assert!(text.contains("case1-21 against iso5982-stht"));
+    let _ = std::fs::remove_file(svg);
 }

@@ -47,9 +47,20 @@ pub fn iso5982_target(freq_hz: &[f64]) -> Target {
     }
 }
 
-/// The reference targets by name: `Some` for a shipped curve.
-pub fn builtin(name: &str, freq_hz: &[f64]) -> Option<Target> {
-    (name == ISO5982_STHT).then(|| iso5982_target(freq_hz))
+/// The reference targets by name: `Some` for a shipped curve, refused on a grid outside
+/// the band the source gives it for (an extrapolated "standard" curve is no standard).
+pub fn builtin(name: &str, freq_hz: &[f64]) -> crate::error::Result<Option<Target>> {
+    if name != ISO5982_STHT {
+        return Ok(None);
+    }
+    let (lo, hi) = ISO5982_BAND_HZ;
+    if let Some(f) = freq_hz.iter().find(|f| !(lo..=hi).contains(*f)) {
+        return Err(crate::Error::Invalid(format!(
+            "{ISO5982_STHT}: ISO 5982:2001 gives the curve for {lo}-{hi} Hz only; the grid \
+             has {f} Hz (set --freq within the band, e.g. log:0.5:20:200)"
+        )));
+    }
+    Ok(Some(iso5982_target(freq_hz)))
 }
 
 /// Names of the shipped reference curves.
@@ -75,6 +86,14 @@ mod tests {
         // A lagging phase through the resonance, below −90° at 20 Hz.
         assert!(iso5982_stht(4.5).arg() < 0.0);
         assert!(iso5982_stht(20.0).arg().to_degrees() < -90.0);
+    }
+
+    #[test]
+    fn the_curve_is_refused_outside_its_band() {
+        let e = builtin(ISO5982_STHT, &[0.4, 1.0]).unwrap_err().to_string();
+        assert!(e.contains("0.5-20 Hz only") && e.contains("0.4 Hz"), "{e}");
+        assert!(builtin(ISO5982_STHT, &[0.5, 20.0]).unwrap().is_some());
+        assert!(builtin("other", &[1.0]).unwrap().is_none());
     }
 
     #[test]
