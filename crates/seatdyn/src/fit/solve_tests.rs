@@ -221,3 +221,66 @@ fn bad_requests_are_refused_with_the_reason() {
     let many: Vec<Variable> = truth(&d, &TWELVE[..3]).1;
     assert!(err(&[short], &many).contains("residuals for 3 parameters"));
 }
+
+/// A weight is a multiplicity: a target of weight 2 fits as the same target given twice.
+#[test]
+fn a_weight_of_two_is_the_target_counted_twice() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &TWELVE[..3]);
+    let [stht, apms] = both(&d, &p, 0.02, 5);
+    let s = Settings {
+        generations: 0,
+        ..Settings::default()
+    };
+    let heavy = Weighted {
+        weight: 2.0,
+        ..apms.clone()
+    };
+    let a = fit(&d, &d.defaults(), &[stht.clone(), heavy], &vars, &s).unwrap();
+    let b = fit(&d, &d.defaults(), &[stht, apms.clone(), apms], &vars, &s).unwrap();
+    assert!(
+        (a.residual / b.residual - 1.0).abs() < 1e-9,
+        "{} {}",
+        a.residual,
+        b.residual
+    );
+    for (x, y) in a.estimates.iter().zip(&b.estimates) {
+        assert!(
+            (x.value / y.value - 1.0).abs() < 1e-6,
+            "{}: {} {}",
+            x.name,
+            x.value,
+            y.value
+        );
+    }
+}
+
+/// The intervals are calibrated, not merely wide: over 20 seeded noise draws the 95 %
+/// intervals of three well-determined parameters hold the truth about 95 % of the time
+/// (binomial: 57 of 60 expected, fewer than 52 has probability below 1 %; these seeds: 58).
+#[test]
+fn the_95_percent_intervals_cover_the_truth_about_95_percent_of_the_time() {
+    let d = seatdyn_models::case1_21::description();
+    let (p, vars) = truth(&d, &["K_v2", "K_v5", "C_v5"]);
+    let s = Settings {
+        generations: 0,
+        ..Settings::default()
+    };
+    let mut inside = 0;
+    for seed in 0..20 {
+        let f = fit(
+            &d,
+            &d.defaults(),
+            &both(&d, &p, 0.02, 100 + 2 * seed),
+            &vars,
+            &s,
+        )
+        .unwrap();
+        for e in &f.estimates {
+            let want = p[d.param_index(&e.name).unwrap()];
+            assert!(e.determined, "{}", e.name);
+            inside += usize::from(e.ci95[0] <= want && want <= e.ci95[1]);
+        }
+    }
+    assert!((52..=60).contains(&inside), "{inside} of 60 inside");
+}
