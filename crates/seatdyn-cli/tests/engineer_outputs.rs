@@ -462,6 +462,33 @@ fn bad_targets_and_options_are_refused_with_their_place() {
     assert!(!ok && err.contains("0.5-20 Hz only"), "{err}");
     let (ok, _, err) = seatdyn(&["compare", "coermann1-hard", "--target", "iso5982-stht"]);
     assert!(!ok && err.contains("tags no head"), "{err}");
+    // Curves nothing can be normalised or weighted by.
+    for (body, why) in [
+        (
+            "apparent_mass_kg_re,apparent_mass_kg_im\n1,0,0\n2,0,0\n",
+            "zero at every frequency",
+        ),
+        (
+            "stht_zz_mag\n1,1e308\n2,1e308\n",
+            "values too large to square",
+        ),
+        (
+            "stht_zz_mag,stht_zz_sd\n1,1,1e-320\n2,1,1\n",
+            "at 1 Hz (1e-320) is not a positive normal",
+        ),
+    ] {
+        std::fs::write(&p, format!("freq_hz,{body}")).unwrap();
+        for cmd in ["compare", "fit"] {
+            let (ok, out, err) = seatdyn(
+                &[cmd, "case1-21", "--target", ps, "--vary", "K_v1", "--json"]
+                    [..if cmd == "fit" { 7 } else { 4 }],
+            );
+            assert!(
+                !ok && out.is_empty() && err.contains(why),
+                "{cmd} {body}: {err}"
+            );
+        }
+    }
     let _ = std::fs::remove_file(p);
 }
 

@@ -101,6 +101,7 @@ pub fn compare(desc: &ModelDescription, p: &[f64], targets: &[Target]) -> Result
     targets
         .iter()
         .map(|t| {
+            t.check()?;
             let model = Probe::new(desc, t.quantity)?.response(p, &t.freq_hz)?;
             Ok(Compared {
                 comparison: measures(t, &model),

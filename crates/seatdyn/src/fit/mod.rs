@@ -25,6 +25,7 @@ pub mod solve;
 mod stats;
 pub mod target_csv;
 
+use crate::error::{Error, Result};
 use crate::system::C64;
 
 /// What a curve measures, all under vertical floor motion.
@@ -86,4 +87,42 @@ pub struct Target {
     /// Standard deviation of each point, in the quantity's unit: the residual of a point
     /// is divided by it (of the magnitude, or of the real and imaginary parts alike).
     pub sd: Option<Vec<f64>>,
+}
+
+impl Target {
+    /// Refuse a target no error measure or residual can be computed from: mismatched
+    /// lengths, no point, a value or deviation that is not finite, a curve that is zero
+    /// everywhere (nothing to normalise by) or so large its squares overflow, a deviation
+    /// whose inverse overflows.
+    pub fn check(&self) -> Result<()> {
+        let n = self.freq_hz.len();
+        let bad = |why: String| Err(Error::Invalid(format!("target `{}`: {why}", self.name)));
+        if n == 0 || self.value.len() != n || self.sd.as_ref().is_some_and(|s| s.len() != n) {
+            let sd = self
+                .sd
+                .as_ref()
+                .map_or(String::new(), |s| format!(", {} deviations", s.len()));
+            return bad(format!("{n} frequencies, {} values{sd}", self.value.len()));
+        }
+        let sum: f64 = self.value.iter().map(|z| z.norm_sqr()).sum();
+        if !sum.is_finite() {
+            return bad("values too large to square (or not finite)".into());
+        }
+        if !(sum > 0.0) {
+            return bad("zero at every frequency: nothing to compare a model with".into());
+        }
+        if let Some(sd) = &self.sd {
+            if let Some((f, s)) = self
+                .freq_hz
+                .iter()
+                .zip(sd)
+                .find(|(_, s)| !(**s >= f64::MIN_POSITIVE && s.is_finite()))
+            {
+                return bad(format!(
+                    "the standard deviation at {f} Hz ({s:e}) is not a positive normal number"
+                ));
+            }
+        }
+        Ok(())
+    }
 }

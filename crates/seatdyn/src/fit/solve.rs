@@ -141,15 +141,7 @@ impl Residual {
             }
             let t = &w.target;
             let n = t.freq_hz.len();
-            if n == 0 || t.value.len() != n || t.sd.as_ref().is_some_and(|s| s.len() != n) {
-                return Err(Error::Invalid(format!(
-                    "target `{}`: {n} frequencies, {} values{}",
-                    t.name,
-                    t.value.len(),
-                    t.sd.as_ref()
-                        .map_or(String::new(), |s| format!(", {} deviations", s.len()))
-                )));
-            }
+            t.check()?;
             let rms = (t.value.iter().map(|z| z.norm_sqr()).sum::<f64>() / n as f64).sqrt();
             let scale = (0..n)
                 .map(|j| match &t.sd {
