@@ -463,6 +463,24 @@ pub fn fit(
     statistics(&res, vars, &theta, cost, before, count)
 }
 
+/// Pairs of determined parameters correlated beyond ±0.95: the data fix a combination of
+/// the two better than either.
+fn correlated(est: &[Estimate], rho: &[Vec<f64>]) -> Vec<String> {
+    let mut out = Vec::new();
+    for i in 0..est.len() {
+        for j in i + 1..est.len() {
+            if est[i].determined && est[j].determined && rho[i][j].abs() > 0.95 {
+                out.push(format!(
+                    "`{}` and `{}` are correlated at {:.3}: the data fix a combination of the \
+                     two better than either",
+                    est[i].name, est[j].name, rho[i][j]
+                ));
+            }
+        }
+    }
+    out
+}
+
 /// Intervals, correlations and warnings at the optimum.
 fn statistics(
     res: &Residual,
@@ -495,6 +513,8 @@ fn statistics(
         estimates.push(e);
         warnings.extend(w);
     }
+    let correlation = cov.correlation();
+    warnings.extend(correlated(&estimates, &correlation));
     let targets = res
         .terms
         .iter()
@@ -508,7 +528,7 @@ fn statistics(
     count.evaluations += res.terms.len();
     Ok(Fit {
         estimates,
-        correlation: cov.correlation(),
+        correlation,
         residual: cost,
         residual_before: before,
         targets,

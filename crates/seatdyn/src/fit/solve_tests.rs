@@ -284,3 +284,35 @@ fn the_95_percent_intervals_cover_the_truth_about_95_percent_of_the_time() {
     }
     assert!((52..=60).contains(&inside), "{inside} of 60 inside");
 }
+
+/// Strong correlations are named only between parameters the data determine (an
+/// undetermined one is already warned about) and only beyond ±0.95.
+#[test]
+fn strongly_correlated_pairs_are_named() {
+    let e = |name: &str, determined| Estimate {
+        name: name.into(),
+        value: 1.0,
+        ci95: [0.5, 2.0],
+        log_sd: 0.1,
+        determined,
+        at_bound: false,
+    };
+    let est = [e("a", true), e("b", true), e("c", false)];
+    let rho = vec![
+        vec![1.0, -0.97, 0.99],
+        vec![-0.97, 1.0, 0.2],
+        vec![0.99, 0.2, 1.0],
+    ];
+    let w = correlated(&est, &rho);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].starts_with("`a` and `b` are correlated at -0.970"),
+        "{w:?}"
+    );
+    let weak = vec![
+        vec![1.0, 0.95, 0.0],
+        vec![0.95, 1.0, 0.0],
+        vec![0.0, 0.0, 1.0],
+    ];
+    assert!(correlated(&est, &weak).is_empty());
+}
