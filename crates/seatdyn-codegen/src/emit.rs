@@ -110,6 +110,65 @@ fn role(r: ParamRole) -> TokenStream {
         ParamRole::TranslationalDamping => quote!(ParamRole::TranslationalDamping),
         ParamRole::RotationalStiffness => quote!(ParamRole::RotationalStiffness),
         ParamRole::RotationalDamping => quote!(ParamRole::RotationalDamping),
+        ParamRole::Force => quote!(ParamRole::Force),
+        ParamRole::Moment => quote!(ParamRole::Moment),
+    }
+}
+
+/// A finite number, or `f64::INFINITY` with its sign (a stop without that side).
+fn bound(x: f64) -> TokenStream {
+    if x == f64::INFINITY {
+        quote!(f64::INFINITY)
+    } else if x == f64::NEG_INFINITY {
+        quote!(f64::NEG_INFINITY)
+    } else if x < 0.0 {
+        let a = lit(-x);
+        quote!(-#a)
+    } else {
+        let a = lit(x);
+        quote!(#a)
+    }
+}
+
+/// One nonlinear law of an element, written with its full path so the generated `use`
+/// lines of linear models do not change.
+fn law(l: &seatdyn_core::Law) -> TokenStream {
+    use seatdyn_core::Law;
+    let list = |v: &[f64]| {
+        let items = v.iter().map(|x| bound(*x));
+        quote!(vec![#(#items),*])
+    };
+    match l {
+        Law::Stop {
+            lower,
+            upper,
+            k,
+            exponent,
+            c,
+        } => {
+            let (lo, hi, e) = (bound(*lower), bound(*upper), bound(*exponent));
+            let k = Literal::usize_unsuffixed(*k);
+            let c = opt(*c);
+            quote!(seatdyn_core::Law::Stop { lower: #lo, upper: #hi, k: #k, exponent: #e, c: #c })
+        }
+        Law::Friction {
+            force,
+            static_force,
+            stribeck_velocity,
+        } => {
+            let f = Literal::usize_unsuffixed(*force);
+            let s = opt(*static_force);
+            let v = bound(*stribeck_velocity);
+            quote!(seatdyn_core::Law::Friction { force: #f, static_force: #s, stribeck_velocity: #v })
+        }
+        Law::Curve { deflection, force } => {
+            let (x, y) = (list(deflection), list(force));
+            quote!(seatdyn_core::Law::Curve { deflection: #x, force: #y })
+        }
+        Law::DamperCurve { velocity, force } => {
+            let (x, y) = (list(velocity), list(force));
+            quote!(seatdyn_core::Law::DamperCurve { velocity: #x, force: #y })
+        }
     }
 }
 
@@ -486,6 +545,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         let pr = part_role(e.part_role);
         let ends = e.ends.map(pair);
         let normal = e.normal;
+        let laws = e.laws.iter().map(law);
         let line = match e.line {
             Line::World => quote!(Line::World),
             Line::WithTo => quote!(Line::WithTo),
@@ -493,7 +553,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         };
         quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
             stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
-            bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal })
+            bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal, laws: vec![#(#laws),*] })
     });
     let points = desc.points.iter().map(|p| {
         let (nm, b) = (&p.name, &p.body);

@@ -27,8 +27,10 @@
 use nalgebra::DMatrix;
 
 mod inputs;
+mod law;
 mod softest;
 pub use inputs::{InputKind, ModelInput, INPUTS};
+pub use law::{Law, Linearised, Table, STOP_REFERENCE};
 pub use softest::SoftestMode;
 
 /// What a parameter is physically; fixes its SI unit.
@@ -40,6 +42,10 @@ pub enum ParamRole {
     TranslationalDamping,
     RotationalStiffness,
     RotationalDamping,
+    /// A force (a friction element's Coulomb force), N.
+    Force,
+    /// A moment (a rotational friction element's), N m.
+    Moment,
 }
 
 impl ParamRole {
@@ -52,6 +58,8 @@ impl ParamRole {
             ParamRole::TranslationalDamping => "N s/m",
             ParamRole::RotationalStiffness => "N m/rad",
             ParamRole::RotationalDamping => "N m s/rad",
+            ParamRole::Force => "N",
+            ParamRole::Moment => "N m",
         }
     }
 
@@ -64,6 +72,8 @@ impl ParamRole {
             ParamRole::TranslationalDamping => "translational damping",
             ParamRole::RotationalStiffness => "rotational stiffness",
             ParamRole::RotationalDamping => "rotational damping",
+            ParamRole::Force => "force",
+            ParamRole::Moment => "moment",
         }
     }
 
@@ -405,9 +415,17 @@ pub struct Element {
     /// the surface to the point resting on it: it can push but not pull, so the statics
     /// warn when it ends up in tension.
     pub normal: bool,
+    /// Nonlinear terms of the force besides the linear `k Δ + c Δ̇` ([`Law`]); empty for
+    /// a linear element.
+    pub laws: Vec<Law>,
 }
 
 impl Element {
+    /// Whether the element's force is `k Δ + c Δ̇` alone.
+    pub fn is_linear(&self) -> bool {
+        self.laws.is_empty()
+    }
+
     /// `r_e` as a dense vector of length `n`.
     pub fn dense_row(&self, n: usize) -> Vec<f64> {
         let mut r = vec![0.0; n];
@@ -570,6 +588,11 @@ impl ModelDescription {
         }
         d.inputs = ModelInput::defaults();
         d
+    }
+
+    /// Whether any element has a nonlinear force law.
+    pub fn is_nonlinear(&self) -> bool {
+        self.elements.iter().any(|e| !e.is_linear())
     }
 
     pub fn element_index(&self, name: &str) -> Option<usize> {

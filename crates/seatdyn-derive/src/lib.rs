@@ -387,6 +387,7 @@ fn element(
         },
         line: e.line,
         normal: e.normal,
+        laws: e.laws.clone(),
     }
 }
 

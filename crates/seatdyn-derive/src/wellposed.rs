@@ -44,6 +44,11 @@ pub const PARAM_RANGE: (f64, f64) = (1e-100, 1e100);
 
 /// Why the model at `p` cannot be solved, in the user's words, or `None` if it can.
 pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
+    if desc.is_nonlinear() {
+        // Nonlinear laws are judged by their tangent at the reference (a curve's slope).
+        let (t, tp, _) = desc.tangent(p, None);
+        return ill_posed(&t, &tp);
+    }
     if let Some(i) = p
         .iter()
         .position(|v| !(v.is_finite() && (*v == 0.0 || v.is_normal())))

@@ -13,6 +13,8 @@ use std::marker::PhantomData;
 
 pub type S<T> = Spanned<T>;
 
+pub use crate::law_decl::*;
+
 /// A mapping that keeps the order of its keys (parameter order is the generated struct's).
 #[derive(Debug, Clone)]
 pub struct Ordered<V>(pub Vec<(S<String>, V)>);
@@ -463,6 +465,14 @@ pub struct AxisDecl {
     #[serde(default)]
     pub c: Option<S<String>>,
     #[serde(default)]
+    pub stop: Option<S<StopDecl>>,
+    #[serde(default)]
+    pub friction: Option<S<FrictionDecl>>,
+    #[serde(default)]
+    pub curve: Option<S<CurveDecl>>,
+    #[serde(default)]
+    pub damper_curve: Option<S<DamperCurveDecl>>,
+    #[serde(default)]
     pub weighting: Option<S<String>>,
     /// `true`: this axis is the contact's surface normal (it can only push).
     #[serde(default)]
@@ -486,6 +496,14 @@ pub struct InclinedDecl {
     #[serde(default)]
     pub c: Option<S<String>>,
     #[serde(default)]
+    pub stop: Option<S<StopDecl>>,
+    #[serde(default)]
+    pub friction: Option<S<FrictionDecl>>,
+    #[serde(default)]
+    pub curve: Option<S<CurveDecl>>,
+    #[serde(default)]
+    pub damper_curve: Option<S<DamperCurveDecl>>,
+    #[serde(default)]
     pub weighting: Option<S<String>>,
     #[serde(default)]
     pub description: Option<String>,
@@ -502,6 +520,14 @@ pub struct SpringDamperDecl {
     #[serde(default)]
     pub c: Option<S<String>>,
     #[serde(default)]
+    pub stop: Option<S<StopDecl>>,
+    #[serde(default)]
+    pub friction: Option<S<FrictionDecl>>,
+    #[serde(default)]
+    pub curve: Option<S<CurveDecl>>,
+    #[serde(default)]
+    pub damper_curve: Option<S<DamperCurveDecl>>,
+    #[serde(default)]
     pub weighting: Option<S<String>>,
     #[serde(default)]
     pub description: Option<String>,
@@ -517,6 +543,14 @@ pub struct RotationalDecl {
     pub k: Option<S<String>>,
     #[serde(default)]
     pub c: Option<S<String>>,
+    #[serde(default)]
+    pub stop: Option<S<StopDecl>>,
+    #[serde(default)]
+    pub friction: Option<S<FrictionDecl>>,
+    #[serde(default)]
+    pub curve: Option<S<CurveDecl>>,
+    #[serde(default)]
+    pub damper_curve: Option<S<DamperCurveDecl>>,
     #[serde(default)]
     pub weighting: Option<S<String>>,
     #[serde(default)]

@@ -15,6 +15,7 @@
 mod decl;
 mod error;
 mod expr;
+mod law_decl;
 mod load;
 mod schema;
 mod units;
@@ -104,6 +105,8 @@ pub struct ResolvedElement {
     pub stiffness: Option<usize>,
     pub damping: Option<usize>,
     pub weighting: WeightingClass,
+    /// Nonlinear force laws (`stop`, `friction`, `curve`, `damper_curve`).
+    pub laws: Vec<seatdyn_core::Law>,
     pub loc: Loc,
 }
 

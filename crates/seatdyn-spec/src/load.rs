@@ -162,6 +162,7 @@ impl<'r> Loader<'r> {
             points: &final_points,
             interfaces: &interfaces,
             bases: &bases,
+            scope: (1.0, HashMap::new()),
         };
         let rbodies = cx.resolved_bodies(&parts)?;
         let elements = cx.elements(&parts)?;

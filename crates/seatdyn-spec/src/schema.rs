@@ -74,6 +74,22 @@ const NOUNS: &[(&str, &str)] = &[
         "a spring-damper (a mapping with `name`, `from`, `to`, `k`, …)",
     ),
     (
+        "StopDecl",
+        "an end-stop (`{compression: …, rebound: …, k: …, exponent: …, c: …}`)",
+    ),
+    (
+        "FrictionDecl",
+        "a friction law (`{force: …, static: …, stribeck_velocity: …}`)",
+    ),
+    (
+        "CurveDecl",
+        "a force-deflection curve (`{deflection: [...], force: [...]}`)",
+    ),
+    (
+        "DamperCurveDecl",
+        "a force-velocity curve (`{velocity: [...], force: [...]}`)",
+    ),
+    (
         "RotationalDecl",
         "a rotational spring-damper (a mapping with `name`, `from`, `to`, …)",
     ),

@@ -38,9 +38,12 @@ pub fn param_unit(unit: &str) -> Option<(ParamRole, f64)> {
         "Ns/mm" | "kNs/m" => (TranslationalDamping, 1e3),
         "Nm/rad" => (RotationalStiffness, 1.0),
         "Nms/rad" => (RotationalDamping, 1.0),
+        "N" => (Force, 1.0),
+        "kN" => (Force, 1e3),
+        "Nm" => (Moment, 1.0),
         _ => return None,
     })
 }
 
 pub const PARAM_UNITS: &str =
-    "kg, g, kg*m^2, kg*cm^2, kg*mm^2, N/m, N/mm, kN/m, N*s/m, N*s/mm, kN*s/m, N*m/rad, N*m*s/rad";
+    "kg, g, kg*m^2, kg*cm^2, kg*mm^2, N/m, N/mm, kN/m, N*s/m, N*s/mm, kN*s/m, N*m/rad, N*m*s/rad, N, kN, N*m";

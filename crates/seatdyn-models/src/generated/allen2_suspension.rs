@@ -546,6 +546,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -563,6 +564,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -580,6 +582,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -597,6 +600,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -619,6 +623,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -641,6 +646,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s1.z".into(),
@@ -658,6 +664,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -675,6 +682,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -355,6 +355,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.1], [0.0, 0.1]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -372,6 +373,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.25], [0.0, 0.25]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s3.z".into(),
@@ -389,6 +391,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s4.z".into(),
@@ -406,6 +409,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -671,6 +671,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -688,6 +689,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -705,6 +707,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -722,6 +725,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -744,6 +748,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -766,6 +771,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s1.z".into(),
@@ -783,6 +789,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.1], [0.0, 0.1]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -800,6 +807,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.25], [0.0, 0.25]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s3.z".into(),
@@ -817,6 +825,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s4.z".into(),
@@ -834,6 +843,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

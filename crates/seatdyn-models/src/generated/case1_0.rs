@@ -1078,6 +1078,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J1.z".into(),
@@ -1095,6 +1096,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J1.rot".into(),
@@ -1112,6 +1114,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.x".into(),
@@ -1134,6 +1137,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.z".into(),
@@ -1156,6 +1160,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.rot".into(),
@@ -1173,6 +1178,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.x".into(),
@@ -1195,6 +1201,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.z".into(),
@@ -1217,6 +1224,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.rot".into(),
@@ -1234,6 +1242,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.x".into(),
@@ -1259,6 +1268,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.z".into(),
@@ -1284,6 +1294,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.rot".into(),
@@ -1301,6 +1312,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c1.h1".into(),
@@ -1318,6 +1330,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c1.v1".into(),
@@ -1335,6 +1348,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c2.h2".into(),
@@ -1352,6 +1366,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c2.v2".into(),
@@ -1369,6 +1384,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c3.h3".into(),
@@ -1389,6 +1405,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c3.v3".into(),
@@ -1409,6 +1426,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "v5".into(),
@@ -1435,6 +1453,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "h5".into(),
@@ -1461,6 +1480,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -1109,6 +1109,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J1.z".into(),
@@ -1126,6 +1127,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J1.rot".into(),
@@ -1143,6 +1145,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.x".into(),
@@ -1165,6 +1168,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.z".into(),
@@ -1187,6 +1191,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J2.rot".into(),
@@ -1204,6 +1209,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.x".into(),
@@ -1221,6 +1227,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.z".into(),
@@ -1243,6 +1250,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J3.rot".into(),
@@ -1260,6 +1268,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.x".into(),
@@ -1277,6 +1286,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.z".into(),
@@ -1299,6 +1309,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "J4.rot".into(),
@@ -1316,6 +1327,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c1.h1".into(),
@@ -1333,6 +1345,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c1.v1".into(),
@@ -1350,6 +1363,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c2.h2".into(),
@@ -1367,6 +1381,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "c2.v2".into(),
@@ -1384,6 +1399,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c3.h3".into(),
@@ -1408,6 +1424,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "c3.v3".into(),
@@ -1432,6 +1449,7 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "v5".into(),
@@ -1455,6 +1473,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "h5".into(),
@@ -1478,6 +1497,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
                 line: Line::World,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -165,6 +165,7 @@ pub fn description() -> ModelDescription {
             ends: [[0.0, 0.3], [0.0, 0.3]],
             line: Line::WithTo,
             normal: true,
+            laws: vec![],
         }],
         points: vec![OutputPoint {
             name: "whole_body.cg".into(),

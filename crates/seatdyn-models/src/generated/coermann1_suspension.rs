@@ -486,6 +486,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -503,6 +504,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -520,6 +522,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -537,6 +540,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -559,6 +563,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -581,6 +586,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s1.z".into(),
@@ -598,6 +604,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -245,6 +245,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.15], [0.0, 0.15]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s3.z".into(),
@@ -262,6 +263,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

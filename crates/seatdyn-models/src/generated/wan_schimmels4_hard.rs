@@ -385,6 +385,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.15], [0.0, 0.15]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -402,6 +403,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s3.z".into(),
@@ -419,6 +421,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s4.z".into(),
@@ -436,6 +439,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.45], [0.0, 0.45]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s5.z".into(),
@@ -453,6 +457,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
         ],
         points: vec![

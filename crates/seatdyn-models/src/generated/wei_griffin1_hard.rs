@@ -178,6 +178,7 @@ pub fn description() -> ModelDescription {
             ends: [[0.0, 0.3], [0.0, 0.3]],
             line: Line::WithTo,
             normal: true,
+            laws: vec![],
         }],
         points: vec![OutputPoint {
             name: "upper_body.cg".into(),

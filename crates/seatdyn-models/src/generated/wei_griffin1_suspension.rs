@@ -499,6 +499,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -516,6 +517,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -533,6 +535,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -550,6 +553,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -572,6 +576,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -594,6 +599,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s1.z".into(),
@@ -611,6 +617,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
         ],
         points: vec![

@@ -449,6 +449,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -466,6 +467,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -483,6 +485,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -500,6 +503,7 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
+                laws: vec![],
             },
             Element {
                 name: "s1.z".into(),
@@ -517,6 +521,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -534,6 +539,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
         ],
         points: vec![

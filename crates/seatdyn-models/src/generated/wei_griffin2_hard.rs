@@ -243,6 +243,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
             Element {
                 name: "s2.z".into(),
@@ -260,6 +261,7 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: true,
+                laws: vec![],
             },
         ],
         points: vec![

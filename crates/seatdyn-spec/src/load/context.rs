@@ -20,6 +20,9 @@ pub(super) struct Ctx<'a, 'r> {
     pub interfaces: &'a HashMap<String, Interface>,
     /// Named bases (moving ground points) of the declared inputs.
     pub bases: &'a HashMap<String, usize>,
+    /// The length unit (factor to m) and variables of the part being resolved, for the
+    /// lengths and numbers of its elements' force laws.
+    pub scope: (f64, HashMap<String, f64>),
 }
 
 /// A resolved element end reference.

@@ -12,6 +12,7 @@ use std::collections::HashMap;
 mod bushing;
 mod contact;
 mod inclined;
+mod laws;
 mod rotational;
 mod spring_damper;
 
@@ -39,6 +40,8 @@ struct Law<'d> {
     k: &'d Option<S<String>>,
     c: &'d Option<S<String>>,
     weighting: &'d Option<S<String>>,
+    /// The nonlinear laws (`stop`, `friction`, `curve`, `damper_curve`).
+    laws: LawRefs<'d>,
 }
 
 impl<'a, 'r> Ctx<'a, 'r> {
@@ -46,12 +49,13 @@ impl<'a, 'r> Ctx<'a, 'r> {
     pub(super) fn elements(&mut self, parts: &[PartWork]) -> Result<Vec<ResolvedElement>> {
         let mut elements: Vec<ResolvedElement> = Vec::new();
         for part in parts {
+            self.scope = (part.length, part.vars.clone());
             for e in &part.decl.elements {
                 let loc = self.l.loc(e.span());
                 let before = elements.len();
                 self.element(e, &part.name, &part.vars, loc.clone(), &mut elements)?;
                 if elements.len() == before {
-                    return Err(at(&loc, "element has neither stiffness nor damping"));
+                    return Err(at(&loc, "element has neither stiffness nor damping nor a force law"));
                 }
                 for el in &mut elements[before..] {
                     el.part_role = part.role;
@@ -89,9 +93,11 @@ impl<'a, 'r> Ctx<'a, 'r> {
         } = line;
         let stiffness = self.param(law.k, ParamRole::TranslationalStiffness)?;
         let damping = self.param(law.c, ParamRole::TranslationalDamping)?;
-        if stiffness.is_none() && damping.is_none() {
+        if stiffness.is_none() && damping.is_none() && !law.laws.any() {
             return Ok(());
         }
+        let closing = laws::closing_sign(&a, &b, axis, line);
+        let laws = self.laws(law.laws, law.k, law.c, closing, false)?;
         let weighting = self.weighting(law.weighting, Self::default_weighting(axis))?;
         out.push(ResolvedElement {
             name: id.name,
@@ -104,6 +110,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
             stiffness,
             damping,
             weighting,
+            laws,
             loc: loc.clone(),
         });
         Ok(())

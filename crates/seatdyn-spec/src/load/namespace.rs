@@ -187,6 +187,7 @@ fn element_decl(e: &mut ElementDecl, place: F, param: F, all: F) {
                 modify(a, |a| {
                     rename_opt(&mut a.k, param);
                     rename_opt(&mut a.c, param);
+                    law_params(&mut a.stop, &mut a.friction, param);
                 });
             }
         }
@@ -200,6 +201,7 @@ fn element_decl(e: &mut ElementDecl, place: F, param: F, all: F) {
             }
             rename_opt(&mut d.k, param);
             rename_opt(&mut d.c, param);
+            law_params(&mut d.stop, &mut d.friction, param);
         }
         ElementDecl::SpringDamper(d) => {
             rename(&mut d.name, all);
@@ -207,6 +209,7 @@ fn element_decl(e: &mut ElementDecl, place: F, param: F, all: F) {
             rename(&mut d.to, place);
             rename_opt(&mut d.k, param);
             rename_opt(&mut d.c, param);
+            law_params(&mut d.stop, &mut d.friction, param);
         }
         ElementDecl::RotationalSpringDamper(d) => {
             rename(&mut d.name, all);
@@ -214,7 +217,24 @@ fn element_decl(e: &mut ElementDecl, place: F, param: F, all: F) {
             rename(&mut d.to, place);
             rename_opt(&mut d.k, param);
             rename_opt(&mut d.c, param);
+            law_params(&mut d.stop, &mut d.friction, param);
         }
+    }
+}
+
+/// The parameters a stop and a friction law name.
+fn law_params(stop: &mut Option<S<StopDecl>>, friction: &mut Option<S<FrictionDecl>>, param: F) {
+    if let Some(s) = stop {
+        modify(s, |s| {
+            rename(&mut s.k, param);
+            rename_opt(&mut s.c, param);
+        });
+    }
+    if let Some(f) = friction {
+        modify(f, |f| {
+            rename(&mut f.force, param);
+            rename_opt(&mut f.static_force, param);
+        });
     }
 }
 

@@ -3,7 +3,7 @@
 use super::kinematics::{Derivs, Geometry};
 use crate::Error;
 use nalgebra::{DMatrix, DVector};
-use seatdyn_core::{ElementKind, ModelDescription, SoftestMode};
+use seatdyn_core::{Element, ElementKind, Law, ModelDescription, SoftestMode, Table};
 
 /// Newton iterations of one load step before the step is halved.
 const MAX_ITERATIONS: usize = 30;
@@ -55,6 +55,25 @@ struct Eval {
     derivs: Vec<Derivs>,
 }
 
+/// The elastic law of element `e` at deflection `d`: energy, force and tangent (`k Δ`, or a
+/// measured curve's; `None` without either). Stops, whose gaps are measured from this
+/// equilibrium, and friction, which holds no static load here, take no part.
+pub(crate) fn spring(e: &Element, p: &[f64], d: f64) -> Option<(f64, f64, f64)> {
+    if let Some(ki) = e.stiffness {
+        let k = p[ki];
+        return Some((0.5 * k * d * d, k * d, k));
+    }
+    e.laws.iter().find_map(|l| match l {
+        Law::Curve { deflection, force } => {
+            let t = Table::new(deflection, force)?;
+            let (f, k, v) = t.eval(d);
+            // Energy from the drawn reference (Δ = 0), where the linear spring's is zero.
+            Some((v - t.eval(0.0).2, f, k))
+        }
+        _ => None,
+    })
+}
+
 fn weights(desc: &ModelDescription, p: &[f64], g: f64) -> DVector<f64> {
     // ∂(Σ m g z)/∂q: the negative of the generalised gravity load.
     DVector::from_iterator(
@@ -76,10 +95,8 @@ fn evaluate(geo: &Geometry, p: &[f64], w: &DVector<f64>, q: &DVector<f64>) -> Ev
     let mut derivs = Vec::with_capacity(desc.elements.len());
     for (ei, e) in desc.elements.iter().enumerate() {
         let d = geo.derivs(ei, &x);
-        if let Some(ki) = e.stiffness {
-            let k = p[ki];
-            let f = k * d.value;
-            energy += 0.5 * f * d.value;
+        if let Some((v, f, k)) = spring(e, p, d.value) {
+            energy += v;
             for &(i, gi) in d.grad.iter().filter(|(i, _)| *i < n) {
                 grad[i] += f * gi;
                 for &(j, gj) in d.grad.iter().filter(|(j, _)| *j < n) {
@@ -299,7 +316,7 @@ fn finish(
         .elements
         .iter()
         .zip(&deflection)
-        .map(|(e, d)| e.stiffness.map_or(0.0, |k| p[k] * d))
+        .map(|(e, d)| spring(e, p, *d).map_or(0.0, |s| s.1))
         .collect();
     let pulling = pulling(desc, &force);
     let mut warnings: Vec<String> = pulling

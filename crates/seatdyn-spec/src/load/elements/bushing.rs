@@ -63,6 +63,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 k: &kx,
                 c: &cx,
                 weighting: &w.and_then(|w| w.x.clone()),
+                laws: LawRefs::default(),
             },
             &loc,
         )?;
@@ -84,6 +85,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 k: &kz,
                 c: &cz,
                 weighting: &w.and_then(|w| w.z.clone()),
+                laws: LawRefs::default(),
             },
             &loc,
         )?;
@@ -113,6 +115,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 stiffness,
                 damping,
                 weighting,
+                laws: Vec::new(),
                 loc: loc.clone(),
             });
         }

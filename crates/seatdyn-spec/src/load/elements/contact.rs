@@ -52,7 +52,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     ))
                 }
             };
-            if ax.k.is_none() && ax.c.is_none() {
+            if ax.k.is_none() && ax.c.is_none() && !ax.laws().any() {
                 return Err(at(
                     &self.l.loc(ax.span()),
                     format!(
@@ -94,6 +94,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     k: &ax.k,
                     c: &ax.c,
                     weighting: &ax.weighting,
+                    laws: ax.laws(),
                 },
                 &self.l.loc(ax.span()),
             )?;

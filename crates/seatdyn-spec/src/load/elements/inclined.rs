@@ -67,6 +67,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 k: &d.k,
                 c: &d.c,
                 weighting: &d.weighting,
+                laws: d.laws(),
             },
             &loc,
         )?;

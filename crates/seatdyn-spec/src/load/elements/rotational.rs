@@ -41,9 +41,11 @@ impl<'a, 'r> Ctx<'a, 'r> {
         }
         let stiffness = self.param(&d.k, ParamRole::RotationalStiffness)?;
         let damping = self.param(&d.c, ParamRole::RotationalDamping)?;
-        if stiffness.is_none() && damping.is_none() {
+        if stiffness.is_none() && damping.is_none() && !d.laws().any() {
             return Ok(());
         }
+        // A rotational element closes as its deflection falls (docs/spec.md §2.6.1).
+        let laws = self.laws(d.laws(), &d.k, &d.c, -1.0, true)?;
         let weighting = self.weighting(&d.weighting, WeightingClass::We)?;
         out.push(ResolvedElement {
             name: g.to_string(),
@@ -59,6 +61,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
             stiffness,
             damping,
             weighting,
+            laws,
             loc,
         });
         Ok(())

@@ -1,0 +1,288 @@
+//! Force laws beyond an element's linear `k` and `c`.
+//!
+//! An element is a line of action (its row `Δ = r·q + s·u` and geometry) plus a force law.
+//! The linear law is the element's `stiffness` and `damping` parameters, `F = k Δ + c Δ̇`;
+//! each [`Law`] in [`crate::Element::laws`] adds a term to that force. Every law is stated
+//! in the element's own coordinates (its deflection `Δ` and force `F`, positive where a
+//! linear spring's `k Δ` is), so the runtime never needs to know which way an element
+//! closes: the spec loader turns "compression" and "rebound" into signs. Parameters are
+//! indices into the model's parameter vector, as for `k` and `c`.
+
+use crate::{Element, ElementKind, ModelDescription, Param, ParamRole};
+
+/// A nonlinear term of an element's force.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Law {
+    /// An end-stop (bump or rebound buffer): free travel between `lower` and `upper` (m or
+    /// rad of deflection measured from the static equilibrium under gravity, `lower < 0 <
+    /// upper`; infinite for a side without a stop), and beyond it, penetration `p`,
+    /// `F = (p/p₀)ⁿ (k p₀ + c ṗ)` (Hunt–Crossley: the damping vanishes with the
+    /// penetration, so the force is continuous at contact), never pulling, `p₀` =
+    /// [`STOP_REFERENCE`]. `k` is the stop's secant stiffness at `p₀` (N/m or N m/rad).
+    Stop {
+        lower: f64,
+        upper: f64,
+        /// Parameter index of the stop stiffness.
+        k: usize,
+        exponent: f64,
+        /// Parameter index of the contact damping, if any.
+        c: Option<usize>,
+    },
+    /// Dry friction opposing the deflection rate: `|F| = force` while sliding (with a
+    /// Stribeck fall from `static_force` at rest to `force`, `F_k + (F_s − F_k)
+    /// exp(−(v/v_s)²)`), any `|F| ≤ static_force` (or `force`) while stuck.
+    Friction {
+        /// Parameter index of the kinetic (Coulomb) force (N or N m).
+        force: usize,
+        /// Parameter index of the breakaway force, if it differs from `force`.
+        static_force: Option<usize>,
+        /// Stribeck velocity (m/s or rad/s); used only with `static_force`.
+        stribeck_velocity: f64,
+    },
+    /// A measured force–deflection curve (replaces `k`): monotone cubic (Fritsch–Carlson)
+    /// through the points, linear beyond them with the end slopes. `deflection` strictly
+    /// increasing (m or rad from the drawn reference), `force` non-decreasing (N or N m).
+    Curve {
+        deflection: Vec<f64>,
+        force: Vec<f64>,
+    },
+    /// A measured force–velocity curve (replaces `c`), interpolated as [`Law::Curve`];
+    /// no force at rest.
+    DamperCurve {
+        velocity: Vec<f64>,
+        force: Vec<f64>,
+    },
+}
+
+/// The reference penetration `p₀` of a stop's law (1 mm, or 1 mrad): `k` is the stop's
+/// secant stiffness there, whatever its exponent.
+pub const STOP_REFERENCE: f64 = 1e-3;
+
+impl Law {
+    /// The spelling of the law in specs (`stop`, `friction`, `curve`, `damper_curve`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Law::Stop { .. } => "stop",
+            Law::Friction { .. } => "friction",
+            Law::Curve { .. } => "curve",
+            Law::DamperCurve { .. } => "damper_curve",
+        }
+    }
+
+    /// The parameters the law reads, by index.
+    pub fn params(&self) -> Vec<usize> {
+        match self {
+            Law::Stop { k, c, .. } => std::iter::once(*k).chain(*c).collect(),
+            Law::Friction {
+                force,
+                static_force,
+                ..
+            } => std::iter::once(*force).chain(*static_force).collect(),
+            Law::Curve { .. } | Law::DamperCurve { .. } => Vec::new(),
+        }
+    }
+}
+
+/// A monotone piecewise-cubic table `y(x)` (Fritsch–Carlson slopes, so it never overshoots
+/// the data), linear beyond its ends with the end slopes, with its exact integral.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Slope at each point.
+    m: Vec<f64>,
+    /// `∫ y` from `x[0]` to each point.
+    area: Vec<f64>,
+}
+
+impl Table {
+    /// The table through `(x, y)`: `x` strictly increasing, `y` non-decreasing, at least two
+    /// finite points (the spec loader checks this with the file's location; here a bad table
+    /// gives `None`).
+    pub fn new(x: &[f64], y: &[f64]) -> Option<Table> {
+        let n = x.len();
+        let finite = x.iter().chain(y).all(|v| v.is_finite());
+        if n < 2 || y.len() != n || !finite {
+            return None;
+        }
+        if x.windows(2).any(|w| !(w[1] > w[0])) || y.windows(2).any(|w| w[1] < w[0]) {
+            return None;
+        }
+        let d: Vec<f64> = (0..n - 1)
+            .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
+            .collect();
+        let mut m = vec![0.0; n];
+        m[0] = d[0];
+        m[n - 1] = d[n - 2];
+        for i in 1..n - 1 {
+            // Fritsch–Carlson: the weighted harmonic mean of the neighbouring secants (zero
+            // where either is flat), which keeps every cubic monotone.
+            if d[i - 1] > 0.0 && d[i] > 0.0 {
+                let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+                let (w1, w2) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+                m[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
+            }
+        }
+        let mut area = vec![0.0; n];
+        for i in 0..n - 1 {
+            let h = x[i + 1] - x[i];
+            area[i + 1] = area[i] + h * (y[i] + y[i + 1]) / 2.0 + h * h * (m[i] - m[i + 1]) / 12.0;
+        }
+        Some(Table {
+            x: x.to_vec(),
+            y: y.to_vec(),
+            m,
+            area,
+        })
+    }
+
+    /// The segment holding `t` (`None` below the first point, `Some(n − 1)` above the last).
+    fn segment(&self, t: f64) -> Option<usize> {
+        if t < self.x[0] {
+            return None;
+        }
+        let n = self.x.len();
+        Some(self.x.partition_point(|&xi| xi <= t).min(n) - 1)
+    }
+
+    /// Value, slope and integral from `x[0]` at `t`.
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let n = self.x.len();
+        match self.segment(t) {
+            None => {
+                let dt = t - self.x[0];
+                (
+                    self.y[0] + self.m[0] * dt,
+                    self.m[0],
+                    self.y[0] * dt + 0.5 * self.m[0] * dt * dt,
+                )
+            }
+            Some(i) if i == n - 1 => {
+                let dt = t - self.x[i];
+                (
+                    self.y[i] + self.m[i] * dt,
+                    self.m[i],
+                    self.area[i] + self.y[i] * dt + 0.5 * self.m[i] * dt * dt,
+                )
+            }
+            Some(i) => {
+                let h = self.x[i + 1] - self.x[i];
+                let s = (t - self.x[i]) / h;
+                let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.m[i] * h, self.m[i + 1] * h);
+                // Cubic Hermite basis and its integral over [0, s].
+                let (s2, s3) = (s * s, s * s * s);
+                let v = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
+                    + (s3 - 2.0 * s2 + s) * m0
+                    + (-2.0 * s3 + 3.0 * s2) * y1
+                    + (s3 - s2) * m1;
+                let dv = ((6.0 * s2 - 6.0 * s) * y0
+                    + (3.0 * s2 - 4.0 * s + 1.0) * m0
+                    + (-6.0 * s2 + 6.0 * s) * y1
+                    + (3.0 * s2 - 2.0 * s) * m1)
+                    / h;
+                let s4 = s2 * s2;
+                let iv = h
+                    * ((s4 / 2.0 - s3 + s) * y0
+                        + (s4 / 4.0 - 2.0 * s3 / 3.0 + s2 / 2.0) * m0
+                        + (-s4 / 2.0 + s3) * y1
+                        + (s4 / 4.0 - s3 / 3.0) * m1);
+                (v, dv, self.area[i] + iv)
+            }
+        }
+    }
+
+    /// Value at `t`.
+    pub fn value(&self, t: f64) -> f64 {
+        self.eval(t).0
+    }
+}
+
+/// How one nonlinear element enters a linear analysis ([`ModelDescription::tangent`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Linearised {
+    pub element: String,
+    /// What the linear model keeps of the law, in words.
+    pub how: String,
+}
+
+impl ModelDescription {
+    /// The linear model tangent to the nonlinear laws at element deflections `deflection`
+    /// (m, rad; the drawn reference, zero, when `None`), for the frequency-domain analyses:
+    /// a curve becomes its slope there (a new stiffness parameter), a damper curve its
+    /// slope at rest (a new damping parameter); a stop, which is out of contact at the
+    /// static equilibrium its gaps are measured from, adds nothing; friction, which has no
+    /// tangent, adds nothing (the element is taken as sliding freely). Returns the linear
+    /// description (no laws), its parameter vector (`p` then the tangents) and what was
+    /// done to each nonlinear element. A linear model is returned unchanged.
+    pub fn tangent(
+        &self,
+        p: &[f64],
+        deflection: Option<&[f64]>,
+    ) -> (ModelDescription, Vec<f64>, Vec<Linearised>) {
+        let mut d = self.clone();
+        let mut params = p.to_vec();
+        let mut notes = Vec::new();
+        for (ei, e) in d.elements.iter_mut().enumerate() {
+            let at = deflection.map_or(0.0, |x| x[ei]);
+            let rotational = e.kind == ElementKind::Rotational;
+            for law in std::mem::take(&mut e.laws) {
+                let how = match &law {
+                    Law::Curve { deflection, force } => {
+                        let slope = Table::new(deflection, force).map_or(0.0, |t| t.eval(at).1);
+                        let role = if rotational {
+                            ParamRole::RotationalStiffness
+                        } else {
+                            ParamRole::TranslationalStiffness
+                        };
+                        e.stiffness = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
+                        format!("curve: its slope {slope:.6e} {} at {at:e}", role.si_unit())
+                    }
+                    Law::DamperCurve { velocity, force } => {
+                        let slope = Table::new(velocity, force).map_or(0.0, |t| t.eval(0.0).1);
+                        let role = if rotational {
+                            ParamRole::RotationalDamping
+                        } else {
+                            ParamRole::TranslationalDamping
+                        };
+                        e.damping = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
+                        format!("damper_curve: its slope at rest {slope:.6e} {}", role.si_unit())
+                    }
+                    Law::Stop { .. } => {
+                        "stop: out of contact at the equilibrium (zero tangent), left out".into()
+                    }
+                    Law::Friction { .. } => {
+                        "friction: no tangent (sliding freely), left out".into()
+                    }
+                };
+                notes.push(Linearised {
+                    element: e.name.clone(),
+                    how,
+                });
+            }
+        }
+        (d, params, notes)
+    }
+}
+
+/// Append the tangent parameter of element `e` (named after it) and return its index.
+fn push_tangent(
+    list: &mut Vec<Param>,
+    values: &mut Vec<f64>,
+    e: &Element,
+    role: ParamRole,
+    value: f64,
+) -> usize {
+    let tag = if role.is_stiffness() { "k" } else { "c" };
+    let name = format!("{}_tangent_{tag}", e.name);
+    list.push(Param {
+        field: name.to_ascii_lowercase().replace(|c: char| !c.is_ascii_alphanumeric(), "_"),
+        name,
+        role,
+        default: value,
+        part: e.part.clone(),
+        part_role: e.part_role,
+        description: format!("tangent of {}'s law", e.name),
+    });
+    values.push(value);
+    list.len() - 1
+}
