@@ -36,6 +36,8 @@
 //! - [`signal`]: double integration of a measured record and log-log PSD tables;
 //! - [`transfer`]: poles, transmission zeros (system pencil) and gain of one floor input
 //!   to one output;
+//! - [`simulate`]: time-domain simulation of nonlinear laws (end-stops, friction, force
+//!   curves) from the static equilibrium, with its ISO 2631-1 figures;
 //! - [`statics`]: nonlinear static equilibrium under gravity and the linear model about it.
 //!
 //! Pure functions: no I/O.
@@ -61,6 +63,7 @@ pub mod ride;
 pub mod road;
 pub mod robust;
 pub mod signal;
+pub mod simulate;
 pub mod spectral_power;
 pub mod statics;
 pub mod sweep;
