@@ -19,9 +19,9 @@ pub struct Request<'a> {
     pub csv: bool,
 }
 
-struct Record {
-    fs_hz: f64,
-    axes: Vec<(Axis, Vec<f64>)>,
+pub(crate) struct Record {
+    pub(crate) fs_hz: f64,
+    pub(crate) axes: Vec<(Axis, Vec<f64>)>,
 }
 
 fn axis_of(name: &str) -> Option<(Axis, f64)> {
@@ -40,7 +40,7 @@ fn axis_of(name: &str) -> Option<(Axis, f64)> {
     Some((axis, scale))
 }
 
-fn read(path: &str) -> Result<Record, String> {
+pub(crate) fn read(path: &str) -> Result<Record, String> {
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let mut lines = text

@@ -74,6 +74,33 @@ pub fn load_on_vehicle(
     finish(desc, overrides)
 }
 
+/// As [`load_on_vehicle`] with the built-in quarter car, about the drawn reference and
+/// with the nonlinear laws kept (for `seatdyn simulate`); a model with its own vehicle is
+/// loaded alone.
+pub fn load_reference_on_quarter_car(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
+    let own = load_reference(arg, overrides)?;
+    if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
+        return Ok(own);
+    }
+    let model_path = crate::specs::model_path(arg).unwrap_or_else(|| arg.to_string());
+    let reader: &dyn Fn(&std::path::Path) -> std::io::Result<String> =
+        if crate::specs::model_path(arg).is_some() {
+            &crate::specs::read
+        } else {
+            &crate::specs::read_disk_first
+        };
+    let model = seatdyn_spec::load_model_composed(
+        std::path::Path::new(&model_path),
+        &[std::path::PathBuf::from(crate::specs::QUARTER_CAR)],
+        reader,
+    )
+    .map_err(|e| e.to_string())?;
+    let desc = seatdyn_derive::derive(&model)
+        .map_err(|e| e.to_string())?
+        .description;
+    finish_reference(desc, overrides)
+}
+
 /// Resolve `arg` (built-in name or spec path) and apply `NAME=VALUE` overrides (SI units);
 /// linearised about the loaded equilibrium with `--gravity` or `gravity: true`.
 pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
@@ -81,7 +108,29 @@ pub fn load(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
     if l.desc.gravity || gravity_requested() {
         return linearise_loaded(l.desc, l.params);
     }
-    Ok(l)
+    Ok(tangent(l, None))
+}
+
+/// A model with nonlinear force laws, for the frequency-domain commands: the linear model
+/// tangent to its laws at `deflection` (the reference, or the loaded equilibrium), what
+/// was linearised and how on stderr (docs/spec.md §2.6.1).
+fn tangent(l: Loaded, deflection: Option<&[f64]>) -> Loaded {
+    if !l.desc.is_nonlinear() {
+        return l;
+    }
+    let at = if deflection.is_some() {
+        "the loaded equilibrium"
+    } else {
+        "the drawn reference"
+    };
+    let (desc, params, notes) = l.desc.tangent(&l.params, deflection);
+    for n in &notes {
+        eprintln!(
+            "note: model `{}`: `{}` linearised at {at}: {}",
+            desc.name, n.element, n.how
+        );
+    }
+    Loaded { desc, params }
 }
 
 /// As [`load`], but always about the drawn reference (for `seatdyn statics`).
@@ -141,7 +190,7 @@ fn finish(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String
     if l.desc.gravity || gravity_requested() {
         return linearise_loaded(l.desc, l.params);
     }
-    Ok(l)
+    Ok(tangent(l, None))
 }
 
 fn finish_reference(desc: ModelDescription, overrides: &[String]) -> Result<Loaded, String> {
@@ -208,5 +257,5 @@ fn linearise_loaded(desc: ModelDescription, params: Vec<f64>) -> Result<Loaded, 
     for w in &eq.warnings {
         eprintln!("warning: model `{}` under gravity: {w}", desc.name);
     }
-    Ok(Loaded { desc, params })
+    Ok(tangent(Loaded { desc, params }, Some(&eq.deflection)))
 }

@@ -17,6 +17,7 @@ pub struct Metrics {
     pub vdv: f64,
     /// Maximum transient vibration value, τ = 1 s (m/s²).
     pub mtvv: f64,
+    /// Peak over r.m.s.; 0 for a channel that does not move.
     pub crest_factor: f64,
 }
 
@@ -85,7 +86,8 @@ fn metrics(c: &Channel, a: &[f64], fs: f64) -> Result<Metrics, Error> {
         a_w: s.a_w,
         vdv: s.vdv,
         mtvv: s.mtvv,
-        crest_factor: s.crest_factor,
+        // A channel that does not move (a DOF-less axis) has no crest factor: 0, not NaN.
+        crest_factor: if s.crest_factor.is_finite() { s.crest_factor } else { 0.0 },
     })
 }
 

@@ -19,9 +19,11 @@
 mod equilibrium;
 mod evaluate;
 pub(crate) mod forces;
+mod input;
 mod step;
 
 pub use evaluate::{evaluate, Evaluation, Metrics};
+pub use input::{histories, Excitation};
 
 use crate::Error;
 use forces::ElementLaw;

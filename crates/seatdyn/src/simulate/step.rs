@@ -49,6 +49,8 @@ pub(super) struct Stepper<'m, 'a> {
     factor: Option<Factor>,
     energy: Energy,
     start_energy: f64,
+    /// The mass matrix's LU (velocity projection of stuck elements).
+    m_lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
 }
 
 impl<'m, 'a> Stepper<'m, 'a> {
@@ -71,6 +73,7 @@ impl<'m, 'a> Stepper<'m, 'a> {
             factor: None,
             energy: Energy::default(),
             start_energy: 0.0,
+            m_lu: model.m.clone().lu(),
         };
         s.start_energy = s.total_energy();
         s

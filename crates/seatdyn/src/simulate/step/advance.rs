@@ -72,7 +72,7 @@ impl Stepper<'_, '_> {
             }
         }
         let v = DVector::from_column_slice(&self.v);
-        let Some(minv_gt) = model.m.clone().lu().solve(&g.transpose()) else {
+        let Some(minv_gt) = self.m_lu.solve(&g.transpose()) else {
             return;
         };
         let Some(mu) = (&g * &minv_gt).lu().solve(&(&g * &v - target)) else {
