@@ -34,7 +34,9 @@ pub fn run(
         // place in them, and a tangent would silently be a different seat.
         let laws: Vec<&str> = e.laws.iter().map(|l| l.name()).collect();
         return Err(format!(
-            "model `{model}`: element `{}` has a nonlinear force law ({}), which export cannot              write (the FMU and the modules are linear state spaces); simulate it with              `seatdyn simulate`, or export a model with linear elements only",
+            "model `{model}`: element `{}` has a nonlinear force law ({}), which export cannot \
+             write (the FMU and the modules are linear state spaces); simulate it with \
+             `seatdyn simulate`, or export a model with linear elements only",
             e.name,
             laws.join(", ")
         ));

@@ -254,3 +254,55 @@ fn spectral_power_refuses_bands_it_cannot_integrate() {
     assert!(v["mean_power_w"].as_f64().unwrap() > 0.0);
     assert!(v["relative_change"].as_f64().unwrap() < 1e-5);
 }
+
+/// `seatdyn simulate` (issue 22) on the shipped nonlinear seat: the documented history
+/// header, friction events, the refusals that name what is missing, and the other commands
+/// on the same model saying how they linearised it.
+#[test]
+fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
+    let ex = "model-spec/examples/suspension-endstops.yaml";
+    let dir = std::env::temp_dir().join(format!("seatdyn-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let hist = dir.join("h.csv");
+    let h = hist.to_str().unwrap();
+    let (ok, out, err) = seatdyn(&[
+        "simulate", ex, "--input", "sine:1.5:4", "--duration-s", "2", "--history", h, "--json",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let kinds: Vec<&str> = v["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["kind"].as_str().unwrap())
+        .collect();
+    assert!(kinds.contains(&"stick") && kinds.contains(&"slip"), "{kinds:?}");
+    assert!(v["seat_value_percent"]["seat.z"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(&hist).unwrap();
+    let head: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(head[0], "time_s");
+    for col in [
+        "z_st_m",
+        "th1_rad",
+        "suspension.sv1_deflection_m",
+        "suspension.sv1_force_n",
+        "seat_pan.z_m_s2",
+    ] {
+        assert!(head.contains(&col), "{col} in {head:?}");
+    }
+    assert_eq!(csv.lines().count(), 1 + 2001, "1 kHz over 2 s");
+    for (args, want) in [
+        (vec!["simulate", ex, "--input", "class:EM1"], "not available yet"),
+        (vec!["simulate", ex, "--input", "sine:2:1", "--large-motion"], "--large-motion"),
+        (vec!["simulate", ex, "--input", "sine:0:1"], "not a positive number"),
+        (vec!["export", ex, "--format", "json", "--out", "-"], "`suspension.sv1` has a nonlinear force law"),
+    ] {
+        let (ok, _, err) = seatdyn(&args);
+        assert!(!ok && err.contains(want), "{args:?}: {err}");
+    }
+    let (ok, _, err) = seatdyn(&["modes", ex]);
+    assert!(ok, "{err}");
+    assert!(err.contains("`cushion.cv1` linearised at the drawn reference: curve: its slope 1.800000e4"), "{err}");
+    assert!(err.contains("friction: no tangent"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

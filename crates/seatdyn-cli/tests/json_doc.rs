@@ -246,6 +246,18 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
             vec!["statics", "case3-21", "--json"],
         ],
         "seatdyn frf --json" => vec![vec!["frf", "case1-21", "--json"]],
+        "seatdyn simulate --json" => vec![
+            vec![
+                "simulate",
+                "model-spec/examples/suspension-endstops.yaml",
+                "--input",
+                "sine:2:3",
+                "--duration-s",
+                "3",
+                "--json",
+            ],
+            vec!["simulate", "case1-21", "--input", "sine:4:1", "--duration-s", "2", "--json"],
+        ],
         "seatdyn tf --json" => vec![
             vec!["tf", "case3-21", "--output", "z4", "--json"],
             vec![

@@ -10,7 +10,7 @@
 //! force a Lagrange multiplier, through the Schur complement) and an active set deciding
 //! stick and slip.
 
-use super::{Energy, Model, Outcome, Request};
+use super::{Energy, Event, EventKind, Model, Outcome, Request};
 use crate::Error;
 use nalgebra::{DMatrix, DVector};
 
@@ -172,11 +172,36 @@ pub(super) fn run(model: &Model, req: &Request, q: Vec<f64>, d: Vec<f64>) -> Res
             s.step(&u0, &u1, t0, &mut events)?;
         }
     }
+    debounce(&mut events, req.dt);
     let mut energy = s.energy;
     energy.stored_j = s.total_energy() - s.start_energy;
     let mut o = out.finish(q_static, d_static, events, energy);
     o.dt = req.dt;
     Ok(o)
+}
+
+/// Merge friction chatter: a stick (or slip) undone within `window` (s) by the opposite
+/// change of the same element is dropped with it, so the log keeps the changes that last
+/// (the histories keep every step).
+fn debounce(events: &mut Vec<Event>, window: f64) {
+    let mut kept: Vec<Event> = Vec::with_capacity(events.len());
+    for e in events.drain(..) {
+        let friction = matches!(e.kind, EventKind::Stick | EventKind::Slip);
+        let last = kept.iter().rposition(|k| k.element == e.element);
+        if let (true, Some(i)) = (friction, last) {
+            let k = &kept[i];
+            let opposite = matches!(
+                (k.kind, e.kind),
+                (EventKind::Stick, EventKind::Slip) | (EventKind::Slip, EventKind::Stick)
+            );
+            if opposite && e.t_s - k.t_s <= window {
+                kept.remove(i);
+                continue;
+            }
+        }
+        kept.push(e);
+    }
+    *events = kept;
 }
 
 mod advance;
