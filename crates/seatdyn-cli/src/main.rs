@@ -235,7 +235,6 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
-    /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// A model with nonlinear laws (end-stops, friction, measured curves) in the time domain,
     /// from its static equilibrium under gravity: ISO 2631-1 figures, SEAT, absorbed power,
     /// peak travel, stop and stick-slip events.
@@ -243,31 +242,8 @@ enum Command {
   seatdyn simulate model-spec/examples/suspension-endstops.yaml --input sine:2:1.5 --duration-s 10
   seatdyn simulate model-spec/examples/suspension-endstops.yaml --input road:C:60 --duration-s 60 --json
   seatdyn simulate case3-21 --input record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
-    Simulate {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// sine:F_HZ:A_M_S2 (vertical floor acceleration), road:CLASS:KMH (ISO 8608, through
-        /// the built-in quarter car), record:FILE (the iso2631 CSV format) or class:NAME.
-        #[arg(long)]
-        input: String,
-        /// Simulated time (s), at most 3600; a record is cut to it.
-        #[arg(long, default_value_t = 10.0)]
-        duration_s: f64,
-        /// Road profile seed.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Exact finite-rotation kinematics (not available yet).
-        #[arg(long)]
-        large_motion: bool,
-        /// Write the time histories to FILE as CSV (time_s, DOFs, element deflections and
-        /// forces, site accelerations).
-        #[arg(long, value_name = "FILE")]
-        history: Option<String>,
-        /// JSON: a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor, seat_value_percent,
-        /// peak_travel_m, absorbed_power_w, events, duration_s, wall_s.
-        #[arg(long)]
-        json: bool,
-    },
+    Simulate(simulate_cmd::Args),
+    /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
     /// caution zone, comfort, MSDV.
     #[command(after_help = "Examples:
@@ -534,28 +510,8 @@ fn run(cli: Cli) -> Result<(), String> {
 fn run_simple(command: Command) -> Result<(), String> {
     match command {
         Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
-        Command::Simulate {
-            model,
-            input,
-            duration_s,
-            seed,
-            large_motion,
-            history,
-            json,
-        } => {
-            print!(
-                "{}",
-                simulate_cmd::run(&simulate_cmd::Request {
-                    model: &model.model,
-                    params: &model.params,
-                    input: &input,
-                    duration_s,
-                    seed,
-                    large_motion,
-                    history: history.as_deref(),
-                    json,
-                })?
-            );
+        Command::Simulate(a) => {
+            print!("{}", simulate_cmd::run(&a)?);
             Ok(())
         }
         Command::Bio {

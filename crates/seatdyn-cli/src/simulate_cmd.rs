@@ -15,15 +15,31 @@ const OUTPUT_DT: f64 = 1e-3;
 const MAX_STEP: f64 = 5e-4;
 
 /// The command's arguments.
-pub struct Request<'a> {
-    pub model: &'a str,
-    pub params: &'a [String],
-    pub input: &'a str,
-    pub duration_s: f64,
-    pub seed: u64,
-    pub large_motion: bool,
-    pub history: Option<&'a str>,
-    pub json: bool,
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: crate::ModelArgs,
+    /// sine:F_HZ:A_M_S2 (vertical floor acceleration), road:CLASS:KMH (ISO 8608, through
+    /// the built-in quarter car), record:FILE (the iso2631 CSV format) or class:NAME.
+    #[arg(long)]
+    input: String,
+    /// Simulated time (s), at most 3600; a record is cut to it.
+    #[arg(long, default_value_t = 10.0)]
+    duration_s: f64,
+    /// Road profile seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Exact finite-rotation kinematics (not available yet).
+    #[arg(long)]
+    large_motion: bool,
+    /// Write the time histories to FILE as CSV (time_s, DOFs, element deflections and
+    /// forces, site accelerations).
+    #[arg(long, value_name = "FILE")]
+    history: Option<String>,
+    /// JSON: a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor, seat_value_percent,
+    /// peak_travel_m, absorbed_power_w, events, duration_s, wall_s.
+    #[arg(long)]
+    json: bool,
 }
 
 /// The parsed `--input`.
@@ -63,7 +79,7 @@ fn parse_input(s: &str) -> Result<Input, String> {
 }
 
 /// Run the command; the JSON document (printed by the caller) or the text.
-pub fn run(r: &Request) -> Result<String, String> {
+pub fn run(r: &Args) -> Result<String, String> {
     if r.large_motion {
         return Err(
             "--large-motion: exact finite-rotation kinematics in the time domain are not \
@@ -74,10 +90,10 @@ pub fn run(r: &Request) -> Result<String, String> {
     if !(r.duration_s > 0.0 && r.duration_s <= 3600.0) {
         return Err(format!("--duration-s {}: must be in (0, 3600]", r.duration_s));
     }
-    let input = parse_input(r.input)?;
+    let input = parse_input(&r.input)?;
     let l = match &input {
-        Input::Road(..) => model::load_reference_on_quarter_car(r.model, r.params)?,
-        _ => model::load_reference(r.model, r.params)?,
+        Input::Road(..) => model::load_reference_on_quarter_car(&r.model.model, &r.model.params)?,
+        _ => model::load_reference(&r.model.model, &r.model.params)?,
     };
     let exc = match input {
         Input::Sine(f, a) => Excitation::Sine { f_hz: f, a_m_s2: a },
@@ -97,7 +113,7 @@ pub fn run(r: &Request) -> Result<String, String> {
     let out = simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
     let ev = simulate::evaluate(&l.desc, &l.params, &out).map_err(|e| e.to_string())?;
     let wall = start.elapsed().as_secs_f64();
-    if let Some(path) = r.history {
+    if let Some(path) = &r.history {
         std::fs::write(path, history_csv(&l.desc, &out)?).map_err(|e| format!("--history {path}: {e}"))?;
     }
     let doc = to_json(&l, &out, &ev, wall);

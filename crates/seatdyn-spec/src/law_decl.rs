@@ -49,14 +49,14 @@ pub struct DamperCurveDecl {
 
 /// The four optional laws of one element axis, borrowed from its declaration.
 #[derive(Clone, Copy, Default)]
-pub struct LawRefs<'d> {
+pub struct LawSet<'d> {
     pub stop: Option<&'d S<StopDecl>>,
     pub friction: Option<&'d S<FrictionDecl>>,
     pub curve: Option<&'d S<CurveDecl>>,
     pub damper_curve: Option<&'d S<DamperCurveDecl>>,
 }
 
-impl LawRefs<'_> {
+impl LawSet<'_> {
     pub fn any(&self) -> bool {
         self.stop.is_some()
             || self.friction.is_some()
@@ -69,8 +69,8 @@ impl LawRefs<'_> {
 macro_rules! law_refs {
     ($($t:ty),*) => {$(
         impl $t {
-            pub fn laws(&self) -> LawRefs<'_> {
-                LawRefs {
+            pub fn laws(&self) -> LawSet<'_> {
+                LawSet {
                     stop: self.stop.as_ref(),
                     friction: self.friction.as_ref(),
                     curve: self.curve.as_ref(),

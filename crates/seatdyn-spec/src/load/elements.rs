@@ -41,7 +41,7 @@ struct Law<'d> {
     c: &'d Option<S<String>>,
     weighting: &'d Option<S<String>>,
     /// The nonlinear laws (`stop`, `friction`, `curve`, `damper_curve`).
-    laws: LawRefs<'d>,
+    laws: LawSet<'d>,
 }
 
 impl<'a, 'r> Ctx<'a, 'r> {

@@ -63,7 +63,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 k: &kx,
                 c: &cx,
                 weighting: &w.and_then(|w| w.x.clone()),
-                laws: LawRefs::default(),
+                laws: LawSet::default(),
             },
             &loc,
         )?;
@@ -85,7 +85,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 k: &kz,
                 c: &cz,
                 weighting: &w.and_then(|w| w.z.clone()),
-                laws: LawRefs::default(),
+                laws: LawSet::default(),
             },
             &loc,
         )?;

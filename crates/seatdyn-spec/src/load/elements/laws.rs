@@ -34,7 +34,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
     /// replaces `k`, a damper curve `c`); `rotational`: lengths in degrees, forces in N m.
     pub(super) fn laws(
         &mut self,
-        refs: LawRefs,
+        refs: LawSet,
         k: &Option<S<String>>,
         c: &Option<S<String>>,
         closing: f64,
