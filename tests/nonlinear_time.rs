@@ -278,3 +278,20 @@ fn bad_laws_are_refused_at_their_location() {
         assert!(err.starts_with("p.yaml:"), "{axis}: located: {err}");
     }
 }
+
+#[test]
+fn the_balance_holds_with_curves_and_stribeck_friction_too() {
+    let params = "  kst: {value: 3e5, unit: N/m}\n  F: {value: 20, unit: N}\n  Fs: {value: 35, unit: N}\n";
+    let axis = "curve: {deflection: [-20, 0, 10, 20, 30], force: [-300, 0, 200, 500, 1000]}, \
+                damper_curve: {velocity: [-0.5, 0, 0.2, 0.5], force: [-150, 0, 120, 200]}, \
+                stop: {compression: 8, rebound: 8, k: kst, exponent: 1.5}, \
+                friction: {force: F, static: Fs, stribeck_velocity: 0.02}";
+    let desc = model(&mass_on(30.0, params, axis)).unwrap();
+    let dt = 1e-3;
+    let out = run(&desc, 9.81, sine(2.5, 9.0, dt, 4.0), dt, 4);
+    let e = out.energy;
+    assert!(out.events.iter().any(|e| e.kind == EventKind::StopContact));
+    assert!(out.events.iter().any(|e| e.kind == EventKind::Slip));
+    let imbalance = e.input_j - e.dissipated_j - e.stored_j;
+    assert!(imbalance.abs() <= 1e-6 * e.input_j, "imbalance {imbalance:e} of {} J", e.input_j);
+}

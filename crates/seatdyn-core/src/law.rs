@@ -195,6 +195,26 @@ impl Table {
     pub fn value(&self, t: f64) -> f64 {
         self.eval(t).0
     }
+
+    /// The mean value over `[a, b]` (the value at `a` when they coincide): 2-point Gauss on
+    /// each piece between the points, exact for the cubics and the linear ends, and free of
+    /// the cancellation a difference of integrals from `x[0]` would suffer.
+    pub fn mean(&self, a: f64, b: f64) -> f64 {
+        if a == b {
+            return self.value(a);
+        }
+        let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+        let g = 0.5 / 3f64.sqrt();
+        let mut cuts = vec![lo];
+        cuts.extend(self.x.iter().copied().filter(|&x| x > lo && x < hi));
+        cuts.push(hi);
+        let mut sum = 0.0;
+        for w in cuts.windows(2) {
+            let (m, h) = (0.5 * (w[0] + w[1]), w[1] - w[0]);
+            sum += 0.5 * h * (self.value(m - g * h) + self.value(m + g * h));
+        }
+        sum / (hi - lo)
+    }
 }
 
 /// How one nonlinear element enters a linear analysis ([`ModelDescription::tangent`]).

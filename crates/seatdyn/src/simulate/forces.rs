@@ -161,13 +161,21 @@ impl ElementLaw {
     pub fn step(&self, d0: f64, d1: f64, h: f64) -> StepForce {
         let dd = d1 - d0;
         let rate = dd / h;
-        let (conservative, cslope) = if dd.abs() < SECANT_MIN {
-            let (f, k) = self.elastic(0.5 * (d0 + d1));
-            (f, 0.5 * k)
-        } else {
-            let f = (self.potential(d1) - self.potential(d0)) / dd;
-            (f, (self.elastic(d1).0 - f) / dd)
-        };
+        // The secant of the potential, term by term so no large preload cancels: the
+        // linear spring's is the mean force, a curve's its exact mean over the step, a
+        // stop's the difference of its (small, contact-relative) potential.
+        let mut conservative = 0.5 * self.k * (d0 + d1);
+        if let Some(t) = &self.curve {
+            conservative += t.mean(d0, d1);
+        }
+        if let Some(s) = &self.stop {
+            conservative += if dd.abs() < SECANT_MIN {
+                s.elastic(0.5 * (d0 + d1)).0
+            } else {
+                (s.potential(d1) - s.potential(d0)) / dd
+            };
+        }
+        let cslope = 0.5 * self.elastic(d1).1;
         let mut dissipative = self.c * rate;
         let mut slope = cslope + self.c / h;
         if let Some(t) = &self.damper {

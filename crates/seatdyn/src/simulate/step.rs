@@ -15,7 +15,7 @@ use crate::Error;
 use nalgebra::{DMatrix, DVector};
 
 /// Newton iterations on one active set before the Jacobian is refreshed, and in all.
-const REFRESH_AFTER: usize = 4;
+const REFRESH_AFTER: usize = 8;
 const MAX_NEWTON: usize = 60;
 /// Active-set passes per step (stick/slip changes), beyond which the last is kept.
 const MAX_PASSES: usize = 8;
@@ -49,6 +49,8 @@ pub(super) struct Stepper<'m, 'a> {
     factor: Option<Factor>,
     energy: Energy,
     start_energy: f64,
+    /// The last step's mean acceleration (the Newton predictor).
+    accel: Vec<f64>,
     /// The mass matrix's LU (velocity projection of stuck elements).
     m_lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
 }
@@ -74,6 +76,7 @@ impl<'m, 'a> Stepper<'m, 'a> {
             energy: Energy::default(),
             start_energy: 0.0,
             m_lu: model.m.clone().lu(),
+            accel: vec![0.0; n],
         };
         s.start_energy = s.total_energy();
         s

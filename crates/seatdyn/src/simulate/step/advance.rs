@@ -38,7 +38,9 @@ impl Stepper<'_, '_> {
         for i in 0..self.n {
             let dq = solved.dq[i];
             self.q[i] += dq;
-            self.v[i] = 2.0 * dq / h - self.v[i];
+            let v = 2.0 * dq / h - self.v[i];
+            self.accel[i] = (v - self.v[i]) / h;
+            self.v[i] = v;
         }
         self.d = solved.d1;
         self.lock_velocities(u0, u1);
@@ -88,7 +90,13 @@ impl Stepper<'_, '_> {
     fn solve_set(&mut self, u0: &[f64], u1: &[f64]) -> Result<Solved, Error> {
         let (n, h) = (self.n, self.h);
         let m = &self.model.m;
-        let mut dq: Vec<f64> = self.v.iter().map(|v| v * h).collect();
+        // Predictor: the last step's mean acceleration carried on.
+        let mut dq: Vec<f64> = self
+            .v
+            .iter()
+            .zip(&self.accel)
+            .map(|(v, a)| v * h + 0.5 * h * h * a)
+            .collect();
         let mut ubar: Vec<f64> = u0.iter().zip(u1).map(|(a, b)| 0.5 * (a + b)).collect();
         let mut load = self.model.w.clone();
         self.model.input_force(&ubar, &mut load);
