@@ -35,7 +35,9 @@ fn model(part: &str) -> Result<ModelDescription, String> {
             .ok_or_else(|| std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"))
     };
     let m = seatdyn_spec::load_model_with(Path::new("m.yaml"), &read).map_err(|e| e.to_string())?;
-    Ok(seatdyn_derive::derive(&m).map_err(|e| e.to_string())?.description)
+    Ok(seatdyn_derive::derive(&m)
+        .map_err(|e| e.to_string())?
+        .description)
 }
 
 /// One vertical mass `m` on an axis to the ground with the given extra keys.
@@ -48,7 +50,13 @@ sites:\n  seat_pan: {{point: b.cg}}\n"
     )
 }
 
-fn run(desc: &ModelDescription, g: f64, z0: Vec<f64>, dt: f64, substeps: usize) -> simulate::Outcome {
+fn run(
+    desc: &ModelDescription,
+    g: f64,
+    z0: Vec<f64>,
+    dt: f64,
+    substeps: usize,
+) -> simulate::Outcome {
     let p = desc.defaults();
     let x0 = vec![0.0; z0.len()];
     simulate::simulate(
@@ -92,14 +100,28 @@ sites:\n  seat_pan: {point: o.cg}\n";
     let p = desc.defaults();
     let foh = seatdyn::ride::Simulator::new(&desc, &p, dt).unwrap();
     let hist = foh.run(&vec![0.0; z0.len()], &z0).unwrap();
-    let z = foh.channels().iter().position(|c| c.name == "seat.z").unwrap();
-    let site = desc.sites.iter().position(|s| s.tag == seatdyn_core::SiteTag::SeatPan).unwrap();
+    let z = foh
+        .channels()
+        .iter()
+        .position(|c| c.name == "seat.z")
+        .unwrap();
+    let site = desc
+        .sites
+        .iter()
+        .position(|s| s.tag == seatdyn_core::SiteTag::SeatPan)
+        .unwrap();
     let exact = &hist.accel[z];
     let ours = &out.site_accel[site][1];
     let peak = exact.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-    let err = exact.iter().zip(ours).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let err = exact
+        .iter()
+        .zip(ours)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     assert!(peak > 0.5, "the response is not trivial ({peak})");
-    assert!(err <= 1e-6 * peak, "max difference {err:e} of a peak {peak}");
+    assert!(
+        err <= 1e-6 * peak,
+        "max difference {err:e} of a peak {peak}"
+    );
     assert!(out.events.is_empty());
 }
 
@@ -107,16 +129,23 @@ sites:\n  seat_pan: {point: o.cg}\n";
 fn a_mass_on_a_linear_stop_bounces_as_the_closed_forms_say() {
     // Soft carrying spring, stiff undamped stop 2 mm above (rebound) and below.
     let (m, ks, k) = (10.0, 1000.0, 4.0e5);
-    let params = format!(
-        "  ks: {{value: {ks}, unit: N/m}}\n  kst: {{value: {k}, unit: N/m}}\n"
-    );
-    let desc = model(&mass_on(m, &params, "k: ks, stop: {compression: 2, rebound: 2, k: kst}")).unwrap();
+    let params = format!("  ks: {{value: {ks}, unit: N/m}}\n  kst: {{value: {k}, unit: N/m}}\n");
+    let desc = model(&mass_on(
+        m,
+        &params,
+        "k: ks, stop: {compression: 2, rebound: 2, k: kst}",
+    ))
+    .unwrap();
     // The floor moves at 0.5 m/s for 1 ms and stops: the mass leaves at 0.5 m/s relative
     // to it, 0.5 mm from the equilibrium, and runs into the stops.
     let dt = 1e-4;
     let z0 = kick(6000, dt);
     let out = run(&desc, 0.0, z0, dt, 10);
-    let contact = out.events.iter().find(|e| e.kind == EventKind::StopContact).unwrap();
+    let contact = out
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::StopContact)
+        .unwrap();
     let release = out
         .events
         .iter()
@@ -141,7 +170,11 @@ fn a_mass_on_a_linear_stop_bounces_as_the_closed_forms_say() {
     );
     let k1 = (release.t_s / dt).ceil() as usize;
     let v_out = (d[k1 + 1] - d[k1]) / dt;
-    assert!(((v_out.abs() / v_in.abs()) - 1.0).abs() < 5e-3, "undamped restitution {}", v_out / v_in);
+    assert!(
+        ((v_out.abs() / v_in.abs()) - 1.0).abs() < 5e-3,
+        "undamped restitution {}",
+        v_out / v_in
+    );
 }
 
 #[test]
@@ -152,13 +185,26 @@ fn a_hunt_crossley_stop_restitutes_as_its_energy_integral() {
     let params = format!(
         "  ks: {{value: {ks}, unit: N/m}}\n  kst: {{value: {k}, unit: N/m}}\n  cst: {{value: {c}, unit: N*s/m}}\n"
     );
-    let desc = model(&mass_on(m, &params, "k: ks, stop: {compression: 1, k: kst, c: cst}")).unwrap();
+    let desc = model(&mass_on(
+        m,
+        &params,
+        "k: ks, stop: {compression: 1, k: kst, c: cst}",
+    ))
+    .unwrap();
     let dt = 1e-4;
     // The floor rises at 0.5 m/s for 1 ms: the mass runs down into the compression stop.
     let z0 = kick(4000, dt);
     let out = run(&desc, 0.0, z0, dt, 20);
-    let contact = out.events.iter().find(|e| e.kind == EventKind::StopContact).unwrap();
-    let release = out.events.iter().find(|e| e.kind == EventKind::StopRelease).unwrap();
+    let contact = out
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::StopContact)
+        .unwrap();
+    let release = out
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::StopRelease)
+        .unwrap();
     let d = &out.deflection[0];
     let k0 = (contact.t_s / dt) as usize;
     let v_in = ((d[k0] - d[k0 - 1]) / dt).abs();
@@ -179,8 +225,14 @@ fn a_hunt_crossley_stop_restitutes_as_its_energy_integral() {
     }
     let e = v_out / v_in;
     let e_closed = lo / v_in;
-    assert!(e_closed < 0.95 && e_closed > 0.3, "a damped impact ({e_closed})");
-    assert!((e - e_closed).abs() < 5e-3, "restitution {e}, closed form {e_closed}");
+    assert!(
+        e_closed < 0.95 && e_closed > 0.3,
+        "a damped impact ({e_closed})"
+    );
+    assert!(
+        (e - e_closed).abs() < 5e-3,
+        "restitution {e}, closed form {e_closed}"
+    );
 }
 
 #[test]
@@ -191,7 +243,9 @@ fn a_coulomb_oscillator_loses_4f_over_k_a_cycle_and_sticks_in_the_dead_band() {
     let dt = 1e-4;
     // A 25 mm floor step in 0.1 ms: the spring is stretched far beyond the dead band
     // (F/k = 2 mm) and the mass slides back and forth.
-    let z0: Vec<f64> = (0..40000).map(|i| if i == 0 { 0.0 } else { 0.025 }).collect();
+    let z0: Vec<f64> = (0..40000)
+        .map(|i| if i == 0 { 0.0 } else { 0.025 })
+        .collect();
     let out = run(&desc, 0.0, z0, dt, 5);
     let d = &out.deflection[0];
     // Turning points: sign changes of the rate, after the step.
@@ -204,13 +258,19 @@ fn a_coulomb_oscillator_loses_4f_over_k_a_cycle_and_sticks_in_the_dead_band() {
     }
     // Up to the one where it sticks, inside the dead band.
     let dead = f / k;
-    let stuck = extremes.iter().position(|x| x.abs() <= dead).expect("it sticks");
+    let stuck = extremes
+        .iter()
+        .position(|x| x.abs() <= dead)
+        .expect("it sticks");
     let extremes = &extremes[..=stuck];
     assert!(extremes.len() >= 6, "oscillates: {extremes:?}");
     let half = 2.0 * f / k;
     for w in extremes.windows(2) {
         let drop = w[0].abs() - w[1].abs();
-        assert!((drop - half).abs() < 1e-3 * half, "extremes {w:?} fall by {drop}, not 2F/k = {half}");
+        assert!(
+            (drop - half).abs() < 1e-3 * half,
+            "extremes {w:?} fall by {drop}, not 2F/k = {half}"
+        );
     }
     let last = *d.last().unwrap();
     assert!(last.abs() <= f / k, "stops in the dead band: {last}");
@@ -242,7 +302,11 @@ fn input_work_equals_dissipation_plus_stored_energy() {
     assert!(out.events.iter().any(|e| e.kind == EventKind::Slip));
     assert!(e.input_j > 1.0 && e.dissipated_j > 0.0);
     let imbalance = e.input_j - e.dissipated_j - e.stored_j;
-    assert!(imbalance.abs() <= 1e-6 * e.input_j, "imbalance {imbalance:e} of {} J", e.input_j);
+    assert!(
+        imbalance.abs() <= 1e-6 * e.input_j,
+        "imbalance {imbalance:e} of {} J",
+        e.input_j
+    );
     // The stored energy from closed forms: ½ m v² + ½ k Δ² + ½ k_s p² (the stop is linear)
     // − weight × height, against the start.
     let potential = |delta: f64, q: f64, v: f64| {
@@ -255,19 +319,38 @@ fn input_work_equals_dissipation_plus_stored_energy() {
     let delta_end = out.deflection_static[0] + end(&out.deflection[0]);
     let q_end = out.q_static[0] + end(&out.q[0]);
     let stored = potential(delta_end, q_end, end(&out.qd[0])) - start;
-    assert!((stored - e.stored_j).abs() <= 1e-9 * e.input_j, "stored {stored} vs {}", e.stored_j);
+    assert!(
+        (stored - e.stored_j).abs() <= 1e-9 * e.input_j,
+        "stored {stored} vs {}",
+        e.stored_j
+    );
 }
 
 #[test]
 fn bad_laws_are_refused_at_their_location() {
     let p = "  kst: {value: 1e5, unit: N/m}\n  F: {value: 10, unit: N}\n";
     let cases = [
-        ("k: kst, curve: {deflection: [0, 1], force: [0, 10]}", "replaces `k`"),
-        ("curve: {deflection: [0, 2, 1], force: [0, 1, 2]}", "increase strictly"),
-        ("curve: {deflection: [0, 1, 2], force: [0, 5, 2]}", "must not decrease"),
-        ("curve: {deflection: [0], force: [0]}", "at least two points"),
+        (
+            "k: kst, curve: {deflection: [0, 1], force: [0, 10]}",
+            "replaces `k`",
+        ),
+        (
+            "curve: {deflection: [0, 2, 1], force: [0, 1, 2]}",
+            "increase strictly",
+        ),
+        (
+            "curve: {deflection: [0, 1, 2], force: [0, 5, 2]}",
+            "must not decrease",
+        ),
+        (
+            "curve: {deflection: [0], force: [0]}",
+            "at least two points",
+        ),
         ("curve: {deflection: [0, .nan], force: [0, 1]}", "not"),
-        ("damper_curve: {velocity: [0.1, 0.2], force: [1, 2]}", "velocity 0, force 0"),
+        (
+            "damper_curve: {velocity: [0.1, 0.2], force: [1, 2]}",
+            "velocity 0, force 0",
+        ),
         ("k: kst, stop: {k: kst}", "needs `compression`"),
         ("k: kst, stop: {compression: -1, k: kst}", "at least 0"),
         ("k: kst, friction: {force: kst}", "used as a force"),
@@ -281,7 +364,8 @@ fn bad_laws_are_refused_at_their_location() {
 
 #[test]
 fn the_balance_holds_with_curves_and_stribeck_friction_too() {
-    let params = "  kst: {value: 3e5, unit: N/m}\n  F: {value: 20, unit: N}\n  Fs: {value: 35, unit: N}\n";
+    let params =
+        "  kst: {value: 3e5, unit: N/m}\n  F: {value: 20, unit: N}\n  Fs: {value: 35, unit: N}\n";
     let axis = "curve: {deflection: [-20, 0, 10, 20, 30], force: [-300, 0, 200, 500, 1000]}, \
                 damper_curve: {velocity: [-0.5, 0, 0.2, 0.5], force: [-150, 0, 120, 200]}, \
                 stop: {compression: 8, rebound: 8, k: kst, exponent: 1.5}, \
@@ -293,5 +377,9 @@ fn the_balance_holds_with_curves_and_stribeck_friction_too() {
     assert!(out.events.iter().any(|e| e.kind == EventKind::StopContact));
     assert!(out.events.iter().any(|e| e.kind == EventKind::Slip));
     let imbalance = e.input_j - e.dissipated_j - e.stored_j;
-    assert!(imbalance.abs() <= 1e-6 * e.input_j, "imbalance {imbalance:e} of {} J", e.input_j);
+    assert!(
+        imbalance.abs() <= 1e-6 * e.input_j,
+        "imbalance {imbalance:e} of {} J",
+        e.input_j
+    );
 }

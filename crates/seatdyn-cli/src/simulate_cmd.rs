@@ -56,16 +56,24 @@ fn parse_input(s: &str) -> Result<Input, String> {
             .parse::<f64>()
             .ok()
             .filter(|v| v.is_finite() && *v > 0.0)
-            .ok_or(format!("--input {s}: {what} `{x}` is not a positive number"))
+            .ok_or(format!(
+                "--input {s}: {what} `{x}` is not a positive number"
+            ))
     };
     match parts.as_slice() {
-        ["sine", f, a] => Ok(Input::Sine(num(f, "frequency (Hz)")?, num(a, "amplitude (m/s^2)")?)),
+        ["sine", f, a] => Ok(Input::Sine(
+            num(f, "frequency (Hz)")?,
+            num(a, "amplitude (m/s^2)")?,
+        )),
         ["road", c, v] => {
             let kmh = num(v, "speed (km/h)")?;
             if kmh > 500.0 {
                 return Err(format!("--input {s}: speed {kmh} km/h is above 500"));
             }
-            Ok(Input::Road(RoadClass::parse(c).map_err(|e| format!("--input {s}: {e}"))?, kmh / 3.6))
+            Ok(Input::Road(
+                RoadClass::parse(c).map_err(|e| format!("--input {s}: {e}"))?,
+                kmh / 3.6,
+            ))
         }
         ["record", ..] if s.len() > 7 => Ok(Input::Record(s[7..].to_string())),
         ["class", ..] => Err(format!(
@@ -88,7 +96,10 @@ pub fn run(r: &Args) -> Result<String, String> {
         );
     }
     if !(r.duration_s > 0.0 && r.duration_s <= 3600.0) {
-        return Err(format!("--duration-s {}: must be in (0, 3600]", r.duration_s));
+        return Err(format!(
+            "--duration-s {}: must be in (0, 3600]",
+            r.duration_s
+        ));
     }
     let input = parse_input(&r.input)?;
     let l = match &input {
@@ -97,7 +108,10 @@ pub fn run(r: &Args) -> Result<String, String> {
     };
     let exc = match input {
         Input::Sine(f, a) => Excitation::Sine { f_hz: f, a_m_s2: a },
-        Input::Road(class, v) => Excitation::Road { class, speed_m_s: v },
+        Input::Road(class, v) => Excitation::Road {
+            class,
+            speed_m_s: v,
+        },
         Input::Record(path) => record(&path)?,
     };
     let start = std::time::Instant::now();
@@ -110,11 +124,13 @@ pub fn run(r: &Args) -> Result<String, String> {
         dt,
         substeps: (dt / MAX_STEP).ceil().max(1.0) as usize,
     };
-    let out = simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
+    let out =
+        simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
     let ev = simulate::evaluate(&l.desc, &l.params, &out).map_err(|e| e.to_string())?;
     let wall = start.elapsed().as_secs_f64();
     if let Some(path) = &r.history {
-        std::fs::write(path, history_csv(&l.desc, &out)?).map_err(|e| format!("--history {path}: {e}"))?;
+        std::fs::write(path, history_csv(&l.desc, &out)?)
+            .map_err(|e| format!("--history {path}: {e}"))?;
     }
     let doc = to_json(&l, &out, &ev, wall);
     if r.json {
@@ -200,8 +216,16 @@ fn history_csv(desc: &ModelDescription, out: &Outcome) -> Result<String, String>
     }
     for (i, e) in desc.elements.iter().enumerate() {
         let rot = e.kind == ElementKind::Rotational;
-        head.push(format!("{}_deflection_{}", e.name, if rot { "rad" } else { "m" }));
-        head.push(format!("{}_force_{}", e.name, if rot { "n_m" } else { "n" }));
+        head.push(format!(
+            "{}_deflection_{}",
+            e.name,
+            if rot { "rad" } else { "m" }
+        ));
+        head.push(format!(
+            "{}_force_{}",
+            e.name,
+            if rot { "n_m" } else { "n" }
+        ));
         cols.push(&out.deflection[i]);
         cols.push(&out.force[i]);
     }
@@ -234,9 +258,17 @@ fn text(desc: &ModelDescription, out: &Outcome, ev: &Evaluation) -> String {
         desc.name,
         n.saturating_sub(1) as f64 * out.dt
     );
-    let _ = writeln!(s, "{:<12} {:>10} {:>12} {:>10} {:>7}", "channel", "a_w m/s2", "VDV m/s1.75", "MTVV m/s2", "crest");
+    let _ = writeln!(
+        s,
+        "{:<12} {:>10} {:>12} {:>10} {:>7}",
+        "channel", "a_w m/s2", "VDV m/s1.75", "MTVV m/s2", "crest"
+    );
     for (name, m) in &ev.channels {
-        let _ = writeln!(s, "{name:<12} {:>10.4} {:>12.4} {:>10.4} {:>7.2}", m.a_w, m.vdv, m.mtvv, m.crest_factor);
+        let _ = writeln!(
+            s,
+            "{name:<12} {:>10.4} {:>12.4} {:>10.4} {:>7.2}",
+            m.a_w, m.vdv, m.mtvv, m.crest_factor
+        );
     }
     for (k, v) in &ev.seat_value_percent {
         let _ = writeln!(s, "SEAT {k}: {v:.1} %");
@@ -248,9 +280,19 @@ fn text(desc: &ModelDescription, out: &Outcome, ev: &Evaluation) -> String {
             let _ = writeln!(s, "{:<20} {:>7.1} mm", e.name, t * 1000.0);
         }
     }
-    let _ = writeln!(s, "\n{} events (stop contact/release, stick/slip)", out.events.len());
+    let _ = writeln!(
+        s,
+        "\n{} events (stop contact/release, stick/slip)",
+        out.events.len()
+    );
     for e in out.events.iter().take(20) {
-        let _ = writeln!(s, "  {:>9.4} s  {:<20} {}", e.t_s, desc.elements[e.element].name, e.kind.name());
+        let _ = writeln!(
+            s,
+            "  {:>9.4} s  {:<20} {}",
+            e.t_s,
+            desc.elements[e.element].name,
+            e.kind.name()
+        );
     }
     if out.events.len() > 20 {
         let _ = writeln!(s, "  … ({} more; --json lists all)", out.events.len() - 20);

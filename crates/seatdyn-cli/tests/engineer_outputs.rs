@@ -266,7 +266,15 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
     let hist = dir.join("h.csv");
     let h = hist.to_str().unwrap();
     let (ok, out, err) = seatdyn(&[
-        "simulate", ex, "--input", "sine:1.5:4", "--duration-s", "2", "--history", h, "--json",
+        "simulate",
+        ex,
+        "--input",
+        "sine:1.5:4",
+        "--duration-s",
+        "2",
+        "--history",
+        h,
+        "--json",
     ]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -276,7 +284,10 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
         .iter()
         .map(|e| e["kind"].as_str().unwrap())
         .collect();
-    assert!(kinds.contains(&"stick") && kinds.contains(&"slip"), "{kinds:?}");
+    assert!(
+        kinds.contains(&"stick") && kinds.contains(&"slip"),
+        "{kinds:?}"
+    );
     assert!(v["seat_value_percent"]["seat.z"].as_f64().unwrap() > 0.0);
     let csv = std::fs::read_to_string(&hist).unwrap();
     let head: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
@@ -292,17 +303,34 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
     }
     assert_eq!(csv.lines().count(), 1 + 2001, "1 kHz over 2 s");
     for (args, want) in [
-        (vec!["simulate", ex, "--input", "class:EM1"], "not available yet"),
-        (vec!["simulate", ex, "--input", "sine:2:1", "--large-motion"], "--large-motion"),
-        (vec!["simulate", ex, "--input", "sine:0:1"], "not a positive number"),
-        (vec!["export", ex, "--format", "json", "--out", "-"], "`suspension.sv1` has a nonlinear force law"),
+        (
+            vec!["simulate", ex, "--input", "class:EM1"],
+            "not available yet",
+        ),
+        (
+            vec!["simulate", ex, "--input", "sine:2:1", "--large-motion"],
+            "--large-motion",
+        ),
+        (
+            vec!["simulate", ex, "--input", "sine:0:1"],
+            "not a positive number",
+        ),
+        (
+            vec!["export", ex, "--format", "json", "--out", "-"],
+            "`suspension.sv1` has a nonlinear force law",
+        ),
     ] {
         let (ok, _, err) = seatdyn(&args);
         assert!(!ok && err.contains(want), "{args:?}: {err}");
     }
     let (ok, _, err) = seatdyn(&["modes", ex]);
     assert!(ok, "{err}");
-    assert!(err.contains("`cushion.cv1` linearised at the drawn reference: curve: its slope 1.800000e4"), "{err}");
+    assert!(
+        err.contains(
+            "`cushion.cv1` linearised at the drawn reference: curve: its slope 1.800000e4"
+        ),
+        "{err}"
+    );
     assert!(err.contains("friction: no tangent"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }

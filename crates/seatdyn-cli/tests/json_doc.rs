@@ -256,7 +256,15 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
                 "3",
                 "--json",
             ],
-            vec!["simulate", "case1-21", "--input", "sine:4:1", "--duration-s", "2", "--json"],
+            vec![
+                "simulate",
+                "case1-21",
+                "--input",
+                "sine:4:1",
+                "--duration-s",
+                "2",
+                "--json",
+            ],
         ],
         "seatdyn tf --json" => vec![
             vec!["tf", "case3-21", "--output", "z4", "--json"],

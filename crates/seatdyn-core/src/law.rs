@@ -48,10 +48,7 @@ pub enum Law {
     },
     /// A measured force–velocity curve (replaces `c`), interpolated as [`Law::Curve`];
     /// no force at rest.
-    DamperCurve {
-        velocity: Vec<f64>,
-        force: Vec<f64>,
-    },
+    DamperCurve { velocity: Vec<f64>, force: Vec<f64> },
 }
 
 /// The reference penetration `p₀` of a stop's law (1 mm, or 1 mrad): `k` is the stop's
@@ -105,7 +102,7 @@ impl Table {
         if n < 2 || y.len() != n || !finite {
             return None;
         }
-        if x.windows(2).any(|w| !(w[1] > w[0])) || y.windows(2).any(|w| w[1] < w[0]) {
+        if x.windows(2).any(|w| w[1] <= w[0]) || y.windows(2).any(|w| w[1] < w[0]) {
             return None;
         }
         let d: Vec<f64> = (0..n - 1)
@@ -254,7 +251,8 @@ impl ModelDescription {
                         } else {
                             ParamRole::TranslationalStiffness
                         };
-                        e.stiffness = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
+                        e.stiffness =
+                            Some(push_tangent(&mut d.params, &mut params, e, role, slope));
                         format!("curve: its slope {slope:.6e} {} at {at:e}", role.si_unit())
                     }
                     Law::DamperCurve { velocity, force } => {
@@ -265,7 +263,10 @@ impl ModelDescription {
                             ParamRole::TranslationalDamping
                         };
                         e.damping = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
-                        format!("damper_curve: its slope at rest {slope:.6e} {}", role.si_unit())
+                        format!(
+                            "damper_curve: its slope at rest {slope:.6e} {}",
+                            role.si_unit()
+                        )
                     }
                     Law::Stop { .. } => {
                         "stop: out of contact at the equilibrium (zero tangent), left out".into()
@@ -295,7 +296,9 @@ fn push_tangent(
     let tag = if role.is_stiffness() { "k" } else { "c" };
     let name = format!("{}_tangent_{tag}", e.name);
     list.push(Param {
-        field: name.to_ascii_lowercase().replace(|c: char| !c.is_ascii_alphanumeric(), "_"),
+        field: name
+            .to_ascii_lowercase()
+            .replace(|c: char| !c.is_ascii_alphanumeric(), "_"),
         name,
         role,
         default: value,

@@ -55,7 +55,10 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 let before = elements.len();
                 self.element(e, &part.name, &part.vars, loc.clone(), &mut elements)?;
                 if elements.len() == before {
-                    return Err(at(&loc, "element has neither stiffness nor damping nor a force law"));
+                    return Err(at(
+                        &loc,
+                        "element has neither stiffness nor damping nor a force law",
+                    ));
                 }
                 for el in &mut elements[before..] {
                     el.part_role = part.role;

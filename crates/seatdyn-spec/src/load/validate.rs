@@ -56,7 +56,11 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let params = self.params;
         for (i, used) in self.used.iter().enumerate() {
             let p = &params[i];
-            if !used && !released.iter().any(|(part, n)| *part == p.part && *n == p.name) {
+            if !used
+                && !released
+                    .iter()
+                    .any(|(part, n)| *part == p.part && *n == p.name)
+            {
                 return Err(at(
                     &params[i].loc,
                     format!("parameter `{}` is declared but never used", params[i].name),

@@ -87,7 +87,11 @@ fn metrics(c: &Channel, a: &[f64], fs: f64) -> Result<Metrics, Error> {
         vdv: s.vdv,
         mtvv: s.mtvv,
         // A channel that does not move (a DOF-less axis) has no crest factor: 0, not NaN.
-        crest_factor: if s.crest_factor.is_finite() { s.crest_factor } else { 0.0 },
+        crest_factor: if s.crest_factor.is_finite() {
+            s.crest_factor
+        } else {
+            0.0
+        },
     })
 }
 
@@ -102,7 +106,9 @@ fn site_channel(desc: &ModelDescription, out: &Outcome, c: &Channel) -> Result<V
         .sites
         .iter()
         .position(|s| s.tag == tag)
-        .ok_or_else(|| Error::Invalid(format!("no `{}` site for channel {}", tag.name(), c.name)))?;
+        .ok_or_else(|| {
+            Error::Invalid(format!("no `{}` site for channel {}", tag.name(), c.name))
+        })?;
     Ok(out.site_accel[i][c.axis].clone())
 }
 

@@ -54,13 +54,23 @@ pub fn histories(
                     desc.name
                 )));
             }
-            let z = synthesize(&RoadPsd::class(*class), *speed_m_s, duration_s + dt, dt, seed)?;
+            let z = synthesize(
+                &RoadPsd::class(*class),
+                *speed_m_s,
+                duration_s + dt,
+                dt,
+                seed,
+            )?;
             (dt, vec![0.0; z.len()], z)
         }
         Excitation::Record { dt, ax, az } => {
-            let n = ((duration_s / dt).round() as usize + 1).min(ax.len()).min(az.len());
+            let n = ((duration_s / dt).round() as usize + 1)
+                .min(ax.len())
+                .min(az.len());
             if n < 2 {
-                return Err(Error::Invalid("the record has fewer than two samples".into()));
+                return Err(Error::Invalid(
+                    "the record has fewer than two samples".into(),
+                ));
             }
             let x = crate::signal::displacement_from_acceleration(&ax[..n], *dt);
             let z = crate::signal::displacement_from_acceleration(&az[..n], *dt);

@@ -212,7 +212,9 @@ fn check(desc: &ModelDescription, req: &Request) -> Result<(), Error> {
         )));
     }
     if req.inputs.iter().flatten().any(|x| !x.is_finite()) {
-        return Err(Error::Invalid("an input history holds a non-finite value".into()));
+        return Err(Error::Invalid(
+            "an input history holds a non-finite value".into(),
+        ));
     }
     Ok(())
 }

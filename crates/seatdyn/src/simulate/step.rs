@@ -145,7 +145,12 @@ impl<'m, 'a> Stepper<'m, 'a> {
 }
 
 /// Run the whole record from the equilibrium `q`, deflections `d`.
-pub(super) fn run(model: &Model, req: &Request, q: Vec<f64>, d: Vec<f64>) -> Result<Outcome, Error> {
+pub(super) fn run(
+    model: &Model,
+    req: &Request,
+    q: Vec<f64>,
+    d: Vec<f64>,
+) -> Result<Outcome, Error> {
     let h = req.dt / req.substeps as f64;
     let q_static = q.clone();
     let d_static = d.clone();

@@ -109,7 +109,10 @@ impl<'a, 'r> Ctx<'a, 'r> {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(at(
                     &cx.l.loc(g.span()),
-                    format!("a stop's free travel must be a length of at least 0, got `{}`", g.as_str()),
+                    format!(
+                        "a stop's free travel must be a length of at least 0, got `{}`",
+                        g.as_str()
+                    ),
                 ));
             }
             Ok(v * length)
@@ -126,10 +129,13 @@ impl<'a, 'r> Ctx<'a, 'r> {
             None => 1.0,
             Some(e) => {
                 let v = self.l.number(e, &vars)?;
-                if !(v >= 1.0 && v <= 10.0) {
+                if !(1.0..=10.0).contains(&v) {
                     return Err(at(
                         &self.l.loc(e.span()),
-                        format!("a stop's exponent must be between 1 and 10, got `{}`", e.as_str()),
+                        format!(
+                            "a stop's exponent must be between 1 and 10, got `{}`",
+                            e.as_str()
+                        ),
                     ));
                 }
                 v
@@ -138,7 +144,10 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let (kr, cr) = if rotational {
             (ParamRole::RotationalStiffness, ParamRole::RotationalDamping)
         } else {
-            (ParamRole::TranslationalStiffness, ParamRole::TranslationalDamping)
+            (
+                ParamRole::TranslationalStiffness,
+                ParamRole::TranslationalDamping,
+            )
         };
         let k = self.param(&Some(s.k.clone()), kr)?.unwrap_or_default();
         let c = self.param(&s.c, cr)?;
@@ -162,12 +171,16 @@ impl<'a, 'r> Ctx<'a, 'r> {
         } else {
             ParamRole::Force
         };
-        let force = self.param(&Some(f.force.clone()), role)?.unwrap_or_default();
+        let force = self
+            .param(&Some(f.force.clone()), role)?
+            .unwrap_or_default();
         let static_force = self.param(&f.static_force, role)?;
         if let Some(s) = static_force {
             if self.params[s].value < self.params[force].value {
                 return Err(at(
-                    &self.l.loc(f.static_force.as_ref().map_or(f.span(), |s| s.span())),
+                    &self
+                        .l
+                        .loc(f.static_force.as_ref().map_or(f.span(), |s| s.span())),
                     format!(
                         "the static (breakaway) friction `{}` is below the sliding force `{}`",
                         self.params[s].name, self.params[force].name
@@ -183,7 +196,10 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 if !(x > 0.0 && x.is_finite()) {
                     return Err(at(
                         &self.l.loc(v.span()),
-                        format!("the Stribeck velocity must be positive (m/s), got `{}`", v.as_str()),
+                        format!(
+                            "the Stribeck velocity must be positive (m/s), got `{}`",
+                            v.as_str()
+                        ),
                     ));
                 }
                 x
@@ -203,7 +219,10 @@ impl<'a, 'r> Ctx<'a, 'r> {
             .map(|s| {
                 let x = self.l.number(s, &vars)?;
                 if !x.is_finite() {
-                    return Err(at(&self.l.loc(s.span()), format!("`{}` is not a finite number", s.as_str())));
+                    return Err(at(
+                        &self.l.loc(s.span()),
+                        format!("`{}` is not a finite number", s.as_str()),
+                    ));
                 }
                 Ok(x * factor)
             })
@@ -213,22 +232,32 @@ impl<'a, 'r> Ctx<'a, 'r> {
     /// A table's columns: the same length, at least two points, `x` strictly increasing
     /// and the force non-decreasing (errors at the offending value).
     fn check_table(&self, x: &S<Vec<S<String>>>, f: &S<Vec<S<String>>>, what: &str) -> Result<()> {
-        let vars = self.scope.1.clone();
         let xs = self.list(x, 1.0)?;
         let fs = self.list(f, 1.0)?;
         if xs.len() < 2 {
-            return Err(at(&self.l.loc(x.span()), format!("a curve needs at least two points, got {}", xs.len())));
+            return Err(at(
+                &self.l.loc(x.span()),
+                format!("a curve needs at least two points, got {}", xs.len()),
+            ));
         }
         if xs.len() != fs.len() {
             return Err(at(
                 &self.l.loc(f.span()),
-                format!("`force` has {} values but `{what}` has {}", fs.len(), xs.len()),
+                format!(
+                    "`force` has {} values but `{what}` has {}",
+                    fs.len(),
+                    xs.len()
+                ),
             ));
         }
-        if let Some(i) = (1..xs.len()).find(|&i| !(xs[i] > xs[i - 1])) {
+        if let Some(i) = (1..xs.len()).find(|&i| xs[i] <= xs[i - 1]) {
             return Err(at(
                 &self.l.loc(x[i].span()),
-                format!("`{what}` must increase strictly: `{}` follows `{}`", x[i].as_str(), x[i - 1].as_str()),
+                format!(
+                    "`{what}` must increase strictly: `{}` follows `{}`",
+                    x[i].as_str(),
+                    x[i - 1].as_str()
+                ),
             ));
         }
         if let Some(i) = (1..fs.len()).find(|&i| fs[i] < fs[i - 1]) {
@@ -241,7 +270,6 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 ),
             ));
         }
-        let _ = vars;
         debug_assert!(Table::new(&xs, &fs).is_some());
         Ok(())
     }

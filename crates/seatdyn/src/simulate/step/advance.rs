@@ -113,17 +113,19 @@ impl Stepper<'_, '_> {
             }
             let (r, force, dissipative) = self.residual(&dq, &d1, &mv, &load);
             let f = self.factor.as_ref().expect("factorised above");
-            let mut a = f
-                .lu
-                .solve(&(-&r))
-                .ok_or_else(|| Error::Numerical("the step matrix is singular".into()))?;
+            let mut a =
+                f.lu.solve(&(-&r))
+                    .ok_or_else(|| Error::Numerical("the step matrix is singular".into()))?;
             if let Some(schur) = &f.schur {
                 // Constraints G Δq⁺ = −g (g: the stuck elements' deflection change).
-                let g = DVector::from_iterator(f.stuck.len(), f.stuck.iter().map(|&e| d1[e] - self.d[e]));
+                let g = DVector::from_iterator(
+                    f.stuck.len(),
+                    f.stuck.iter().map(|&e| d1[e] - self.d[e]),
+                );
                 let ga = f.y.transpose() * &a;
-                let dl = schur
-                    .solve(&(ga + g))
-                    .ok_or_else(|| Error::Numerical("the stuck friction elements are redundant".into()))?;
+                let dl = schur.solve(&(ga + g)).ok_or_else(|| {
+                    Error::Numerical("the stuck friction elements are redundant".into())
+                })?;
                 a -= &f.y * &dl;
                 for (c, &e) in f.stuck.iter().enumerate() {
                     self.lambda[e] += dl[c];
@@ -174,7 +176,14 @@ impl Stepper<'_, '_> {
         });
         let ne = d1.len();
         let (mut force, mut diss) = (vec![0.0; ne], vec![0.0; ne]);
-        for (ei, (e, l)) in self.model.desc.elements.iter().zip(&self.model.laws).enumerate() {
+        for (ei, (e, l)) in self
+            .model
+            .desc
+            .elements
+            .iter()
+            .zip(&self.model.laws)
+            .enumerate()
+        {
             let (d0, d1) = (self.d[ei], d1[ei]);
             let sf = l.step(d0, d1, h);
             let mut fd = sf.dissipative;

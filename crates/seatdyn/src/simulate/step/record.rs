@@ -115,7 +115,11 @@ impl<'m, 'a> Recorder<'m, 'a> {
 /// A ground site's motion along `axis` per unit of each input (`x0`, `z0` for the
 /// default ground).
 fn ground_coefficients(site: &seatdyn_core::Site, axis: usize, ni: usize) -> Vec<f64> {
-    let c = if axis == 0 { &site.input_x } else { &site.input_z };
+    let c = if axis == 0 {
+        &site.input_x
+    } else {
+        &site.input_z
+    };
     if !c.is_empty() {
         return c.clone();
     }
