@@ -1,5 +1,6 @@
 # The Case 3 seat (case3-21) with the nonlinearities a real suspension seat has
-# (docs/spec.md §2.6.1), written as edits of the shipped parts:
+# (docs/spec.md §2.6.1), written as an edit of the shipped suspension and a foam copy of
+# the shipped cushions:
 # - end-stops on the suspension's vertical axis 40 mm from the loaded equilibrium each way:
 #   the suspension's stroke is 100 mm (limits in seat-suspension.yaml: travel +-50 mm), the
 #   ride height is set to mid-stroke, and rubber buffers take the last 10 mm; the buffer is
@@ -7,10 +8,10 @@
 #   about 2 kN, three times the occupant's weight on the seat) with Hunt-Crossley damping;
 # - 40 N of Coulomb friction in the linkage and damper (the order measured on scissor
 #   suspensions, a few percent of the sprung weight);
-# - a progressive foam cushion: a force-deflection curve (compression positive) stiffening
-#   from 18 kN/m at first contact (near the linear K_cv1 = 20 kN/m of the thesis) to about
-#   75 kN/m at 50 mm, the shape of seat-foam loading curves; beyond the table it continues
-#   linearly with the end slopes.
+# - a progressive foam cushion (parts/seat-cushions-foam.yaml): a force-deflection curve
+#   (compression positive) stiffening from 18 kN/m at first contact (near the linear
+#   K_cv1 = 20 kN/m of the thesis) to about 75 kN/m at 50 mm, the shape of seat-foam loading
+#   curves; beyond the table it continues linearly with the end slopes.
 model: suspension-endstops
 description: "Case 3 at 21 deg with +-40 mm suspension end-stops, 40 N friction and a progressive cushion (20 DOF)"
 parts:
@@ -34,21 +35,6 @@ parts:
                 c: C_sv1
                 stop: {compression: 40, rebound: 40, k: K_stop, exponent: 1, c: C_stop}
                 friction: {force: F_fric}
-  - file: ../parts/seat-cushions.yaml
+  - file: parts/seat-cushions-foam.yaml
     set: {backrest_angle_deg: 21}
-    edit:
-      remove: [cushion]
-      elements:
-        - contact:
-            name: cushion
-            point: cushion
-            to: seat_frame
-            frame: world
-            axes:
-              - {name: ch1, axis: x, k: K_ch1, c: C_ch1}
-              - name: cv1
-                axis: z
-                c: C_cv1
-                normal: true
-                curve: {deflection: [0, 10, 20, 30, 40, 50], force: [0, 180, 400, 700, 1150, 1900]}
   - file: ../parts/human.yaml

@@ -170,10 +170,6 @@ pub struct PartFile {
     /// Named prescribed inputs: input name → declaration.
     #[serde(default)]
     pub inputs: Ordered<S<InputDecl>>,
-    /// Parameters of elements a model-level edit removed (not written in YAML): they may
-    /// stay unused.
-    #[serde(skip)]
-    pub released: Vec<String>,
 }
 
 /// A prescribed input: a ground (base) moving along an axis, a ground rotating about a

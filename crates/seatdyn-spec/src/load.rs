@@ -171,11 +171,7 @@ impl<'r> Loader<'r> {
         let analysis = cx.analysis(&parts, &elements, mf.design.as_ref())?;
         let inputs = cx.inputs(&parts)?;
         validate::bases_used(&inputs, &elements, &analysis.sites)?;
-        let released: Vec<(String, String)> = parts
-            .iter()
-            .flat_map(|p| p.decl.released.iter().map(|n| (p.name.clone(), n.clone())))
-            .collect();
-        cx.params_used(&released)?;
+        cx.params_used()?;
         validate::bodies_connected(&rbodies, &elements, &joints)?;
         let dof_order = self.dof_order(&mf, &rbodies)?;
         let gravity = match &mf.gravity {

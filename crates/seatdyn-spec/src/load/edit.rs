@@ -3,7 +3,7 @@
 //! elements given a new `to`, and sites removed, added or replaced. Edits change the part's declaration before anything is resolved, so
 //! what they add is validated by the same phases, with positions in the model file.
 
-use super::namespace::{element_params, group, modify};
+use super::namespace::{group, modify};
 use super::{list, Loader, Result};
 use crate::decl::*;
 
@@ -20,8 +20,6 @@ impl<'r> Loader<'r> {
         }
         for r in &edit.remove {
             let i = self.element_of(decl, &part, r)?;
-            // Its parameters may be left unused: replacing an element is what the edit is for.
-            decl.released.extend(element_params(&decl.elements[i]));
             decl.elements.remove(i);
         }
         for (k, t) in &edit.retarget.0 {

@@ -165,18 +165,6 @@ fn element(e: &mut S<ElementDecl>, place: F, param: F, all: F) {
     modify(e, |e| element_decl(e, place, param, all));
 }
 
-/// The parameter names an element declaration refers to.
-pub(super) fn element_params(e: &ElementDecl) -> Vec<String> {
-    let found = std::cell::RefCell::new(Vec::new());
-    let note = |n: &str| {
-        found.borrow_mut().push(n.to_string());
-        None
-    };
-    let none = |_: &str| None;
-    element_decl(&mut e.clone(), &none, &note, &none);
-    found.into_inner()
-}
-
 fn element_decl(e: &mut ElementDecl, place: F, param: F, all: F) {
     match e {
         ElementDecl::Bushing(d) => {

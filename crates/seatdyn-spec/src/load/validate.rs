@@ -52,15 +52,10 @@ pub(super) fn bodies_connected(
 
 impl<'a, 'r> Ctx<'a, 'r> {
     /// Every declared parameter is used by a body or an element.
-    pub(super) fn params_used(&self, released: &[(String, String)]) -> Result<()> {
+    pub(super) fn params_used(&self) -> Result<()> {
         let params = self.params;
         for (i, used) in self.used.iter().enumerate() {
-            let p = &params[i];
-            if !used
-                && !released
-                    .iter()
-                    .any(|(part, n)| *part == p.part && *n == p.name)
-            {
+            if !used {
                 return Err(at(
                     &params[i].loc,
                     format!("parameter `{}` is declared but never used", params[i].name),
