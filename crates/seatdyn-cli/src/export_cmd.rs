@@ -28,6 +28,7 @@ pub fn run(
                 .into(),
         );
     }
+    let loaded = crate::model::load(model, params)?;
     let derived = derive(model)?;
     if let Some(e) = derived.description.elements.iter().find(|e| !e.is_linear()) {
         // The exporters write M, C, K and f_c; a stop, friction or a measured curve has no
@@ -41,7 +42,6 @@ pub fn run(
             laws.join(", ")
         ));
     }
-    let loaded = crate::model::load(model, params)?;
     let same = derived.description.params.len() == loaded.desc.params.len()
         && derived
             .description
