@@ -296,6 +296,8 @@ const EXAMPLES: &[(&str, usize)] = &[
     ("case3-21-shoes.yaml", 12),
     ("half-car-seat.yaml", 4),
     ("case2-21-on-quarter-car.yaml", 8),
+    // Nonlinear laws (issue 22): every linear command runs on its tangent.
+    ("suspension-endstops.yaml", 0),
 ];
 
 #[test]
