@@ -309,3 +309,62 @@ fn push_tangent(
     values.push(value);
     list.len() - 1
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Table;
+
+    /// Simpson's rule on a fine grid: an integral that does not use the table's own.
+    fn simpson(t: &Table, a: f64, b: f64) -> f64 {
+        let n = 20_000;
+        let h = (b - a) / n as f64;
+        let mut s = t.value(a) + t.value(b);
+        for i in 1..n {
+            s += t.value(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    }
+
+    #[test]
+    fn the_table_is_monotone_exact_at_its_points_and_integrates_exactly() {
+        let x = [-0.02, 0.0, 0.01, 0.02, 0.03, 0.05];
+        let y = [-300.0, 0.0, 180.0, 400.0, 400.0, 1900.0];
+        let t = Table::new(&x, &y).unwrap();
+        for (xi, yi) in x.iter().zip(&y) {
+            assert!((t.value(*xi) - yi).abs() < 1e-9);
+        }
+        // Monotone between the points, flat where the data are (no overshoot at 20-30 mm).
+        let mut last = f64::NEG_INFINITY;
+        for k in 0..=7000 {
+            let v = t.value(-0.02 + k as f64 * 1e-5);
+            assert!(v >= last - 1e-12, "monotone at {k}");
+            last = v;
+        }
+        assert!(
+            (t.value(0.025) - 400.0).abs() < 1e-9,
+            "flat piece stays flat"
+        );
+        // Linear beyond the ends with the end slopes.
+        let s_hi = (1900.0 - 400.0) / 0.02;
+        assert!((t.value(0.06) - (1900.0 + s_hi * 0.01)).abs() < 1e-6);
+        // The integral and the mean against Simpson's rule.
+        for (a, b) in [(-0.03, 0.06), (0.004, 0.017), (0.011, 0.0111)] {
+            let want = simpson(&t, a, b);
+            let got = t.eval(b).2 - t.eval(a).2;
+            assert!(
+                (got - want).abs() < 1e-9 * want.abs().max(1e-3),
+                "∫ on [{a}, {b}]"
+            );
+            assert!((t.mean(a, b) * (b - a) - want).abs() < 1e-9 * want.abs().max(1e-3));
+        }
+    }
+
+    #[test]
+    fn bad_tables_are_none() {
+        assert!(Table::new(&[0.0], &[0.0]).is_none());
+        assert!(Table::new(&[0.0, 0.0], &[0.0, 1.0]).is_none());
+        assert!(Table::new(&[0.0, 1.0], &[1.0, 0.0]).is_none());
+        assert!(Table::new(&[0.0, f64::NAN], &[0.0, 1.0]).is_none());
+        assert!(Table::new(&[0.0, 1.0], &[0.0]).is_none());
+    }
+}
