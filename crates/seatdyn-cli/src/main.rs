@@ -21,6 +21,7 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod robust_cmd;
+mod simulate_cmd;
 mod specs;
 mod statics_cmd;
 mod sweep_cmd;
@@ -249,6 +250,14 @@ enum Command {
   seatdyn fit wei-griffin2-hard --target apms.csv --target stht.csv --weight 1 --weight 2
   seatdyn fit case1-21 --target iso5982-stht --write-edit case1-21-fit.yaml")]
     Fit(fit_cmd::Args),
+    /// A model with nonlinear laws (end-stops, friction, measured curves) in the time domain,
+    /// from its static equilibrium under gravity: ISO 2631-1 figures, SEAT, absorbed power,
+    /// peak travel, stop and stick-slip events.
+    #[command(after_help = "Examples:
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input sine:2:1.5 --duration-s 10
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input road:C:60 --duration-s 60 --json
+  seatdyn simulate case3-21 --input record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
+    Simulate(simulate_cmd::Args),
     /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
     /// caution zone, comfort, MSDV.
@@ -516,6 +525,10 @@ fn run(cli: Cli) -> Result<(), String> {
 fn run_simple(command: Command) -> Result<(), String> {
     match command {
         Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
+        Command::Simulate(a) => {
+            print!("{}", simulate_cmd::run(&a)?);
+            Ok(())
+        }
         Command::Bio {
             model,
             freq,
