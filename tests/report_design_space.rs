@@ -80,7 +80,17 @@ fn every_design_space_power_reevaluates() {
     // The front's cheapest seat is no worse than the best sampled feasible design.
     assert!(objs.iter().map(|o| o[0]).fold(f64::INFINITY, f64::min) <= best);
 
-    let (h, rows) = table(&docs, "table-robust");
+    // The robust seat's parameters: one row per design variable, `NAME (unit)`, robust last.
+    let (_, seat) = table(&docs, "table-robust-seat");
+    let robust: Vec<(String, f64)> = seat
+        .iter()
+        .map(|r| {
+            let name = r[0].split(" (").next().unwrap().to_string();
+            (name, r[2].parse().unwrap())
+        })
+        .collect();
+    assert_eq!(robust.len(), 12);
+    let (_, rows) = table(&docs, "table-robust");
     let d = seatdyn_models::by_name("case3-21").unwrap();
     let own = occupant_mass(&d, &d.defaults());
     let mut worst = 0.0f64;
@@ -89,7 +99,7 @@ fn every_design_space_power_reevaluates() {
         assert!((f - kg / own).abs() < 5e-5, "{r:?}");
         let w: f64 = r[5].parse().unwrap();
         let exact_f = kg / own;
-        assert_eq!(power(&params(&h, r, 7, "robust "), exact_f), w);
+        assert_eq!(power(&robust, exact_f), w);
         assert_eq!(r[6], "yes", "the robust seat meets the limits for {}", r[0]);
         worst = worst.max(w);
     }
