@@ -30,7 +30,7 @@ fn unit_row(n: usize, i: usize) -> seatdyn::transfer::OutputRow {
     row[i] = 1.0;
     seatdyn::transfer::OutputRow {
         row,
-        feedthrough: [0.0, 0.0],
+        feedthrough: Vec::new(),
     }
 }
 
@@ -59,7 +59,7 @@ fn one_mass_on_a_spring_and_damper_has_the_textbook_transfer_function() {
     let tf = transfer_function(&sys, 1, &unit_row(1, 0)).unwrap();
     assert_eq!(tf.zeros.len(), 1);
     assert!(close(tf.zeros[0].re, -k / c, 1e-12) && tf.zeros[0].im == 0.0);
-    assert!(close(tf.gain, c / m, 1e-12), "gain {}", tf.gain);
+    assert!(close(tf.gain.value(), c / m, 1e-12), "gain {}", tf.gain.value());
     // Poles: −ζωn ± iωn√(1−ζ²)
     let wn = (k / m).sqrt();
     let zeta = c / (2.0 * (k * m).sqrt());
@@ -68,8 +68,8 @@ fn one_mass_on_a_spring_and_damper_has_the_textbook_transfer_function() {
     assert!(close(p[1].im, wn * (1.0 - zeta * zeta).sqrt(), 1e-12));
     assert!(close(p[0].im, -wn * (1.0 - zeta * zeta).sqrt(), 1e-12));
     // Coefficients, highest power first: [c/m, k/m] over [1, c/m, k/m].
-    let num = tf.numerator();
-    let den = tf.denominator();
+    let num = tf.numerator().unwrap();
+    let den = tf.denominator().unwrap();
     assert!(close(num[0], c / m, 1e-12) && close(num[1], k / m, 1e-12));
     assert!(den[0] == 1.0 && close(den[1], c / m, 1e-12) && close(den[2], k / m, 1e-12));
 }
@@ -88,11 +88,11 @@ fn two_mass_chain_has_relative_degree_two_and_the_springs_corner_zeros() {
     assert!(close(z[0].re, -k1 / c1, 1e-10), "{z:?}");
     assert!(close(z[1].re, -k2 / c2, 1e-10), "{z:?}");
     assert!(z.iter().all(|z| z.im.abs() < 1e-9));
-    assert!(close(top.gain, c1 * c2 / (m1 * m2), 1e-10), "{}", top.gain);
+    assert!(close(top.gain.value(), c1 * c2 / (m1 * m2), 1e-10), "{}", top.gain.value());
     // The bottom mass: x1/z0 = (k1 + c1 s)(m2 s² + c2 s + k2) / det: gain c1/m1, three zeros.
     let bottom = transfer_function(&sys, 1, &unit_row(2, 0)).unwrap();
     assert_eq!(bottom.zeros.len(), 3);
-    assert!(close(bottom.gain, c1 / m1, 1e-10));
+    assert!(close(bottom.gain.value(), c1 / m1, 1e-10));
     let wn2 = (k2 / m2).sqrt();
     let zeta2 = c2 / (2.0 * (k2 * m2).sqrt());
     let zb = sorted(&bottom.zeros);
@@ -101,7 +101,7 @@ fn two_mass_chain_has_relative_degree_two_and_the_springs_corner_zeros() {
         && close(z.im.abs(), wn2 * (1.0 - zeta2 * zeta2).sqrt(), 1e-10)));
     // No input reaches a model through an absent column: x0 gives H ≡ 0.
     let none = transfer_function(&sys, 0, &unit_row(2, 1)).unwrap();
-    assert_eq!((none.gain, none.zeros.len()), (0.0, 0));
+    assert_eq!((none.gain.value(), none.zeros.len()), (0.0, 0));
 }
 
 /// The factored `H(iω)` against a direct solve on a geometric grid 0.1 … 100 Hz: the
@@ -126,7 +126,7 @@ fn worst_against_direct(
         u[input] = C64::new(1.0, 0.0);
         let q = sys.solve(w, &u).unwrap();
         let h: C64 =
-            q.iter().zip(r.row.iter()).map(|(q, r)| q * *r).sum::<C64>() + r.feedthrough[input];
+            q.iter().zip(r.row.iter()).map(|(q, r)| q * *r).sum::<C64>() + r.feedthrough_of(input);
         let t = tf.eval(C64::new(0.0, w));
         if f >= 0.5 {
             pointwise = pointwise.max((t - h).norm() / h.norm().max(1e-300));
@@ -156,7 +156,7 @@ fn every_model_input_and_dof_matches_the_frequency_response() {
                 let tf =
                     seatdyn::transfer::of_model(&desc, &p, ["x0", "z0"][input], &d.name).unwrap();
                 assert_eq!(tf.poles.len(), 2 * n);
-                if tf.gain == 0.0 {
+                if tf.gain.value() == 0.0 {
                     // Identically zero: so must the direct response be.
                     let mut u = [C64::new(0.0, 0.0); 2];
                     u[input] = C64::new(1.0, 0.0);
@@ -214,4 +214,156 @@ fn an_undamped_seat_raises_the_relative_degree_and_still_matches() {
         tf.poles.len() - tf.zeros.len(),
         damped.poles.len() - damped.zeros.len()
     );
+}
+
+/// A chain of `n` unit masses, each tied to the one below by `k` and `c_i` (the bottom one
+/// to the floor), the top mass the output: `H(s) = ∏(c_i s + k) / det`, so the gain is
+/// `∏ c_i / m_i` exactly and every zero is `−k / c_i`.
+fn chain(n: usize, k: f64, c: &[f64]) -> LinearSystem {
+    let mut kk = DMatrix::zeros(n, n);
+    let mut cc = DMatrix::zeros(n, n);
+    for i in 0..n {
+        // Link i joins mass i to mass i − 1 (the floor for i = 0).
+        kk[(i, i)] += k;
+        cc[(i, i)] += c[i];
+        if i > 0 {
+            kk[(i - 1, i - 1)] += k;
+            cc[(i - 1, i - 1)] += c[i];
+            kk[(i, i - 1)] -= k;
+            kk[(i - 1, i)] -= k;
+            cc[(i, i - 1)] -= c[i];
+            cc[(i - 1, i)] -= c[i];
+        }
+    }
+    let mut fk = vec![0.0; n];
+    let mut fv = vec![0.0; n];
+    fk[0] = k;
+    fv[0] = c[0];
+    system(&vec![1.0; n], cc, kk, &fk, &fv)
+}
+
+/// Issue 27 item 15: a well-conditioned 60-mass chain (ζ ≈ 0.5 per link, every scale near
+/// 1e6 rad/s) has a gain of about 1e360, beyond `f64`: it must come back as its logarithm,
+/// with `H(iω)` still right, not fail "not finite".
+#[test]
+fn a_gain_beyond_double_precision_is_kept_as_its_logarithm() {
+    let n = 60;
+    let c: Vec<f64> = (0..n).map(|i| 1e6 * (1.0 + i as f64 / n as f64)).collect();
+    let sys = chain(n, 1e12, &c);
+    let tf = transfer_function(&sys, 1, &unit_row(n, n - 1)).unwrap();
+    let expected: f64 = c.iter().map(|c| c.log10()).sum();
+    assert!(expected > 360.0, "{expected}");
+    let got = tf.gain.log10().unwrap();
+    assert!((got - expected).abs() < 1e-9 * expected, "log10 k = {got}, expected {expected}");
+    assert_eq!(tf.gain.sign(), 1.0);
+    assert!(!tf.gain.representable() && tf.gain.value().is_infinite());
+    assert!(tf.numerator().is_none(), "coefficients beyond f64 are not offered");
+    assert_eq!(tf.zeros.len(), n);
+    // H(iω) from the factored form against the direct solve, below, at and above the band.
+    for w in [1e5, 1e6, 3e6] {
+        let q = sys.solve(w, &[C64::new(0.0, 0.0), C64::new(1.0, 0.0)]).unwrap();
+        let h = tf.eval(C64::new(0.0, w));
+        assert!((h - q[n - 1]).norm() < 1e-6 * q[n - 1].norm(), "ω {w}: {h} vs {}", q[n - 1]);
+    }
+}
+
+/// The gain's mantissa-exponent form keeps a representable gain's bits.
+#[test]
+fn a_representable_gain_keeps_its_bits() {
+    let mut g = seatdyn::transfer::Gain::ONE;
+    let mut direct = 1.0;
+    for f in [3.7, -1e-5, 2.0, 1e300, 1e-290, 0.5, 7.0e-3] {
+        g = g.times(f);
+        direct *= f;
+        assert_eq!(g.value(), direct, "after × {f}");
+    }
+    let huge = (0..5).fold(seatdyn::transfer::Gain::ONE, |g, _| g.times(1e100));
+    assert!((huge.log10().unwrap() - 500.0).abs() < 1e-12);
+    assert_eq!(huge.decimal().1, 500);
+}
+
+/// Derive a model of one part from memory.
+fn derive_spec(part: &str) -> ModelDescription {
+    let path = std::path::PathBuf::from("/virtual/model.yaml");
+    let read = |p: &std::path::Path| {
+        if p == path {
+            Ok("model: t\nparts:\n  - file: part.yaml\n".to_string())
+        } else if p == std::path::Path::new("/virtual/part.yaml") {
+            Ok(part.to_string())
+        } else {
+            Err(std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"))
+        }
+    };
+    let m = seatdyn_spec::load_model_with(&path, &read).unwrap_or_else(|e| panic!("{e}"));
+    seatdyn_derive::derive(&m).unwrap_or_else(|e| panic!("{e}")).description
+}
+
+/// A bar on a front and a rear road ground, pushed by a force, its seat pan on the bar
+/// and its floor site resting on the rear ground: five named inputs.
+const FIVE_INPUTS: &str = "part: bar
+length_unit: mm
+parameters:
+  m: {value: 500, unit: kg}
+  i: {value: 600, unit: kg*m^2}
+  k: {value: 30000, unit: N/m}
+  c: {value: 1500, unit: N*s/m}
+  kx: {value: 50000, unit: N/m}
+bodies:
+  - name: bar
+    mass: m
+    inertia: i
+    dof_names: [x, z, th]
+    cg: [0, 0]
+    points: {front: [1200, 0], rear: [-1200, 0]}
+inputs:
+  z_f: {kind: displacement, ground: road_f, axis: z, at: [1200, 0]}
+  z_r: {kind: displacement, ground: road_r, axis: z, at: [-1200, 0]}
+  x_r: {kind: displacement, ground: road_r, axis: x, at: [-1200, 0]}
+  pitch: {kind: rotation, ground: road_f, at: [1200, 0]}
+  push: {kind: force, point: bar.front, axis: x}
+elements:
+  - contact: {name: f, point: bar.front, to: road_f, axes: [{name: z, axis: z, k: k, c: c}]}
+  - contact: {name: r, point: bar.rear, to: road_r, axes: [{name: z, axis: z, k: k, c: c}]}
+  - contact: {name: g, point: bar, to: road_r, axes: [{name: x, axis: x, k: kx}]}
+sites:
+  seat_pan: {point: bar}
+  floor: {point: road_r}
+";
+
+/// Issue 27 items 1 and 2: every named input, not only the first two, gives a transfer
+/// function (no index out of bounds); a site resting on a named ground moves with the
+/// inputs that move that ground, and only with them.
+#[test]
+fn every_named_input_reaches_a_site_on_its_own_ground_only() {
+    let desc = derive_spec(FIVE_INPUTS);
+    let p = desc.defaults();
+    let sys = LinearSystem::new(&desc, &p);
+    // The floor site rests on road_r: H = 1 from z_r (z) and x_r (x), exactly 0 from
+    // everything else (a pure feedthrough; no DOF reads it).
+    for (input, out, h) in [
+        ("z_r", "floor.z", 1.0),
+        ("x_r", "floor.x", 1.0),
+        ("z_f", "floor.z", 0.0),
+        ("z_f", "floor.x", 0.0),
+        ("pitch", "floor.z", 0.0),
+        ("push", "floor.x", 0.0),
+        ("x_r", "floor.z", 0.0),
+    ] {
+        let tf = seatdyn::transfer::of_model(&desc, &p, input, out).unwrap();
+        let got = tf.eval(C64::new(0.0, 10.0));
+        assert!((got - h).norm() < 1e-12, "{input} -> {out}: {got}, expected {h}");
+    }
+    // The bar's seat pan against a direct solve for each of the five inputs.
+    let r = output_row(&desc, "seat_pan.z").unwrap();
+    for (j, u) in desc.inputs.iter().enumerate() {
+        let tf = seatdyn::transfer::of_model(&desc, &p, &u.name, "seat_pan.z").unwrap();
+        for w in [3.0, 30.0] {
+            let mut x = vec![C64::new(0.0, 0.0); desc.inputs.len()];
+            x[j] = C64::new(1.0, 0.0);
+            let q = sys.solve(w, &x).unwrap();
+            let h: C64 = q.iter().zip(r.row.iter()).map(|(q, r)| q * *r).sum();
+            let t = tf.eval(C64::new(0.0, w));
+            assert!((t - h).norm() < 1e-9 * h.norm().max(1e-12), "{}: {t} vs {h}", u.name);
+        }
+    }
 }

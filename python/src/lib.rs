@@ -267,9 +267,13 @@ impl Model {
         let d = PyDict::new(py);
         d.set_item("poles", c(&tf.poles).into_pyarray(py))?;
         d.set_item("zeros", c(&tf.zeros).into_pyarray(py))?;
-        d.set_item("gain", tf.gain)?;
-        d.set_item("numerator", tf.numerator().into_pyarray(py))?;
-        d.set_item("denominator", tf.denominator().into_pyarray(py))?;
+        // A gain beyond double precision is inf here; gain_log10 is always its size.
+        d.set_item("gain", tf.gain.value())?;
+        d.set_item("gain_log10", tf.gain.log10())?;
+        if let (Some(num), Some(den)) = (tf.numerator(), tf.denominator()) {
+            d.set_item("numerator", num.into_pyarray(py))?;
+            d.set_item("denominator", den.into_pyarray(py))?;
+        }
         Ok(d)
     }
 

@@ -58,13 +58,38 @@ fn to_json(l: &Loaded, req: &Request, tf: &TransferFunction) -> Value {
         "output": req.output,
         "poles": pairs(&tf.poles),
         "zeros": pairs(&tf.zeros),
-        "gain": tf.gain,
+        "gain_sign": tf.gain.sign(),
     });
-    if req.coefficients {
-        out["numerator"] = json!(tf.numerator());
-        out["denominator"] = json!(tf.denominator());
+    // A gain beyond double precision (a long chain's) is given by its logarithm alone.
+    if tf.gain.representable() {
+        out["gain"] = json!(tf.gain.value());
+    }
+    if let Some(l) = tf.gain.log10() {
+        out["gain_log10"] = json!(l);
+    }
+    if let Some((num, den)) = coefficients(req, tf) {
+        out["numerator"] = json!(num);
+        out["denominator"] = json!(den);
     }
     out
+}
+
+/// The polynomial coefficients when asked for (checked representable by [`run`]).
+fn coefficients(req: &Request, tf: &TransferFunction) -> Option<(Vec<f64>, Vec<f64>)> {
+    if !req.coefficients {
+        return None;
+    }
+    Some((tf.numerator()?, tf.denominator()?))
+}
+
+/// `k` as printed: `f64`'s own `e` notation, or from its logarithm beyond double precision.
+fn gain_text(tf: &TransferFunction) -> String {
+    if tf.gain.representable() {
+        return format!("{:e}", tf.gain.value());
+    }
+    let (m, e) = tf.gain.decimal();
+    let sign = if tf.gain.sign() < 0.0 { "-" } else { "" };
+    format!("{sign}{m:.15}e{e} (beyond double precision: log10|k| = {:.12})", tf.gain.log10().unwrap_or(0.0))
 }
 
 /// A root as people read it: natural frequency and damping ratio of a pair, or a real root.
@@ -85,10 +110,13 @@ fn describe(z: C64) -> String {
 
 fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
     let mut s = format!(
-        "{}: H(s) = {} / {} = k prod(s - z) / prod(s - p), s in rad/s\ngain k = {:e}\n",
-        l.desc.name, req.output, req.input, tf.gain
+        "{}: H(s) = {} / {} = k prod(s - z) / prod(s - p), s in rad/s\ngain k = {}\n",
+        l.desc.name,
+        req.output,
+        req.input,
+        gain_text(tf)
     );
-    if tf.gain == 0.0 {
+    if tf.gain.sign() == 0.0 {
         s.push_str("the response is identically zero: no DOF it reads is coupled to this input\n");
     }
     let head = format!(
@@ -101,12 +129,12 @@ fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
             s.push_str(&format!("{:>4}{}\n", k + 1, describe(*z)));
         }
     }
-    if req.coefficients {
+    if let Some((num, den)) = coefficients(req, tf) {
         let list = |c: &[f64]| c.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>();
         s.push_str(&format!(
             "\nnumerator (highest power first): {}\ndenominator (monic): {}\n",
-            list(&tf.numerator()).join(" "),
-            list(&tf.denominator()).join(" ")
+            list(&num).join(" "),
+            list(&den).join(" ")
         ));
     }
     s
@@ -120,6 +148,15 @@ pub fn run(l: &Loaded, req: &Request) -> Result<String, String> {
         seatdyn::transfer::output_row(&desc, req.output).map_err(|e| format!("--output: {e}"))?;
     let sys = seatdyn::system::LinearSystem::new(&desc, &l.params);
     let tf = seatdyn::transfer::transfer_function(&sys, input, &out)?;
+    if req.coefficients && (tf.numerator().is_none() || tf.denominator().is_none()) {
+        return Err(format!(
+            "--coefficients: the polynomial coefficients of {} / {} are beyond double \
+             precision ({} poles); the poles, zeros and gain_log10 give H(s) without them",
+            req.output,
+            req.input,
+            tf.poles.len()
+        ));
+    }
     if req.json {
         let v = to_json(l, req, &tf);
         crate::validate::whole(&v)?;

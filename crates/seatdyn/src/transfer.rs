@@ -25,35 +25,48 @@ use nalgebra::{DMatrix, DVector};
 use seatdyn_core::{ModelDescription, SiteTag};
 
 /// `H(s) = gain · ∏(s − zeros) / ∏(s − poles)`.
+///
+/// The gain is a product of one factor per order of relative degree and can leave the
+/// range of `f64` on a long chain (a 60-mass chain: about 1e360) while the poles and zeros
+/// are well conditioned, so it is kept as a sign and a base-10 logarithm.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TransferFunction {
     /// Eigenvalues of `A` (rad/s), conjugate pairs adjacent, by modulus.
     pub poles: Vec<C64>,
     /// Transmission zeros (rad/s), conjugate pairs adjacent, by modulus; empty when
-    /// `gain` is 0 (the response is identically zero).
+    /// the gain is 0 (the response is identically zero).
     pub zeros: Vec<C64>,
-    pub gain: f64,
+    pub gain: Gain,
 }
 
 impl TransferFunction {
-    /// `H(s)` from the factored form.
+    /// `H(s)` from the factored form, summed in logarithms so that a gain or a product
+    /// beyond double precision still gives the representable value of `H`.
     pub fn eval(&self, s: C64) -> C64 {
-        let num: C64 = self.zeros.iter().map(|z| s - z).product();
-        let den: C64 = self.poles.iter().map(|p| s - p).product();
-        num / den * self.gain
+        let Some(log10_k) = self.gain.log10() else {
+            return C64::new(0.0, 0.0);
+        };
+        let num: C64 = self.zeros.iter().map(|z| (s - z).ln()).sum();
+        let den: C64 = self.poles.iter().map(|p| (s - p).ln()).sum();
+        let ln_k = log10_k * std::f64::consts::LN_10;
+        (num - den + ln_k).exp() * self.gain.sign()
     }
 
-    /// Numerator coefficients, highest power first: `gain · poly(zeros)`.
-    pub fn numerator(&self) -> Vec<f64> {
-        poly(&self.zeros)
+    /// Numerator coefficients, highest power first: `gain · poly(zeros)`; `None` when a
+    /// coefficient is beyond double precision.
+    pub fn numerator(&self) -> Option<Vec<f64>> {
+        let c: Vec<f64> = poly(&self.zeros)
             .into_iter()
-            .map(|c| c * self.gain)
-            .collect()
+            .map(|c| c * self.gain.value())
+            .collect();
+        (self.gain.representable() && c.iter().all(|x| x.is_finite())).then_some(c)
     }
 
-    /// Denominator coefficients, highest power first (monic): `poly(poles)`.
-    pub fn denominator(&self) -> Vec<f64> {
-        poly(&self.poles)
+    /// Denominator coefficients, highest power first (monic): `poly(poles)`; `None` when
+    /// a coefficient is beyond double precision.
+    pub fn denominator(&self) -> Option<Vec<f64>> {
+        let c = poly(&self.poles);
+        c.iter().all(|x| x.is_finite()).then_some(c)
     }
 }
 
@@ -76,8 +89,34 @@ pub fn poly(roots: &[C64]) -> Vec<f64> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct OutputRow {
     pub row: DVector<f64>,
-    /// Direct part per floor input (x0, z0): a site on the ground moves with the floor.
-    pub feedthrough: [f64; 2],
+    /// Direct part per input of the model (one entry per [`ModelDescription::inputs`]): a
+    /// site on a ground moves with the inputs that move that ground, and with no other.
+    pub feedthrough: Vec<f64>,
+}
+
+impl OutputRow {
+    /// The direct part of input `j` (0 when the output does not rest on what `j` moves).
+    pub fn feedthrough_of(&self, j: usize) -> f64 {
+        self.feedthrough.get(j).copied().unwrap_or(0.0)
+    }
+}
+
+/// How a site on a ground moves along `axis` per unit of each input: the derivation's
+/// `input_x`/`input_z` for a ground named inputs move, the unit vector of `x0`/`z0` for the
+/// default ground of a model that declares no inputs.
+fn ground_feedthrough(desc: &ModelDescription, site: &seatdyn_core::Site, axis: usize) -> Vec<f64> {
+    let r = if axis == 0 { &site.input_x } else { &site.input_z };
+    if !r.is_empty() {
+        return r.clone();
+    }
+    (0..desc.inputs.len())
+        .map(|j| {
+            let u = &desc.inputs[j];
+            let rigid = u.kind == seatdyn_core::InputKind::Displacement
+                && u.body == seatdyn_core::GROUND;
+            if rigid { u.axis[axis] } else { 0.0 }
+        })
+        .collect()
 }
 
 /// The output a name means: a DOF name, or `SITE.x` / `SITE.z` for a tagged site
@@ -89,7 +128,7 @@ pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, Stri
         row[i] = 1.0;
         return Ok(OutputRow {
             row,
-            feedthrough: [0.0, 0.0],
+            feedthrough: Vec::new(),
         });
     }
     let dense = |sparse: &[(usize, f64)]| {
@@ -107,10 +146,11 @@ pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, Stri
         };
         if let Some(a) = axis {
             if let Some(site) = SiteTag::from_name(base).and_then(|t| desc.site(t)) {
-                let mut feedthrough = [0.0, 0.0];
-                if site.on_ground() {
-                    feedthrough[a] = 1.0;
-                }
+                let feedthrough = if site.on_ground() {
+                    ground_feedthrough(desc, site, a)
+                } else {
+                    Vec::new()
+                };
                 let sparse = if a == 0 { &site.x_row } else { &site.z_row };
                 return Ok(OutputRow {
                     row: dense(sparse),
@@ -121,7 +161,7 @@ pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, Stri
                 let sparse = if a == 0 { &p.x_row } else { &p.z_row };
                 return Ok(OutputRow {
                     row: dense(sparse),
-                    feedthrough: [0.0, 0.0],
+                    feedthrough: Vec::new(),
                 });
             }
         }
@@ -166,6 +206,99 @@ pub fn realization(sys: &LinearSystem, input: usize) -> Option<(DMatrix<f64>, DV
 /// well above the rounding of the orthogonal steps, well below any physical coupling.
 pub const RANK_TOL: f64 = 1e-10;
 
+/// A gain `mantissa · 2^exp2`: a product of many factors that need not fit in one `f64`
+/// (a 60-mass chain's is about 1e360). Each factor is multiplied in exactly as `f64`
+/// would, and the binary exponent is moved out, so a representable gain keeps its bits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gain {
+    /// 0, or `1 ≤ |mantissa| < 2`.
+    pub mantissa: f64,
+    pub exp2: i64,
+}
+
+impl Gain {
+    pub const ONE: Gain = Gain {
+        mantissa: 1.0,
+        exp2: 0,
+    };
+    pub const ZERO: Gain = Gain {
+        mantissa: 0.0,
+        exp2: 0,
+    };
+
+    /// `self · f`; `f` finite.
+    pub fn times(self, f: f64) -> Gain {
+        let m = self.mantissa * f;
+        if m == 0.0 || !m.is_finite() {
+            return Gain { mantissa: if m == 0.0 { 0.0 } else { m }, exp2: 0 };
+        }
+        let e = m.abs().log2().floor() as i64;
+        let mut g = Gain {
+            mantissa: m * pow2(-e / 2) * pow2(-(e - e / 2)),
+            exp2: self.exp2 + e,
+        };
+        // log2's rounding near a power of two: bring the mantissa into [1, 2).
+        while g.mantissa.abs() >= 2.0 {
+            g.mantissa /= 2.0;
+            g.exp2 += 1;
+        }
+        while g.mantissa.abs() < 1.0 {
+            g.mantissa *= 2.0;
+            g.exp2 -= 1;
+        }
+        g
+    }
+
+    /// The gain as one `f64`: infinite or 0 when it is beyond double precision.
+    pub fn value(self) -> f64 {
+        let mut v = self.mantissa;
+        let mut e = self.exp2;
+        while e != 0 && v.is_finite() && v != 0.0 {
+            let step = e.clamp(-1000, 1000);
+            v *= pow2(step);
+            e -= step;
+        }
+        v
+    }
+
+    /// Whether [`Self::value`] is the gain, not its overflow or underflow.
+    pub fn representable(self) -> bool {
+        let v = self.value();
+        self.mantissa == 0.0 || (v.is_finite() && v.abs() >= f64::MIN_POSITIVE)
+    }
+
+    /// Sign: 1, −1, or 0 for a response that is identically zero.
+    pub fn sign(self) -> f64 {
+        if self.mantissa == 0.0 {
+            0.0
+        } else {
+            self.mantissa.signum()
+        }
+    }
+
+    /// `log10 |gain|`; `None` for a zero gain.
+    pub fn log10(self) -> Option<f64> {
+        (self.mantissa != 0.0)
+            .then(|| self.mantissa.abs().log10() + self.exp2 as f64 * std::f64::consts::LOG10_2)
+    }
+
+    /// `|gain|` as `m · 10^e` with `1 ≤ m < 10`, for printing a gain beyond `f64`.
+    pub fn decimal(self) -> (f64, i64) {
+        match self.log10() {
+            None => (0.0, 0),
+            Some(l) => {
+                let e = l.floor();
+                (10f64.powf(l - e), e as i64)
+            }
+        }
+    }
+}
+
+/// `2^e` exactly, for `-1022 ≤ e ≤ 1023`.
+fn pow2(e: i64) -> f64 {
+    f64::from_bits(((e + 1023) as u64) << 52)
+}
+
 /// Transmission zeros and gain of the single-input single-output system `(A, b, c, d)`
 /// by the orthogonal reduction of the module docs. `None` when the Schur iteration fails.
 pub fn zeros_and_gain(
@@ -173,9 +306,9 @@ pub fn zeros_and_gain(
     b: &DVector<f64>,
     c: &DVector<f64>,
     d: f64,
-) -> Option<(Vec<C64>, f64)> {
+) -> Option<(Vec<C64>, Gain)> {
     let (mut a, mut b, mut c, mut d) = (a.clone(), b.clone(), c.clone(), d);
-    let mut gain = 1.0;
+    let mut gain = Gain::ONE;
     let mut first = true;
     loop {
         let n = a.nrows();
@@ -191,7 +324,7 @@ pub fn zeros_and_gain(
             } else {
                 crate::eig::eigenvalues(&(&a - &b * c.transpose() / d))?
             };
-            return Some((zeros, gain * d));
+            return Some((zeros, gain.times(d)));
         }
         let c_zero = if first {
             c.iter().all(|&x| x == 0.0)
@@ -199,7 +332,7 @@ pub fn zeros_and_gain(
             c.norm() <= RANK_TOL * a.norm().max(f64::MIN_POSITIVE)
         };
         if n == 0 || c_zero {
-            return Some((Vec::new(), 0.0));
+            return Some((Vec::new(), Gain::ZERO));
         }
         // Householder reflection H (symmetric, orthogonal) with H cᵀ = γ e_n.
         let gamma = -c[n - 1].signum() * c.norm();
@@ -208,7 +341,7 @@ pub fn zeros_and_gain(
         let h = DMatrix::identity(n, n) - &w * w.transpose() * (2.0 / w.norm_squared());
         let at = &h * &a * &h;
         let bt = &h * &b;
-        gain *= gamma;
+        gain = gain.times(gamma);
         // The last state is the output over γ: delete its row of the pencil and column.
         let m = n - 1;
         c = DVector::from_iterator(m, at.view((m, 0), (1, m)).iter().copied());
@@ -264,17 +397,21 @@ pub fn transfer_function(
     c.rows_mut(0, n).copy_from(&out.row);
     let poles =
         crate::eig::eigenvalues(&a).ok_or_else(|| fail("the eigenvalues of A did not converge"))?;
-    let d = out.feedthrough[input];
+    let d = out.feedthrough_of(input);
     let (zeros, gain) = if d == 0.0 && !structurally_coupled(sys, input, out) {
-        (Vec::new(), 0.0)
+        (Vec::new(), Gain::ZERO)
     } else {
         zeros_and_gain(&a, &b, &c, d)
             .ok_or_else(|| fail("the eigenvalues of the reduced pencil did not converge"))?
     };
-    if !gain.is_finite() || poles.iter().chain(&zeros).any(|z| !z.is_finite()) {
+    if !gain.mantissa.is_finite() || poles.iter().chain(&zeros).any(|z| !z.is_finite()) {
         return Err(fail("not finite for these parameters"));
     }
-    Ok(TransferFunction { poles, zeros, gain })
+    Ok(TransferFunction {
+        poles,
+        zeros,
+        gain,
+    })
 }
 
 /// [`transfer_function`] of a model at parameters `p`, output named as in [`output_row`].
