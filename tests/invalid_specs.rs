@@ -335,6 +335,17 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
+    // Issue 27 item 10: literals that underflow are refused, not read as 0.
+    (
+        "underflow",
+        "parts/underflow.yaml:5:14",
+        "`1e-400` is below the smallest normal double",
+    ),
+    (
+        "underflow-subnormal",
+        "parts/underflow-subnormal.yaml:5:14",
+        "`1e-310` is below the smallest normal double",
+    ),
 ];
 
 fn dir() -> PathBuf {
@@ -434,4 +445,36 @@ fn mangled_specs_never_panic() {
         rejected > 50,
         "mangling should break most specs, broke {rejected}"
     );
+}
+
+/// The `nan` fixture's part with `k` set to `value` (a YAML scalar), loaded from memory.
+fn load_with_k(value: &str) -> Result<seatdyn_spec::ResolvedModel, String> {
+    let part = std::fs::read_to_string(root().join(dir()).join("parts/nan.yaml"))
+        .unwrap()
+        .replace("value: NaN", &format!("value: {value}"));
+    let read = |p: &Path| -> std::io::Result<String> {
+        if p.ends_with("parts/k.yaml") {
+            Ok(part.clone())
+        } else {
+            Ok("model: k\nparts:\n  - file: parts/k.yaml\n".into())
+        }
+    };
+    seatdyn_spec::load_model_with(Path::new("k.yaml"), &read).map_err(|e| e.to_string())
+}
+
+/// Issue 27 item 18: an expression nested 10 000 deep and one of 100 000 signs overflowed
+/// the stack (exit 134). Now the first is refused at the parenthesis past the limit, and
+/// the second is read (99 999 minus signs: the negation, caught as a negative stiffness).
+#[test]
+fn deep_expressions_are_bounded_not_a_stack_overflow() {
+    let deep = format!("\"{}1000{}\"", "(".repeat(10_000), ")".repeat(10_000));
+    let err = load_with_k(&deep).unwrap_err();
+    // Column 14 is the opening quote; the 65th `(` is past the limit of 64.
+    assert!(err.starts_with("parts/k.yaml:5:79:"), "{}", &err[..err.len().min(200)]);
+    assert!(err.contains("parentheses nest deeper than 64 levels"), "{}", &err[..200]);
+    assert!(err.len() < 500, "the message repeats the expression: {} bytes", err.len());
+    let signs = format!("\"{}1000\"", "-".repeat(99_999));
+    let err = load_with_k(&signs).unwrap_err();
+    assert!(err.contains("must not be negative, got `-----"), "{}", &err[..err.len().min(300)]);
+    assert!(err.ends_with("(100003 characters)` = -1000"), "{}", &err[..err.len().min(300)]);
 }

@@ -10,9 +10,14 @@
 //! ```
 //!
 //! Errors carry the character offset of the offending character so the loader can point
-//! at it (`file:line:column`).
+//! at it (`file:line:column`). Parentheses nest at most [`MAX_DEPTH`] deep and a run of
+//! signs is read in a loop, so no text can overflow the stack. A literal must be a normal
+//! double: `1e400` (infinite) and `1e-400` (rounds to 0) are refused, not read as ∞ or 0.
 
 use std::collections::HashMap;
+
+/// Deepest nesting of parentheses an expression may use.
+pub(crate) const MAX_DEPTH: usize = 64;
 
 /// An error at a character offset of the scalar's text.
 #[derive(Debug, PartialEq)]
@@ -26,6 +31,7 @@ pub(crate) fn eval(text: &str, vars: &HashMap<String, f64>) -> Result<f64, ExprE
     let mut p = Parser {
         s: text.chars().collect(),
         i: 0,
+        depth: 0,
         vars,
     };
     p.skip_ws();
@@ -46,9 +52,46 @@ pub(crate) fn eval(text: &str, vars: &HashMap<String, f64>) -> Result<f64, ExprE
     Ok(v)
 }
 
+/// `text` as quoted in a message: whole up to 60 characters, else its first 40 and a
+/// count (a megabyte scalar must not make a megabyte message).
+pub(crate) fn abbrev(text: &str) -> String {
+    let n = text.chars().count();
+    if n <= 60 {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(40).collect();
+        format!("{head}… ({n} characters)")
+    }
+}
+
+/// A literal's value if it is a normal double (or written as zero): `1e400` (infinite) and
+/// `1e-400` (rounds to 0, or to a subnormal without precision) are refused with the reason.
+pub(crate) fn literal_range(text: &str, v: f64) -> Result<f64, String> {
+    let written_zero = !text
+        .split(['e', 'E'])
+        .next()
+        .is_some_and(|m| m.chars().any(|c| ('1'..='9').contains(&c)));
+    if v.is_infinite() {
+        Err(format!(
+            "`{}` is beyond double precision (largest 1.8e308)",
+            abbrev(text)
+        ))
+    } else if !written_zero && v.abs() < f64::MIN_POSITIVE {
+        Err(format!(
+            "`{}` is below the smallest normal double (2.2e-308) and would be read as 0 \
+             or without precision; write 0 for zero",
+            abbrev(text)
+        ))
+    } else {
+        Ok(v)
+    }
+}
+
 struct Parser<'v> {
     s: Vec<char>,
     i: usize,
+    /// Open parentheses around the current position.
+    depth: usize,
     vars: &'v HashMap<String, f64>,
 }
 
@@ -102,17 +145,14 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<f64, ExprError> {
-        match self.peek() {
-            Some('-') => {
-                self.i += 1;
-                Ok(-self.unary()?)
-            }
-            Some('+') => {
-                self.i += 1;
-                self.unary()
-            }
-            _ => self.primary(),
+        // A run of signs in a loop, not by recursion: 100 000 `-` must not overflow.
+        let mut negate = false;
+        while let Some(c @ ('-' | '+')) = self.peek() {
+            negate ^= c == '-';
+            self.i += 1;
         }
+        let v = self.primary()?;
+        Ok(if negate { -v } else { v })
     }
 
     fn primary(&mut self) -> Result<f64, ExprError> {
@@ -120,8 +160,15 @@ impl Parser<'_> {
             None => Err(self.error("the expression ends where a value is expected".into())),
             Some('(') => {
                 let open = self.i;
+                if self.depth == MAX_DEPTH {
+                    return Err(self.error(format!(
+                        "parentheses nest deeper than {MAX_DEPTH} levels"
+                    )));
+                }
                 self.i += 1;
+                self.depth += 1;
                 let v = self.expr()?;
+                self.depth -= 1;
                 if self.peek() != Some(')') {
                     return Err(ExprError {
                         offset: open,
@@ -185,9 +232,17 @@ impl Parser<'_> {
             }
         }
         let text: String = self.s[start..self.i].iter().collect();
-        text.parse::<f64>().map_err(|_| ExprError {
+        let v = text.parse::<f64>().map_err(|_| ExprError {
             offset: start,
-            message: format!("`{text}` is not a number"),
+            message: format!("`{}` is not a number", abbrev(&text)),
+        })?;
+        let message = match literal_range(&text, v) {
+            Ok(v) => return Ok(v),
+            Err(m) => m,
+        };
+        Err(ExprError {
+            offset: start,
+            message,
         })
     }
 }
@@ -235,5 +290,29 @@ mod tests {
             eval("2 * $y", &v).unwrap_err().message,
             "unknown variable `$y`"
         );
+    }
+
+    /// Issue 27 item 18: 10 000 nested parentheses and 100 000 signs overflowed the
+    /// stack (exit 134); item 10: `1e-400` was read as 0 and `1e400` as infinity.
+    #[test]
+    fn depth_signs_and_literals_at_the_edges_are_bounded() {
+        let v = vars();
+        let deep = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
+        let e = eval(&deep, &v).unwrap_err();
+        assert_eq!(e.offset, MAX_DEPTH);
+        assert!(e.message.contains("nest deeper than 64"), "{}", e.message);
+        let ok = format!("{}2{}", "(".repeat(MAX_DEPTH), ")".repeat(MAX_DEPTH));
+        assert_eq!(eval(&ok, &v).unwrap(), 2.0);
+        // 100 000 minus signs: an even count is the value itself, an odd one its negation.
+        assert_eq!(eval(&format!("{}3", "-".repeat(100_000)), &v).unwrap(), 3.0);
+        assert_eq!(eval(&format!("{}3", "-".repeat(99_999)), &v).unwrap(), -3.0);
+        assert_eq!(eval(&format!("{}3", "+-".repeat(50_001)), &v).unwrap(), -3.0);
+        for bad in ["1e-400", "1e-310", "2.5e-320", "1e400", "1e309", "0.1e-307"] {
+            let e = eval(bad, &v).unwrap_err();
+            assert_eq!(e.offset, 0, "{bad}");
+        }
+        for (ok, x) in [("0e-400", 0.0), ("0.000e999", 0.0), ("2.2251e-308", 2.2251e-308), ("1.7e308", 1.7e308)] {
+            assert_eq!(eval(ok, &v).unwrap(), x, "{ok}");
+        }
     }
 }

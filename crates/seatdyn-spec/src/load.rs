@@ -211,23 +211,28 @@ impl<'r> Loader<'r> {
     /// (`$angle + 90`, `-$x / 2`); errors point at the offending character.
     fn number(&self, s: &S<String>, vars: &HashMap<String, f64>) -> Result<f64> {
         let t = s.as_str().trim();
+        let short = crate::expr::abbrev(t);
         // A plain number reads exactly as before (and `NaN`/`inf` are caught below).
         let v = match t.parse::<f64>() {
+            Ok(v) if v.is_finite() => match crate::expr::literal_range(t, v) {
+                Ok(v) => v,
+                Err(m) => return self.err(s.span(), m),
+            },
             Ok(v) => v,
             Err(_) => match crate::expr::eval(t, vars) {
                 Ok(v) => v,
                 Err(e) if e.offset == 0 && !t.contains(['$', '+', '-', '*', '/', '(', ')']) => {
-                    return self.err(s.span(), format!("`{t}` is not a number"))
+                    return self.err(s.span(), format!("`{short}` is not a number"))
                 }
                 Err(e) => {
                     let lead = s.as_str().len() - s.as_str().trim_start().len();
                     let loc = self.loc_in_scalar(s.span(), lead + e.offset);
-                    return Err(at(&loc, format!("in `{t}`: {}", e.message)));
+                    return Err(at(&loc, format!("in `{short}`: {}", e.message)));
                 }
             },
         };
         if !v.is_finite() {
-            return self.err(s.span(), format!("`{t}` is not a finite number"));
+            return self.err(s.span(), format!("`{short}` is not a finite number"));
         }
         Ok(v)
     }

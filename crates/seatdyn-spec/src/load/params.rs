@@ -46,24 +46,27 @@ impl<'r> Loader<'r> {
                 let Some(v) = &d.value else {
                     return self.err(name.span(), format!("parameter `{n}` has no `value`"));
                 };
-                let x = self.number(v, &part.vars)? * factor;
+                let x0 = self.number(v, &part.vars)?;
+                let x = x0 * factor;
+                // The value as written (an expression abbreviated, with its value).
+                let written = match v.as_str().trim().parse::<f64>() {
+                    Ok(_) => v.as_str().trim().to_string(),
+                    Err(_) => format!("`{}` = {x0}", crate::expr::abbrev(v.as_str().trim())),
+                };
                 let bad = match role {
                     ParamRole::Mass | ParamRole::Inertia if x <= 0.0 => Some(format!(
-                        "{} `{n}` must be positive, got {}",
+                        "{} `{n}` must be positive, got {written}",
                         role.describe(),
-                        v.as_str()
                     )),
                     _ if x < 0.0 => Some(format!(
-                        "{} `{n}` must not be negative, got {}",
+                        "{} `{n}` must not be negative, got {written}",
                         role.describe(),
-                        v.as_str()
                     )),
                     // Subnormal (or overflowing once in SI) values break the solver's scaling.
                     _ if !(x == 0.0 || x.is_normal()) => Some(format!(
-                        "{} `{n}` = {} is not a representable value in SI (use 0 or a number \
-                         between 2.2e-308 and 1.8e308)",
+                        "{} `{n}` = {written} is not a representable value in SI (use 0 or a \
+                         number between 2.2e-308 and 1.8e308)",
                         role.describe(),
-                        v.as_str()
                     )),
                     _ => None,
                 };

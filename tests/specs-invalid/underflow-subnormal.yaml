@@ -1,0 +1,3 @@
+model: underflow-subnormal
+parts:
+  - file: parts/underflow-subnormal.yaml

@@ -1,0 +1,3 @@
+model: underflow
+parts:
+  - file: parts/underflow.yaml
