@@ -335,7 +335,18 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
-    // Issue 27 item 10: literals that underflow are refused, not read as 0.
+    // Issue 27 item 10: angles beyond one turn (21° + 360e13° lost its 21° to rounding;
+    // 1e300° was called a free mode), literals that underflow (read as 0).
+    (
+        "angle-out-of-range",
+        "parts/angle-out-of-range.yaml:9:57",
+        "angle `21 + 360 * 1e13` = 3.600000000000021e15° is outside -360° to 360°",
+    ),
+    (
+        "angle-huge",
+        "parts/angle-huge.yaml:9:",
+        "angle `1e300` = 1e300° is outside -360° to 360°: write it within one turn",
+    ),
     (
         "underflow",
         "parts/underflow.yaml:5:14",

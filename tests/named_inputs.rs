@@ -455,3 +455,50 @@ fn mangled_input_declarations_never_panic() {
     }
     assert!(rejected > 100, "most edits break the spec ({rejected})");
 }
+
+/// Issue 27 items 4 and 9: the road height is world +z, so a wheel input declared along
+/// −z is driven by minus the road in `power --spectrum road:…` as in `ride` (it was driven
+/// against the road: another power); and power from a vertical input is booked under z.
+#[test]
+fn a_wheel_declared_along_minus_z_follows_the_road_and_books_under_z() {
+    use seatdyn::power::{DamperSet, PowerOptions};
+    use seatdyn::spectral_power::{mean_absorbed_power, Band, Spectrum};
+    let up = derive(MODEL, &bar(1200.0, -1200.0));
+    let flipped_text = bar(1200.0, -1200.0).replace(
+        "z_r: {kind: displacement, ground: road_r, axis: z,",
+        "z_r: {kind: displacement, ground: road_r, angle_deg: -90,",
+    );
+    assert_ne!(flipped_text, bar(1200.0, -1200.0));
+    let down = derive(MODEL, &flipped_text);
+    assert_eq!(down.inputs[1].axis, [0.0, -1.0]);
+    let opts = PowerOptions {
+        dampers: DamperSet::All,
+        ..PowerOptions::default()
+    };
+    let band = Band::new(0.2, 40.0).unwrap();
+    let v = 15.0;
+    let power = |d: &ModelDescription| {
+        let sp = Spectrum::road(d, road, v, "road").unwrap();
+        mean_absorbed_power(d, &d.defaults(), &sp, band, &opts, 1e-6).unwrap()
+    };
+    let (a, b) = (power(&up), power(&down));
+    // The same physical motion of the rear ground either way: the same power.
+    assert!((a.total_w - b.total_w).abs() < 1e-12 * a.total_w, "{} vs {}", a.total_w, b.total_w);
+    // The road is vertical: all of it under z.
+    assert_eq!(a.per_axis_w, [0.0, a.total_w]);
+    // `ride`'s coherent spectrum agrees on the sign.
+    let grid = random_grid(400);
+    let ra = road_spectrum(&up, &up.defaults(), &road, v, &grid).unwrap();
+    let rb = road_spectrum(&down, &down.defaults(), &road, v, &grid).unwrap();
+    // (ride counts the occupant's dampers, which this bar has none of: compare the motion.)
+    for (x, y) in ra.dof_rms.iter().zip(&rb.dof_rms) {
+        assert!((x.0 - y.0).abs() <= 1e-12 * x.0 && (x.1 - y.1).abs() <= 1e-12 * x.1, "{x:?} vs {y:?}");
+    }
+    // One spectrum per named input: vertical inputs (either sign) under z.
+    let psds: Vec<(usize, seatdyn::spectral_power::Psd)> =
+        vec![(0, Box::new(road)), (1, Box::new(road))];
+    let ind = Spectrum::per_input(&down, psds, "independent");
+    let r = mean_absorbed_power(&down, &down.defaults(), &ind, band, &opts, 1e-7).unwrap();
+    assert_eq!(r.per_axis_w[0], 0.0, "a vertical input booked under x: {:?}", r.per_axis_w);
+    assert!((r.per_axis_w[1] - r.total_w).abs() < 1e-12 * r.total_w);
+}

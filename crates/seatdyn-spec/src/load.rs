@@ -237,6 +237,27 @@ impl<'r> Loader<'r> {
         Ok(v)
     }
 
+    /// An angle in degrees (a scalar), in radians. Refused outside one turn either way:
+    /// `21 + 360e13` would lose the 21° to rounding and `1e300` has no direction at all.
+    pub(crate) fn angle(&self, s: &S<String>, vars: &HashMap<String, f64>) -> Result<f64> {
+        let deg = self.number(s, vars)?;
+        if deg.abs() > 360.0 {
+            let shown = if deg.abs() < 1e6 {
+                format!("{deg}")
+            } else {
+                format!("{deg:e}")
+            };
+            return self.err(
+                s.span(),
+                format!(
+                    "angle `{}` = {shown}° is outside -360° to 360°: write it within one turn",
+                    crate::expr::abbrev(s.as_str().trim())
+                ),
+            );
+        }
+        Ok(deg.to_radians())
+    }
+
     /// The location of character `offset` of a one-line scalar (after its opening quote,
     /// if it is quoted).
     fn loc_in_scalar(&self, span: &Span, offset: usize) -> Loc {

@@ -60,6 +60,10 @@ struct Source<'a> {
     psd: Psd<'a>,
     amp: Vec<f64>,
     delay: Vec<f64>,
+    /// The world axis (0 = x, 1 = z) the source moves grounds along, when it is one: its
+    /// power is booked there in [`SpectralPower::per_axis_w`]. `None` for a rotation, a
+    /// force or an inclined displacement.
+    axis: Option<usize>,
 }
 
 impl Source<'_> {
@@ -98,6 +102,7 @@ impl<'a> Spectrum<'a> {
                 vec![0.0, 1.0]
             },
             delay: vec![0.0, 0.0],
+            axis: Some(j),
         };
         Spectrum {
             sources: vec![axis("x0", Box::new(x0), 0), axis("z0", Box::new(z0), 1)],
@@ -128,11 +133,17 @@ impl<'a> Spectrum<'a> {
             .map(|(j, psd)| {
                 let mut amp = vec![0.0; m];
                 amp[j] = 1.0;
+                let u = &desc.inputs[j];
+                let axis = match u.kind {
+                    seatdyn_core::InputKind::Displacement => (0..2).find(|&a| u.axis[1 - a] == 0.0),
+                    _ => None,
+                };
                 Source {
-                    name: desc.inputs[j].name.clone(),
+                    name: u.name.clone(),
                     psd,
                     amp,
                     delay: vec![0.0; m],
+                    axis,
                 }
             })
             .collect();
@@ -154,15 +165,20 @@ impl<'a> Spectrum<'a> {
         label: impl Into<String>,
     ) -> Result<Self, Error> {
         let d = crate::ride::wheel_delays(desc, speed_m_s)?;
+        // The road height is world +z: a wheel input declared along −z moves by −1 per
+        // unit of road, as in `ride` ([`ModelDescription::rigid_input`]).
+        let sign = desc.rigid_input(1);
         Ok(Spectrum {
             sources: vec![Source {
                 name: "road".into(),
                 psd: Box::new(road),
                 amp: d
                     .iter()
-                    .map(|t| if t.is_some() { 1.0 } else { 0.0 })
+                    .zip(&sign)
+                    .map(|(t, s)| if t.is_some() { *s } else { 0.0 })
                     .collect(),
                 delay: d.iter().map(|t| t.unwrap_or(0.0)).collect(),
+                axis: Some(1),
             }],
             rigid: false,
             support: None,
@@ -231,7 +247,9 @@ impl Band {
 #[derive(Clone, Debug)]
 pub struct SpectralPower {
     pub total_w: f64,
-    /// Contribution of the x0 and z0 spectra (of the first two sources otherwise).
+    /// Contribution of the sources moving the grounds along world x and along world z
+    /// (x0 and z0; a named displacement input along ±x or ±z; the road, vertical). A
+    /// rotation, a force or an inclined input counts in neither.
     pub per_axis_w: [f64; 2],
     /// Contribution of each independent source, by name (`x0`, `z0`; an input's name; `road`).
     pub per_source_w: Vec<(String, f64)>,
@@ -369,10 +387,14 @@ pub fn mean_absorbed_power(
     let per_source: Vec<f64> = (0..spectrum.sources.len())
         .map(|k| prev.iter().map(|x| x[k]).sum())
         .collect();
-    let per_axis_w = [
-        per_source.first().copied().unwrap_or(0.0),
-        per_source.get(1).copied().unwrap_or(0.0),
-    ];
+    // Each source under the world axis it moves the grounds along (none for a rotation,
+    // a force or an inclined input: those are in `per_source_w` alone).
+    let mut per_axis_w = [0.0; 2];
+    for (src, w) in spectrum.sources.iter().zip(&per_source) {
+        if let Some(a) = src.axis {
+            per_axis_w[a] += w;
+        }
+    }
     Ok(SpectralPower {
         total_w: per_source.iter().sum(),
         per_axis_w,

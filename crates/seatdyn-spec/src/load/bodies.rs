@@ -247,7 +247,7 @@ impl<'r> Loader<'r> {
                 let loc = self.loc(r.about.span());
                 let (pb, pp) = self.split_point(r.about.as_str(), &loc, bodies, body_ix)?;
                 let pivot = self.point_pos(bodies, body_ix, pb, &pp, 0)?;
-                let angle = self.number(&r.angle_deg, &part.vars)?.to_radians();
+                let angle = self.angle(&r.angle_deg, &part.vars)?;
                 for i in ids {
                     move_body(&mut bodies[i], angle, pivot, [0.0, 0.0]);
                 }

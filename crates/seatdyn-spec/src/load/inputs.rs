@@ -178,7 +178,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 ),
             },
             (None, Some(a)) => {
-                let t = self.l.number(a, &part.vars)?.to_radians();
+                let t = self.l.angle(a, &part.vars)?;
                 let c = |v: f64| if v.abs() < 1e-15 { 0.0 } else { v };
                 Ok([c(t.cos()), c(t.sin())])
             }

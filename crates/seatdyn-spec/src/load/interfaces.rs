@@ -37,7 +37,7 @@ impl<'r> Loader<'r> {
                     );
                 }
                 let angle = match &d.angle_deg {
-                    Some(a) => self.number(a, &part.vars)?.to_radians(),
+                    Some(a) => self.angle(a, &part.vars)?,
                     None => 0.0,
                 };
                 interfaces.insert(

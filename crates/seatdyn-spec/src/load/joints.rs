@@ -107,7 +107,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     ))
                 }
             },
-            (None, Some(an)) => self.l.number(an, vars)?.to_radians(),
+            (None, Some(an)) => self.l.angle(an, vars)?,
             _ => {
                 return Err(at(
                     &self.l.loc(j.span()),

@@ -28,7 +28,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         let axis = match (&d.angle_deg, &d.through) {
             (Some(an), None) => {
                 let th = self.frame_angle(&d.frame, t.frame.unwrap_or(0.0))?
-                    + self.l.number(an, vars)?.to_radians();
+                    + self.l.angle(an, vars)?;
                 [th.cos(), th.sin()]
             }
             (None, Some(th)) => {

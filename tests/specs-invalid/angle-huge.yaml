@@ -1,0 +1,3 @@
+model: angle-huge
+parts:
+  - file: parts/angle-huge.yaml
