@@ -17,6 +17,17 @@ fn per_axis(v: &[Vec<C64>; 2]) -> Value {
     json!({"x": pairs(&v[0]), "z": pairs(&v[1])})
 }
 
+/// The axes along which the seat pan moves (a quantity over its motion is defined).
+fn moving(v: &[Vec<C64>; 2], moves: [bool; 2]) -> Value {
+    let mut m = serde_json::Map::new();
+    for (a, ax) in AXES.iter().enumerate() {
+        if moves[a] {
+            m.insert(ax.to_string(), pairs(&v[a]));
+        }
+    }
+    Value::Object(m)
+}
+
 fn to_json(l: &Loaded, b: &Biodynamics) -> Value {
     let mut out = json!({
         "model": l.desc.name,
@@ -24,21 +35,27 @@ fn to_json(l: &Loaded, b: &Biodynamics) -> Value {
         "apparent_mass_kg": per_axis(&b.apparent_mass),
         "impedance_n_s_m": per_axis(&b.impedance),
         "driving_point": {
-            "apparent_mass_kg": per_axis(&b.apparent_mass_seat),
-            "impedance_n_s_m": per_axis(&b.impedance_seat),
+            "apparent_mass_kg": moving(&b.apparent_mass_seat, b.seat_moves),
+            "impedance_n_s_m": moving(&b.impedance_seat, b.seat_moves),
         },
         "definitions": {
             "apparent_mass_kg": "seat-pan force on the occupant / floor acceleration, per input axis",
             "impedance_n_s_m": "seat-pan force on the occupant / floor velocity, per input axis",
             "driving_point": "the same over the seat-pan surface's motion",
             "stht": "head motion / seat-pan surface motion; first letter the head axis, second the input axis",
+            "undefined": "quantities over the seat-pan surface's motion along an axis it does not move along (a cushion without x motion) are left out",
         },
     });
     if let Some(t) = &b.stht {
-        out["stht"] = json!({
-            "zz": pairs(&t[1][1]), "xx": pairs(&t[0][0]),
-            "xz": pairs(&t[0][1]), "zx": pairs(&t[1][0]),
-        });
+        let mut m = serde_json::Map::new();
+        for (h, hx) in AXES.iter().enumerate() {
+            for (i, ix) in AXES.iter().enumerate() {
+                if b.seat_moves[i] {
+                    m.insert(format!("{hx}{ix}"), pairs(&t[h][i]));
+                }
+            }
+        }
+        out["stht"] = Value::Object(m);
     }
     out
 }
@@ -49,11 +66,13 @@ fn columns(b: &Biodynamics) -> Vec<(String, &'static str, &[C64])> {
     for (a, ax) in AXES.iter().enumerate() {
         c.push((format!("apms_{ax}"), "kg", &b.apparent_mass[a]));
         c.push((format!("dpmi_{ax}"), "n_s_m", &b.impedance[a]));
-        c.push((format!("apms_seat_{ax}"), "kg", &b.apparent_mass_seat[a]));
+        if b.seat_moves[a] {
+            c.push((format!("apms_seat_{ax}"), "kg", &b.apparent_mass_seat[a]));
+        }
     }
     if let Some(t) = &b.stht {
         for (h, hx) in AXES.iter().enumerate() {
-            for (i, ix) in AXES.iter().enumerate() {
+            for (i, ix) in AXES.iter().enumerate().filter(|(i, _)| b.seat_moves[*i]) {
                 c.push((format!("stht_{hx}{ix}"), "", &t[h][i]));
             }
         }

@@ -1,13 +1,12 @@
 //! `seatdyn iso2631 <record.csv>`: a measured acceleration time history evaluated per
 //! ISO 2631-1. The CSV names its columns with units: `time_s` and any of `ax_m_s2`,
-//! `ay_m_s2`, `az_m_s2` (or `ax_g`, … in units of standard gravity).
+//! `ay_m_s2`, `az_m_s2` (or `ax_g`, … in units of standard gravity), read by
+//! `seatdyn::record_csv` (the reader `ride --floor-accel` uses too). Each axis's mean is
+//! removed before weighting and reported.
 
 use seatdyn::iso2631::{Axis, HealthZone, Location};
 use seatdyn::record::{evaluate_record, AxisEvaluation, RecordEvaluation};
 use serde_json::{json, Map, Value};
-
-/// Standard gravity (m/s²), for columns given in g.
-const G: f64 = 9.80665;
 
 pub struct Request<'a> {
     pub path: &'a str,
@@ -19,98 +18,24 @@ pub struct Request<'a> {
     pub csv: bool,
 }
 
+/// The record as read (means removed) and the means it had.
 struct Record {
     fs_hz: f64,
     axes: Vec<(Axis, Vec<f64>)>,
-}
-
-fn axis_of(name: &str) -> Option<(Axis, f64)> {
-    let (ax, unit) = name.split_once('_')?;
-    let axis = match ax {
-        "ax" => Axis::X,
-        "ay" => Axis::Y,
-        "az" => Axis::Z,
-        _ => return None,
-    };
-    let scale = match unit {
-        "m_s2" => 1.0,
-        "g" => G,
-        _ => return None,
-    };
-    Some((axis, scale))
+    /// Each axis's mean (m/s²), removed before weighting: a static offset (gravity, a
+    /// sensor's bias) is not vibration, and would count as a step at the record's start.
+    means: Vec<(Axis, f64)>,
 }
 
 fn read(path: &str) -> Result<Record, String> {
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines.next().ok_or(format!("{path}: the file is empty"))?;
-    let names: Vec<&str> = header
-        .trim_start_matches('\u{feff}')
-        .split(',')
-        .map(str::trim)
-        .collect();
-    if names.first() != Some(&"time_s") {
-        return Err(format!(
-            "{path}:1: the first column must be `time_s` (header with units: time_s,ax_m_s2,ay_m_s2,az_m_s2), got `{}`",
-            names.first().unwrap_or(&"")
-        ));
-    }
-    let mut cols = Vec::new();
-    for n in &names[1..] {
-        let a = axis_of(n).ok_or(format!(
-            "{path}:1: unknown column `{n}` (use ax_m_s2, ay_m_s2, az_m_s2 or ax_g, ay_g, az_g)"
-        ))?;
-        if cols.iter().any(|(b, _): &(Axis, f64)| *b == a.0) {
-            return Err(format!("{path}:1: axis of `{n}` appears twice"));
-        }
-        cols.push(a);
-    }
-    if cols.is_empty() {
-        return Err(format!("{path}:1: no acceleration column"));
-    }
-    let mut t = Vec::new();
-    let mut data: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
-    for (i, line) in lines {
-        let v: Vec<&str> = line.split(',').map(str::trim).collect();
-        if v.len() != names.len() {
-            return Err(format!(
-                "{path}:{}: expected {} columns, got {}",
-                i + 1,
-                names.len(),
-                v.len()
-            ));
-        }
-        let num = |s: &str, col: &str| -> Result<f64, String> {
-            s.parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or(format!(
-                    "{path}:{}: `{s}` in column `{col}` is not a finite number",
-                    i + 1
-                ))
-        };
-        t.push(num(v[0], "time_s")?);
-        for (k, d) in data.iter_mut().enumerate() {
-            d.push(num(v[k + 1], names[k + 1])? * cols[k].1);
-        }
-    }
-    if t.len() < 2 {
-        return Err(format!("{path}: needs at least two samples"));
-    }
-    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
-    let uniform = t
-        .windows(2)
-        .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-6 * dt);
-    if !(dt > 0.0) || !uniform {
-        return Err(format!("{path}: `time_s` must increase in uniform steps"));
-    }
+    let mut rec = seatdyn::record_csv::parse(&text, path)?;
+    let means = rec.remove_means();
     Ok(Record {
-        fs_hz: 1.0 / dt,
-        axes: cols.iter().map(|c| c.0).zip(data).collect(),
+        fs_hz: rec.fs_hz,
+        axes: rec.axes,
+        means,
     })
 }
 
@@ -122,16 +47,28 @@ fn axis_name(a: Axis) -> &'static str {
     }
 }
 
-fn axis_json(e: &AxisEvaluation) -> Value {
-    json!({
+fn axis_json(e: &AxisEvaluation, mean: f64) -> Value {
+    let mut v = json!({
         "weighting": e.weighting.name(),
         "k_comfort": e.k_comfort,
         "a_w_m_s2": e.summary.a_w,
         "vdv_m_s1_75": e.summary.vdv,
         "mtvv_m_s2": e.summary.mtvv,
-        "crest_factor": e.summary.crest_factor,
         "additional_methods_needed": e.additional_methods_needed,
-    })
+        "mean_removed_m_s2": mean,
+    });
+    // Peak over r.m.s. is undefined for an axis without vibration: left out.
+    if e.summary.crest_factor.is_finite() {
+        v["crest_factor"] = json!(e.summary.crest_factor);
+    }
+    v
+}
+
+fn mean_of(rec: &Record, axis: Axis) -> f64 {
+    rec.means
+        .iter()
+        .find(|(a, _)| *a == axis)
+        .map_or(0.0, |m| m.1)
 }
 
 fn zone(z: HealthZone) -> &'static str {
@@ -145,7 +82,7 @@ fn zone(z: HealthZone) -> &'static str {
 fn to_json(r: &Request, rec: &Record, ev: &RecordEvaluation, pick: &AxisEvaluation) -> Value {
     let mut axes = Map::new();
     for e in &ev.axes {
-        axes.insert(axis_name(e.axis).into(), axis_json(e));
+        axes.insert(axis_name(e.axis).into(), axis_json(e, mean_of(rec, e.axis)));
     }
     let mut out = json!({
         "file": r.path,
@@ -156,11 +93,13 @@ fn to_json(r: &Request, rec: &Record, ev: &RecordEvaluation, pick: &AxisEvaluati
         "a_w_m_s2": pick.summary.a_w,
         "vdv_m_s1_75": pick.summary.vdv,
         "mtvv_m_s2": pick.summary.mtvv,
-        "crest_factor": pick.summary.crest_factor,
         "axes": axes,
         "vector_sum_m_s2": ev.vector_sum,
         "comfort": ev.comfort.primary.label(),
     });
+    if pick.summary.crest_factor.is_finite() {
+        out["crest_factor"] = json!(pick.summary.crest_factor);
+    }
     if let Some(m) = ev.msdv_z {
         out["msdv_m_s1_5"] = json!(m);
     }
@@ -190,19 +129,36 @@ fn text(r: &Request, rec: &Record, ev: &RecordEvaluation) -> String {
         "crest"
     );
     for e in &ev.axes {
+        let crest = if e.summary.crest_factor.is_finite() {
+            format!("{:.2}", e.summary.crest_factor)
+        } else {
+            "-".into() // no vibration on this axis: peak over r.m.s. is undefined
+        };
         s += &format!(
-            "{:>4} {:>6} {:>10.4} {:>10.4} {:>10.4} {:>7.2}{}\n",
+            "{:>4} {:>6} {:>10.4} {:>10.4} {:>10.4} {:>7}{}\n",
             axis_name(e.axis),
             e.weighting.name(),
             e.summary.a_w,
             e.summary.mtvv,
             e.summary.vdv,
-            e.summary.crest_factor,
+            crest,
             if e.additional_methods_needed {
                 "  (additional method advised, 6.3.3)"
             } else {
                 ""
             }
+        );
+    }
+    let means: Vec<String> = rec
+        .means
+        .iter()
+        .filter(|m| m.1 != 0.0)
+        .map(|(a, m)| format!("{} {m:.4}", axis_name(*a)))
+        .collect();
+    if !means.is_empty() {
+        s += &format!(
+            "mean removed before weighting (a static offset, not vibration): {} m/s2\n",
+            means.join(", ")
         );
     }
     s += &format!(

@@ -121,7 +121,9 @@ enum Command {
         /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
         #[arg(long)]
         fore_aft_psd: Option<String>,
-        /// Measured floor acceleration as CSV `t_s,ax_m_s2,az_m_s2` (replaces road and vehicle).
+        /// Measured floor acceleration as CSV with a header naming each column and unit, as
+        /// `iso2631` reads it: `time_s`, `az_m_s2` (or `az_g`) and optionally `ax_m_s2`
+        /// (`ax_g`), any order; each axis's mean is removed (replaces road and vehicle).
         #[arg(long)]
         floor_accel: Option<String>,
         /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].

@@ -65,41 +65,31 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
     Ok(v)
 }
 
-/// `t,ax,az` rows (s, m/s²) of a measured floor acceleration; returns (dt, ax, az).
-fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>), String> {
+/// A floor record for `--floor-accel` through the one record reader (`iso2631`'s): columns
+/// by name and unit, means removed (a static offset integrated twice is a parabola, not a
+/// floor motion). The x column may be absent (vertical only); a y column is refused, as
+/// the model is planar. Returns `dt`, `ax`, `az` and the means removed (x, z).
+fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>, [f64; 2]), String> {
+    use seatdyn::iso2631::Axis;
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
-    let (mut t, mut ax, mut az) = (Vec::new(), Vec::new(), Vec::new());
-    let mut header_seen = false;
-    for (i, line) in text.lines().enumerate() {
-        let l = line.trim();
-        if l.is_empty() || l.starts_with('#') {
-            continue;
-        }
-        let first = !std::mem::replace(&mut header_seen, true);
-        let c: Vec<Option<f64>> = l.split(',').map(|x| x.trim().parse::<f64>().ok()).collect();
-        match c.as_slice() {
-            [Some(a), Some(b), Some(d)] if a.is_finite() && b.is_finite() && d.is_finite() => {
-                t.push(*a);
-                ax.push(*b);
-                az.push(*d);
-            }
-            // The first line that is not a comment may be a header.
-            _ if first => {}
-            _ => return Err(format!("{path}:{}: expected `t_s,ax_m_s2,az_m_s2`", i + 1)),
-        }
+    let mut rec = seatdyn::record_csv::parse(&text, path)?;
+    if rec.axis(Axis::Y).is_some() {
+        return Err(format!(
+            "--floor-accel {path}: the model is planar (x, z): drop the lateral `ay_*` column"
+        ));
     }
-    if t.len() < 16 {
+    let n = rec.axes[0].1.len();
+    if n < 16 {
         return Err(format!("{path}: needs at least 16 samples"));
     }
-    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
-    if !(dt > 0.0)
-        || t.windows(2)
-            .any(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt.max(1e-9) + 1e-9)
-    {
-        return Err(format!("{path}: samples must be uniformly spaced in time"));
-    }
-    Ok((dt, ax, az))
+    let means = rec.remove_means();
+    let mean = |a: Axis| means.iter().find(|m| m.0 == a).map_or(0.0, |m| m.1);
+    let az = rec.axis(Axis::Z).ok_or(format!(
+        "--floor-accel {path}: no vertical column (`az_m_s2` or `az_g`)"
+    ))?;
+    let ax = rec.axis(Axis::X).map_or(vec![0.0; n], <[f64]>::to_vec);
+    Ok((1.0 / rec.fs_hz, ax, az.to_vec(), [mean(Axis::X), mean(Axis::Z)]))
 }
 
 /// Evaluate the ride: the floor motion (measured, or a synthetic road with its exact PSD),
@@ -125,6 +115,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
         z0,
         dt,
         measured_floor,
+        floor_means,
         wheels,
     } = floor_input(l, r, v)?;
     let (sim, hist) = simulate(l, dt, &x0, &z0, wheels.as_deref())?;
@@ -237,6 +228,9 @@ pub fn run(l: &Loaded, r: &Request) -> Result<Value, String> {
     if wheels.is_some() {
         out["wheel_delays_s"] = delays_json(l, v)?;
     }
+    if let Some([x, z]) = floor_means {
+        out["floor_mean_removed_m_s2"] = json!({"x": x, "z": z});
+    }
     Ok(out)
 }
 
@@ -286,6 +280,8 @@ struct FloorInput {
     dt: f64,
     /// The measured floor acceleration `[ax, az]`, if the ride replays one.
     measured_floor: Option<[Vec<f64>; 2]>,
+    /// The means removed from that record, x and z (m/s²).
+    floor_means: Option<[f64; 2]>,
     /// A model with named inputs on a road: one history per input (the wheels the road
     /// profile, delayed by the wheelbase over the speed; the other inputs at rest).
     wheels: Option<Vec<Vec<f64>>>,
@@ -317,9 +313,11 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
     }
     // Inputs: a measured floor record, or a synthetic road (with its exact PSD).
     let mut measured_floor = None;
+    let mut floor_means = None;
     let (spec, x0, z0, dt) = match r.floor_accel {
         Some(path) => {
-            let (dt, ax, az) = read_accel(path)?;
+            let (dt, ax, az, means) = read_accel(path)?;
+            floor_means = Some(means);
             let (x0, z0) = (
                 seatdyn::signal::displacement_from_acceleration(&ax, dt),
                 seatdyn::signal::displacement_from_acceleration(&az, dt),
@@ -363,6 +361,7 @@ fn floor_input(l: &Loaded, r: &Request, v: f64) -> Result<FloorInput, String> {
         z0,
         dt,
         measured_floor,
+        floor_means,
         wheels: None,
     })
 }
@@ -408,6 +407,7 @@ fn wheel_input(
         z0: wheels[lead].clone(),
         dt,
         measured_floor: None,
+        floor_means: None,
         wheels: Some(wheels),
     })
 }

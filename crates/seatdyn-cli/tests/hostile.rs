@@ -6,6 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
 
+#[path = "hostile/issue27.rs"]
+mod issue27;
+
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
@@ -165,7 +168,8 @@ fn f05_subnormal_mass_is_refused() {
     refused(&["modes", "case3-21", "--param", "m_bc=1e-310"], "m_bc");
     refused(
         &["modes", "tests/specs-invalid/hostile/subnormal-pair.yaml"],
-        "representable",
+        // Since issue 27 the literal itself is refused, before any role check.
+        "`4.9e-324` is below the smallest normal double",
     );
     refused(
         &["modes", "tests/specs-invalid/hostile/floating-pair.yaml"],

@@ -156,6 +156,10 @@ pub struct Biodynamics {
     /// Seat-to-head transmissibility `[head axis][input axis]`: head motion over seat-pan
     /// surface motion along the input axis; `None` without a `head` site.
     pub stht: Option<[[Vec<C64>; 2]; 2]>,
+    /// Per input axis: whether the seat-pan surface moves along it, so that the quantities
+    /// over its motion (`apparent_mass_seat`, `impedance_seat`, `stht`) are defined. A
+    /// cushion without x motion has none along x: those entries are 0 and mean nothing.
+    pub seat_moves: [bool; 2],
 }
 
 /// Motion of a site along `axis` for DOF response `q` and floor input `u`.
@@ -213,6 +217,7 @@ pub fn biodynamics(
         apparent_mass_seat: empty(),
         impedance_seat: empty(),
         stht: head.map(|_| [empty(), empty()]),
+        seat_moves: [true, true],
     };
     let k_lu = sys.k.clone().lu();
     for b in 0..2 {
@@ -258,12 +263,24 @@ pub fn biodynamics(
             }
             out.apparent_mass[b][j] = force / accel;
             out.impedance[b][j] = force / iw;
+            if s == C64::new(0.0, 0.0) || !s.is_finite() {
+                out.seat_moves[b] = false;
+                continue;
+            }
             out.apparent_mass_seat[b][j] = force / (s * accel);
             out.impedance_seat[b][j] = force / (s * iw);
             if let (Some(hd), Some(t)) = (head, out.stht.as_mut()) {
                 for (a, row) in t.iter_mut().enumerate() {
                     row[b][j] = site_motion(hd, a, &q, u) / s;
                 }
+            }
+        }
+        if !out.seat_moves[b] {
+            let zero = C64::new(0.0, 0.0);
+            out.apparent_mass_seat[b].fill(zero);
+            out.impedance_seat[b].fill(zero);
+            if let Some(t) = out.stht.as_mut() {
+                t.iter_mut().for_each(|row| row[b].fill(zero));
             }
         }
     }

@@ -57,6 +57,7 @@ pub mod modes;
 pub mod optimize;
 pub mod power;
 pub mod record;
+pub mod record_csv;
 pub mod ride;
 pub mod road;
 pub mod robust;

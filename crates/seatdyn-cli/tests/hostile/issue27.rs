@@ -1,0 +1,121 @@
+//! Issue 27 (hostile input, round two): one test per finding, over the binary.
+
+use super::{refused, run, whole_json};
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+/// A fresh folder under the target directory for this test's files.
+fn scratch(tag: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("issue27-{tag}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A record `header` with 10 s at 400 Hz, each row from `row(t)`.
+fn record(dir: &std::path::Path, name: &str, header: &str, row: impl Fn(f64) -> String) -> String {
+    let mut s = format!("{header}\n");
+    for i in 0..4000 {
+        let t = i as f64 / 400.0;
+        s += &format!("{t},{}\n", row(t));
+    }
+    let p = dir.join(name);
+    std::fs::write(&p, s).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+const G: f64 = 9.80665;
+
+fn a_w(v: &serde_json::Value) -> f64 {
+    v["a_w_m_s2"]["seat.z"].as_f64().unwrap()
+}
+
+/// Item 6: `ride --floor-accel` reads the header: a column in g is scaled, swapped columns
+/// are read by name, unknown units and a non-header are refused (it read g as m/s² and
+/// took the columns by position).
+#[test]
+fn i06_floor_records_are_read_by_their_header() {
+    let d = scratch("i06");
+    let sig = |t: f64| 0.8 * (2.0 * PI * 2.5 * t).sin();
+    let fore = |t: f64| 0.2 * (2.0 * PI * 1.5 * t).sin();
+    let si = record(&d, "si.csv", "time_s,ax_m_s2,az_m_s2", |t| format!("{},{}", fore(t), sig(t)));
+    let g = record(&d, "g.csv", "time_s,ax_g,az_g", |t| format!("{},{}", fore(t) / G, sig(t) / G));
+    let swapped = record(&d, "sw.csv", "time_s,az_m_s2,ax_m_s2", |t| format!("{},{}", sig(t), fore(t)));
+    let ride = |p: &str| whole_json(&["ride", "case3-21", "--floor-accel", p, "--json"]);
+    let base = a_w(&ride(&si));
+    assert!(base > 0.1, "{base}");
+    for p in [&g, &swapped] {
+        let x = a_w(&ride(p));
+        assert!((x - base).abs() < 1e-9 * base, "{p}: {x} vs {base}");
+    }
+    let bad = record(&d, "bad.csv", "time_s,ax_m_s2,az_furlongs", |t| format!("0,{}", sig(t)));
+    refused(&["ride", "case3-21", "--floor-accel", &bad], "unknown column `az_furlongs`");
+    let hello = record(&d, "hello.csv", "hello world", |_| "1".into());
+    refused(&["ride", "case3-21", "--floor-accel", &hello], "the first column must be `time_s`, got `hello world`");
+    let bare = record(&d, "bare.csv", "0,0,0", |t| format!("0,{}", sig(t)));
+    refused(&["ride", "case3-21", "--floor-accel", &bare], "the first line is data");
+    let ms = record(&d, "ms.csv", "t_ms,az_m_s2", |t| format!("{}", sig(t)));
+    refused(&["iso2631", &ms, "--axis", "z"], "time in milliseconds is not read");
+    // Same reader for iso2631: a NaN row names its line and column.
+    let nan = record(&d, "nan.csv", "time_s,az_m_s2", |t| if t == 1.0 { "NaN".into() } else { "0".into() });
+    refused(&["iso2631", &nan, "--axis", "z"], "nan.csv:402: `NaN` in column `az_m_s2` is not a finite number");
+    let big = record(&d, "big.csv", "time_s,az_m_s2", |t| if t == 1.0 { "1e300".into() } else { "0".into() });
+    refused(&["iso2631", &big, "--axis", "z"], "`1e300` in column `az_m_s2` is beyond any vibration record");
+}
+
+/// Item 7: a static offset is removed and said (pure gravity gave MTVV 1.73, VDV 3.46; a
+/// 4 Hz sine plus 1 g gave MTVV 1.86 instead of the sine's own 0.69).
+#[test]
+fn i07_a_static_offset_is_removed_and_reported() {
+    let d = scratch("i07");
+    let grav = record(&d, "grav.csv", "time_s,az_g", |_| "1".into());
+    let v = whole_json(&["iso2631", &grav, "--axis", "z", "--json"]);
+    for k in ["a_w_m_s2", "mtvv_m_s2", "vdv_m_s1_75"] {
+        assert_eq!(v[k].as_f64().unwrap(), 0.0, "{k}: {v}");
+    }
+    assert_eq!(v["axes"]["z"]["mean_removed_m_s2"].as_f64().unwrap(), G);
+    let sine = |t: f64| (2.0 * PI * 4.0 * t).sin();
+    let pure = record(&d, "sine.csv", "time_s,az_m_s2", |t| format!("{}", sine(t)));
+    let lifted = record(&d, "lifted.csv", "time_s,az_m_s2", |t| format!("{}", sine(t) + G));
+    let (a, b) = (
+        whole_json(&["iso2631", &pure, "--axis", "z", "--json"]),
+        whole_json(&["iso2631", &lifted, "--axis", "z", "--json"]),
+    );
+    for k in ["a_w_m_s2", "mtvv_m_s2", "vdv_m_s1_75"] {
+        let (x, y) = (a[k].as_f64().unwrap(), b[k].as_f64().unwrap());
+        assert!((x - y).abs() < 1e-9 * x, "{k}: {x} without the offset, {y} with it");
+    }
+    // W_k at 4 Hz is about 1.0 (ISO 2631-1 Table 3: 1.036 at 4 Hz band centre... within 5 %):
+    // a 1 m/s² amplitude sine weighs to about 0.7 m/s² r.m.s.
+    let aw = a["a_w_m_s2"].as_f64().unwrap();
+    assert!((aw - 1.0 / 2f64.sqrt()).abs() < 0.05, "{aw}");
+    let (_, text, _) = run(&["iso2631", &lifted, "--axis", "z"]);
+    assert!(text.contains("mean removed before weighting"), "{text}");
+}
+
+/// Items 13 and 14: an axis without motion gives no NaN and no refusal: `bio` on a seat
+/// pan without x motion, `iso2631` with an all-zero axis.
+#[test]
+fn i13_i14_an_axis_without_motion_is_left_out_not_nan() {
+    let ex = "model-spec/examples/half-car-seat.yaml";
+    let v = whole_json(&["bio", ex, "--freq", "1:5:1", "--json"]);
+    let dp = &v["driving_point"]["apparent_mass_kg"];
+    assert!(dp.get("x").is_none() && dp["z"].is_array(), "{dp}");
+    assert!(v["stht"].get("zx").is_none() && v["stht"]["zz"].is_array());
+    let (code, csv, err) = run(&["bio", ex, "--freq", "1:5:1", "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!csv.contains("NaN") && csv.contains("apms_seat_z"), "{csv}");
+    let d = scratch("i14");
+    let still = record(&d, "still.csv", "time_s,ax_m_s2,az_m_s2", |t| {
+        format!("0,{}", (2.0 * PI * 4.0 * t).sin())
+    });
+    let j = whole_json(&["iso2631", &still, "--axis", "z", "--json"]);
+    assert_eq!(j["axes"]["x"]["a_w_m_s2"].as_f64().unwrap(), 0.0);
+    assert!(j["axes"]["x"].get("crest_factor").is_none());
+    let (code, text, err) = run(&["iso2631", &still, "--axis", "x"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!text.contains("NaN"), "{text}");
+    let (code, csv, err) = run(&["iso2631", &still, "--axis", "z", "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!csv.contains("NaN"), "{csv}");
+}
