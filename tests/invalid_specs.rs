@@ -335,6 +335,23 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
+    // Issue 27 item 11: input names that collide with `x0`/`z0` or with another input's
+    // rate column, and an input that drives nothing (its f_c columns were all zero).
+    (
+        "input-reserved-name",
+        "parts/input-reserved-name.yaml:9:3",
+        "input name `x0` is reserved",
+    ),
+    (
+        "input-rate-collision",
+        "parts/input-rate-collision.yaml:10:3",
+        "input name `z_rate` collides with the rate column of input `z`",
+    ),
+    (
+        "input-drives-nothing",
+        "parts/input-drives-nothing.yaml:10:3",
+        "input `push` drives nothing (its body has no DOF that moves along its direction)",
+    ),
     // Issue 27 item 10: angles beyond one turn (21° + 360e13° lost its 21° to rounding;
     // 1e300° was called a free mode), literals that underflow (read as 0).
     (

@@ -68,6 +68,21 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 if out.iter().any(|u| u.name == n) {
                     return Err(at(&loc, format!("duplicate input name `{n}`")));
                 }
+                if seatdyn_core::INPUTS.contains(&n) {
+                    return Err(at(
+                        &loc,
+                        format!("input name `{n}` is reserved: `x0`/`z0` are every ground moving rigidly (`frf --input x0`), not one input"),
+                    ));
+                }
+                if let Some(o) = out.iter().find(|u| {
+                    n.strip_suffix("_rate") == Some(u.name.as_str())
+                        || u.name.strip_suffix("_rate") == Some(n)
+                }) {
+                    return Err(at(
+                        &loc,
+                        format!("input name `{n}` collides with the rate column of input `{}` (`NAME_rate` names each input's rate)", o.name),
+                    ));
+                }
                 let u = self.input(n, d, part, loc)?;
                 if let Some(o) = out.iter().find(|o| redundant(o, &u)) {
                     return Err(at(

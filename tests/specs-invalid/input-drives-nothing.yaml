@@ -1,0 +1,3 @@
+model: input-drives-nothing
+parts:
+  - file: parts/input-drives-nothing.yaml

@@ -1,0 +1,3 @@
+model: input-rate-collision
+parts:
+  - file: parts/input-rate-collision.yaml

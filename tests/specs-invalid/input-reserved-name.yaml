@@ -1,0 +1,3 @@
+model: input-reserved-name
+parts:
+  - file: parts/input-reserved-name.yaml
