@@ -350,3 +350,6 @@ proptest! {
         }
     }
 }
+
+#[path = "properties/hostile_specs.rs"]
+mod hostile_specs;
