@@ -29,7 +29,8 @@ pub fn run(
         );
     }
     let loaded = crate::model::load(model, params)?;
-    let derived = derive(model)?;
+    let (derived, sources) = derive(model)?;
+    let write = |path: &Path, bytes: &[u8]| write(path, bytes, &sources);
     let same = derived.description.params.len() == loaded.desc.params.len()
         && derived
             .description
@@ -68,15 +69,16 @@ pub fn run(
                 .map(|(name, text)| write(&out.join(name), text.as_bytes()))
                 .collect()
         }
-        "python" => emit(out, &format!("{m}.py"), python::module(&e).as_bytes()),
+        "python" => emit(out, &format!("{m}.py"), python::module(&e).as_bytes(), &sources),
         "json" => {
             let text = serde_json::to_string_pretty(&to_json(&e)).map_err(|err| err.to_string())?;
-            emit(out, &format!("{m}.json"), format!("{text}\n").as_bytes())
+            emit(out, &format!("{m}.json"), format!("{text}\n").as_bytes(), &sources)
         }
         "csv" => emit(
             out,
             &format!("{m}.csv"),
             tables::csv(&tables::tables(&e)).as_bytes(),
+            &sources,
         ),
         _ => {
             if out == Path::new("-") {
@@ -89,14 +91,16 @@ pub fn run(
     }
 }
 
-/// The derivation of a built-in model (from its embedded spec) or of a spec file.
-fn derive(model: &str) -> Result<seatdyn_derive::Derived, String> {
+/// The derivation of a built-in model (from its embedded spec) or of a spec file, and
+/// every file it was read from (no output may overwrite them).
+fn derive(model: &str) -> Result<(seatdyn_derive::Derived, Vec<String>), String> {
     let resolved = match crate::specs::model_path(model) {
         Some(p) => seatdyn_spec::load_model_with(Path::new(&p), &crate::specs::read),
         None => seatdyn_spec::load_model_with(Path::new(model), &crate::specs::read_disk_first),
     }
     .map_err(|err| err.to_string())?;
-    seatdyn_derive::derive(&resolved).map_err(|err| err.to_string())
+    let d = seatdyn_derive::derive(&resolved).map_err(|err| err.to_string())?;
+    Ok((d, resolved.files.clone()))
 }
 
 /// `out` itself, or `out/default` when `out` is a folder.
@@ -109,7 +113,7 @@ fn target(out: &Path, default: &str) -> PathBuf {
 }
 
 /// Write a one-file export to `out` (`-`: standard output).
-fn emit(out: &Path, default: &str, bytes: &[u8]) -> Result<Vec<PathBuf>, String> {
+fn emit(out: &Path, default: &str, bytes: &[u8], sources: &[String]) -> Result<Vec<PathBuf>, String> {
     if out == Path::new("-") {
         use std::io::Write;
         std::io::stdout()
@@ -117,11 +121,13 @@ fn emit(out: &Path, default: &str, bytes: &[u8]) -> Result<Vec<PathBuf>, String>
             .map_err(|err| format!("stdout: {err}"))?;
         return Ok(Vec::new());
     }
-    write(&target(out, default), bytes).map(|p| vec![p])
+    write(&target(out, default), bytes, sources).map(|p| vec![p])
 }
 
-fn write(path: &Path, bytes: &[u8]) -> Result<PathBuf, String> {
-    std::fs::write(path, bytes).map_err(|err| format!("--out {}: {err}", path.display()))?;
+/// One file, whole or not at all, never over a file the model was read from.
+fn write(path: &Path, bytes: &[u8], sources: &[String]) -> Result<PathBuf, String> {
+    crate::outdir::refuse_sources(path, "--out", sources)?;
+    crate::outdir::write_file(path, "--out", bytes)?;
     Ok(path.to_path_buf())
 }
 

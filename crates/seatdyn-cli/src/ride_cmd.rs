@@ -466,7 +466,7 @@ fn write_history(
         }
         s += &(row.join(",") + "\n");
     }
-    std::fs::write(path, s).map_err(|e| format!("--history {path}: {e}"))
+    crate::outdir::write_file(path.as_ref(), "--history", s.as_bytes())
 }
 
 fn channel_metrics(

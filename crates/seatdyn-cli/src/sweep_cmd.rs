@@ -7,7 +7,6 @@ use seatdyn::power::absorbed_power;
 use seatdyn::sweep::sampling::{Design, Plan};
 use seatdyn::sweep::{sweep, Mode, Record, Summary};
 use serde_json::{json, Map, Value};
-use std::io::Write;
 use std::time::Instant;
 
 /// `seatdyn sweep`'s options.
@@ -207,12 +206,12 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
         Mode::Power
     };
     let mut csv = match r.csv.as_deref() {
+        // Streamed into a partial file renamed over FILE only when the sweep is complete:
+        // an interrupt leaves the old CSV whole.
         Some(path) => {
-            let f = std::fs::File::create(path).map_err(|e| format!("--csv {path}: {e}"))?;
-            let mut w = std::io::BufWriter::new(f);
-            writeln!(w, "{}", csv_header(&problem, mode))
-                .map_err(|e| format!("--csv {path}: {e}"))?;
-            Some((path, w))
+            let mut w = crate::outdir::AtomicFile::create(path.as_ref(), "--csv")?;
+            w.write(format!("{}\n", csv_header(&problem, mode)).as_bytes())?;
+            Some(w)
         }
         None => None,
     };
@@ -235,10 +234,10 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
         },
         &mut |text: String| {
             done += 1;
-            if let Some((path, w)) = csv.as_mut() {
+            if let Some(w) = csv.as_mut() {
                 if write_err.is_none() {
-                    if let Err(e) = w.write_all(text.as_bytes()) {
-                        write_err = Some(format!("--csv {path}: {e}"));
+                    if let Err(e) = w.write(text.as_bytes()) {
+                        write_err = Some(e);
                     }
                 }
             }
@@ -248,11 +247,11 @@ pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
         },
     );
     let wall = t.elapsed().as_secs_f64();
-    if let Some((path, mut w)) = csv {
-        w.flush().map_err(|e| format!("--csv {path}: {e}"))?;
-    }
     if let Some(e) = write_err {
         return Err(e);
+    }
+    if let Some(w) = csv {
+        w.commit()?;
     }
     let out = result_json(l, r, &problem, &plan, &summary, wall, &opts, &grid)?;
     crate::validate::whole(&out)?;

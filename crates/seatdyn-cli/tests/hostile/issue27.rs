@@ -119,3 +119,72 @@ fn i13_i14_an_axis_without_motion_is_left_out_not_nan() {
     assert_eq!(code, 0, "{err}");
     assert!(!csv.contains("NaN"), "{csv}");
 }
+
+/// Item 16: `sweep --csv FILE` streams into a partial file renamed over FILE only when
+/// complete; killed mid-sweep, the old FILE is whole (it was emptied first and left
+/// partial). `--csv -` is refused rather than written as a file named `-`.
+#[test]
+fn i16_an_interrupted_sweep_leaves_the_old_csv_whole() {
+    let d = scratch("i16");
+    let csv = d.join("designs.csv");
+    std::fs::write(&csv, "old,complete\n1,2\n").unwrap();
+    let bin = std::env::var("SEATDYN_BIN").unwrap_or(env!("CARGO_BIN_EXE_seatdyn").into());
+    let mut child = std::process::Command::new(bin)
+        .args(["sweep", "case3-21", "--samples", "1000000", "--input", "acceleration:1", "--quiet", "--csv"])
+        .arg(&csv)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // Wait until the sweep is writing (a partial file, or FILE itself touched), then kill.
+    let started = std::time::Instant::now();
+    let writing = || {
+        std::fs::read_dir(&d).unwrap().flatten().any(|e| {
+            e.file_name().to_string_lossy().starts_with(".designs.csv.partial-")
+        }) || std::fs::read_to_string(&csv).map_or(true, |t| t != "old,complete\n1,2\n")
+    };
+    while !writing() && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let finished = child.try_wait().unwrap().is_some();
+    child.kill().ok();
+    child.wait().unwrap();
+    assert!(!finished, "the sweep finished before it could be interrupted; make it longer");
+    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "old,complete\n1,2\n");
+    refused(&["sweep", "case3-21", "--samples", "10", "--csv", "-"], "`-` is not standard output here");
+}
+
+/// Item 17: an export over a file the model was read from (its spec, a part file) is
+/// refused before anything is written; an export elsewhere replaces its file whole.
+#[test]
+fn i17_export_never_overwrites_the_models_own_files() {
+    let d = scratch("i17");
+    let parts = d.join("parts");
+    std::fs::create_dir_all(&parts).unwrap();
+    let part = "part: box\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  k: {value: 1000, unit: N/m}\n  c: {value: 10, unit: N*s/m}\nbodies:\n  - {name: box, mass: m, cg: [0, 0]}\nelements:\n  - contact: {name: mount, point: box, to: ground, axes: [{name: x, axis: x, k: k}, {name: z, axis: z, k: k, c: c}]}\n";
+    let model = "model: box\nparts:\n  - file: parts/box.yaml\n";
+    std::fs::write(parts.join("box.yaml"), part).unwrap();
+    std::fs::write(d.join("m.yaml"), model).unwrap();
+    let m = d.join("m.yaml");
+    let m = m.to_str().unwrap();
+    for out in [d.join("m.yaml"), parts.join("box.yaml"), parts.join("../parts/box.yaml")] {
+        refused(
+            &["export", m, "--format", "json", "--out", out.to_str().unwrap()],
+            "is a file the model was read from",
+        );
+    }
+    assert_eq!(std::fs::read_to_string(d.join("m.yaml")).unwrap(), model);
+    assert_eq!(std::fs::read_to_string(parts.join("box.yaml")).unwrap(), part);
+    let py = d.join("box.py");
+    std::fs::write(&py, "old").unwrap();
+    let (code, _, err) = run(&["export", m, "--format", "python", "--out", py.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::read_to_string(&py).unwrap().contains("def matrices"));
+    let leftovers: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().contains(".partial-"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
