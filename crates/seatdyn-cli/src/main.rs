@@ -54,6 +54,8 @@ struct Cli {
     command: Command,
     /// Linearise about the static equilibrium under gravity (9.80665 m/s^2 on every body)
     /// instead of the drawn, unloaded reference (the thesis's convention); any model command.
+    /// `optimize` and `sweep` linearise once, about the starting parameters' equilibrium,
+    /// and keep it for every design (said in their output as `linearised_about`).
     #[arg(long, global = true)]
     gravity: bool,
 }

@@ -210,3 +210,18 @@ fn linearise_loaded(desc: ModelDescription, params: Vec<f64>) -> Result<Loaded, 
     }
     Ok(Loaded { desc, params })
 }
+
+/// What a design study over a model loaded under gravity is linearised about: once, about
+/// the equilibrium of the starting parameters, kept for every design (docs/decisions.md,
+/// "The optimiser keeps one operating point").
+pub const ONE_OPERATING_POINT: &str = "under gravity, every design is linearised about the \
+    static equilibrium of the starting parameters (not its own); `seatdyn statics --param ...` \
+    or `power --gravity --param ...` gives a design's own";
+
+/// Mark a design study's JSON with [`ONE_OPERATING_POINT`] when the model is loaded under
+/// gravity (key `linearised_about`).
+pub fn mark_operating_point(l: &Loaded, out: &mut serde_json::Value) {
+    if l.desc.operating_point.is_some() {
+        out["linearised_about"] = serde_json::json!(ONE_OPERATING_POINT);
+    }
+}

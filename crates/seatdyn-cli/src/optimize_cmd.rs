@@ -164,7 +164,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
     crate::validate::design_box(l, &vars)?;
     let lim = limits(l, &vars, r.unconstrained, r.limits)?;
     if l.desc.operating_point.is_some() && !r.quiet {
-        eprintln!("note: under gravity the model is linearised once, about the equilibrium of the starting parameters, and that operating point is kept while the seat varies (docs/decisions.md); `seatdyn statics --param ...` gives the optimum's own equilibrium");
+        eprintln!("note: {}", crate::model::ONE_OPERATING_POINT);
     }
     if r.restarts == 0 || r.generations == 0 {
         return Err("--restarts and --generations must be at least 1".into());
@@ -237,12 +237,16 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         base_eval: &base_eval,
         base_viol,
     };
-    let out = result_json(l, r, &problem, &result);
+    let mut out = result_json(l, r, &problem, &result);
+    crate::model::mark_operating_point(l, &mut out);
     crate::validate::whole(&out)?;
     if r.json {
         println!("{out}");
     } else {
         print_text(l, r, &problem, &result);
+        if let Some(note) = out["linearised_about"].as_str() {
+            println!("note: {note}");
+        }
     }
     Ok(())
 }

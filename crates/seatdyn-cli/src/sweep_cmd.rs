@@ -378,10 +378,14 @@ fn result_json(
     if let Some(path) = &r.csv {
         out["csv"] = json!(path);
     }
+    crate::model::mark_operating_point(l, &mut out);
     Ok(out)
 }
 
 fn print_text(out: &Value) {
+    if let Some(note) = out["linearised_about"].as_str() {
+        println!("note: {note}");
+    }
     let best = &out["best"];
     println!(
         "{}: {} designs ({}, {}) in {:.3} s, {:.0} designs/s; {} feasible",

@@ -188,3 +188,20 @@ fn i17_export_never_overwrites_the_models_own_files() {
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }
+
+/// Item 8: under `--gravity`, `sweep` and `optimize` keep the starting parameters'
+/// operating point for every design (6.301 W at K_sv1 = 10 against `power --gravity`'s
+/// 6.533 W), and now say so in their output; without gravity they say nothing.
+#[test]
+fn i08_design_studies_under_gravity_say_what_they_linearise_about() {
+    let sweep = ["sweep", "case3-21", "--samples", "20", "--input", "acceleration:1", "--quiet", "--json"];
+    let v = whole_json(&[&sweep[..], &["--gravity"]].concat());
+    let note = v["linearised_about"].as_str().unwrap_or("");
+    assert!(note.contains("starting parameters"), "{v}");
+    assert!(whole_json(&sweep).get("linearised_about").is_none());
+    let opt = ["optimize", "case3-21", "--input", "acceleration:1", "--generations", "2", "--population", "8", "--restarts", "1", "--quiet", "--json", "--gravity"];
+    let v = whole_json(&opt);
+    assert!(v["linearised_about"].as_str().is_some_and(|n| n.contains("starting parameters")), "{v}");
+    let (_, text, _) = run(&["sweep", "case3-21", "--samples", "20", "--input", "acceleration:1", "--quiet", "--gravity"]);
+    assert!(text.contains("note: under gravity, every design is linearised"), "{text}");
+}
