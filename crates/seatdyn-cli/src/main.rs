@@ -602,6 +602,9 @@ fn ride(
         Some(vehicle.unwrap_or(""))
     };
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
+    if veh.is_some() {
+        seatdyn::wheels::check_seat_on_vehicle(&l.desc)?;
+    }
     let out = ride_cmd::run(&l, req)?;
     validate::whole(&out)?;
     match out_fmt {

@@ -33,11 +33,18 @@ pub fn load_on_vehicle(
     };
     // A model that already stands on its own vehicle (a half car with axle inputs) is not
     // put on the default quarter car as well.
-    if v.is_empty() {
-        let own = load(arg, overrides)?;
-        if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
-            return Ok(own);
+    let own = load(arg, overrides)?;
+    if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
+        if !v.is_empty() {
+            // Two vehicles would clash on their names (a duplicate-parameter message that
+            // named neither).
+            return Err(format!(
+                "--vehicle {v}: model `{}` has its own vehicle part (role vehicle); ride it \
+                 without --vehicle",
+                own.desc.name
+            ));
         }
+        return Ok(own);
     }
     let model_path = match crate::specs::model_path(arg) {
         Some(p) => p,

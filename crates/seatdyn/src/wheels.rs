@@ -83,3 +83,39 @@ pub fn wheel_delays(desc: &ModelDescription, speed_m_s: f64) -> Result<Vec<Optio
         .map(|(u, k)| (*k != 0.0).then(|| (lead - u.position[0]) / speed_m_s))
         .collect())
 }
+
+/// A model with its own vehicle part must carry the seat on that vehicle: an element of
+/// another part attached straight to a ground the road moves (the default ground, or a
+/// ground a displacement or rotation input moves) puts the seat on the road. That happens
+/// when the vehicle is composed with `as: PREFIX` (it then provides `PREFIX_floor`, and
+/// the seat's `floor` falls back to the ground); the ride would then be the road's own.
+pub fn check_seat_on_vehicle(desc: &ModelDescription) -> Result<(), Error> {
+    use seatdyn_core::{InputKind, PartRole, GROUND};
+    if !desc.has_role(PartRole::Vehicle) {
+        return Ok(());
+    }
+    let moved = |b: &str| {
+        b == GROUND
+            || desc
+                .inputs
+                .iter()
+                .any(|u| u.kind != InputKind::Force && u.body == b)
+    };
+    let on_road = desc
+        .elements
+        .iter()
+        .find(|e| e.part_role != PartRole::Vehicle && e.bodies.iter().any(|b| moved(b)));
+    match on_road {
+        None => Ok(()),
+        Some(e) => Err(Error::Invalid(format!(
+            "model `{}` has its own vehicle, but element `{}` (a {} part's) is attached to \
+             `{}`, which the road moves, not to the vehicle: the seat would ride on the road. \
+             A vehicle composed with `as: PREFIX` provides `PREFIX_floor`; attach the seat to \
+             it (`connect: {{floor: PREFIX_floor}}` on the seat's parts)",
+            desc.name,
+            e.name,
+            e.part_role.name(),
+            e.bodies.iter().find(|b| moved(b)).map_or("", |b| b.as_str())
+        ))),
+    }
+}

@@ -205,3 +205,54 @@ fn i08_design_studies_under_gravity_say_what_they_linearise_about() {
     let (_, text, _) = run(&["sweep", "case3-21", "--samples", "20", "--input", "acceleration:1", "--quiet", "--gravity"]);
     assert!(text.contains("note: under gravity, every design is linearised"), "{text}");
 }
+
+/// A copy of `model-spec/` in a fresh folder (for specs that refer to its parts; the
+/// copy has hostile.rs's stiffer K_sv1).
+fn spec_copy(tag: &str) -> PathBuf {
+    let d = scratch(tag);
+    super::copy_specs(&super::root().join("model-spec"), &d.join("model-spec"));
+    d.join("model-spec")
+}
+
+/// Item 5: a quarter car composed `as: car` left the seat on the road (a_w 3.69 instead of
+/// 0.517) without a word: refused, naming the element and the fix. A model with its own
+/// `dof_order` was refused for the added quarter car's DOFs: they now come first.
+#[test]
+fn i05_ride_keeps_the_seat_on_its_vehicle() {
+    let specs = spec_copy("i05");
+    let src = std::fs::read_to_string(specs.join("examples/case2-21-on-quarter-car.yaml")).unwrap();
+    let as_car = src.replace(
+        "  - file: ../vehicles/quarter-car.yaml\n",
+        "  - file: ../vehicles/quarter-car.yaml\n    as: car\n",
+    );
+    assert_ne!(as_car, src);
+    let p = specs.join("examples/as-car.yaml");
+    std::fs::write(&p, as_car).unwrap();
+    refused(
+        &["ride", p.to_str().unwrap(), "--road", "C", "--speed-kmh", "70", "--duration-s", "5"],
+        "is attached to `ground`, which the road moves, not to the vehicle",
+    );
+    let m = super::whole_json(&["matrices", "case3-21", "--json"]);
+    let mut dofs: Vec<String> = m["dof"].as_array().unwrap().iter().map(|d| d.as_str().unwrap().to_string()).collect();
+    dofs.reverse();
+    let plain = specs.join("models/case3-21.yaml");
+    let model = std::fs::read_to_string(&plain).unwrap()
+        + &format!("dof_order: [{}]\n", dofs.join(", "));
+    let p = specs.join("models/case3-21-ordered.yaml");
+    std::fs::write(&p, model).unwrap();
+    let args = ["ride", "--road", "C", "--speed-kmh", "70", "--duration-s", "5", "--json"];
+    let ordered = whole_json(&[&args[..1], &[p.to_str().unwrap()], &args[1..]].concat());
+    let natural = whole_json(&[&args[..1], &[plain.to_str().unwrap()], &args[1..]].concat());
+    let (a, b) = (a_w(&ordered), a_w(&natural));
+    assert!((a - b).abs() < 1e-6 * b, "{a} with dof_order, {b} without");
+}
+
+/// Item 5: `--vehicle FILE` under a model with its own vehicle failed with a duplicate
+/// parameter naming neither; it is refused naming the option and the model.
+#[test]
+fn i05_a_second_vehicle_is_refused_naming_the_option() {
+    refused(
+        &["ride", "model-spec/examples/case2-21-on-quarter-car.yaml", "--vehicle", "model-spec/vehicles/quarter-car.yaml", "--duration-s", "5"],
+        "--vehicle model-spec/vehicles/quarter-car.yaml: model `case2-21-on-quarter-car` has its own vehicle part",
+    );
+}

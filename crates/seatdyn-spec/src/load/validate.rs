@@ -72,12 +72,20 @@ impl<'r> Loader<'r> {
         &self,
         mf: &ModelFile,
         rbodies: &[ResolvedBody],
+        extra_parts: &[&str],
     ) -> Result<Option<Vec<String>>> {
         Ok(match &mf.dof_order {
             None => None,
             Some(list) => {
-                let all: Vec<&String> = rbodies.iter().flat_map(|b| b.dof_names.iter()).collect();
-                let mut seen = Vec::new();
+                let (outside, own): (Vec<&ResolvedBody>, Vec<&ResolvedBody>) = rbodies
+                    .iter()
+                    .partition(|b| extra_parts.contains(&b.part.as_str()));
+                let all: Vec<&String> = own.iter().flat_map(|b| b.dof_names.iter()).collect();
+                let mut seen: Vec<String> = outside
+                    .iter()
+                    .flat_map(|b| b.dof_names.iter().cloned())
+                    .collect();
+                let n_outside = seen.len();
                 for d in list {
                     if !all.iter().any(|a| *a == d.as_str()) {
                         return self.err(
@@ -85,7 +93,7 @@ impl<'r> Loader<'r> {
                             format!("unknown DOF `{}` in dof_order", d.as_str()),
                         );
                     }
-                    if seen.contains(&d.as_str().to_string()) {
+                    if seen[n_outside..].contains(&d.as_str().to_string()) {
                         return self.err(
                             d.span(),
                             format!("DOF `{}` listed twice in dof_order", d.as_str()),
