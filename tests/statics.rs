@@ -508,3 +508,54 @@ fn a_box_whose_weight_no_spring_can_hold_has_no_equilibrium() {
     // Without gravity it is an ordinary linear model.
     assert!(statics::solve(&d, &d.defaults(), 0.0).is_ok());
 }
+
+/// Issue 27 item 3: a contact to a point of a rotating body offset from where it rests.
+/// As the load vanishes (masses ×1e-6), the loaded linear model must approach the
+/// unloaded one (K[z, θ] was 0 under gravity against 2000 N/rad unloaded).
+#[test]
+fn a_contact_to_an_offset_point_approaches_the_unloaded_model_as_the_load_vanishes() {
+    let part = "part: t
+length_unit: mm
+parameters:
+  m_p: {value: 40, unit: kg}
+  i_p: {value: 3, unit: kg*m^2}
+  m_b: {value: 10, unit: kg}
+  k: {value: 20000, unit: N/m}
+  k_c: {value: 10000, unit: N/m}
+bodies:
+  - name: plate
+    mass: m_p
+    inertia: i_p
+    cg: [0, 0]
+    points: {left: [-300, 0], right: [300, 0], edge: [200, 0]}
+  - {name: box, mass: m_b, cg: [0, 100]}
+elements:
+  - bushing: {name: l, at: plate.left, to: ground, kx: k, kz: k}
+  - bushing: {name: r, at: plate.right, to: ground, kz: k}
+  - contact: {name: c, point: box, to: plate.edge, axes: [{name: z, axis: z, k: k_c}, {name: x, axis: x, k: k_c}]}
+";
+    let read = |p: &std::path::Path| -> std::io::Result<String> {
+        if p.ends_with("part.yaml") {
+            Ok(part.to_string())
+        } else {
+            Ok("model: t\nparts:\n  - file: part.yaml\n".into())
+        }
+    };
+    let m = seatdyn_spec::load_model_with(std::path::Path::new("m.yaml"), &read).unwrap();
+    let d = seatdyn_derive::derive(&m).unwrap().description;
+    let mut p = d.defaults();
+    for (i, q) in d.params.iter().enumerate() {
+        if matches!(q.role, seatdyn_core::ParamRole::Mass | seatdyn_core::ParamRole::Inertia) {
+            p[i] *= 1e-6;
+        }
+    }
+    let (lin, _) = statics::linearise(&d, &p, G).unwrap();
+    let (k0, k1) = (d.matrices(&p).k, lin.matrices(&p).k);
+    let (zb, th) = (d.dof_index("box.z").unwrap(), d.dof_index("plate.theta").unwrap_or_else(|| {
+        panic!("dofs: {:?}", d.dofs.iter().map(|x| &x.name).collect::<Vec<_>>())
+    }));
+    assert!(k0[(zb, th)].abs() > 100.0, "the test needs a z-θ coupling: {}", k0[(zb, th)]);
+    let scale = k0.abs().max();
+    let worst = (&k1 - &k0).abs().max();
+    assert!(worst < 1e-5 * scale, "loaded K differs from the unloaded by {worst:e} (of {scale:e}): K[z, θ] {} vs {}", k1[(zb, th)], k0[(zb, th)]);
+}

@@ -135,16 +135,17 @@ impl<'a> Geometry<'a> {
         match e.line {
             Line::World => n[0] * rel[0] + n[1] * rel[1],
             Line::WithTo => {
-                // n(θ_b) = R(θ_b) n₀; Δ = n·(P_a − P_b + u_a − u_b) − n₀·(P_a − P_b).
+                // n(θ_b) = R(θ_b) n₀; Δ = n(θ_b)·(u_a − u_b): the change of the ends'
+                // separation along the turning normal. Its first-order part is the
+                // derivation's row n₀·(u_a − u_b) whatever the offset P_a − P_b; the
+                // former n·(P_a − P_b + u_a − u_b) − n₀·(P_a − P_b) added θ_b n₀⊥·(P_a − P_b)
+                // at first order, so a contact to an offset point did not approach the
+                // unloaded model as the load vanished (issue 27 item 3).
                 let th = self.theta(eb, x);
                 let (c1, s) = (th.cos() - Hd::k(1.0), th.sin());
                 let dn = [c1 * n[0] - s * n[1], s * n[0] + c1 * n[1]];
-                let d0 = [
-                    Hd::k(e.ends[0][0] - e.ends[1][0]),
-                    Hd::k(e.ends[0][1] - e.ends[1][1]),
-                ];
                 let nt = [n[0] + dn[0], n[1] + dn[1]];
-                dn[0] * d0[0] + dn[1] * d0[1] + nt[0] * rel[0] + nt[1] * rel[1]
+                nt[0] * rel[0] + nt[1] * rel[1]
             }
             Line::EndToEnd => {
                 // Δ = L₀ − |L₀ n − rel| with a = n·rel along the line and b = e·rel across
