@@ -56,6 +56,7 @@ pub fn run(
         values: loaded.params,
         generator: format!("seatdyn {}", env!("CARGO_PKG_VERSION")),
     };
+    e.check_names().map_err(|err| format!("--format {format}: {err}"))?;
     let m = e.module_name();
     match format {
         "matlab" => {

@@ -340,7 +340,7 @@ enum Command {
     #[command(after_help = "Examples:
   seatdyn export case3-21 --format matlab --out octave/      # case3_21_matrices.m, case3_21_state_space.m, case3_21_params.m
   seatdyn export case3-21 --format python --out case3_21.py  # matrices(**params), state_space(**params), DOF_NAMES, PARAMS
-  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 x0_dot z0_dot, outputs every DOF and site
+  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 x0_dot z0_dot, outputs every DOF and every site that moves with them (a site on the floor is the input itself)
   seatdyn export case3-21 --format json --out -              # names, units, M C K f_c, A B C D, symbolic entries
   seatdyn export case3-21 --format csv --out case3_21.csv    # matrix,row,col,row_name,col_name,value,unit")]
     Export {

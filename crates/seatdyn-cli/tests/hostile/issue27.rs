@@ -256,3 +256,25 @@ fn i05_a_second_vehicle_is_refused_naming_the_option() {
         "--vehicle model-spec/vehicles/quarter-car.yaml: model `case2-21-on-quarter-car` has its own vehicle part",
     );
 }
+
+/// Item 12: names that break an export's files (a keyword as the module, DOF names equal
+/// once spelled as identifiers, a comma in a CSV name) are refused, not written with exit 0.
+#[test]
+fn i12_export_refuses_names_its_targets_cannot_carry() {
+    let d = scratch("i12");
+    let part = |dofs: &str| format!("part: box\nlength_unit: mm\nparameters:\n  m: {{value: 2, unit: kg}}\n  k: {{value: 1000, unit: N/m}}\n  c: {{value: 10, unit: N*s/m}}\nbodies:\n  - {{name: box, mass: m, cg: [0, 0], dof_names: [{dofs}]}}\nelements:\n  - contact: {{name: mount, point: box, to: ground, axes: [{{name: x, axis: x, k: k}}, {{name: z, axis: z, k: k, c: c}}]}}\n");
+    let write = |name: &str, model: &str, dofs: &str| {
+        std::fs::write(d.join(format!("{name}-part.yaml")), part(dofs)).unwrap();
+        let p = d.join(format!("{name}.yaml"));
+        std::fs::write(&p, format!("model: {model}\nparts:\n  - file: {name}-part.yaml\n")).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let keyword = write("kw", "class", "bx, bz");
+    refused(&["export", &keyword, "--format", "python", "--out", "-"], "is a keyword of Python, MATLAB or C");
+    let clash = write("clash", "box", "a.b, a_b");
+    refused(&["export", &clash, "--format", "csv", "--out", "-"], "are both `a_b` as identifiers");
+    let fine = write("fine", "box", "bx, bz");
+    let (code, out, err) = run(&["export", &fine, "--format", "python", "--out", "-"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("def matrices"));
+}
