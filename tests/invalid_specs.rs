@@ -498,11 +498,31 @@ fn deep_expressions_are_bounded_not_a_stack_overflow() {
     let deep = format!("\"{}1000{}\"", "(".repeat(10_000), ")".repeat(10_000));
     let err = load_with_k(&deep).unwrap_err();
     // Column 14 is the opening quote; the 65th `(` is past the limit of 64.
-    assert!(err.starts_with("parts/k.yaml:5:79:"), "{}", &err[..err.len().min(200)]);
-    assert!(err.contains("parentheses nest deeper than 64 levels"), "{}", &err[..200]);
-    assert!(err.len() < 500, "the message repeats the expression: {} bytes", err.len());
+    assert!(
+        err.starts_with("parts/k.yaml:5:79:"),
+        "{}",
+        &err[..err.len().min(200)]
+    );
+    assert!(
+        err.contains("parentheses nest deeper than 64 levels"),
+        "{}",
+        &err[..200]
+    );
+    assert!(
+        err.len() < 500,
+        "the message repeats the expression: {} bytes",
+        err.len()
+    );
     let signs = format!("\"{}1000\"", "-".repeat(99_999));
     let err = load_with_k(&signs).unwrap_err();
-    assert!(err.contains("must not be negative, got `-----"), "{}", &err[..err.len().min(300)]);
-    assert!(err.ends_with("(100003 characters)` = -1000"), "{}", &err[..err.len().min(300)]);
+    assert!(
+        err.contains("must not be negative, got `-----"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
+    assert!(
+        err.ends_with("(100003 characters)` = -1000"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
 }

@@ -483,7 +483,12 @@ fn a_wheel_declared_along_minus_z_follows_the_road_and_books_under_z() {
     };
     let (a, b) = (power(&up), power(&down));
     // The same physical motion of the rear ground either way: the same power.
-    assert!((a.total_w - b.total_w).abs() < 1e-12 * a.total_w, "{} vs {}", a.total_w, b.total_w);
+    assert!(
+        (a.total_w - b.total_w).abs() < 1e-12 * a.total_w,
+        "{} vs {}",
+        a.total_w,
+        b.total_w
+    );
     // The road is vertical: all of it under z.
     assert_eq!(a.per_axis_w, [0.0, a.total_w]);
     // `ride`'s coherent spectrum agrees on the sign.
@@ -492,13 +497,20 @@ fn a_wheel_declared_along_minus_z_follows_the_road_and_books_under_z() {
     let rb = road_spectrum(&down, &down.defaults(), &road, v, &grid).unwrap();
     // (ride counts the occupant's dampers, which this bar has none of: compare the motion.)
     for (x, y) in ra.dof_rms.iter().zip(&rb.dof_rms) {
-        assert!((x.0 - y.0).abs() <= 1e-12 * x.0 && (x.1 - y.1).abs() <= 1e-12 * x.1, "{x:?} vs {y:?}");
+        assert!(
+            (x.0 - y.0).abs() <= 1e-12 * x.0 && (x.1 - y.1).abs() <= 1e-12 * x.1,
+            "{x:?} vs {y:?}"
+        );
     }
     // One spectrum per named input: vertical inputs (either sign) under z.
     let psds: Vec<(usize, seatdyn::spectral_power::Psd)> =
         vec![(0, Box::new(road)), (1, Box::new(road))];
     let ind = Spectrum::per_input(&down, psds, "independent");
     let r = mean_absorbed_power(&down, &down.defaults(), &ind, band, &opts, 1e-7).unwrap();
-    assert_eq!(r.per_axis_w[0], 0.0, "a vertical input booked under x: {:?}", r.per_axis_w);
+    assert_eq!(
+        r.per_axis_w[0], 0.0,
+        "a vertical input booked under x: {:?}",
+        r.per_axis_w
+    );
     assert!((r.per_axis_w[1] - r.total_w).abs() < 1e-12 * r.total_w);
 }

@@ -545,17 +545,35 @@ elements:
     let d = seatdyn_derive::derive(&m).unwrap().description;
     let mut p = d.defaults();
     for (i, q) in d.params.iter().enumerate() {
-        if matches!(q.role, seatdyn_core::ParamRole::Mass | seatdyn_core::ParamRole::Inertia) {
+        if matches!(
+            q.role,
+            seatdyn_core::ParamRole::Mass | seatdyn_core::ParamRole::Inertia
+        ) {
             p[i] *= 1e-6;
         }
     }
     let (lin, _) = statics::linearise(&d, &p, G).unwrap();
     let (k0, k1) = (d.matrices(&p).k, lin.matrices(&p).k);
-    let (zb, th) = (d.dof_index("box.z").unwrap(), d.dof_index("plate.theta").unwrap_or_else(|| {
-        panic!("dofs: {:?}", d.dofs.iter().map(|x| &x.name).collect::<Vec<_>>())
-    }));
-    assert!(k0[(zb, th)].abs() > 100.0, "the test needs a z-θ coupling: {}", k0[(zb, th)]);
+    let (zb, th) = (
+        d.dof_index("box.z").unwrap(),
+        d.dof_index("plate.theta").unwrap_or_else(|| {
+            panic!(
+                "dofs: {:?}",
+                d.dofs.iter().map(|x| &x.name).collect::<Vec<_>>()
+            )
+        }),
+    );
+    assert!(
+        k0[(zb, th)].abs() > 100.0,
+        "the test needs a z-θ coupling: {}",
+        k0[(zb, th)]
+    );
     let scale = k0.abs().max();
     let worst = (&k1 - &k0).abs().max();
-    assert!(worst < 1e-5 * scale, "loaded K differs from the unloaded by {worst:e} (of {scale:e}): K[z, θ] {} vs {}", k1[(zb, th)], k0[(zb, th)]);
+    assert!(
+        worst < 1e-5 * scale,
+        "loaded K differs from the unloaded by {worst:e} (of {scale:e}): K[z, θ] {} vs {}",
+        k1[(zb, th)],
+        k0[(zb, th)]
+    );
 }

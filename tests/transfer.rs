@@ -59,7 +59,11 @@ fn one_mass_on_a_spring_and_damper_has_the_textbook_transfer_function() {
     let tf = transfer_function(&sys, 1, &unit_row(1, 0)).unwrap();
     assert_eq!(tf.zeros.len(), 1);
     assert!(close(tf.zeros[0].re, -k / c, 1e-12) && tf.zeros[0].im == 0.0);
-    assert!(close(tf.gain.value(), c / m, 1e-12), "gain {}", tf.gain.value());
+    assert!(
+        close(tf.gain.value(), c / m, 1e-12),
+        "gain {}",
+        tf.gain.value()
+    );
     // Poles: −ζωn ± iωn√(1−ζ²)
     let wn = (k / m).sqrt();
     let zeta = c / (2.0 * (k * m).sqrt());
@@ -88,7 +92,11 @@ fn two_mass_chain_has_relative_degree_two_and_the_springs_corner_zeros() {
     assert!(close(z[0].re, -k1 / c1, 1e-10), "{z:?}");
     assert!(close(z[1].re, -k2 / c2, 1e-10), "{z:?}");
     assert!(z.iter().all(|z| z.im.abs() < 1e-9));
-    assert!(close(top.gain.value(), c1 * c2 / (m1 * m2), 1e-10), "{}", top.gain.value());
+    assert!(
+        close(top.gain.value(), c1 * c2 / (m1 * m2), 1e-10),
+        "{}",
+        top.gain.value()
+    );
     // The bottom mass: x1/z0 = (k1 + c1 s)(m2 s² + c2 s + k2) / det: gain c1/m1, three zeros.
     let bottom = transfer_function(&sys, 1, &unit_row(2, 0)).unwrap();
     assert_eq!(bottom.zeros.len(), 3);
@@ -254,16 +262,28 @@ fn a_gain_beyond_double_precision_is_kept_as_its_logarithm() {
     let expected: f64 = c.iter().map(|c| c.log10()).sum();
     assert!(expected > 360.0, "{expected}");
     let got = tf.gain.log10().unwrap();
-    assert!((got - expected).abs() < 1e-9 * expected, "log10 k = {got}, expected {expected}");
+    assert!(
+        (got - expected).abs() < 1e-9 * expected,
+        "log10 k = {got}, expected {expected}"
+    );
     assert_eq!(tf.gain.sign(), 1.0);
     assert!(!tf.gain.representable() && tf.gain.value().is_infinite());
-    assert!(tf.numerator().is_none(), "coefficients beyond f64 are not offered");
+    assert!(
+        tf.numerator().is_none(),
+        "coefficients beyond f64 are not offered"
+    );
     assert_eq!(tf.zeros.len(), n);
     // H(iω) from the factored form against the direct solve, below, at and above the band.
     for w in [1e5, 1e6, 3e6] {
-        let q = sys.solve(w, &[C64::new(0.0, 0.0), C64::new(1.0, 0.0)]).unwrap();
+        let q = sys
+            .solve(w, &[C64::new(0.0, 0.0), C64::new(1.0, 0.0)])
+            .unwrap();
         let h = tf.eval(C64::new(0.0, w));
-        assert!((h - q[n - 1]).norm() < 1e-6 * q[n - 1].norm(), "ω {w}: {h} vs {}", q[n - 1]);
+        assert!(
+            (h - q[n - 1]).norm() < 1e-6 * q[n - 1].norm(),
+            "ω {w}: {h} vs {}",
+            q[n - 1]
+        );
     }
 }
 
@@ -291,11 +311,16 @@ fn derive_spec(part: &str) -> ModelDescription {
         } else if p == std::path::Path::new("/virtual/part.yaml") {
             Ok(part.to_string())
         } else {
-            Err(std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"))
+            Err(std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                "no such file",
+            ))
         }
     };
     let m = seatdyn_spec::load_model_with(&path, &read).unwrap_or_else(|e| panic!("{e}"));
-    seatdyn_derive::derive(&m).unwrap_or_else(|e| panic!("{e}")).description
+    seatdyn_derive::derive(&m)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .description
 }
 
 /// A bar on a front and a rear road ground, pushed by a force, its seat pan on the bar
@@ -351,7 +376,10 @@ fn every_named_input_reaches_a_site_on_its_own_ground_only() {
     ] {
         let tf = seatdyn::transfer::of_model(&desc, &p, input, out).unwrap();
         let got = tf.eval(C64::new(0.0, 10.0));
-        assert!((got - h).norm() < 1e-12, "{input} -> {out}: {got}, expected {h}");
+        assert!(
+            (got - h).norm() < 1e-12,
+            "{input} -> {out}: {got}, expected {h}"
+        );
     }
     // The bar's seat pan against a direct solve for each of the five inputs.
     let r = output_row(&desc, "seat_pan.z").unwrap();
@@ -363,7 +391,11 @@ fn every_named_input_reaches_a_site_on_its_own_ground_only() {
             let q = sys.solve(w, &x).unwrap();
             let h: C64 = q.iter().zip(r.row.iter()).map(|(q, r)| q * *r).sum();
             let t = tf.eval(C64::new(0.0, w));
-            assert!((t - h).norm() < 1e-9 * h.norm().max(1e-12), "{}: {t} vs {h}", u.name);
+            assert!(
+                (t - h).norm() < 1e-9 * h.norm().max(1e-12),
+                "{}: {t} vs {h}",
+                u.name
+            );
         }
     }
 }

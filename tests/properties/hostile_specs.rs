@@ -12,18 +12,87 @@ use std::path::Path;
 /// Literals at and beyond the edges of `f64`, and spellings a YAML or Rust reader might
 /// take differently.
 const EDGE_NUMBERS: &[&str] = &[
-    "1e308", "1.7976931348623157e308", "1.7976931348623159e308", "1e309", "2.2250738585072014e-308",
-    "2.225e-308", "2.2250738585072011e-308", "1e-308", "4.9e-324", "5e-324", "1e-400", "0", "-0",
-    "-0.0", "0e-999", "nan", "NaN", ".nan", "inf", "-inf", ".inf", "1e3", "0.5", ".5", "5.",
-    "1_000", "0x10", "+1e3", "1e+3", "١٢٣", "1e", "e3", "--1", "1 000", "9007199254740993",
-    "~", "null", "true", "[1]", "{a: 1}", "'1'", "\"2\"", "1e-5", "3", "12.5",
+    "1e308",
+    "1.7976931348623157e308",
+    "1.7976931348623159e308",
+    "1e309",
+    "2.2250738585072014e-308",
+    "2.225e-308",
+    "2.2250738585072011e-308",
+    "1e-308",
+    "4.9e-324",
+    "5e-324",
+    "1e-400",
+    "0",
+    "-0",
+    "-0.0",
+    "0e-999",
+    "nan",
+    "NaN",
+    ".nan",
+    "inf",
+    "-inf",
+    ".inf",
+    "1e3",
+    "0.5",
+    ".5",
+    "5.",
+    "1_000",
+    "0x10",
+    "+1e3",
+    "1e+3",
+    "١٢٣",
+    "1e",
+    "e3",
+    "--1",
+    "1 000",
+    "9007199254740993",
+    "~",
+    "null",
+    "true",
+    "[1]",
+    "{a: 1}",
+    "'1'",
+    "\"2\"",
+    "1e-5",
+    "3",
+    "12.5",
 ];
 
 /// Names a spec author (or an attacker) might write.
 const NAMES: &[&str] = &[
-    "box", "b_1", "Box", "a", "😀", "na\u{0}me", "class", "ground", "floor", "world", "x0",
-    "a_rate", "", "1abc", "a.b", "a,b", "ä", "名前", "self", "def", "end", "z", "x", "theta",
-    "a b", "a-b", "a\tb", "\u{200b}", "cg", "_", "__init__", "NaN",
+    "box",
+    "b_1",
+    "Box",
+    "a",
+    "😀",
+    "na\u{0}me",
+    "class",
+    "ground",
+    "floor",
+    "world",
+    "x0",
+    "a_rate",
+    "",
+    "1abc",
+    "a.b",
+    "a,b",
+    "ä",
+    "名前",
+    "self",
+    "def",
+    "end",
+    "z",
+    "x",
+    "theta",
+    "a b",
+    "a-b",
+    "a\tb",
+    "\u{200b}",
+    "cg",
+    "_",
+    "__init__",
+    "NaN",
 ];
 
 fn number() -> impl Strategy<Value = String> {
@@ -69,11 +138,19 @@ fn hostile() -> impl Strategy<Value = Hostile> {
     let field = prop_oneof![
         (0usize..4, name()),
         (4usize..10, number()),
-        (10usize..11, prop_oneof![number(), (-720.0f64..720.0).prop_map(|a| format!("{a}"))]),
+        (
+            10usize..11,
+            prop_oneof![number(), (-720.0f64..720.0).prop_map(|a| format!("{a}"))]
+        ),
     ];
-    let junk = proptest::sample::select(&["\u{0}", "\u{200b}", "\t", "\u{feff}", "\r", "\u{2028}"][..]);
+    let junk =
+        proptest::sample::select(&["\u{0}", "\u{200b}", "\t", "\u{feff}", "\r", "\u{2028}"][..]);
     (
-        (any::<bool>(), any::<bool>(), proptest::option::weighted(0.15, junk)),
+        (
+            any::<bool>(),
+            any::<bool>(),
+            proptest::option::weighted(0.15, junk),
+        ),
         proptest::collection::vec(field, 0..=2),
         any::<bool>(),
     )
@@ -166,8 +243,10 @@ fn check(h: &Hostile) -> Result<Outcome, TestCaseError> {
             Ok("model: hostile\nparts:\n  - file: part.yaml\n".into())
         }
     };
-    let loaded = std::panic::catch_unwind(|| seatdyn_spec::load_model_with(Path::new("m.yaml"), &read));
-    let loaded = loaded.map_err(|_| TestCaseError::fail(format!("the loader panicked on:\n{part}")))?;
+    let loaded =
+        std::panic::catch_unwind(|| seatdyn_spec::load_model_with(Path::new("m.yaml"), &read));
+    let loaded =
+        loaded.map_err(|_| TestCaseError::fail(format!("the loader panicked on:\n{part}")))?;
     let model = match loaded {
         Err(e) => {
             let msg = e.to_string();
@@ -177,20 +256,34 @@ fn check(h: &Hostile) -> Result<Outcome, TestCaseError> {
         }
         Ok(m) => m,
     };
-    prop_assert!(deepest(&part) <= 64, "accepted an expression nested {} deep", deepest(&part));
+    prop_assert!(
+        deepest(&part) <= 64,
+        "accepted an expression nested {} deep",
+        deepest(&part)
+    );
     if let Ok(a) = h.angle.trim().parse::<f64>() {
         prop_assert!(a.abs() <= 360.0, "accepted the angle {a}°");
     }
     for p in &model.params {
-        prop_assert!(p.value == 0.0 || p.value.is_normal(), "parameter {} = {:e}", p.name, p.value);
+        prop_assert!(
+            p.value == 0.0 || p.value.is_normal(),
+            "parameter {} = {:e}",
+            p.name,
+            p.value
+        );
     }
     let derived = std::panic::catch_unwind(|| seatdyn_derive::derive(&model))
         .map_err(|_| TestCaseError::fail(format!("the derivation panicked on:\n{part}")))?;
-    let Ok(d) = derived else { return Ok(Outcome::NotDerived) };
+    let Ok(d) = derived else {
+        return Ok(Outcome::NotDerived);
+    };
     let desc = &d.description;
     let m = desc.matrices(&desc.defaults());
     for (name, a) in [("M", &m.m), ("K", &m.k), ("C", &m.c), ("f_c", &m.f_c)] {
-        prop_assert!(a.iter().all(|x| x.is_finite()), "{name} not finite:\n{part}");
+        prop_assert!(
+            a.iter().all(|x| x.is_finite()),
+            "{name} not finite:\n{part}"
+        );
     }
     prop_assert!((&m.k - m.k.transpose()).abs().max() <= 1e-12 * m.k.abs().max());
     for e in &desc.elements {
@@ -223,5 +316,8 @@ fn hostile_specs_are_refused_with_a_reason_or_derive_whole() {
         .unwrap_or_else(|e| panic!("{e}"));
     let (r, d) = (refused.get(), derived.get());
     eprintln!("hostile specs: refused {r}, derived {d} of 10 000");
-    assert!(r + d >= 5_000 && r >= 1_000 && d >= 1_000, "refused {r}, derived {d} of 10 000");
+    assert!(
+        r + d >= 5_000 && r >= 1_000 && d >= 1_000,
+        "refused {r}, derived {d} of 10 000"
+    );
 }

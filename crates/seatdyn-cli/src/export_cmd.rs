@@ -56,7 +56,8 @@ pub fn run(
         values: loaded.params,
         generator: format!("seatdyn {}", env!("CARGO_PKG_VERSION")),
     };
-    e.check_names().map_err(|err| format!("--format {format}: {err}"))?;
+    e.check_names()
+        .map_err(|err| format!("--format {format}: {err}"))?;
     let m = e.module_name();
     match format {
         "matlab" => {
@@ -70,10 +71,20 @@ pub fn run(
                 .map(|(name, text)| write(&out.join(name), text.as_bytes()))
                 .collect()
         }
-        "python" => emit(out, &format!("{m}.py"), python::module(&e).as_bytes(), &sources),
+        "python" => emit(
+            out,
+            &format!("{m}.py"),
+            python::module(&e).as_bytes(),
+            &sources,
+        ),
         "json" => {
             let text = serde_json::to_string_pretty(&to_json(&e)).map_err(|err| err.to_string())?;
-            emit(out, &format!("{m}.json"), format!("{text}\n").as_bytes(), &sources)
+            emit(
+                out,
+                &format!("{m}.json"),
+                format!("{text}\n").as_bytes(),
+                &sources,
+            )
         }
         "csv" => emit(
             out,
@@ -114,7 +125,12 @@ fn target(out: &Path, default: &str) -> PathBuf {
 }
 
 /// Write a one-file export to `out` (`-`: standard output).
-fn emit(out: &Path, default: &str, bytes: &[u8], sources: &[String]) -> Result<Vec<PathBuf>, String> {
+fn emit(
+    out: &Path,
+    default: &str,
+    bytes: &[u8],
+    sources: &[String],
+) -> Result<Vec<PathBuf>, String> {
     if out == Path::new("-") {
         use std::io::Write;
         std::io::stdout()

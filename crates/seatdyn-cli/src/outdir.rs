@@ -118,6 +118,106 @@ impl Target {
     }
 }
 
+/// One output file written whole or not at all (every file output but `report --out`'s
+/// folder): the bytes go to a hidden sibling `.<name>.partial-<pid>`, which is renamed onto
+/// the file only once complete and flushed to disk. An interrupted or failed run leaves
+/// the old file as it was (and at most a file whose name says it is partial); a failure
+/// removes the partial file. Writing over a file the model was read from is refused
+/// before anything is written ([`refuse_sources`]).
+pub struct AtomicFile {
+    path: PathBuf,
+    partial: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+    option: String,
+}
+
+impl AtomicFile {
+    /// Start writing `path` for option `option` (named in every message).
+    pub fn create(path: &Path, option: &str) -> Result<AtomicFile, String> {
+        let shown = format!("{option} {}", path.display());
+        if path == Path::new("-") {
+            return Err(format!(
+                "{shown}: `-` is not standard output here (the result goes there); name a file"
+            ));
+        }
+        let name = path
+            .file_name()
+            .ok_or_else(|| format!("{shown}: name a file"))?
+            .to_string_lossy()
+            .into_owned();
+        if path.is_dir() {
+            return Err(format!("{shown}: is a folder; name a file"));
+        }
+        let parent = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        let f = std::fs::File::create(&partial)
+            .map_err(|e| format!("{shown}: cannot write in {}: {e}", parent.display()))?;
+        Ok(AtomicFile {
+            path: path.to_path_buf(),
+            partial,
+            file: Some(std::io::BufWriter::new(f)),
+            option: option.to_string(),
+        })
+    }
+
+    /// Append bytes.
+    pub fn write(&mut self, bytes: &[u8]) -> Result<(), String> {
+        use std::io::Write;
+        let f = self.file.as_mut().expect("open until commit");
+        f.write_all(bytes)
+            .map_err(|e| format!("{} {}: {e}", self.option, self.path.display()))
+    }
+
+    /// Flush, sync and rename onto the target.
+    pub fn commit(mut self) -> Result<(), String> {
+        let shown = format!("{} {}", self.option, self.path.display());
+        let f = self.file.take().expect("open until commit");
+        let f = f
+            .into_inner()
+            .map_err(|e| format!("{shown}: {}", e.error()))?;
+        f.sync_all().map_err(|e| format!("{shown}: {e}"))?;
+        drop(f);
+        std::fs::rename(&self.partial, &self.path)
+            .map_err(|e| format!("{shown}: cannot rename into place: {e}"))
+    }
+}
+
+impl Drop for AtomicFile {
+    /// Not committed (an error, a panic): the partial file goes, the old file stays.
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            let _ = std::fs::remove_file(&self.partial);
+        }
+    }
+}
+
+/// Write `bytes` to `path` whole or not at all ([`AtomicFile`]).
+pub fn write_file(path: &Path, option: &str, bytes: &[u8]) -> Result<(), String> {
+    let mut f = AtomicFile::create(path, option)?;
+    f.write(bytes)?;
+    f.commit()
+}
+
+/// Refuse an output path that is one of the files the model was read from (its spec, a
+/// part file): `export m.yaml --format json --out m.yaml` overwrote the spec.
+pub fn refuse_sources(path: &Path, option: &str, sources: &[String]) -> Result<(), String> {
+    let Ok(target) = std::fs::canonicalize(path) else {
+        return Ok(()); // a new file cannot be a source
+    };
+    for s in sources {
+        if std::fs::canonicalize(s).is_ok_and(|c| c == target) {
+            return Err(format!(
+                "{option} {}: is a file the model was read from ({s}); choose another name",
+                path.display()
+            ));
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,102 +300,4 @@ mod tests {
         assert_eq!(std::fs::read_dir(&base).unwrap().count(), 2);
         let _ = std::fs::remove_dir_all(&base);
     }
-}
-
-/// One output file written whole or not at all (every file output but `report --out`'s
-/// folder): the bytes go to a hidden sibling `.<name>.partial-<pid>`, which is renamed onto
-/// the file only once complete and flushed to disk. An interrupted or failed run leaves
-/// the old file as it was (and at most a file whose name says it is partial); a failure
-/// removes the partial file. Writing over a file the model was read from is refused
-/// before anything is written ([`refuse_sources`]).
-pub struct AtomicFile {
-    path: PathBuf,
-    partial: PathBuf,
-    file: Option<std::io::BufWriter<std::fs::File>>,
-    option: String,
-}
-
-impl AtomicFile {
-    /// Start writing `path` for option `option` (named in every message).
-    pub fn create(path: &Path, option: &str) -> Result<AtomicFile, String> {
-        let shown = format!("{option} {}", path.display());
-        if path == Path::new("-") {
-            return Err(format!(
-                "{shown}: `-` is not standard output here (the result goes there); name a file"
-            ));
-        }
-        let name = path
-            .file_name()
-            .ok_or_else(|| format!("{shown}: name a file"))?
-            .to_string_lossy()
-            .into_owned();
-        if path.is_dir() {
-            return Err(format!("{shown}: is a folder; name a file"));
-        }
-        let parent = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        let f = std::fs::File::create(&partial)
-            .map_err(|e| format!("{shown}: cannot write in {}: {e}", parent.display()))?;
-        Ok(AtomicFile {
-            path: path.to_path_buf(),
-            partial,
-            file: Some(std::io::BufWriter::new(f)),
-            option: option.to_string(),
-        })
-    }
-
-    /// Append bytes.
-    pub fn write(&mut self, bytes: &[u8]) -> Result<(), String> {
-        use std::io::Write;
-        let f = self.file.as_mut().expect("open until commit");
-        f.write_all(bytes)
-            .map_err(|e| format!("{} {}: {e}", self.option, self.path.display()))
-    }
-
-    /// Flush, sync and rename onto the target.
-    pub fn commit(mut self) -> Result<(), String> {
-        let shown = format!("{} {}", self.option, self.path.display());
-        let f = self.file.take().expect("open until commit");
-        let f = f.into_inner().map_err(|e| format!("{shown}: {}", e.error()))?;
-        f.sync_all().map_err(|e| format!("{shown}: {e}"))?;
-        drop(f);
-        std::fs::rename(&self.partial, &self.path)
-            .map_err(|e| format!("{shown}: cannot rename into place: {e}"))
-    }
-}
-
-impl Drop for AtomicFile {
-    /// Not committed (an error, a panic): the partial file goes, the old file stays.
-    fn drop(&mut self) {
-        if self.file.take().is_some() {
-            let _ = std::fs::remove_file(&self.partial);
-        }
-    }
-}
-
-/// Write `bytes` to `path` whole or not at all ([`AtomicFile`]).
-pub fn write_file(path: &Path, option: &str, bytes: &[u8]) -> Result<(), String> {
-    let mut f = AtomicFile::create(path, option)?;
-    f.write(bytes)?;
-    f.commit()
-}
-
-/// Refuse an output path that is one of the files the model was read from (its spec, a
-/// part file): `export m.yaml --format json --out m.yaml` overwrote the spec.
-pub fn refuse_sources(path: &Path, option: &str, sources: &[String]) -> Result<(), String> {
-    let Ok(target) = std::fs::canonicalize(path) else {
-        return Ok(()); // a new file cannot be a source
-    };
-    for s in sources {
-        if std::fs::canonicalize(s).is_ok_and(|c| c == target) {
-            return Err(format!(
-                "{option} {}: is a file the model was read from ({s}); choose another name",
-                path.display()
-            ));
-        }
-    }
-    Ok(())
 }

@@ -69,7 +69,7 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
 /// by name and unit, means removed (a static offset integrated twice is a parabola, not a
 /// floor motion). The x column may be absent (vertical only); a y column is refused, as
 /// the model is planar. Returns `dt`, `ax`, `az` and the means removed (x, z).
-fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>, [f64; 2]), String> {
+fn read_accel(path: &str) -> Result<FloorRecord, String> {
     use seatdyn::iso2631::Axis;
     let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
@@ -89,8 +89,16 @@ fn read_accel(path: &str) -> Result<(f64, Vec<f64>, Vec<f64>, [f64; 2]), String>
         "--floor-accel {path}: no vertical column (`az_m_s2` or `az_g`)"
     ))?;
     let ax = rec.axis(Axis::X).map_or(vec![0.0; n], <[f64]>::to_vec);
-    Ok((1.0 / rec.fs_hz, ax, az.to_vec(), [mean(Axis::X), mean(Axis::Z)]))
+    Ok((
+        1.0 / rec.fs_hz,
+        ax,
+        az.to_vec(),
+        [mean(Axis::X), mean(Axis::Z)],
+    ))
 }
+
+/// A floor record as `ride` uses it: `dt`, `ax`, `az` (means removed) and those means.
+type FloorRecord = (f64, Vec<f64>, Vec<f64>, [f64; 2]);
 
 /// Evaluate the ride: the floor motion (measured, or a synthetic road with its exact PSD),
 /// a time-domain simulation, per-channel metrics and the ISO 2631-1 / EU 2002/44/EC

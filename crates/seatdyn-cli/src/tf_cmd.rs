@@ -89,7 +89,10 @@ fn gain_text(tf: &TransferFunction) -> String {
     }
     let (m, e) = tf.gain.decimal();
     let sign = if tf.gain.sign() < 0.0 { "-" } else { "" };
-    format!("{sign}{m:.15}e{e} (beyond double precision: log10|k| = {:.12})", tf.gain.log10().unwrap_or(0.0))
+    format!(
+        "{sign}{m:.15}e{e} (beyond double precision: log10|k| = {:.12})",
+        tf.gain.log10().unwrap_or(0.0)
+    )
 }
 
 /// A root as people read it: natural frequency and damping ratio of a pair, or a real root.

@@ -114,7 +114,10 @@ fn every_analysis_command_takes_gravity() {
         "5",
     ]);
     assert!(ok, "{err}");
-    assert!(err.contains("linearised about the static equilibrium of the starting parameters"), "{err}");
+    assert!(
+        err.contains("linearised about the static equilibrium of the starting parameters"),
+        "{err}"
+    );
     // One model's report about its loaded equilibrium.
     let out = temp_dir("report").join("r");
     let out_s = out.to_string_lossy().into_owned();

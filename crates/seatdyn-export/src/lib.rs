@@ -18,9 +18,9 @@
 //! - [`fmu`]: FMI 2.0 C source and `modelDescription.xml`, and [`zip`] to package them;
 //! - [`tables`]: the numeric matrices and state space with names and units, and their CSV.
 
-pub mod names;
 pub mod fmu;
 pub mod matlab;
+pub mod names;
 pub mod python;
 pub mod tables;
 pub mod units;

@@ -20,13 +20,74 @@ impl std::error::Error for NameError {}
 
 /// Keywords of Python, MATLAB and C a module or function name must not be.
 const KEYWORDS: &[&str] = &[
-    "and", "as", "assert", "async", "await", "break", "case", "catch", "char", "class",
-    "classdef", "const", "continue", "def", "default", "del", "do", "double", "elif", "else",
-    "elseif", "end", "enum", "except", "extern", "false", "finally", "float", "for", "from",
-    "function", "global", "goto", "if", "import", "in", "int", "is", "lambda", "long", "none",
-    "nonlocal", "not", "or", "otherwise", "parfor", "pass", "persistent", "raise", "register",
-    "return", "short", "signed", "sizeof", "spmd", "static", "struct", "switch", "true", "try",
-    "typedef", "union", "unsigned", "void", "volatile", "while", "with", "yield",
+    "and",
+    "as",
+    "assert",
+    "async",
+    "await",
+    "break",
+    "case",
+    "catch",
+    "char",
+    "class",
+    "classdef",
+    "const",
+    "continue",
+    "def",
+    "default",
+    "del",
+    "do",
+    "double",
+    "elif",
+    "else",
+    "elseif",
+    "end",
+    "enum",
+    "except",
+    "extern",
+    "false",
+    "finally",
+    "float",
+    "for",
+    "from",
+    "function",
+    "global",
+    "goto",
+    "if",
+    "import",
+    "in",
+    "int",
+    "is",
+    "lambda",
+    "long",
+    "none",
+    "nonlocal",
+    "not",
+    "or",
+    "otherwise",
+    "parfor",
+    "pass",
+    "persistent",
+    "raise",
+    "register",
+    "return",
+    "short",
+    "signed",
+    "sizeof",
+    "spmd",
+    "static",
+    "struct",
+    "switch",
+    "true",
+    "try",
+    "typedef",
+    "union",
+    "unsigned",
+    "void",
+    "volatile",
+    "while",
+    "with",
+    "yield",
 ];
 
 fn printable(what: &str, name: &str) -> Result<(), NameError> {
@@ -61,13 +122,20 @@ impl Export<'_> {
         let states = self.state_names();
         let outputs: Vec<String> = self.outputs().into_iter().map(|o| o.name).collect();
         let params: Vec<String> = d.params.iter().map(|p| p.name.clone()).collect();
-        for (what, names) in [("DOF or state", &states), ("output", &outputs), ("parameter", &params)] {
+        for (what, names) in [
+            ("DOF or state", &states),
+            ("output", &outputs),
+            ("parameter", &params),
+        ] {
             for n in names.iter() {
                 printable(what, n)?;
             }
         }
         // Within one namespace (states and outputs; parameters), identifiers are distinct.
-        let spaces: [Vec<&String>; 2] = [states.iter().chain(&outputs).collect(), params.iter().collect()];
+        let spaces: [Vec<&String>; 2] = [
+            states.iter().chain(&outputs).collect(),
+            params.iter().collect(),
+        ];
         for names in spaces {
             let mut seen: Vec<(&String, String)> = Vec::new();
             for n in names {

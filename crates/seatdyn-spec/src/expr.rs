@@ -161,9 +161,9 @@ impl Parser<'_> {
             Some('(') => {
                 let open = self.i;
                 if self.depth == MAX_DEPTH {
-                    return Err(self.error(format!(
-                        "parentheses nest deeper than {MAX_DEPTH} levels"
-                    )));
+                    return Err(
+                        self.error(format!("parentheses nest deeper than {MAX_DEPTH} levels"))
+                    );
                 }
                 self.i += 1;
                 self.depth += 1;
@@ -306,12 +306,20 @@ mod tests {
         // 100 000 minus signs: an even count is the value itself, an odd one its negation.
         assert_eq!(eval(&format!("{}3", "-".repeat(100_000)), &v).unwrap(), 3.0);
         assert_eq!(eval(&format!("{}3", "-".repeat(99_999)), &v).unwrap(), -3.0);
-        assert_eq!(eval(&format!("{}3", "+-".repeat(50_001)), &v).unwrap(), -3.0);
+        assert_eq!(
+            eval(&format!("{}3", "+-".repeat(50_001)), &v).unwrap(),
+            -3.0
+        );
         for bad in ["1e-400", "1e-310", "2.5e-320", "1e400", "1e309", "0.1e-307"] {
             let e = eval(bad, &v).unwrap_err();
             assert_eq!(e.offset, 0, "{bad}");
         }
-        for (ok, x) in [("0e-400", 0.0), ("0.000e999", 0.0), ("2.2251e-308", 2.2251e-308), ("1.7e308", 1.7e308)] {
+        for (ok, x) in [
+            ("0e-400", 0.0),
+            ("0.000e999", 0.0),
+            ("2.2251e-308", 2.2251e-308),
+            ("1.7e308", 1.7e308),
+        ] {
             assert_eq!(eval(ok, &v).unwrap(), x, "{ok}");
         }
     }

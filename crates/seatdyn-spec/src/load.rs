@@ -174,7 +174,10 @@ impl<'r> Loader<'r> {
         validate::bodies_connected(&rbodies, &elements, &joints)?;
         // Parts composed from outside the model (a vehicle under `ride`) keep their natural
         // DOF order, ahead of the model's own `dof_order`.
-        let extra: Vec<&str> = parts[..self.extra.len()].iter().map(|p| p.name.as_str()).collect();
+        let extra: Vec<&str> = parts[..self.extra.len()]
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect();
         let dof_order = self.dof_order(&mf, &rbodies, &extra)?;
         let gravity = match &mf.gravity {
             None => false,

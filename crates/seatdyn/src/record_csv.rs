@@ -53,7 +53,10 @@ fn quote(s: &str) -> String {
     if n <= 40 {
         s.to_string()
     } else {
-        format!("{}… ({n} characters)", s.chars().take(24).collect::<String>())
+        format!(
+            "{}… ({n} characters)",
+            s.chars().take(24).collect::<String>()
+        )
     }
 }
 
@@ -107,7 +110,9 @@ fn header(origin: &str, line: usize, names: &[&str]) -> Result<Vec<(Axis, f64)>,
         cols.push(c);
     }
     if cols.is_empty() {
-        return Err(format!("{origin}:{line}: no acceleration column ({HEADER})"));
+        return Err(format!(
+            "{origin}:{line}: no acceleration column ({HEADER})"
+        ));
     }
     Ok(cols)
 }
@@ -143,12 +148,16 @@ fn parse_text(text: &str, origin: &str) -> Result<AccelRecord, String> {
             ));
         }
         let num = |s: &str, k: usize, scale: f64| -> Result<f64, String> {
-            let x = s.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or(format!(
-                "{origin}:{}: `{}` in column `{}` is not a finite number",
-                i + 1,
-                quote(s),
-                names[k]
-            ))?;
+            let x = s
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or(format!(
+                    "{origin}:{}: `{}` in column `{}` is not a finite number",
+                    i + 1,
+                    quote(s),
+                    names[k]
+                ))?;
             if (x * scale).abs() > MAX_ACCEL && k > 0 {
                 return Err(format!(
                     "{origin}:{}: `{}` in column `{}` is beyond any vibration record \
@@ -202,13 +211,18 @@ mod tests {
         assert_eq!(r.axis(Axis::X).unwrap()[3], 2.0);
         assert!((r.fs_hz - 100.0).abs() < 1e-9);
         for (head, why) in [
-            ("hello world", "the first column must be `time_s`, got `hello world`"),
+            (
+                "hello world",
+                "the first column must be `time_s`, got `hello world`",
+            ),
             ("time_s,az_furlongs", "unknown column `az_furlongs`"),
             ("t_ms,az_m_s2", "time in milliseconds is not read"),
             ("time_s,az_g,az_m_s2", "axis of `az_m_s2` appears twice"),
             ("0,1", "the first line is data"),
         ] {
-            let e = parse(&rows(head, |x| format!("{x}")), "r.csv").unwrap_err().to_string();
+            let e = parse(&rows(head, |x| format!("{x}")), "r.csv")
+                .unwrap_err()
+                .to_string();
             assert!(e.starts_with("r.csv:1: ") && e.contains(why), "{head}: {e}");
         }
     }
@@ -217,24 +231,60 @@ mod tests {
     /// a huge value is refused before it overflows to NaN, a huge field is abbreviated.
     #[test]
     fn bad_samples_name_their_place() {
-        let nan = parse(&rows("time_s,az_m_s2", |x| if x == 4.0 { "NaN".into() } else { "1".into() }), "r.csv")
-            .unwrap_err()
-            .to_string();
-        assert_eq!(nan, "r.csv:6: `NaN` in column `az_m_s2` is not a finite number");
-        let big = parse(&rows("time_s,az_m_s2", |x| if x == 2.0 { "1e300".into() } else { "1".into() }), "r.csv")
-            .unwrap_err()
-            .to_string();
-        assert!(big.starts_with("r.csv:4: `1e300` in column `az_m_s2` is beyond any vibration record"), "{big}");
+        let nan = parse(
+            &rows("time_s,az_m_s2", |x| {
+                if x == 4.0 {
+                    "NaN".into()
+                } else {
+                    "1".into()
+                }
+            }),
+            "r.csv",
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            nan,
+            "r.csv:6: `NaN` in column `az_m_s2` is not a finite number"
+        );
+        let big = parse(
+            &rows("time_s,az_m_s2", |x| {
+                if x == 2.0 {
+                    "1e300".into()
+                } else {
+                    "1".into()
+                }
+            }),
+            "r.csv",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            big.starts_with("r.csv:4: `1e300` in column `az_m_s2` is beyond any vibration record"),
+            "{big}"
+        );
         let long = "9".repeat(5_000_000);
-        let e = parse(&rows("time_s,az_m_s2", |_| long.clone() + "x"), "r.csv").unwrap_err().to_string();
+        let e = parse(&rows("time_s,az_m_s2", |_| long.clone() + "x"), "r.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.len() < 200, "{} bytes", e.len());
     }
 
     #[test]
     fn means_are_removed_and_reported() {
-        let mut r = parse(&rows("time_s,az_g", |x| format!("{}", 1.0 + if x % 2.0 == 0.0 { 0.1 } else { -0.1 })), "r.csv").unwrap();
+        let mut r = parse(
+            &rows("time_s,az_g", |x| {
+                format!("{}", 1.0 + if x % 2.0 == 0.0 { 0.1 } else { -0.1 })
+            }),
+            "r.csv",
+        )
+        .unwrap();
         let m = r.remove_means();
         assert!((m[0].1 - G).abs() < 1e-12, "{m:?}");
-        assert!(r.axis(Axis::Z).unwrap().iter().all(|x| (x.abs() - 0.1 * G).abs() < 1e-12));
+        assert!(r
+            .axis(Axis::Z)
+            .unwrap()
+            .iter()
+            .all(|x| (x.abs() - 0.1 * G).abs() < 1e-12));
     }
 }

@@ -105,16 +105,24 @@ impl OutputRow {
 /// `input_x`/`input_z` for a ground named inputs move, the unit vector of `x0`/`z0` for the
 /// default ground of a model that declares no inputs.
 fn ground_feedthrough(desc: &ModelDescription, site: &seatdyn_core::Site, axis: usize) -> Vec<f64> {
-    let r = if axis == 0 { &site.input_x } else { &site.input_z };
+    let r = if axis == 0 {
+        &site.input_x
+    } else {
+        &site.input_z
+    };
     if !r.is_empty() {
         return r.clone();
     }
     (0..desc.inputs.len())
         .map(|j| {
             let u = &desc.inputs[j];
-            let rigid = u.kind == seatdyn_core::InputKind::Displacement
-                && u.body == seatdyn_core::GROUND;
-            if rigid { u.axis[axis] } else { 0.0 }
+            let rigid =
+                u.kind == seatdyn_core::InputKind::Displacement && u.body == seatdyn_core::GROUND;
+            if rigid {
+                u.axis[axis]
+            } else {
+                0.0
+            }
         })
         .collect()
 }
@@ -230,7 +238,10 @@ impl Gain {
     pub fn times(self, f: f64) -> Gain {
         let m = self.mantissa * f;
         if m == 0.0 || !m.is_finite() {
-            return Gain { mantissa: if m == 0.0 { 0.0 } else { m }, exp2: 0 };
+            return Gain {
+                mantissa: if m == 0.0 { 0.0 } else { m },
+                exp2: 0,
+            };
         }
         let e = m.abs().log2().floor() as i64;
         let mut g = Gain {
@@ -407,11 +418,7 @@ pub fn transfer_function(
     if !gain.mantissa.is_finite() || poles.iter().chain(&zeros).any(|z| !z.is_finite()) {
         return Err(fail("not finite for these parameters"));
     }
-    Ok(TransferFunction {
-        poles,
-        zeros,
-        gain,
-    })
+    Ok(TransferFunction { poles, zeros, gain })
 }
 
 /// [`transfer_function`] of a model at parameters `p`, output named as in [`output_row`].

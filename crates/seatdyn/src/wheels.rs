@@ -115,7 +115,10 @@ pub fn check_seat_on_vehicle(desc: &ModelDescription) -> Result<(), Error> {
             desc.name,
             e.name,
             e.part_role.name(),
-            e.bodies.iter().find(|b| moved(b)).map_or("", |b| b.as_str())
+            e.bodies
+                .iter()
+                .find(|b| moved(b))
+                .map_or("", |b| b.as_str())
         ))),
     }
 }

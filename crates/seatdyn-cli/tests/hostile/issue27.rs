@@ -38,9 +38,15 @@ fn i06_floor_records_are_read_by_their_header() {
     let d = scratch("i06");
     let sig = |t: f64| 0.8 * (2.0 * PI * 2.5 * t).sin();
     let fore = |t: f64| 0.2 * (2.0 * PI * 1.5 * t).sin();
-    let si = record(&d, "si.csv", "time_s,ax_m_s2,az_m_s2", |t| format!("{},{}", fore(t), sig(t)));
-    let g = record(&d, "g.csv", "time_s,ax_g,az_g", |t| format!("{},{}", fore(t) / G, sig(t) / G));
-    let swapped = record(&d, "sw.csv", "time_s,az_m_s2,ax_m_s2", |t| format!("{},{}", sig(t), fore(t)));
+    let si = record(&d, "si.csv", "time_s,ax_m_s2,az_m_s2", |t| {
+        format!("{},{}", fore(t), sig(t))
+    });
+    let g = record(&d, "g.csv", "time_s,ax_g,az_g", |t| {
+        format!("{},{}", fore(t) / G, sig(t) / G)
+    });
+    let swapped = record(&d, "sw.csv", "time_s,az_m_s2,ax_m_s2", |t| {
+        format!("{},{}", sig(t), fore(t))
+    });
     let ride = |p: &str| whole_json(&["ride", "case3-21", "--floor-accel", p, "--json"]);
     let base = a_w(&ride(&si));
     assert!(base > 0.1, "{base}");
@@ -48,19 +54,51 @@ fn i06_floor_records_are_read_by_their_header() {
         let x = a_w(&ride(p));
         assert!((x - base).abs() < 1e-9 * base, "{p}: {x} vs {base}");
     }
-    let bad = record(&d, "bad.csv", "time_s,ax_m_s2,az_furlongs", |t| format!("0,{}", sig(t)));
-    refused(&["ride", "case3-21", "--floor-accel", &bad], "unknown column `az_furlongs`");
+    let bad = record(&d, "bad.csv", "time_s,ax_m_s2,az_furlongs", |t| {
+        format!("0,{}", sig(t))
+    });
+    refused(
+        &["ride", "case3-21", "--floor-accel", &bad],
+        "unknown column `az_furlongs`",
+    );
     let hello = record(&d, "hello.csv", "hello world", |_| "1".into());
-    refused(&["ride", "case3-21", "--floor-accel", &hello], "the first column must be `time_s`, got `hello world`");
+    refused(
+        &["ride", "case3-21", "--floor-accel", &hello],
+        "the first column must be `time_s`, got `hello world`",
+    );
     let bare = record(&d, "bare.csv", "0,0,0", |t| format!("0,{}", sig(t)));
-    refused(&["ride", "case3-21", "--floor-accel", &bare], "the first line is data");
+    refused(
+        &["ride", "case3-21", "--floor-accel", &bare],
+        "the first line is data",
+    );
     let ms = record(&d, "ms.csv", "t_ms,az_m_s2", |t| format!("{}", sig(t)));
-    refused(&["iso2631", &ms, "--axis", "z"], "time in milliseconds is not read");
+    refused(
+        &["iso2631", &ms, "--axis", "z"],
+        "time in milliseconds is not read",
+    );
     // Same reader for iso2631: a NaN row names its line and column.
-    let nan = record(&d, "nan.csv", "time_s,az_m_s2", |t| if t == 1.0 { "NaN".into() } else { "0".into() });
-    refused(&["iso2631", &nan, "--axis", "z"], "nan.csv:402: `NaN` in column `az_m_s2` is not a finite number");
-    let big = record(&d, "big.csv", "time_s,az_m_s2", |t| if t == 1.0 { "1e300".into() } else { "0".into() });
-    refused(&["iso2631", &big, "--axis", "z"], "`1e300` in column `az_m_s2` is beyond any vibration record");
+    let nan = record(&d, "nan.csv", "time_s,az_m_s2", |t| {
+        if t == 1.0 {
+            "NaN".into()
+        } else {
+            "0".into()
+        }
+    });
+    refused(
+        &["iso2631", &nan, "--axis", "z"],
+        "nan.csv:402: `NaN` in column `az_m_s2` is not a finite number",
+    );
+    let big = record(&d, "big.csv", "time_s,az_m_s2", |t| {
+        if t == 1.0 {
+            "1e300".into()
+        } else {
+            "0".into()
+        }
+    });
+    refused(
+        &["iso2631", &big, "--axis", "z"],
+        "`1e300` in column `az_m_s2` is beyond any vibration record",
+    );
 }
 
 /// Item 7: a static offset is removed and said (pure gravity gave MTVV 1.73, VDV 3.46; a
@@ -76,14 +114,19 @@ fn i07_a_static_offset_is_removed_and_reported() {
     assert_eq!(v["axes"]["z"]["mean_removed_m_s2"].as_f64().unwrap(), G);
     let sine = |t: f64| (2.0 * PI * 4.0 * t).sin();
     let pure = record(&d, "sine.csv", "time_s,az_m_s2", |t| format!("{}", sine(t)));
-    let lifted = record(&d, "lifted.csv", "time_s,az_m_s2", |t| format!("{}", sine(t) + G));
+    let lifted = record(&d, "lifted.csv", "time_s,az_m_s2", |t| {
+        format!("{}", sine(t) + G)
+    });
     let (a, b) = (
         whole_json(&["iso2631", &pure, "--axis", "z", "--json"]),
         whole_json(&["iso2631", &lifted, "--axis", "z", "--json"]),
     );
     for k in ["a_w_m_s2", "mtvv_m_s2", "vdv_m_s1_75"] {
         let (x, y) = (a[k].as_f64().unwrap(), b[k].as_f64().unwrap());
-        assert!((x - y).abs() < 1e-9 * x, "{k}: {x} without the offset, {y} with it");
+        assert!(
+            (x - y).abs() < 1e-9 * x,
+            "{k}: {x} without the offset, {y} with it"
+        );
     }
     // W_k at 4 Hz is about 1.0 (ISO 2631-1 Table 3: 1.036 at 4 Hz band centre... within 5 %):
     // a 1 m/s² amplitude sine weighs to about 0.7 m/s² r.m.s.
@@ -130,7 +173,16 @@ fn i16_an_interrupted_sweep_leaves_the_old_csv_whole() {
     std::fs::write(&csv, "old,complete\n1,2\n").unwrap();
     let bin = std::env::var("SEATDYN_BIN").unwrap_or(env!("CARGO_BIN_EXE_seatdyn").into());
     let mut child = std::process::Command::new(bin)
-        .args(["sweep", "case3-21", "--samples", "1000000", "--input", "acceleration:1", "--quiet", "--csv"])
+        .args([
+            "sweep",
+            "case3-21",
+            "--samples",
+            "1000000",
+            "--input",
+            "acceleration:1",
+            "--quiet",
+            "--csv",
+        ])
         .arg(&csv)
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -140,7 +192,9 @@ fn i16_an_interrupted_sweep_leaves_the_old_csv_whole() {
     let started = std::time::Instant::now();
     let writing = || {
         std::fs::read_dir(&d).unwrap().flatten().any(|e| {
-            e.file_name().to_string_lossy().starts_with(".designs.csv.partial-")
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(".designs.csv.partial-")
         }) || std::fs::read_to_string(&csv).map_or(true, |t| t != "old,complete\n1,2\n")
     };
     while !writing() && started.elapsed().as_secs() < 60 {
@@ -150,9 +204,18 @@ fn i16_an_interrupted_sweep_leaves_the_old_csv_whole() {
     let finished = child.try_wait().unwrap().is_some();
     child.kill().ok();
     child.wait().unwrap();
-    assert!(!finished, "the sweep finished before it could be interrupted; make it longer");
-    assert_eq!(std::fs::read_to_string(&csv).unwrap(), "old,complete\n1,2\n");
-    refused(&["sweep", "case3-21", "--samples", "10", "--csv", "-"], "`-` is not standard output here");
+    assert!(
+        !finished,
+        "the sweep finished before it could be interrupted; make it longer"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        "old,complete\n1,2\n"
+    );
+    refused(
+        &["sweep", "case3-21", "--samples", "10", "--csv", "-"],
+        "`-` is not standard output here",
+    );
 }
 
 /// Item 17: an export over a file the model was read from (its spec, a part file) is
@@ -168,19 +231,42 @@ fn i17_export_never_overwrites_the_models_own_files() {
     std::fs::write(d.join("m.yaml"), model).unwrap();
     let m = d.join("m.yaml");
     let m = m.to_str().unwrap();
-    for out in [d.join("m.yaml"), parts.join("box.yaml"), parts.join("../parts/box.yaml")] {
+    for out in [
+        d.join("m.yaml"),
+        parts.join("box.yaml"),
+        parts.join("../parts/box.yaml"),
+    ] {
         refused(
-            &["export", m, "--format", "json", "--out", out.to_str().unwrap()],
+            &[
+                "export",
+                m,
+                "--format",
+                "json",
+                "--out",
+                out.to_str().unwrap(),
+            ],
             "is a file the model was read from",
         );
     }
     assert_eq!(std::fs::read_to_string(d.join("m.yaml")).unwrap(), model);
-    assert_eq!(std::fs::read_to_string(parts.join("box.yaml")).unwrap(), part);
+    assert_eq!(
+        std::fs::read_to_string(parts.join("box.yaml")).unwrap(),
+        part
+    );
     let py = d.join("box.py");
     std::fs::write(&py, "old").unwrap();
-    let (code, _, err) = run(&["export", m, "--format", "python", "--out", py.to_str().unwrap()]);
+    let (code, _, err) = run(&[
+        "export",
+        m,
+        "--format",
+        "python",
+        "--out",
+        py.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
-    assert!(std::fs::read_to_string(&py).unwrap().contains("def matrices"));
+    assert!(std::fs::read_to_string(&py)
+        .unwrap()
+        .contains("def matrices"));
     let leftovers: Vec<_> = std::fs::read_dir(&d)
         .unwrap()
         .flatten()
@@ -194,16 +280,56 @@ fn i17_export_never_overwrites_the_models_own_files() {
 /// 6.533 W), and now say so in their output; without gravity they say nothing.
 #[test]
 fn i08_design_studies_under_gravity_say_what_they_linearise_about() {
-    let sweep = ["sweep", "case3-21", "--samples", "20", "--input", "acceleration:1", "--quiet", "--json"];
+    let sweep = [
+        "sweep",
+        "case3-21",
+        "--samples",
+        "20",
+        "--input",
+        "acceleration:1",
+        "--quiet",
+        "--json",
+    ];
     let v = whole_json(&[&sweep[..], &["--gravity"]].concat());
     let note = v["linearised_about"].as_str().unwrap_or("");
     assert!(note.contains("starting parameters"), "{v}");
     assert!(whole_json(&sweep).get("linearised_about").is_none());
-    let opt = ["optimize", "case3-21", "--input", "acceleration:1", "--generations", "2", "--population", "8", "--restarts", "1", "--quiet", "--json", "--gravity"];
+    let opt = [
+        "optimize",
+        "case3-21",
+        "--input",
+        "acceleration:1",
+        "--generations",
+        "2",
+        "--population",
+        "8",
+        "--restarts",
+        "1",
+        "--quiet",
+        "--json",
+        "--gravity",
+    ];
     let v = whole_json(&opt);
-    assert!(v["linearised_about"].as_str().is_some_and(|n| n.contains("starting parameters")), "{v}");
-    let (_, text, _) = run(&["sweep", "case3-21", "--samples", "20", "--input", "acceleration:1", "--quiet", "--gravity"]);
-    assert!(text.contains("note: under gravity, every design is linearised"), "{text}");
+    assert!(
+        v["linearised_about"]
+            .as_str()
+            .is_some_and(|n| n.contains("starting parameters")),
+        "{v}"
+    );
+    let (_, text, _) = run(&[
+        "sweep",
+        "case3-21",
+        "--samples",
+        "20",
+        "--input",
+        "acceleration:1",
+        "--quiet",
+        "--gravity",
+    ]);
+    assert!(
+        text.contains("note: under gravity, every design is linearised"),
+        "{text}"
+    );
 }
 
 /// A copy of `model-spec/` in a fresh folder (for specs that refer to its parts; the
@@ -229,18 +355,41 @@ fn i05_ride_keeps_the_seat_on_its_vehicle() {
     let p = specs.join("examples/as-car.yaml");
     std::fs::write(&p, as_car).unwrap();
     refused(
-        &["ride", p.to_str().unwrap(), "--road", "C", "--speed-kmh", "70", "--duration-s", "5"],
+        &[
+            "ride",
+            p.to_str().unwrap(),
+            "--road",
+            "C",
+            "--speed-kmh",
+            "70",
+            "--duration-s",
+            "5",
+        ],
         "is attached to `ground`, which the road moves, not to the vehicle",
     );
     let m = super::whole_json(&["matrices", "case3-21", "--json"]);
-    let mut dofs: Vec<String> = m["dof"].as_array().unwrap().iter().map(|d| d.as_str().unwrap().to_string()).collect();
+    let mut dofs: Vec<String> = m["dof"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap().to_string())
+        .collect();
     dofs.reverse();
     let plain = specs.join("models/case3-21.yaml");
-    let model = std::fs::read_to_string(&plain).unwrap()
-        + &format!("dof_order: [{}]\n", dofs.join(", "));
+    let model =
+        std::fs::read_to_string(&plain).unwrap() + &format!("dof_order: [{}]\n", dofs.join(", "));
     let p = specs.join("models/case3-21-ordered.yaml");
     std::fs::write(&p, model).unwrap();
-    let args = ["ride", "--road", "C", "--speed-kmh", "70", "--duration-s", "5", "--json"];
+    let args = [
+        "ride",
+        "--road",
+        "C",
+        "--speed-kmh",
+        "70",
+        "--duration-s",
+        "5",
+        "--json",
+    ];
     let ordered = whole_json(&[&args[..1], &[p.to_str().unwrap()], &args[1..]].concat());
     let natural = whole_json(&[&args[..1], &[plain.to_str().unwrap()], &args[1..]].concat());
     let (a, b) = (a_w(&ordered), a_w(&natural));
@@ -262,17 +411,29 @@ fn i05_a_second_vehicle_is_refused_naming_the_option() {
 #[test]
 fn i12_export_refuses_names_its_targets_cannot_carry() {
     let d = scratch("i12");
-    let part = |dofs: &str| format!("part: box\nlength_unit: mm\nparameters:\n  m: {{value: 2, unit: kg}}\n  k: {{value: 1000, unit: N/m}}\n  c: {{value: 10, unit: N*s/m}}\nbodies:\n  - {{name: box, mass: m, cg: [0, 0], dof_names: [{dofs}]}}\nelements:\n  - contact: {{name: mount, point: box, to: ground, axes: [{{name: x, axis: x, k: k}}, {{name: z, axis: z, k: k, c: c}}]}}\n");
+    let part = |dofs: &str| {
+        format!("part: box\nlength_unit: mm\nparameters:\n  m: {{value: 2, unit: kg}}\n  k: {{value: 1000, unit: N/m}}\n  c: {{value: 10, unit: N*s/m}}\nbodies:\n  - {{name: box, mass: m, cg: [0, 0], dof_names: [{dofs}]}}\nelements:\n  - contact: {{name: mount, point: box, to: ground, axes: [{{name: x, axis: x, k: k}}, {{name: z, axis: z, k: k, c: c}}]}}\n")
+    };
     let write = |name: &str, model: &str, dofs: &str| {
         std::fs::write(d.join(format!("{name}-part.yaml")), part(dofs)).unwrap();
         let p = d.join(format!("{name}.yaml"));
-        std::fs::write(&p, format!("model: {model}\nparts:\n  - file: {name}-part.yaml\n")).unwrap();
+        std::fs::write(
+            &p,
+            format!("model: {model}\nparts:\n  - file: {name}-part.yaml\n"),
+        )
+        .unwrap();
         p.to_str().unwrap().to_string()
     };
     let keyword = write("kw", "class", "bx, bz");
-    refused(&["export", &keyword, "--format", "python", "--out", "-"], "is a keyword of Python, MATLAB or C");
+    refused(
+        &["export", &keyword, "--format", "python", "--out", "-"],
+        "is a keyword of Python, MATLAB or C",
+    );
     let clash = write("clash", "box", "a.b, a_b");
-    refused(&["export", &clash, "--format", "csv", "--out", "-"], "are both `a_b` as identifiers");
+    refused(
+        &["export", &clash, "--format", "csv", "--out", "-"],
+        "are both `a_b` as identifiers",
+    );
     let fine = write("fine", "box", "bx, bz");
     let (code, out, err) = run(&["export", &fine, "--format", "python", "--out", "-"]);
     assert_eq!(code, 0, "{err}");

@@ -27,8 +27,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
         }
         let axis = match (&d.angle_deg, &d.through) {
             (Some(an), None) => {
-                let th = self.frame_angle(&d.frame, t.frame.unwrap_or(0.0))?
-                    + self.l.angle(an, vars)?;
+                let th =
+                    self.frame_angle(&d.frame, t.frame.unwrap_or(0.0))? + self.l.angle(an, vars)?;
                 [th.cos(), th.sin()]
             }
             (None, Some(th)) => {
