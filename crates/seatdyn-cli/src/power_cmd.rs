@@ -169,9 +169,11 @@ fn road_at_speed(v: &str) -> Result<Road<'_>, String> {
     let speed: f64 = kmh
         .parse()
         .map_err(|_| format!("--spectrum road: `{kmh}` is not a speed in km/h"))?;
-    if !(speed > 0.0 && speed <= 400.0) {
+    // The same bounds as `ride --speed-kmh` (they were 400 here, 500 there).
+    use crate::validate::{MAX_SPEED_KMH, MIN_SPEED_KMH};
+    if !(MIN_SPEED_KMH..=MAX_SPEED_KMH).contains(&speed) {
         return Err(format!(
-            "--spectrum road: speed must be in (0, 400] km/h, got {kmh}"
+            "--spectrum road: speed must be {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h, got {speed:?}"
         ));
     }
     Ok(Road {

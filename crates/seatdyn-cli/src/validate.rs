@@ -166,23 +166,25 @@ pub fn optimizer(population: usize, generations: usize, restarts: u64) -> Result
 pub fn ride(speed_kmh: f64, duration_s: f64, fs_hz: f64, exposure_h: f64) -> Result<(), String> {
     if !(MIN_SPEED_KMH..=MAX_SPEED_KMH).contains(&speed_kmh) {
         return Err(format!(
-            "--speed-kmh {speed_kmh}: use {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h"
+            "--speed-kmh {speed_kmh:?}: use {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h"
         ));
     }
     if !(exposure_h > 0.0 && exposure_h <= 24.0) {
-        return Err(format!("--exposure-h {exposure_h}: use (0, 24] hours"));
+        return Err(format!("--exposure-h {exposure_h:?}: use (0, 24] hours"));
     }
     let (lo, hi) = RIDE_FS_RANGE;
     if !(fs_hz > lo && fs_hz <= hi) {
         return Err(format!(
-            "--fs {fs_hz}: use more than {lo} Hz (twice the 100 Hz band-limiting corner of \
+            "--fs {fs_hz:?}: use more than {lo} Hz (twice the 100 Hz band-limiting corner of \
              the ISO 2631-1 weightings) and at most {hi} Hz"
         ));
     }
     let max = seatdyn::road::MAX_SAMPLES as f64;
-    if !(duration_s > 0.0 && duration_s * fs_hz <= max) {
+    // ISO 2631-1's metrics need at least one second of record.
+    if !(duration_s >= 1.0 && duration_s * fs_hz <= max) {
         return Err(format!(
-            "--duration-s {duration_s}: use (0, {}] s at --fs {fs_hz} (at most {} samples)",
+            "--duration-s {duration_s:?}: use 1 to {} s at --fs {fs_hz:?} (ISO 2631-1 metrics \
+             need one second; at most {} samples)",
             (max / fs_hz).floor(),
             seatdyn::road::MAX_SAMPLES
         ));
@@ -328,5 +330,8 @@ mod tests {
         assert!(ride(60.0, 86400.0, 1000.0, 8.0).is_err());
         assert!(ride(60.0, 600.0, 150.0, 8.0).is_err());
         assert!(ride(0.001, 600.0, 1000.0, 8.0).is_err());
+        // Issue 27 item 19: 1e-300 s was accepted and echoed with 300 digits.
+        let e = ride(60.0, 1e-300, 1000.0, 8.0).unwrap_err();
+        assert!(e.starts_with("--duration-s 1e-300: use 1 to"), "{e}");
     }
 }

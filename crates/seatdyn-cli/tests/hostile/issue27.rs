@@ -439,3 +439,26 @@ fn i12_export_refuses_names_its_targets_cannot_carry() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("def matrices"));
 }
+
+/// Item 19 (part): one speed range for `ride` and road cases (500 km/h against 400), and
+/// numbers echoed as written (`--duration-s 1e-300` came back with 300 digits).
+#[test]
+fn i19_one_speed_range_and_short_echoes() {
+    let ok = whole_json(&[
+        "power",
+        "case3-21",
+        "--spectrum",
+        "road:C:450",
+        "--weighted",
+        "--json",
+    ]);
+    assert!(ok["total_w"].as_f64().unwrap() > 0.0);
+    refused(
+        &["power", "case3-21", "--spectrum", "road:C:501"],
+        "speed must be 1 to 500 km/h",
+    );
+    refused(
+        &["ride", "case3-21", "--duration-s", "1e-300"],
+        "--duration-s 1e-300: use 1 to",
+    );
+}
