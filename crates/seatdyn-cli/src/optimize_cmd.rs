@@ -32,9 +32,9 @@ pub struct Extra {
     /// optimum within the full limits uses).
     #[arg(long)]
     pub pareto: bool,
-    /// Levels per limit kind of --pareto (1 to 10): LEVELS² constrained runs.
-    #[arg(long, default_value_t = 3)]
-    pub pareto_levels: usize,
+    /// Levels per limit kind of --pareto (1 to 10, default 3): LEVELS² constrained runs.
+    #[arg(long)]
+    pub pareto_levels: Option<usize>,
     /// Robust optimisation over occupants: comma list of p5 and p95 (the occupant's masses
     /// scaled to a 53.5 kg or 100.5 kg body, ISO 7096's light and heavy test persons), p50
     /// (the model's own occupant) or mass factors (e.g. 0.8,1,1.2); every occupant must
@@ -57,6 +57,24 @@ pub struct Extra {
     /// occupants × inputs (inputs varying fastest).
     #[arg(long)]
     pub weights: Option<String>,
+}
+
+/// Options that only mean something with another are refused without it, not ignored.
+fn check_extra(e: &Extra) -> Result<(), String> {
+    let robust_cases = e.occupants.is_some() || !e.also_input.is_empty() || !e.also_road.is_empty();
+    if !["worst", "mean"].contains(&e.robust.as_str()) {
+        return Err(format!("--robust `{}`: use worst or mean", e.robust));
+    }
+    if e.robust != "worst" && !robust_cases {
+        return Err("--robust applies with --occupants, --also-input or --also-road".into());
+    }
+    if e.weights.is_some() && e.robust != "mean" {
+        return Err("--weights applies with --robust mean".into());
+    }
+    if e.pareto_levels.is_some() && !e.pareto {
+        return Err("--pareto-levels applies with --pareto".into());
+    }
+    Ok(())
 }
 
 /// Design variables: `--vary` if given, else those the spec declares (`design:`).
@@ -175,6 +193,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         max_generations: r.generations,
         ..Default::default()
     };
+    check_extra(&r.extra)?;
     if r.extra.pareto {
         if r.extra.occupants.is_some()
             || !r.extra.also_input.is_empty()
@@ -191,7 +210,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
                 opts: &opts,
                 variables: &vars,
                 limits: &lim,
-                levels: r.extra.pareto_levels,
+                levels: r.extra.pareto_levels.unwrap_or(3),
                 settings,
                 quiet: r.quiet,
                 json: r.json,

@@ -462,3 +462,37 @@ fn i19_one_speed_range_and_short_echoes() {
         "--duration-s 1e-300: use 1 to",
     );
 }
+
+/// Item 19 (part): options accepted and ignored are refused naming the option they need.
+#[test]
+fn i19_options_that_need_another_are_refused_without_it() {
+    let base = [
+        "optimize",
+        "case3-21",
+        "--input",
+        "acceleration:1",
+        "--generations",
+        "1",
+        "--quiet",
+    ];
+    for (extra, want) in [
+        (
+            &["--robust", "foo"][..],
+            "--robust `foo`: use worst or mean",
+        ),
+        (
+            &["--weights", "1,2"][..],
+            "--weights applies with --robust mean",
+        ),
+        (
+            &["--pareto-levels", "2"][..],
+            "--pareto-levels applies with --pareto",
+        ),
+        (
+            &["--robust", "mean"][..],
+            "--robust applies with --occupants",
+        ),
+    ] {
+        refused(&[&base[..], extra].concat(), want);
+    }
+}
