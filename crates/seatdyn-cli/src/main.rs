@@ -405,6 +405,17 @@ fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], c
 /// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
     model::set_gravity(cli.gravity);
+    // A record or the model list has no model to load under gravity: refused, not ignored.
+    if cli.gravity
+        && matches!(
+            cli.command,
+            Command::Iso2631 { .. } | Command::Models { .. }
+        )
+    {
+        return Err(
+            "--gravity applies to commands that load a model; iso2631 and models load none".into(),
+        );
+    }
     match cli.command {
         Command::Ride {
             model,

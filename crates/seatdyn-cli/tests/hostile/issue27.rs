@@ -496,3 +496,16 @@ fn i19_options_that_need_another_are_refused_without_it() {
         refused(&[&base[..], extra].concat(), want);
     }
 }
+
+/// Item 19 (part): `--gravity` where no model is loaded is refused, not ignored.
+#[test]
+fn i19_gravity_without_a_model_is_refused() {
+    refused(
+        &["models", "--gravity"],
+        "--gravity applies to commands that load a model",
+    );
+    refused(
+        &["iso2631", "examples/records/cab-floor.csv", "--gravity"],
+        "--gravity applies to commands that load a model",
+    );
+}
