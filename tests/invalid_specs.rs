@@ -335,6 +335,12 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
+    // Issue 27 item 19: a variable used before its declaration was "unknown".
+    (
+        "variable-declared-later",
+        "parts/variable-declared-later.yaml:3:7",
+        "variable `$a` is declared after `b`; a variable may use only those declared before it",
+    ),
     // Issue 27 item 11: input names that collide with `x0`/`z0` or with another input's
     // rate column, and an input that drives nothing (its f_c columns were all zero).
     (

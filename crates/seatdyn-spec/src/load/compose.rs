@@ -84,7 +84,9 @@ impl<'r> Loader<'r> {
                     return self.err(k.span(), format!("duplicate variable `{}`", k.as_str()));
                 }
                 let given = set.iter().rev().find(|(s, _)| s.as_str() == k.as_str());
-                let x = self.number(given.map_or(v, |(_, g)| g), &vars)?;
+                let x = self
+                    .number(given.map_or(v, |(_, g)| g), &vars)
+                    .map_err(|e| later_variable(e, &decl.variables.0, k.as_str()))?;
                 vars.insert(k.as_str().to_string(), x);
             }
             postures.push(pref.and_then(|r| r.posture.clone()));
@@ -135,4 +137,31 @@ impl<'r> Loader<'r> {
         }
         Ok(())
     }
+}
+
+/// An unknown `$name` that the part declares after `at` is not unknown: it is used before
+/// its declaration, which the message now says.
+fn later_variable<V>(mut e: SpecError, vars: &[(S<String>, V)], at: &str) -> SpecError {
+    let Some(name) = e
+        .message
+        .split("unknown variable `$")
+        .nth(1)
+        .and_then(|r| r.split('`').next())
+        .map(str::to_string)
+    else {
+        return e;
+    };
+    let pos = |n: &str| vars.iter().position(|(k, _)| k.as_str() == n);
+    if let (Some(i), Some(j)) = (pos(&name), pos(at)) {
+        if i > j {
+            e.message = e.message.replace(
+                &format!("unknown variable `${name}`"),
+                &format!(
+                    "variable `${name}` is declared after `{at}`; a variable may use only those \
+                     declared before it (move `{name}` up)"
+                ),
+            );
+        }
+    }
+    e
 }

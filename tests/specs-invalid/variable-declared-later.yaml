@@ -1,0 +1,3 @@
+model: variable-declared-later
+parts:
+  - file: parts/variable-declared-later.yaml
