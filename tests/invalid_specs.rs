@@ -335,6 +335,12 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
+    // Issue 27 item 19: a second YAML document was ignored.
+    (
+        "second-document",
+        "parts/second-document.yaml:10:1",
+        "`---` starts a second YAML document, which would be ignored",
+    ),
     // Issue 27 item 19: a variable used before its declaration was "unknown".
     (
         "variable-declared-later",
@@ -531,4 +537,12 @@ fn deep_expressions_are_bounded_not_a_stack_overflow() {
         "{}",
         &err[..err.len().min(300)]
     );
+}
+
+/// Issue 27 item 19: a NUL byte in a spec was reported as "missing key parts".
+#[test]
+fn a_nul_byte_is_named_as_such() {
+    let err = load_with_k("\"10\u{0}00\"").unwrap_err();
+    assert!(err.starts_with("parts/k.yaml:5:"), "{err}");
+    assert!(err.contains("a NUL character is not text"), "{err}");
 }

@@ -58,6 +58,9 @@ impl<'r> Loader<'r> {
         let text = text
             .strip_prefix('\u{feff}')
             .map_or(text.clone(), str::to_string);
+        if let Some(e) = not_one_document(&shown, &text) {
+            return Err(e);
+        }
         let id = self.files.len();
         self.files.push(shown.clone());
         self.texts.push(text.clone());
@@ -151,6 +154,36 @@ fn locate_key(text: &str, msg: &str) -> Option<(usize, usize)> {
             }
             from = j + key.len();
         }
+    }
+    None
+}
+
+/// A NUL character (a binary or damaged file; it was reported as a missing key) or a
+/// second YAML document (silently ignored before) is refused at its line and column.
+fn not_one_document(shown: &str, text: &str) -> Option<SpecError> {
+    let mut content = false;
+    for (i, line) in text.lines().enumerate() {
+        if let Some(c) = line.find('\0') {
+            return Some(SpecError {
+                file: shown.to_string(),
+                position: Some((i + 1, line[..c].chars().count() + 1)),
+                message: "a NUL character is not text: the file is binary or damaged".into(),
+            });
+        }
+        let marker = line == "---" || line.starts_with("--- ") || line == "...";
+        if marker && content {
+            return Some(SpecError {
+                file: shown.to_string(),
+                position: Some((i + 1, 1)),
+                message: format!(
+                    "`{}` starts a second YAML document, which would be ignored: a spec file \
+                     holds one document",
+                    line.trim_end()
+                ),
+            });
+        }
+        let t = line.trim();
+        content |= !(t.is_empty() || t.starts_with('#') || marker);
     }
     None
 }

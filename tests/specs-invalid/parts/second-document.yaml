@@ -1,0 +1,11 @@
+part: box
+length_unit: mm
+parameters:
+  m: {value: 2, unit: kg}
+  k: {value: 1000, unit: N/m}
+bodies:
+  - {name: box, mass: m, cg: [0, 0]}
+elements:
+  - contact: {name: mount, point: box, to: ground, axes: [{name: x, axis: x, k: k}, {name: z, axis: z, k: k}]}
+---
+part: other

@@ -1,0 +1,3 @@
+model: second-document
+parts:
+  - file: parts/second-document.yaml
