@@ -49,12 +49,7 @@ pub fn load_on_vehicle(
     let model_path = match crate::specs::model_path(arg) {
         Some(p) => p,
         None if std::path::Path::new(arg).exists() => arg.to_string(),
-        None => {
-            return Err(format!(
-                "`{arg}` is neither a built-in model ({}) nor a spec file",
-                seatdyn_models::names().join(", ")
-            ))
-        }
+        None => return Err(not_a_model(arg)),
     };
     let vpath = if v.is_empty() {
         crate::specs::QUARTER_CAR
@@ -98,10 +93,7 @@ pub fn load_reference(arg: &str, overrides: &[String]) -> Result<Loaded, String>
         None => {
             let path = std::path::Path::new(arg);
             if !path.exists() {
-                return Err(format!(
-                    "`{arg}` is neither a built-in model ({}) nor a spec file",
-                    seatdyn_models::names().join(", ")
-                ));
+                return Err(not_a_model(arg));
             }
             let model = seatdyn_spec::load_model_with(path, &crate::specs::read_disk_first)
                 .map_err(|e| e.to_string())?;
@@ -231,4 +223,21 @@ pub fn mark_operating_point(l: &Loaded, out: &mut serde_json::Value) {
     if l.desc.operating_point.is_some() {
         out["linearised_about"] = serde_json::json!(ONE_OPERATING_POINT);
     }
+}
+
+/// Why `arg` names no model: a link that resolves to nothing (a loop, a missing target) is
+/// said to be one, not called an unknown name.
+fn not_a_model(arg: &str) -> String {
+    let path = std::path::Path::new(arg);
+    if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+        let why = match std::fs::metadata(path) {
+            Err(e) => e.to_string(),
+            Ok(_) => "it cannot be read".into(),
+        };
+        return format!("`{arg}` is a symbolic link that does not resolve to a spec file: {why}");
+    }
+    format!(
+        "`{arg}` is neither a built-in model ({}) nor a spec file",
+        seatdyn_models::names().join(", ")
+    )
 }

@@ -509,3 +509,39 @@ fn i19_gravity_without_a_model_is_refused() {
         "--gravity applies to commands that load a model",
     );
 }
+
+/// Item 19 (part): paths as written: a part path climbing out of the folder is printed
+/// with every `..` (`../../etc/x.yaml` was shown as `etc/x.yaml`), `file: .` names `.`,
+/// and a symbolic-link loop as the model path is called one, not an unknown model name.
+#[test]
+fn i19_paths_are_shown_as_written() {
+    let d = scratch("i19-paths");
+    std::fs::write(
+        d.join("trav.yaml"),
+        "model: x\nparts:\n  - file: ../../../../nowhere/x.yaml\n",
+    )
+    .unwrap();
+    std::fs::write(d.join("dot.yaml"), "model: x\nparts:\n  - file: .\n").unwrap();
+    let p = |n: &str| d.join(n).to_str().unwrap().to_string();
+    let (_, _, err) = super::run_in(&d, &["modes", "trav.yaml"]);
+    assert!(
+        err.contains("../../../../nowhere/x.yaml: cannot read file"),
+        "{err}"
+    );
+    let (code, _, err) = super::run_in(&d, &["modes", "dot.yaml"]);
+    assert!(
+        code == 1 && err.starts_with("error: .: cannot read file: not a regular file"),
+        "{err}"
+    );
+    #[cfg(unix)]
+    {
+        let _ = std::fs::remove_file(d.join("loop1"));
+        let _ = std::fs::remove_file(d.join("loop2"));
+        std::os::unix::fs::symlink(d.join("loop2"), d.join("loop1")).unwrap();
+        std::os::unix::fs::symlink(d.join("loop1"), d.join("loop2")).unwrap();
+        refused(
+            &["modes", &p("loop1")],
+            "is a symbolic link that does not resolve to a spec file",
+        );
+    }
+}

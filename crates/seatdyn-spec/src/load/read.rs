@@ -13,14 +13,20 @@ fn normalise(p: &Path) -> PathBuf {
     let mut out = PathBuf::new();
     for c in p.components() {
         match c {
+            // `..` cancels a name before it, not another `..` (`../../x` stays as written).
             Component::ParentDir => {
-                if !out.pop() {
+                let last_is_name =
+                    matches!(out.components().next_back(), Some(Component::Normal(_)));
+                if !(last_is_name && out.pop()) {
                     out.push("..");
                 }
             }
             Component::CurDir => {}
             other => out.push(other.as_os_str()),
         }
+    }
+    if out.as_os_str().is_empty() {
+        out.push(".");
     }
     out
 }
