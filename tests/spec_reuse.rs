@@ -164,12 +164,37 @@ fn an_edit_equals_the_hand_edited_copy() {
         ],
         "m.yaml",
     );
-    // `c` is no longer used once the pad is gone: the usual validation says so.
+    // `c` is no longer used once the pad is gone: the usual validation says so, and
+    // names the edit key that removes it (issue 27 item 19: there was none).
     let err = edited.unwrap_err();
     assert!(
-        err.contains("parameter `c` is declared but never used"),
+        err.contains("parameter `c` is declared but never used")
+            && err.contains("remove_parameters: [c]"),
         "{err}"
     );
+    let with_removal = load(
+        &[
+            ("box.yaml", BOX),
+            (
+                "m.yaml",
+                "model: m\nparts:\n  - file: box.yaml\n    edit:\n      parameters:\n        k: {value: 2.5, unit: kN/m}\n        c2: {value: 30, unit: N*s/m}\n      points:\n        box.edge: [60, 20]\n        box.nose: [100, 0]\n      remove: [pad]\n      remove_parameters: [c]\n      elements:\n        - contact: {name: nose, point: box.nose, to: ground, axes: [{name: z, axis: z, c: c2}]}\n",
+            ),
+        ],
+        "m.yaml",
+    )
+    .unwrap();
+    let copy = load(
+        &[
+            ("box.yaml", BOX_EDITED),
+            ("m.yaml", "model: m\nparts:\n  - file: box.yaml\n"),
+        ],
+        "m.yaml",
+    )
+    .unwrap();
+    let names = |m: &seatdyn_spec::ResolvedModel| {
+        m.params.iter().map(|p| p.name.clone()).collect::<Vec<_>>()
+    };
+    assert_eq!(names(&with_removal), names(&copy));
     let edited = load(
         &[
             ("box.yaml", &BOX.replace("  c: {value: 10, unit: N*s/m}\n", "").replace(

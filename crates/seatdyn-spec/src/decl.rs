@@ -106,6 +106,9 @@ pub struct PartEdit {
     /// Site tags the part declares that this model does not take from it.
     #[serde(default)]
     pub remove_sites: Vec<S<String>>,
+    /// Parameters removed from the part (those only removed element groups used).
+    #[serde(default)]
+    pub remove_parameters: Vec<S<String>>,
     /// Sites added to the part or replacing one it declares.
     #[serde(default)]
     pub sites: Ordered<S<SiteDecl>>,

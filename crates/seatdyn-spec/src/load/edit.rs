@@ -22,6 +22,19 @@ impl<'r> Loader<'r> {
             let i = self.element_of(decl, &part, r)?;
             decl.elements.remove(i);
         }
+        for r in &edit.remove_parameters {
+            let Some(i) = decl.parameters.0.iter().position(|(k, _)| k == r) else {
+                return self.err(
+                    r.span(),
+                    format!(
+                        "part `{part}` has no parameter `{}` (its parameters: {})",
+                        r.as_str(),
+                        list(decl.parameters.0.iter().map(|(k, _)| k.as_str()))
+                    ),
+                );
+            };
+            decl.parameters.0.remove(i);
+        }
         for (k, t) in &edit.retarget.0 {
             let i = self.element_of(decl, &part, k)?;
             let to = t.to.clone();

@@ -58,7 +58,11 @@ impl<'a, 'r> Ctx<'a, 'r> {
             if !used {
                 return Err(at(
                     &params[i].loc,
-                    format!("parameter `{}` is declared but never used", params[i].name),
+                    format!(
+                        "parameter `{}` is declared but never used (a model's `edit:` that \
+                         removes the groups using it can remove it too: `remove_parameters: [{}]`)",
+                        params[i].name, params[i].name
+                    ),
                 ));
             }
         }
