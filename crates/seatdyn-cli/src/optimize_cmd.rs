@@ -194,6 +194,15 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         ..Default::default()
     };
     check_extra(&r.extra)?;
+    if r.extra.pareto && r.unconstrained {
+        // The front is traced by tightening the limits; without them it does not exist (the
+        // message said the model had no limits).
+        return Err(
+            "--pareto trades power against the sag and travel limits, which --unconstrained \
+             drops: use one or the other"
+                .into(),
+        );
+    }
     if r.extra.pareto {
         if r.extra.occupants.is_some()
             || !r.extra.also_input.is_empty()
