@@ -193,7 +193,7 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         max_generations: r.generations,
         ..Default::default()
     };
-    check_extra(&r.extra)?;
+    check_extra(r.extra)?;
     if r.extra.pareto && r.unconstrained {
         // The front is traced by tightening the limits; without them it does not exist (the
         // message said the model had no limits).
