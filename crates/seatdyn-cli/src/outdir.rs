@@ -21,6 +21,16 @@ pub struct Target {
 /// report (`known`): it is replaced as a whole, so anything else in it would be lost.
 pub fn prepare(out: &Path, known: &[String]) -> Result<Target, String> {
     let shown = out.display();
+    // A symbolic link to a folder stands for that folder: the report replaces the folder
+    // it points to, and the link keeps pointing there (it was "not a folder").
+    let resolved;
+    let out = match std::fs::symlink_metadata(out) {
+        Ok(m) if m.file_type().is_symlink() && out.is_dir() => {
+            resolved = std::fs::canonicalize(out).map_err(|e| format!("--out {shown}: {e}"))?;
+            resolved.as_path()
+        }
+        _ => out,
+    };
     let name = out
         .file_name()
         .ok_or_else(|| format!("--out {shown}: name a folder (not `.`, `..` or `/`)"))?
@@ -34,8 +44,9 @@ pub fn prepare(out: &Path, known: &[String]) -> Result<Target, String> {
         }
         if let Some(stray) = foreign_file(out, Path::new(""), known)? {
             return Err(format!(
-                "--out {shown}: holds `{}`, which is not part of a seatdyn report; the \
-                 folder is replaced as a whole, so choose a new or empty folder",
+                "--out {shown}: holds `{}`, which this report does not write (another \
+                 report's file, or someone else's); the folder is replaced as a whole, so \
+                 choose a new or empty folder",
                 stray.display()
             ));
         }

@@ -545,3 +545,30 @@ fn i19_paths_are_shown_as_written() {
         );
     }
 }
+
+/// Item 19 (part): `report --out` through a symbolic link to a folder writes the folder it
+/// points to (it was "not a folder"), and the link still points there.
+#[cfg(unix)]
+#[test]
+fn i19_report_out_follows_a_link_to_a_folder() {
+    let d = scratch("i19-link");
+    std::fs::create_dir_all(d.join("real")).unwrap();
+    std::os::unix::fs::symlink(d.join("real"), d.join("link")).unwrap();
+    let link = d.join("link");
+    let (code, _, err) = run(&[
+        "report",
+        "--model",
+        "coermann1-hard",
+        "--out",
+        link.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(
+        d.join("real/index.html").exists(),
+        "the report is in the link's folder"
+    );
+}
