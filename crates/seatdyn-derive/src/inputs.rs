@@ -108,3 +108,37 @@ pub(crate) fn base_rotation(inputs: &[ModelInput], base: &str) -> Vec<f64> {
         })
         .collect()
 }
+
+/// A declared input whose columns of `f_c` are empty drives nothing (a displacement of a
+/// ground along a direction no element to it resists, a force along a direction its body
+/// has no DOF in): refused at the input rather than analysed as a zero response.
+pub(crate) fn drive_something(
+    model: &seatdyn_spec::ResolvedModel,
+    d: &seatdyn_core::ModelDescription,
+    fm: &crate::Terms,
+) -> Result<(), crate::DeriveError> {
+    if model.inputs.is_empty() {
+        return Ok(());
+    }
+    let ni = d.n_inputs();
+    for (j, u) in model.inputs.iter().enumerate() {
+        let drives = fm
+            .iter()
+            .any(|(&(_, c, _), v)| (c == j || c == ni + j) && *v != 0.0);
+        if !drives {
+            let why = if u.kind == seatdyn_core::InputKind::Force {
+                "its body has no DOF that moves along its direction"
+            } else {
+                "no element to its ground has stiffness or damping along its motion"
+            };
+            return Err(crate::DeriveError {
+                file: u.loc.to_string(),
+                message: format!(
+                    "input `{}` drives nothing ({why}): its columns of f_c would be zero",
+                    u.name
+                ),
+            });
+        }
+    }
+    Ok(())
+}

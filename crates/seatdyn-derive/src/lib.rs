@@ -175,7 +175,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
     }
     let n = description.n_dof();
     let (cm, km, fm) = element_terms(&description);
-    inputs_drive_something(model, &description, &fm)?;
+    inputs::drive_something(model, &description, &fm)?;
     let derived = Derived {
         mass: SymMatrix::from_map(n, n, mm),
         damping: SymMatrix::from_map(n, n, cm),
@@ -185,40 +185,6 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
     };
     check_well_posed(&derived, &model.source)?;
     Ok(derived)
-}
-
-/// A declared input whose columns of `f_c` are empty drives nothing (a displacement of a
-/// ground along a direction no element to it resists, a force along a direction its body
-/// has no DOF in): refused at the input rather than analysed as a zero response.
-fn inputs_drive_something(
-    model: &ResolvedModel,
-    d: &ModelDescription,
-    fm: &Terms,
-) -> Result<(), DeriveError> {
-    if model.inputs.is_empty() {
-        return Ok(());
-    }
-    let ni = d.n_inputs();
-    for (j, u) in model.inputs.iter().enumerate() {
-        let drives = fm
-            .iter()
-            .any(|(&(_, c, _), v)| (c == j || c == ni + j) && *v != 0.0);
-        if !drives {
-            let why = if u.kind == seatdyn_core::InputKind::Force {
-                "its body has no DOF that moves along its direction"
-            } else {
-                "no element to its ground has stiffness or damping along its motion"
-            };
-            return Err(DeriveError {
-                file: u.loc.to_string(),
-                message: format!(
-                    "input `{}` drives nothing ({why}): its columns of f_c would be zero",
-                    u.name
-                ),
-            });
-        }
-    }
-    Ok(())
 }
 
 /// The DOF index of each body's coordinate slots (x, z, θ), `None` where it has none.
