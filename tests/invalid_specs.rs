@@ -335,6 +335,57 @@ const CASES: &[(&str, &str, &str)] = &[
         "parts/input-duplicate-2.yaml:4:3",
         "duplicate input name `z_road`",
     ),
+    // Issue 27 item 19: a second YAML document was ignored.
+    (
+        "second-document",
+        "parts/second-document.yaml:10:1",
+        "`---` starts a second YAML document, which would be ignored",
+    ),
+    // Issue 27 item 19: a variable used before its declaration was "unknown".
+    (
+        "variable-declared-later",
+        "parts/variable-declared-later.yaml:3:7",
+        "variable `$a` is declared after `b`; a variable may use only those declared before it",
+    ),
+    // Issue 27 item 11: input names that collide with `x0`/`z0` or with another input's
+    // rate column, and an input that drives nothing (its f_c columns were all zero).
+    (
+        "input-reserved-name",
+        "parts/input-reserved-name.yaml:9:3",
+        "input name `x0` is reserved",
+    ),
+    (
+        "input-rate-collision",
+        "parts/input-rate-collision.yaml:10:3",
+        "input name `z_rate` collides with the rate column of input `z`",
+    ),
+    (
+        "input-drives-nothing",
+        "parts/input-drives-nothing.yaml:10:3",
+        "input `push` drives nothing (its body has no DOF that moves along its direction)",
+    ),
+    // Issue 27 item 10: angles beyond one turn (21° + 360e13° lost its 21° to rounding;
+    // 1e300° was called a free mode), literals that underflow (read as 0).
+    (
+        "angle-out-of-range",
+        "parts/angle-out-of-range.yaml:9:57",
+        "angle `21 + 360 * 1e13` = 3.600000000000021e15° is outside -360° to 360°",
+    ),
+    (
+        "angle-huge",
+        "parts/angle-huge.yaml:9:",
+        "angle `1e300` = 1e300° is outside -360° to 360°: write it within one turn",
+    ),
+    (
+        "underflow",
+        "parts/underflow.yaml:5:14",
+        "`1e-400` is below the smallest normal double",
+    ),
+    (
+        "underflow-subnormal",
+        "parts/underflow-subnormal.yaml:5:14",
+        "`1e-310` is below the smallest normal double",
+    ),
 ];
 
 fn dir() -> PathBuf {
@@ -434,4 +485,64 @@ fn mangled_specs_never_panic() {
         rejected > 50,
         "mangling should break most specs, broke {rejected}"
     );
+}
+
+/// The `nan` fixture's part with `k` set to `value` (a YAML scalar), loaded from memory.
+fn load_with_k(value: &str) -> Result<seatdyn_spec::ResolvedModel, String> {
+    let part = std::fs::read_to_string(root().join(dir()).join("parts/nan.yaml"))
+        .unwrap()
+        .replace("value: NaN", &format!("value: {value}"));
+    let read = |p: &Path| -> std::io::Result<String> {
+        if p.ends_with("parts/k.yaml") {
+            Ok(part.clone())
+        } else {
+            Ok("model: k\nparts:\n  - file: parts/k.yaml\n".into())
+        }
+    };
+    seatdyn_spec::load_model_with(Path::new("k.yaml"), &read).map_err(|e| e.to_string())
+}
+
+/// Issue 27 item 18: an expression nested 10 000 deep and one of 100 000 signs overflowed
+/// the stack (exit 134). Now the first is refused at the parenthesis past the limit, and
+/// the second is read (99 999 minus signs: the negation, caught as a negative stiffness).
+#[test]
+fn deep_expressions_are_bounded_not_a_stack_overflow() {
+    let deep = format!("\"{}1000{}\"", "(".repeat(10_000), ")".repeat(10_000));
+    let err = load_with_k(&deep).unwrap_err();
+    // Column 14 is the opening quote; the 65th `(` is past the limit of 64.
+    assert!(
+        err.starts_with("parts/k.yaml:5:79:"),
+        "{}",
+        &err[..err.len().min(200)]
+    );
+    assert!(
+        err.contains("parentheses nest deeper than 64 levels"),
+        "{}",
+        &err[..200]
+    );
+    assert!(
+        err.len() < 500,
+        "the message repeats the expression: {} bytes",
+        err.len()
+    );
+    let signs = format!("\"{}1000\"", "-".repeat(99_999));
+    let err = load_with_k(&signs).unwrap_err();
+    assert!(
+        err.contains("must not be negative, got `-----"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
+    assert!(
+        err.ends_with("(100003 characters)` = -1000"),
+        "{}",
+        &err[..err.len().min(300)]
+    );
+}
+
+/// Issue 27 item 19: a NUL byte in a spec was reported as "missing key parts".
+#[test]
+fn a_nul_byte_is_named_as_such() {
+    let err = load_with_k("\"10\u{0}00\"").unwrap_err();
+    assert!(err.starts_with("parts/k.yaml:5:"), "{err}");
+    assert!(err.contains("a NUL character is not text"), "{err}");
 }

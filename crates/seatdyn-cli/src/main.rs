@@ -57,6 +57,8 @@ struct Cli {
     command: Command,
     /// Linearise about the static equilibrium under gravity (9.80665 m/s^2 on every body)
     /// instead of the drawn, unloaded reference (the thesis's convention); any model command.
+    /// `optimize` and `sweep` linearise once, about the starting parameters' equilibrium,
+    /// and keep it for every design (said in their output as `linearised_about`).
     #[arg(long, global = true)]
     gravity: bool,
 }
@@ -124,7 +126,9 @@ enum Command {
         /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
         #[arg(long)]
         fore_aft_psd: Option<String>,
-        /// Measured floor acceleration as CSV `t_s,ax_m_s2,az_m_s2` (replaces road and vehicle).
+        /// Measured floor acceleration as CSV with a header naming each column and unit, as
+        /// `iso2631` reads it: `time_s`, `az_m_s2` (or `az_g`) and optionally `ax_m_s2`
+        /// (`ax_g`), any order; each axis's mean is removed (replaces road and vehicle).
         #[arg(long)]
         floor_accel: Option<String>,
         /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].
@@ -360,7 +364,7 @@ enum Command {
     #[command(after_help = "Examples:
   seatdyn export case3-21 --format matlab --out octave/      # case3_21_matrices.m, case3_21_state_space.m, case3_21_params.m
   seatdyn export case3-21 --format python --out case3_21.py  # matrices(**params), state_space(**params), DOF_NAMES, PARAMS
-  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 (floor displacements), outputs every DOF and site
+  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 (floor displacements), outputs every DOF and every site that moves with them (a site on the floor is the input itself)
   seatdyn export case3-21 --format json --out -              # names, units, M C K f_c, A B C D, symbolic entries
   seatdyn export case3-21 --format csv --out case3_21.csv    # matrix,row,col,row_name,col_name,value,unit")]
     Export {
@@ -395,6 +399,17 @@ enum Command {
 /// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
     model::set_gravity(cli.gravity);
+    // A record or the model list has no model to load under gravity: refused, not ignored.
+    if cli.gravity
+        && matches!(
+            cli.command,
+            Command::Iso2631 { .. } | Command::Models { .. }
+        )
+    {
+        return Err(
+            "--gravity applies to commands that load a model; iso2631 and models load none".into(),
+        );
+    }
     match cli.command {
         Command::Ride {
             model,
@@ -598,6 +613,9 @@ fn ride(
         Some(vehicle.unwrap_or(""))
     };
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
+    if veh.is_some() {
+        seatdyn::wheels::check_seat_on_vehicle(&l.desc)?;
+    }
     let out = ride_cmd::run(&l, req)?;
     validate::whole(&out)?;
     match out_fmt {

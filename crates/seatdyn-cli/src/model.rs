@@ -33,22 +33,23 @@ pub fn load_on_vehicle(
     };
     // A model that already stands on its own vehicle (a half car with axle inputs) is not
     // put on the default quarter car as well.
-    if v.is_empty() {
-        let own = load(arg, overrides)?;
-        if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
-            return Ok(own);
+    let own = load(arg, overrides)?;
+    if own.desc.has_role(seatdyn_core::PartRole::Vehicle) {
+        if !v.is_empty() {
+            // Two vehicles would clash on their names (a duplicate-parameter message that
+            // named neither).
+            return Err(format!(
+                "--vehicle {v}: model `{}` has its own vehicle part (role vehicle); ride it \
+                 without --vehicle",
+                own.desc.name
+            ));
         }
+        return Ok(own);
     }
     let model_path = match crate::specs::model_path(arg) {
         Some(p) => p,
         None if std::path::Path::new(arg).exists() => arg.to_string(),
-        None => {
-            return Err(format!(
-                "`{arg}` is neither a built-in model nor a spec file{}; built-in models: {}",
-                seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names()),
-                seatdyn_models::names().join(", ")
-            ))
-        }
+        None => return Err(not_a_model(arg)),
     };
     let vpath = if v.is_empty() {
         crate::specs::QUARTER_CAR
@@ -141,11 +142,7 @@ pub fn load_reference(arg: &str, overrides: &[String]) -> Result<Loaded, String>
         None => {
             let path = std::path::Path::new(arg);
             if !path.exists() {
-                return Err(format!(
-                    "`{arg}` is neither a built-in model nor a spec file{}; built-in models: {}",
-                    seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names()),
-                    seatdyn_models::names().join(", ")
-                ));
+                return Err(not_a_model(arg));
             }
             let model = seatdyn_spec::load_model_with(path, &crate::specs::read_disk_first)
                 .map_err(|e| e.to_string())?;
@@ -258,4 +255,37 @@ fn linearise_loaded(desc: ModelDescription, params: Vec<f64>) -> Result<Loaded, 
         eprintln!("warning: model `{}` under gravity: {w}", desc.name);
     }
     Ok(tangent(Loaded { desc, params }, Some(&eq.deflection)))
+}
+
+/// What a design study over a model loaded under gravity is linearised about: once, about
+/// the equilibrium of the starting parameters, kept for every design (docs/decisions.md,
+/// "The optimiser keeps one operating point").
+pub const ONE_OPERATING_POINT: &str = "under gravity, every design is linearised about the \
+    static equilibrium of the starting parameters (not its own); `seatdyn statics --param ...` \
+    or `power --gravity --param ...` gives a design's own";
+
+/// Mark a design study's JSON with [`ONE_OPERATING_POINT`] when the model is loaded under
+/// gravity (key `linearised_about`).
+pub fn mark_operating_point(l: &Loaded, out: &mut serde_json::Value) {
+    if l.desc.operating_point.is_some() {
+        out["linearised_about"] = serde_json::json!(ONE_OPERATING_POINT);
+    }
+}
+
+/// Why `arg` names no model: a link that resolves to nothing (a loop, a missing target) is
+/// said to be one, not called an unknown name.
+fn not_a_model(arg: &str) -> String {
+    let path = std::path::Path::new(arg);
+    if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+        let why = match std::fs::metadata(path) {
+            Err(e) => e.to_string(),
+            Ok(_) => "it cannot be read".into(),
+        };
+        return format!("`{arg}` is a symbolic link that does not resolve to a spec file: {why}");
+    }
+    format!(
+        "`{arg}` is neither a built-in model nor a spec file{}; built-in models: {}",
+        seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names()),
+        seatdyn_models::names().join(", ")
+    )
 }

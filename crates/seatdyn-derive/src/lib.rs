@@ -175,6 +175,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
     }
     let n = description.n_dof();
     let (cm, km, fm) = element_terms(&description);
+    inputs::drive_something(model, &description, &fm)?;
     let derived = Derived {
         mass: SymMatrix::from_map(n, n, mm),
         damping: SymMatrix::from_map(n, n, cm),

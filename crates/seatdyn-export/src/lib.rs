@@ -24,6 +24,7 @@
 
 pub mod fmu;
 pub mod matlab;
+pub mod names;
 pub mod python;
 pub mod tables;
 pub mod units;

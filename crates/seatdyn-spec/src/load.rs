@@ -173,7 +173,13 @@ impl<'r> Loader<'r> {
         validate::bases_used(&inputs, &elements, &analysis.sites)?;
         cx.params_used()?;
         validate::bodies_connected(&rbodies, &elements, &joints)?;
-        let dof_order = self.dof_order(&mf, &rbodies)?;
+        // Parts composed from outside the model (a vehicle under `ride`) keep their natural
+        // DOF order, ahead of the model's own `dof_order`.
+        let extra: Vec<&str> = parts[..self.extra.len()]
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect();
+        let dof_order = self.dof_order(&mf, &rbodies, &extra)?;
         let gravity = match &mf.gravity {
             None => false,
             Some(g) => match g.as_str().trim() {
@@ -212,25 +218,51 @@ impl<'r> Loader<'r> {
     /// (`$angle + 90`, `-$x / 2`); errors point at the offending character.
     fn number(&self, s: &S<String>, vars: &HashMap<String, f64>) -> Result<f64> {
         let t = s.as_str().trim();
+        let short = crate::expr::abbrev(t);
         // A plain number reads exactly as before (and `NaN`/`inf` are caught below).
         let v = match t.parse::<f64>() {
+            Ok(v) if v.is_finite() => match crate::expr::literal_range(t, v) {
+                Ok(v) => v,
+                Err(m) => return self.err(s.span(), m),
+            },
             Ok(v) => v,
             Err(_) => match crate::expr::eval(t, vars) {
                 Ok(v) => v,
                 Err(e) if e.offset == 0 && !t.contains(['$', '+', '-', '*', '/', '(', ')']) => {
-                    return self.err(s.span(), format!("`{t}` is not a number"))
+                    return self.err(s.span(), format!("`{short}` is not a number"))
                 }
                 Err(e) => {
                     let lead = s.as_str().len() - s.as_str().trim_start().len();
                     let loc = self.loc_in_scalar(s.span(), lead + e.offset);
-                    return Err(at(&loc, format!("in `{t}`: {}", e.message)));
+                    return Err(at(&loc, format!("in `{short}`: {}", e.message)));
                 }
             },
         };
         if !v.is_finite() {
-            return self.err(s.span(), format!("`{t}` is not a finite number"));
+            return self.err(s.span(), format!("`{short}` is not a finite number"));
         }
         Ok(v)
+    }
+
+    /// An angle in degrees (a scalar), in radians. Refused outside one turn either way:
+    /// `21 + 360e13` would lose the 21° to rounding and `1e300` has no direction at all.
+    pub(crate) fn angle(&self, s: &S<String>, vars: &HashMap<String, f64>) -> Result<f64> {
+        let deg = self.number(s, vars)?;
+        if deg.abs() > 360.0 {
+            let shown = if deg.abs() < 1e6 {
+                format!("{deg}")
+            } else {
+                format!("{deg:e}")
+            };
+            return self.err(
+                s.span(),
+                format!(
+                    "angle `{}` = {shown}° is outside -360° to 360°: write it within one turn",
+                    crate::expr::abbrev(s.as_str().trim())
+                ),
+            );
+        }
+        Ok(deg.to_radians())
     }
 
     /// The location of character `offset` of a one-line scalar (after its opening quote,
