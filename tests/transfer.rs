@@ -344,7 +344,7 @@ inputs:
   z_f: {kind: displacement, ground: road_f, axis: z, at: [1200, 0]}
   z_r: {kind: displacement, ground: road_r, axis: z, at: [-1200, 0]}
   x_r: {kind: displacement, ground: road_r, axis: x, at: [-1200, 0]}
-  pitch: {kind: rotation, ground: road_f, at: [1200, 0]}
+  pitch: {kind: rotation, ground: road_f, at: [0, 0]}
   push: {kind: force, point: bar.front, axis: x}
 elements:
   - contact: {name: f, point: bar.front, to: road_f, axes: [{name: z, axis: z, k: k, c: c}]}
