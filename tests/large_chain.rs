@@ -44,11 +44,20 @@ fn chain_spec(dir: &std::path::Path) -> std::path::PathBuf {
     model
 }
 
+/// The chain, written and derived once for the whole binary: the tests run in parallel, and
+/// each writing the same spec files while another read them gave a half-written file.
 fn chain() -> ModelDescription {
-    let dir = std::env::temp_dir().join(format!("seatdyn-chain-{}", std::process::id()));
-    let path = chain_spec(&dir);
-    let m = seatdyn_spec::load_model(&path).expect("the chain loads");
-    seatdyn_derive::derive(&m).expect("derives").description
+    static CHAIN: std::sync::OnceLock<ModelDescription> = std::sync::OnceLock::new();
+    CHAIN
+        .get_or_init(|| {
+            let dir = std::env::temp_dir().join(format!("seatdyn-chain-{}", std::process::id()));
+            let path = chain_spec(&dir);
+            let m = seatdyn_spec::load_model(&path).expect("the chain loads");
+            let d = seatdyn_derive::derive(&m).expect("derives").description;
+            let _ = std::fs::remove_dir_all(&dir);
+            d
+        })
+        .clone()
 }
 
 #[test]
