@@ -213,6 +213,15 @@ fn finish_reference(desc: ModelDescription, overrides: &[String]) -> Result<Load
             .parse()
             .map_err(|_| format!("--param {name}: `{value}` is not a number"))?;
         let role = desc.params[i].role;
+        // `1e-400` parses to 0 without a word: a value is zero only when written as zero
+        // (as spec literals, issue 27 item 10).
+        let mantissa = value.trim().split(['e', 'E']).next().unwrap_or("");
+        if v == 0.0 && mantissa.chars().any(|c| c.is_ascii_digit() && c != '0') {
+            return Err(format!(
+                "--param {name}={value}: below the smallest normal number (2.2e-308), it would \
+                 be read as 0; write 0 for zero"
+            ));
+        }
         if v != 0.0 && !v.is_normal() && v.is_finite() {
             return Err(format!(
                 "--param {name}={value}: below the smallest normal number (2.2e-308); no {} is",

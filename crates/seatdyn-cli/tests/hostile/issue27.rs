@@ -572,3 +572,19 @@ fn i19_report_out_follows_a_link_to_a_folder() {
         "the report is in the link's folder"
     );
 }
+
+/// Item 10, the command line's half: a `--param` value that underflows is refused, as a
+/// spec literal is (`1e-400` was read as 0 without a word); a written zero stays zero.
+#[test]
+fn i10_param_values_that_underflow_are_refused() {
+    refused(
+        &["matrices", "case3-21", "--param", "C_sv1=1e-400"],
+        "--param C_sv1=1e-400: below the smallest normal number",
+    );
+    refused(
+        &["matrices", "case3-21", "--param", "C_sv1=5e-320"],
+        "--param C_sv1=5e-320: below the smallest normal number",
+    );
+    let (code, _, err) = run(&["matrices", "case3-21", "--param", "C_sv1=0.0e5", "--json"]);
+    assert_eq!(code, 0, "a written zero is zero: {err}");
+}
