@@ -106,25 +106,39 @@ fn csv(b: &Biodynamics) -> String {
 
 fn text(l: &Loaded, b: &Biodynamics) -> String {
     let mut s = format!(
-        "{}: seat-pan apparent mass (vertical; floor and driving point) and seat-to-head \
-         transmissibility\n{:>8} {:>12} {:>8} {:>12} {:>10} {:>8}\n",
-        l.desc.name, "f [Hz]", "|APMS| [kg]", "ph [deg]", "|DP APMS|", "|STHT zz|", "ph [deg]"
+        "{}: seat-pan apparent mass and impedance (vertical; over floor motion and at the \
+         driving point) and seat-to-head transmissibility\n{:>8} {:>12} {:>8} {:>12} {:>13} \
+         {:>10} {:>8}\n",
+        l.desc.name,
+        "f [Hz]",
+        "|APMS| [kg]",
+        "ph [deg]",
+        "|DP APMS|",
+        "|Z| [N s/m]",
+        "|STHT zz|",
+        "ph [deg]"
     );
     for (j, f) in b.freq_hz.iter().enumerate() {
-        let (m, d) = (b.apparent_mass[1][j], b.apparent_mass_seat[1][j]);
-        let (t, tp) = b.stht.as_ref().map_or((f64::NAN, f64::NAN), |t| {
-            (t[1][1][j].norm(), t[1][1][j].arg().to_degrees())
-        });
-        let tcol = if t.is_nan() {
-            format!("{:>10} {:>8}", "-", "-")
+        let (m, z) = (b.apparent_mass[1][j], b.impedance[1][j]);
+        // Over the seat pan's own motion: undefined where the pan does not move vertically.
+        let dp = if b.seat_moves[1] {
+            format!("{:>12.3}", b.apparent_mass_seat[1][j].norm())
         } else {
-            format!("{t:>10.4} {tp:>8.1}")
+            format!("{:>12}", "-")
+        };
+        let tcol = match (&b.stht, b.seat_moves[1]) {
+            (Some(t), true) => format!(
+                "{:>10.4} {:>8.1}",
+                t[1][1][j].norm(),
+                t[1][1][j].arg().to_degrees()
+            ),
+            _ => format!("{:>10} {:>8}", "-", "-"),
         };
         s += &format!(
-            "{f:>8.3} {:>12.3} {:>8.1} {:>12.3} {tcol}\n",
+            "{f:>8.3} {:>12.3} {:>8.1} {dp} {:>13.1} {tcol}\n",
             m.norm(),
             m.arg().to_degrees(),
-            d.norm()
+            z.norm()
         );
     }
     s

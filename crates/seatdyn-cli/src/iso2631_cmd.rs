@@ -114,7 +114,8 @@ fn to_json(r: &Request, rec: &Record, ev: &RecordEvaluation, pick: &AxisEvaluati
     out
 }
 
-fn text(r: &Request, rec: &Record, ev: &RecordEvaluation) -> String {
+/// The text: every axis, `>` marking the `--axis` one (the axis `--json` reports on top).
+fn text(r: &Request, rec: &Record, ev: &RecordEvaluation, picked: Axis) -> String {
     let mut s = format!(
         "{}: {} samples at {} Hz, {} site\n{:>4} {:>6} {:>10} {:>10} {:>10} {:>7}\n",
         r.path,
@@ -135,7 +136,8 @@ fn text(r: &Request, rec: &Record, ev: &RecordEvaluation) -> String {
             "-".into() // no vibration on this axis: peak over r.m.s. is undefined
         };
         s += &format!(
-            "{:>4} {:>6} {:>10.4} {:>10.4} {:>10.4} {:>7}{}\n",
+            "{}{:>3} {:>6} {:>10.4} {:>10.4} {:>10.4} {:>7}{}\n",
+            if e.axis == picked { ">" } else { " " },
             axis_name(e.axis),
             e.weighting.name(),
             e.summary.a_w,
@@ -149,6 +151,10 @@ fn text(r: &Request, rec: &Record, ev: &RecordEvaluation) -> String {
             }
         );
     }
+    s += &format!(
+        "> the --axis axis ({}): the one `--json` reports as a_w_m_s2, vdv_m_s1_75, mtvv_m_s2\n",
+        axis_name(picked)
+    );
     let means: Vec<String> = rec
         .means
         .iter()
@@ -217,6 +223,6 @@ pub fn run(r: &Request) -> Result<String, String> {
             v.to_string() + "\n"
         }
     } else {
-        text(r, &rec, &ev)
+        text(r, &rec, &ev, pick.axis)
     })
 }

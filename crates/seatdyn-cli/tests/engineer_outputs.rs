@@ -628,3 +628,31 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
     assert!(err.contains("friction: no tangent"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `bio`'s text shows the impedance (|Z| = |M| ω, the definition, checked on each row) and
+/// `iso2631`'s text marks the `--axis` axis it reports on (both were silent, issue 26).
+#[test]
+fn bio_text_has_the_impedance_and_iso2631_text_marks_its_axis() {
+    let (ok, out, err) = seatdyn(&["bio", "case1-21", "--freq", "2:6:2"]);
+    assert!(ok, "{err}");
+    assert!(out.contains("|Z| [N s/m]"), "{out}");
+    for line in out.lines().skip(2) {
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let w = 2.0 * std::f64::consts::PI * v[0];
+        assert!((v[4] - v[1] * w).abs() <= 0.1, "{line}: |Z| = |M| w");
+    }
+    for axis in ["x", "z"] {
+        let (ok, out, err) =
+            seatdyn(&["iso2631", "examples/records/cab-floor.csv", "--axis", axis]);
+        assert!(ok, "{err}");
+        let marked: Vec<&str> = out.lines().filter(|l| l.starts_with(">  ")).collect();
+        assert_eq!(marked.len(), 1, "{out}");
+        assert!(
+            marked[0].trim_start_matches('>').trim().starts_with(axis),
+            "{out}"
+        );
+    }
+}
