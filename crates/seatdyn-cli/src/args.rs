@@ -1,0 +1,368 @@
+//! The command line's grammar: every subcommand, its options and their help (clap derive).
+//! What each command does is in `main.rs`'s dispatch and the `*_cmd` modules.
+
+use crate::*;
+use clap::{Parser, Subcommand};
+
+const ABOUT: &str =
+    "How much vibration reaches each part of a seated driver, how much power the body absorbs, \
+and which seat stiffness and damping minimise it (Kumbhar 2013, corrected).";
+
+const EXAMPLES: &str = "Examples:
+  seatdyn report --out report            # every table and figure of thesis chapters 3-5
+  seatdyn models                         # the built-in models (thesis cases, literature occupants)
+  seatdyn matrices case3-21 --json
+  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json
+  seatdyn modes case2-0
+  seatdyn tf case3-21 --input z0 --output z4 --json
+  seatdyn statics case3-21               # the equilibrium under gravity; --gravity on any command
+  seatdyn power case3-21 --input acceleration:1 --weighted
+  seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
+  seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv
+  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted";
+
+#[derive(Parser)]
+#[command(name = "seatdyn", version, about = ABOUT, after_help = EXAMPLES)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) command: Command,
+    /// Linearise about the static equilibrium under gravity (9.80665 m/s^2 on every body)
+    /// instead of the drawn, unloaded reference (the thesis's convention); any model command.
+    /// `optimize` and `sweep` linearise once, about the starting parameters' equilibrium,
+    /// and keep it for every design (said in their output as `linearised_about`).
+    #[arg(long, global = true)]
+    pub(crate) gravity: bool,
+}
+
+/// Arguments naming a model and its parameter overrides.
+#[derive(clap::Args)]
+pub(crate) struct ModelArgs {
+    /// Built-in model name (`seatdyn models` lists them) or a model spec file.
+    pub(crate) model: String,
+    /// Override a parameter, SI units (repeatable), e.g. --param K_cv1=15000.
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    pub(crate) params: Vec<String>,
+}
+
+#[derive(Subcommand)]
+pub(crate) enum Command {
+    /// Static equilibrium under gravity: displacement of every DOF, deflection and force of
+    /// every element, warnings for contacts that pull and implausible postures.
+    #[command(
+        after_help = "Examples:\n  seatdyn statics case3-21\n  seatdyn statics case1-0 --json"
+    )]
+    Statics {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// JSON: q_static (DOF -> m or rad), elements (deflection, force, line, pulling), warnings.
+        #[arg(long)]
+        json: bool,
+    },
+    /// List the built-in models: DOFs, part roles, measurement sites, design variables.
+    Models {
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV: name, dof, roles, sites, design_variables (lists joined by ;), description.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
+    /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
+    #[command(
+        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case3-21 --duration-s 60 --csv --history ride-history.csv\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
+    )]
+    Ride {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// ISO 8608 road class A (smoothest) to H.
+        #[arg(long, default_value = "C")]
+        road: String,
+        /// User road PSD instead of a class: CSV `n_cycles_per_m,G_d_m3` (one-sided).
+        #[arg(long)]
+        road_psd: Option<String>,
+        /// Vehicle speed (km/h), 1 to 500.
+        #[arg(long, default_value_t = 60.0)]
+        speed_kmh: f64,
+        /// Simulated duration (s) for the time-domain metrics (VDV, MTVV, crest factor);
+        /// at most 16777216 samples, i.e. duration × fs <= 16777216 (16777 s at 1000 Hz).
+        #[arg(long, default_value_t = 600.0)]
+        duration_s: f64,
+        /// Vehicle part file composed below the seat (default: the built-in quarter car, unless
+        /// the model has its own vehicle); its wheel inputs see the road a wheelbase apart.
+        #[arg(long)]
+        vehicle: Option<String>,
+        /// No vehicle: the road moves the floor directly.
+        #[arg(long)]
+        no_vehicle: bool,
+        /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
+        #[arg(long)]
+        fore_aft_psd: Option<String>,
+        /// Measured floor acceleration as CSV with a header naming each column and unit, as
+        /// `iso2631` reads it: `time_s`, `az_m_s2` (or `az_g`) and optionally `ax_m_s2`
+        /// (`ax_g`), any order; each axis's mean is removed (replaces road and vehicle).
+        #[arg(long)]
+        floor_accel: Option<String>,
+        /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].
+        #[arg(long, default_value_t = 8.0)]
+        exposure_h: f64,
+        /// Time-domain sample rate (Hz), above 200 (the weightings' 100 Hz corner) and at most 20000.
+        #[arg(long, default_value_t = 1000.0)]
+        fs: f64,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).
+        #[arg(long)]
+        csv: bool,
+        /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
+        /// channel's unweighted acceleration, e.g. seat_z_m_s2).
+        #[arg(long, value_name = "FILE")]
+        history: Option<String>,
+    },
+    /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
+    /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the `png`
+    /// feature), tables as CSV.
+    #[command(
+        after_help = "Examples:\n  seatdyn report --out report && xdg-open report/index.html\n  seatdyn report --list-files    # every file the report writes, one path per line\n  seatdyn report --model boileau-rakheja4-suspension --out br4\n\nPNG copies of the figures need the `png` cargo feature (off by default: build with --features png); without it the report writes SVG, CSV and HTML only."
+    )]
+    Report {
+        /// Output folder: new, empty or a previous report (replaced whole when the run
+        /// completes; an interrupted run leaves `.DIR.partial-PID` beside it).
+        #[arg(long, default_value = "report")]
+        out: std::path::PathBuf,
+        /// No progress on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Print every file the report writes (relative to --out, one per line) and exit.
+        #[arg(long)]
+        list_files: bool,
+        /// The report of one model (built-in name or spec file) instead of the thesis
+        /// report: transmissibility, biodynamics, power, modes, ride and, where the spec
+        /// declares design variables, the optimum seat.
+        #[arg(long)]
+        model: Option<String>,
+    },
+    /// Seat stiffness and damping minimising the weighted absorbed power (thesis ch. 5),
+    /// within sag and travel limits unless --unconstrained.
+    #[command(
+        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000\n  seatdyn optimize case3-21 --input acceleration:1 --pareto --json\n  seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 --robust worst\n  seatdyn optimize case2-21 --input acceleration:1 --also-input displacement:0.005 --robust mean"
+    )]
+    Optimize {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// displacement:METRES (at most 1) or acceleration:M_PER_S2 (at most 1000).
+        #[arg(long, default_value = "displacement:0.005")]
+        input: String,
+        /// Bounds only (the thesis's problem): no sag or travel limits.
+        #[arg(long)]
+        unconstrained: bool,
+        /// Random seed (same seed, same result, bit for bit).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Independent runs (1 to 1000) with seeds SEED, SEED+1, …; the best feasible one is reported.
+        #[arg(long, default_value_t = 1)]
+        restarts: u64,
+        /// DE population: 0 (8 × the number of variables, at least 24) or 4 to 10000.
+        #[arg(long, default_value_t = 0)]
+        population: usize,
+        /// Maximum DE generations, 1 to 100000.
+        #[arg(long, default_value_t = 300)]
+        generations: usize,
+        /// Change a limit: ELEMENT:static=MM or ELEMENT:travel=MM, MM in (0, 10000] (0 removes it; repeatable).
+        #[arg(long = "limit", value_name = "ELEMENT:KIND=MM")]
+        limits: Vec<String>,
+        /// Design variable and bounds NAME=LOWER:UPPER in SI (repeatable; default: thesis Tables 5.1/5.2).
+        #[arg(long = "vary", value_name = "NAME=LO:HI")]
+        vary: Vec<String>,
+        /// No progress on stderr.
+        #[arg(long)]
+        quiet: bool,
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        extra: optimize_cmd::Extra,
+    },
+    /// Frequency response of every DOF to a unit input (complex; m/m for floor motion).
+    #[command(
+        after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex\n  seatdyn frf model-spec/examples/half-car-seat.yaml --input z_rear"
+    )]
+    Frf(frf_cmd::Args),
+    /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
+    /// variables) on every core: the best one, and every design as CSV.
+    #[command(
+        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --csv designs.csv\n  seatdyn sweep case3-21 --samples 1000000 --unconstrained --quiet\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
+    )]
+    Sweep(sweep_cmd::Args),
+    /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
+    /// spec's seat pan and head (per axis, magnitude and phase).
+    #[command(after_help = "Examples:
+  seatdyn bio case1-21 --freq 0.5:20:0.5
+  seatdyn bio boileau-rakheja4-hard --json
+  seatdyn bio case3-21 --csv > bio.csv")]
+    Bio {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Frequency grid in Hz: START:STOP:STEP, log:START:STOP:N or F1,F2,...
+        #[arg(long, default_value = "0.5:20:0.5")]
+        freq: String,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV with ASCII headers and units (magnitude and phase per quantity).
+        #[arg(long)]
+        csv: bool,
+    },
+    /// A model's biodynamic curve against measured or published targets (ISO 5982 STHT):
+    /// normalised r.m.s. errors, peak frequency and value, an overlay figure.
+    #[command(after_help = "Examples:
+  seatdyn compare case1-21 --target iso5982-stht
+  seatdyn compare boileau-rakheja4-hard --target measured.csv --figure overlay.svg --json")]
+    Compare(compare_cmd::Args),
+    /// Identify parameters from target curves: global start (differential evolution), then
+    /// Levenberg-Marquardt on exact gradients; 95 % intervals, correlations, warnings.
+    #[command(after_help = "Examples:
+  seatdyn fit case1-21 --target iso5982-stht --vary K_v1 --vary C_v1 --vary K_4 --json
+  seatdyn fit wei-griffin2-hard --target apms.csv --target stht.csv --weight 1 --weight 2
+  seatdyn fit case1-21 --target iso5982-stht --write-edit case1-21-fit.yaml")]
+    Fit(fit_cmd::Args),
+    /// A model with nonlinear laws (end-stops, friction, measured curves) in the time domain,
+    /// from its static equilibrium under gravity: ISO 2631-1 figures, SEAT, absorbed power,
+    /// peak travel, stop and stick-slip events.
+    #[command(after_help = "Examples:
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input sine:2:1.5 --duration-s 10
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input road:C:60 --duration-s 60 --json
+  seatdyn simulate case3-21 --input record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
+    Simulate(simulate_cmd::Args),
+    /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
+    /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
+    /// caution zone, comfort, MSDV.
+    #[command(after_help = "Examples:
+  seatdyn iso2631 drive.csv --axis z --json
+  seatdyn iso2631 backrest.csv --site backrest
+  seatdyn iso2631 drive.csv --csv > drive-iso2631.csv")]
+    Iso2631 {
+        /// CSV with a header naming its columns and units: time_s, then any of ax_m_s2,
+        /// ay_m_s2, az_m_s2 (or ax_g, ay_g, az_g).
+        record: String,
+        /// Axis whose metrics head the output: x, y or z.
+        #[arg(long, default_value = "z")]
+        axis: String,
+        /// Where the record was measured: seat, backrest or feet (sets weightings and factors).
+        #[arg(long, default_value = "seat")]
+        site: String,
+        /// Daily exposure (h) for A(8) and the health guidance caution zone.
+        #[arg(long, default_value_t = 8.0)]
+        exposure_h: f64,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV `quantity,value`: every number of the JSON, named by its path.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Undamped natural frequencies and damped poles (frequency, damping ratio).
+    #[command(
+        after_help = "Examples:\n  seatdyn modes case2-0 --json\n  seatdyn modes case3-21 --csv --damped"
+    )]
+    Modes {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV of the undamped modes: mode, freq_hz, dominant_dof, energy_share.
+        #[arg(long)]
+        csv: bool,
+        /// With --csv: the damped poles instead (pole, re_1_s, im_rad_s, freq_hz, damped_hz,
+        /// zeta, real, dominant_dof).
+        #[arg(long, requires = "csv")]
+        damped: bool,
+    },
+    /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
+    /// independently) or, with --spectrum, the mean power for a random floor motion.
+    #[command(
+        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --freq log:0.5:80:100 --csv\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
+    )]
+    Power {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Tone amplitude (peak): displacement:METRES (at most 1) or acceleration:M_PER_S2
+        /// (at most 1000), the same in x and z, or per axis as acceleration:AX,AZ (e.g.
+        /// acceleration:0,1 for vertical only).
+        #[arg(long, default_value = "displacement:0.005")]
+        input: String,
+        /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
+        #[arg(long)]
+        weighted: bool,
+        /// Tone grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
+        /// log:START:STOP:N or F1,F2,... (the
+        /// thesis sums f = 1..20 Hz). The tone sum grows with the number of tones; --spectrum
+        /// gives a grid-independent mean power.
+        #[arg(long, default_value = "1:20:1")]
+        freq: String,
+        /// Floor axes excited: x, z or both.
+        #[arg(long, default_value = "both")]
+        axis: String,
+        /// Mean absorbed power for a random floor motion instead of the tone sum:
+        /// white:S_A (floor acceleration PSD, (m/s2)^2/Hz, on each excited axis),
+        /// road:CLASS:KMH (ISO 8608 road, vertical; under every wheel with the wheelbase
+        /// delay on a model with named inputs), a CSV `f_hz,psd_m2_s4_per_hz` of floor
+        /// acceleration, or NAME=SPEC,... one independent spectrum per named input.
+        #[arg(long)]
+        spectrum: Option<String>,
+        /// Band of the mean-power integral, LOW:HIGH in Hz.
+        #[arg(long, default_value = "0.5:80")]
+        band: String,
+        /// Which dampers count: thesis (the occupant's translational dampers), occupant (all of the occupant's), all, or a comma list of element names.
+        #[arg(long, default_value = "thesis")]
+        dampers: String,
+        /// independent (powers of x0 and z0 add) or coherent:PHASE_DEG (applied together,
+        /// phase in [-360, 360]).
+        #[arg(long, default_value = "independent")]
+        combine: String,
+        /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
+        #[arg(long = "weighting", value_name = "ELEMENT=CLASS")]
+        weightings: Vec<String>,
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// CSV: per tone freq_hz, total_w and each damper's <damper>_w; with --spectrum,
+        /// damper, body, mean_power_w.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Write the model for another tool, parameters kept symbolic with the spec's defaults (or
+    /// the --param values): Octave/MATLAB function files, a numpy Python module, an FMI 2.0
+    /// FMU (model exchange and co-simulation; needs a C compiler, `cc` or $CC), or the
+    /// matrices and state space with names and units as JSON or long-format CSV.
+    #[command(after_help = "Examples:
+  seatdyn export case3-21 --format matlab --out octave/      # case3_21_matrices.m, case3_21_state_space.m, case3_21_params.m
+  seatdyn export case3-21 --format python --out case3_21.py  # matrices(**params), state_space(**params), DOF_NAMES, PARAMS
+  seatdyn export case3-21 --format fmu --out case3_21.fmu    # FMI 2.0, inputs x0 z0 (floor displacements), outputs every DOF and every site that moves with them (a site on the floor is the input itself)
+  seatdyn export case3-21 --format json --out -              # names, units, M C K f_c, A B C D, symbolic entries
+  seatdyn export case3-21 --format csv --out case3_21.csv    # matrix,row,col,row_name,col_name,value,unit")]
+    Export {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// matlab, python, fmu, json or csv.
+        #[arg(long)]
+        format: String,
+        /// A folder for matlab; a file (or a folder, for the default name `<model>.<ext>`)
+        /// for the others; `-` writes python, json or csv to stdout.
+        #[arg(long)]
+        out: std::path::PathBuf,
+    },
+    /// Transfer function of one floor input to one output: poles, transmission zeros (from
+    /// the system pencil) and gain, H(s) = k prod(s - z) / prod(s - p), SI, s in rad/s.
+    #[command(after_help = "Examples:
+  seatdyn tf case3-21 --input z0 --output z4 --json
+  seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
+  seatdyn tf case1-21 --input x0 --output head.x")]
+    Tf(tf_cmd::Args),
+    /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
+    #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
+    Matrices {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+}
