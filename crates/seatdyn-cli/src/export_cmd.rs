@@ -2,6 +2,7 @@
 //! CSV). The emitters are pure (`seatdyn-export`); this module derives the model, writes the
 //! files and, for an FMU, compiles its C source with the system's C compiler.
 
+use crate::matrices_cmd::rows;
 use seatdyn_export::{
     fmu, matlab, python, tables, Export, F_C_COLUMNS, F_C_COLUMN_UNITS, INPUT_NAMES, INPUT_UNITS,
 };
@@ -206,14 +207,6 @@ fn compile(src: &fmu::Sources, dir: &Path, ext: &str) -> Result<Vec<u8>, String>
         ));
     }
     std::fs::read(&lib).map_err(|err| format!("{}: {err}", lib.display()))
-}
-
-fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
-            .collect(),
-    )
 }
 
 /// The JSON export: names, units, parameters, M, C, K, f_c, the state space and the
