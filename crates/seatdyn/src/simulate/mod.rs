@@ -121,6 +121,13 @@ pub(crate) struct Model<'a> {
 }
 
 impl Model<'_> {
+    /// Each element with its law, by index: the loop every step's assembly runs.
+    pub fn element_laws(
+        &self,
+    ) -> impl Iterator<Item = (usize, (&seatdyn_core::Element, &ElementLaw))> + '_ {
+        self.desc.elements.iter().zip(&self.laws).enumerate()
+    }
+
     /// Element deflections at DOFs `q` and inputs `u`.
     pub fn deflections(&self, q: &[f64], u: &[f64]) -> Vec<f64> {
         self.desc

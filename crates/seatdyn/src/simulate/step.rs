@@ -101,14 +101,7 @@ impl<'m, 'a> Stepper<'m, 'a> {
     fn refactor(&mut self, d1: &[f64]) -> Result<(), Error> {
         let (n, h) = (self.n, self.h);
         let mut j = &self.model.m * (2.0 / (h * h));
-        for (ei, (e, l)) in self
-            .model
-            .desc
-            .elements
-            .iter()
-            .zip(&self.model.laws)
-            .enumerate()
-        {
+        for (ei, (e, l)) in self.model.element_laws() {
             let (d0, d1) = (self.d[ei], d1[ei]);
             let mut k = l.step(d0, d1, h).slope;
             if let (Some(Fric::Slip(s)), Some(f)) = (self.fric[ei], l.friction) {

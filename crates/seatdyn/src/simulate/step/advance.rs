@@ -176,14 +176,7 @@ impl Stepper<'_, '_> {
         });
         let ne = d1.len();
         let (mut force, mut diss) = (vec![0.0; ne], vec![0.0; ne]);
-        for (ei, (e, l)) in self
-            .model
-            .desc
-            .elements
-            .iter()
-            .zip(&self.model.laws)
-            .enumerate()
-        {
+        for (ei, (e, l)) in self.model.element_laws() {
             let (d0, d1) = (self.d[ei], d1[ei]);
             let sf = l.step(d0, d1, h);
             let mut fd = sf.dissipative;
