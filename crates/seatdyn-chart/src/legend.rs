@@ -36,7 +36,7 @@ impl LineLegend {
                         .zip(s.y.iter())
                         .any(|(&x, &y)| valid(x, x_scale) && valid(y, y_scale));
                 (
-                    i,
+                    s.style_at(i),
                     if has {
                         s.name.clone()
                     } else {

@@ -29,11 +29,16 @@ pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, sans-serif";
 /// One data series of a [`LineChart`]. Points are paired by index; extra
 /// values in the longer vector are ignored. A point whose x or y is not finite
 /// (or not positive on a log axis) is skipped and breaks the line.
+///
+/// `style` picks the series' colour, dash and marker. `None` takes the series' position in
+/// the chart; a report that shows the same thing (one occupant, one seat) in several figures
+/// gives it the same `Some(k)` everywhere, so it keeps its look from figure to figure.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Series {
     pub name: String,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
+    pub style: Option<usize>,
 }
 
 impl Series {
@@ -42,7 +47,19 @@ impl Series {
             name: name.into(),
             x,
             y,
+            style: None,
         }
+    }
+
+    /// The same series drawn in style `k` whatever its position (see [`Series::style`]).
+    pub fn with_style(mut self, k: usize) -> Self {
+        self.style = Some(k);
+        self
+    }
+
+    /// The style this series is drawn in when it is the `i`-th of its chart.
+    pub(crate) fn style_at(&self, i: usize) -> usize {
+        self.style.unwrap_or(i)
     }
 }
 

@@ -342,11 +342,12 @@ impl LineChart {
         let nser = self.series.len().max(1);
         for (i, s) in self.series.iter().enumerate() {
             let pr = project(s, xa, ya, plot);
-            let color = COLORS[i % COLORS.len()];
+            let k = s.style_at(i);
+            let color = COLORS[k % COLORS.len()];
             let _ = writeln!(svg.out, "<g class=\"series-{i}\">");
             if !pr.lines.is_empty() {
                 let d: String = pr.lines.iter().map(|l| polyline_d(l)).collect();
-                let _ = writeln!(svg.out, "<path d=\"{d}\" {}/>", line_style(i));
+                let _ = writeln!(svg.out, "<path d=\"{d}\" {}/>", line_style(k));
             }
             let few = pr.points.len() <= 15;
             let spacing = plot.w / 10.0;
@@ -354,7 +355,7 @@ impl LineChart {
             for &((x, y), isolated) in &pr.points {
                 let place = few || isolated || x >= target;
                 if place {
-                    draw_marker(svg, i, color, x, y);
+                    draw_marker(svg, k, color, x, y);
                     if !few && x >= target {
                         while target <= x {
                             target += spacing;
@@ -499,6 +500,27 @@ mod tests {
         assert_eq!(
             clip_segment((2.0, 2.0), (3.0, 3.0), &r),
             Some(((2.0, 2.0), (3.0, 3.0)))
+        );
+    }
+
+    #[test]
+    fn a_styled_series_looks_the_same_wherever_it_stands() {
+        let s = |name: &str| Series::new(name, vec![1.0, 2.0], vec![1.0, 2.0]);
+        let alone = LineChart {
+            series: vec![s("a").with_style(3)],
+            ..Default::default()
+        }
+        .to_svg(400, 300);
+        let fourth = LineChart {
+            series: vec![s("x"), s("y"), s("z"), s("a")],
+            ..Default::default()
+        }
+        .to_svg(400, 300);
+        let style = line_style(3);
+        assert!(alone.contains(&style) && fourth.contains(&style));
+        assert!(
+            !alone.contains(&line_style(0)),
+            "position 0 does not set the style"
         );
     }
 }
