@@ -201,3 +201,148 @@ fn report_pages_lay_out_in_chromium_without_overflow_or_leaks() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Each legend entry of a line chart: the series' name and the style it is drawn in.
+fn legend_styles(svg: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for legend in svg.split("<g class=\"legend\">").skip(1) {
+        let legend = legend.split("</g>").next().unwrap_or("");
+        let mut style = None;
+        for line in legend.lines() {
+            if let Some(rest) = line.strip_prefix("<path d=\"M") {
+                // The line sample comes first; the marker drawn over it is skipped.
+                if let (None, Some((_, s))) = (&style, rest.split_once("\" fill=\"none\" ")) {
+                    style = Some(s.trim_end_matches("/>").to_string());
+                }
+            } else if let (Some(s), Some(start)) = (style.take(), line.find('>')) {
+                if line.starts_with("<text") {
+                    let name = line[start + 1..].trim_end_matches("</text>");
+                    let name = name.replace("&amp;", "&");
+                    out.push((name, s));
+                } else {
+                    style = Some(s);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// One thing keeps one look: an occupant (or a seat) drawn in several figures of the report
+/// has the same colour, dash and marker in each, whichever other curves share the figure.
+#[test]
+fn a_series_keeps_its_style_across_figures() {
+    let mut seen: std::collections::BTreeMap<String, (String, String)> = Default::default();
+    let mut legends = 0;
+    for d in report().iter().filter(|d| d.path.ends_with(".svg")) {
+        let svg = String::from_utf8_lossy(&d.contents);
+        for (name, style) in legend_styles(&svg) {
+            legends += 1;
+            match seen.get(&name) {
+                Some((first, s)) => assert_eq!(
+                    s, &style,
+                    "`{name}` is drawn one way in {first} and another in {}",
+                    d.path
+                ),
+                None => {
+                    seen.insert(name, (d.path.clone(), style));
+                }
+            }
+        }
+    }
+    assert!(legends > 50, "the legends were read ({legends})");
+    for occupant in [
+        "Coermann 1-DOF",
+        "Wan & Schimmels 4-DOF",
+        "Case 1 (hard seat)",
+    ] {
+        assert!(seen.contains_key(occupant), "{occupant} is in a legend");
+    }
+}
+
+/// Every column of every CSV the report writes says its unit: in parentheses (`power (W)`,
+/// `ratio (-)`), as a suffix (`f_hz`, `seatdyn_total_w`), or it is a label column (what the
+/// row is) or a column whose cells carry their own unit (`-34 %`). In a table whose rows
+/// are parameters with a `unit` column or a `parameter (unit)` label, every value is in its
+/// row's unit.
+#[test]
+fn every_csv_column_names_its_unit() {
+    const LABELS: [&str; 24] = [
+        "case",
+        "seat",
+        "model",
+        "mode",
+        "problem",
+        "design",
+        "element",
+        "occupant",
+        "dominant",
+        "dominant DOF",
+        "input",
+        "response",
+        "road class",
+        "pole",
+        "rank",
+        "determined",
+        "unit",
+        "comfort (Annex C)",
+        "designs",
+        "within the limits",
+        "within limits",
+        "the design as a whole",
+        "contacts pulling",
+        "parameter",
+    ];
+    const CELLS_CARRY_UNIT: [&str; 5] = [
+        "change",
+        "energy share",
+        "original: parameter",
+        "optimum: parameter",
+        "comfort",
+    ];
+    const SUFFIXES: [&str; 8] = ["_hz", "_w", "_kmh", "_m_s2", "_m", "_s", "_kg", "_n"];
+    let mut missing = Vec::new();
+    let mut csvs = 0;
+    for d in report().iter().filter(|d| d.path.ends_with(".csv")) {
+        csvs += 1;
+        let text = String::from_utf8_lossy(&d.contents);
+        let header = split_csv_line(text.lines().next().unwrap_or(""));
+        let row_units = header.iter().any(|c| c == "unit" || c.ends_with("(unit)"));
+        for cell in header {
+            let unit = row_units
+                || (cell.contains('(') && cell.ends_with(')'))
+                || cell.contains(" (Hz)")
+                || SUFFIXES.iter().any(|s| cell.ends_with(s))
+                || LABELS.contains(&cell.as_str())
+                || CELLS_CARRY_UNIT.contains(&cell.as_str());
+            if !unit {
+                missing.push(format!("{}: `{cell}`", d.path));
+            }
+        }
+    }
+    assert!(csvs > 40, "the CSVs were read ({csvs})");
+    assert!(
+        missing.is_empty(),
+        "columns without a unit:\n{}",
+        missing.join("\n")
+    );
+}
+
+/// The cells of one CSV line (RFC 4180 quoting).
+fn split_csv_line(line: &str) -> Vec<String> {
+    let (mut cells, mut cur, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => cells.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    cells.push(cur);
+    cells
+}

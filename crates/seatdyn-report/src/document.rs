@@ -202,7 +202,7 @@ pub fn dof_legend(d: &seatdyn_core::ModelDescription) -> String {
 }
 
 /// CSV text in plain ASCII, so that a spreadsheet reads it right without a byte-order mark:
-/// the symbols the report uses are spelled out (`m/s²` → `m/s^2`, `21°` → `21 deg`,
+/// the symbols the report uses are spelled out (`m/s²` → `m/s^2`, `21°` → `21 deg`, `(°)` → `(deg)`,
 /// `∂P/∂ln x` → `dP/dln x`, `ζ` → `zeta`); anything else non-ASCII becomes `?`.
 pub fn ascii(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
@@ -211,7 +211,8 @@ pub fn ascii(s: &str) -> String {
             c if c.is_ascii() => out.push(c),
             '²' => out.push_str("^2"),
             '³' => out.push_str("^3"),
-            '°' => out.push_str(" deg"),
+            '°' if out.ends_with(|p: char| p.is_ascii_digit()) => out.push_str(" deg"),
+            '°' => out.push_str("deg"),
             '∂' => out.push('d'),
             'ζ' => out.push_str("zeta"),
             'ω' => out.push('w'),
@@ -251,22 +252,56 @@ pub fn esc(s: &str) -> String {
 }
 
 /// CSV of series sharing one x column (the first series' x values; a shorter series gets NaN).
-pub fn series_csv(x_name: &str, series: &[Series]) -> String {
-    let mut s = String::from(x_name);
-    for se in series {
+///
+/// `x_header` names the x column with its unit (`f_hz`); every y column is headed by its
+/// series' name and `y_unit` (`Case 1 (hard seat) (W)`; `-` for a ratio), so a CSV read on
+/// its own says what its numbers are. Series that share their x values share one x column;
+/// otherwise each series gets its own x column beside its y column (`<name>: <x_header>`),
+/// so no y value is ever written against another series' x.
+pub fn series_csv(x_header: &str, y_unit: &str, series: &[Series]) -> String {
+    let shared = series.iter().all(|se| se.x == series[0].x);
+    let mut s = String::new();
+    for (k, se) in series.iter().enumerate() {
+        if k == 0 && shared {
+            s.push_str(x_header);
+        } else if !shared {
+            if k > 0 {
+                s.push(',');
+            }
+            s.push_str(&csv_field(&format!("{}: {x_header}", se.name)));
+        }
         s.push(',');
-        s.push_str(&csv_field(&se.name));
+        s.push_str(&csv_field(&format!("{} ({y_unit})", se.name)));
     }
     s.push('\n');
-    let n = series.first().map_or(0, |x| x.x.len());
+    let n = series.iter().map(|se| se.x.len()).max().unwrap_or(0);
     for i in 0..n {
-        let _ = write!(s, "{}", series[0].x[i]);
-        for se in series {
-            let _ = write!(s, ",{}", se.y.get(i).copied().unwrap_or(f64::NAN));
+        for (k, se) in series.iter().enumerate() {
+            if !shared || k == 0 {
+                if k > 0 {
+                    s.push(',');
+                }
+                let x = if shared { &series[0].x } else { &se.x };
+                if let Some(x) = x.get(i) {
+                    let _ = write!(s, "{x}");
+                }
+            }
+            s.push(',');
+            if let Some(y) = se.y.get(i) {
+                let _ = write!(s, "{y}");
+            }
         }
         s.push('\n');
     }
     s
+}
+
+/// A parameter's name with its SI unit (`K_sh1 (N/m)`), for a header or a row label.
+pub fn param_label(d: &seatdyn_core::ModelDescription, name: &str) -> String {
+    match d.params.iter().find(|p| p.name == name) {
+        Some(p) => format!("{name} ({})", p.role.si_unit()),
+        None => name.to_string(),
+    }
 }
 
 /// A thesis value with exactly the digits the thesis prints (shortest round-trip form of
@@ -370,5 +405,21 @@ mod tests {
             s.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"760\" height=\"840\"")
         );
         assert!(s.contains("<svg y=\"420\""));
+    }
+
+    #[test]
+    fn series_csv_puts_units_in_headers_and_never_mixes_x_columns() {
+        let a = Series::new("a", vec![1.0, 2.0], vec![10.0, 20.0]);
+        let b = Series::new("b", vec![1.0, 2.0], vec![30.0, 40.0]);
+        assert_eq!(
+            series_csv("f_hz", "W", &[a.clone(), b]),
+            "f_hz,a (W),b (W)\n1,10,30\n2,20,40\n"
+        );
+        // Another x grid: each series keeps its own x column, and a shorter one ends early.
+        let c = Series::new("c", vec![5.0], vec![50.0]);
+        assert_eq!(
+            series_csv("use (-)", "W", &[a, c]),
+            "a: use (-),a (W),c: use (-),c (W)\n1,10,5,50\n2,20,,\n"
+        );
     }
 }

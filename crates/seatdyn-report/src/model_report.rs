@@ -63,6 +63,7 @@ fn transmissibility(d: &ModelDescription) -> Vec<Figure> {
                 name: format!("{} ({})", x.name, x.body),
                 x: f.clone(),
                 y: (0..f.len()).map(|j| r[axis][(i, j)].norm()).collect(),
+                style: None,
             })
             .collect();
         if series.is_empty() {
@@ -74,7 +75,7 @@ fn transmissibility(d: &ModelDescription) -> Vec<Figure> {
                 "Transmissibility of every body's CG to {input} (m/m), {}",
                 d.name
             ),
-            csv: series_csv("f_hz", &series),
+            csv: series_csv("f_hz", "m/m", &series),
             svg: LineChart {
                 title: format!("{}: response to {input}", d.name),
                 x_label: "Frequency (Hz)".into(),
@@ -100,7 +101,7 @@ fn biodynamic_figures(d: &ModelDescription) -> Result<Vec<Figure>, ReportError> 
     let mut figs = vec![line_figure(
         "model-apms",
         format!("Vertical apparent mass at the seat pan (kg), {}", d.name),
-        "Apparent mass |F/a| (kg)",
+        ("Apparent mass |F/a| (kg)", "kg"),
         vec![
             Series::new("over the floor", f.clone(), mag(&b.apparent_mass[1])),
             Series::new(
@@ -114,17 +115,22 @@ fn biodynamic_figures(d: &ModelDescription) -> Result<Vec<Figure>, ReportError> 
         figs.push(line_figure(
             "model-stht",
             format!("Seat-to-head transmissibility, vertical, {}", d.name),
-            "|head z / seat-pan z|",
+            ("|head z / seat-pan z|", "-"),
             vec![Series::new("STHT zz", f.clone(), mag(&t[1][1]))],
         ));
     }
     Ok(figs)
 }
 
-fn line_figure(id: &str, caption: String, y_label: &str, series: Vec<Series>) -> Figure {
+fn line_figure(
+    id: &str,
+    caption: String,
+    (y_label, y_unit): (&str, &str),
+    series: Vec<Series>,
+) -> Figure {
     Figure {
         id: id.into(),
-        csv: series_csv("f_hz", &series),
+        csv: series_csv("f_hz", y_unit, &series),
         svg: LineChart {
             title: caption.clone(),
             x_label: "Frequency (Hz)".into(),

@@ -76,6 +76,21 @@ pub const LITERATURE_OCCUPANTS: [(&str, &str); 7] = [
     ("boileau-rakheja4", "Boileau & Rakheja 4-DOF"),
 ];
 
+/// The chart style (colour, dash, marker) of an occupant, so that one occupant looks the
+/// same in every figure it appears in, whichever other curves share the figure: `0` is the
+/// thesis's 14-DOF human, `1 + k` the `k`-th of [`LITERATURE_OCCUPANTS`]. Style 6 (black,
+/// solid) is kept for reference curves ([`REFERENCE_STYLE`]), so occupants skip it.
+pub fn occupant_style(occupant: usize) -> usize {
+    if occupant < REFERENCE_STYLE {
+        occupant
+    } else {
+        occupant + 1
+    }
+}
+
+/// The chart style of a reference curve (a standard's target, a measurement): black, solid.
+pub const REFERENCE_STYLE: usize = 6;
+
 /// The three seats (thesis chapter 3): legend label and model-name prefix.
 pub const CASES: [(&str, &str); 3] = [
     ("Case 1 (hard seat)", "case1"),
@@ -94,12 +109,12 @@ pub const BODIES: [(&str, &str); 5] = [
 
 /// DOFs whose static displacement the gravity section tabulates: (DOF, column label).
 pub const GRAVITY_DOFS: [(&str, &str); 6] = [
-    ("z_c", "seat cushion z_c"),
-    ("z_st", "suspension z_st"),
-    ("z2", "pelvis z2"),
-    ("z4", "head z4"),
-    ("th2", "pelvis θ2"),
-    ("th3", "torso θ3"),
+    ("z_c", "seat cushion z_c (mm)"),
+    ("z_st", "suspension z_st (mm)"),
+    ("z2", "pelvis z2 (mm)"),
+    ("z4", "head z4 (mm)"),
+    ("th2", "pelvis θ2 (°)"),
+    ("th3", "torso θ3 (°)"),
 ];
 
 /// Responses whose transmissibility from z0 the gravity section compares: (DOF, label).

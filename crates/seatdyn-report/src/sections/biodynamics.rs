@@ -6,7 +6,7 @@
 
 use super::{ids, Contents, Findings, Section};
 use crate::document::{fx, series_csv, Figure, Table};
-use crate::thesis_data::{model, BODIES, CASES, LITERATURE_OCCUPANTS};
+use crate::thesis_data::{model, occupant_style, BODIES, CASES, LITERATURE_OCCUPANTS};
 use crate::{Inputs, ReportError};
 use seatdyn::biodynamic::{biodynamics, Biodynamics};
 use seatdyn::frf::{grid, FrfSolver, Input};
@@ -33,11 +33,11 @@ fn mag(v: &[C64]) -> Vec<f64> {
     v.iter().map(|c| c.norm()).collect()
 }
 
-fn chart(id: &str, caption: &str, y_label: &str, series: Vec<Series>) -> Figure {
+fn chart(id: &str, caption: &str, (y_label, y_unit): (&str, &str), series: Vec<Series>) -> Figure {
     Figure {
         id: id.into(),
         caption: caption.into(),
-        csv: series_csv("f_hz", &series),
+        csv: series_csv("f_hz", y_unit, &series),
         svg: LineChart {
             title: caption.split(" — ").last().unwrap_or(caption).into(),
             x_label: "Frequency (Hz)".into(),
@@ -79,42 +79,43 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
         chart(
             "fig-bio-01",
             "Vertical apparent mass at the seat pan, three seats at 21° and 0°",
-            "|M(f)| (kg)",
+            ("|M(f)| (kg)", "kg"),
             per(&|b| mag(&b.apparent_mass[1])),
         ),
         chart(
             "fig-bio-02",
             "Vertical driving-point impedance at the seat pan, three seats at 21° and 0°",
-            "|Z(f)| (N s/m)",
+            ("|Z(f)| (N s/m)", "N s/m"),
             per(&|b| mag(&b.impedance[1])),
         ),
         chart(
             "fig-bio-03",
             "Vertical seat-to-head transmissibility, three seats at 21° and 0°",
-            "|head z / seat-pan z|",
+            ("|head z / seat-pan z|", "-"),
             per(&|b| b.stht.as_ref().map_or(vec![], |t| mag(&t[1][1]))),
         ),
     ];
     let mut apms = Vec::new();
     let mut stht = Vec::new();
-    for (name, label) in LITERATURE_OCCUPANTS {
+    for (k, (name, label)) in LITERATURE_OCCUPANTS.into_iter().enumerate() {
         let d = model(&format!("{name}-hard"));
         let b = biodynamics(&d, &d.defaults(), &f).map_err(err)?;
-        apms.push(Series::new(label, f.clone(), mag(&b.apparent_mass[1])));
+        let style = occupant_style(1 + k);
+        apms.push(Series::new(label, f.clone(), mag(&b.apparent_mass[1])).with_style(style));
         if let Some(t) = &b.stht {
-            stht.push(Series::new(label, f.clone(), mag(&t[1][1])));
+            stht.push(Series::new(label, f.clone(), mag(&t[1][1])).with_style(style));
         }
     }
     figures.push(chart(
         "fig-bio-04",
         "Vertical apparent mass of the literature occupants (thesis 1.3) on the hard seat",
-        "|M(f)| (kg)",
+        ("|M(f)| (kg)", "kg"),
         apms,
     ));
     figures.push(chart(
         "fig-bio-05",
         "Vertical seat-to-head transmissibility of the literature occupants on the hard seat",
-        "|head z / floor z|",
+        ("|head z / floor z|", "-"),
         stht,
     ));
     (inputs.progress)("comparison of the 21 and 0 degree backrests (thesis 3.3.3)");
@@ -197,7 +198,7 @@ fn backrest_comparison() -> Table {
     Table {
         id: "table-3-3-3".into(),
         caption: "Thesis §3.3.3 — backrest at 21° against 0°: peak transmissibility (and its frequency) of each body, and the weighted absorbed power".into(),
-        header: vec!["seat".into(), "response".into(), "peak at 21°".into(), "f (Hz) at 21°".into(), "peak at 0°".into(), "f (Hz) at 0°".into()],
+        header: vec!["seat".into(), "response".into(), "peak at 21° (m/m)".into(), "f (Hz) at 21°".into(), "peak at 0° (m/m)".into(), "f (Hz) at 0°".into()],
         rows,
         note: format!("Thesis: the 21° backrest \"has minimum magnitude of transmissibility and resonance frequency in both horizontal and vertical direction\" and isolates better. seatdyn, on the corrected models: the 21° peak is lower in {lower21} of {total} body responses, and the weighted absorbed power is lower at 21° on {power21} of 3 seats. Verdict: {}", if lower21 == total && power21 == 3 { "the thesis's conclusion holds." } else { "the thesis's \"21° is better in both directions\" does not hold without qualification; 21° lowers most vertical peaks, but not every peak, and not the fatigue measure on every seat." }),
     }

@@ -5,7 +5,7 @@
 //! them).
 
 use super::{ids, Contents, Findings, Section};
-use crate::document::{fx, series_csv, Figure, Table};
+use crate::document::{fx, param_label, series_csv, Figure, Table};
 use crate::thesis_data::{design_variables, limits, model};
 use crate::{Inputs, ReportError};
 use seatdyn::design::{SeatProblem, Variable};
@@ -132,7 +132,7 @@ fn sweep_table(s: &Setup, names: &[String]) -> Result<Table, ReportError> {
         "within the limits".into(),
         "best power (W)".into(),
     ];
-    header.extend(names.iter().cloned());
+    header.extend(names.iter().map(|n| param_label(&s.d, n)));
     let mut row = vec![
         SWEEP.to_string(),
         sum.feasible.to_string(),
@@ -170,10 +170,10 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
     let mut header = vec![
         "seat".into(),
         "power (W)".into(),
-        "sag use".into(),
-        "travel use".into(),
+        "sag use (-)".into(),
+        "travel use (-)".into(),
     ];
-    header.extend(names.iter().cloned());
+    header.extend(names.iter().map(|n| param_label(&s.d, n)));
     let mut rows = Vec::new();
     for (i, p) in pts.iter().enumerate() {
         let mut r = vec![
@@ -213,7 +213,7 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
         id: "fig-pareto".into(),
         caption: "Pareto front of the Case 3 seat under 1 m/s²: weighted absorbed power against the largest static sag and peak travel over their limits (each seat of the Pareto table below is one point on each curve)".into(),
         svg,
-        csv: series_csv("use", &series),
+        csv: series_csv("limit use (-)", "W", &series),
     };
     let table = Table {
         id: "table-pareto".into(),
@@ -291,7 +291,7 @@ fn robust_tables(s: &Setup, findings: &Findings) -> Result<Vec<Table>, ReportErr
         .enumerate()
         .map(|(i, v)| {
             vec![
-                param_header(&s.d, &v.param),
+                param_label(&s.d, &v.param),
                 nominal.get(i).map_or("-".into(), |y| full(*y)),
                 full(x[i]),
             ]
@@ -307,7 +307,7 @@ fn robust_tables(s: &Setup, findings: &Findings) -> Result<Vec<Table>, ReportErr
     let power = Table {
         id: "table-robust".into(),
         caption: "One seat for light and heavy drivers: the optimum for the thesis occupant (Table 5.2, constrained) and the robust seat (worst case over the three occupants, every one within the limits), weighted absorbed power per occupant".into(),
-        header: ["occupant", "mass (kg)", "mass factor", "optimum for p50 (W)", "within limits", "robust seat (W)", "within limits"]
+        header: ["occupant", "mass (kg)", "mass factor (-)", "optimum for p50 (W)", "within limits", "robust seat (W)", "within limits"]
             .iter()
             .map(|h| h.to_string())
             .collect(),
@@ -315,12 +315,4 @@ fn robust_tables(s: &Setup, findings: &Findings) -> Result<Vec<Table>, ReportErr
         note: "Occupant masses × factor, inertias × factor^(5/3); p5 and p95 are ISO 7096's light (52-55 kg) and heavy (98-103 kg) test persons. The robust seat's parameters are in the next table.".into(),
     };
     Ok(vec![power, seat])
-}
-
-/// A design variable's column header with its unit (`K_sh1 (N/m)`).
-fn param_header(d: &seatdyn_core::ModelDescription, name: &str) -> String {
-    match d.params.iter().find(|p| p.name == name) {
-        Some(p) => format!("{name} ({})", p.role.si_unit()),
-        None => name.to_string(),
-    }
 }

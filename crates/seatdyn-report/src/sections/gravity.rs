@@ -3,7 +3,7 @@
 //! and pelvis transmissibility, weighted absorbed power and the optimum seat (issue 14).
 
 use super::{ids, Contents, Findings, Section};
-use crate::document::{fx, Table};
+use crate::document::{fx, param_label, Table};
 use crate::thesis_data::{
     design_variables, limits, model, CUSHION_Z, GRAVITY_DOFS, GRAVITY_RESPONSES, INPUTS,
     THESIS_MODELS,
@@ -125,7 +125,7 @@ fn statics_table(pairs: &[Pair]) -> Table {
         caption: "Static equilibrium under gravity: sags (mm, negative down) and rotations (°, counter-clockwise = backwards), the largest element deflection (mm) and the contacts whose surface-normal spring ends up in tension".into(),
         header: std::iter::once("model")
             .chain(GRAVITY_DOFS.iter().map(|(_, l)| *l))
-            .chain(["largest deflection", "contacts pulling"])
+            .chain(["largest deflection (mm)", "contacts pulling"])
             .map(|s| s.to_string())
             .collect(),
         rows,
@@ -153,7 +153,7 @@ fn modes_table(pairs: &[Pair]) -> Table {
     Table {
         id: "table-gravity-modes".into(),
         caption: "The eight lowest undamped natural frequencies (Hz) without and with gravity, with each mode's dominant DOF".into(),
-        header: ["model", "mode", "f unloaded", "dominant", "f loaded", "dominant", "change"]
+        header: ["model", "mode", "f unloaded (Hz)", "dominant", "f loaded (Hz)", "dominant", "change"]
             .iter()
             .map(|s| s.to_string())
             .collect(),
@@ -193,7 +193,7 @@ fn transmissibility_table(pairs: &[Pair]) -> Table {
     Table {
         id: "table-gravity-transmissibility".into(),
         caption: "Peak transmissibility from vertical floor motion z0 (|response / z0| on 0.1–20 Hz, step 0.05 Hz) of the head and the pelvis, without and with gravity".into(),
-        header: ["model", "response", "peak unloaded", "at (Hz)", "peak loaded", "at (Hz)"]
+        header: ["model", "response", "peak unloaded (m/m)", "at (Hz)", "peak loaded (m/m)", "at (Hz)"]
             .iter()
             .map(|s| s.to_string())
             .collect(),
@@ -226,7 +226,7 @@ fn power_table(pairs: &[Pair]) -> Table {
     Table {
         id: "table-gravity-power".into(),
         caption: "Total ISO-weighted absorbed power of the occupant (W, thesis tone sum f = 1…20 Hz, x0 and z0 added) without and with gravity".into(),
-        header: ["model", "input", "unloaded", "loaded", "change"]
+        header: ["model", "input", "unloaded (W)", "loaded (W)", "change"]
             .iter()
             .map(|s| s.to_string())
             .collect(),
@@ -282,7 +282,7 @@ fn optimum_table(findings: &Findings) -> Result<Table, ReportError> {
                 .map_or(f64::NAN, |(_, x)| *x);
             rows.push(vec![
                 format!("{case}-21"),
-                v.param.clone(),
+                param_label(&d, &v.param),
                 fx(u, 1),
                 fx(*x, 1),
             ]);
@@ -310,7 +310,7 @@ fn optimum_table(findings: &Findings) -> Result<Table, ReportError> {
     Ok(Table {
         id: "table-gravity-optimum".into(),
         caption: "Constrained optimum seat for 1 m/s² acceleration input (N/m, N s/m): chapter 5's, about the unloaded reference, and the optimum of the model linearised about its loaded equilibrium".into(),
-        header: ["model", "parameter", "optimum unloaded", "optimum loaded"]
+        header: ["model", "parameter (unit)", "optimum unloaded", "optimum loaded"]
             .iter()
             .map(|s| s.to_string())
             .collect(),

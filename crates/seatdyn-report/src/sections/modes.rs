@@ -66,7 +66,7 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
     let poles = Table {
         id: "table-poles".into(),
         caption: "Damped poles of the thesis models (eigenvalues of the state matrix): natural frequency |λ|/2π and damping ratio −Re λ/|λ|, one line per complex pair or real pole".into(),
-        header: vec!["model".into(), "pole".into(), "f_n (Hz)".into(), "ζ".into(), "dominant DOF".into()],
+        header: vec!["model".into(), "pole".into(), "f_n (Hz)".into(), "ζ (-)".into(), "dominant DOF".into()],
         rows: prows,
         note: format!("Heavy human damping (C_v1 = 8010 N s/m, C_3 = 1790 N s/m) makes several poles real (overdamped); they have no resonance. Models: {}. {legend}", descriptions.join("; ")),
     };

@@ -4,7 +4,7 @@
 //! the sensitivities and deflections of every optimised design.
 
 use super::{ids, numbered, Contents, Findings, Section};
-use crate::document::{as_printed, fx, series_csv, stack_svgs, Figure, Table};
+use crate::document::{as_printed, fx, param_label, series_csv, stack_svgs, Figure, Table};
 use crate::thesis_data::{
     design_variables, limits, model, optimisation_tables, printed_optimum_power, Bound, INPUTS,
 };
@@ -132,6 +132,7 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
                     name: format!("{lab}, {iname}"),
                     x: fgrid.clone(),
                     y: ap.per_freq(),
+                    style: None,
                 });
             }
         }
@@ -150,11 +151,11 @@ fn parameter_table(p: &CaseProblem, tname: &str) -> Table {
     Table {
         id: format!("table-{tname}"),
         caption: format!("Table {} — Seat parameters for {} (bounds as printed; N/m, N s/m)", tname.replace('-', "."), p.label()),
-        header: vec!["parameter".to_string(), "lower".into(), "upper".into()],
+        header: vec!["parameter (unit)".to_string(), "lower".into(), "upper".into()],
         rows: p
             .bounds
             .iter()
-            .map(|b| vec![b.param.to_string(), as_printed(b.lower), as_printed(b.upper)])
+            .map(|b| vec![param_label(&p.d, b.param), as_printed(b.lower), as_printed(b.upper)])
             .collect(),
         note: "constrained: default sag and travel limits (docs/optimisation.md); unconstrained: bounds only, the thesis's problem.".into(),
     }
@@ -300,7 +301,7 @@ fn power_figure(p: &CaseProblem, fig5: usize, curves: Vec<Series>) -> Figure {
             "Fig. 5.{fig5} — Original and optimised weighted absorbed power for {}",
             p.label()
         ),
-        csv: series_csv("f_hz", &both),
+        csv: series_csv("f_hz", "W", &both),
         svg: stack_svgs(&svg),
     }
 }
@@ -354,7 +355,7 @@ fn summary_tables(rows: Rows) -> [Table; 3] {
         Table {
             id: "table-5-3".into(),
             caption: "Table 5.3 — Original and optimal total weighted absorbed power (W)".into(),
-            header: vec!["problem".into(), "original, printed".into(), "original, seatdyn".into(), "optimal, printed".into(), "thesis GA optimum, seatdyn".into(), "seatdyn unconstrained".into(), "seatdyn constrained".into()],
+            header: vec!["problem".into(), "original, printed (W)".into(), "original, seatdyn (W)".into(), "optimal, printed (W)".into(), "thesis GA optimum, seatdyn (W)".into(), "seatdyn unconstrained (W)".into(), "seatdyn constrained (W)".into()],
             rows: rows.table_5_3,
             note: "“thesis GA optimum, seatdyn”: the printed optimal parameters of Tables 5.1–5.2 evaluated on the corrected model.".into(),
         },

@@ -54,6 +54,7 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
                     name: label.to_string(),
                     x: fgrid.clone(),
                     y: ap.per_freq(),
+                    style: None,
                 });
             }
             let wname = if weighted { "weighted" } else { "unweighted" };
@@ -65,7 +66,7 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
                     "Fig. 4.{fnum} — {} absorbed power vs frequency ({ilabel} input, α = 21°)",
                     cap(wname)
                 ),
-                csv: series_csv("f_hz", &series),
+                csv: series_csv("f_hz", "W", &series),
                 svg: LineChart {
                     title: format!("{} absorbed power, {iname} input", cap(wname)),
                     x_label: "Frequency (Hz)".into(),
@@ -132,7 +133,7 @@ fn totals_table(ii: usize, totals: &[[f64; 2]; 3]) -> Table {
     Table {
         id: format!("table-4-{}", ii + 1),
         caption: format!("Table 4.{} — Total unweighted and weighted absorbed power (W), {ilabel} input, f = 1…20 Hz", ii + 1),
-        header: vec!["case".into(), "unweighted, printed".into(), "unweighted, seatdyn".into(), "weighted, printed".into(), "weighted, seatdyn".into()],
+        header: vec!["case".into(), "unweighted, printed (W)".into(), "unweighted, seatdyn (W)".into(), "weighted, printed (W)".into(), "weighted, seatdyn (W)".into()],
         rows: (0..3)
             .map(|c| {
                 vec![CASES[c].0.into(), as_printed(printed[c].1), fx(totals[c][0], d), as_printed(printed[c].2), fx(totals[c][1], d)]

@@ -93,6 +93,7 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             name: label.clone(),
             x: SPEEDS_KMH.to_vec(),
             y: curve,
+            style: None,
         });
     }
     let mut figures = vec![health_figure(ride_series)];
@@ -156,7 +157,7 @@ fn ride_table(rows: Vec<Vec<String>>) -> Table {
             "vibration total value (m/s²)".into(),
             "comfort (Annex C)".into(),
             "eVDV over 8 h (m/s^1.75)".into(),
-            "hours to the caution zone (B.1, lower)".into(),
+            "time to the caution zone (h, B.1 lower bound)".into(),
             "absorbed power (W)".into(),
         ],
         rows,
@@ -168,7 +169,7 @@ fn health_figure(series: Vec<Series>) -> Figure {
     Figure {
         id: "fig-6-01".into(),
         caption: "Fig. 6.1 (beyond the thesis) — Health-weighted seat acceleration on an ISO 8608 class C road vs vehicle speed, on the quarter car".into(),
-        csv: series_csv("speed_kmh", &series),
+        csv: series_csv("speed_kmh", "m/s²", &series),
         svg: LineChart {
             title: "Seat-pan health value on a class C road".into(),
             x_label: "Vehicle speed (km/h)".into(),

@@ -56,12 +56,13 @@ fn weightings() -> Figure {
         name: n.to_string(),
         x: f_w.clone(),
         y: f_w.iter().map(|f| w.magnitude(*f)).collect(),
+        style: None,
     })
     .collect();
     Figure {
         id: "fig-3-01".into(),
         caption: "Fig. 3.1 — ISO 2631-1 frequency weightings (Annex A filters)".into(),
-        csv: series_csv("f_hz", &wseries),
+        csv: series_csv("f_hz", "-", &wseries),
         svg: LineChart {
             title: "ISO 2631-1 frequency weightings".into(),
             x_label: "Frequency (Hz)".into(),
@@ -109,6 +110,7 @@ fn transmissibility() -> Vec<Figure> {
                             name: label.to_string(),
                             x: f_t.clone(),
                             y: (0..f_t.len()).map(|j| m[(i, j)].norm()).collect(),
+                            style: None,
                         }
                     })
                     .collect();
@@ -120,7 +122,7 @@ fn transmissibility() -> Vec<Figure> {
                 figures.push(Figure {
                     id: format!("fig-3-{fig_no:02}"),
                     caption: format!("Fig. 3.{fig_no} — Transmissibility of body {b} ({bname}) in the {dir_name} direction (α = {angle}°)"),
-                    csv: series_csv("f_hz", &series),
+                    csv: series_csv("f_hz", "m/m", &series),
                     svg: LineChart {
                         title: format!("Body {b} ({bname}), {dir_name}, backrest {angle}°"),
                         x_label: "Frequency (Hz)".into(),

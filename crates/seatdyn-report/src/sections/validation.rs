@@ -4,7 +4,7 @@
 
 use super::{ids, Contents, Findings, Section};
 use crate::document::{fx, series_csv, stack_svgs, Figure, Table};
-use crate::thesis_data::{model, LITERATURE_OCCUPANTS};
+use crate::thesis_data::{model, occupant_style, LITERATURE_OCCUPANTS, REFERENCE_STYLE};
 use crate::{Inputs, ReportError};
 use seatdyn::design::Variable;
 use seatdyn::fit::measures::{compare, Comparison};
@@ -42,20 +42,47 @@ fn mag(v: &[C64]) -> Vec<f64> {
     v.iter().map(|z| z.norm()).collect()
 }
 
-/// One overlay panel: the target's magnitude and each model's, against frequency.
+/// One overlay panel: the target's magnitude (black, the reference style) and each model's
+/// (in the order given), against frequency.
 pub fn overlay_svg(title: &str, target: &Target, models: &[(String, Vec<C64>)]) -> String {
+    let styled: Vec<_> = models
+        .iter()
+        .enumerate()
+        .map(|(i, (n, h))| (n.clone(), h.clone(), i))
+        .collect();
+    overlay_chart(title, target, &overlay_series(target, &styled))
+}
+
+/// The overlay's series: the target, then each model `(name, response, chart style)`.
+fn overlay_series(target: &Target, models: &[(String, Vec<C64>, usize)]) -> Vec<Series> {
+    let reference = Series::new(
+        target.name.clone(),
+        target.freq_hz.clone(),
+        mag(&target.value),
+    )
+    .with_style(REFERENCE_STYLE);
+    std::iter::once(reference)
+        .chain(
+            models.iter().map(|(n, h, k)| {
+                Series::new(n.clone(), target.freq_hz.clone(), mag(h)).with_style(*k)
+            }),
+        )
+        .collect()
+}
+
+/// The target quantity's unit for a CSV header (`-` for a ratio).
+fn target_unit(target: &Target) -> &'static str {
+    match target.quantity.unit() {
+        "" => "-",
+        u => u,
+    }
+}
+
+fn overlay_chart(title: &str, target: &Target, series: &[Series]) -> String {
     let unit = match target.quantity.unit() {
         "" => String::new(),
         u => format!(" ({u})"),
     };
-    let mut series = vec![Series::new(
-        target.name.clone(),
-        target.freq_hz.clone(),
-        mag(&target.value),
-    )];
-    for (n, h) in models {
-        series.push(Series::new(n.clone(), target.freq_hz.clone(), mag(h)));
-    }
     LineChart {
         title: title.into(),
         x_label: "Frequency (Hz)".into(),
@@ -64,7 +91,7 @@ pub fn overlay_svg(title: &str, target: &Target, models: &[(String, Vec<C64>)]) 
         y_scale: Scale::Linear,
         x_range: None,
         y_range: None,
-        series,
+        series: series.to_vec(),
     }
     .to_svg(760, 460)
 }
@@ -103,7 +130,7 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
             .iter()
             .map(|(n, l)| (format!("{n}-hard"), *l)),
     );
-    for (name, label) in occupants {
+    for (k, (name, label)) in occupants.enumerate() {
         let d = model(&name);
         if d.site(seatdyn_core::SiteTag::Head).is_none() {
             rows.push(vec![
@@ -119,7 +146,7 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
         }
         let c = compare(&d, &d.defaults(), std::slice::from_ref(&target)).map_err(analysis)?;
         rows.push(row(label, &c[0].comparison));
-        curves.push((label.to_string(), c[0].model.clone()));
+        curves.push((label.to_string(), c[0].model.clone(), occupant_style(k)));
     }
     let table1 = Table {
         id: "table-val-1".into(),
@@ -131,21 +158,16 @@ fn build(inputs: &Inputs, _: &mut Findings) -> Result<Contents, ReportError> {
         rows,
         note: "NRMSE: √(Σ|H_model − H_ISO|² / Σ|H_ISO|²) (complex) and the same of the magnitudes; peaks refined by a parabola through the largest grid value.".into(),
     };
-    let mut series = vec![Series::new(
-        "ISO 5982",
-        target.freq_hz.clone(),
-        mag(&target.value),
-    )];
-    series.extend(
-        curves
-            .iter()
-            .map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))),
-    );
+    let target = Target {
+        name: "ISO 5982".into(),
+        ..target
+    };
+    let series = overlay_series(&target, &curves);
     let fig1 = Figure {
         id: "fig-val-01".into(),
         caption: "Vertical seat-to-head transmissibility of the built-in occupants on the hard seat against ISO 5982:2001".into(),
-        csv: series_csv("f_hz", &series),
-        svg: overlay_svg("Occupants against the ISO 5982 STHT", &target, &curves),
+        csv: series_csv("f_hz", target_unit(&target), &series),
+        svg: overlay_chart("Occupants against the ISO 5982 STHT", &target, &series),
     };
     let (table2, fig2) = fitted(inputs, &target)?;
     Ok(Contents {
@@ -220,25 +242,30 @@ fn fitted(inputs: &Inputs, target: &Target) -> Result<(Table, Figure), ReportErr
             f.evaluations
         ),
     };
+    // The thesis values keep the 14-DOF human's style of fig-val-01; the fit takes the first
+    // style no occupant uses.
     let models = vec![
-        ("thesis values".to_string(), before[0].model.clone()),
-        ("fitted".to_string(), after[0].model.clone()),
+        (
+            "thesis values".to_string(),
+            before[0].model.clone(),
+            occupant_style(0),
+        ),
+        (
+            "fitted".to_string(),
+            after[0].model.clone(),
+            occupant_style(1 + LITERATURE_OCCUPANTS.len()),
+        ),
     ];
-    let mut series = vec![Series::new(
-        "ISO 5982",
-        target.freq_hz.clone(),
-        mag(&target.value),
-    )];
-    series.extend(
-        models
-            .iter()
-            .map(|(n, h)| Series::new(n.clone(), target.freq_hz.clone(), mag(h))),
-    );
+    let target = Target {
+        name: "ISO 5982".into(),
+        ..target.clone()
+    };
+    let series = overlay_series(&target, &models);
     let figure = Figure {
         id: "fig-val-02".into(),
         caption: "The 14-DOF occupant fitted to the ISO 5982 STHT: before and after".into(),
-        csv: series_csv("f_hz", &series),
-        svg: overlay_svg("14-DOF occupant fitted to ISO 5982", target, &models),
+        csv: series_csv("f_hz", target_unit(&target), &series),
+        svg: overlay_chart("14-DOF occupant fitted to ISO 5982", &target, &series),
     };
     Ok((table, figure))
 }
