@@ -22,6 +22,23 @@
 //! Layers, as in plotters: [`axis`] maps data to coordinates (ranges, ticks, labels);
 //! `svg` writes the document and owns the style; `legend` sizes, places and draws
 //! legends; `line` and `bar` compose those into the two chart kinds.
+//!
+//! ```
+//! use seatdyn_chart::{LineChart, Scale, Series};
+//!
+//! let f: Vec<f64> = (1..=20).map(f64::from).collect();
+//! let h: Vec<f64> = f.iter().map(|f| 1.0 / (1.0 + (f / 4.0).powi(2))).collect();
+//! let svg = LineChart {
+//!     title: "A low-pass transmissibility".into(),
+//!     x_label: "Frequency (Hz)".into(),
+//!     y_label: "|H| (-)".into(),
+//!     x_scale: Scale::Log,
+//!     series: vec![Series::new("H", f, h)],
+//!     ..Default::default()
+//! }
+//! .to_svg(640, 400);
+//! assert!(svg.starts_with("<svg") && svg.contains("A low-pass transmissibility"));
+//! ```
 
 /// The font stack used by every text element (inherited from the root).
 pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, sans-serif";
