@@ -46,24 +46,30 @@ fn power(params: &[(String, f64)], occupant_factor: f64) -> f64 {
 #[test]
 fn every_design_space_power_reevaluates() {
     let docs = report_csv();
-    let params = |h: &[String], r: &[String], from: usize, strip: &str| -> Vec<(String, f64)> {
+    // Design-variable columns are headed `NAME (unit)`.
+    let params = |h: &[String], r: &[String], from: usize| -> Vec<(String, f64)> {
         h[from..]
             .iter()
             .zip(&r[from..])
-            .map(|(n, v)| (n.trim_start_matches(strip).to_string(), v.parse().unwrap()))
+            .map(|(n, v)| {
+                (
+                    n.split(" (").next().unwrap().to_string(),
+                    v.parse().unwrap(),
+                )
+            })
             .collect()
     };
     let (h, rows) = table(&docs, "table-sweep");
     assert_eq!(h.len(), 3 + 12);
     let best: f64 = rows[0][2].parse().unwrap();
-    assert_eq!(power(&params(&h, &rows[0], 3, ""), 1.0), best);
+    assert_eq!(power(&params(&h, &rows[0], 3), 1.0), best);
 
     let (h, rows) = table(&docs, "table-pareto");
     assert!(rows.len() >= 2);
     let mut objs = Vec::new();
     for r in &rows {
         let w: f64 = r[1].parse().unwrap();
-        assert_eq!(power(&params(&h, r, 4, ""), 1.0), w);
+        assert_eq!(power(&params(&h, r, 4), 1.0), w);
         objs.push([
             w,
             r[2].parse::<f64>().unwrap(),

@@ -127,6 +127,10 @@ fn generated_case3_matches_the_print_or_is_listed_in_the_errata() {
     }
     keys.sort();
     keys.dedup();
+    if std::env::var_os("SEATDYN_BLESS").is_some() {
+        bless(&errata, &keys, &want, &have);
+        return;
+    }
 
     let mut unlisted = Vec::new();
     let mut stale = Vec::new();
@@ -175,6 +179,88 @@ fn generated_case3_matches_the_print_or_is_listed_in_the_errata() {
         unlisted.join("\n")
     );
     assert!(matched > 250, "only {matched} printed terms match");
+}
+
+/// The kind `cargo xtask bless` gives a difference that an edit of `model-spec` made.
+const EDITED: &str = "edited-geometry";
+
+/// `cargo xtask bless` after a deliberate edit of the model: the errata's generated values
+/// follow the model, a term the edit made differ from the print is listed as
+/// `edited-geometry` (an edit, not an error of the thesis), a listed term that now matches
+/// is dropped — and each change is printed. The printed values never change: they are the
+/// thesis's.
+fn bless(
+    errata: &Errata,
+    keys: &[Key],
+    want: &BTreeMap<Key, (f64, f64)>,
+    have: &BTreeMap<Key, f64>,
+) {
+    let path = root().join("tests/fixtures/thesis-errata.yaml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (head, _) = text
+        .split_once("\nentries:\n")
+        .expect("the errata file has `entries:`");
+    let mut lines = Vec::new();
+    let mut edited = false;
+    for key in keys {
+        let (m, r, c, p) = key;
+        let label = format!("{m}({r},{c})");
+        let (pv, tol) = want.get(key).copied().unwrap_or((0.0, 0.0));
+        let g = have.get(key).copied().unwrap_or(0.0);
+        let agree = (pv - g).abs() <= tol + 1e-12 * g.abs().max(1.0);
+        let old = errata
+            .entries
+            .iter()
+            .find(|e| e.entry == label && e.param == *p);
+        let printed = if want.contains_key(key) {
+            format!("{pv}")
+        } else {
+            "absent".into()
+        };
+        let generated = format!("{g:.6}");
+        match (agree, old) {
+            (true, Some(_)) => println!("  {label} {p}: now matches the print, dropped"),
+            (true, None) => {}
+            (false, Some(e)) => {
+                if e.generated != generated {
+                    println!("  {label} {p}: generated {} -> {generated}", e.generated);
+                }
+                lines.push(erratum_line(
+                    &label, p, &e.printed, &generated, &e.kind, &e.reason,
+                ));
+            }
+            (false, None) => {
+                println!(
+                    "  {label} {p}: differs from the print ({printed}) after the edit: {generated}"
+                );
+                edited = true;
+                let why = "the model's geometry differs here from the thesis's (an edit of model-spec, recorded by cargo xtask bless)";
+                lines.push(erratum_line(&label, p, &printed, &generated, EDITED, why));
+            }
+        }
+    }
+    let mut out = head.to_string();
+    if edited && !errata.kinds.contains_key(EDITED) {
+        let kinds_end = out.len();
+        out.insert_str(kinds_end, &format!("\n  {EDITED}: \"Not an error of the thesis: model-spec was edited away from the thesis's geometry or parameters, so the derivation no longer reproduces this printed coefficient.\""));
+    }
+    out.push_str("\nentries:\n");
+    for l in lines {
+        out.push_str(&l);
+        out.push('\n');
+    }
+    std::fs::write(&path, out).unwrap();
+}
+
+fn erratum_line(
+    entry: &str,
+    param: &str,
+    printed: &str,
+    generated: &str,
+    kind: &str,
+    reason: &str,
+) -> String {
+    format!("  - {{entry: \"{entry}\", param: {param}, printed: \"{printed}\", generated: \"{generated}\", kind: {kind}, reason: \"{reason}\"}}")
 }
 
 #[test]

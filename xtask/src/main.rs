@@ -11,7 +11,9 @@
 //!   Octave, a C compiler and Chromium), then runs `cargo test --workspace --release ARGS…`;
 //! - `cargo xtask bless` re-records the report fixtures in `tests/fixtures/report-expected/`
 //!   after a deliberate change of content, printing per file how many numbers moved and the
-//!   largest relative change (it runs `tests/report_expected.rs` with `SEATDYN_BLESS=1`).
+//!   largest relative change (it runs `tests/report_expected.rs` with `SEATDYN_BLESS=1`),
+//!   then re-records the generated values of the Case 3 errata (`tests/thesis_case3.rs`,
+//!   printing each change) and renders the errata page's table again.
 //!
 //! Every artifact goes through one function, [`artifacts::ensure_file_contents`], so that
 //! writing and checking can never disagree.
@@ -78,7 +80,19 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
-        ["bless"] => return test::bless(&root()),
+        ["bless"] => {
+            if test::bless(&root()) != ExitCode::SUCCESS {
+                return ExitCode::FAILURE;
+            }
+            // The errata page's table follows the re-recorded errata fixture.
+            return match run(&root(), Scope::Errata, false) {
+                Ok(_) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::FAILURE
+                }
+            };
+        }
         ["test", rest @ ..] => return test::run(&root(), rest),
         _ => {}
     }
