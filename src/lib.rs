@@ -4,6 +4,7 @@
 //! what they check) and fixtures under `tests/fixtures/` (copies of the transcribed thesis
 //! data); nothing outside the repository.
 
+pub mod chain;
 pub mod fixture_diff;
 
 use seatdyn_derive::Derived;

@@ -12,35 +12,16 @@ use std::time::Instant;
 
 const BODIES: usize = 200;
 
-/// The chain's spec: body i at x = 100 i mm, joined to body i − 1 (body 0 to the floor)
-/// by a bushing 50 mm behind its CG, translational and rotational springs and dampers.
+/// The chain's spec (`seatdyn_suite::chain`), written into `dir`.
 fn chain_spec(dir: &std::path::Path) -> std::path::PathBuf {
-    let mut part = String::from(
-        "part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n",
-    );
-    for i in 0..BODIES {
-        part += &format!(
-            "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
-            100 * i,
-            100 * i as i64 - 50
-        );
-    }
-    part +=
-        "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
-    for i in 1..BODIES {
-        part += &format!(
-            "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: c, kr: kr, cr: cr}}\n",
-            i - 1
-        );
-    }
     std::fs::create_dir_all(dir).unwrap();
-    std::fs::write(dir.join("chain-part.yaml"), part).unwrap();
-    let model = dir.join("chain.yaml");
     std::fs::write(
-        &model,
-        "model: chain\ndescription: 200 rigid bodies on bushings\nparts:\n  - file: chain-part.yaml\n",
+        dir.join("chain-part.yaml"),
+        seatdyn_suite::chain::part_text(BODIES),
     )
     .unwrap();
+    let model = dir.join("chain.yaml");
+    std::fs::write(&model, seatdyn_suite::chain::model_text(BODIES)).unwrap();
     model
 }
 

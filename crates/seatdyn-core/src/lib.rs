@@ -29,6 +29,8 @@ use nalgebra::DMatrix;
 mod inputs;
 mod law;
 mod softest;
+pub mod sparse;
+mod sparse_order;
 pub mod suggest;
 pub use inputs::{InputKind, ModelInput, INPUTS};
 pub use law::{Law, Linearised, Table, STOP_REFERENCE};

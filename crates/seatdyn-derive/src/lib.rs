@@ -14,10 +14,9 @@
 //! *(full-precision geometric coefficient × named parameter)*. K and C are `Σ k r rᵀ` and
 //! `Σ c r rᵀ`: symmetric for every spec.
 
-use nalgebra::DMatrix;
 use seatdyn_core::{
     Body, CarriedMass, Dof, DofKind, Element, ElementKind, ModelDescription, ModelInput,
-    OutputPoint, Param, Site, SoftestMode,
+    OutputPoint, Param, Site,
 };
 use seatdyn_spec::{Anchor, ElementGeometry, End, ResolvedElement, ResolvedModel};
 use std::collections::BTreeMap;
@@ -25,66 +24,12 @@ use std::fmt;
 
 mod constraints;
 mod inputs;
+mod symbolic;
 mod wellposed;
-pub use wellposed::{ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD};
-
-/// One entry of a symbolic matrix: `Σ coef · param`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Entry {
-    pub row: usize,
-    pub col: usize,
-    /// `(parameter index, coefficient)`, one per parameter, in parameter order.
-    pub terms: Vec<(usize, f64)>,
-}
-
-/// A sparse matrix of symbolic entries, row-major.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SymMatrix {
-    pub rows: usize,
-    pub cols: usize,
-    pub entries: Vec<Entry>,
-}
-
-impl SymMatrix {
-    fn from_map(rows: usize, cols: usize, map: BTreeMap<(usize, usize, usize), f64>) -> Self {
-        let mut entries: Vec<Entry> = Vec::new();
-        for ((r, c, p), v) in map {
-            if v == 0.0 {
-                continue;
-            }
-            match entries.last_mut() {
-                Some(e) if e.row == r && e.col == c => e.terms.push((p, v)),
-                _ => entries.push(Entry {
-                    row: r,
-                    col: c,
-                    terms: vec![(p, v)],
-                }),
-            }
-        }
-        SymMatrix {
-            rows,
-            cols,
-            entries,
-        }
-    }
-
-    /// Numeric value for parameter vector `p`.
-    pub fn eval(&self, p: &[f64]) -> DMatrix<f64> {
-        let mut m = DMatrix::zeros(self.rows, self.cols);
-        for e in &self.entries {
-            m[(e.row, e.col)] = e
-                .terms
-                .iter()
-                .map(|(i, c)| if *i == CONSTANT { *c } else { c * p[*i] })
-                .sum();
-        }
-        m
-    }
-
-    pub fn get(&self, row: usize, col: usize) -> Option<&Entry> {
-        self.entries.iter().find(|e| e.row == row && e.col == col)
-    }
-}
+pub use symbolic::{Entry, SymMatrix};
+pub use wellposed::{
+    free_mode, ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD,
+};
 
 /// The derivation's output: the runtime description and the symbolic matrices.
 #[derive(Clone, Debug, PartialEq)]
@@ -132,8 +77,53 @@ fn clean(x: f64) -> f64 {
     }
 }
 
+/// A phase of [`derive_with_progress`], reported as it starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The element table: each element's `Δ = r·q + s·u`.
+    ElementTable,
+    /// The symbolic M, C, K and f_c (and the joints' reduction).
+    Matrices,
+    /// The well-posedness check ([`ill_posed`]) at the spec's values.
+    WellPosed,
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Stage::ElementTable => "element table",
+            Stage::Matrices => "symbolic matrices",
+            Stage::WellPosed => "well-posedness check",
+        })
+    }
+}
+
 /// Derive the element table and the symbolic M, C, K, f_c of a resolved model.
+///
+/// ```
+/// let spec = "model: m\ndescription: one mass on a spring\nparts: [{file: p.yaml}]\n";
+/// let part = "part: p\nrole: occupant\nparameters:\n  m: {value: 2, unit: kg}\n  \
+///             k: {value: 800, unit: N/m}\nbodies:\n  - {name: b, mass: m, dofs: [z], \
+///             cg: [0, 0]}\nelements:\n  - contact: {name: s, point: b, to: ground, \
+///             axes: [{name: z, axis: z, k: k}]}\n";
+/// let read = |p: &std::path::Path| Ok(if p.ends_with("p.yaml") { part } else { spec }.to_string());
+/// let model = seatdyn_spec::load_model_with("m.yaml".as_ref(), &read).unwrap();
+/// let d = seatdyn_derive::derive(&model).unwrap();
+/// let k = d.stiffness.eval(&d.description.defaults());
+/// assert_eq!(k[(0, 0)], 800.0); // one spring to the ground
+/// ```
 pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
+    derive_with_progress(model, &mut |_| {})
+}
+
+/// [`derive`], calling `progress` as each [`Stage`] starts: a front end shows it for a
+/// large model (a 2000-DOF chain derives in about 50 ms, so only models far beyond the
+/// shipped ones take long enough to need it). The library never prints.
+pub fn derive_with_progress(
+    model: &ResolvedModel,
+    progress: &mut dyn FnMut(Stage),
+) -> Result<Derived, DeriveError> {
+    progress(Stage::ElementTable);
     let order = dof_order(model);
     let n = order.len();
     if n == 0 {
@@ -166,6 +156,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         reduction: None,
         inputs: model_inputs,
     };
+    progress(Stage::Matrices);
     let mut mm = mass_terms(&description);
     if !model.joints.is_empty() {
         let (red, kept) =
@@ -183,6 +174,7 @@ pub fn derive(model: &ResolvedModel) -> Result<Derived, DeriveError> {
         input: SymMatrix::from_map(n, 2 * description.n_inputs(), fm),
         description,
     };
+    progress(Stage::WellPosed);
     check_well_posed(&derived, &model.source)?;
     Ok(derived)
 }
@@ -556,26 +548,4 @@ fn check_well_posed(d: &Derived, file: &str) -> Result<(), DeriveError> {
         return Err(err(f));
     }
     Ok(())
-}
-
-/// Describe a free mode of `K φ = ω² M φ` at parameters `p`, if there is one.
-///
-/// Works on `M^{-1/2} K M^{-1/2}` so the test is independent of units: a mode whose ω² is
-/// below 1e-13 of the stiffest one is free (rounding leaves a true free mode near 1e-16,
-/// while a stiff joint next to soft ones stays far above).
-pub fn free_mode(desc: &ModelDescription, p: &[f64]) -> Option<String> {
-    let mats = desc.matrices(p);
-    let mode = SoftestMode::of(desc, &mats.m, &mats.k);
-    if mode.omega_sq.iter().any(|x| !x.is_finite()) {
-        return Some("singular system: the mass-scaled stiffness matrix is not finite".into());
-    }
-    let max = mode.omega_sq.iter().cloned().fold(0.0_f64, f64::max);
-    if max > 0.0 && mode.min > 1e-13 * max {
-        return None;
-    }
-    Some(format!(
-        "singular system: the model has a free (zero-stiffness) mode moving {}; \
-         connect those bodies to the rest of the model or to the floor",
-        mode.dofs.join(", ")
-    ))
 }

@@ -17,7 +17,8 @@
 //! `D^{-1/2} C D^{-1/2}` (`D = diag M`), so they do not depend on units.
 
 use nalgebra::{DMatrix, SymmetricEigen};
-use seatdyn_core::{ModelDescription, ParamRole};
+use seatdyn_core::sparse::{self, DENSE_DOFS};
+use seatdyn_core::{ModelDescription, ParamRole, SoftestMode};
 
 /// A mode whose ω² is below this fraction of the stiffest one is not resolved (rounding
 /// leaves a true free mode near 1e-16, a stiff joint next to soft ones stays far above).
@@ -74,23 +75,19 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
             q.role.si_unit()
         ));
     }
-    let mats = desc.matrices(p);
-    let m = &mats.m;
-    let n = desc.n_dof();
-    let d: Vec<f64> = (0..n).map(|i| m[(i, i)].sqrt()).collect();
-    let scale = |a: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| a[(i, j)] / d[i] / d[j]);
-    let (ks, cs) = (scale(&mats.k), scale(&mats.c));
-    if ks.iter().chain(cs.iter()).any(|x| !x.is_finite()) {
+    let Some(Spectrum {
+        k_min,
+        k_max,
+        c_max,
+    }) = spectrum(desc, p)
+    else {
         return Some(spread_message(desc, p, "the mass-scaled matrices overflow"));
-    }
-    let k_eig = SymmetricEigen::new(ks).eigenvalues;
-    let k_max = k_eig.iter().cloned().fold(0.0_f64, f64::max);
-    let k_min = k_eig.iter().cloned().fold(f64::INFINITY, f64::min);
+    };
     if !(k_max > 0.0 && k_min > STIFFNESS_SPREAD * k_max) {
         // A free mode stays when every value is replaced by the typical one of its kind;
         // an ill-conditioned one goes away.
         let nominal = nominal(desc, p);
-        return match crate::free_mode(desc, &nominal) {
+        return match free_mode(desc, &nominal) {
             Some(free) => Some(free),
             None => Some(spread_message(
                 desc,
@@ -115,11 +112,6 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
                 .unwrap_or_default()
         ));
     }
-    let c_max = SymmetricEigen::new(cs)
-        .eigenvalues
-        .iter()
-        .cloned()
-        .fold(0.0_f64, f64::max);
     let rate = c_max / k_max.sqrt();
     if rate > MAX_DAMPING_RATE {
         let worst = extreme(desc, p, |r| r.is_damping());
@@ -134,6 +126,52 @@ pub fn ill_posed(desc: &ModelDescription, p: &[f64]) -> Option<String> {
         ));
     }
     None
+}
+
+/// The extreme eigenvalues the checks compare, of the mass-scaled `K̃` and `C̃`.
+struct Spectrum {
+    k_min: f64,
+    k_max: f64,
+    c_max: f64,
+}
+
+/// The extremes of `K̃` and `C̃` at `p`, `None` when they are not finite. Up to
+/// [`DENSE_DOFS`] DOFs from dense eigen-decompositions; above, from the sparse element rows
+/// (power and inverse iteration on a banded factor, `seatdyn_core::sparse`), so a
+/// 2000-DOF chain is checked in milliseconds rather than 44 s — unless its band is too wide,
+/// when the dense decompositions decide after all.
+fn spectrum(desc: &ModelDescription, p: &[f64]) -> Option<Spectrum> {
+    let n = desc.n_dof();
+    if n > DENSE_DOFS {
+        let d: Vec<f64> = desc.mass_diagonal(p).iter().map(|m| m.sqrt()).collect();
+        let ks = desc.sparse_stiffness(p).scaled(&d);
+        let cs = desc.sparse_damping(p).scaled(&d);
+        if !(ks.is_finite() && cs.is_finite()) {
+            return None;
+        }
+        if let Some(k) = sparse::extremes(&ks) {
+            return Some(Spectrum {
+                k_min: k.min,
+                k_max: k.max,
+                c_max: sparse::power_iteration(&cs),
+            });
+        }
+    }
+    let mats = desc.matrices(p);
+    let m = &mats.m;
+    let d: Vec<f64> = (0..n).map(|i| m[(i, i)].sqrt()).collect();
+    let scale = |a: &DMatrix<f64>| DMatrix::from_fn(n, n, |i, j| a[(i, j)] / d[i] / d[j]);
+    let (ks, cs) = (scale(&mats.k), scale(&mats.c));
+    if ks.iter().chain(cs.iter()).any(|x| !x.is_finite()) {
+        return None;
+    }
+    let k_eig = SymmetricEigen::new(ks).eigenvalues;
+    let c_eig = SymmetricEigen::new(cs).eigenvalues;
+    Some(Spectrum {
+        k_min: k_eig.iter().cloned().fold(f64::INFINITY, f64::min),
+        k_max: k_eig.iter().cloned().fold(0.0_f64, f64::max),
+        c_max: c_eig.iter().cloned().fold(0.0_f64, f64::max),
+    })
 }
 
 /// `p` with every non-zero mass, inertia, stiffness and damping replaced by the median of
@@ -188,4 +226,56 @@ fn spread_message(desc: &ModelDescription, p: &[f64], what: &str) -> String {
          bring it within a few decades of the rest",
         worst.unwrap_or_else(|| "none".into())
     )
+}
+
+/// Describe a free mode of `K φ = ω² M φ` at parameters `p`, if there is one.
+///
+/// Works on `M^{-1/2} K M^{-1/2}` so the test is independent of units: a mode whose ω² is
+/// below 1e-13 of the stiffest one is free (rounding leaves a true free mode near 1e-16,
+/// while a stiff joint next to soft ones stays far above).
+pub fn free_mode(desc: &ModelDescription, p: &[f64]) -> Option<String> {
+    let mats = desc.matrices(p);
+    let mode = SoftestMode::of(desc, &mats.m, &mats.k);
+    if mode.omega_sq.iter().any(|x| !x.is_finite()) {
+        return Some("singular system: the mass-scaled stiffness matrix is not finite".into());
+    }
+    let max = mode.omega_sq.iter().cloned().fold(0.0_f64, f64::max);
+    if max > 0.0 && mode.min > 1e-13 * max {
+        return None;
+    }
+    Some(format!(
+        "singular system: the model has a free (zero-stiffness) mode moving {}; \
+         connect those bodies to the rest of the model or to the floor",
+        dof_list(&mode.dofs)
+    ))
+}
+
+/// At most [`LISTED_DOFS`] names, then how many more: a chain of a thousand bodies cut
+/// loose near the floor moves every one of them, and a message listing them all would
+/// run to pages.
+fn dof_list(dofs: &[String]) -> String {
+    match dofs.len() {
+        n if n <= LISTED_DOFS => dofs.join(", "),
+        n => format!(
+            "{} and {} more",
+            dofs[..LISTED_DOFS].join(", "),
+            n - LISTED_DOFS
+        ),
+    }
+}
+
+/// How many DOFs a free-mode message names.
+const LISTED_DOFS: usize = 12;
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_long_dof_list_is_cut_with_the_count() {
+        let names: Vec<String> = (0..20).map(|i| format!("z{i}")).collect();
+        let s = super::dof_list(&names);
+        assert!(
+            s.starts_with("z0, z1,") && s.ends_with("z11 and 8 more"),
+            "{s}"
+        );
+        assert_eq!(super::dof_list(&names[..3]), "z0, z1, z2");
+    }
 }

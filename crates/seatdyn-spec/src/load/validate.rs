@@ -24,19 +24,31 @@ pub(super) fn bodies_connected(
     elements: &[ResolvedElement],
     joints: &[ResolvedJoint],
 ) -> Result<()> {
-    for (bi, b) in rbodies.iter().enumerate() {
-        let jointed = joints
-            .iter()
-            .any(|j| j.a.anchor == Anchor::Body(bi) || j.b.anchor == Anchor::Body(bi));
-        let touches = jointed
-            || elements.iter().any(|e| match &e.geometry {
-                ElementGeometry::Translational { a, b, .. } => {
-                    a.anchor == Anchor::Body(bi) || b.anchor == Anchor::Body(bi)
-                }
-                ElementGeometry::Rotational { a, b } => {
-                    *a == Anchor::Body(bi) || *b == Anchor::Body(bi)
-                }
-            });
+    // One pass marking the bodies every element and joint acts on (a scan of every element
+    // per body was quadratic: a quarter of a 2000-DOF chain's load time).
+    let mut touched = vec![false; rbodies.len()];
+    let mut mark = |a: Anchor| {
+        if let Anchor::Body(bi) = a {
+            touched[bi] = true;
+        }
+    };
+    for j in joints {
+        mark(j.a.anchor);
+        mark(j.b.anchor);
+    }
+    for e in elements {
+        match &e.geometry {
+            ElementGeometry::Translational { a, b, .. } => {
+                mark(a.anchor);
+                mark(b.anchor);
+            }
+            ElementGeometry::Rotational { a, b } => {
+                mark(*a);
+                mark(*b);
+            }
+        }
+    }
+    for (b, touches) in rbodies.iter().zip(touched) {
         if !touches {
             return Err(at(
                 &b.loc,
