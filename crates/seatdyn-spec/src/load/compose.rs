@@ -110,6 +110,7 @@ impl<'r> Loader<'r> {
                 length,
             });
         }
+        self.connect_targets(mf, &parts)?;
         Ok((parts, postures))
     }
 
@@ -126,6 +127,7 @@ impl<'r> Loader<'r> {
                 );
             }
         }
+        self.connect_keys(decl, r)?;
         let connect: Vec<(String, String)> = r
             .connect
             .0
@@ -134,6 +136,79 @@ impl<'r> Loader<'r> {
             .collect();
         if r.prefix.is_some() || !connect.is_empty() {
             namespace::prefix_part(decl, r.prefix.as_ref().map(|p| p.as_str()), &connect);
+        }
+        Ok(())
+    }
+}
+
+impl<'r> Loader<'r> {
+    /// Every `connect:` key names a place the part needs but does not define: a typo
+    /// (`seat_pann`) used to be accepted and ignored, leaving the part on the default.
+    fn connect_keys(&self, decl: &PartFile, r: &PartRef) -> Result<()> {
+        if r.connect.0.is_empty() {
+            return Ok(());
+        }
+        let needed = namespace::needed_places(decl);
+        for (k, _) in &r.connect.0 {
+            let key = k.as_str();
+            if needed.iter().any(|n| n == key) {
+                continue;
+            }
+            let part = decl.part.as_str();
+            let why = if namespace::defined_places(decl).any(|d| d == key) {
+                format!("part `{part}` defines `{key}` itself (`as:` renames what a part defines)")
+            } else {
+                format!("part `{part}` makes no reference to `{key}`")
+            };
+            let hint = seatdyn_core::suggest::nearest(key, needed.iter().map(String::as_str))
+                .map(|n| format!("; did you mean `{n}`?"))
+                .unwrap_or_default();
+            return self.err(
+                k.span(),
+                format!(
+                    "`connect: {{{key}: …}}`: {why}; it can attach only the places it needs: \
+                     {}{hint}",
+                    list(needed.iter().map(String::as_str))
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    /// Every `connect:` value names a place some part defines (after `as:`), checked once
+    /// all parts are composed. An unknown one used to be reported at the part's
+    /// reference, in the part file, rather than at the `connect:` in the model file.
+    pub(super) fn connect_targets(&self, mf: &ModelFile, parts: &[PartWork]) -> Result<()> {
+        let mut places: Vec<&str> = vec!["ground", "floor", "world"];
+        for p in parts {
+            places.extend(namespace::defined_places(&p.decl));
+            places.extend(
+                p.decl
+                    .inputs
+                    .0
+                    .iter()
+                    .filter_map(|(_, d)| Some(d.ground.as_ref()?.as_str())),
+            );
+        }
+        for r in &mf.parts {
+            for (k, v) in &r.connect.0 {
+                let head = v.as_str().split_once('.').map_or(v.as_str(), |(h, _)| h);
+                if places.contains(&head) {
+                    continue;
+                }
+                let hint = seatdyn_core::suggest::nearest(head, places.iter().copied())
+                    .map(|n| format!("; did you mean `{n}`?"))
+                    .unwrap_or_default();
+                return self.err(
+                    v.span(),
+                    format!(
+                        "`connect: {{{}: {}}}`: no part defines `{head}` (a body, an interface \
+                         or a ground of the composed parts, after their `as:` prefixes){hint}",
+                        k.as_str(),
+                        v.as_str()
+                    ),
+                );
+            }
         }
         Ok(())
     }

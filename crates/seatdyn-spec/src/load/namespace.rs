@@ -85,6 +85,32 @@ pub(super) fn prefix_part(decl: &mut PartFile, prefix: Option<&str>, connect: &[
     apply(decl, &place, &param, &elem, &all);
 }
 
+/// The names a part defines as places (bodies, interfaces, carried masses): what other
+/// parts and `connect:` values may attach to.
+pub(super) fn defined_places(decl: &PartFile) -> impl Iterator<Item = &str> {
+    let bodies = decl.bodies.iter().map(|b| b.name.as_str());
+    let interfaces = decl.interfaces.0.iter().map(|(k, _)| k.as_str());
+    let carried = decl.carried_masses.iter().map(|c| c.name.as_str());
+    bodies.chain(interfaces).chain(carried)
+}
+
+/// The places a part refers to but does not define (the interfaces it needs, `ground`,
+/// `floor`): the only names a `connect:` key may name. Every reference goes through
+/// `apply`'s `place`, so recording its heads there misses none.
+pub(super) fn needed_places(decl: &PartFile) -> Vec<String> {
+    let defined: HashSet<&str> = defined_places(decl).collect();
+    let seen = std::cell::RefCell::new(Vec::<String>::new());
+    let record = |r: &str| {
+        let head = r.split_once('.').map_or(r, |(h, _)| h);
+        if !defined.contains(head) && !seen.borrow().iter().any(|s| s == head) {
+            seen.borrow_mut().push(head.to_string());
+        }
+        None
+    };
+    apply(&mut decl.clone(), &record, &|_| None, &|_| None, &|_| None);
+    seen.into_inner()
+}
+
 /// Rename every definition and reference of `decl`: `place` for bodies, points and
 /// interfaces, `param` for parameters, `elem` for element names, `all` for the names
 /// only defined here (DOFs, element groups, joints, carried masses, the part).
