@@ -63,10 +63,30 @@ pub fn prepare(out: &Path, known: &[String]) -> Result<Target, String> {
     }
     std::fs::create_dir(&partial)
         .map_err(|e| format!("--out {shown}: cannot write in {}: {e}", parent.display()))?;
+    if out.exists() {
+        if let Err(e) = can_be_replaced(out, &partial) {
+            let _ = std::fs::remove_dir_all(&partial);
+            return Err(format!(
+                "--out {shown}: the old report cannot be moved aside ({e}), so a new one could \
+                 not replace it; choose another folder"
+            ));
+        }
+    }
     Ok(Target {
         out: out.to_path_buf(),
         partial,
     })
+}
+
+/// Whether `commit` will be able to move the old report aside: rename it to the name
+/// `commit` uses and straight back. A folder that is a mount point, or sits in an
+/// append-only or sticky folder it may not leave, was found out only after computing the
+/// whole report.
+fn can_be_replaced(out: &Path, partial: &Path) -> std::io::Result<()> {
+    let name = partial.file_name().unwrap_or_default().to_string_lossy();
+    let probe = partial.with_file_name(name.replace(".partial-", ".probe-"));
+    std::fs::rename(out, &probe)?;
+    std::fs::rename(&probe, out)
 }
 
 /// The first file under `dir` (relative path `rel`) that a report does not write.
@@ -291,6 +311,39 @@ mod tests {
             .to_string_lossy()
             .contains(".partial-"));
         let _ = std::fs::remove_dir_all(&base);
+    }
+
+    #[test]
+    fn an_old_report_that_cannot_be_moved_is_refused_before_computing() {
+        // An append-only parent lets the partial folder be created but not the old report
+        // be renamed: `commit` would fail after the whole report was computed.
+        let root = scratch("append-only");
+        let out = root.join("report");
+        std::fs::create_dir_all(out.join("figures")).unwrap();
+        std::fs::write(out.join("index.html"), "old").unwrap();
+        let chattr = |flag: &str| {
+            std::process::Command::new("chattr")
+                .args([flag, root.to_str().unwrap()])
+                .status()
+                .is_ok_and(|s| s.success())
+        };
+        if !chattr("+a") {
+            eprintln!("skipped: chattr +a needs CAP_LINUX_IMMUTABLE");
+            return;
+        }
+        let r = prepare(&out, &known());
+        chattr("-a");
+        let e = r.expect_err("refused");
+        assert!(e.contains("cannot be moved aside"), "{e}");
+        assert_eq!(
+            std::fs::read_to_string(out.join("index.html")).unwrap(),
+            "old"
+        );
+        let left: Vec<_> = std::fs::read_dir(&root).unwrap().collect();
+        // The partial folder (which the append-only folder would not let go) may stay;
+        // the old report is untouched.
+        assert!(left.len() <= 2, "{left:?}");
+        let _ = std::fs::remove_dir_all(&root);
     }
 
     #[test]
