@@ -2,11 +2,11 @@
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use seatdyn_core::{
-    DofKind, ElementKind, InputKind, Line, ModelDescription, ModelInput, ParamRole, PartRole,
-    SiteTag, WeightingClass,
-};
+use seatdyn_core::{DofKind, ElementKind, Line, ModelDescription, ModelInput};
 use seatdyn_derive::{Derived, SymMatrix};
+
+mod values;
+use values::*;
 
 pub struct Module {
     /// Comment lines placed before the code (tokens cannot carry plain comments).
@@ -33,7 +33,7 @@ pub fn module_name(model: &str) -> String {
 }
 
 /// Full-precision float literal (shortest representation that round-trips).
-fn lit(x: f64) -> Literal {
+pub(super) fn lit(x: f64) -> Literal {
     Literal::f64_unsuffixed(x)
 }
 
@@ -102,121 +102,6 @@ fn matrix_fn(
     }
 }
 
-fn role(r: ParamRole) -> TokenStream {
-    match r {
-        ParamRole::Mass => quote!(ParamRole::Mass),
-        ParamRole::Inertia => quote!(ParamRole::Inertia),
-        ParamRole::TranslationalStiffness => quote!(ParamRole::TranslationalStiffness),
-        ParamRole::TranslationalDamping => quote!(ParamRole::TranslationalDamping),
-        ParamRole::RotationalStiffness => quote!(ParamRole::RotationalStiffness),
-        ParamRole::RotationalDamping => quote!(ParamRole::RotationalDamping),
-        ParamRole::Force => quote!(ParamRole::Force),
-        ParamRole::Moment => quote!(ParamRole::Moment),
-    }
-}
-
-/// A finite number, or `f64::INFINITY` with its sign (a stop without that side).
-fn bound(x: f64) -> TokenStream {
-    if x == f64::INFINITY {
-        quote!(f64::INFINITY)
-    } else if x == f64::NEG_INFINITY {
-        quote!(f64::NEG_INFINITY)
-    } else if x < 0.0 {
-        let a = lit(-x);
-        quote!(-#a)
-    } else {
-        let a = lit(x);
-        quote!(#a)
-    }
-}
-
-/// One nonlinear law of an element, written with its full path so the generated `use`
-/// lines of linear models do not change.
-fn law(l: &seatdyn_core::Law) -> TokenStream {
-    use seatdyn_core::Law;
-    let list = |v: &[f64]| {
-        let items = v.iter().map(|x| bound(*x));
-        quote!(vec![#(#items),*])
-    };
-    match l {
-        Law::Stop {
-            lower,
-            upper,
-            k,
-            exponent,
-            c,
-        } => {
-            let (lo, hi, e) = (bound(*lower), bound(*upper), bound(*exponent));
-            let k = Literal::usize_unsuffixed(*k);
-            let c = opt(*c);
-            quote!(seatdyn_core::Law::Stop { lower: #lo, upper: #hi, k: #k, exponent: #e, c: #c })
-        }
-        Law::Friction {
-            force,
-            static_force,
-            stribeck_velocity,
-        } => {
-            let f = Literal::usize_unsuffixed(*force);
-            let s = opt(*static_force);
-            let v = bound(*stribeck_velocity);
-            quote!(seatdyn_core::Law::Friction { force: #f, static_force: #s, stribeck_velocity: #v })
-        }
-        Law::Curve { deflection, force } => {
-            let (x, y) = (list(deflection), list(force));
-            quote!(seatdyn_core::Law::Curve { deflection: #x, force: #y })
-        }
-        Law::DamperCurve { velocity, force } => {
-            let (x, y) = (list(velocity), list(force));
-            quote!(seatdyn_core::Law::DamperCurve { velocity: #x, force: #y })
-        }
-    }
-}
-
-fn weighting(w: WeightingClass) -> TokenStream {
-    let id = format_ident!(
-        "{}",
-        match w {
-            WeightingClass::Wk => "Wk",
-            WeightingClass::Wd => "Wd",
-            WeightingClass::Wc => "Wc",
-            WeightingClass::We => "We",
-            WeightingClass::Wj => "Wj",
-            WeightingClass::Wf => "Wf",
-            WeightingClass::None => "None",
-        }
-    );
-    quote!(WeightingClass::#id)
-}
-
-fn part_role(r: PartRole) -> TokenStream {
-    match r {
-        PartRole::Occupant => quote!(PartRole::Occupant),
-        PartRole::Seat => quote!(PartRole::Seat),
-        PartRole::Vehicle => quote!(PartRole::Vehicle),
-        PartRole::Unassigned => quote!(PartRole::Unassigned),
-    }
-}
-
-fn site_tag(t: SiteTag) -> TokenStream {
-    match t {
-        SiteTag::SeatPan => quote!(SiteTag::SeatPan),
-        SiteTag::Backrest => quote!(SiteTag::Backrest),
-        SiteTag::Feet => quote!(SiteTag::Feet),
-        SiteTag::Head => quote!(SiteTag::Head),
-        SiteTag::Floor => quote!(SiteTag::Floor),
-    }
-}
-
-fn opt_f64(o: Option<f64>) -> TokenStream {
-    match o {
-        Some(v) => {
-            let v = lit(v);
-            quote!(Some(#v))
-        }
-        None => quote!(None),
-    }
-}
-
 /// The analysis data of a description: sites, limits, design variables, carried masses.
 fn analysis_tokens(desc: &ModelDescription) -> [Vec<TokenStream>; 4] {
     let sites = desc
@@ -266,38 +151,6 @@ fn analysis_tokens(desc: &ModelDescription) -> [Vec<TokenStream>; 4] {
     [sites, limits, design, carried]
 }
 
-fn opt(o: Option<usize>) -> TokenStream {
-    match o {
-        Some(i) => {
-            let i = Literal::usize_unsuffixed(i);
-            quote!(Some(#i))
-        }
-        None => quote!(None),
-    }
-}
-
-fn sparse(row: &[(usize, f64)]) -> TokenStream {
-    let items = row.iter().map(|(i, v)| {
-        let i = Literal::usize_unsuffixed(*i);
-        let v = lit(*v);
-        quote!((#i, #v))
-    });
-    quote!(vec![#(#items),*])
-}
-
-fn dense(row: &[f64]) -> TokenStream {
-    let items = row.iter().map(|v| lit(*v));
-    quote!(vec![#(#items),*])
-}
-
-fn input_kind(k: InputKind) -> TokenStream {
-    match k {
-        InputKind::Displacement => quote!(InputKind::Displacement),
-        InputKind::Rotation => quote!(InputKind::Rotation),
-        InputKind::Force => quote!(InputKind::Force),
-    }
-}
-
 /// The declared inputs as `ModelInput` literals.
 fn inputs_tokens(desc: &ModelDescription) -> Vec<TokenStream> {
     desc.inputs
@@ -311,12 +164,6 @@ fn inputs_tokens(desc: &ModelDescription) -> Vec<TokenStream> {
                 position: #pos, force_row: #f })
         })
         .collect()
-}
-
-fn pair(p: [f64; 2]) -> TokenStream {
-    let a = lit(p[0]);
-    let b = lit(p[1]);
-    quote!([#a, #b])
 }
 
 /// The generated module of one model: constants, [`Params`], the four matrix functions
