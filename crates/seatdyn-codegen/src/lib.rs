@@ -48,6 +48,15 @@ impl fmt::Display for CodegenError {
 impl std::error::Error for CodegenError {}
 
 /// Load and derive one model spec (path relative to `root`, shown relative in messages).
+///
+/// ```
+/// // The repository's own specs (this crate sits two folders below the root).
+/// let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+/// let d = seatdyn_codegen::load(&root, "model-spec/models/case3-21.yaml".as_ref()).unwrap();
+/// assert_eq!(d.description.name, "case3-21");
+/// // Every shipped model is one generated module, named after the model.
+/// assert!(seatdyn_codegen::model_specs(&root).unwrap().len() > 10);
+/// ```
 pub fn load(root: &Path, rel: &Path) -> Result<Derived, CodegenError> {
     let read = |p: &Path| std::fs::read_to_string(root.join(p));
     let model = seatdyn_spec::load_model_with(rel, &read).map_err(CodegenError::Spec)?;

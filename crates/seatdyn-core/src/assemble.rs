@@ -58,6 +58,38 @@ impl ModelDescription {
     }
 
     /// Assemble M, C, K, f_c from the element table for parameter vector `p`.
+    ///
+    /// One element between two point masses assembles `k r rᵀ` with `r = [1, −1]`:
+    ///
+    /// ```
+    /// use seatdyn_core::*;
+    /// let param = |name: &str, role, default| Param {
+    ///     name: name.into(), field: name.into(), role, default, part: "p".into(),
+    ///     part_role: PartRole::Occupant, description: String::new() };
+    /// let body = |name: &str, dofs| Body { name: name.into(), part: "p".into(),
+    ///     part_role: PartRole::Occupant, cg: [0.0; 2], mass: 0, inertia: None, dofs };
+    /// let dof = |name: &str, body: &str| Dof { name: name.into(), body: body.into(),
+    ///     kind: DofKind::Z };
+    /// let d = ModelDescription {
+    ///     name: "two".into(), description: String::new(), source: String::new(),
+    ///     dofs: vec![dof("z1", "a"), dof("z2", "b")],
+    ///     params: vec![param("m", ParamRole::Mass, 2.0),
+    ///                  param("k", ParamRole::TranslationalStiffness, 100.0)],
+    ///     bodies: vec![body("a", [None, Some(0), None]), body("b", [None, Some(1), None])],
+    ///     elements: vec![Element { name: "s".into(), group: "s".into(), part: "p".into(),
+    ///         part_role: PartRole::Occupant, kind: ElementKind::Translational,
+    ///         axis: [0.0, 1.0], stiffness: Some(1), damping: None,
+    ///         weighting: WeightingClass::Wk, dof_row: vec![(0, 1.0), (1, -1.0)],
+    ///         input_row: vec![0.0, 0.0], bodies: ["a".into(), "b".into()],
+    ///         ends: [[0.0; 2]; 2], line: Line::World, normal: false, laws: vec![] }],
+    ///     points: vec![], sites: vec![], limits: vec![], design: vec![], carried: vec![],
+    ///     gravity: false, operating_point: None, reduction: None,
+    ///     inputs: ModelInput::defaults() };
+    /// let m = d.matrices(&d.defaults());
+    /// assert_eq!((m.k[(0, 0)], m.k[(0, 1)], m.k[(1, 1)]), (100.0, -100.0, 100.0));
+    /// assert_eq!(m.m[(1, 1)], 2.0);
+    /// assert_eq!(m.f_c.ncols(), 4); // x0, z0, ẋ0, ż0
+    /// ```
     pub fn matrices(&self, p: &[f64]) -> Matrices {
         let n = self.n_dof();
         let mut k = DMatrix::zeros(n, n);

@@ -102,7 +102,7 @@ impl fmt::Display for Stage {
 ///
 /// ```
 /// let spec = "model: m\ndescription: one mass on a spring\nparts: [{file: p.yaml}]\n";
-/// let part = "part: p\nrole: occupant\nparameters:\n  m: {value: 2, unit: kg}\n  \
+/// let part = "part: p\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  \
 ///             k: {value: 800, unit: N/m}\nbodies:\n  - {name: b, mass: m, dofs: [z], \
 ///             cg: [0, 0]}\nelements:\n  - contact: {name: s, point: b, to: ground, \
 ///             axes: [{name: z, axis: z, k: k}]}\n";

@@ -38,6 +38,27 @@ pub fn load_model(path: impl AsRef<Path>) -> Result<ResolvedModel> {
 }
 
 /// Like [`load_model`] with a custom file reader (used by tests and embedding tools).
+///
+/// Every file, the model and each part it lists, is read through `read`; a problem is
+/// reported at its `file:line:column`:
+///
+/// ```
+/// use std::path::Path;
+/// let model = "model: m\ndescription: one mass\nparts: [{file: p.yaml}]\n";
+/// let part = "part: p\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  \
+///             k: {value: 800, unit: N/m}\nbodies:\n  - {name: b, mass: m, dofs: [z], \
+///             cg: [0, 500]}\nelements:\n  - contact: {name: s, point: b, to: ground, \
+///             axes: [{name: z, axis: z, k: k}]}\n";
+/// let read = |p: &Path| Ok(if p.ends_with("p.yaml") { part } else { model }.to_string());
+/// let m = seatdyn_spec::load_model_with(Path::new("m.yaml"), &read).unwrap();
+/// assert_eq!(m.bodies[0].cg, [0.0, 0.5]); // millimetres read as metres
+///
+/// let typo = |p: &Path| Ok(if p.ends_with("p.yaml") { part.replace("k: k}", "k: kk}") }
+///                          else { model.to_string() });
+/// let e = seatdyn_spec::load_model_with(Path::new("m.yaml"), &typo).unwrap_err();
+/// assert_eq!(e.file, "p.yaml");
+/// assert!(e.position.is_some(), "{e}");
+/// ```
 pub fn load_model_with(
     path: &Path,
     read: &dyn Fn(&Path) -> std::io::Result<String>,
