@@ -275,3 +275,69 @@ fn crate_dependencies_follow_the_pipeline() {
         }
     }
 }
+
+/// docs/architecture.md's "A new force law" names every file that matches on a `Law::`
+/// variant, and no other: a new law touches exactly those, one per concern.
+#[test]
+fn the_files_a_new_law_touches_are_listed() {
+    let root = root();
+    let doc = std::fs::read_to_string(root.join("docs/architecture.md")).unwrap();
+    let start = doc.find("- A new force law").expect("the section exists");
+    let section = &doc[start..];
+    let section = &section[..section.find("\n## ").unwrap_or(section.len())];
+    let mut listed: Vec<String> = section
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .filter(|s| s.ends_with(".rs") && s.starts_with("crates/"))
+        .map(str::to_string)
+        .collect();
+    listed.sort();
+    listed.dedup();
+    let mut naming = Vec::new();
+    let mut stack = vec![root.join("crates")];
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            let rel = p
+                .strip_prefix(&root)
+                .unwrap()
+                .to_string_lossy()
+                .replace('\\', "/");
+            if p.is_dir() {
+                // Sources only: generated models, integration tests and build output aside.
+                if !rel.ends_with("/generated")
+                    && !rel.ends_with("/tests")
+                    && !rel.ends_with("/target")
+                {
+                    stack.push(p);
+                }
+            } else if rel.ends_with(".rs") && rel.contains("/src/") {
+                let text = std::fs::read_to_string(&p).unwrap();
+                if [
+                    "Law::Stop",
+                    "Law::Friction",
+                    "Law::Curve",
+                    "Law::DamperCurve",
+                ]
+                .iter()
+                .any(|v| text.contains(v))
+                {
+                    naming.push(rel);
+                }
+            }
+        }
+    }
+    naming.sort();
+    for f in &listed {
+        assert!(
+            root.join(f).exists(),
+            "docs/architecture.md lists {f}, which does not exist"
+        );
+    }
+    let unlisted: Vec<&String> = naming.iter().filter(|f| !listed.contains(f)).collect();
+    assert!(
+        unlisted.is_empty(),
+        "files matching on Law not listed in docs/architecture.md: {unlisted:?}"
+    );
+}
