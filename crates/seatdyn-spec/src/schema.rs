@@ -125,11 +125,25 @@ pub fn describe(msg: &str, path: Option<&str>) -> String {
         m = "expected a mapping with exactly one key naming its kind, got an empty one".into();
     }
     m = m.replace("missing field `", "missing key `");
+    // A list where a mapping belongs: serde reads a struct from a sequence too and
+    // complains about its length ("invalid length 1, expected struct ParamDecl with 3
+    // elements"), which counts the struct's Rust fields.
+    if let Some(ty) = m
+        .strip_prefix("invalid length ")
+        .and_then(|r| r.split_once(", expected struct "))
+        .and_then(|(_, r)| r.split_once(" with "))
+        .map(|(ty, _)| ty.to_string())
+    {
+        m = format!("expected struct {ty}, got a list");
+    }
     for (ty, noun) in NOUNS {
         m = m
             .replace(&format!("struct {ty}"), noun)
             .replace(&format!("enum {ty}"), noun);
     }
+    // `?` stands for a map key serde-path cannot spell (`parameters.?`); the position
+    // already points at it, so the path ends before it.
+    let path = path.map(|p| p.split(".?").next().unwrap_or(p));
     match path.filter(|p| !p.is_empty() && *p != ".") {
         Some(p) => format!("{m} (in `{p}`)"),
         None => m,
@@ -155,5 +169,19 @@ mod tests {
             "{m}"
         );
         assert_eq!(describe("missing field `to`", None), "missing key `to`");
+    }
+
+    #[test]
+    fn a_list_for_a_parameter_is_called_a_list_and_the_unnamed_key_is_dropped() {
+        // Issue 27 item 19: `m: [2]` gave "invalid length 1, expected … with 3 elements (in
+        // `parameters.?`)".
+        let m = describe(
+            "parameters.?: invalid length 1, expected struct ParamDecl with 3 elements",
+            Some("parameters.?"),
+        );
+        assert_eq!(
+            m,
+            "expected a parameter (`{value: …, unit: …}`), got a list (in `parameters`)"
+        );
     }
 }
