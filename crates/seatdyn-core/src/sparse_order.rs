@@ -112,18 +112,17 @@ impl Banded {
         let mut y: Vec<f64> = self.perm.iter().map(|&old| x[old]).collect();
         for i in 0..n {
             let lo = i.saturating_sub(b);
-            let mut s = y[i];
-            for k in lo..i {
-                s -= self.l[i][b + k - i] * y[k];
-            }
-            y[i] = s / self.l[i][b];
+            let row = &self.l[i][b - (i - lo)..b];
+            let s: f64 = row.iter().zip(&y[lo..i]).map(|(l, v)| l * v).sum();
+            y[i] = (y[i] - s) / self.l[i][b];
         }
         for i in (0..n).rev() {
-            let mut s = y[i];
-            for k in i + 1..n.min(i + b + 1) {
-                s -= self.l[k][b + i - k] * y[k];
-            }
-            y[i] = s / self.l[i][b];
+            let hi = n.min(i + b + 1);
+            let s: f64 = (i + 1..hi)
+                .zip(&y[i + 1..hi])
+                .map(|(k, v)| self.l[k][b + i - k] * v)
+                .sum();
+            y[i] = (y[i] - s) / self.l[i][b];
         }
         let mut out = vec![0.0; n];
         for (new, &old) in self.perm.iter().enumerate() {
