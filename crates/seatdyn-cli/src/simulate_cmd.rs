@@ -36,6 +36,11 @@ pub struct Args {
     /// forces, site accelerations).
     #[arg(long, value_name = "FILE")]
     history: Option<String>,
+    /// Write the equations integrated (mass matrix, gravity load, every element's rows and
+    /// laws, the static equilibrium, the input histories) to FILE as JSON, for another
+    /// solver (docs/json.md; bench/simulate_peer.py).
+    #[arg(long, value_name = "FILE")]
+    equations: Option<String>,
     /// JSON: a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor, seat_value_percent,
     /// peak_travel_m, absorbed_power_w, events, duration_s, wall_s.
     #[arg(long)]
@@ -124,6 +129,12 @@ pub fn run(r: &Args) -> Result<String, String> {
         dt,
         substeps: (dt / MAX_STEP).ceil().max(1.0) as usize,
     };
+    if let Some(path) = &r.equations {
+        let eq = simulate::equations(&l.desc, &req)
+            .map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
+        let text = serde_json::to_string(&equations_json(&eq)).map_err(|e| e.to_string())?;
+        std::fs::write(path, text + "\n").map_err(|e| format!("--equations {path}: {e}"))?;
+    }
     let out =
         simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
     let ev = simulate::evaluate(&l.desc, &l.params, &out).map_err(|e| e.to_string())?;
@@ -194,6 +205,42 @@ fn to_json(l: &Loaded, out: &Outcome, ev: &Evaluation, wall: f64) -> Value {
         "absorbed_power_w": ev.absorbed_power_w,
         "events": events,
         "wall_s": wall,
+    })
+}
+
+/// `--equations FILE`: [`simulate::Equations`] as JSON (docs/json.md).
+fn equations_json(eq: &simulate::Equations) -> Value {
+    let row = |r: &[(usize, f64)]| -> Value { r.iter().map(|(i, v)| json!([i, v])).collect() };
+    let table = |t: &Option<(Vec<f64>, Vec<f64>)>| t.as_ref().map(|(x, y)| json!({"x": x, "y": y}));
+    let elements: Vec<Value> = eq
+        .elements
+        .iter()
+        .map(|e| {
+            json!({
+                "name": e.name, "dof_row": row(&e.dof_row), "input_row": e.input_row,
+                "k": e.k, "c": e.c, "curve": table(&e.curve),
+                "damper_curve": table(&e.damper_curve),
+                "stop": e.stop.map(|s| json!({"lower": s.lower, "upper": s.upper, "k": s.k,
+                    "exponent": s.exponent, "c": s.c, "reference": s.reference})),
+                "friction": e.friction.map(|f| json!({"force": f[0], "static": f[1],
+                    "stribeck_velocity": f[2]})),
+            })
+        })
+        .collect();
+    let mass: Vec<Vec<f64>> = (0..eq.mass.nrows())
+        .map(|i| eq.mass.row(i).iter().copied().collect())
+        .collect();
+    json!({
+        "dof": eq.dof,
+        "inputs": eq.inputs,
+        "mass": mass,
+        "gravity_load": eq.gravity_load,
+        "force_rows": eq.force_rows.iter().map(|r| r.as_ref().map(|r| row(r))).collect::<Vec<_>>(),
+        "elements": elements,
+        "q_static": eq.q_static,
+        "sites": eq.sites.iter().map(|(t, x, z)| json!({"tag": t, "x_row": row(x), "z_row": row(z)})).collect::<Vec<_>>(),
+        "dt": eq.dt,
+        "histories": eq.histories,
     })
 }
 

@@ -127,7 +127,13 @@ impl ElementLaw {
 
     /// Conservative force and tangent at `d`.
     pub fn elastic(&self, d: f64) -> (f64, f64) {
-        let (mut f, mut k) = (self.k * d, self.k);
+        let (f, k) = self.law_elastic(d);
+        (f + self.k * d, k + self.k)
+    }
+
+    /// The laws' part of [`ElementLaw::elastic`] (curve and stop; no linear `k`).
+    fn law_elastic(&self, d: f64) -> (f64, f64) {
+        let (mut f, mut k) = (0.0, 0.0);
         if let Some(t) = &self.curve {
             let (ft, kt, _) = t.eval(d);
             f += ft;
@@ -139,6 +145,14 @@ impl ElementLaw {
             k += ks;
         }
         (f, k)
+    }
+
+    /// Whether the element has a law beyond its linear `k` and `c`.
+    pub fn is_nonlinear(&self) -> bool {
+        self.curve.is_some()
+            || self.damper.is_some()
+            || self.stop.is_some()
+            || self.friction.is_some()
     }
 
     /// Dissipative force at deflection `d` and rate `v` (no friction), as an instant.
@@ -157,14 +171,17 @@ impl ElementLaw {
         self.stop.map_or(0.0, |s| s.elastic(d).0)
     }
 
-    /// The discrete force over a step from `d0` to `d1` in time `h`.
-    pub fn step(&self, d0: f64, d1: f64, h: f64) -> StepForce {
+    /// The laws' part of the discrete force over a step from `d0` to `d1` in time `h`
+    /// (curve, damper curve, stop; not friction, which the active set resolves), with its
+    /// derivative in `Δ⁺`. The linear `k`, `c` part is `k (d0 + d1)/2 + c (d1 − d0)/h`,
+    /// which the integrator keeps in its constant step matrix.
+    pub fn law_step(&self, d0: f64, d1: f64, h: f64) -> StepForce {
         let dd = d1 - d0;
         let rate = dd / h;
-        // The secant of the potential, term by term so no large preload cancels: the
-        // linear spring's is the mean force, a curve's its exact mean over the step, a
-        // stop's the difference of its (small, contact-relative) potential.
-        let mut conservative = 0.5 * self.k * (d0 + d1);
+        // The secant of the potential, term by term so no large preload cancels: a
+        // curve's exact mean over the step, a stop's the difference of its (small,
+        // contact-relative) potential.
+        let mut conservative = 0.0;
         if let Some(t) = &self.curve {
             conservative += t.mean(d0, d1);
         }
@@ -175,9 +192,8 @@ impl ElementLaw {
                 (s.potential(d1) - s.potential(d0)) / dd
             };
         }
-        let cslope = 0.5 * self.elastic(d1).1;
-        let mut dissipative = self.c * rate;
-        let mut slope = cslope + self.c / h;
+        let mut dissipative = 0.0;
+        let mut slope = 0.5 * self.law_elastic(d1).1;
         if let Some(t) = &self.damper {
             let (f, k, _) = t.eval(rate);
             dissipative += f;

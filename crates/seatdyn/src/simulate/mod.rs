@@ -16,12 +16,14 @@
 //! sliding force), so a stuck element does not creep. docs/decisions.md says why this and
 //! not a library integrator.
 
+mod equations;
 mod equilibrium;
 mod evaluate;
 pub(crate) mod forces;
 mod input;
 mod step;
 
+pub use equations::{equations, ElementEquation, Equations, StopEquation};
 pub use evaluate::{evaluate, Evaluation, Metrics};
 pub use input::{histories, Excitation};
 

@@ -8,7 +8,10 @@ use nalgebra::DVector;
 
 pub(super) struct Recorder<'m, 'a> {
     model: &'m Model<'a>,
-    mass: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>>,
+    /// `M⁻¹` (the accelerations of every sample: one dense product), and work space.
+    m_inv: Option<nalgebra::DMatrix<f64>>,
+    gf: DVector<f64>,
+    acc: DVector<f64>,
     q: Vec<Vec<f64>>,
     qd: Vec<Vec<f64>>,
     deflection: Vec<Vec<f64>>,
@@ -24,7 +27,9 @@ impl<'m, 'a> Recorder<'m, 'a> {
         let vecs = |k: usize| vec![Vec::with_capacity(samples); k];
         Recorder {
             model,
-            mass: Some(model.m.clone().lu()),
+            m_inv: model.m.clone().try_inverse(),
+            gf: DVector::zeros(n),
+            acc: DVector::zeros(n),
             q: vecs(n),
             qd: vecs(n),
             deflection: vecs(ne),
@@ -40,8 +45,9 @@ impl<'m, 'a> Recorder<'m, 'a> {
     pub fn record(&mut self, s: &Stepper, req: &Request, k: usize, q0: &[f64], d0: &[f64]) {
         let desc = self.model.desc;
         let (u, ud, udd) = input_derivatives(req, k);
-        let mut gf = self.model.w.clone();
-        self.model.input_force(&u, &mut gf);
+        let gf = self.gf.as_mut_slice();
+        gf.copy_from_slice(&self.model.w);
+        self.model.input_force(&u, gf);
         for (ei, (e, l)) in desc.elements.iter().zip(&self.model.laws).enumerate() {
             let d = s.d[ei];
             let mut rate: f64 = e.dof_row.iter().map(|&(i, r)| r * s.v[i]).sum();
@@ -62,11 +68,11 @@ impl<'m, 'a> Recorder<'m, 'a> {
             self.deflection[ei].push(d - d0[ei]);
             self.force[ei].push(f);
         }
-        let acc = self
-            .mass
-            .as_ref()
-            .and_then(|m| m.solve(&DVector::from_vec(gf)))
-            .unwrap_or_else(|| DVector::zeros(s.n));
+        match &self.m_inv {
+            Some(m_inv) => self.acc.gemv(1.0, m_inv, &self.gf, 0.0),
+            None => self.acc.fill(0.0),
+        }
+        let acc = &self.acc;
         for i in 0..s.n {
             self.q[i].push(s.q[i] - q0[i]);
             self.qd[i].push(s.v[i]);
