@@ -68,20 +68,12 @@ fn run_every_command(model: &str, n_design: usize) {
     let m = json(&["matrices", model, "--json"]);
     let n = m["dof"].as_array().unwrap().len();
     assert!(n > 0, "{model}");
-    // Gravity statics hold ideal joints only as linearised constraints, so a jointed
-    // model is refused with that reason (docs/decisions.md); every other model solves.
-    // The shipped examples with pin/slider/weld joints (model-spec/examples/parts).
-    let jointed = model.ends_with("scissor-pinned.yaml");
-    // ... and the one with named inputs (the statics move the ground only by x0, z0).
-    let named_inputs = model.ends_with("half-car-seat.yaml");
-    if jointed || named_inputs {
+    // The statics move the ground only by x0, z0, so the model with named inputs is
+    // refused with that reason; every other model solves, the ones with ideal joints with
+    // the joints held exactly (tests/joints_finite_motion.rs).
+    if model.ends_with("half-car-seat.yaml") {
         let (ok, _, err) = seatdyn(&["statics", model, "--json"]);
-        let why = if jointed {
-            "ideal joints"
-        } else {
-            "named inputs"
-        };
-        assert!(!ok && err.contains(why), "{model}: {err}");
+        assert!(!ok && err.contains("named inputs"), "{model}: {err}");
     } else {
         let s = json(&["statics", model, "--json"]);
         assert_eq!(s["q_static"].as_object().unwrap().len(), n, "{model}");

@@ -3,8 +3,8 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use seatdyn_core::{
-    DofKind, ElementKind, InputKind, Line, ModelDescription, ModelInput, ParamRole, PartRole,
-    SiteTag, WeightingClass,
+    DofKind, Element, ElementKind, InputKind, Line, ModelDescription, ModelInput, ParamRole,
+    PartRole, SiteTag, WeightingClass,
 };
 use seatdyn_derive::{Derived, SymMatrix};
 
@@ -499,6 +499,34 @@ fn dof_tokens(x: &seatdyn_core::Dof) -> TokenStream {
     quote!(Dof { name: #nm.into(), body: #b.into(), kind: #k })
 }
 
+/// One element of the table (or a joint condition of the reduction) as a literal.
+fn element_tokens(e: &Element) -> TokenStream {
+    let (nm, g, pa) = (&e.name, &e.group, &e.part);
+    let kind = match e.kind {
+        ElementKind::Translational => quote!(ElementKind::Translational),
+        ElementKind::Rotational => quote!(ElementKind::Rotational),
+    };
+    let axis = pair(e.axis);
+    let k = opt(e.stiffness);
+    let c = opt(e.damping);
+    let w = weighting(e.weighting);
+    let r = sparse(&e.dof_row);
+    let s = dense(&e.input_row);
+    let (b0, b1) = (&e.bodies[0], &e.bodies[1]);
+    let pr = part_role(e.part_role);
+    let ends = e.ends.map(pair);
+    let normal = e.normal;
+    let laws = e.laws.iter().map(law);
+    let line = match e.line {
+        Line::World => quote!(Line::World),
+        Line::WithTo => quote!(Line::WithTo),
+        Line::EndToEnd => quote!(Line::EndToEnd),
+    };
+    quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
+        stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
+        bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal, laws: vec![#(#laws),*] })
+}
+
 /// `description()`: the runtime description with the element table, as literals.
 fn description_fn(desc: &ModelDescription) -> TokenStream {
     let dofs = desc.dofs.iter().map(dof_tokens);
@@ -507,9 +535,11 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         Some(r) => {
             let full = r.full_dofs.iter().map(dof_tokens);
             let t = r.t.iter().map(|row| sparse(row));
+            let joints = r.joints.iter().map(element_tokens);
             quote!(Some(seatdyn_core::Reduction {
                 full_dofs: vec![#(#full),*],
-                t: vec![#(#t),*]
+                t: vec![#(#t),*],
+                joints: vec![#(#joints),*]
             }))
         }
     };
@@ -529,32 +559,7 @@ fn description_fn(desc: &ModelDescription) -> TokenStream {
         let pr = part_role(b.part_role);
         quote!(Body { name: #nm.into(), part: #pa.into(), part_role: #pr, cg: #cg, mass: #m, inertia: #i, dofs: [#(#ds),*] })
     });
-    let elements = desc.elements.iter().map(|e| {
-        let (nm, g, pa) = (&e.name, &e.group, &e.part);
-        let kind = match e.kind {
-            ElementKind::Translational => quote!(ElementKind::Translational),
-            ElementKind::Rotational => quote!(ElementKind::Rotational),
-        };
-        let axis = pair(e.axis);
-        let k = opt(e.stiffness);
-        let c = opt(e.damping);
-        let w = weighting(e.weighting);
-        let r = sparse(&e.dof_row);
-        let s = dense(&e.input_row);
-        let (b0, b1) = (&e.bodies[0], &e.bodies[1]);
-        let pr = part_role(e.part_role);
-        let ends = e.ends.map(pair);
-        let normal = e.normal;
-        let laws = e.laws.iter().map(law);
-        let line = match e.line {
-            Line::World => quote!(Line::World),
-            Line::WithTo => quote!(Line::WithTo),
-            Line::EndToEnd => quote!(Line::EndToEnd),
-        };
-        quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
-            stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
-            bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal, laws: vec![#(#laws),*] })
-    });
+    let elements = desc.elements.iter().map(element_tokens);
     let points = desc.points.iter().map(|p| {
         let (nm, b) = (&p.name, &p.body);
         let pos = pair(p.position);

@@ -471,6 +471,12 @@ pub struct Reduction {
     pub full_dofs: Vec<Dof>,
     /// Row `i` of `T`: full coordinate `i` as `(reduced DOF, coefficient)` pairs.
     pub t: Vec<Vec<(usize, f64)>>,
+    /// The joints' conditions in their exact form, for finite motion (the statics): each
+    /// a geometric element over the full coordinates (bodies' `dofs`) whose deflection the
+    /// joint holds at zero — a pin's world x and z, a slider's across-the-slide axis turning
+    /// with its `to` body (`Line::WithTo`), a relative rotation. Named `<joint>.<what>`;
+    /// no stiffness. `T` is their linearisation at the reference.
+    pub joints: Vec<Element>,
 }
 
 /// Everything the runtime needs about one linear model.

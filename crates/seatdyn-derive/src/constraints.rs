@@ -29,6 +29,8 @@ struct Condition {
     joint: usize,
     what: &'static str,
     row: Vec<f64>,
+    /// The condition in its exact form (`Reduction::joints`).
+    element: seatdyn_core::Element,
 }
 
 /// The conditions of every joint, in joint order (trivially satisfied ones dropped).
@@ -93,6 +95,7 @@ fn conditions(
                 joint: ji,
                 what,
                 row: dense,
+                element: super::joint_elements::element(model, body_dofs, inputs, j, what, &g),
             });
         }
     }
@@ -180,6 +183,7 @@ pub(crate) fn reduction(
     let red = Reduction {
         full_dofs: full.to_vec(),
         t,
+        joints: conds.into_iter().map(|c| c.element).collect(),
     };
     Ok((red, kept))
 }

@@ -25,6 +25,7 @@ use std::fmt;
 
 mod constraints;
 mod inputs;
+mod joint_elements;
 mod wellposed;
 pub use wellposed::{ill_posed, MAX_DAMPING_RATE, MAX_NATURAL_HZ, PARAM_RANGE, STIFFNESS_SPREAD};
 

@@ -19,6 +19,15 @@ pub fn linearise(
     p: &[f64],
     g: f64,
 ) -> Result<(ModelDescription, Equilibrium), Error> {
+    if desc.reduction.is_some() {
+        // The statics hold the joints exactly (`seatdyn statics`), but the linear model
+        // about a displaced mechanism needs the reduction re-derived at the loaded
+        // posture (element, point and site rows through T*, the mass T*ᵀ M T*).
+        return Err(Error::Invalid(format!(
+            "model `{}` has ideal joints (pin, slider, weld): `seatdyn statics` solves its              loaded equilibrium with the joints held exactly, but the linear model about it              (--gravity) is not available yet; run without --gravity",
+            desc.name
+        )));
+    }
     let eq = solve(desc, p, g)?;
     let n = desc.n_dof();
     let geo = Geometry::new(desc);

@@ -16,6 +16,7 @@
 //! to the last bit.
 
 pub mod dual;
+mod joints;
 pub mod kinematics;
 mod linear;
 mod solve;

@@ -43,16 +43,19 @@ pub struct Equilibrium {
     /// Why the loaded posture is implausible, if it is (pulling contacts, large rotations
     /// or joint openings), one sentence each.
     pub warnings: Vec<String>,
+    /// For a model with ideal joints: every body coordinate (the reduction's `full_dofs`)
+    /// at the equilibrium, the joints held exactly; empty otherwise.
+    pub q_full: Vec<f64>,
 }
 
 /// Energy, gradient and tangent of the potential at `q`, with each element's derivatives.
-struct Eval {
-    energy: f64,
-    grad: DVector<f64>,
-    tangent: DMatrix<f64>,
-    k_geo: DMatrix<f64>,
-    f_geo: DMatrix<f64>,
-    derivs: Vec<Derivs>,
+pub(super) struct Eval {
+    pub energy: f64,
+    pub grad: DVector<f64>,
+    pub tangent: DMatrix<f64>,
+    pub k_geo: DMatrix<f64>,
+    pub f_geo: DMatrix<f64>,
+    pub derivs: Vec<Derivs>,
 }
 
 /// The elastic law of element `e` at deflection `d`: energy, force and tangent (`k Δ`, or a
@@ -74,7 +77,7 @@ pub(crate) fn spring(e: &Element, p: &[f64], d: f64) -> Option<(f64, f64, f64)> 
     })
 }
 
-fn weights(desc: &ModelDescription, p: &[f64], g: f64) -> DVector<f64> {
+pub(super) fn weights(desc: &ModelDescription, p: &[f64], g: f64) -> DVector<f64> {
     // ∂(Σ m g z)/∂q: the negative of the generalised gravity load.
     DVector::from_iterator(
         desc.n_dof(),
@@ -82,7 +85,7 @@ fn weights(desc: &ModelDescription, p: &[f64], g: f64) -> DVector<f64> {
     )
 }
 
-fn evaluate(geo: &Geometry, p: &[f64], w: &DVector<f64>, q: &DVector<f64>) -> Eval {
+pub(super) fn evaluate(geo: &Geometry, p: &[f64], w: &DVector<f64>, q: &DVector<f64>) -> Eval {
     let desc = geo.desc;
     let n = desc.n_dof();
     let mut x: Vec<f64> = q.iter().copied().collect();
@@ -134,16 +137,6 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
             "gravity {g} m/s^2: must be finite and not negative"
         )));
     }
-    if desc.reduction.is_some() {
-        // The joints are exact only as linearised constraints (q_full = T q); holding them
-        // under finite rotations needs their nonlinear form, which the reduction drops.
-        return Err(Error::Invalid(format!(
-            "model `{}` has ideal joints (pin, slider, weld): its static equilibrium under \
-             gravity is not available yet (the joints are kept only as linearised \
-             constraints); run it without --gravity, or model the joints as stiff bushings",
-            desc.name
-        )));
-    }
     if desc.inputs != seatdyn_core::ModelInput::defaults() {
         // The kinematics move the ground rigidly by x0, z0; named grounds, rotations and
         // force inputs would need their own finite motion.
@@ -153,6 +146,10 @@ pub fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, 
              without --gravity",
             desc.name
         )));
+    }
+    if desc.reduction.is_some() {
+        // The joints held in their exact form over every body coordinate.
+        return super::joints::solve(desc, p, g);
     }
     let n = desc.n_dof();
     let geo = Geometry::new(desc);
@@ -282,7 +279,11 @@ fn line_search(
 
 /// Refuse an equilibrium whose tangent is not positive definite, naming the DOFs of the
 /// softest mode of `K_T φ = ω² M φ`.
-fn check_stable(desc: &ModelDescription, p: &[f64], kt: &DMatrix<f64>) -> Result<(), Error> {
+pub(super) fn check_stable(
+    desc: &ModelDescription,
+    p: &[f64],
+    kt: &DMatrix<f64>,
+) -> Result<(), Error> {
     let mode = SoftestMode::of(desc, &desc.mass_matrix(p), kt);
     let max = mode.omega_sq.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     let (min, names) = (mode.min, &mode.dofs);
@@ -303,7 +304,7 @@ fn check_stable(desc: &ModelDescription, p: &[f64], kt: &DMatrix<f64>) -> Result
     )))
 }
 
-fn finish(
+pub(super) fn finish(
     desc: &ModelDescription,
     p: &[f64],
     g: f64,
@@ -357,6 +358,7 @@ fn finish(
         iterations,
         pulling,
         warnings,
+        q_full: Vec::new(),
     }
 }
 
