@@ -122,17 +122,56 @@ fn the_scissor_settles_where_its_closed_form_says_with_the_pins_held() {
     }
 }
 
+/// `--gravity` on the scissor: the linear model about the loaded mechanism. Moving the
+/// top alone (base held), each link's CG rises by half of it and moves fore-aft by
+/// `d(L cos φ / 2)/dH = −tan φ / 2`, and each link turns by `dφ/dH = 1/(L cos φ)`, so the
+/// top's mass entry is `m_top + 2 m_link (1 + tan²φ)/4 + 2 I_link/(L cos φ)²` at the
+/// loaded φ; the potential along H is exactly quadratic, so its stiffness entry is
+/// `K_s` plus the two cushion contacts' `2 K_cz`.
 #[test]
-fn without_weight_the_scissor_stays_drawn_and_gravity_linearisation_is_refused_clearly() {
+fn the_scissor_linearised_about_its_loaded_posture_has_the_closed_form_mass_and_stiffness() {
+    let d = derive_spec(Path::new(PINNED)).description;
+    let mut p = d.defaults();
+    let par = |name: &str| d.param_index(name).unwrap();
+    p[par("K_mount")] = 1e10;
+    let (loaded, eq) = seatdyn::statics::linearise(&d, &p, G).unwrap();
+    let iz = d.dof_index("z_top").unwrap();
+    let (h0, l) = (0.18f64, (0.3f64 * 0.3 + 0.18 * 0.18).sqrt());
+    let (m_top, m_link, i_link) = (p[par("m_top")], p[par("m_link")], p[par("I_link")]);
+    let mass = |h: f64| {
+        let phi = (h / l).asin();
+        m_top
+            + 2.0 * m_link * (1.0 + phi.tan().powi(2)) / 4.0
+            + 2.0 * i_link / (l * phi.cos()).powi(2)
+    };
+    let h = h0 + eq.q[iz];
+    let m = loaded.mass_matrix(&p)[(iz, iz)];
+    assert!((m - mass(h)).abs() < 1e-6 * m, "{m} vs {}", mass(h));
+    // The reference model's entry is the same formula at φ₀, visibly different.
+    let m_ref = d.mass_matrix(&p)[(iz, iz)];
+    assert!(
+        (m_ref - mass(h0)).abs() < 1e-9 * m_ref,
+        "{m_ref} vs {}",
+        mass(h0)
+    );
+    assert!((m - m_ref).abs() > 1e-3 * m_ref);
+    let k = loaded.matrices(&p).k[(iz, iz)];
+    let want = p[par("K_s")] + 2.0 * p[par("K_cz")];
+    assert!((k - want).abs() < 1e-6 * want, "{k} vs {want}");
+}
+
+/// Without weight the equilibrium is the drawn posture exactly, and the linear model about
+/// it is the reduced model itself.
+#[test]
+fn without_weight_the_scissor_stays_drawn_and_linearises_to_its_reduced_model() {
     let d = derive_spec(Path::new(PINNED)).description;
     let p = d.defaults();
     let eq = seatdyn::statics::solve(&d, &p, 0.0).unwrap();
     assert!(eq.q_full.iter().all(|&x| x == 0.0), "{:?}", eq.q_full);
-    let err = seatdyn::statics::linearise(&d, &p, G)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("ideal joints") && err.contains("statics"),
-        "{err}"
-    );
+    let (loaded, _) = seatdyn::statics::linearise(&d, &p, 0.0).unwrap();
+    let (a, b) = (d.matrices(&p), loaded.matrices(&p));
+    for (x, y) in [(&a.m, &b.m), (&a.c, &b.c), (&a.k, &b.k), (&a.f_c, &b.f_c)] {
+        let diff = (x - y).amax();
+        assert!(diff <= 1e-9 * x.amax(), "{diff}");
+    }
 }

@@ -69,6 +69,15 @@ struct Conditions {
 
 /// The equilibrium of `desc` (which has a reduction) under gravity `g`.
 pub(super) fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equilibrium, Error> {
+    solve_full(desc, p, g).map(|(eq, _, _)| eq)
+}
+
+/// The equilibrium, the body coordinates' description and the manifold tangent `T*`.
+fn solve_full(
+    desc: &ModelDescription,
+    p: &[f64],
+    g: f64,
+) -> Result<(Equilibrium, ModelDescription, DMatrix<f64>), Error> {
     let red = desc
         .reduction
         .as_ref()
@@ -132,7 +141,92 @@ pub(super) fn solve(desc: &ModelDescription, p: &[f64], g: f64) -> Result<Equili
     let q = DVector::from_iterator(pb.kept.len(), pb.kept.iter().map(|&i| y[i]));
     let mut eq = finish(desc, p, g, q, ev, iterations);
     eq.q_full = y.iter().copied().collect();
-    Ok(eq)
+    Ok((eq, full, t))
+}
+
+/// `desc` linearised about its loaded equilibrium with the joints held exactly: the
+/// reduction becomes the manifold's tangent `T*` there (so the mass is `T*ᵀ M T*`), every
+/// element row `∇Δ_e(y*) T*`, every point and site row the exact point rows at `y*` times
+/// `T*`, and the geometric stiffness `T*ᵀ (Σ F_e ∇²Δ_e + Σ λ_j ∇²c_j) T*` (the joints'
+/// reactions `λ` turning with the links are part of it).
+pub(super) fn linearise(
+    desc: &ModelDescription,
+    p: &[f64],
+    g: f64,
+) -> Result<(ModelDescription, Equilibrium), Error> {
+    let (eq, full, t) = solve_full(desc, p, g)?;
+    let nf = full.dofs.len();
+    let geo = Geometry::new(&full);
+    let mut x = eq.q_full.clone();
+    x.extend([0.0, 0.0]);
+    let reduce = |full_row: &[(usize, f64)]| -> Vec<(usize, f64)> {
+        let mut r = vec![0.0; t.ncols()];
+        for &(i, v) in full_row.iter().filter(|(i, _)| *i < nf) {
+            for (c, rc) in r.iter_mut().enumerate() {
+                *rc += v * t[(i, c)];
+            }
+        }
+        r.into_iter()
+            .enumerate()
+            .map(|(i, v)| (i, super::clean(v)))
+            .filter(|(_, v)| *v != 0.0)
+            .collect()
+    };
+    let mut out = desc.clone();
+    for (ei, e) in out.elements.iter_mut().enumerate() {
+        let d = geo.derivs(ei, &x);
+        e.dof_row = reduce(&d.grad);
+        let mut input = vec![0.0; 2];
+        for &(i, v) in d.grad.iter().filter(|(i, _)| *i >= nf) {
+            input[i - nf] = super::clean(v);
+        }
+        e.input_row = input;
+    }
+    let point_rows = |body: &str, pos: [f64; 2]| -> Option<[Vec<(usize, f64)>; 2]> {
+        let b = full.bodies.iter().find(|b| b.name == body)?;
+        let (mut xr, mut zr) = (Vec::new(), Vec::new());
+        if let Some(i) = b.dofs[0] {
+            xr.push((i, 1.0));
+        }
+        if let Some(i) = b.dofs[1] {
+            zr.push((i, 1.0));
+        }
+        if let Some(it) = b.dofs[2] {
+            let (s, c) = x[it].sin_cos();
+            let (dx, dz) = (pos[0] - b.cg[0], pos[1] - b.cg[1]);
+            xr.push((it, -(s * dx + c * dz)));
+            zr.push((it, c * dx - s * dz));
+        }
+        Some([reduce(&xr), reduce(&zr)])
+    };
+    for pt in &mut out.points {
+        if let Some([xr, zr]) = point_rows(&pt.body, pt.position) {
+            (pt.x_row, pt.z_row) = (xr, zr);
+        }
+    }
+    for s in out.sites.iter_mut().filter(|s| !s.on_ground()) {
+        if let Some([xr, zr]) = point_rows(&s.body, s.position) {
+            (s.x_row, s.z_row) = (xr, zr);
+        }
+    }
+    if let Some(red) = &mut out.reduction {
+        red.t = (0..nf)
+            .map(|i| {
+                (0..t.ncols())
+                    .map(|c| (c, super::clean(t[(i, c)])))
+                    .filter(|(_, v)| *v != 0.0)
+                    .collect()
+            })
+            .collect();
+    }
+    out.operating_point = Some(seatdyn_core::OperatingPoint {
+        g,
+        q_static: eq.q.clone(),
+        params: p.to_vec(),
+        k_geo: eq.k_geo.clone(),
+        f_geo: eq.f_geo.clone(),
+    });
+    Ok((out, eq))
 }
 
 /// Newton's method on the Lagrange conditions for the load `w` from `(y0, λ0)`.

@@ -20,13 +20,9 @@ pub fn linearise(
     g: f64,
 ) -> Result<(ModelDescription, Equilibrium), Error> {
     if desc.reduction.is_some() {
-        // The statics hold the joints exactly (`seatdyn statics`), but the linear model
-        // about a displaced mechanism needs the reduction re-derived at the loaded
-        // posture (element, point and site rows through T*, the mass T*ᵀ M T*).
-        return Err(Error::Invalid(format!(
-            "model `{}` has ideal joints (pin, slider, weld): `seatdyn statics` solves its              loaded equilibrium with the joints held exactly, but the linear model about it              (--gravity) is not available yet; run without --gravity",
-            desc.name
-        )));
+        // The joints held exactly: linearised over the body coordinates, reduced by the
+        // constraint manifold's tangent at the loaded posture.
+        return super::joints::linearise(desc, p, g);
     }
     let eq = solve(desc, p, g)?;
     let n = desc.n_dof();
