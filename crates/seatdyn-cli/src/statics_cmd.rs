@@ -53,14 +53,26 @@ fn to_json(desc: &ModelDescription, eq: &Equilibrium) -> Value {
             })
         })
         .collect();
-    json!({
+    let mut out = json!({
         "model": desc.name,
         "g_m_s2": eq.g,
         "iterations": eq.iterations,
         "q_static": q_map(desc, &eq.q),
         "elements": elements,
         "warnings": eq.warnings,
-    })
+    });
+    if let (Some(red), Value::Object(m)) = (&desc.reduction, &mut out) {
+        // Every body coordinate of a model with ideal joints (the links' turns, which the
+        // reduced DOFs leave out).
+        let full: Map<String, Value> = red
+            .full_dofs
+            .iter()
+            .zip(&eq.q_full)
+            .map(|(d, v)| (d.name.clone(), json!(v)))
+            .collect();
+        m.insert("q_full".into(), Value::Object(full));
+    }
+    out
 }
 
 fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
@@ -78,6 +90,16 @@ fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
             _ => (v * 1000.0, "mm"),
         };
         let _ = writeln!(s, "{:<12} {:>10.3} {unit}", d.name, x);
+    }
+    if let Some(red) = &desc.reduction {
+        let _ = writeln!(s, "\nevery body coordinate (the joints held exactly)");
+        for (d, v) in red.full_dofs.iter().zip(&eq.q_full) {
+            let (x, unit) = match d.kind {
+                DofKind::Theta => (v.to_degrees(), "deg"),
+                _ => (v * 1000.0, "mm"),
+            };
+            let _ = writeln!(s, "{:<12} {:>10.3} {unit}", d.name, x);
+        }
     }
     let w = desc
         .elements

@@ -244,6 +244,11 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
         "seatdyn statics --json" => vec![
             vec!["statics", "case1-21", "--json"],
             vec!["statics", "case3-21", "--json"],
+            vec![
+                "statics",
+                "model-spec/examples/scissor-pinned.yaml",
+                "--json",
+            ],
         ],
         "seatdyn frf --json" => vec![vec!["frf", "case1-21", "--json"]],
         "seatdyn simulate --json" => vec![
