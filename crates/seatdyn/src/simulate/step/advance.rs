@@ -152,9 +152,12 @@ impl Stepper<'_, '_> {
                 }
             }
             if !solve_small(&mut b.jac, &mut b.rhs, m) {
-                return Err(Error::Numerical(
-                    "the stuck friction elements are redundant".into(),
-                ));
+                return Err(Error::Numerical(format!(
+                    "the law elements' step equations are singular at time step {:e} s (stuck \
+                     friction elements that hold the same motion, or a Stribeck fall steeper \
+                     than the step resolves); use more substeps",
+                    self.h
+                )));
             }
             let (mut change, mut size, mut scale) = (0.0f64, 0.0f64, 1e-3f64);
             for a in 0..m {
