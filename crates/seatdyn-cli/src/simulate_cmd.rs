@@ -238,7 +238,7 @@ fn equations_json(eq: &simulate::Equations) -> Value {
         "force_rows": eq.force_rows.iter().map(|r| r.as_ref().map(|r| row(r))).collect::<Vec<_>>(),
         "elements": elements,
         "q_static": eq.q_static,
-        "sites": eq.sites.iter().map(|(t, x, z)| json!({"tag": t, "x_row": row(x), "z_row": row(z)})).collect::<Vec<_>>(),
+        "sites": eq.sites.iter().map(|s| json!({"tag": s.tag, "x_row": row(&s.x_row), "z_row": row(&s.z_row)})).collect::<Vec<_>>(),
         "dt": eq.dt,
         "histories": eq.histories,
     })

@@ -43,6 +43,14 @@ pub struct StopEquation {
     pub reference: f64,
 }
 
+/// A site by its tag name, with the x and z rows of its displacement in the DOFs.
+#[derive(Clone, Debug)]
+pub struct SiteRows {
+    pub tag: String,
+    pub x_row: Vec<(usize, f64)>,
+    pub z_row: Vec<(usize, f64)>,
+}
+
 /// The model and its inputs as one simulation sees them.
 #[derive(Clone, Debug)]
 pub struct Equations {
@@ -56,8 +64,7 @@ pub struct Equations {
     pub elements: Vec<ElementEquation>,
     /// The static equilibrium the run starts from (at rest).
     pub q_static: Vec<f64>,
-    /// Sites by tag name: x and z rows of their displacement in the DOFs.
-    pub sites: Vec<(String, Vec<(usize, f64)>, Vec<(usize, f64)>)>,
+    pub sites: Vec<SiteRows>,
     /// The input histories, sampled at `dt` (linear between samples).
     pub dt: f64,
     pub histories: Vec<Vec<f64>>,
@@ -130,7 +137,11 @@ pub fn equations(desc: &ModelDescription, req: &Request) -> Result<Equations, Er
         sites: desc
             .sites
             .iter()
-            .map(|s| (s.tag.name().to_string(), s.x_row.clone(), s.z_row.clone()))
+            .map(|s| SiteRows {
+                tag: s.tag.name().to_string(),
+                x_row: s.x_row.clone(),
+                z_row: s.z_row.clone(),
+            })
             .collect(),
         dt: req.dt,
         histories: req.inputs.clone(),

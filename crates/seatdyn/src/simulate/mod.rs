@@ -23,7 +23,7 @@ pub(crate) mod forces;
 mod input;
 mod step;
 
-pub use equations::{equations, ElementEquation, Equations, StopEquation};
+pub use equations::{equations, ElementEquation, Equations, SiteRows, StopEquation};
 pub use evaluate::{evaluate, Evaluation, Metrics};
 pub use input::{histories, Excitation};
 
