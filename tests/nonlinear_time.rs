@@ -383,3 +383,59 @@ fn the_balance_holds_with_curves_and_stribeck_friction_too() {
         e.input_j
     );
 }
+
+/// `simulate::equations` (what `simulate --equations` writes for another solver) holds the
+/// shipped example's equations as the spec states them: at the dumped equilibrium every DOF
+/// that no curve element touches is in balance, `w = Σ r_e k_e Δ_e` with `Δ_e = r_e·q + s_e·u`
+/// recomputed here from the dumped rows; the stop's contacts sit at the spec's 40 mm from
+/// that equilibrium each way; the friction is the spec's 40 N.
+#[test]
+fn the_equations_for_other_solvers_are_the_example_as_specified() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model-spec/examples/suspension-endstops.yaml");
+    let m = seatdyn_spec::load_model(&path).unwrap();
+    let desc = seatdyn_derive::derive(&m).unwrap().description;
+    let p = desc.defaults();
+    let z0 = sine(2.0, 1.0, 1e-3, 0.1);
+    let req = Request {
+        params: &p,
+        gravity: 9.80665,
+        inputs: vec![vec![0.0; z0.len()], z0],
+        dt: 1e-3,
+        substeps: 2,
+    };
+    let eq = simulate::equations(&desc, &req).unwrap();
+    let u: Vec<f64> = eq.histories.iter().map(|h| h[0]).collect();
+    let n = eq.dof.len();
+    let mut balance = eq.gravity_load.clone();
+    let mut curved = vec![false; n];
+    for e in &eq.elements {
+        let d: f64 = e
+            .dof_row
+            .iter()
+            .map(|&(i, r)| r * eq.q_static[i])
+            .sum::<f64>()
+            + e.input_row.iter().zip(&u).map(|(s, u)| s * u).sum::<f64>();
+        for &(i, r) in &e.dof_row {
+            balance[i] -= r * e.k * d;
+            curved[i] |= e.curve.is_some();
+        }
+        if let Some(s) = e.stop {
+            assert!((s.upper - d - 0.04).abs() < 1e-12 && (d - s.lower - 0.04).abs() < 1e-12);
+        }
+        if let Some(f) = e.friction {
+            assert_eq!((f[0], f[1]), (40.0, 40.0), "{}", e.name);
+        }
+    }
+    let weight = eq.gravity_load.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+    for i in (0..n).filter(|&i| !curved[i]) {
+        assert!(
+            balance[i].abs() < 1e-9 * weight,
+            "{}: {}",
+            eq.dof[i],
+            balance[i]
+        );
+    }
+    assert!(curved.iter().any(|&c| c) && curved.iter().any(|&c| !c));
+    assert_eq!(eq.elements.iter().filter(|e| e.stop.is_some()).count(), 1);
+}
