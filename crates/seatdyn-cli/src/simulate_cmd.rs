@@ -133,15 +133,19 @@ pub fn run(r: &Args) -> Result<String, String> {
         let eq = simulate::equations(&l.desc, &req)
             .map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
         let text = serde_json::to_string(&equations_json(&eq)).map_err(|e| e.to_string())?;
-        std::fs::write(path, text + "\n").map_err(|e| format!("--equations {path}: {e}"))?;
+        crate::outdir::write_file(
+            std::path::Path::new(path),
+            "--equations",
+            (text + "\n").as_bytes(),
+        )?;
     }
     let out =
         simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
     let ev = simulate::evaluate(&l.desc, &l.params, &out).map_err(|e| e.to_string())?;
     let wall = start.elapsed().as_secs_f64();
     if let Some(path) = &r.history {
-        std::fs::write(path, history_csv(&l.desc, &out)?)
-            .map_err(|e| format!("--history {path}: {e}"))?;
+        let csv = history_csv(&l.desc, &out)?;
+        crate::outdir::write_file(std::path::Path::new(path), "--history", csv.as_bytes())?;
     }
     let doc = to_json(&l, &out, &ev, wall);
     if r.json {
