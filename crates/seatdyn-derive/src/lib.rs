@@ -25,6 +25,7 @@ use std::fmt;
 mod constraints;
 mod inputs;
 mod symbolic;
+mod joint_elements;
 mod wellposed;
 pub use symbolic::{Entry, SymMatrix};
 pub use wellposed::{

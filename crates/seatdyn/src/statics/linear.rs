@@ -19,6 +19,11 @@ pub fn linearise(
     p: &[f64],
     g: f64,
 ) -> Result<(ModelDescription, Equilibrium), Error> {
+    if desc.reduction.is_some() {
+        // The joints held exactly: linearised over the body coordinates, reduced by the
+        // constraint manifold's tangent at the loaded posture.
+        return super::joints::linearise(desc, p, g);
+    }
     let eq = solve(desc, p, g)?;
     let n = desc.n_dof();
     let geo = Geometry::new(desc);
