@@ -233,6 +233,20 @@ pub(crate) enum Command {
   seatdyn simulate model-spec/examples/suspension-endstops.yaml --input road:C:60 --duration-s 60 --json
   seatdyn simulate case3-21 --input record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
     Simulate(simulate_cmd::Args),
+    /// The virtual seat-test lab: the ISO 10326-1 procedure of EN ISO 7096 / EN 13490 /
+    /// ISO 5007 on a model — an input class synthesised and checked, light and heavy test
+    /// persons, three runs each, SEAT and the corrected seat value, the damping test with a
+    /// 75 kg inert mass, ISO 2631-5 spinal dose, pass/fail against your own limits.
+    #[command(after_help = "Examples:
+  seatdyn seat-test case3-21 --class EM6
+  seatdyn seat-test case3-21 --class EM6 --persons 55,98 --runs 3 --seed 1 --json
+  seatdyn seat-test model-spec/examples/suspension-endstops.yaml --class EM3 --limits my-limits.yaml
+  seatdyn seat-test case3-21 --class EM6 --occupant coermann1 --input-record em6.csv --report sheet
+
+seat_value is a ratio (1.0 = 100 %); a person of the occupant model's own mass is the model
+unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
+  EM6: {seat_value: 0.9, damping_transmissibility: 1.5}")]
+    SeatTest(seat_test_cmd::Args),
     /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
     /// caution zone, comfort, MSDV.

@@ -23,6 +23,8 @@ mod report;
 mod ride_cmd;
 mod ride_text;
 mod robust_cmd;
+mod seat_test_cmd;
+mod seat_test_models;
 mod simulate_cmd;
 mod specs;
 mod statics_cmd;
@@ -152,6 +154,10 @@ fn run_simple(command: Command) -> Result<(), String> {
         Command::Statics { model, json } => statics_cmd::run(&model.model, &model.params, json),
         Command::Simulate(a) => {
             print!("{}", simulate_cmd::run(&a)?);
+            Ok(())
+        }
+        Command::SeatTest(a) => {
+            print!("{}", seat_test_cmd::run(&a)?);
             Ok(())
         }
         Command::Bio {

@@ -10,6 +10,14 @@ pub const FILES: &[(&str, &str)] = &[
         include_str!("../../../model-spec/parts/human.yaml"),
     ),
     (
+        "model-spec/parts/inert-mass-75kg.yaml",
+        include_str!("../../../model-spec/parts/inert-mass-75kg.yaml"),
+    ),
+    (
+        "model-spec/seat-test/input-classes.yaml",
+        include_str!("../../../model-spec/seat-test/input-classes.yaml"),
+    ),
+    (
         "model-spec/parts/seat-cushions.yaml",
         include_str!("../../../model-spec/parts/seat-cushions.yaml"),
     ),

@@ -66,6 +66,7 @@ pub mod record_csv;
 pub mod ride;
 pub mod road;
 pub mod robust;
+pub mod seat_test;
 pub mod signal;
 pub mod simulate;
 pub mod spectral_power;

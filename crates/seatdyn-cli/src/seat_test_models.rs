@@ -1,0 +1,151 @@
+//! The models `seatdyn seat-test` composes from the one the user names: the seat with
+//! another occupant (`--occupant`), and the seat with the 75 kg inert mass of the damping
+//! test. Both keep the model's parts that are not `role: occupant` (its seat and any
+//! vehicle, with their `set:`/`edit:` as written) and add one part file, by writing a
+//! model file in memory beside the original (so its relative paths resolve as before).
+
+use seatdyn_core::ModelDescription;
+use std::path::{Path, PathBuf};
+
+/// The shipped inert mass (docs/spec.md; `model-spec/parts/inert-mass-75kg.yaml`).
+pub const INERT_MASS: &str = "model-spec/parts/inert-mass-75kg.yaml";
+
+type Reader<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+
+/// The model file of `arg` (built-in name or path) and the reader for it.
+fn source(arg: &str) -> Result<(PathBuf, Reader<'static>), String> {
+    if let Some(p) = crate::specs::model_path(arg) {
+        return Ok((PathBuf::from(p), &crate::specs::read));
+    }
+    let p = Path::new(arg);
+    if p.exists() {
+        return Ok((p.to_path_buf(), &crate::specs::read_disk_first));
+    }
+    Err(format!(
+        "`{arg}` is neither a built-in model nor a spec file{}",
+        seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names())
+    ))
+}
+
+/// A part file named by `--occupant`: a file on disk, or a shipped occupant by name
+/// (`human` or one of `model-spec/parts/occupants/`).
+pub fn occupant_part(name: &str) -> Result<String, String> {
+    let p = Path::new(name);
+    if p.is_file() {
+        return std::fs::canonicalize(p)
+            .map(|c| c.to_string_lossy().into_owned())
+            .map_err(|e| format!("--occupant {name}: {e}"));
+    }
+    let shipped: Vec<(&str, String)> =
+        std::iter::once(("human", "model-spec/parts/human.yaml".to_string()))
+            .chain(crate::specs::FILES.iter().filter_map(|(f, _)| {
+                let stem = f
+                    .strip_prefix("model-spec/parts/occupants/")?
+                    .strip_suffix(".yaml")?;
+                Some((stem, f.to_string()))
+            }))
+            .collect();
+    match shipped.iter().find(|(n, _)| *n == name) {
+        // Absolute, so it resolves from any model's folder; not on disk, the reader serves
+        // the embedded copy.
+        Some((_, f)) => Ok(format!("/{f}")),
+        None => Err(format!(
+            "--occupant {name}: neither a part file nor a shipped occupant{} (shipped: {})",
+            seatdyn_core::suggest::did_you_mean(name, shipped.iter().map(|(n, _)| *n)),
+            shipped
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
+/// The top-level `role:` of the part file at `path`.
+fn part_role(path: &Path, read: Reader) -> Result<Option<String>, String> {
+    let text = read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let node = marked_yaml::parse_yaml(0, &text).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(node
+        .as_mapping()
+        .and_then(|m| m.get_scalar("role"))
+        .map(|s| s.as_str().to_string()))
+}
+
+/// The text of a model with `arg`'s non-occupant parts and `part` (a path) instead.
+fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<String, String> {
+    let where_ = model.display();
+    let text = read(model).map_err(|e| format!("{where_}: {e}"))?;
+    let root = marked_yaml::parse_yaml(0, &text).map_err(|e| format!("{where_}: {e}"))?;
+    let map = root
+        .as_mapping()
+        .ok_or(format!("{where_}: not a model file"))?;
+    let name = map.get_scalar("model").map_or("model", |s| s.as_str());
+    let parts = map
+        .get_sequence("parts")
+        .ok_or(format!("{where_}: no `parts:` list"))?;
+    let lines: Vec<&str> = text.lines().collect();
+    let starts: Vec<usize> = parts
+        .iter()
+        .map(|n| n.span().start().map_or(0, |m| m.line()))
+        .collect();
+    if starts.iter().any(|&l| l == 0) || starts.windows(2).any(|w| w[0] >= w[1]) {
+        return Err(format!(
+            "{where_}: seat-test needs `parts:` as a block list, one part per item"
+        ));
+    }
+    // The block ends at the next line starting in column 1 (another top-level key).
+    let last = *starts.last().unwrap_or(&1);
+    let end = (last..lines.len())
+        .find(|&i| {
+            let l = lines[i];
+            !l.is_empty() && !l.starts_with([' ', '#', '-', '\t'])
+        })
+        .unwrap_or(lines.len());
+    let dir = model.parent().unwrap_or(Path::new(""));
+    let mut out = format!("model: {name}-{suffix}\nparts:\n");
+    let mut indent = String::from("  ");
+    for (i, item) in parts.iter().enumerate() {
+        let file = item
+            .as_mapping()
+            .and_then(|m| m.get_scalar("file"))
+            .ok_or(format!("{where_}:{}: a part without `file:`", starts[i]))?;
+        let (from, to) = (starts[i] - 1, starts.get(i + 1).map_or(end, |s| s - 1));
+        let first = lines[from];
+        indent = first[..first.find('-').unwrap_or(0)].to_string();
+        if part_role(&dir.join(file.as_str()), read)?.as_deref() == Some("occupant") {
+            continue;
+        }
+        for l in &lines[from..to] {
+            out.push_str(l);
+            out.push('\n');
+        }
+    }
+    out.push_str(&format!("{indent}- file: {part}\n"));
+    Ok(out)
+}
+
+/// Whether the model named by `arg` has a part of `role: seat`.
+pub fn has_seat(desc: &ModelDescription) -> bool {
+    desc.has_role(seatdyn_core::PartRole::Seat)
+}
+
+/// `arg`'s seat (and vehicle) parts with the part file `part` instead of its occupant,
+/// about the drawn reference with the laws kept; `suffix` names the composed model.
+pub fn with_part(arg: &str, part: &str, suffix: &str) -> Result<ModelDescription, String> {
+    let (model, read) = source(arg)?;
+    let text = model_text(&model, read, part, suffix)?;
+    let virtual_path = model.with_file_name(format!("{suffix}.seat-test.yaml"));
+    let vp = virtual_path.clone();
+    let reader = move |p: &Path| -> std::io::Result<String> {
+        if p == vp {
+            Ok(text.clone())
+        } else {
+            read(p)
+        }
+    };
+    let resolved =
+        seatdyn_spec::load_model_with(&virtual_path, &reader).map_err(|e| e.to_string())?;
+    Ok(seatdyn_derive::derive(&resolved)
+        .map_err(|e| e.to_string())?
+        .description)
+}
