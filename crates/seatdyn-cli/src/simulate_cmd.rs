@@ -26,7 +26,7 @@ pub struct Args {
     /// Simulated time (s), at most 3600; a record is cut to it.
     #[arg(long, default_value_t = 10.0)]
     duration_s: f64,
-    /// Road profile seed.
+    /// Road profile (or class:NAME record) seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Exact finite-rotation kinematics (not available yet).
@@ -47,6 +47,8 @@ enum Input {
     Sine(f64, f64),
     Road(RoadClass, f64),
     Record(String),
+    /// A seat-test input class (the platform acceleration, synthesised with `--seed`).
+    Class(String),
 }
 
 fn parse_input(s: &str) -> Result<Input, String> {
@@ -76,10 +78,7 @@ fn parse_input(s: &str) -> Result<Input, String> {
             ))
         }
         ["record", ..] if s.len() > 7 => Ok(Input::Record(s[7..].to_string())),
-        ["class", ..] => Err(format!(
-            "--input {s}: the seat-test input classes (class:NAME) are not available yet (they \
-             belong to the seat-test issue); use sine:F_HZ:A_M_S2, road:CLASS:KMH or record:FILE"
-        )),
+        ["class", name] => Ok(Input::Class(name.to_string())),
         _ => Err(format!(
             "--input `{s}`: expected sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE or class:NAME"
         )),
@@ -113,6 +112,7 @@ pub fn run(r: &Args) -> Result<String, String> {
             speed_m_s: v,
         },
         Input::Record(path) => record(&path)?,
+        Input::Class(name) => class_record(&name, r.duration_s, r.seed)?,
     };
     let start = std::time::Instant::now();
     let (dt, inputs) = simulate::histories(&l.desc, &exc, r.duration_s, OUTPUT_DT, r.seed)
@@ -138,6 +138,22 @@ pub fn run(r: &Args) -> Result<String, String> {
         return Ok(serde_json::to_string(&doc).map_err(|e| e.to_string())? + "\n");
     }
     Ok(text(&l.desc, &out, &ev))
+}
+
+/// `class:NAME`: the class's platform acceleration as `seat-test` synthesises it (seed
+/// `--seed`), at least `duration_s` long, as a vertical floor record.
+fn class_record(name: &str, duration_s: f64, seed: u64) -> Result<Excitation, String> {
+    use seatdyn::seat_test::{classes, synthesis};
+    let table = classes::builtin().map_err(|e| e.to_string())?;
+    let class = classes::find(&table, name)
+        .map_err(|e| format!("--input class:{name}: {}", e.message().trim_start_matches("--class ")))?;
+    let s = synthesis::synthesize(class, duration_s.max(8.0), seed)
+        .map_err(|e| format!("--input class:{name}: {e}"))?;
+    Ok(Excitation::Record {
+        dt: s.dt,
+        ax: vec![0.0; s.accel.len()],
+        az: s.accel,
+    })
 }
 
 fn record(path: &str) -> Result<Excitation, String> {
