@@ -84,7 +84,13 @@ pub fn run(a: &Args) -> Result<String, String> {
     };
     let persons = persons(&a.persons)?;
     let main = model::load_reference(&a.model.model, &a.model.params)?;
-    if !models::has_seat(&main.desc) {
+    let on_floor = main
+        .desc
+        .site(seatdyn_core::SiteTag::SeatPan)
+        .is_some_and(|s| s.on_ground());
+    // A hard seat's part has no bodies of its own (the seat pan is the floor), so the model
+    // shows no seat role; any other seat must have one.
+    if !models::has_seat(&main.desc) && !on_floor {
         return Err(format!(
             "model `{}` has no part with `role: seat`: the seat test tests a seat (its \
              suspension and cushions), and the damping test loads that seat with an inert mass",

@@ -145,8 +145,12 @@ pub fn run(r: &Args) -> Result<String, String> {
 fn class_record(name: &str, duration_s: f64, seed: u64) -> Result<Excitation, String> {
     use seatdyn::seat_test::{classes, synthesis};
     let table = classes::builtin().map_err(|e| e.to_string())?;
-    let class = classes::find(&table, name)
-        .map_err(|e| format!("--input class:{name}: {}", e.message().trim_start_matches("--class ")))?;
+    let class = classes::find(&table, name).map_err(|e| {
+        format!(
+            "--input class:{name}: {}",
+            e.message().trim_start_matches("--class ")
+        )
+    })?;
     let s = synthesis::synthesize(class, duration_s.max(8.0), seed)
         .map_err(|e| format!("--input class:{name}: {e}"))?;
     Ok(Excitation::Record {
