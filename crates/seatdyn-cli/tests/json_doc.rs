@@ -14,6 +14,7 @@ enum Shape {
     Num,
     Int,
     Bool,
+    Null,
     Array(Box<Shape>),
     Object(Vec<(String, bool, Shape)>),
     Map(Box<Shape>),
@@ -84,6 +85,7 @@ impl Parser {
             "number" => Shape::Num,
             "integer" => Shape::Int,
             "bool" => Shape::Bool,
+            "null" => Shape::Null,
             "[" => {
                 let s = self.shape();
                 self.expect("]");
@@ -145,6 +147,7 @@ fn check(v: &Value, s: &Shape, path: &str, seen: &mut BTreeSet<String>) -> Resul
             .then_some(())
             .map_or(bad("integer"), Ok),
         Shape::Bool => v.is_boolean().then_some(()).map_or(bad("bool"), Ok),
+        Shape::Null => v.is_null().then_some(()).map_or(bad("null"), Ok),
         Shape::Array(e) => match v.as_array() {
             Some(a) => a
                 .iter()
@@ -263,6 +266,32 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
                 "sine:4:1",
                 "--duration-s",
                 "2",
+                "--json",
+            ],
+        ],
+        "seatdyn seat-test --json" => vec![
+            vec![
+                "seat-test",
+                "case3-21",
+                "--class",
+                "EM6",
+                "--runs",
+                "1",
+                "--duration-s",
+                "16",
+                "--limits",
+                "examples/seat-test/limits-example.yaml",
+                "--json",
+            ],
+            vec![
+                "seat-test",
+                "case1-21",
+                "--class",
+                "EM3",
+                "--runs",
+                "1",
+                "--duration-s",
+                "16",
                 "--json",
             ],
         ],
