@@ -17,6 +17,7 @@ mod html;
 pub mod model_report;
 #[cfg(feature = "png")]
 mod png;
+pub mod seat_test_sheet;
 pub mod sections;
 pub mod thesis_data;
 
