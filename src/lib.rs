@@ -56,8 +56,16 @@ pub fn default_report() -> Vec<seatdyn_report::Document> {
             .map_err(|e| e.to_string())?
             .description)
     };
+    let model_spec = |path: &str| {
+        let model =
+            seatdyn_spec::load_model_with(Path::new(path), &read).map_err(|e| e.to_string())?;
+        Ok(seatdyn_derive::derive(&model)
+            .map_err(|e| e.to_string())?
+            .description)
+    };
     seatdyn_report::build(&seatdyn_report::Inputs {
         on_quarter_car: &on_quarter_car,
+        model_spec: &model_spec,
         progress: &|_| {},
         provenance: "seatdyn (acceptance tests)",
     })

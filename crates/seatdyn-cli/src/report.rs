@@ -53,9 +53,18 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
             .map(|l| l.desc)
             .map_err(Into::into)
     };
+    // A shipped example by its repository path, from the embedded copy.
+    let model_spec = |path: &str| {
+        let model = seatdyn_spec::load_model_with(Path::new(path), &crate::specs::read)
+            .map_err(|e| e.to_string())?;
+        Ok(seatdyn_derive::derive(&model)
+            .map_err(|e| e.to_string())?
+            .description)
+    };
     let provenance = provenance();
     let docs = seatdyn_report::build(&seatdyn_report::Inputs {
         on_quarter_car: &on_quarter_car,
+        model_spec: &model_spec,
         progress: &progress,
         provenance: &provenance,
     })

@@ -10,6 +10,14 @@ pub const FILES: &[(&str, &str)] = &[
         include_str!("../../../model-spec/parts/human.yaml"),
     ),
     (
+        "model-spec/examples/suspension-endstops.yaml",
+        include_str!("../../../model-spec/examples/suspension-endstops.yaml"),
+    ),
+    (
+        "model-spec/examples/parts/seat-cushions-foam.yaml",
+        include_str!("../../../model-spec/examples/parts/seat-cushions-foam.yaml"),
+    ),
+    (
         "model-spec/parts/inert-mass-75kg.yaml",
         include_str!("../../../model-spec/parts/inert-mass-75kg.yaml"),
     ),

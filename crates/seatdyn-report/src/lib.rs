@@ -36,6 +36,11 @@ pub struct Inputs<'a> {
     #[allow(clippy::type_complexity)]
     pub on_quarter_car:
         &'a dyn Fn(&str) -> Result<ModelDescription, Box<dyn std::error::Error + Send + Sync>>,
+    /// A shipped spec file by its repository path (`model-spec/examples/…`), derived about
+    /// its drawn reference with its nonlinear laws kept: the seat-test section's nonlinear seat.
+    #[allow(clippy::type_complexity)]
+    pub model_spec:
+        &'a dyn Fn(&str) -> Result<ModelDescription, Box<dyn std::error::Error + Send + Sync>>,
     /// Called with a line saying what is being computed, before each step.
     pub progress: &'a dyn Fn(&str),
     /// What wrote the report, for the page's footer (version, commit, date), e.g.

@@ -30,9 +30,18 @@ fn input_table(t: &SeatTest) -> Table {
                 fx(b.centre_hz, 2),
                 significant_digits(b.target, 4),
                 significant_digits(b.measured, 4),
-                significant_digits((b.target - tol).max(0.0), 4),
+                if b.target > tol {
+                    significant_digits(b.target - tol, 4)
+                } else {
+                    "0".into()
+                },
                 significant_digits(b.target + tol, 4),
-                if (b.measured - b.target).abs() <= tol { "yes" } else { "NO" }.into(),
+                if (b.measured - b.target).abs() <= tol {
+                    "yes"
+                } else {
+                    "NO"
+                }
+                .into(),
             ]
         })
         .collect();
@@ -61,16 +70,36 @@ fn input_table(t: &SeatTest) -> Table {
 fn psd_figure(t: &SeatTest) -> Figure {
     let tol = PSD_TOLERANCE * t.class.peak_psd();
     let (lo, hi) = t.class.band_hz;
-    let f: Vec<f64> = (0..=200).map(|k| lo * (hi / lo).powf(k as f64 / 200.0)).collect();
+    let f: Vec<f64> = (0..=200)
+        .map(|k| lo * (hi / lo).powf(k as f64 / 200.0))
+        .collect();
     let target: Vec<f64> = f.iter().map(|x| t.class.psd(*x)).collect();
     let centres: Vec<f64> = t.input.bands.iter().map(|b| b.centre_hz).collect();
     let series = vec![
         Series::new("target PSD", f.clone(), target.clone()),
-        Series::new("target + tolerance", f.clone(), target.iter().map(|g| g + tol).collect()),
-        Series::new("target - tolerance", f, target.iter().map(|g| (g - tol).max(0.0)).collect()),
-        Series::new("platform, band means", centres, t.input.bands.iter().map(|b| b.measured).collect()),
+        Series::new(
+            "target + tolerance",
+            f.clone(),
+            target.iter().map(|g| g + tol).collect(),
+        ),
+        Series::new(
+            "target - tolerance",
+            f,
+            target.iter().map(|g| (g - tol).max(0.0)).collect(),
+        ),
+        Series::new(
+            "platform, band means",
+            centres,
+            t.input.bands.iter().map(|b| b.measured).collect(),
+        ),
     ];
-    chart("sheet-input-psd", &format!("Platform acceleration PSD, class {}", t.class.name), "PSD ((m/s²)²/Hz)", series, "Input PSD against the class target and its tolerance band (first run)")
+    chart(
+        "sheet-input-psd",
+        &format!("Platform acceleration PSD, class {}", t.class.name),
+        "PSD ((m/s²)²/Hz)",
+        series,
+        "Input PSD against the class target and its tolerance band (first run)",
+    )
 }
 
 fn seat_psd_figure(t: &SeatTest) -> Figure {
@@ -86,7 +115,13 @@ fn seat_psd_figure(t: &SeatTest) -> Figure {
             p.seat_psd.iter().map(|b| b.measured).collect(),
         ));
     }
-    chart("sheet-seat-psd", "Seat-pan acceleration PSD (one-third-octave band means)", "PSD ((m/s²)²/Hz)", series, "Seat PSD per test person against the platform's (first accepted run)")
+    chart(
+        "sheet-seat-psd",
+        "Seat-pan acceleration PSD (one-third-octave band means)",
+        "PSD ((m/s²)²/Hz)",
+        series,
+        "Seat PSD per test person against the platform's (first accepted run)",
+    )
 }
 
 /// The data behind a figure whose series have their own abscissae: one row per point.
@@ -128,7 +163,11 @@ fn seat_table(t: &SeatTest) -> Table {
         rows.push(vec![
             fx(p.mass_kg, 1),
             runs.join(" / "),
-            if rejected.is_empty() { "none".into() } else { rejected.join(" / ") },
+            if rejected.is_empty() {
+                "none".into()
+            } else {
+                rejected.join(" / ")
+            },
             fx(p.seat_value * 100.0, 2),
             significant_digits(p.a_w_seat_m_s2, 4),
             significant_digits(p.vdv_seat_m_s1_75, 4),
@@ -184,7 +223,9 @@ fn damping_parts(t: &SeatTest) -> (Option<Figure>, Table) {
                 id: "sheet-damping".into(),
                 caption: "Damping test (75 kg inert mass)".into(),
                 header: vec!["result".into()],
-                rows: vec![vec!["not applicable: the seat pan does not resonate (a hard seat)".into()]],
+                rows: vec![vec![
+                    "not applicable: the seat pan does not resonate (a hard seat)".into(),
+                ]],
                 note: String::new(),
             },
         );
@@ -214,8 +255,22 @@ fn damping_parts(t: &SeatTest) -> (Option<Figure>, Table) {
     let table = Table {
         id: "sheet-damping".into(),
         caption: "Damping test: the resonance and the transmissibility there".into(),
-        header: ["resonance (Hz)", "transmissibility (-)", "amplitude (mm)", "verdict", "margin (-)"].map(String::from).to_vec(),
-        rows: vec![vec![fx(d.resonance_hz, 3), significant_digits(d.transmissibility, 4), fx(d.amplitude_m * 1e3, 1), pass, margin]],
+        header: [
+            "resonance (Hz)",
+            "transmissibility (-)",
+            "amplitude (mm)",
+            "verdict",
+            "margin (-)",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: vec![vec![
+            fx(d.resonance_hz, 3),
+            significant_digits(d.transmissibility, 4),
+            fx(d.amplitude_m * 1e3, 1),
+            pass,
+            margin,
+        ]],
         note: String::new(),
     };
     (Some(fig), table)
@@ -224,7 +279,12 @@ fn damping_parts(t: &SeatTest) -> (Option<Figure>, Table) {
 /// The sheet's files: `index.html`, `figures/*.svg|csv`, `tables/*.csv`.
 pub fn build(model: &str, t: &SeatTest) -> Result<Vec<Document>, ReportError> {
     let (damping_fig, damping_table) = damping_parts(t);
-    let tables = [input_table(t), seat_table(t), damping_table, spinal_table(t)];
+    let tables = [
+        input_table(t),
+        seat_table(t),
+        damping_table,
+        spinal_table(t),
+    ];
     let mut figures = vec![psd_figure(t), seat_psd_figure(t)];
     figures.extend(damping_fig);
     let mut html = format!(
@@ -236,7 +296,11 @@ pub fn build(model: &str, t: &SeatTest) -> Result<Vec<Document>, ReportError> {
     let mut docs = Vec::new();
     for tab in &tables {
         html.push_str(&tab.html());
-        let _ = write!(html, "<p class=\"links\">[<a href=\"tables/{}.csv\">CSV</a>]</p>", tab.id);
+        let _ = write!(
+            html,
+            "<p class=\"links\">[<a href=\"tables/{}.csv\">CSV</a>]</p>",
+            tab.id
+        );
         docs.push(Document {
             path: format!("tables/{}.csv", tab.id),
             contents: crate::document::ascii(&tab.csv()).into_bytes(),

@@ -9,6 +9,7 @@ mod modes;
 mod optimization;
 mod power;
 mod ride;
+mod seat_test;
 mod transmissibility;
 pub mod validation;
 
@@ -49,7 +50,7 @@ pub struct Section {
 }
 
 /// Every section, in page order (and computation order: ride needs optimisation's findings).
-pub const SECTIONS: [&Section; 9] = [
+pub const SECTIONS: [&Section; 10] = [
     &transmissibility::SECTION,
     &biodynamics::SECTION,
     &validation::SECTION,
@@ -59,6 +60,7 @@ pub const SECTIONS: [&Section; 9] = [
     &modes::SECTION,
     &gravity::SECTION,
     &design_space::SECTION,
+    &seat_test::SECTION,
 ];
 
 /// `prefix` followed by two-digit numbers in `range`: `fig-3-03`, `fig-3-04`, …
