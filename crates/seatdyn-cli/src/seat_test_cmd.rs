@@ -326,8 +326,8 @@ fn text(name: &str, t: &SeatTest) -> String {
 fn write_sheet(dir: &std::path::Path, name: &str, t: &SeatTest) -> Result<(), String> {
     let docs =
         seatdyn_report::seat_test_sheet::build(name, t).map_err(|e| format!("--report: {e:?}"))?;
-    let known: Vec<String> = docs.iter().map(|d| d.path.clone()).collect();
-    let target = crate::outdir::prepare(dir, &known).map_err(|e| e.replace("--out", "--report"))?;
+    let target = crate::outdir::prepare(dir, &seatdyn_report::seat_test_sheet::files())
+        .map_err(|e| e.replace("--out", "--report"))?;
     for d in &docs {
         let path = target.dir().join(&d.path);
         if let Some(parent) = path.parent() {

@@ -312,3 +312,62 @@ fn simulate_takes_a_seat_test_class_as_its_floor() {
         &["did you mean `EM6`"],
     );
 }
+
+#[test]
+fn the_test_sheet_holds_every_part_of_the_test() {
+    let dir = temp("sheet").join("sheet");
+    let (ok, _, err) = seatdyn(&[
+        "seat-test",
+        "case3-21",
+        "--class",
+        "EM6",
+        "--runs",
+        "1",
+        "--duration-s",
+        "16",
+        "--limits",
+        "examples/seat-test/limits-example.yaml",
+        "--report",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for part in [
+        "sheet-input",
+        "sheet-seat",
+        "sheet-damping",
+        "sheet-spinal",
+        "sheet-input-psd",
+        "sheet-seat-psd",
+        "sheet-damping-curve",
+    ] {
+        assert!(html.contains(&format!("id=\"{part}\"")), "{part} missing");
+    }
+    // Every CSV header names its unit; the verdict against the example limit is there.
+    let seat = std::fs::read_to_string(dir.join("tables/sheet-seat.csv")).unwrap();
+    assert!(
+        seat.starts_with("person mass (kg),SEAT per run (%)"),
+        "{seat}"
+    );
+    assert!(seat.contains("pass") || seat.contains("FAIL"));
+    let psd = std::fs::read_to_string(dir.join("figures/sheet-input-psd.csv")).unwrap();
+    assert!(psd.starts_with("series,freq_hz,psd_m2_s4_per_hz\n"));
+    // Run again into the same folder: a previous sheet is replaced whole.
+    let (ok, _, err) = seatdyn(&[
+        "seat-test",
+        "case1-21",
+        "--class",
+        "EM6",
+        "--runs",
+        "1",
+        "--duration-s",
+        "16",
+        "--report",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        !dir.join("figures/sheet-damping-curve.svg").exists(),
+        "a hard seat has no damping curve"
+    );
+}

@@ -276,6 +276,23 @@ fn damping_parts(t: &SeatTest) -> (Option<Figure>, Table) {
     (Some(fig), table)
 }
 
+/// Every file a sheet may write (a hard seat's has no damping curve), so a folder holding a
+/// previous sheet is recognised as one and replaced whole.
+pub fn files() -> Vec<String> {
+    let mut out = vec!["index.html".to_string()];
+    for t in ["sheet-input", "sheet-seat", "sheet-damping", "sheet-spinal"] {
+        out.push(format!("tables/{t}.csv"));
+    }
+    for f in ["sheet-input-psd", "sheet-seat-psd", "sheet-damping-curve"] {
+        out.push(format!("figures/{f}.svg"));
+        out.push(format!("figures/{f}.csv"));
+        if crate::PNG {
+            out.push(format!("figures/{f}.png"));
+        }
+    }
+    out
+}
+
 /// The sheet's files: `index.html`, `figures/*.svg|csv`, `tables/*.csv`.
 pub fn build(model: &str, t: &SeatTest) -> Result<Vec<Document>, ReportError> {
     let (damping_fig, damping_table) = damping_parts(t);
