@@ -239,7 +239,7 @@ fn the_three_run_rule_reruns_and_then_refuses() {
     let within = [1.0, 1.04, 0.97];
     let (acc, rej) = seat_test::repeat_runs(3, |v: &f64| *v, |i| Ok(within[i])).unwrap();
     assert_eq!((acc.len(), rej.len()), (3, 0));
-    let alternating = |i: usize| Ok(if i % 2 == 0 { 1.0 } else { 1.2 });
+    let alternating = |i: usize| Ok(if i.is_multiple_of(2) { 1.0 } else { 1.2 });
     let e = seat_test::repeat_runs(3, |v: &f64| *v, alternating)
         .unwrap_err()
         .to_string();

@@ -88,7 +88,7 @@ fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<St
         .iter()
         .map(|n| n.span().start().map_or(0, |m| m.line()))
         .collect();
-    if starts.iter().any(|&l| l == 0) || starts.windows(2).any(|w| w[0] >= w[1]) {
+    if starts.contains(&0) || starts.windows(2).any(|w| w[0] >= w[1]) {
         return Err(format!(
             "{where_}: seat-test needs `parts:` as a block list, one part per item"
         ));

@@ -175,8 +175,8 @@ fn figure(
         "seat_percent"
     };
     let mut csv = format!("input_rms_m_s2,linear_{unit},nonlinear_{unit}\n");
-    for i in 0..x.len() {
-        csv.push_str(&format!("{},{},{}\n", x[i], series[0].y[i], series[1].y[i]));
+    for ((a, l), n) in x.iter().zip(&series[0].y).zip(&series[1].y) {
+        csv.push_str(&format!("{a},{l},{n}\n"));
     }
     Figure {
         id: id.into(),

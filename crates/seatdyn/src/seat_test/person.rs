@@ -41,7 +41,7 @@ pub fn occupant_mass(desc: &ModelDescription, p: &[f64]) -> Result<f64, Error> {
 /// The parameters of `desc` with its occupant scaled to `mass_kg`.
 pub fn scaled_to(desc: &ModelDescription, p: &[f64], mass_kg: f64) -> Result<Vec<f64>, Error> {
     let (lo, hi) = MASS_RANGE_KG;
-    if !(mass_kg >= lo && mass_kg <= hi) {
+    if !(lo..=hi).contains(&mass_kg) {
         return Err(Error::Invalid(format!(
             "--persons {mass_kg}: a test person's mass must be {lo}-{hi} kg"
         )));

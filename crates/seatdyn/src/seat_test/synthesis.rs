@@ -62,7 +62,7 @@ pub struct BandPsd {
 /// Synthesise `class` over at least `duration_s` (rounded up to a power-of-two number of
 /// samples at [`FS_HZ`]) with phases from `seed`, and check it.
 pub fn synthesize(class: &InputClass, duration_s: f64, seed: u64) -> Result<Synthesis, Error> {
-    if !(duration_s >= 8.0 && duration_s <= 2048.0) {
+    if !(8.0..=2048.0).contains(&duration_s) {
         return Err(Error::Invalid(format!(
             "run duration {duration_s} s: must be 8-2048 s"
         )));
