@@ -371,3 +371,37 @@ fn the_test_sheet_holds_every_part_of_the_test() {
         "a hard seat has no damping curve"
     );
 }
+
+#[test]
+fn a_seat_with_end_stops_and_friction_runs_the_same_procedure() {
+    let v = json(&[
+        "seat-test",
+        "model-spec/examples/suspension-endstops.yaml",
+        "--class",
+        "EM6",
+        "--persons",
+        "98",
+        "--duration-s",
+        "16",
+        "--json",
+    ]);
+    let p = &v["persons"][0];
+    let runs: Vec<f64> = p["seat_value_runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_f64().unwrap())
+        .collect();
+    let mean = runs.iter().sum::<f64>() / runs.len() as f64;
+    // The runs agree within the rule, but not to rounding as a linear seat's do: where the
+    // friction sticks depends on the record's phases.
+    assert!(runs.iter().all(|r| (r / mean - 1.0).abs() <= 0.05));
+    assert!(
+        runs.iter().any(|r| (r / mean - 1.0).abs() > 1e-6),
+        "{runs:?}"
+    );
+    let d = &v["damping_test"];
+    assert!(d["transmissibility"].as_f64().unwrap() > 1.0);
+    // The stroke is the suspension's declared ±50 mm travel: 40 % of 100 mm peak to peak.
+    assert!((d["amplitude_m"].as_f64().unwrap() - 0.02).abs() < 1e-12);
+}
