@@ -240,7 +240,7 @@ pub(crate) enum Command {
     #[command(after_help = "Examples:
   seatdyn seat-test case3-21 --class EM6
   seatdyn seat-test case3-21 --class EM6 --persons 55,98 --runs 3 --seed 1 --json
-  seatdyn seat-test model-spec/examples/suspension-endstops.yaml --class EM3 --limits my-limits.yaml
+  seatdyn seat-test model-spec/examples/suspension-endstops.yaml --class EM3 --limits examples/seat-test/limits-example.yaml
   seatdyn seat-test case3-21 --class EM6 --occupant coermann1 --input-record em6.csv --report sheet
 
 seat_value is a ratio (1.0 = 100 %); a person of the occupant model's own mass is the model

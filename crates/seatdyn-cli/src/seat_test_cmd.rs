@@ -70,6 +70,9 @@ fn read(option: &str, path: &str) -> Result<String, String> {
 
 /// Run the command; the text or JSON to print.
 pub fn run(a: &Args) -> Result<String, String> {
+    if model::gravity_requested() {
+        return Err("--gravity: seat-test runs a linear seat about its drawn reference (the thesis's convention) and a nonlinear one from its static equilibrium under gravity, which it solves itself; run it without --gravity".into());
+    }
     let table = match &a.classes {
         Some(f) => classes::parse(&read("--classes", f)?, f),
         None => classes::builtin(),
