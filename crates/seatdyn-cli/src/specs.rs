@@ -10,6 +10,22 @@ pub const FILES: &[(&str, &str)] = &[
         include_str!("../../../model-spec/parts/human.yaml"),
     ),
     (
+        "model-spec/examples/suspension-endstops.yaml",
+        include_str!("../../../model-spec/examples/suspension-endstops.yaml"),
+    ),
+    (
+        "model-spec/examples/parts/seat-cushions-foam.yaml",
+        include_str!("../../../model-spec/examples/parts/seat-cushions-foam.yaml"),
+    ),
+    (
+        "model-spec/parts/inert-mass-75kg.yaml",
+        include_str!("../../../model-spec/parts/inert-mass-75kg.yaml"),
+    ),
+    (
+        "model-spec/seat-test/input-classes.yaml",
+        include_str!("../../../model-spec/seat-test/input-classes.yaml"),
+    ),
+    (
         "model-spec/parts/seat-cushions.yaml",
         include_str!("../../../model-spec/parts/seat-cushions.yaml"),
     ),

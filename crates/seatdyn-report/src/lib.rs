@@ -17,6 +17,7 @@ mod html;
 pub mod model_report;
 #[cfg(feature = "png")]
 mod png;
+pub mod seat_test_sheet;
 pub mod sections;
 pub mod thesis_data;
 
@@ -34,6 +35,11 @@ pub struct Inputs<'a> {
     /// (`model-spec/vehicles/quarter-car.yaml`) and derived: the ride section's models.
     #[allow(clippy::type_complexity)]
     pub on_quarter_car:
+        &'a dyn Fn(&str) -> Result<ModelDescription, Box<dyn std::error::Error + Send + Sync>>,
+    /// A shipped spec file by its repository path (`model-spec/examples/…`), derived about
+    /// its drawn reference with its nonlinear laws kept: the seat-test section's nonlinear seat.
+    #[allow(clippy::type_complexity)]
+    pub model_spec:
         &'a dyn Fn(&str) -> Result<ModelDescription, Box<dyn std::error::Error + Send + Sync>>,
     /// Called with a line saying what is being computed, before each step.
     pub progress: &'a dyn Fn(&str),
