@@ -212,8 +212,10 @@ fn bless(
             .entries
             .iter()
             .find(|e| e.entry == label && e.param == *p);
+        // A sum of printed terms, in the digits the print has (no binary-sum tail).
         let printed = if want.contains_key(key) {
-            format!("{pv}")
+            let s = format!("{pv:.12}");
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
         } else {
             "absent".into()
         };

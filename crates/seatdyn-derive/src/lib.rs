@@ -24,8 +24,8 @@ use std::fmt;
 
 mod constraints;
 mod inputs;
-mod symbolic;
 mod joint_elements;
+mod symbolic;
 mod wellposed;
 pub use symbolic::{Entry, SymMatrix};
 pub use wellposed::{
