@@ -1,60 +1,12 @@
-//! The runtime's error: what kind of failure it is, in the user's words.
-//!
-//! Analyses refuse what they cannot compute instead of returning NaN: settings outside the
-//! range a computation is defined for are [`Error::Invalid`], failures of the numerics on
-//! valid input (a singular matrix, a series that does not converge) are
-//! [`Error::Numerical`]. The message is the one shown to the user; callers that only report
-//! it can turn the error into a `String`.
+//! The runtime's error is the signal crate's [`Error`](seatdyn_signal::Error), re-exported:
+//! an analysis of a model and the weighting of its response fail in the same two ways
+//! (an input outside what the computation is defined for, or numerics that fail on valid
+//! input), so `?` carries either through unchanged and every caller matches one type.
 
-use std::fmt;
-
-#[derive(Clone, Debug, PartialEq)]
-pub enum Error {
-    /// An input or setting outside what the computation is defined for.
-    Invalid(String),
-    /// The numerics failed on valid input.
-    Numerical(String),
-}
-
-impl Error {
-    pub fn message(&self) -> &str {
-        match self {
-            Error::Invalid(m) | Error::Numerical(m) => m,
-        }
-    }
-}
-
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.message())
-    }
-}
-
-impl std::error::Error for Error {}
-
-impl From<String> for Error {
-    fn from(m: String) -> Self {
-        Error::Invalid(m)
-    }
-}
-
-impl From<&str> for Error {
-    fn from(m: &str) -> Self {
-        Error::Invalid(m.to_string())
-    }
-}
-
-impl From<Error> for String {
-    fn from(e: Error) -> Self {
-        e.message().to_string()
-    }
-}
+pub use seatdyn_signal::error::{Error, Result};
 
 impl From<crate::ride::RideError> for Error {
     fn from(e: crate::ride::RideError) -> Self {
         Error::Invalid(e.to_string())
     }
 }
-
-/// The runtime's result type.
-pub type Result<T> = std::result::Result<T, Error>;

@@ -51,30 +51,25 @@
 
 pub mod biodynamic;
 pub mod design;
-pub mod digital;
 mod eig;
 pub mod error;
 pub mod fit;
 pub mod frf;
-pub mod iso2631;
-pub mod metrics;
 pub mod modes;
 pub mod optimize;
 pub mod power;
-pub mod record;
-pub mod record_csv;
 pub mod ride;
-pub mod road;
 pub mod robust;
-pub mod signal;
 pub mod simulate;
 pub mod spectral_power;
 pub mod statics;
 pub mod sweep;
 pub mod system;
 pub mod transfer;
-pub mod weighting;
 pub mod wheels;
+
+pub use seatdyn_signal::conditioning as signal;
+pub use seatdyn_signal::{digital, iso2631, metrics, record, record_csv, road, weighting};
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};
 pub use error::Error;

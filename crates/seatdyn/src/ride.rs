@@ -30,15 +30,15 @@
 //! assert!(r.seat_value_percent()[1].unwrap() < 100.0);
 //! ```
 
-use crate::digital::DigitalWeighting;
 use crate::error::Error;
 use crate::frf::{FrfSolver, Input};
-use crate::iso2631::{multiplying_factor, Axis, Location, Purpose};
 use crate::power::{element_delta, DamperSet};
 use crate::system::{LinearSystem, C64};
-use crate::weighting::Weighting;
 use nalgebra::DMatrix;
 use seatdyn_core::{ModelDescription, Site, SiteTag};
+use seatdyn_signal::digital::DigitalWeighting;
+use seatdyn_signal::iso2631::{multiplying_factor, Axis, Location, Purpose};
+use seatdyn_signal::weighting::Weighting;
 use std::f64::consts::PI;
 
 pub use crate::wheels::{road_spectrum, wheel_delays};

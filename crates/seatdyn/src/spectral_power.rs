@@ -187,7 +187,7 @@ impl<'a> Spectrum<'a> {
     }
 
     /// Declare that every PSD is zero outside `lo..=hi` Hz (a road's spatial band times the
-    /// speed, [`crate::road::RoadPsd::temporal_support`]). The integral then runs over the
+    /// speed, [`seatdyn_signal::road::RoadPsd::temporal_support`]). The integral then runs over the
     /// overlap with its band: the ends of the support are jumps, which the trapezoid rule
     /// resolves only to first order, so a 1e-5 tolerance could otherwise not be reached.
     pub fn with_support(mut self, lo: f64, hi: f64) -> Self {

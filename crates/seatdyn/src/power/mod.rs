@@ -37,9 +37,9 @@ pub use evaluator::{Evaluation, PowerEvaluator, TravelStatistic, G};
 
 use crate::frf::{FrfSolver, Input};
 use crate::system::{LinearSystem, C64};
-use crate::weighting::Weighting;
 use nalgebra::DMatrix;
 use seatdyn_core::{Element, ElementKind, ModelDescription, PartRole, WeightingClass};
+use seatdyn_signal::weighting::Weighting;
 use std::f64::consts::PI;
 
 /// Amplitude of the floor excitation, the same in x and z (thesis §4.6, §4.7).

@@ -29,7 +29,7 @@ fn detrend(v: &mut [f64]) {
 ///
 /// ```
 /// // A sensor offset (constant acceleration) is drift, not motion: it integrates to rest.
-/// let x = seatdyn::signal::displacement_from_acceleration(&vec![0.3; 5_000], 1e-3);
+/// let x = seatdyn_signal::conditioning::displacement_from_acceleration(&vec![0.3; 5_000], 1e-3);
 /// assert!(x.iter().all(|v| v.abs() < 1e-12));
 /// ```
 pub fn displacement_from_acceleration(a: &[f64], dt: f64) -> Vec<f64> {
