@@ -21,9 +21,11 @@
 //!
 //! [`synthesize`] turns a PSD into an elevation history seen by a wheel at constant speed,
 //! as a sum of cosines with seeded random phases evaluated by an inverse FFT, so the same
-//! seed always gives the same record (the generator is a local PCG32, [`Pcg32`]).
+//! seed always gives the same record (the generator is the workspace's one seeded
+//! generator, [`Rng`], SplitMix64).
 
 use crate::error::Error;
+use seatdyn_rng::Rng;
 use std::f64::consts::PI;
 
 /// Reference spatial frequency `n0` of the ISO 8608 fit (cycles/m).
@@ -283,50 +285,11 @@ impl RoadPsd {
     }
 }
 
-/// PCG32 (O'Neill's `pcg32`, XSH-RR output): a small, seedable generator, so that road
-/// records are reproducible without a `rand` dependency.
-#[derive(Clone, Debug)]
-pub struct Pcg32 {
-    state: u64,
-    inc: u64,
-}
-
-impl Pcg32 {
-    const MUL: u64 = 6364136223846793005;
-
-    /// The generator for `seed` (fixed stream), initialised as in the reference code.
-    pub fn new(seed: u64) -> Self {
-        let mut g = Pcg32 {
-            state: 0,
-            inc: (0xda3e_39cb_94b9_5bdb << 1) | 1,
-        };
-        g.next_u32();
-        g.state = g.state.wrapping_add(seed);
-        g.next_u32();
-        g
-    }
-
-    /// Next 32 uniformly distributed bits.
-    pub fn next_u32(&mut self) -> u32 {
-        let old = self.state;
-        self.state = old.wrapping_mul(Self::MUL).wrapping_add(self.inc);
-        let xorshifted = (((old >> 18) ^ old) >> 27) as u32;
-        xorshifted.rotate_right((old >> 59) as u32)
-    }
-
-    /// Uniform in `[0, 1)` with 53 random bits.
-    pub fn next_f64(&mut self) -> f64 {
-        let hi = u64::from(self.next_u32());
-        let lo = u64::from(self.next_u32());
-        (((hi << 32) | lo) >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-}
-
 /// A seeded synthetic road elevation history (m) sampled every `dt_s` for `duration_s`, as
 /// seen by a wheel at constant `speed_m_s`, whose one-sided PSD is `psd.temporal(·, v)`.
 ///
 /// Method: `N` = the next power of two ≥ `duration/dt` samples, `Δf = 1/(N dt)`;
-/// `z(t) = Σ_k A_k cos(2π k Δf t + φ_k)` with `φ_k` uniform from [`Pcg32`]`(seed)` and
+/// `z(t) = Σ_k A_k cos(2π k Δf t + φ_k)` with `φ_k` uniform from [`Rng`]`(seed)` and
 /// `A_k² / 2 = ∫ G df` over bin `k` (`[(k−½)Δf, (k+½)Δf]`), for `k = 1 … N/2 − 1`; evaluated
 /// by one inverse FFT and truncated to `round(duration/dt)` samples. Content at or
 /// above `(N/2 − ½)Δf ≈ 1/(2 dt)` is dropped (choose `dt` so that the Nyquist frequency
@@ -373,7 +336,7 @@ pub fn synthesize(
     let n = n_out.next_power_of_two();
     let df = 1.0 / (n as f64 * dt_s);
 
-    let mut rng = Pcg32::new(seed);
+    let mut rng = Rng::new(seed);
     let mut re = vec![0.0; n];
     let mut im = vec![0.0; n];
     for k in 1..n / 2 {
@@ -381,7 +344,7 @@ pub fn synthesize(
         let power = psd.temporal_integral(f - 0.5 * df, f + 0.5 * df, speed_m_s);
         // Draw the phase for every bin, even empty ones, so that the phase of a given bin
         // does not depend on which other bins the PSD happens to cover.
-        let phi = 2.0 * PI * rng.next_f64();
+        let phi = 2.0 * PI * rng.uniform();
         if power > 0.0 {
             let a = (2.0 * power).sqrt();
             re[k] = a * phi.cos();
@@ -528,20 +491,6 @@ mod tests {
             }
             assert!((re[k] - sr).abs() < 1e-12 && (im[k] - si).abs() < 1e-12);
         }
-    }
-
-    #[test]
-    fn pcg32_reference_stream() {
-        // Two runs of one seed agree, and the output is not degenerate.
-        let mut a = Pcg32::new(42);
-        let mut b = Pcg32::new(42);
-        let xs: Vec<u32> = (0..8).map(|_| a.next_u32()).collect();
-        let ys: Vec<u32> = (0..8).map(|_| b.next_u32()).collect();
-        assert_eq!(xs, ys);
-        assert!(xs.windows(2).all(|w| w[0] != w[1]));
-        let mut g = Pcg32::new(1);
-        let mean = (0..100_000).map(|_| g.next_f64()).sum::<f64>() / 1e5;
-        assert!((mean - 0.5).abs() < 0.005, "{mean}");
     }
 
     #[test]

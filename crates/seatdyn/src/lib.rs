@@ -56,7 +56,6 @@ pub mod error;
 pub mod fit;
 pub mod frf;
 pub mod modes;
-pub mod optimize;
 pub mod power;
 pub mod ride;
 pub mod robust;
@@ -68,6 +67,7 @@ pub mod system;
 pub mod transfer;
 pub mod wheels;
 
+pub use seatdyn_design::optimize;
 pub use seatdyn_signal::conditioning as signal;
 pub use seatdyn_signal::{digital, iso2631, metrics, record, record_csv, road, weighting};
 

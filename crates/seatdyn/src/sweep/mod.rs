@@ -27,13 +27,12 @@
 //! ```
 
 pub mod pareto;
-pub mod sampling;
+pub use seatdyn_design::sampling;
 
 use crate::design::SeatProblem;
 use crate::optimize::FEASIBLE;
 use sampling::Design;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
+use seatdyn_design::parallel::Workers;
 
 /// What is computed per design.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -159,49 +158,21 @@ pub fn sweep<T: Send>(
     sink: &mut dyn FnMut(T),
 ) -> Summary {
     let n = plan.len();
-    let nthreads = if threads > 0 {
-        threads
-    } else {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    };
-    let nblocks = n.div_ceil(BLOCK);
-    let next = AtomicUsize::new(0);
     let mut summary = Summary {
         evaluations: n,
         feasible: 0,
         non_finite: 0,
         best: None,
     };
-    std::thread::scope(|s| {
-        let (tx, rx) = mpsc::sync_channel::<(usize, T, Summary)>(4 * nthreads);
-        for _ in 0..nthreads.min(nblocks.max(1)) {
-            let tx = tx.clone();
-            let next = &next;
-            s.spawn(move || loop {
-                let b = next.fetch_add(1, Ordering::Relaxed);
-                if b >= nblocks {
-                    break;
-                }
-                let records: Vec<Record> = (b * BLOCK..((b + 1) * BLOCK).min(n))
-                    .map(|i| evaluate(problem, plan, i, mode))
-                    .collect();
-                let part = summarise(&records);
-                if tx.send((b, map(&records), part)).is_err() {
-                    break;
-                }
-            });
-        }
-        drop(tx);
-        let mut pending = std::collections::BTreeMap::new();
-        let mut want = 0;
-        for (b, t, part) in rx {
-            pending.insert(b, (t, part));
-            while let Some((t, part)) = pending.remove(&want) {
-                merge(&mut summary, part);
-                sink(t);
-                want += 1;
-            }
-        }
+    let block = |b: usize| {
+        let records: Vec<Record> = (b * BLOCK..((b + 1) * BLOCK).min(n))
+            .map(|i| evaluate(problem, plan, i, mode))
+            .collect();
+        (map(&records), summarise(&records))
+    };
+    Workers::new(threads).for_each_ordered(n.div_ceil(BLOCK), block, &mut |(t, part)| {
+        merge(&mut summary, part);
+        sink(t);
     });
     summary
 }

@@ -2,7 +2,8 @@
 //! Latin hypercube and full-factorial grids. Every design maps an index to a point, so a
 //! sweep can be split across threads and still stream its designs in order.
 
-use crate::optimize::Rng;
+use crate::error::{Error, Result};
+use seatdyn_rng::Rng;
 
 /// Primitive polynomials and initial direction numbers of Sobol dimensions 2, 3, …:
 /// `(s, a, m_1..m_s)` exactly as published by S. Joe and F. Y. Kuo, "Constructing Sobol
@@ -84,16 +85,16 @@ enum Kind {
 
 impl Design {
     /// The design of `plan` in `dim` dimensions.
-    pub fn new(plan: &Plan, dim: usize) -> Result<Self, String> {
+    pub fn new(plan: &Plan, dim: usize) -> Result<Self> {
         let kind = match plan {
             Plan::Sobol { n } => {
                 if dim > SOBOL_MAX_DIM {
-                    return Err(format!(
+                    return Err(Error::Invalid(format!(
                         "the Sobol table covers {SOBOL_MAX_DIM} dimensions, not {dim}; use --design lhs"
-                    ));
+                    )));
                 }
                 if *n as u64 > 1u64 << BITS {
-                    return Err(format!("at most 2^{BITS} Sobol points"));
+                    return Err(Error::Invalid(format!("at most 2^{BITS} Sobol points")));
                 }
                 Kind::Sobol {
                     n: *n,
@@ -102,7 +103,9 @@ impl Design {
             }
             Plan::Lhs { n, seed } => {
                 if *n as u64 > u32::MAX as u64 {
-                    return Err("at most 2^32 - 1 Latin-hypercube points".into());
+                    return Err(Error::Invalid(
+                        "at most 2^32 - 1 Latin-hypercube points".into(),
+                    ));
                 }
                 let mut rng = Rng::new(*seed);
                 let mut strata = Vec::with_capacity(dim);
@@ -121,15 +124,15 @@ impl Design {
             }
             Plan::Grid { levels } => {
                 if levels.len() != dim || levels.contains(&0) {
-                    return Err(format!(
+                    return Err(Error::Invalid(format!(
                         "a grid needs a level count of at least 1 for each of the {dim} variables"
-                    ));
+                    )));
                 }
                 levels
                     .iter()
                     .try_fold(1usize, |a, &l| a.checked_mul(l))
                     .filter(|&t| t <= 1 << 40)
-                    .ok_or("the grid has more than 2^40 points")?;
+                    .ok_or_else(|| Error::Invalid("the grid has more than 2^40 points".into()))?;
                 Kind::Grid {
                     levels: levels.clone(),
                 }

@@ -9,7 +9,9 @@
 //! Reproducibility: all random numbers are drawn sequentially from one seeded generator
 //! before each generation's evaluations, which run in parallel on pure functions and are
 //! collected in order — the result is bit-for-bit the same for a seed, whatever the number
-//! of threads.
+//! of threads ([`crate::parallel::Workers`]).
+
+use crate::parallel::Workers;
 
 /// What the optimiser minimises, in its own search coordinates (the caller maps them).
 pub trait Problem: Sync {
@@ -99,56 +101,9 @@ pub fn better(a: (f64, f64), b: (f64, f64)) -> bool {
     }
 }
 
-/// SplitMix64: small, fast, well-distributed; enough for DE's sampling.
-#[derive(Clone, Debug)]
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed ^ 0x9E37_79B9_7F4A_7C15)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.uniform() * n as f64) as usize % n.max(1)
-    }
-}
-
-fn threads(requested: usize) -> usize {
-    if requested > 0 {
-        requested
-    } else {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    }
-}
-
-/// Evaluate points in parallel, results in input order.
-fn eval_all(p: &dyn Problem, pts: &[Vec<f64>], nthreads: usize) -> Vec<(f64, f64)> {
-    if nthreads <= 1 || pts.len() < 2 * nthreads {
-        return pts.iter().map(|y| p.eval(y)).collect();
-    }
-    let chunk = pts.len().div_ceil(nthreads);
-    let mut out = vec![(0.0, 0.0); pts.len()];
-    std::thread::scope(|s| {
-        for (slot, part) in out.chunks_mut(chunk).zip(pts.chunks(chunk)) {
-            s.spawn(move || {
-                for (o, y) in slot.iter_mut().zip(part) {
-                    *o = p.eval(y);
-                }
-            });
-        }
-    });
-    out
-}
+/// The optimiser's generator (re-exported: `seatdyn::optimize::Rng` is the one seeded
+/// generator of the workspace).
+pub use seatdyn_rng::Rng;
 
 /// Minimise `problem`; `progress(generation, max_generations, best_objective)` is called
 /// once per generation.
@@ -165,7 +120,7 @@ pub fn minimize(
     } else {
         (8 * d).max(24)
     };
-    let nthreads = threads(s.threads);
+    let workers = Workers::new(s.threads);
     let mut rng = Rng::new(s.seed);
     let mut pop: Vec<Vec<f64>> = (0..np)
         .map(|_| {
@@ -174,7 +129,7 @@ pub fn minimize(
                 .collect()
         })
         .collect();
-    let mut fit = eval_all(problem, &pop, nthreads);
+    let mut fit = workers.map(&pop, |y| problem.eval(y));
     let mut evals = np;
     let mut gens = 0;
     let best_of = |fit: &[(f64, f64)]| {
@@ -200,38 +155,8 @@ pub fn minimize(
             }
         });
         let top = ((s.p_best * np as f64).ceil() as usize).clamp(1, np);
-        let trials: Vec<Vec<f64>> = (0..np)
-            .map(|i| {
-                let pb = order[rng.below(top)];
-                let mut r1 = rng.below(np);
-                while r1 == i {
-                    r1 = rng.below(np);
-                }
-                let mut r2 = rng.below(np);
-                while r2 == i || r2 == r1 {
-                    r2 = rng.below(np);
-                }
-                let jrand = rng.below(d);
-                (0..d)
-                    .map(|k| {
-                        let x = pop[i][k];
-                        if k == jrand || rng.uniform() < s.cr {
-                            let v = x + s.f * (pop[pb][k] - x) + s.f * (pop[r1][k] - pop[r2][k]);
-                            if v < lo[k] {
-                                0.5 * (lo[k] + x)
-                            } else if v > hi[k] {
-                                0.5 * (hi[k] + x)
-                            } else {
-                                v
-                            }
-                        } else {
-                            x
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let tf = eval_all(problem, &trials, nthreads);
+        let trials = trials(&pop, &order[..top], (&lo, &hi), s, &mut rng);
+        let tf = workers.map(&trials, |y| problem.eval(y));
         evals += np;
         for (i, (t, f)) in trials.into_iter().zip(tf).enumerate() {
             if !better(fit[i], f) {
@@ -270,6 +195,53 @@ pub fn minimize(
         }
     }
     out
+}
+
+/// One generation's trial points, DE/current-to-pbest/1/bin: for each member `x_i`,
+/// `v = x_i + F (x_pbest − x_i) + F (x_r1 − x_r2)` with `pbest` from the `top` ranked
+/// members and `r1 ≠ r2 ≠ i`, crossed with `x_i` at rate CR (one coordinate always
+/// taken from `v`); a coordinate beyond a bound is put halfway between `x_i` and the bound.
+/// Every random number is drawn here, in member order, before any evaluation.
+fn trials(
+    pop: &[Vec<f64>],
+    top: &[usize],
+    (lo, hi): (&[f64], &[f64]),
+    s: &Settings,
+    rng: &mut Rng,
+) -> Vec<Vec<f64>> {
+    let np = pop.len();
+    let d = lo.len();
+    (0..np)
+        .map(|i| {
+            let pb = top[rng.below(top.len())];
+            let mut r1 = rng.below(np);
+            while r1 == i {
+                r1 = rng.below(np);
+            }
+            let mut r2 = rng.below(np);
+            while r2 == i || r2 == r1 {
+                r2 = rng.below(np);
+            }
+            let jrand = rng.below(d);
+            (0..d)
+                .map(|k| {
+                    let x = pop[i][k];
+                    if k == jrand || rng.uniform() < s.cr {
+                        let v = x + s.f * (pop[pb][k] - x) + s.f * (pop[r1][k] - pop[r2][k]);
+                        if v < lo[k] {
+                            0.5 * (lo[k] + x)
+                        } else if v > hi[k] {
+                            0.5 * (hi[k] + x)
+                        } else {
+                            v
+                        }
+                    } else {
+                        x
+                    }
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// Projected BFGS on `f + ρ f₀ v²` (v the violation) inside the box, from `y0`.

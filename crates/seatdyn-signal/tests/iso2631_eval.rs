@@ -3,15 +3,15 @@
 //! rules. Every expected number is derived here from the standards' formulas or from
 //! physics (stated beside it), never pasted from a run.
 
-use seatdyn::digital::DigitalWeighting;
-use seatdyn::iso2631::{
+use seatdyn_signal::digital::DigitalWeighting;
+use seatdyn_signal::iso2631::{
     self, additional_methods_for, assess_a8, assess_vdv, comfort_reaction, daily_exposure_a8,
     daily_vdv, health_axis_value, hours_to_a8, hours_to_caution_zone, multiplying_factor,
     vibration_total_value, Axis, Comfort, DirectiveLevel, Location, Purpose, Reach, Rule,
 };
-use seatdyn::metrics::{self, summarize};
-use seatdyn::road::{synthesize, RoadClass, RoadPsd, N0, N_MAX, N_MIN};
-use seatdyn::weighting::Weighting;
+use seatdyn_signal::metrics::{self, summarize};
+use seatdyn_signal::road::{synthesize, RoadClass, RoadPsd, N0, N_MAX, N_MIN};
+use seatdyn_signal::weighting::Weighting;
 use std::f64::consts::{PI, SQRT_2};
 
 #[test]

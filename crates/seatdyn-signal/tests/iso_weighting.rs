@@ -12,7 +12,7 @@
 //! entries are further off than that, by up to 3 %
 //! (`nominal_band_centres_fit_better_than_exact_ones` pins this).
 
-use seatdyn::weighting::Weighting;
+use seatdyn_signal::weighting::Weighting;
 use serde::Deserialize;
 
 const TABLES: &str = include_str!("../../../tests/fixtures/tables.yaml");
