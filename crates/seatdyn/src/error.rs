@@ -4,9 +4,3 @@
 //! input), so `?` carries either through unchanged and every caller matches one type.
 
 pub use seatdyn_signal::error::{Error, Result};
-
-impl From<crate::ride::RideError> for Error {
-    fn from(e: crate::ride::RideError) -> Self {
-        Error::Invalid(e.to_string())
-    }
-}

@@ -49,7 +49,6 @@
 // Dense linear-algebra kernels read best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
-pub mod biodynamic;
 pub mod design;
 mod eig;
 pub mod error;
@@ -58,18 +57,19 @@ pub mod frf;
 pub mod modes;
 pub mod power;
 pub mod ride;
-pub mod robust;
 pub mod simulate;
-pub mod spectral_power;
 pub mod statics;
-pub mod sweep;
 pub mod system;
 pub mod transfer;
-pub mod wheels;
 
 pub use seatdyn_design::optimize;
 pub use seatdyn_signal::conditioning as signal;
 pub use seatdyn_signal::{digital, iso2631, metrics, record, record_csv, road, weighting};
+
+// Old paths of modules that moved into a folder of their concern.
+pub use design::{robust, sweep};
+pub use power::{biodynamic, spectral_power};
+pub use ride::wheels;
 
 pub use eig::{eigenvalues, quadratic_modes, schur_eigenvectors, EigenError, QuadraticModes};
 pub use error::Error;

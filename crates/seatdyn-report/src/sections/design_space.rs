@@ -69,9 +69,9 @@ impl Setup {
             &self.opts,
             limits(&self.d, &self.vars),
         )
-        .map_err(|message| ReportError::Analysis {
+        .map_err(|e| ReportError::Analysis {
             step: "design space",
-            message,
+            message: e.to_string(),
         })?;
         p.fast = true;
         Ok(p)
@@ -116,10 +116,10 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
 
 fn sweep_table(s: &Setup, names: &[String]) -> Result<Table, ReportError> {
     let problem = s.problem(&s.base)?;
-    let plan = Design::new(&Plan::Sobol { n: SWEEP }, s.vars.len()).map_err(|message| {
+    let plan = Design::new(&Plan::Sobol { n: SWEEP }, s.vars.len()).map_err(|e| {
         ReportError::Analysis {
             step: "design space",
-            message,
+            message: e.to_string(),
         }
     })?;
     let sum = sweep(&problem, &plan, Mode::Constrained, 0, &|_| (), &mut |_| {});

@@ -259,7 +259,7 @@ fn optimum_table(findings: &Findings) -> Result<Table, ReportError> {
             &opts,
             limits(&d, &vars),
         )
-        .map_err(analysis)?;
+        .map_err(|e| analysis(e.to_string()))?;
         let best = optimize(&problem, &Settings::default(), &mut |_, _, _| {});
         let with = |vals: &mut dyn Iterator<Item = (&String, f64)>| {
             let mut q = base.clone();

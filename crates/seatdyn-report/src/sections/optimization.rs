@@ -183,10 +183,10 @@ fn solve(p: &CaseProblem, ii: usize, fgrid: &[f64]) -> Result<Solved, ReportErro
         message,
     };
     let (d, base, vars) = (&p.d, &p.base, &p.vars);
-    let constrained =
-        SeatProblem::new(d, base, vars.clone(), fgrid, &opts, limits(d, vars)).map_err(analysis)?;
-    let free =
-        SeatProblem::new(d, base, vars.clone(), fgrid, &opts, Vec::new()).map_err(analysis)?;
+    let constrained = SeatProblem::new(d, base, vars.clone(), fgrid, &opts, limits(d, vars))
+        .map_err(|e| analysis(e.to_string()))?;
+    let free = SeatProblem::new(d, base, vars.clone(), fgrid, &opts, Vec::new())
+        .map_err(|e| analysis(e.to_string()))?;
     let dc = optimize(&constrained, &Settings::default(), &mut |_, _, _| {});
     let du = optimize(&free, &Settings::default(), &mut |_, _, _| {});
     let power = [

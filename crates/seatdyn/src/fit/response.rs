@@ -6,7 +6,7 @@
 //! `c`), `dZ/dk q − db/dk = r Δ` (`iω r Δ`), `r` its DOF row and `Δ = r·q + s·u` its
 //! deflection, and for a mass `dZ/dm q = −ω² dM/dm q`. One LU per frequency serves the
 //! response and every parameter's sensitivity. The quantities are those of
-//! [`crate::biodynamic::biodynamics`] (the tests hold them equal), for the rigid floor
+//! [`crate::power::biodynamic::biodynamics`] (the tests hold them equal), for the rigid floor
 //! moving vertically.
 
 use super::Quantity;
@@ -109,26 +109,12 @@ impl Probe {
         let seat = desc
             .site(SiteTag::SeatPan)
             .filter(|s| !s.groups.is_empty())
-            .ok_or_else(|| {
-                Error::Invalid(
-                    crate::biodynamic::BioError::NoSeatPan {
-                        model: desc.name.clone(),
-                    }
-                    .to_string(),
-                )
-            })?;
+            .ok_or_else(|| crate::power::biodynamic::no_seat_pan(&desc.name))?;
         let head = match quantity {
             Quantity::Stht { head_axis } => Some(
                 desc.site(SiteTag::Head)
                     .map(|h| site_lin(h, head_axis))
-                    .ok_or_else(|| {
-                        Error::Invalid(
-                            crate::biodynamic::BioError::NoHead {
-                                model: desc.name.clone(),
-                            }
-                            .to_string(),
-                        )
-                    })?,
+                    .ok_or_else(|| crate::power::biodynamic::no_head(&desc.name))?,
             ),
             _ => None,
         };
@@ -356,7 +342,7 @@ impl Probe {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::biodynamic::biodynamics;
+    use crate::power::biodynamic::biodynamics;
 
     fn grid() -> Vec<f64> {
         (1..=40).map(|i| 0.5 * i as f64).collect()

@@ -29,6 +29,9 @@
 //! assert!((p(&both) - p(&z_only) - p(&x_only)).abs() < 1e-9 * p(&both));
 //! ```
 
+pub mod biodynamic;
+pub mod spectral_power;
+
 use crate::error::Error;
 mod evaluator;
 pub(crate) mod small_lu;

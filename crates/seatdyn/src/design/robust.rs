@@ -12,9 +12,9 @@
 //! inertia as mass × length²). Stiffness and damping of the body are kept: no source
 //! gives how they scale with body mass (documented in docs/optimisation.md).
 
-use crate::design::SeatProblem;
-use crate::optimize::{Problem, FEASIBLE};
+use super::SeatProblem;
 use seatdyn_core::{ModelDescription, ParamRole, PartRole};
+use seatdyn_design::optimize::{Problem, FEASIBLE};
 
 /// How the cases' powers combine into the objective.
 #[derive(Clone, Debug, PartialEq)]

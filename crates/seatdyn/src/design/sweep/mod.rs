@@ -29,9 +29,9 @@
 pub mod pareto;
 pub use seatdyn_design::sampling;
 
-use crate::design::SeatProblem;
-use crate::optimize::FEASIBLE;
+use super::SeatProblem;
 use sampling::Design;
+use seatdyn_design::optimize::FEASIBLE;
 use seatdyn_design::parallel::Workers;
 
 /// What is computed per design.

@@ -157,14 +157,14 @@ impl<'a> Spectrum<'a> {
 
     /// One road (temporal displacement PSD at `speed_m_s`) under every vertical wheel input,
     /// each delayed by its distance behind the most forward one over the speed: coherent
-    /// inputs, `S_ij = S_road e^{−iω(τ_i − τ_j)}` ([`crate::ride::wheel_delays`]).
+    /// inputs, `S_ij = S_road e^{−iω(τ_i − τ_j)}` ([`wheel_delays`]).
     pub fn road(
         desc: &ModelDescription,
         road: impl Fn(f64) -> f64 + 'a,
         speed_m_s: f64,
         label: impl Into<String>,
     ) -> Result<Self, Error> {
-        let d = crate::ride::wheel_delays(desc, speed_m_s)?;
+        let d = wheel_delays(desc, speed_m_s)?;
         // The road height is world +z: a wheel input declared along −z moves by −1 per
         // unit of road, as in `ride` ([`ModelDescription::rigid_input`]).
         let sign = desc.rigid_input(1);
@@ -412,4 +412,34 @@ pub fn mean_absorbed_power(
         points: n,
         relative_change: change,
     })
+}
+
+/// Per input: the road delay (s) of a vertical displacement input (a wheel) behind the most
+/// forward one, `None` for the others. A model that declares no inputs has one wheel, `z0`.
+pub fn wheel_delays(desc: &ModelDescription, speed_m_s: f64) -> Result<Vec<Option<f64>>, Error> {
+    if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
+        return Err(Error::from(format!(
+            "speed must be positive, got {speed_m_s}"
+        )));
+    }
+    let z = desc.rigid_input(1);
+    let lead = desc
+        .inputs
+        .iter()
+        .zip(&z)
+        .filter(|(_, k)| **k != 0.0)
+        .map(|(u, _)| u.position[0])
+        .fold(f64::NEG_INFINITY, f64::max);
+    if lead == f64::NEG_INFINITY {
+        return Err(Error::from(format!(
+            "model `{}` has no vertical displacement input for the road",
+            desc.name
+        )));
+    }
+    Ok(desc
+        .inputs
+        .iter()
+        .zip(&z)
+        .map(|(u, k)| (*k != 0.0).then(|| (lead - u.position[0]) / speed_m_s))
+        .collect())
 }

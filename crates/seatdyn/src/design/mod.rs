@@ -28,9 +28,13 @@
 //! assert!(best.evaluation.power < baseline.total());
 //! ```
 
-use crate::optimize::{minimize, Outcome, Problem, Settings};
+pub mod robust;
+pub mod sweep;
+
+use crate::error::Error;
 use crate::power::{Evaluation, PowerEvaluator, PowerOptions};
 use seatdyn_core::{ModelDescription, PartRole};
+use seatdyn_design::optimize::{minimize, Outcome, Problem, Settings};
 
 /// Which deflection a limit bounds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -152,25 +156,28 @@ impl SeatProblem {
         freq_hz: &[f64],
         opts: &PowerOptions,
         limits: Vec<Limit>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         let mut idx = Vec::new();
         for v in &variables {
-            let i = desc
-                .param_index(&v.param)
-                .ok_or_else(|| format!("model `{}` has no parameter `{}`", desc.name, v.param))?;
+            let i = desc.param_index(&v.param).ok_or_else(|| {
+                Error::Invalid(format!(
+                    "model `{}` has no parameter `{}`",
+                    desc.name, v.param
+                ))
+            })?;
             let r = desc.params[i].role;
             if !(r.is_stiffness() || r.is_damping()) {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "`{}` is a {}; only stiffness and damping are design variables",
                     v.param,
                     r.describe()
-                ));
+                )));
             }
             if !(v.lower > 0.0 && v.upper > v.lower && v.upper.is_finite()) {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "`{}`: bounds must satisfy 0 < lower < upper",
                     v.param
-                ));
+                )));
             }
             idx.push(i);
         }
@@ -179,14 +186,17 @@ impl SeatProblem {
         let mut lim = Vec::new();
         for l in &limits {
             let k = names.iter().position(|n| *n == l.element).ok_or_else(|| {
-                format!(
+                Error::Invalid(format!(
                     "limit on `{}`: not an element whose parameters are design variables ({})",
                     l.element,
                     names.join(", ")
-                )
+                ))
             })?;
             if !(l.max_m > 0.0) {
-                return Err(format!("limit on `{}` must be positive", l.element));
+                return Err(Error::Invalid(format!(
+                    "limit on `{}` must be positive",
+                    l.element
+                )));
             }
             lim.push((k, l.kind, l.max_m));
         }

@@ -10,9 +10,9 @@
 //! that have a limit of that kind (metres, over every varying element, when none has one).
 
 use crate::design::{optimize, Limit, LimitKind, SeatProblem, Variable};
-use crate::optimize::{Settings, FEASIBLE};
 use crate::power::{Evaluation, PowerOptions};
 use seatdyn_core::ModelDescription;
+use seatdyn_design::optimize::{Settings, FEASIBLE};
 
 /// One design on the front.
 #[derive(Clone, Debug, PartialEq)]

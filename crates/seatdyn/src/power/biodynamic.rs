@@ -6,6 +6,7 @@
 //! is what the elements apply to their first end (the occupant side of a contact, the body a
 //! bushing is declared on), `−(k + iωc) Δ n`, resolved on a world axis.
 
+use crate::error::Error;
 use crate::frf::{FrfSolver, Input};
 use crate::power::element_delta;
 use crate::system::{LinearSystem, C64};
@@ -99,41 +100,34 @@ pub fn seat_to_head(
     Some(h.iter().zip(&s).map(|(a, b)| a / b).collect())
 }
 
-/// Why biodynamic responses cannot be computed for a model.
-#[derive(Clone, Debug, PartialEq)]
-pub enum BioError {
-    /// The spec tags no `seat_pan` site with `support_of` contacts.
-    NoSeatPan { model: String },
-    /// A seat-to-head transmissibility was asked of a model without a `head` site.
-    NoHead { model: String },
-    /// The stiffness or dynamic stiffness matrix cannot be factorised.
-    Singular { model: String },
-}
+/// The runtime's error under the name this module gave it (the path
+/// `seatdyn::biodynamic::BioError` keeps resolving; one error type per crate).
+pub type BioError = Error;
 
-impl std::fmt::Display for BioError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            BioError::NoSeatPan { model } => write!(
-                f,
-                "model `{model}` tags no seat pan to measure at: add `sites: {{seat_pan: \
+/// The spec tags no `seat_pan` site with `support_of` contacts.
+pub(crate) fn no_seat_pan(model: &str) -> Error {
+    Error::Invalid(format!(
+        "model `{model}` tags no seat pan to measure at: add `sites: {{seat_pan: \
                  {{support_of: [<the occupant's seat contacts>]}}}}` to the occupant's part \
                  file (docs/spec.md, Sites)"
-            ),
-            BioError::NoHead { model } => write!(
-                f,
-                "model `{model}` tags no head: add `sites: {{head: {{point: <head body>}}}}` \
-                 to the occupant's part file"
-            ),
-            BioError::Singular { model } => write!(
-                f,
-                "model `{model}`: the stiffness matrix is singular at these parameters, so its \
-                 response to floor motion is not defined"
-            ),
-        }
-    }
+    ))
 }
 
-impl std::error::Error for BioError {}
+/// A seat-to-head transmissibility was asked of a model without a `head` site.
+pub(crate) fn no_head(model: &str) -> Error {
+    Error::Invalid(format!(
+        "model `{model}` tags no head: add `sites: {{head: {{point: <head body>}}}}` \
+                 to the occupant's part file"
+    ))
+}
+
+/// The stiffness or dynamic stiffness matrix cannot be factorised.
+fn singular(model: &str) -> Error {
+    Error::Numerical(format!(
+        "model `{model}`: the stiffness matrix is singular at these parameters, so its \
+                 response to floor motion is not defined"
+    ))
+}
 
 /// Biodynamic responses at the seat pan, per input axis (index 0 = x, 1 = z), on a grid.
 ///
@@ -184,16 +178,14 @@ pub fn biodynamics(
     desc: &ModelDescription,
     p: &[f64],
     freq_hz: &[f64],
-) -> Result<Biodynamics, BioError> {
+) -> Result<Biodynamics, Error> {
     // Per floor axis: named inputs move together.
     let rigid = desc.rigid_axes();
     let desc = &rigid;
     let seat = desc
         .site(SiteTag::SeatPan)
         .filter(|s| !s.groups.is_empty())
-        .ok_or_else(|| BioError::NoSeatPan {
-            model: desc.name.clone(),
-        })?;
+        .ok_or_else(|| no_seat_pan(&desc.name))?;
     let head = desc.site(SiteTag::Head);
     let contacts: Vec<&Element> = desc
         .elements
@@ -228,21 +220,17 @@ pub fn biodynamics(
         // low frequencies free of the cancellation that `q − u` would suffer.
         let qs = k_lu
             .solve(&sys.fk.column(b).into_owned())
-            .ok_or_else(|| BioError::Singular {
-                model: desc.name.clone(),
-            })?;
+            .ok_or_else(|| singular(&desc.name))?;
         for (j, &f) in freq_hz.iter().enumerate() {
             let w = 2.0 * PI * f;
             let iw = C64::new(0.0, w);
             let rhs = (&sys.m * &qs).map(|x| C64::new(w * w * x, 0.0))
                 + (sys.fc.column(b) - &sys.c * &qs).map(|x| iw * x);
-            let q_rel =
-                sys.dynamic_stiffness(w)
-                    .lu()
-                    .solve(&rhs)
-                    .ok_or_else(|| BioError::Singular {
-                        model: desc.name.clone(),
-                    })?;
+            let q_rel = sys
+                .dynamic_stiffness(w)
+                .lu()
+                .solve(&rhs)
+                .ok_or_else(|| singular(&desc.name))?;
             let q: Vec<C64> = q_rel
                 .iter()
                 .zip(qs.iter())

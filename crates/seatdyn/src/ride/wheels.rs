@@ -1,10 +1,12 @@
 //! A vehicle with several wheel inputs on one road track: the wheelbase delay between them
 //! as coherent inputs (one source driving every wheel, the later ones phase-shifted), for
-//! [`crate::ride`] and [`crate::spectral_power`].
+//! [`crate::ride`] and [`crate::power::spectral_power`] (which owns [`wheel_delays`], the
+//! delays themselves, so that the power does not depend on the ride).
 
+use super::spectrum::{spectrum_of_sources, RideSpectrum, Source};
 use crate::error::Error;
 use crate::frf::{FrfSolver, Input};
-use crate::ride::{spectrum_of_sources, RideSpectrum, Source};
+use crate::power::spectral_power::wheel_delays;
 use crate::system::{LinearSystem, C64};
 use nalgebra::DMatrix;
 use seatdyn_core::ModelDescription;
@@ -52,36 +54,6 @@ pub fn road_spectrum(
         ground: [zero, C64::new(1.0, 0.0)],
     };
     spectrum_of_sources(desc, p, std::slice::from_ref(&source), grid)
-}
-
-/// Per input: the road delay (s) of a vertical displacement input (a wheel) behind the most
-/// forward one, `None` for the others. A model that declares no inputs has one wheel, `z0`.
-pub fn wheel_delays(desc: &ModelDescription, speed_m_s: f64) -> Result<Vec<Option<f64>>, Error> {
-    if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
-        return Err(Error::from(format!(
-            "speed must be positive, got {speed_m_s}"
-        )));
-    }
-    let z = desc.rigid_input(1);
-    let lead = desc
-        .inputs
-        .iter()
-        .zip(&z)
-        .filter(|(_, k)| **k != 0.0)
-        .map(|(u, _)| u.position[0])
-        .fold(f64::NEG_INFINITY, f64::max);
-    if lead == f64::NEG_INFINITY {
-        return Err(Error::from(format!(
-            "model `{}` has no vertical displacement input for the road",
-            desc.name
-        )));
-    }
-    Ok(desc
-        .inputs
-        .iter()
-        .zip(&z)
-        .map(|(u, k)| (*k != 0.0).then(|| (lead - u.position[0]) / speed_m_s))
-        .collect())
 }
 
 /// A model with its own vehicle part must carry the seat on that vehicle: an element of
