@@ -175,6 +175,8 @@ fn runtime_and_core_name_no_shipped_part_element_body_point_or_model() {
     let mut files = Vec::new();
     rust_files(&root().join("crates/seatdyn/src"), &mut files);
     rust_files(&root().join("crates/seatdyn-core/src"), &mut files);
+    rust_files(&root().join("crates/seatdyn-signal/src"), &mut files);
+    rust_files(&root().join("crates/seatdyn-design/src"), &mut files);
     assert!(files.len() > 10);
     let mut hits = Vec::new();
     for f in &files {
