@@ -472,3 +472,47 @@ fn runtime_files_are_at_most_600_lines() {
         "over {MAX_RUNTIME_FILE_LINES} lines (split by concern): {long:#?}"
     );
 }
+
+/// Copies of standard gravity still written out, by their owners' files: each is to become
+/// `pub use seatdyn_signal::STANDARD_GRAVITY` (as `G` for the power). Shrink this list;
+/// never grow it.
+const GRAVITY_COPIES_PENDING: &[&str] = &[
+    "crates/seatdyn/src/statics/mod.rs",
+    "crates/seatdyn/src/power/evaluator.rs",
+];
+
+#[test]
+fn standard_gravity_is_written_once() {
+    let one = "crates/seatdyn-signal/src/lib.rs";
+    let mut copies = Vec::new();
+    for krate in ["seatdyn", "seatdyn-signal", "seatdyn-design", "seatdyn-rng"] {
+        let mut files = Vec::new();
+        rust_files(&root().join("crates").join(krate).join("src"), &mut files);
+        for f in files {
+            let shown = f
+                .strip_prefix(root())
+                .unwrap()
+                .to_string_lossy()
+                .replace('\\', "/");
+            let code = library_part(&without_comments(&std::fs::read_to_string(&f).unwrap()));
+            if code.contains("9.80665")
+                && shown != one
+                && !GRAVITY_COPIES_PENDING.contains(&shown.as_str())
+            {
+                copies.push(shown);
+            }
+        }
+    }
+    assert!(
+        copies.is_empty(),
+        "standard gravity written out again (use seatdyn_signal::STANDARD_GRAVITY): {copies:?}"
+    );
+    // The pending copies hold the same value meanwhile.
+    assert_eq!(seatdyn::STANDARD_GRAVITY, 9.80665);
+    assert_eq!(
+        seatdyn::statics::STANDARD_GRAVITY,
+        seatdyn::STANDARD_GRAVITY
+    );
+    assert_eq!(seatdyn::power::G, seatdyn::STANDARD_GRAVITY);
+    assert_eq!(seatdyn::record_csv::G, seatdyn::STANDARD_GRAVITY);
+}

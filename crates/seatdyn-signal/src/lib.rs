@@ -21,8 +21,9 @@
 //! The weighted r.m.s. of a 4 Hz sine of 1 m/s² amplitude on the seat (`W_k`, vertical):
 //! its r.m.s. is `1/√2`, and Annex A's product `H_h·H_l·H_t·H_s` for `W_k` (f₁ = 0.4,
 //! f₂ = 100, f₃ = f₄ = 12.5 Hz, Q₄ = 0.63, f₅ = 2.37, Q₅ = 0.91, f₆ = 3.35 Hz, Q₆ = 0.91),
-//! evaluated by hand at `p = j·2π·4`, has magnitude 0.967, so `a_w = 0.967/√2 = 0.684
-//! m/s²`. The digital filter (bilinear, pre-warped) matches it to well under 1 %:
+//! evaluated by hand at `p = j·2π·4`, has magnitude 0.967 (ISO 2631-1 Table 3 prints 967 ×
+//! 10⁻³ for the 4 Hz band), so `a_w = 0.967/√2 = 0.684 m/s²`.
+//! The digital filter (bilinear, pre-warped) matches it to well under 1 %:
 //!
 //! ```
 //! use seatdyn_signal::{digital::DigitalWeighting, metrics, weighting::Weighting};
@@ -56,3 +57,9 @@ pub mod road;
 pub mod weighting;
 
 pub use error::{Error, Result};
+
+/// Standard gravity `g_n` (m/s²), exact by definition (3rd CGPM, 1901; ISO 80000-3): the
+/// one value of the workspace, for records given in g, the weight of a model under
+/// gravity and the static sag of a seat. The runtime re-exports it as
+/// `seatdyn::STANDARD_GRAVITY`.
+pub const STANDARD_GRAVITY: f64 = 9.80665;

@@ -8,7 +8,7 @@
 use crate::iso2631::Axis;
 
 /// Standard gravity (m/s²), for columns given in g.
-pub const G: f64 = 9.80665;
+pub use crate::STANDARD_GRAVITY as G;
 
 /// Largest |acceleration| a record may hold (m/s², about 100 000 g): beyond any vibration
 /// measurement, and far below where squares and fourth powers of the metrics overflow.

@@ -64,6 +64,7 @@ pub mod transfer;
 
 pub use seatdyn_design::optimize;
 pub use seatdyn_signal::conditioning as signal;
+pub use seatdyn_signal::STANDARD_GRAVITY;
 pub use seatdyn_signal::{digital, iso2631, metrics, record, record_csv, road, weighting};
 
 // Old paths of modules that moved into a folder of their concern.
