@@ -10,7 +10,13 @@
 //! results, only slower.
 
 use rayon::prelude::*;
+use std::collections::BTreeMap;
 use std::ops::Range;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
+
+/// Results per thread [`Workers::for_each_ordered`] lets wait for its sink.
+const IN_FLIGHT: usize = 4;
 
 /// Where a batch of pure evaluations runs.
 pub struct Workers {
@@ -72,23 +78,49 @@ impl Workers {
     }
 
     /// Streams `f` of every index of `0..n` to `sink` on the calling thread, in index
-    /// order, holding at most a few results per thread at a time (a sweep of millions of
-    /// designs streams its blocks to a file without keeping them).
+    /// order (a sweep of millions of designs streams its blocks to a file without keeping
+    /// them). Every pool thread takes the next index as it finishes one, so a slow item
+    /// holds up no other, and at most `IN_FLIGHT` results per thread wait for `sink`.
     pub fn for_each_ordered<U: Send>(
         &self,
         n: usize,
         f: impl Fn(usize) -> U + Sync,
         sink: &mut dyn FnMut(U),
     ) {
-        let wave = 4 * self.threads().max(1);
-        let mut start = 0;
-        while start < n {
-            let end = (start + wave).min(n);
-            for u in self.map_range(start..end, &f) {
-                sink(u);
-            }
-            start = end;
+        if matches!(self.kind, Kind::Sequential) || n < 2 {
+            (0..n).for_each(|i| sink(f(i)));
+            return;
         }
+        let next = AtomicUsize::new(0);
+        let (tx, rx) = mpsc::sync_channel::<(usize, U)>(IN_FLIGHT * self.threads());
+        std::thread::scope(|s| {
+            s.spawn(|| {
+                let work = || loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= n || tx.send((i, f(i))).is_err() {
+                        break;
+                    }
+                };
+                match &self.kind {
+                    Kind::Own(pool) => {
+                        pool.broadcast(|_| work());
+                    }
+                    _ => {
+                        rayon::broadcast(|_| work());
+                    }
+                }
+                drop(tx);
+            });
+            let mut pending = BTreeMap::new();
+            let mut want = 0;
+            for (i, u) in rx {
+                pending.insert(i, u);
+                while let Some(u) = pending.remove(&want) {
+                    sink(u);
+                    want += 1;
+                }
+            }
+        });
     }
 }
 
