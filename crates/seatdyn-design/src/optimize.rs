@@ -289,18 +289,7 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         let free: Vec<bool> = (0..d)
             .map(|k| !((y[k] <= lo[k] && g[k] > 0.0) || (y[k] >= hi[k] && g[k] < 0.0)))
             .collect();
-        let mut dir: Vec<f64> = (0..d)
-            .map(|i| {
-                if free[i] {
-                    -(0..d)
-                        .filter(|&j| free[j])
-                        .map(|j| h[i][j] * g[j])
-                        .sum::<f64>()
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let mut dir = quasi_newton_direction(&h, &g, &free);
         let mut slope: f64 = dir.iter().zip(&g).map(|(a, b)| a * b).sum();
         if !(slope < 0.0) {
             reset(&mut h);
@@ -352,17 +341,7 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         fy = fnew;
         g = gn;
         if sy > 1e-300 {
-            // BFGS update of the inverse Hessian.
-            let hy: Vec<f64> = (0..d)
-                .map(|i| (0..d).map(|j| h[i][j] * yv[j]).sum())
-                .collect();
-            let yhy: f64 = yv.iter().zip(&hy).map(|(a, b)| a * b).sum();
-            for i in 0..d {
-                for j in 0..d {
-                    h[i][j] += (sy + yhy) * sv[i] * sv[j] / (sy * sy)
-                        - (hy[i] * sv[j] + sv[i] * hy[j]) / sy;
-                }
-            }
+            bfgs_update(&mut h, &sv, &yv, sy);
         } else {
             reset(&mut h);
         }
@@ -371,4 +350,38 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         }
     }
     (best.0, best.1 .0, best.1 .1, evals)
+}
+
+/// `−H g` over the free variables (zero along the others): the projected quasi-Newton
+/// step of [`polish`].
+fn quasi_newton_direction(h: &[Vec<f64>], g: &[f64], free: &[bool]) -> Vec<f64> {
+    let d = g.len();
+    (0..d)
+        .map(|i| {
+            if free[i] {
+                -(0..d)
+                    .filter(|&j| free[j])
+                    .map(|j| h[i][j] * g[j])
+                    .sum::<f64>()
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// BFGS update of the inverse Hessian `h` by the step `s` and gradient change `y`
+/// (`sy = sᵀy > 0`): `H += (sᵀy + yᵀHy) s sᵀ / (sᵀy)² − (H y sᵀ + s yᵀ H) / sᵀy`.
+fn bfgs_update(h: &mut [Vec<f64>], sv: &[f64], yv: &[f64], sy: f64) {
+    let d = sv.len();
+    let hy: Vec<f64> = (0..d)
+        .map(|i| (0..d).map(|j| h[i][j] * yv[j]).sum())
+        .collect();
+    let yhy: f64 = yv.iter().zip(&hy).map(|(a, b)| a * b).sum();
+    for i in 0..d {
+        for j in 0..d {
+            h[i][j] +=
+                (sy + yhy) * sv[i] * sv[j] / (sy * sy) - (hy[i] * sv[j] + sv[i] * hy[j]) / sy;
+        }
+    }
 }
