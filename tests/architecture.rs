@@ -200,6 +200,9 @@ fn crate_dependencies_follow_the_pipeline() {
         "seatdyn-report",
         "seatdyn-export",
         "seatdyn-cli",
+        "seatdyn-signal",
+        "seatdyn-design",
+        "seatdyn-rng",
     ];
     let must_not: [(&str, &[&str]); 8] = [
         ("seatdyn-core", &all),
