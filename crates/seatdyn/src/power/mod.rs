@@ -29,6 +29,9 @@
 //! assert!((p(&both) - p(&z_only) - p(&x_only)).abs() < 1e-9 * p(&both));
 //! ```
 
+pub mod biodynamic;
+pub mod spectral_power;
+
 use crate::error::Error;
 mod evaluator;
 pub(crate) mod small_lu;
@@ -37,9 +40,9 @@ pub use evaluator::{Evaluation, PowerEvaluator, TravelStatistic, G};
 
 use crate::frf::{FrfSolver, Input};
 use crate::system::{LinearSystem, C64};
-use crate::weighting::Weighting;
 use nalgebra::DMatrix;
 use seatdyn_core::{Element, ElementKind, ModelDescription, PartRole, WeightingClass};
+use seatdyn_signal::weighting::Weighting;
 use std::f64::consts::PI;
 
 /// Amplitude of the floor excitation, the same in x and z (thesis §4.6, §4.7).

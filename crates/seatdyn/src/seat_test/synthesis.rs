@@ -10,7 +10,7 @@
 //! that stroke can follow it. Seeds change only the phases.
 
 use super::classes::InputClass;
-use crate::road::Pcg32;
+use seatdyn_rng::Rng;
 use crate::Error;
 use std::f64::consts::PI;
 
@@ -71,13 +71,13 @@ pub fn synthesize(class: &InputClass, duration_s: f64, seed: u64) -> Result<Synt
     let dt = 1.0 / FS_HZ;
     let df = FS_HZ / n as f64;
     let (lo, hi) = class.band_hz;
-    let mut rng = Pcg32::new(seed);
+    let mut rng = Rng::new(seed);
     let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
     let (mut dre, mut dim) = (vec![0.0; n], vec![0.0; n]);
     for k in 1..n / 2 {
         let f = k as f64 * df;
         // A phase for every line, so a line's phase does not depend on the band.
-        let phi = 2.0 * PI * rng.next_f64();
+        let phi = 2.0 * PI * rng.uniform();
         if f < lo || f >= hi {
             continue;
         }
