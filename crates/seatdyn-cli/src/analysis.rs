@@ -9,7 +9,7 @@ use serde_json::{json, Map, Value};
 
 /// `--freq`: `START:STOP:STEP`, `log:START:STOP:N` or `F1,F2,…` ([`crate::grid`]).
 pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
-    crate::grid::parse("--freq", s)
+    Ok(seatdyn_app::grid::parse("--freq", s)?)
 }
 
 /// `--input NAME`: one of the model's inputs (`x0`, `z0` for a model that declares none);

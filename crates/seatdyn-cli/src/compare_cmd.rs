@@ -32,7 +32,7 @@ pub struct Args {
 
 /// The targets named on the command line: built-in curves on `freq`, files read and parsed.
 pub fn load_targets(names: &[String], freq: &str) -> Result<Vec<Target>, String> {
-    let grid = crate::grid::parse("--freq", freq)?;
+    let grid = seatdyn_app::grid::parse("--freq", freq)?;
     let mut out = Vec::new();
     for n in names {
         if let Some(t) = reference::builtin(n, &grid).map_err(String::from)? {
@@ -46,7 +46,7 @@ pub fn load_targets(names: &[String], freq: &str) -> Result<Vec<Target>, String>
                 reference::BUILTIN.join(", ")
             ));
         }
-        let text = crate::specs::read_bounded(path, crate::specs::MAX_CSV_BYTES)
+        let text = crate::files::read_bounded(path, crate::files::MAX_CSV_BYTES)
             .map_err(|e| format!("--target {n}: {e}"))?;
         out.extend(target_csv::parse(n, &text)?);
     }

@@ -121,11 +121,10 @@ pub fn run(
 /// The derivation of a built-in model (from its embedded spec) or of a spec file, and
 /// every file it was read from (no output may overwrite them).
 fn derive(model: &str) -> Result<(seatdyn_derive::Derived, Vec<String>), String> {
-    let resolved = match crate::specs::model_path(model) {
-        Some(p) => seatdyn_spec::load_model_with(Path::new(&p), &crate::specs::read),
-        None => seatdyn_spec::load_model_with(Path::new(model), &crate::specs::read_disk_first),
-    }
-    .map_err(|err| err.to_string())?;
+    let read = seatdyn_app::specs::for_model(model, &crate::files::read_spec);
+    let path = seatdyn_app::specs::path_of(model);
+    let resolved =
+        seatdyn_spec::load_model_with(Path::new(&path), &*read).map_err(|err| err.to_string())?;
     let d = seatdyn_derive::derive(&resolved).map_err(|err| err.to_string())?;
     Ok((d, resolved.files.clone()))
 }

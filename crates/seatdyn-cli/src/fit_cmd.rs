@@ -179,7 +179,7 @@ fn text(name: &str, start: &[f64], f: &Fit, wall_s: f64) -> String {
 fn relocate(p: &Path) -> String {
     match std::fs::canonicalize(p) {
         Ok(abs) => abs.display().to_string(),
-        Err(_) => crate::specs::shipped_path(p).unwrap_or_else(|| p.display().to_string()),
+        Err(_) => seatdyn_app::specs::shipped_path(p).unwrap_or_else(|| p.display().to_string()),
     }
 }
 
@@ -191,15 +191,8 @@ fn write_edit(
     targets: &[String],
 ) -> Result<(), String> {
     let desc = &l.desc;
-    let (path, builtin) = match crate::specs::model_path(model) {
-        Some(p) => (PathBuf::from(p), true),
-        None => (PathBuf::from(model), false),
-    };
-    let read: &dyn Fn(&Path) -> std::io::Result<String> = if builtin {
-        &crate::specs::read
-    } else {
-        &crate::specs::read_disk_first
-    };
+    let path = PathBuf::from(seatdyn_app::specs::path_of(model));
+    let read = seatdyn_app::specs::for_model(model, &crate::files::read_spec);
     // The fitted values, and the --param overrides the fit ran with.
     let values: Vec<_> = desc
         .params
@@ -229,7 +222,7 @@ fn write_edit(
         f.residual
     );
     let text =
-        seatdyn_spec::write_edit::parameter_edit(&path, read, &relocate, &name, &header, &values)
+        seatdyn_spec::write_edit::parameter_edit(&path, &*read, &relocate, &name, &header, &values)
             .map_err(|e| e.to_string())?;
     std::fs::write(out, text).map_err(|e| format!("--write-edit {}: {e}", out.display()))
 }

@@ -28,7 +28,7 @@ pub(crate) struct Record {
 }
 
 pub(crate) fn read(path: &str) -> Result<Record, String> {
-    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+    let text = crate::files::read_bounded(path.as_ref(), crate::files::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let mut rec = seatdyn::record_csv::parse(&text, path)?;
     let means = rec.remove_means();

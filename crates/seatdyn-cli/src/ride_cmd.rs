@@ -30,7 +30,7 @@ pub struct Request<'a> {
 
 /// `f_hz,psd` rows (one-sided m²/Hz) from a CSV file; `#` comments and a header allowed.
 pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
-    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+    let text = crate::files::read_bounded(path.as_ref(), crate::files::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let mut v = Vec::new();
     let mut header_seen = false;
@@ -71,7 +71,7 @@ pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
 /// the model is planar. Returns `dt`, `ax`, `az` and the means removed (x, z).
 fn read_accel(path: &str) -> Result<FloorRecord, String> {
     use seatdyn::iso2631::Axis;
-    let text = crate::specs::read_bounded(path.as_ref(), crate::specs::MAX_CSV_BYTES)
+    let text = crate::files::read_bounded(path.as_ref(), crate::files::MAX_CSV_BYTES)
         .map_err(|e| format!("{path}: {e}"))?;
     let mut rec = seatdyn::record_csv::parse(&text, path)?;
     if rec.axis(Axis::Y).is_some() {

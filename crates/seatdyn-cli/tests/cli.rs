@@ -199,7 +199,7 @@ fn mistyped_names_get_a_did_you_mean() {
 #[test]
 fn every_spec_file_is_embedded() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let src = std::fs::read_to_string(root.join("crates/seatdyn-cli/src/specs.rs")).unwrap();
+    let src = std::fs::read_to_string(root.join("crates/seatdyn-app/src/specs.rs")).unwrap();
     for dir in ["parts", "models", "vehicles"] {
         for e in std::fs::read_dir(root.join("model-spec").join(dir))
             .unwrap()

@@ -3,13 +3,16 @@
 //! (increasing). Points are computed as `start + i·step` or `start·(stop/start)^(i/(N−1))`,
 //! never by repeated addition, so `0.5:20:0.5` gives exactly 0.5, 1, 1.5, … and prints so.
 
-use crate::validate::{FREQ_MAX_HZ, FREQ_MIN_HZ, MAX_FREQS};
+use crate::bounds::{FREQ_MAX_HZ, FREQ_MIN_HZ, MAX_FREQS};
+use crate::error::{Error, Result};
 
-pub fn parse(option: &str, s: &str) -> Result<Vec<f64>, String> {
+/// A grid as every `--freq` writes it (the forms above), within the bounds of
+/// [`crate::bounds`]; errors name `option`.
+pub fn parse(option: &str, s: &str) -> Result<Vec<f64>> {
     let f = if let Some(rest) = s.strip_prefix("log:") {
         log(option, s, rest)?
     } else if s.contains(':') {
-        let (start, stop, step) = crate::validate::freq_grid(option, s)?;
+        let (start, stop, step) = crate::bounds::freq_grid(option, s)?;
         let f = seatdyn::frf::grid(start, stop, step);
         // The points of a grid written in decimals are decimals with no more places than
         // START and STEP: round `start + i·step` to them, so 0.05:0.3:0.05 gives 0.15, not
@@ -28,7 +31,10 @@ pub fn parse(option: &str, s: &str) -> Result<Vec<f64>, String> {
         list(option, s)?
     };
     if f.is_empty() {
-        return Err(format!("{option} `{s}`: no frequencies"));
+        return Err(Error::option(
+            option,
+            format!("{option} `{s}`: no frequencies"),
+        ));
     }
     Ok(f)
 }
@@ -42,26 +48,32 @@ fn decimals(p: &str) -> Option<usize> {
     Some(p.split_once('.').map_or(0, |(_, frac)| frac.len()))
 }
 
-fn number(option: &str, s: &str, p: &str) -> Result<f64, String> {
+fn number(option: &str, s: &str, p: &str) -> Result<f64> {
     p.trim()
         .parse::<f64>()
         .ok()
         .filter(|x| x.is_finite())
-        .ok_or_else(|| format!("{option} `{s}`: `{p}` is not a number"))
+        .ok_or_else(|| Error::option(option, format!("{option} `{s}`: `{p}` is not a number")))
 }
 
-fn in_range(option: &str, s: &str, f: &[f64]) -> Result<(), String> {
+fn in_range(option: &str, s: &str, f: &[f64]) -> Result<()> {
     if f.iter().any(|x| !(*x >= FREQ_MIN_HZ && *x <= FREQ_MAX_HZ)) {
-        return Err(format!(
-            "{option} `{s}`: frequencies must lie in [{FREQ_MIN_HZ}, {FREQ_MAX_HZ}] Hz"
+        return Err(Error::option(
+            option,
+            format!("{option} `{s}`: frequencies must lie in [{FREQ_MIN_HZ}, {FREQ_MAX_HZ}] Hz"),
         ));
     }
     Ok(())
 }
 
 /// `log:START:STOP:N`.
-fn log(option: &str, s: &str, rest: &str) -> Result<Vec<f64>, String> {
-    let shape = || format!("{option} `{s}`: expected log:START:STOP:N (Hz, START < STOP, N >= 2)");
+fn log(option: &str, s: &str, rest: &str) -> Result<Vec<f64>> {
+    let shape = || {
+        Error::option(
+            option,
+            format!("{option} `{s}`: expected log:START:STOP:N (Hz, START < STOP, N >= 2)"),
+        )
+    };
     let parts: Vec<&str> = rest.split(':').collect();
     let [a, b, n] = parts[..] else {
         return Err(shape());
@@ -72,8 +84,9 @@ fn log(option: &str, s: &str, rest: &str) -> Result<Vec<f64>, String> {
         return Err(shape());
     }
     if n > MAX_FREQS {
-        return Err(format!(
-            "{option} `{s}`: {n} frequencies; at most {MAX_FREQS} are allowed"
+        return Err(Error::option(
+            option,
+            format!("{option} `{s}`: {n} frequencies; at most {MAX_FREQS} are allowed"),
         ));
     }
     in_range(option, s, &[start, stop])?;
@@ -86,21 +99,25 @@ fn log(option: &str, s: &str, rest: &str) -> Result<Vec<f64>, String> {
 }
 
 /// `F1,F2,…` (one value is a list of one).
-fn list(option: &str, s: &str) -> Result<Vec<f64>, String> {
+fn list(option: &str, s: &str) -> Result<Vec<f64>> {
     let f: Vec<f64> = s
         .split(',')
         .map(|p| number(option, s, p))
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<_>>()?;
     if f.len() > MAX_FREQS {
-        return Err(format!(
-            "{option} `{s}`: {} frequencies; at most {MAX_FREQS} are allowed",
-            f.len()
+        return Err(Error::option(
+            option,
+            format!(
+                "{option} `{s}`: {} frequencies; at most {MAX_FREQS} are allowed",
+                f.len()
+            ),
         ));
     }
     in_range(option, s, &f)?;
     if f.windows(2).any(|w| !(w[1] > w[0])) {
-        return Err(format!(
-            "{option} `{s}`: list the frequencies in increasing order, each once"
+        return Err(Error::option(
+            option,
+            format!("{option} `{s}`: list the frequencies in increasing order, each once"),
         ));
     }
     Ok(f)
@@ -143,8 +160,36 @@ mod tests {
             "",
             "1e9",
         ] {
-            let e = parse("--freq", bad).unwrap_err();
+            let e = parse("--freq", bad).unwrap_err().to_string();
             assert!(e.starts_with("--freq"), "{bad}: {e}");
         }
     }
+}
+
+/// A grid given as numbers (Python's sequences): the bounds and order of a written list.
+pub fn from_values(option: &str, f: &[f64]) -> Result<Vec<f64>> {
+    let s = format!("{f:?}");
+    if f.is_empty() {
+        return Err(Error::option(
+            option,
+            format!("{option} `{s}`: no frequencies"),
+        ));
+    }
+    if f.len() > MAX_FREQS {
+        return Err(Error::option(
+            option,
+            format!(
+                "{option}: {} frequencies; at most {MAX_FREQS} are allowed",
+                f.len()
+            ),
+        ));
+    }
+    in_range(option, &s, f)?;
+    if f.windows(2).any(|w| !(w[1] > w[0])) {
+        return Err(Error::option(
+            option,
+            format!("{option}: list the frequencies in increasing order, each once"),
+        ));
+    }
+    Ok(f.to_vec())
 }

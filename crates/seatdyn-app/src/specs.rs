@@ -1,6 +1,8 @@
-//! The shipped specs, embedded so the binary can compose built-in models with a vehicle (or
-//! derive them at run time) without the repository at hand. `tests/cli.rs` checks that
-//! every file under `model-spec/` is listed here.
+//! The shipped specs, embedded so every front end (the CLI, the Python package) can compose
+//! built-in models with a vehicle (or derive them at run time) without the repository at
+//! hand. One copy for all of them: before, the Python package compiled the CLI's file by
+//! `#[path]`. `crates/seatdyn-cli/tests/cli.rs` checks that every file under `model-spec/`
+//! is listed here. No file is read here: the readers below wrap the front end's.
 
 use std::path::{Component, Path, PathBuf};
 
@@ -190,20 +192,73 @@ fn normalise(p: &Path) -> PathBuf {
     out
 }
 
-/// Read a spec: an embedded file by its repository path, else the file system. For the
-/// built-in models, whose compiled code was generated from the embedded copies.
-pub fn read(p: &Path) -> std::io::Result<String> {
+/// How a front end reads a file it was asked to (the CLI: the disk, bounded; Python: the
+/// disk, recorded for pickling; a pickled model: its recorded copies).
+pub type Read<'a> = dyn Fn(&Path) -> std::io::Result<String> + Sync + 'a;
+
+/// The embedded copy of a shipped spec by its repository path, or by a path ending in one
+/// (a model file `seatdyn fit --write-edit` wrote for a built-in model, in another folder).
+fn embedded(p: &Path, suffix: bool) -> Option<&'static str> {
     let n = normalise(p);
-    match FILES.iter().find(|(f, _)| Path::new(f) == n) {
-        Some((_, text)) => Ok(text.to_string()),
-        None if !p.exists() => match FILES.iter().find(|(f, _)| n.ends_with(f)) {
-            // A shipped path written under another folder (a model file `seatdyn fit
-            // --write-edit` wrote for a built-in model): the embedded copy.
-            Some((_, text)) => Ok(text.to_string()),
-            None => read_bounded(p, MAX_SPEC_BYTES),
-        },
-        None => read_bounded(p, MAX_SPEC_BYTES),
+    FILES
+        .iter()
+        .find(|(f, _)| {
+            if suffix {
+                n.ends_with(f)
+            } else {
+                Path::new(f) == n
+            }
+        })
+        .map(|(_, t)| *t)
+}
+
+fn not_found(e: &std::io::Error) -> bool {
+    e.kind() == std::io::ErrorKind::NotFound
+}
+
+/// Read for a built-in model, whose compiled code was generated from the embedded copies:
+/// an embedded file by its repository path first, then `read`, then (when `read` finds
+/// nothing) a shipped file named under another folder.
+pub fn builtin_first<'a>(
+    read: &'a Read<'a>,
+) -> impl Fn(&Path) -> std::io::Result<String> + Sync + 'a {
+    move |p: &Path| {
+        if let Some(t) = embedded(p, false) {
+            return Ok(t.to_string());
+        }
+        match read(p) {
+            Err(e) if not_found(&e) => embedded(p, true).map(str::to_string).ok_or(e),
+            other => other,
+        }
     }
+}
+
+/// Read a spec the user named by path: `read` first (the file on disk, however it is
+/// spelled, so an edited copy is what runs); the embedded copy only for a shipped file
+/// `read` does not find (the default vehicle outside the repository).
+pub fn disk_first<'a>(read: &'a Read<'a>) -> impl Fn(&Path) -> std::io::Result<String> + Sync + 'a {
+    move |p: &Path| match read(p) {
+        Err(e) if not_found(&e) => embedded(p, false)
+            .or_else(|| embedded(p, true))
+            .map(str::to_string)
+            .ok_or(e),
+        other => other,
+    }
+}
+
+/// The reader for `model`'s specs: a built-in name's embedded files first, a path's
+/// files from `read` first.
+pub fn for_model<'a>(model: &str, read: &'a Read<'a>) -> Box<Read<'a>> {
+    if model_path(model).is_some() {
+        Box::new(builtin_first(read))
+    } else {
+        Box::new(disk_first(read))
+    }
+}
+
+/// The spec path of `model`: a built-in model's embedded spec, or the path itself.
+pub fn path_of(model: &str) -> String {
+    model_path(model).unwrap_or_else(|| model.to_string())
 }
 
 /// The repository path of a shipped spec file `p` names (`model-spec/…`), if it does.
@@ -215,50 +270,40 @@ pub fn shipped_path(p: &Path) -> Option<String> {
         .map(|(f, _)| f.to_string())
 }
 
-/// Read a spec the user named by path: the file on disk, however it is spelled (relative
-/// or absolute), so an edited copy is what runs; the embedded copy only for a shipped
-/// file that is not on disk (the default vehicle outside the repository).
-pub fn read_disk_first(p: &Path) -> std::io::Result<String> {
-    if p.exists() {
-        read_bounded(p, MAX_SPEC_BYTES)
-    } else {
-        read(p)
-    }
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// The largest spec file read: the shipped human model is 20 kB.
-pub const MAX_SPEC_BYTES: u64 = 4 << 20;
-/// The largest CSV (road PSD, measured record) read: 16 Mi samples of three columns.
-pub const MAX_CSV_BYTES: u64 = 1 << 30;
+    fn nothing(_: &Path) -> std::io::Result<String> {
+        Err(std::io::Error::new(std::io::ErrorKind::NotFound, "no disk"))
+    }
 
-/// Read a regular file of at most `limit` bytes as UTF-8. Devices, pipes and folders are
-/// refused before reading (`/dev/zero` would never end), and a file that grows past the
-/// limit while read is refused too.
-pub fn read_bounded(p: &Path, limit: u64) -> std::io::Result<String> {
-    use std::io::{Error, ErrorKind, Read};
-    let meta = std::fs::metadata(p)?;
-    if !meta.is_file() {
-        return Err(Error::new(
-            ErrorKind::InvalidInput,
-            "not a regular file (a device, pipe or folder)",
-        ));
+    #[test]
+    fn built_in_models_read_their_embedded_specs_without_a_disk() {
+        let read = builtin_first(&nothing);
+        let text = read(Path::new("model-spec/models/case3-21.yaml")).unwrap();
+        let shipped = FILES
+            .iter()
+            .find(|(f, _)| f.ends_with("case3-21.yaml"))
+            .unwrap();
+        assert_eq!(text, shipped.1);
+        // Under another folder, as `fit --write-edit` names it.
+        assert!(read(Path::new("/elsewhere/model-spec/parts/human.yaml")).is_ok());
+        assert!(read(Path::new("model-spec/parts/nothing.yaml")).is_err());
     }
-    let too_big = || {
-        Error::new(
-            ErrorKind::InvalidInput,
-            format!("larger than {} MiB", limit >> 20),
-        )
-    };
-    if meta.len() > limit {
-        return Err(too_big());
+
+    #[test]
+    fn a_path_reads_the_disk_first() {
+        let disk = |_: &Path| Ok("edited".to_string());
+        let read = disk_first(&disk);
+        assert_eq!(
+            read(Path::new("model-spec/parts/human.yaml")).unwrap(),
+            "edited"
+        );
+        let read = disk_first(&nothing);
+        assert_ne!(
+            read(Path::new("model-spec/parts/human.yaml")).unwrap(),
+            "edited"
+        );
     }
-    let mut bytes = Vec::new();
-    std::fs::File::open(p)?
-        .take(limit + 1)
-        .read_to_end(&mut bytes)?;
-    if bytes.len() as u64 > limit {
-        return Err(too_big());
-    }
-    String::from_utf8(bytes)
-        .map_err(|e| Error::new(ErrorKind::InvalidData, format!("not UTF-8 text: {e}")))
 }

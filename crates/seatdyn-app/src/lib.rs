@@ -1,0 +1,27 @@
+//! seatdyn's application layer (the rust-analyzer `ide` pattern): one module per command,
+//! each a plain request (validated here: the option grammars and bounds) and a result that
+//! derives `serde::Serialize`. The CLI turns clap arguments into requests and results into
+//! JSON, CSV or text; the Python package turns keywords into the same requests and results
+//! into dicts and numpy arrays. So both front ends give the same numbers from the same code.
+//!
+//! No I/O here: a model is resolved by [`Session::load`] through the front end's `read`
+//! callback, diagnostics are returned (not printed), and no format is chosen (no JSON).
+
+pub mod bounds;
+pub mod error;
+pub mod grid;
+pub mod named;
+pub mod options;
+pub mod session;
+pub mod specs;
+
+pub mod frf;
+pub mod matrices;
+pub mod models;
+pub mod modes;
+pub mod power;
+pub mod tf;
+
+pub use error::{Error, Result};
+pub use named::Named;
+pub use session::{Diagnostic, LoadRequest, Session, Vehicle};

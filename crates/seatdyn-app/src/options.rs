@@ -1,0 +1,113 @@
+//! The option grammars the analyses share: the amplitude (`--input displacement:M`,
+//! `acceleration:A` or per axis `acceleration:AX,AZ`), the damper set, how the two floor
+//! axes combine and the per-element weightings. One parser for every front end (Python's
+//! damper sets accepted less than the CLI's before this lived here).
+
+use crate::error::{Error, Result};
+use seatdyn::power::{Amplitude, Combination, DamperSet, PowerOptions};
+use seatdyn_core::{ModelDescription, PartRole, WeightingClass};
+
+/// How the absorbed power is counted, as written on the command line.
+#[derive(Clone, Debug)]
+pub struct PowerSpec<'a> {
+    /// The amplitude of each tone.
+    pub input: &'a str,
+    pub weighted: bool,
+    /// `thesis`, `occupant` (or its old name `human`), `all` or a comma list of elements.
+    pub dampers: &'a str,
+    /// `independent` or `coherent:PHASE_DEG`.
+    pub combine: &'a str,
+    /// `ELEMENT=CLASS` weightings.
+    pub weightings: &'a [String],
+}
+
+impl Default for PowerSpec<'_> {
+    fn default() -> Self {
+        PowerSpec {
+            input: "displacement:0.005",
+            weighted: false,
+            dampers: "thesis",
+            combine: "independent",
+            weightings: &[],
+        }
+    }
+}
+
+/// `--dampers`: which dampers' power is counted.
+pub fn dampers(desc: &ModelDescription, s: &str) -> Result<DamperSet> {
+    let set = match s {
+        "thesis" => DamperSet::Thesis,
+        // `human` was this set's name when the occupant was always the thesis's human.
+        "occupant" | "human" => DamperSet::Occupant,
+        "all" => DamperSet::All,
+        other => {
+            let names: Vec<String> = other.split(',').map(|s| s.trim().to_string()).collect();
+            if let Some(n) = names.iter().find(|n| desc.element_index(n).is_none()) {
+                return Err(Error::option(
+                    "--dampers",
+                    format!("--dampers: no element `{n}` (use thesis, occupant, all or a comma list of element names)"),
+                ));
+            }
+            DamperSet::Named(names)
+        }
+    };
+    if matches!(set, DamperSet::Thesis | DamperSet::Occupant) && !desc.has_role(PartRole::Occupant)
+    {
+        return Err(Error::Model(format!(
+            "model `{}` has no part with `role: occupant`, so no occupant damper absorbs \
+             power: add `role: occupant` to the occupant's part file, or pass --dampers all",
+            desc.name
+        )));
+    }
+    Ok(set)
+}
+
+/// `--combine independent|coherent:PHASE_DEG`.
+pub fn combination(s: &str) -> Result<Combination> {
+    match s.split_once(':') {
+        None if s == "independent" => Ok(Combination::Independent),
+        Some(("coherent", ph)) => Ok(Combination::Coherent {
+            phase_rad: crate::bounds::phase_deg("--combine", ph)?.to_radians(),
+        }),
+        _ => Err(Error::option(
+            "--combine",
+            format!("--combine `{s}`: use independent or coherent:PHASE_DEG"),
+        )),
+    }
+}
+
+/// `--weighting ELEMENT=CLASS`, each.
+pub fn weightings(desc: &ModelDescription, ws: &[String]) -> Result<Vec<(String, WeightingClass)>> {
+    let bad = |m: String| Error::option("--weighting", m);
+    ws.iter()
+        .map(|w| {
+            let (e, c) = w
+                .split_once('=')
+                .ok_or_else(|| bad(format!("--weighting `{w}`: expected ELEMENT=CLASS")))?;
+            if desc.element_index(e).is_none() {
+                return Err(bad(format!("--weighting: no element `{e}`")));
+            }
+            let class = WeightingClass::from_name(c).ok_or_else(|| {
+                bad(format!(
+                    "--weighting: unknown class `{c}` (Wk, Wd, Wc, We, Wj, Wf, none)"
+                ))
+            })?;
+            Ok((e.to_string(), class))
+        })
+        .collect()
+}
+
+/// The runtime's power options from their written form, every part checked.
+pub fn power(desc: &ModelDescription, p: &PowerSpec) -> Result<PowerOptions> {
+    crate::bounds::amplitude("--input", p.input)?;
+    let (amplitude, axis_scale) = Amplitude::parse_axes(p.input)
+        .map_err(|e| Error::option("--input", format!("--input: {e}")))?;
+    Ok(PowerOptions {
+        axis_scale,
+        amplitude,
+        combination: combination(p.combine)?,
+        weighted: p.weighted,
+        dampers: dampers(desc, p.dampers)?,
+        weighting: weightings(desc, p.weightings)?,
+    })
+}
