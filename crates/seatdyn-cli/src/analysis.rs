@@ -1,26 +1,14 @@
-//! `frf`, `modes` and `power` commands: JSON for programs, tables for people.
+//! `frf`, `modes` and `power` rendered: JSON for programs (serde from the application
+//! layer's result types), CSV and tables for people. The numbers are `seatdyn_app`'s.
 
 use crate::csv_out::Out;
 use crate::model::Loaded;
-use seatdyn::frf::{FrequencyResponse, Input};
-use seatdyn::power::{absorbed_power, Amplitude, Combination, DamperSet, PowerOptions};
-use seatdyn_core::{PartRole, WeightingClass};
-use serde_json::{json, Map, Value};
+use seatdyn::power::PowerOptions;
+use seatdyn_app::frf::Response;
 
 /// `--freq`: `START:STOP:STEP`, `log:START:STOP:N` or `F1,F2,…` ([`crate::grid`]).
 pub fn parse_grid(s: &str) -> Result<Vec<f64>, String> {
     Ok(seatdyn_app::grid::parse("--freq", s)?)
-}
-
-/// `--input NAME`: one of the model's inputs (`x0`, `z0` for a model that declares none);
-/// on a model with named inputs `x0`/`z0` mean every ground moving rigidly along x or z.
-pub fn parse_input(desc: &seatdyn_core::ModelDescription, s: &str) -> Result<Input, String> {
-    Input::named(desc, s).map_err(|e| format!("--input {e}"))
-}
-
-/// Unit of input `s` (for the response's per-unit label).
-fn input_unit(desc: &seatdyn_core::ModelDescription, s: &str) -> &'static str {
-    desc.input_index(s).map_or("m", |j| desc.inputs[j].unit())
 }
 
 /// How `seatdyn frf` prints: JSON, CSV (magnitude and phase, or `complex` real and
@@ -54,12 +42,8 @@ fn dof_selection(l: &Loaded, dofs: Option<&str>) -> Result<Vec<usize>, String> {
 
 /// The CSV of `seatdyn frf --csv`: `freq_hz`, then per DOF `<dof>_mag`, `<dof>_phase_deg`
 /// (or `<dof>_re`, `<dof>_im`), with `_rad_m` on a rotation's response per metre of input.
-fn frf_csv(
-    l: &Loaded,
-    f: &[f64],
-    r: &FrequencyResponse,
-    fmt: &FrfFormat,
-) -> Result<String, String> {
+fn frf_csv(l: &Loaded, r: &Response, fmt: &FrfFormat) -> Result<String, String> {
+    let f = &r.freq_hz;
     let sel = dof_selection(l, fmt.dofs)?;
     let mut head = vec!["freq_hz".to_string()];
     for &i in &sel {
@@ -82,7 +66,8 @@ fn frf_csv(
         .map(|j| {
             let mut row = vec![f[j]];
             for &i in &sel {
-                let z = r.q[(i, j)];
+                let (re, im) = r.response.0[i].1[j];
+                let z = seatdyn::C64::new(re, im);
                 if fmt.complex {
                     row.extend([z.re, z.im]);
                 } else {
@@ -96,45 +81,31 @@ fn frf_csv(
 }
 
 pub fn frf(l: &Loaded, input: &str, freq: &str, fmt: &FrfFormat) -> Result<(), String> {
-    let u = parse_input(&l.desc, input)?;
-    let f = parse_grid(freq)?;
-    let r = FrequencyResponse::compute(&l.desc, &l.params, &f, u);
-    if let Some(j) = (0..f.len()).find(|&j| r.q.column(j).iter().any(|z| !z.is_finite())) {
-        return Err(format!(
-            "the response at {} Hz is not finite for these parameters; nothing was printed",
-            f[j]
-        ));
-    }
+    let req = seatdyn_app::frf::Request {
+        input: input.to_string(),
+        freq_hz: parse_grid(freq)?,
+    };
+    let r = seatdyn_app::frf::run(l, &req)?;
     if fmt.csv {
-        print!("{}", frf_csv(l, &f, &r, fmt)?);
+        print!("{}", frf_csv(l, &r, fmt)?);
     } else if fmt.json {
-        let mut resp = Map::new();
-        for (i, d) in l.desc.dofs.iter().enumerate() {
-            resp.insert(
-                d.name.clone(),
-                Value::Array(r.dof(i).iter().map(|z| json!([z.re, z.im])).collect()),
-            );
-        }
-        let dof: Vec<&str> = l.desc.dofs.iter().map(|d| d.name.as_str()).collect();
-        crate::validate::print_json(
-            &json!({"model": l.desc.name, "input": input, "freq_hz": f, "dof": dof, "response": resp}),
-            false,
-        )?;
+        crate::validate::print_json(&crate::csv_out::value(&r)?, false)?;
     } else {
         println!(
             "{}: |response| per unit {input} (m/{u}; rad/{u} for rotations)",
-            l.desc.name,
-            u = input_unit(&l.desc, input)
+            r.model,
+            u = r.input_unit
         );
         print!("{:>8}", "f [Hz]");
-        for d in &l.desc.dofs {
-            print!("{:>9}", d.name);
+        for d in &r.dof {
+            print!("{d:>9}");
         }
         println!();
-        for (j, hz) in f.iter().enumerate() {
+        for (j, hz) in r.freq_hz.iter().enumerate() {
             print!("{hz:>8.3}");
-            for i in 0..l.desc.n_dof() {
-                print!("{:>9.4}", r.q[(i, j)].norm());
+            for (_, q) in r.response.iter() {
+                let (re, im) = q[j];
+                print!("{:>9.4}", re.hypot(im));
             }
             println!();
         }
@@ -143,21 +114,20 @@ pub fn frf(l: &Loaded, input: &str, freq: &str, fmt: &FrfFormat) -> Result<(), S
 }
 
 /// `seatdyn modes --csv`: the undamped modes, or with `damped` the poles (eigenvalues of A).
-fn modes_csv(l: &Loaded, m: &seatdyn::modes::Modes, damped: bool) -> Result<String, String> {
-    let dof = |i: usize| crate::csv_out::name(&l.desc.dofs[i].name);
+fn modes_csv(m: &seatdyn_app::modes::Modes, damped: bool) -> Result<String, String> {
+    use crate::csv_out::{name, num};
     let mut s = String::new();
     if damped {
         s += "pole,re_1_s,im_rad_s,freq_hz,damped_hz,zeta,real,dominant_dof\n";
         for (k, p) in m.damped.iter().enumerate() {
-            let cells =
-                [p.lambda.re, p.lambda.im, p.freq_hz, p.damped_hz, p.zeta].map(crate::csv_out::num);
+            let cells = [p.re, p.im, p.freq_hz, p.damped_hz, p.zeta].map(num);
             let cells: Vec<String> = cells.into_iter().collect::<Result<_, _>>()?;
             s += &format!(
                 "{},{},{},{}\n",
                 k + 1,
                 cells.join(","),
                 u8::from(p.real),
-                p.dominant.map(dof).unwrap_or_default()
+                p.dominant_dof.as_deref().map(name).unwrap_or_default()
             );
         }
     } else {
@@ -166,9 +136,9 @@ fn modes_csv(l: &Loaded, m: &seatdyn::modes::Modes, damped: bool) -> Result<Stri
             s += &format!(
                 "{},{},{},{}\n",
                 k + 1,
-                crate::csv_out::num(x.freq_hz)?,
-                dof(x.dominant),
-                crate::csv_out::num(x.share)?
+                num(x.freq_hz)?,
+                name(&x.dominant_dof),
+                num(x.energy_share)?
             );
         }
     }
@@ -176,89 +146,52 @@ fn modes_csv(l: &Loaded, m: &seatdyn::modes::Modes, damped: bool) -> Result<Stri
 }
 
 pub fn modes(l: &Loaded, out: Out, damped: bool) -> Result<(), String> {
-    let as_json = out == Out::Json;
-    let m = seatdyn::modes::modes(&l.desc, &l.params);
-    let dof = |i: usize| l.desc.dofs[i].name.clone();
-    let finite = m
-        .undamped
-        .iter()
-        .all(|x| x.freq_hz.is_finite() && x.share.is_finite())
-        && m.damped.iter().all(|p| {
-            p.freq_hz.is_finite()
-                && p.zeta.is_finite()
-                && p.damped_hz.is_finite()
-                && p.lambda.is_finite()
-        });
-    if !finite {
-        return Err("the modes are not finite for these parameters; nothing was printed".into());
-    }
-    if out == Out::Csv {
-        print!("{}", modes_csv(l, &m, damped)?);
-        return Ok(());
-    }
-    if as_json {
-        let und: Vec<f64> = m.undamped.iter().map(|x| x.freq_hz).collect();
-        let und_dom: Vec<Value> = m.undamped.iter().map(|x| json!({"freq_hz": x.freq_hz, "dominant_dof": dof(x.dominant), "energy_share": x.share})).collect();
-        let damped: Vec<Value> = m
-            .damped
-            .iter()
-            .map(|p| {
-                let mut v = Map::new();
-                v.insert("freq_hz".into(), json!(p.freq_hz));
-                v.insert("zeta".into(), json!(p.zeta));
-                v.insert("damped_hz".into(), json!(p.damped_hz));
-                v.insert("real".into(), json!(p.real));
-                // A pole with no dominant DOF has no such key (rather than a `null`).
-                if let Some(d) = p.dominant {
-                    v.insert("dominant_dof".into(), json!(dof(d)));
-                }
-                v.insert("re".into(), json!(p.lambda.re));
-                v.insert("im".into(), json!(p.lambda.im));
-                Value::Object(v)
-            })
-            .collect();
-        crate::validate::print_json(
-            &json!({"model": l.desc.name, "undamped_hz": und, "undamped": und_dom, "damped": damped}),
-            false,
-        )?;
-    } else {
-        println!("{}: undamped modes (K phi = w^2 M phi)", l.desc.name);
-        println!(
-            "{:>4} {:>10} {:>10} {:>8}",
-            "#", "f [Hz]", "dominant", "share"
-        );
-        for (k, x) in m.undamped.iter().enumerate() {
-            println!(
-                "{:>4} {:>10.4} {:>10} {:>7.0}%",
-                k + 1,
-                x.freq_hz,
-                dof(x.dominant),
-                100.0 * x.share
-            );
-        }
-        println!("\ndamped poles (eigenvalues of A)");
-        println!(
-            "{:>4} {:>10} {:>10} {:>10}",
-            "#", "f_n [Hz]", "zeta", "dominant"
-        );
-        for (k, p) in m.damped.iter().enumerate() {
-            let z = if p.real {
-                "real".to_string()
-            } else {
-                format!("{:.4}", p.zeta)
-            };
-            println!(
-                "{:>4} {:>10.4} {:>10} {:>10}",
-                k + 1,
-                p.freq_hz,
-                z,
-                p.dominant.map(dof).unwrap_or_default()
-            );
-        }
+    let m = seatdyn_app::modes::run(l)?;
+    match out {
+        Out::Csv => print!("{}", modes_csv(&m, damped)?),
+        Out::Json => crate::validate::print_json(&crate::csv_out::value(&m)?, false)?,
+        Out::Text => modes_text(&m),
     }
     Ok(())
 }
 
+fn modes_text(m: &seatdyn_app::modes::Modes) {
+    println!("{}: undamped modes (K phi = w^2 M phi)", m.model);
+    println!(
+        "{:>4} {:>10} {:>10} {:>8}",
+        "#", "f [Hz]", "dominant", "share"
+    );
+    for (k, x) in m.undamped.iter().enumerate() {
+        println!(
+            "{:>4} {:>10.4} {:>10} {:>7.0}%",
+            k + 1,
+            x.freq_hz,
+            x.dominant_dof,
+            100.0 * x.energy_share
+        );
+    }
+    println!("\ndamped poles (eigenvalues of A)");
+    println!(
+        "{:>4} {:>10} {:>10} {:>10}",
+        "#", "f_n [Hz]", "zeta", "dominant"
+    );
+    for (k, p) in m.damped.iter().enumerate() {
+        let z = if p.real {
+            "real".to_string()
+        } else {
+            format!("{:.4}", p.zeta)
+        };
+        println!(
+            "{:>4} {:>10.4} {:>10} {:>10}",
+            k + 1,
+            p.freq_hz,
+            z,
+            p.dominant_dof.as_deref().unwrap_or_default()
+        );
+    }
+}
+
+/// The power options of `seatdyn power` (and `sweep`) from their written form.
 pub fn power_options(
     l: &Loaded,
     input: &str,
@@ -267,100 +200,15 @@ pub fn power_options(
     combine: &str,
     weightings: &[String],
 ) -> Result<PowerOptions, String> {
-    crate::validate::amplitude("--input", input)?;
-    let (amplitude, axis_scale) =
-        Amplitude::parse_axes(input).map_err(|e| format!("--input: {e}"))?;
-    let dampers = match dampers {
-        "thesis" => DamperSet::Thesis,
-        // `human` was this set's name when the occupant was always the thesis's human.
-        "occupant" | "human" => DamperSet::Occupant,
-        "all" => DamperSet::All,
-        other => {
-            let names: Vec<String> = other.split(',').map(|s| s.trim().to_string()).collect();
-            for n in &names {
-                if l.desc.element_index(n).is_none() {
-                    return Err(format!("--dampers: no element `{n}` (use thesis, occupant, all or a comma list of element names)"));
-                }
-            }
-            DamperSet::Named(names)
-        }
-    };
-    if matches!(dampers, DamperSet::Thesis | DamperSet::Occupant)
-        && !l.desc.has_role(PartRole::Occupant)
-    {
-        return Err(format!(
-            "model `{}` has no part with `role: occupant`, so no occupant damper absorbs \
-             power: add `role: occupant` to the occupant's part file, or pass --dampers all",
-            l.desc.name
-        ));
-    }
-    let combination = match combine.split_once(':') {
-        None if combine == "independent" => Combination::Independent,
-        Some(("coherent", ph)) => Combination::Coherent {
-            phase_rad: crate::validate::phase_deg("--combine", ph)?.to_radians(),
-        },
-        _ => {
-            return Err(format!(
-                "--combine `{combine}`: use independent or coherent:PHASE_DEG"
-            ))
-        }
-    };
-    let mut weighting = Vec::new();
-    for w in weightings {
-        let (e, c) = w
-            .split_once('=')
-            .ok_or_else(|| format!("--weighting `{w}`: expected ELEMENT=CLASS"))?;
-        if l.desc.element_index(e).is_none() {
-            return Err(format!("--weighting: no element `{e}`"));
-        }
-        let class = WeightingClass::from_name(c).ok_or_else(|| {
-            format!("--weighting: unknown class `{c}` (Wk, Wd, Wc, We, Wj, Wf, none)")
-        })?;
-        weighting.push((e.to_string(), class));
-    }
-    Ok(PowerOptions {
-        axis_scale,
-        amplitude,
-        combination,
+    let spec = seatdyn_app::options::PowerSpec {
+        input,
         weighted,
         dampers,
-        weighting,
-    })
-}
-
-/// The amplitude as people say it: kind, value with unit, and that it is a peak.
-fn amplitude_label(opts: &PowerOptions, input: &str) -> String {
-    let (what, unit, v) = match opts.amplitude {
-        Amplitude::Displacement(x) => ("displacement", "m", x),
-        Amplitude::Acceleration(a) => ("acceleration", "m/s2", a),
+        combine,
+        weightings,
     };
-    let [sx, sz] = opts.axis_scale;
-    format!(
-        "{what} amplitude (peak) x0 {} {unit}, z0 {} {unit} per tone ({input})",
-        v * sx,
-        v * sz
-    )
+    Ok(seatdyn_app::options::power(&l.desc, &spec)?)
 }
-
-/// The tone sum split by floor axis (independent tones only; coherent ones do not split).
-fn per_axis(l: &Loaded, opts: &PowerOptions, f: &[f64]) -> Option<[f64; 2]> {
-    if opts.combination != Combination::Independent {
-        return None;
-    }
-    let part = |k: usize| {
-        let mut o = opts.clone();
-        o.axis_scale = [0.0, 0.0];
-        o.axis_scale[k] = opts.axis_scale[k];
-        if o.axis_scale[k] == 0.0 {
-            return 0.0;
-        }
-        absorbed_power(&l.desc, &l.params, f, &o).total()
-    };
-    Some([part(0), part(1)])
-}
-
-const TONE_SUM: &str = "sum over the grid's tones of the mean power of each tone (thesis \
-eq. 4.60-4.61): it grows with the number of tones; --spectrum gives a grid-independent mean power";
 
 pub fn power(
     l: &Loaded,
@@ -369,9 +217,12 @@ pub fn power(
     freq: &str,
     out_fmt: Out,
 ) -> Result<(), String> {
-    let as_json = out_fmt == Out::Json;
-    let f = parse_grid(freq)?;
-    let ap = absorbed_power(&l.desc, &l.params, &f, opts);
+    let req = seatdyn_app::power::Request {
+        options: opts.clone(),
+        input: input.to_string(),
+        freq_hz: parse_grid(freq)?,
+    };
+    let ap = seatdyn_app::power::run(l, &req)?;
     if out_fmt == Out::Csv {
         // freq_hz, total_w, then each counted damper's power at that tone.
         let mut head = vec!["freq_hz".to_string(), "total_w".to_string()];
@@ -380,64 +231,53 @@ pub fn power(
                 .iter()
                 .map(|d| format!("{}_w", crate::csv_out::name(d))),
         );
-        let tot = ap.per_freq();
-        let rows: Vec<Vec<f64>> = (0..f.len())
+        let rows: Vec<Vec<f64>> = (0..ap.freq_hz.len())
             .map(|j| {
-                let mut r = vec![f[j], tot[j]];
-                r.extend(ap.per_damper.column(j).iter());
+                let mut r = vec![ap.freq_hz[j], ap.per_freq_w[j]];
+                r.extend(ap.per_damper_per_freq.iter().map(|d| d[j]));
                 r
             })
             .collect();
         print!("{}", crate::csv_out::table(&head, &rows)?);
         return Ok(());
     }
-    let split = per_axis(l, opts, &f);
-    let mut per = Map::new();
-    for (n, v) in ap.per_damper_total() {
-        per.insert(n, json!(v));
-    }
-    let mut body = Map::new();
-    for (n, v) in ap.by_body() {
-        body.insert(n, json!(v));
-    }
-    let mut out = json!({"model": l.desc.name, "weighted": opts.weighted, "freq_hz": f,
-        "total_w": ap.total(), "per_damper_w": per, "per_body_w": body,
-        "per_freq_w": ap.per_freq(), "definition": TONE_SUM,
-        "amplitude": amplitude_label(opts, input), "tones": f.len()});
-    if let Some([x, z]) = split {
-        out["per_axis_w"] = json!({"x": x, "z": z});
-    }
+    let out = crate::csv_out::value(&ap)?;
     crate::validate::whole(&out)?;
-    if as_json {
+    if out_fmt == Out::Json {
         println!("{out}");
     } else {
-        println!(
-            "{}: {} absorbed power, {}\n{} tones; total = {TONE_SUM}",
-            l.desc.name,
-            if opts.weighted {
-                "weighted"
-            } else {
-                "unweighted"
-            },
-            amplitude_label(opts, input),
-            f.len()
-        );
-        println!("{:>10} {:>12}", "f [Hz]", "P [W]");
-        for (hz, p) in f.iter().zip(ap.per_freq()) {
-            println!("{hz:>10.3} {p:>12.4}");
-        }
-        println!("{:>10} {:>12.4}\n", "total", ap.total());
-        if let Some([x, z]) = split {
-            println!("by floor axis: x0 {x:.4} W, z0 {z:.4} W");
-        }
-        println!("by damper:");
-        for (n, v) in ap.per_damper_total() {
-            println!("  {n:<22} {v:>12.4} W");
-        }
-        println!("by body:");
-        for (n, v) in ap.by_body() {
-            println!("  {n:<22} {v:>12.4} W");
-        }
+        power_text(&ap);
     }
     Ok(())
+}
+
+fn power_text(ap: &seatdyn_app::power::ToneSum) {
+    println!(
+        "{}: {} absorbed power, {}\n{} tones; total = {}",
+        ap.model,
+        if ap.weighted {
+            "weighted"
+        } else {
+            "unweighted"
+        },
+        ap.amplitude,
+        ap.tones,
+        ap.definition
+    );
+    println!("{:>10} {:>12}", "f [Hz]", "P [W]");
+    for (hz, p) in ap.freq_hz.iter().zip(&ap.per_freq_w) {
+        println!("{hz:>10.3} {p:>12.4}");
+    }
+    println!("{:>10} {:>12.4}\n", "total", ap.total_w);
+    if let Some(a) = ap.per_axis_w {
+        println!("by floor axis: x0 {:.4} W, z0 {:.4} W", a.x, a.z);
+    }
+    println!("by damper:");
+    for (n, v) in ap.per_damper_w.iter() {
+        println!("  {n:<22} {v:>12.4} W");
+    }
+    println!("by body:");
+    for (n, v) in ap.per_body_w.iter() {
+        println!("  {n:<22} {v:>12.4} W");
+    }
 }

@@ -23,6 +23,12 @@ impl Out {
     }
 }
 
+/// A result of the application layer as JSON (the one place the CLI turns a result type
+/// into a document; `validate::whole` then refuses any non-finite number in it).
+pub fn value<T: serde::Serialize>(r: &T) -> Result<Value, String> {
+    serde_json::to_value(r).map_err(|e| format!("internal error: the result is not JSON: {e}"))
+}
+
 /// A numeric cell; non-finite values are refused (nothing is printed).
 pub fn num(x: f64) -> Result<String, String> {
     if x.is_finite() {

@@ -180,10 +180,7 @@ fn run_simple(command: Command) -> Result<(), String> {
             );
             Ok(())
         }
-        Command::Models { json, csv } => {
-            models_cmd::run(json, csv);
-            Ok(())
-        }
+        Command::Models { json, csv } => models_cmd::run(json, csv),
         Command::Report {
             out,
             quiet,

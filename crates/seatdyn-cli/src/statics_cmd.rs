@@ -1,4 +1,4 @@
-//! `seatdyn statics`: the static equilibrium under gravity, and `q_static` for `matrices`.
+//! `seatdyn statics`: the static equilibrium under gravity.
 
 use crate::model;
 use crate::validate;
@@ -111,13 +111,4 @@ fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
         let _ = writeln!(s, "\nwarning: {w}");
     }
     s
-}
-
-/// `matrices --json` about a loaded equilibrium gains `q_static` (DOF → m or rad).
-pub fn with_q_static(mut out: Value, desc: &ModelDescription) -> Value {
-    if let (Some(op), Value::Object(m)) = (&desc.operating_point, &mut out) {
-        m.insert("g_m_s2".into(), json!(op.g));
-        m.insert("q_static".into(), q_map(desc, &op.q_static));
-    }
-    out
 }

@@ -1,10 +1,9 @@
 //! `seatdyn tf`: poles, transmission zeros and gain of one floor input to one output,
 //! `H(s) = k ∏(s − z) / ∏(s − p)` (SI: m/m, rad/m for rotations; s in rad/s).
 
-use crate::model::Loaded;
 use seatdyn::transfer::TransferFunction;
 use seatdyn::C64;
-use serde_json::{json, Value};
+use seatdyn_app::tf::Transfer;
 
 /// The options of `seatdyn tf`.
 #[derive(clap::Args)]
@@ -29,57 +28,18 @@ pub struct Args {
 /// `seatdyn tf`: load the model, print the transfer function.
 pub fn main(a: &Args) -> Result<(), String> {
     let l = crate::model::load(&a.model.model, &a.model.params)?;
-    let req = Request {
-        input: &a.input,
-        output: &a.output,
+    let req = seatdyn_app::tf::Request {
+        input: a.input.clone(),
+        output: a.output.clone(),
         coefficients: a.coefficients,
-        json: a.json,
     };
-    print!("{}", run(&l, &req)?);
-    Ok(())
-}
-
-/// What `seatdyn tf` was asked.
-pub struct Request<'a> {
-    pub input: &'a str,
-    pub output: &'a str,
-    pub coefficients: bool,
-    pub json: bool,
-}
-
-fn pairs(v: &[C64]) -> Value {
-    v.iter().map(|z| json!([z.re, z.im])).collect()
-}
-
-fn to_json(l: &Loaded, req: &Request, tf: &TransferFunction) -> Value {
-    let mut out = json!({
-        "model": l.desc.name,
-        "input": req.input,
-        "output": req.output,
-        "poles": pairs(&tf.poles),
-        "zeros": pairs(&tf.zeros),
-        "gain_sign": tf.gain.sign(),
-    });
-    // A gain beyond double precision (a long chain's) is given by its logarithm alone.
-    if tf.gain.representable() {
-        out["gain"] = json!(tf.gain.value());
+    let t = seatdyn_app::tf::run(&l, &req)?;
+    if a.json {
+        crate::validate::print_json(&crate::csv_out::value(&t)?, false)
+    } else {
+        print!("{}", text(&t));
+        Ok(())
     }
-    if let Some(l) = tf.gain.log10() {
-        out["gain_log10"] = json!(l);
-    }
-    if let Some((num, den)) = coefficients(req, tf) {
-        out["numerator"] = json!(num);
-        out["denominator"] = json!(den);
-    }
-    out
-}
-
-/// The polynomial coefficients when asked for (checked representable by [`run`]).
-fn coefficients(req: &Request, tf: &TransferFunction) -> Option<(Vec<f64>, Vec<f64>)> {
-    if !req.coefficients {
-        return None;
-    }
-    Some((tf.numerator()?, tf.denominator()?))
 }
 
 /// `k` as printed: `f64`'s own `e` notation, or from its logarithm beyond double precision.
@@ -111,12 +71,13 @@ fn describe(z: C64) -> String {
     }
 }
 
-fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
+fn text(t: &Transfer) -> String {
+    let tf = &t.tf;
     let mut s = format!(
         "{}: H(s) = {} / {} = k prod(s - z) / prod(s - p), s in rad/s\ngain k = {}\n",
-        l.desc.name,
-        req.output,
-        req.input,
+        t.model,
+        t.output,
+        t.input,
         gain_text(tf)
     );
     if tf.gain.sign() == 0.0 {
@@ -132,39 +93,13 @@ fn text(l: &Loaded, req: &Request, tf: &TransferFunction) -> String {
             s.push_str(&format!("{:>4}{}\n", k + 1, describe(*z)));
         }
     }
-    if let Some((num, den)) = coefficients(req, tf) {
+    if let (Some(num), Some(den)) = (&t.numerator, &t.denominator) {
         let list = |c: &[f64]| c.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>();
         s.push_str(&format!(
             "\nnumerator (highest power first): {}\ndenominator (monic): {}\n",
-            list(&num).join(" "),
-            list(&den).join(" ")
+            list(num).join(" "),
+            list(den).join(" ")
         ));
     }
     s
-}
-
-pub fn run(l: &Loaded, req: &Request) -> Result<String, String> {
-    // A declared input by name; x0 / z0 move every ground rigidly (as `frf --input`).
-    let (desc, input) =
-        seatdyn::transfer::input_view(&l.desc, req.input).map_err(|e| format!("--input {e}"))?;
-    let out =
-        seatdyn::transfer::output_row(&desc, req.output).map_err(|e| format!("--output: {e}"))?;
-    let sys = seatdyn::system::LinearSystem::new(&desc, &l.params);
-    let tf = seatdyn::transfer::transfer_function(&sys, input, &out)?;
-    if req.coefficients && (tf.numerator().is_none() || tf.denominator().is_none()) {
-        return Err(format!(
-            "--coefficients: the polynomial coefficients of {} / {} are beyond double \
-             precision ({} poles); the poles, zeros and gain_log10 give H(s) without them",
-            req.output,
-            req.input,
-            tf.poles.len()
-        ));
-    }
-    if req.json {
-        let v = to_json(l, req, &tf);
-        crate::validate::whole(&v)?;
-        Ok(format!("{v}\n"))
-    } else {
-        Ok(text(l, req, &tf))
-    }
 }
