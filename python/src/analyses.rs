@@ -1,104 +1,88 @@
-//! Modes, absorbed power and optimisation as Python dicts, through the same runtime calls
-//! as the CLI's `modes`, `power` and `optimize` commands.
+//! Modes, absorbed power and optimisation as Python dicts: modes and power from the
+//! application layer's results (the CLI's `modes` and `power`); optimisation still through
+//! the runtime calls of the CLI's `optimize` (not yet moved into `seatdyn-app`).
 
-use crate::err;
+use crate::{app_err, err};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use seatdyn::design::{declared_variables, default_limits, optimize as run_optimize, SeatProblem};
 use seatdyn::optimize::Settings;
-use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, DamperSet, PowerOptions};
-use seatdyn_core::{ModelDescription, PartRole};
+use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
+use seatdyn_core::ModelDescription;
 
-pub fn modes<'py>(
-    py: Python<'py>,
-    desc: &ModelDescription,
-    p: &[f64],
-) -> PyResult<Bound<'py, PyDict>> {
-    let m = py.detach(|| seatdyn::modes::modes(desc, p));
-    let dof = |i: usize| desc.dofs[i].name.clone();
+/// `seatdyn modes --json`'s numbers as columns: `undamped_hz`, `undamped_dominant_dof`,
+/// `undamped_energy_share`, and `damped` (one array per pole field).
+pub fn modes<'py>(py: Python<'py>, s: &seatdyn_app::Session) -> PyResult<Bound<'py, PyDict>> {
+    let m = py.detach(|| seatdyn_app::modes::run(s)).map_err(app_err)?;
     let d = PyDict::new(py);
-    let und: Vec<f64> = m.undamped.iter().map(|x| x.freq_hz).collect();
-    d.set_item("undamped_hz", und.into_pyarray(py))?;
-    let dom: Vec<String> = m.undamped.iter().map(|x| dof(x.dominant)).collect();
+    d.set_item("undamped_hz", m.undamped_hz.clone().into_pyarray(py))?;
+    let dom: Vec<String> = m.undamped.iter().map(|x| x.dominant_dof.clone()).collect();
     d.set_item("undamped_dominant_dof", dom)?;
-    let share: Vec<f64> = m.undamped.iter().map(|x| x.share).collect();
+    let share: Vec<f64> = m.undamped.iter().map(|x| x.energy_share).collect();
     d.set_item("undamped_energy_share", share.into_pyarray(py))?;
     let damped = PyDict::new(py);
-    let col = |f: &dyn Fn(&seatdyn::modes::DampedPole) -> f64| -> Vec<f64> {
+    let col = |f: &dyn Fn(&seatdyn_app::modes::Pole) -> f64| -> Vec<f64> {
         m.damped.iter().map(f).collect()
     };
     damped.set_item("freq_hz", col(&|x| x.freq_hz).into_pyarray(py))?;
     damped.set_item("zeta", col(&|x| x.zeta).into_pyarray(py))?;
     damped.set_item("damped_hz", col(&|x| x.damped_hz).into_pyarray(py))?;
-    damped.set_item("re", col(&|x| x.lambda.re).into_pyarray(py))?;
-    damped.set_item("im", col(&|x| x.lambda.im).into_pyarray(py))?;
+    damped.set_item("re", col(&|x| x.re).into_pyarray(py))?;
+    damped.set_item("im", col(&|x| x.im).into_pyarray(py))?;
     let real: Vec<bool> = m.damped.iter().map(|x| x.real).collect();
     damped.set_item("real", real)?;
-    let dd: Vec<Option<String>> = m.damped.iter().map(|x| x.dominant.map(dof)).collect();
+    let dd: Vec<Option<String>> = m.damped.iter().map(|x| x.dominant_dof.clone()).collect();
     damped.set_item("dominant_dof", dd)?;
     d.set_item("damped", damped)?;
     Ok(d)
 }
 
-/// The options of `seatdyn power` this package takes: amplitude (per axis as
-/// `acceleration:AX,AZ`), weighting, damper set; independent axes, spec weightings.
-pub fn power_options(
+/// The request of `power(...)`: the CLI's grammar for the amplitude and the damper set
+/// (`thesis`, `occupant`, `all` or element names), the thesis grid by default.
+pub fn power_request(
     desc: &ModelDescription,
     input: &str,
+    freq_hz: Option<&Bound<'_, PyAny>>,
     weighted: bool,
     dampers: &str,
-) -> PyResult<PowerOptions> {
-    let (amplitude, axis_scale) =
-        Amplitude::parse_axes(input).map_err(|e| err(format!("input: {e}")))?;
-    let dampers = match dampers {
-        "thesis" => DamperSet::Thesis,
-        "occupant" => DamperSet::Occupant,
-        "all" => DamperSet::All,
-        other => {
-            let names: Vec<String> = other.split(',').map(|s| s.trim().to_string()).collect();
-            if let Some(n) = names.iter().find(|n| desc.element_index(n).is_none()) {
-                return Err(err(format!("dampers: no element `{n}`")));
-            }
-            DamperSet::Named(names)
-        }
-    };
-    if matches!(dampers, DamperSet::Thesis | DamperSet::Occupant)
-        && !desc.has_role(PartRole::Occupant)
-    {
-        return Err(err(format!(
-            "model `{}` has no part with `role: occupant`: pass dampers=\"all\"",
-            desc.name
-        )));
-    }
-    Ok(PowerOptions {
-        amplitude,
+) -> PyResult<seatdyn_app::power::Request> {
+    let spec = seatdyn_app::options::PowerSpec {
+        input,
         weighted,
         dampers,
-        axis_scale,
         ..Default::default()
+    };
+    Ok(seatdyn_app::power::Request {
+        options: seatdyn_app::options::power(desc, &spec).map_err(app_err)?,
+        input: input.to_string(),
+        freq_hz: match freq_hz {
+            Some(f) => crate::grid(f)?,
+            None => thesis_grid(),
+        },
     })
 }
 
+/// `seatdyn power --json`'s numbers.
 pub fn power<'py>(
     py: Python<'py>,
-    desc: &ModelDescription,
-    p: &[f64],
-    f: &[f64],
-    opts: &PowerOptions,
+    s: &seatdyn_app::Session,
+    req: &seatdyn_app::power::Request,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let ap = py.detach(|| absorbed_power(desc, p, f, opts));
+    let ap = py
+        .detach(|| seatdyn_app::power::run(s, req))
+        .map_err(app_err)?;
     let d = PyDict::new(py);
-    d.set_item("freq_hz", f.to_vec().into_pyarray(py))?;
-    d.set_item("total_w", ap.total())?;
-    d.set_item("per_freq_w", ap.per_freq().into_pyarray(py))?;
+    d.set_item("freq_hz", ap.freq_hz.clone().into_pyarray(py))?;
+    d.set_item("total_w", ap.total_w)?;
+    d.set_item("per_freq_w", ap.per_freq_w.clone().into_pyarray(py))?;
     let per = PyDict::new(py);
-    for (n, v) in ap.per_damper_total() {
+    for (n, v) in ap.per_damper_w.iter() {
         per.set_item(n, v)?;
     }
     d.set_item("per_damper_w", per)?;
     let body = PyDict::new(py);
-    for (n, v) in ap.by_body() {
+    for (n, v) in ap.per_body_w.iter() {
         body.set_item(n, v)?;
     }
     d.set_item("per_body_w", body)?;

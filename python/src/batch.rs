@@ -3,12 +3,11 @@
 //! and checked exactly as a single call builds it from keywords, and goes through the same
 //! runtime function, so every number equals the per-call one bit for bit.
 
-use crate::{analyses, check_posed, check_value, err, grid, param_index, ride, ride::Road, Model};
+use crate::{analyses, app_msg, err, param_index, ride, ride::Road, Model};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use seatdyn::power::{absorbed_power, PowerOptions};
 use seatdyn_core::ModelDescription;
 
 /// A design table with its columns resolved to parameter indices.
@@ -75,10 +74,11 @@ impl Designs {
     fn row(&self, desc: &ModelDescription, base: &[f64], r: usize) -> Result<Vec<f64>, String> {
         let k = self.cols.len();
         let mut p = base.to_vec();
-        for ((name, i), x) in self.cols.iter().zip(&self.x[r * k..(r + 1) * k]) {
-            p[*i] = check_value(name, *x)?;
+        for ((name, _), x) in self.cols.iter().zip(&self.x[r * k..(r + 1) * k]) {
+            seatdyn_app::session::set_param(desc, &mut p, name, *x, &x.to_string())
+                .map_err(app_msg)?;
         }
-        check_posed(desc, &p)?;
+        seatdyn_app::session::well_posed(desc, &p).map_err(app_msg)?;
         Ok(p)
     }
 
@@ -109,11 +109,10 @@ pub fn power_totals(
     desc: &ModelDescription,
     base: &[f64],
     d: &Designs,
-    f: &[f64],
-    opts: &PowerOptions,
+    req: &seatdyn_app::power::Request,
 ) -> PyResult<Vec<f64>> {
     d.map(py, desc, base, |p| {
-        Ok(absorbed_power(desc, p, f, opts).total())
+        Ok(seatdyn_app::power::total(desc, p, req))
     })
 }
 
@@ -170,12 +169,8 @@ impl Model {
         dampers: &str,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let d = self.designs(py, rows)?;
-        let f = match freq_hz {
-            Some(f) => grid(f)?,
-            None => seatdyn::power::thesis_grid(),
-        };
-        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
-        let t = power_totals(py, &self.desc, &self.values, &d, &f, &opts)?;
+        let req = analyses::power_request(&self.desc, input, freq_hz, weighted, dampers)?;
+        let t = power_totals(py, &self.desc, &self.values, &d, &req)?;
         Ok(t.into_pyarray(py))
     }
 

@@ -1,10 +1,11 @@
 //! `import seatdyn`: the seatdyn models and analyses from Python, returning numpy arrays
 //! and dicts with the same numbers as the `seatdyn` CLI's `--json` (same runtime calls).
 //!
-//! Like the CLI, this is an outer layer: it reads spec files (through `seatdyn-spec`), the
-//! runtime crates stay free of I/O.
+//! Like the CLI, this is an outer layer over the application layer (`seatdyn-app`): every
+//! method builds the app's request and renders its result as numpy arrays and dicts; no
+//! analysis, option grammar or bound is written here. It reads spec files (the `read`
+//! callback it gives `seatdyn_app::Session::load`); the library crates stay free of I/O.
 
-use nalgebra::DMatrix;
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
@@ -17,20 +18,16 @@ mod batch;
 mod ride;
 mod source;
 
-// The CLI's embedded specs, compiled here from the same file (so built-in names compose
-// with the same quarter car the CLI uses, and spec paths are read with the CLI's bounds).
-#[path = "../../crates/seatdyn-cli/src/specs.rs"]
-#[allow(dead_code)]
-mod specs;
-
 use source::Source;
 
 fn err(msg: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(msg.to_string())
 }
 
-fn array2<'py>(py: Python<'py>, m: &DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
-    Array2::from_shape_fn((m.nrows(), m.ncols()), |(i, j)| m[(i, j)]).into_pyarray(py)
+/// A matrix the application layer gives as rows, as a 2-D numpy array.
+fn rows<'py>(py: Python<'py>, m: &[Vec<f64>]) -> Bound<'py, PyArray2<f64>> {
+    let ncols = m.first().map_or(0, Vec::len);
+    Array2::from_shape_fn((m.len(), ncols), |(i, j)| m[i][j]).into_pyarray(py)
 }
 
 /// A model: its description, ready for any analysis at any parameters. Pickles as its
@@ -46,31 +43,44 @@ struct Model {
     values: Vec<f64>,
 }
 
+/// An application-layer error as Python reads it: the option named as the keyword
+/// (`freq_hz`, `input`, `dampers`, a parameter) instead of the CLI's flag.
+pub(crate) fn app_err(e: seatdyn_app::Error) -> PyErr {
+    err(app_msg(e))
+}
+
+/// [`app_err`]'s message.
+pub(crate) fn app_msg(e: seatdyn_app::Error) -> String {
+    let m = e.to_string();
+    match e.option_name() {
+        Some("--param") => m
+            .replacen("--param: ", "", 1)
+            .replacen("--param ", "parameter ", 1),
+        Some("--freq") => m.replacen("--freq", "freq_hz", 1),
+        Some(o) => m.replacen(o, o.trim_start_matches('-'), 1),
+        None => m,
+    }
+}
+
 /// The index of parameter `name` of `desc`, or the error `seatdyn --param` gives.
 fn param_index(desc: &ModelDescription, name: &str) -> Result<usize, String> {
     desc.param_index(name)
         .ok_or_else(|| format!("model `{}` has no parameter `{name}`", desc.name))
 }
 
-/// A parameter value as `seatdyn --param` accepts it: finite and not negative.
-fn check_value(name: &str, x: f64) -> Result<f64, String> {
-    if !x.is_finite() || x < 0.0 {
-        return Err(format!(
-            "parameter {name}={x}: must be finite and not negative"
-        ));
+/// Parameter values with overrides, each checked as `seatdyn --param` checks it (the
+/// application layer's one check), and the model well posed at them.
+fn with_overrides(
+    desc: &ModelDescription,
+    base: &[f64],
+    ov: &[(String, f64)],
+) -> PyResult<Vec<f64>> {
+    let mut p = base.to_vec();
+    for (name, x) in ov {
+        seatdyn_app::session::set_param(desc, &mut p, name, *x, &x.to_string()).map_err(app_err)?;
     }
-    Ok(x)
-}
-
-/// Why the model cannot be solved at `p`, as the CLI says it.
-fn check_posed(desc: &ModelDescription, p: &[f64]) -> Result<(), String> {
-    match seatdyn_derive::ill_posed(desc, p) {
-        Some(msg) => Err(format!(
-            "model `{}` with these parameters: {msg}",
-            desc.name
-        )),
-        None => Ok(()),
-    }
+    seatdyn_app::session::well_posed(desc, &p).map_err(app_err)?;
+    Ok(p)
 }
 
 impl Model {
@@ -79,11 +89,7 @@ impl Model {
         source: Source,
         overrides: Vec<(String, f64)>,
     ) -> PyResult<Self> {
-        let mut values = desc.defaults();
-        for (name, x) in &overrides {
-            values[param_index(&desc, name).map_err(err)?] = check_value(name, *x).map_err(err)?;
-        }
-        check_posed(&desc, &values).map_err(err)?;
+        let values = with_overrides(&desc, &desc.defaults(), &overrides)?;
         Ok(Model {
             desc,
             source,
@@ -97,11 +103,10 @@ impl Model {
         let mut out = Vec::new();
         for (k, v) in kw.into_iter().flat_map(|kw| kw.iter()) {
             let name: String = k.extract()?;
-            param_index(&self.desc, &name).map_err(err)?;
             let x: f64 = v
                 .extract()
                 .map_err(|_| err(format!("parameter {name}: not a number")))?;
-            out.push((name.clone(), check_value(&name, x).map_err(err)?));
+            out.push((name, x));
         }
         Ok(out)
     }
@@ -109,34 +114,23 @@ impl Model {
     /// The parameter vector: the model's values with keyword overrides (SI), checked as
     /// `seatdyn --param` checks them.
     fn params(&self, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<f64>> {
-        let mut p = self.values.clone();
-        for (name, x) in self.overrides(kw)? {
-            p[param_index(&self.desc, &name).map_err(err)?] = x;
-        }
-        check_posed(&self.desc, &p).map_err(err)?;
-        Ok(p)
+        with_overrides(&self.desc, &self.values, &self.overrides(kw)?)
+    }
+
+    /// The application layer's view of this model at `p`.
+    fn session(&self, p: Vec<f64>) -> seatdyn_app::Session {
+        seatdyn_app::Session::of(self.desc.clone(), p)
     }
 }
 
-/// `--freq`-style grid: a `START:STOP:STEP` string or a sequence of frequencies (Hz).
+/// `--freq`-style grid: a string in the CLI's grammar (`START:STOP:STEP`,
+/// `log:START:STOP:N`, `F1,F2,…`) or a sequence of frequencies (Hz), within its bounds.
 fn grid(freq: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    let f: Vec<f64> = if let Ok(s) = freq.extract::<String>() {
-        let parts: Vec<f64> = s
-            .split(':')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|_| err(format!("freq `{s}`: expected START:STOP:STEP in Hz")))?;
-        match parts[..] {
-            [a, b, c] => seatdyn::frf::grid(a, b, c),
-            _ => return Err(err(format!("freq `{s}`: expected START:STOP:STEP in Hz"))),
-        }
-    } else {
-        freq.extract()?
-    };
-    if f.is_empty() || f.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-        return Err(err("freq: frequencies must be positive and finite"));
+    match freq.extract::<String>() {
+        Ok(s) => seatdyn_app::grid::parse("--freq", &s),
+        Err(_) => seatdyn_app::grid::from_values("--freq", &freq.extract::<Vec<f64>>()?),
     }
-    Ok(f)
+    .map_err(app_err)
 }
 
 #[pymethods]
@@ -175,21 +169,23 @@ impl Model {
         py: Python<'py>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let p = self.params(params)?;
-        let m = py.detach(|| self.desc.matrices(&p));
+        let s = self.session(self.params(params)?);
+        let m = py
+            .detach(|| seatdyn_app::matrices::run(&s))
+            .map_err(app_err)?;
         let d = PyDict::new(py);
-        d.set_item("M", array2(py, &m.m))?;
-        d.set_item("C", array2(py, &m.c))?;
-        d.set_item("K", array2(py, &m.k))?;
-        d.set_item("f_c", array2(py, &m.f_c))?;
+        d.set_item("M", rows(py, &m.m))?;
+        d.set_item("C", rows(py, &m.c))?;
+        d.set_item("K", rows(py, &m.k))?;
+        d.set_item("f_c", rows(py, &m.f_c))?;
         Ok(d)
     }
 
     /// `(A, B, C, D)` with the floor displacements (or the model's named inputs) as the only
     /// inputs, the floor's velocity absorbed into the state: `x = [q; v]`, `v = q̇ − G u`,
-    /// `G = M⁻¹ f_c,rate`; outputs `q`, `D = 0`
-    /// (`seatdyn::system::LinearSystem::floor_state_space`). Driving `z0` alone (as
-    /// `control.ss` does) gives the frequency response.
+    /// `G = M⁻¹ f_c,rate`; outputs `q`, `D = 0` (`matrices --json`'s `state_space`, from
+    /// `seatdyn_app::matrices::state_space`). Driving `z0` alone (as `control.ss` does)
+    /// gives the frequency response.
     #[pyo3(signature = (**params))]
     fn state_space<'py>(
         &self,
@@ -197,26 +193,20 @@ impl Model {
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyTuple>> {
         let p = self.params(params)?;
-        let (ss, n) = py.detach(|| {
-            let sys = seatdyn::system::LinearSystem::new(&self.desc, &p);
-            (sys.floor_state_space(), sys.n)
-        });
-        let mut c = DMatrix::zeros(n, 2 * n);
-        c.view_mut((0, 0), (n, n)).fill_with_identity();
-        let d = DMatrix::zeros(n, ss.b.ncols());
+        let ss = py.detach(|| seatdyn_app::matrices::state_space(&self.desc, &p));
         PyTuple::new(
             py,
             [
-                array2(py, &ss.a),
-                array2(py, &ss.b),
-                array2(py, &c),
-                array2(py, &d),
+                rows(py, &ss.a),
+                rows(py, &ss.b),
+                rows(py, &ss.c),
+                rows(py, &ss.d),
             ],
         )
     }
 
-    /// Complex displacement response (frequencies × DOFs, m/m or rad/m) to unit floor
-    /// motion `input` ("x0" or "z0"), as `seatdyn frf --json`.
+    /// Complex displacement response (frequencies × DOFs, m/m or rad/m) to unit motion of
+    /// `input` (one of the model's inputs; x0 or z0 move every ground), as `seatdyn frf --json`.
     #[pyo3(signature = (freq_hz, input = "z0", **params))]
     fn frf<'py>(
         &self,
@@ -225,20 +215,18 @@ impl Model {
         input: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
-        let u =
-            seatdyn::frf::Input::named(&self.desc, input).map_err(|e| err(format!("input {e}")))?;
-        let f = grid(freq_hz)?;
-        let p = self.params(params)?;
-        let out = py.detach(|| {
-            let r = seatdyn::frf::FrequencyResponse::compute(&self.desc, &p, &f, u);
-            Array2::from_shape_fn((f.len(), self.desc.n_dof()), |(j, i)| {
-                let z = r.q[(i, j)];
-                Complex64::new(z.re, z.im)
-            })
+        let req = seatdyn_app::frf::Request {
+            input: input.to_string(),
+            freq_hz: grid(freq_hz)?,
+        };
+        let s = self.session(self.params(params)?);
+        let r = py
+            .detach(|| seatdyn_app::frf::run(&s, &req))
+            .map_err(app_err)?;
+        let out = Array2::from_shape_fn((r.freq_hz.len(), r.dof.len()), |(j, i)| {
+            let (re, im) = r.response.0[i].1[j];
+            Complex64::new(re, im)
         });
-        if out.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-            return Err(err("the response is not finite for these parameters"));
-        }
         Ok(out.into_pyarray(py))
     }
 
@@ -258,7 +246,7 @@ impl Model {
         py: Python<'py>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        analyses::modes(py, &self.desc, &self.params(params)?)
+        analyses::modes(py, &self.session(self.params(params)?))
     }
 
     /// The thesis's tone sum of absorbed power, as `seatdyn power --json`.
@@ -272,12 +260,8 @@ impl Model {
         dampers: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let f = match freq_hz {
-            Some(f) => grid(f)?,
-            None => seatdyn::power::thesis_grid(),
-        };
-        let opts = analyses::power_options(&self.desc, input, weighted, dampers)?;
-        analyses::power(py, &self.desc, &self.params(params)?, &f, &opts)
+        let req = analyses::power_request(&self.desc, input, freq_hz, weighted, dampers)?;
+        analyses::power(py, &self.session(self.params(params)?), &req)
     }
 
     /// The seat minimising the weighted absorbed power over the spec's design variables,
@@ -315,20 +299,25 @@ impl Model {
         output: &str,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let p = self.params(params)?;
-        let tf = py
-            .detach(|| seatdyn::transfer::of_model(&self.desc, &p, input, output))
-            .map_err(err)?;
-        let c = |v: &[seatdyn::C64]| -> Vec<Complex64> {
-            v.iter().map(|z| Complex64::new(z.re, z.im)).collect()
+        let req = seatdyn_app::tf::Request {
+            input: input.to_string(),
+            output: output.to_string(),
+            coefficients: false,
+        };
+        let s = self.session(self.params(params)?);
+        let t = py
+            .detach(|| seatdyn_app::tf::run(&s, &req))
+            .map_err(app_err)?;
+        let c = |v: &[(f64, f64)]| -> Vec<Complex64> {
+            v.iter().map(|&(re, im)| Complex64::new(re, im)).collect()
         };
         let d = PyDict::new(py);
-        d.set_item("poles", c(&tf.poles).into_pyarray(py))?;
-        d.set_item("zeros", c(&tf.zeros).into_pyarray(py))?;
+        d.set_item("poles", c(&t.poles).into_pyarray(py))?;
+        d.set_item("zeros", c(&t.zeros).into_pyarray(py))?;
         // A gain beyond double precision is inf here; gain_log10 is always its size.
-        d.set_item("gain", tf.gain.value())?;
-        d.set_item("gain_log10", tf.gain.log10())?;
-        if let (Some(num), Some(den)) = (tf.numerator(), tf.denominator()) {
+        d.set_item("gain", t.tf.gain.value())?;
+        d.set_item("gain_log10", t.gain_log10)?;
+        if let (Some(num), Some(den)) = (t.tf.numerator(), t.tf.denominator()) {
             d.set_item("numerator", num.into_pyarray(py))?;
             d.set_item("denominator", den.into_pyarray(py))?;
         }
@@ -522,7 +511,10 @@ impl Model {
     /// This model composed with the built-in quarter car, with the same overrides (those
     /// the composed model has: the seat's).
     fn on_quarter_car(&self, py: Python<'_>) -> PyResult<Model> {
-        let desc = py.detach(|| self.source.on_quarter_car()).map_err(err)?;
+        let desc = py
+            .detach(|| self.source.on_quarter_car())
+            .map_err(err)?
+            .desc;
         let ov = self.overrides.clone();
         Model::new(desc, self.source.clone(), ov)
     }
@@ -531,17 +523,16 @@ impl Model {
 /// A built-in model by name (`seatdyn.models()`), or a model spec file (YAML) by path.
 #[pyfunction]
 fn load(py: Python<'_>, name_or_path: &str) -> PyResult<Model> {
-    if let Some(desc) = seatdyn_models::by_name(name_or_path) {
-        return Model::new(desc, Source::Builtin(name_or_path.to_string()), Vec::new());
-    }
-    let path = std::path::Path::new(name_or_path);
-    if !path.exists() {
-        return Err(err(format!(
-            "`{name_or_path}` is neither a built-in model ({}) nor a spec file",
-            seatdyn_models::names().join(", ")
-        )));
-    }
-    let (desc, source) = py.detach(|| source::load_spec(name_or_path)).map_err(err)?;
+    let (desc, source) = if seatdyn_app::specs::model_path(name_or_path).is_some() {
+        let s = py
+            .detach(|| {
+                source::session(name_or_path, seatdyn_app::Vehicle::None, &source::read_disk)
+            })
+            .map_err(err)?;
+        (s.desc, Source::Builtin(name_or_path.to_string()))
+    } else {
+        py.detach(|| source::load_spec(name_or_path)).map_err(err)?
+    };
     Model::new(desc, source, Vec::new())
 }
 

@@ -3,10 +3,43 @@
 //! loader's `read` callback). A pickled model is this source plus its parameter overrides —
 //! no memory — so a worker on another machine rebuilds it without the files.
 
-use crate::{err, specs};
+use crate::{app_msg, err};
+use seatdyn_app::{LoadRequest, Session, Vehicle};
 use seatdyn_core::ModelDescription;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Mutex;
+
+/// The largest spec file read (as the CLI's bound): the shipped human model is 20 kB.
+const MAX_SPEC_BYTES: u64 = 4 << 20;
+
+/// Python's file reader: a regular file of at most [`MAX_SPEC_BYTES`], as UTF-8 (the
+/// application layer combines it with the embedded specs).
+pub fn read_disk(p: &Path) -> std::io::Result<String> {
+    use std::io::{Error, ErrorKind};
+    let meta = std::fs::metadata(p)?;
+    if !meta.is_file() || meta.len() > MAX_SPEC_BYTES {
+        return Err(Error::new(
+            ErrorKind::InvalidInput,
+            "not a regular file of at most 4 MiB",
+        ));
+    }
+    std::fs::read_to_string(p)
+}
+
+/// A model resolved by the application layer, as the CLI resolves it (no overrides:
+/// the Python `Model` keeps its own, for pickling).
+pub fn session(
+    model: &str,
+    vehicle: Vehicle,
+    read: &seatdyn_app::specs::Read,
+) -> Result<Session, String> {
+    let req = LoadRequest {
+        model,
+        vehicle,
+        ..Default::default()
+    };
+    Session::load(&req, read).map_err(app_msg)
+}
 
 /// What `load` was given, and for a spec path every file read, in the order read.
 #[derive(Clone, Debug)]
@@ -17,8 +50,6 @@ pub enum Source {
         files: Vec<(String, String)>,
     },
 }
-
-type Reader<'a> = dyn Fn(&Path) -> std::io::Result<String> + Sync + 'a;
 
 impl Source {
     /// The name or path `load` was given.
@@ -44,30 +75,12 @@ impl Source {
     /// The model composed with the built-in quarter car below the seat: a built-in seat from
     /// the embedded specs, a spec seat from its recorded files (the vehicle, not recorded,
     /// from disk or the embedded copy, as the CLI reads it).
-    pub fn on_quarter_car(&self) -> Result<ModelDescription, String> {
-        let (path, reader): (String, Box<Reader>) = match self {
-            Source::Builtin(name) => {
-                let p = specs::model_path(name)
-                    .ok_or_else(|| format!("built-in model `{name}` has no embedded spec"))?;
-                (p, Box::new(specs::read))
-            }
-            Source::Spec { path, .. } => (
-                path.clone(),
-                Box::new(|p: &Path| match self.recorded(p) {
-                    Some(t) => Ok(t),
-                    None => specs::read_disk_first(p),
-                }),
-            ),
+    pub fn on_quarter_car(&self) -> Result<Session, String> {
+        let replay = |p: &Path| match self.recorded(p) {
+            Some(t) => Ok(t),
+            None => read_disk(p),
         };
-        let model = seatdyn_spec::load_model_composed(
-            Path::new(&path),
-            &[PathBuf::from(specs::QUARTER_CAR)],
-            &*reader,
-        )
-        .map_err(|e| e.to_string())?;
-        Ok(seatdyn_derive::derive(&model)
-            .map_err(|e| e.to_string())?
-            .description)
+        session(self.given(), Vehicle::QuarterCar, &replay)
     }
 }
 
@@ -75,12 +88,12 @@ impl Source {
 pub fn load_spec(path: &str) -> Result<(ModelDescription, Source), String> {
     let files = Mutex::new(Vec::new());
     let read = |p: &Path| {
-        let text = specs::read_disk_first(p)?;
+        let text = read_disk(p)?;
         let mut f = files.lock().expect("the recorder is not poisoned");
         f.push((p.to_string_lossy().into_owned(), text.clone()));
         Ok(text)
     };
-    let desc = derive_with(path, &read)?;
+    let desc = session(path, Vehicle::None, &read)?.desc;
     let files = files.into_inner().expect("the recorder is not poisoned");
     let source = Source::Spec {
         path: path.to_string(),
@@ -95,20 +108,13 @@ pub fn rebuild_spec(path: &str, files: &[(String, String)]) -> Result<ModelDescr
         let key = p.to_string_lossy();
         match files.iter().find(|(f, _)| *f == key) {
             Some((_, t)) => Ok(t.clone()),
-            None => Err(std::io::Error::new(
-                std::io::ErrorKind::NotFound,
+            // Not `NotFound`: the file existed when pickled, it is the record that lacks it.
+            None => Err(std::io::Error::other(
                 "not among the files recorded in the pickled model",
             )),
         }
     };
-    derive_with(path, &read)
-}
-
-fn derive_with(path: &str, read: &Reader) -> Result<ModelDescription, String> {
-    let model = seatdyn_spec::load_model_with(Path::new(path), read).map_err(|e| e.to_string())?;
-    Ok(seatdyn_derive::derive(&model)
-        .map_err(|e| e.to_string())?
-        .description)
+    Ok(session(path, Vehicle::None, &read)?.desc)
 }
 
 /// A pickled source's tuple back into a source (the inverse of `Model.__reduce__`'s state).
@@ -119,11 +125,14 @@ pub fn source_from_state(
 ) -> pyo3::PyResult<(ModelDescription, Source)> {
     match kind {
         "builtin" => {
-            let desc = seatdyn_models::by_name(&given).ok_or_else(|| {
-                err(format!(
+            if seatdyn_app::specs::model_path(&given).is_none() {
+                return Err(err(format!(
                     "pickled model: `{given}` is not a built-in model of this seatdyn"
-                ))
-            })?;
+                )));
+            }
+            let desc = session(&given, Vehicle::None, &read_disk)
+                .map_err(err)?
+                .desc;
             Ok((desc, Source::Builtin(given)))
         }
         "spec" => {

@@ -143,8 +143,13 @@ def test_bad_input_is_a_value_error():
     m = seatdyn.load("case3-21")
     with pytest.raises(ValueError, match="x0 or z0"):
         m.frf([1.0], "y0")
-    with pytest.raises(ValueError, match="positive"):
+    # The CLI's --freq bounds (docs/reliability.md), from the one check both call.
+    with pytest.raises(ValueError, match=r"must lie in \[0.01, 10000\] Hz"):
         m.frf([-1.0], "z0")
+    with pytest.raises(ValueError, match="increasing order"):
+        m.frf([2.0, 1.0], "z0")
+    # The CLI's grid grammar, log-spaced too.
+    assert len(m.frf("log:0.5:80:7", "z0")) == 7
 
 
 @pytest.mark.parametrize("vehicle", [True, False])

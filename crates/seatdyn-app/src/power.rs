@@ -103,3 +103,9 @@ pub fn run(s: &Session, req: &Request) -> Result<ToneSum> {
             .collect(),
     })
 }
+
+/// `total_w` of [`run`] alone, for a batch of designs (Python's `power_batch`): the same
+/// runtime call, without the split by axis.
+pub fn total(desc: &seatdyn_core::ModelDescription, p: &[f64], req: &Request) -> f64 {
+    absorbed_power(desc, p, &req.freq_hz, &req.options).total()
+}

@@ -28,6 +28,9 @@ pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
         gravity: gravity_requested(),
         ..req.clone()
     };
+    if let Some(why) = dangling_link(req.model) {
+        return Err(why);
+    }
     match Session::load(&req, &crate::files::read_spec) {
         Ok(s) => {
             for d in &s.diagnostics {
@@ -38,7 +41,6 @@ pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
             }
             Ok(s)
         }
-        Err(seatdyn_app::Error::NotAModel { given, message }) => Err(not_a_model(&given, message)),
         Err(e) => Err(e.to_string()),
     }
 }
@@ -100,16 +102,15 @@ pub fn mark_operating_point(l: &Loaded, out: &mut serde_json::Value) {
     }
 }
 
-/// Why `arg` names no model: a link that resolves to nothing (a loop, a missing target) is
-/// said to be one, not called an unknown name (only the CLI looks at the file system).
-fn not_a_model(arg: &str, message: String) -> String {
+/// A link that resolves to nothing (a loop, a missing target) is said to be one, not
+/// called an unknown name (only the CLI looks at the file system).
+fn dangling_link(arg: &str) -> Option<String> {
     let path = std::path::Path::new(arg);
-    if std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
-        let why = match std::fs::metadata(path) {
-            Err(e) => e.to_string(),
-            Ok(_) => "it cannot be read".into(),
-        };
-        return format!("`{arg}` is a symbolic link that does not resolve to a spec file: {why}");
+    if !std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink()) {
+        return None;
     }
-    message
+    let why = std::fs::metadata(path).err()?;
+    Some(format!(
+        "`{arg}` is a symbolic link that does not resolve to a spec file: {why}"
+    ))
 }
