@@ -20,6 +20,7 @@ pub mod matrices;
 pub mod models;
 pub mod modes;
 pub mod power;
+pub mod ride;
 pub mod tf;
 
 pub use error::{Error, Result};

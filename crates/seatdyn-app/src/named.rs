@@ -4,8 +4,14 @@
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
 /// Values by name, in order; serialises as a map.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Named<T>(pub Vec<(String, T)>);
+
+impl<T> Default for Named<T> {
+    fn default() -> Self {
+        Named(Vec::new())
+    }
+}
 
 impl<T> Named<T> {
     /// The value of `name`, if present.

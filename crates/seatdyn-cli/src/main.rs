@@ -243,6 +243,7 @@ fn ride(
     req: &ride_cmd::Request,
 ) -> Result<(), String> {
     validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
+    let app = req.to_app()?;
     let veh = if no_vehicle || req.floor_accel.is_some() {
         None
     } else {
@@ -250,9 +251,9 @@ fn ride(
     };
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
     if veh.is_some() {
-        seatdyn::wheels::check_seat_on_vehicle(&l.desc)?;
+        seatdyn_app::ride::check_on_vehicle(&l)?;
     }
-    let out = ride_cmd::run(&l, req)?;
+    let out = ride_cmd::run(&l, req, &app)?;
     validate::whole(&out)?;
     match out_fmt {
         csv_out::Out::Json => println!("{out}"),

@@ -1,0 +1,229 @@
+//! The floor motion the occupant rides on: a measured record, a synthetic ISO 8608 road
+//! (with its exact PSD) under the floor axes, or the road under each wheel input of a model
+//! with named inputs (delayed by the wheelbase over the speed).
+
+use super::{Request, Text};
+use crate::error::{analysis, Error, Result};
+use crate::Session;
+use seatdyn::ride::{
+    random_grid, road_spectrum, spectrum, wheel_delays, RandomInput, RideSpectrum,
+};
+use seatdyn::road::{synthesize, RoadClass, RoadPsd};
+
+/// `x,psd` rows (one-sided) from CSV text; `#` comments and a header allowed.
+pub fn psd_table(file: &Text) -> Result<Vec<(f64, f64)>> {
+    let path = &file.name;
+    let mut v = Vec::new();
+    let mut header_seen = false;
+    for (i, line) in file.text.lines().enumerate() {
+        let l = line.trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        let first = !std::mem::replace(&mut header_seen, true);
+        let cols: Vec<&str> = l.split(',').map(str::trim).collect();
+        match (
+            cols.first().and_then(|x| x.parse::<f64>().ok()),
+            cols.get(1).and_then(|x| x.parse::<f64>().ok()),
+        ) {
+            (Some(f), Some(s)) if f > 0.0 && s >= 0.0 && f.is_finite() && s.is_finite() => {
+                v.push((f, s))
+            }
+            // The first line that is not a comment may be a header.
+            _ if first => {}
+            _ => {
+                return Err(Error::Analysis(format!(
+                    "{path}:{}: expected two numbers `x,psd` with x > 0 and psd > 0 (log-log interpolation)",
+                    i + 1
+                )))
+            }
+        }
+    }
+    if v.len() < 2 {
+        return Err(Error::Analysis(format!("{path}: needs at least two rows")));
+    }
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(v)
+}
+
+/// A floor record through the one record reader (`iso2631`'s): columns by name and unit,
+/// means removed (a static offset integrated twice is a parabola, not a floor motion). The
+/// x column may be absent (vertical only); a y column is refused, as the model is planar.
+fn floor_record(file: &Text) -> Result<FloorRecord> {
+    use seatdyn::iso2631::Axis;
+    let path = &file.name;
+    let mut rec = seatdyn::record_csv::parse(&file.text, path).map_err(analysis)?;
+    let bad = |m: String| Error::option("--floor-accel", m);
+    if rec.axis(Axis::Y).is_some() {
+        return Err(bad(format!(
+            "--floor-accel {path}: the model is planar (x, z): drop the lateral `ay_*` column"
+        )));
+    }
+    let n = rec.axes[0].1.len();
+    if n < 16 {
+        return Err(bad(format!("{path}: needs at least 16 samples")));
+    }
+    let means = rec.remove_means();
+    let mean = |a: Axis| means.iter().find(|m| m.0 == a).map_or(0.0, |m| m.1);
+    let az = rec.axis(Axis::Z).ok_or_else(|| {
+        bad(format!(
+            "--floor-accel {path}: no vertical column (`az_m_s2` or `az_g`)"
+        ))
+    })?;
+    let ax = rec.axis(Axis::X).map_or(vec![0.0; n], <[f64]>::to_vec);
+    Ok(FloorRecord {
+        dt: 1.0 / rec.fs_hz,
+        ax,
+        az: az.to_vec(),
+        means: [mean(Axis::X), mean(Axis::Z)],
+    })
+}
+
+/// A floor record as `ride` uses it: `dt`, `ax`, `az` (means removed) and those means.
+struct FloorRecord {
+    dt: f64,
+    ax: Vec<f64>,
+    az: Vec<f64>,
+    means: [f64; 2],
+}
+
+/// The floor motion the occupant rides on.
+pub struct FloorInput {
+    /// The exact random response to the road PSD (none for a measured record).
+    pub spec: Option<RideSpectrum>,
+    /// Floor displacement histories, fore-aft and vertical.
+    pub x0: Vec<f64>,
+    pub z0: Vec<f64>,
+    /// Sample interval (s).
+    pub dt: f64,
+    /// The measured floor acceleration `[ax, az]`, if the ride replays one.
+    pub measured_floor: Option<[Vec<f64>; 2]>,
+    /// The means removed from that record, x and z (m/s²).
+    pub floor_means: Option<[f64; 2]>,
+    /// A model with named inputs on a road: one history per input (the wheels the road
+    /// profile, delayed by the wheelbase over the speed; the other inputs at rest).
+    pub wheels: Option<Vec<Vec<f64>>>,
+}
+
+/// The road's spatial PSD: the user's table, or the ISO 8608 class.
+pub fn road(r: &Request) -> Result<RoadPsd> {
+    match &r.road_psd {
+        Some(file) => RoadPsd::table(&psd_table(file)?)
+            .map_err(|e| Error::Analysis(format!("{}: {e}", file.name))),
+        None => Ok(RoadPsd::class(
+            RoadClass::parse(&r.road).map_err(|e| Error::option("--road", e.to_string()))?,
+        )),
+    }
+}
+
+/// Inputs: a measured floor record, or a synthetic road (with its exact PSD) at speed `v`
+/// (m/s).
+pub fn floor_input(s: &Session, r: &Request, v: f64) -> Result<FloorInput> {
+    let grid = random_grid(400);
+    let road = road(r)?;
+    let fore = r.fore_aft_psd.as_ref().map(psd_table).transpose()?;
+    if r.floor_accel.is_none() && s.desc.inputs != seatdyn_core::ModelInput::defaults() {
+        if r.fore_aft_psd.is_some() {
+            return Err(Error::option(
+                "--fore-aft-psd",
+                format!(
+                    "--fore-aft-psd: model `{}` declares its own inputs; the road drives its vertical wheel inputs only",
+                    s.desc.name
+                ),
+            ));
+        }
+        return wheel_input(s, r, v, &road, &grid);
+    }
+    if let Some(file) = &r.floor_accel {
+        let rec = floor_record(file)?;
+        let (x0, z0) = (
+            seatdyn::signal::displacement_from_acceleration(&rec.ax, rec.dt),
+            seatdyn::signal::displacement_from_acceleration(&rec.az, rec.dt),
+        );
+        return Ok(FloorInput {
+            spec: None,
+            x0,
+            z0,
+            dt: rec.dt,
+            measured_floor: Some([rec.ax, rec.az]),
+            floor_means: Some(rec.means),
+            wheels: None,
+        });
+    }
+    let fore_fn = fore.clone().map(seatdyn::signal::log_log_table);
+    let zero = |_: f64| 0.0;
+    let z_fn = |f: f64| road.temporal(f, v);
+    let xf: &dyn Fn(f64) -> f64 = match &fore_fn {
+        Some(f) => f,
+        None => &zero,
+    };
+    let input = RandomInput { x0: xf, z0: &z_fn };
+    let spec = spectrum(&s.desc, &s.params, &input, &grid).map_err(analysis)?;
+    let dt = 1.0 / r.fs_hz;
+    let z0 = synthesize(&road, v, r.duration_s, dt, r.seed).map_err(analysis)?;
+    let x0 = match &fore {
+        Some(t) => {
+            // A temporal PSD S(f) is the spatial G(n = f/v) = S v at speed v.
+            let spatial: Vec<(f64, f64)> = t.iter().map(|(f, s)| (f / v, s * v)).collect();
+            let psd = RoadPsd::table(&spatial).map_err(analysis)?;
+            synthesize(&psd, v, r.duration_s, dt, r.seed.wrapping_add(0x5eed)).map_err(analysis)?
+        }
+        None => vec![0.0; z0.len()],
+    };
+    Ok(FloorInput {
+        spec: Some(spec),
+        x0,
+        z0,
+        dt,
+        measured_floor: None,
+        floor_means: None,
+        wheels: None,
+    })
+}
+
+/// The road under a model with named inputs: the exact coherent spectrum (cross-spectra
+/// from the wheelbase delays) and one synthetic history per input, the road profile seen
+/// by each wheel `τ = Δx / v` after the most forward one.
+fn wheel_input(
+    s: &Session,
+    r: &Request,
+    v: f64,
+    road: &RoadPsd,
+    grid: &[f64],
+) -> Result<FloorInput> {
+    let z_fn = |f: f64| road.temporal(f, v);
+    let spec = road_spectrum(&s.desc, &s.params, &z_fn, v, grid).map_err(analysis)?;
+    let delays = wheel_delays(&s.desc, v).map_err(analysis)?;
+    let dt = 1.0 / r.fs_hz;
+    let lag: Vec<Option<usize>> = delays
+        .iter()
+        .map(|d| d.map(|t| (t / dt).round() as usize))
+        .collect();
+    let max_lag = lag.iter().flatten().copied().max().unwrap_or(0);
+    let profile =
+        synthesize(road, v, r.duration_s + max_lag as f64 * dt, dt, r.seed).map_err(analysis)?;
+    let n = profile.len().saturating_sub(max_lag);
+    // Sample k of a wheel lagging by d samples is the lead wheel's sample k − d.
+    let sign = s.desc.rigid_input(1);
+    let wheels: Vec<Vec<f64>> = lag
+        .iter()
+        .zip(&sign)
+        .map(|(d, s)| match d {
+            Some(d) => profile[max_lag - d..max_lag - d + n]
+                .iter()
+                .map(|x| s * x)
+                .collect(),
+            None => vec![0.0; n],
+        })
+        .collect();
+    let lead = lag.iter().position(|d| *d == Some(0)).unwrap_or(0);
+    Ok(FloorInput {
+        spec: Some(spec),
+        x0: vec![0.0; n],
+        z0: wheels[lead].clone(),
+        dt,
+        measured_floor: None,
+        floor_means: None,
+        wheels: Some(wheels),
+    })
+}
