@@ -3,7 +3,7 @@
 //! and checked exactly as a single call builds it from keywords, and goes through the same
 //! runtime function, so every number equals the per-call one bit for bit.
 
-use crate::{analyses, app_msg, err, param_index, ride, ride::Road, Model};
+use crate::{analyses, app_msg, err, param_index, ride, Model};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -123,24 +123,25 @@ pub fn ride_columns<'py>(
     desc: &ModelDescription,
     base: &[f64],
     d: &Designs,
-    road: &Road,
+    road: &seatdyn_app::ride::Request,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let rows = d.map(py, desc, base, |p| road.spectrum(desc, p))?;
+    let rows = d.map(py, desc, base, |p| {
+        ride::spectrum(&seatdyn_app::Session::of(desc.clone(), p.to_vec()), road)
+    })?;
     let out = PyDict::new(py);
-    let col = |f: &dyn Fn(&seatdyn::ride::RideSpectrum) -> f64| -> Vec<f64> {
-        rows.iter().map(f).collect()
-    };
+    type Row = (seatdyn::ride::RideSpectrum, f64, f64);
+    let col = |f: &dyn Fn(&Row) -> f64| -> Vec<f64> { rows.iter().map(f).collect() };
     if let Some(first) = rows.first() {
-        for (i, c) in first.channels.iter().enumerate() {
-            let v = col(&|s| s.a_w[i]);
+        for (i, c) in first.0.channels.iter().enumerate() {
+            let v = col(&|s| s.0.a_w[i]);
             out.set_item(format!("a_w_m_s2.{}", c.name), v.into_pyarray(py))?;
         }
     }
-    out.set_item("vtv_m_s2", col(&|s| s.vtv).into_pyarray(py))?;
-    out.set_item("health_a_w_m_s2", col(&|s| s.health_a_w).into_pyarray(py))?;
+    out.set_item("vtv_m_s2", col(&|s| s.1).into_pyarray(py))?;
+    out.set_item("health_a_w_m_s2", col(&|s| s.2).into_pyarray(py))?;
     out.set_item(
         "absorbed_power_w",
-        col(&|s| s.absorbed_power_w).into_pyarray(py),
+        col(&|s| s.0.absorbed_power_w).into_pyarray(py),
     )?;
     Ok(out)
 }
@@ -182,7 +183,7 @@ impl Model {
         speed_kmh: f64,
         vehicle: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let road = ride::Road::new(road, speed_kmh)?;
+        let road = ride::request(road, speed_kmh, 1.0, 1)?;
         let on;
         let m = if vehicle {
             on = self.on_quarter_car(py)?;

@@ -57,7 +57,7 @@ pub(crate) fn app_msg(e: seatdyn_app::Error) -> String {
             .replacen("--param: ", "", 1)
             .replacen("--param ", "parameter ", 1),
         Some("--freq") => m.replacen("--freq", "freq_hz", 1),
-        Some(o) => m.replacen(o, o.trim_start_matches('-'), 1),
+        Some(o) => m.replacen(o, &o.trim_start_matches('-').replace('-', "_"), 1),
         None => m,
     }
 }
@@ -324,28 +324,37 @@ impl Model {
         Ok(d)
     }
 
-    /// The ride on an ISO 8608 road (`seatdyn ride --road R --speed-kmh V`, its
-    /// frequency-domain numbers); `vehicle=False` is `--no-vehicle`. Parameters apply to
-    /// the seat model (not the vehicle's).
-    #[pyo3(signature = (road = "C", speed_kmh = 60.0, vehicle = true, **params))]
+    /// The ride on an ISO 8608 road (`seatdyn ride --road R --speed-kmh V --duration-s T
+    /// --seed N --json`); `vehicle=False` is `--no-vehicle`. Parameters apply to the seat
+    /// model (not the vehicle's).
+    #[pyo3(signature = (road = "C", speed_kmh = 60.0, vehicle = true, duration_s = 600.0, seed = 1, **params))]
+    #[allow(clippy::too_many_arguments)]
     fn ride<'py>(
         &self,
         py: Python<'py>,
         road: &str,
         speed_kmh: f64,
         vehicle: bool,
+        duration_s: f64,
+        seed: u64,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let road = ride::Road::new(road, speed_kmh)?;
-        if !vehicle {
-            let p = self.params(params)?;
-            let s = py.detach(|| road.spectrum(&self.desc, &p)).map_err(err)?;
-            return ride::dict(py, &self.desc, &s);
+        let req = ride::request(road, speed_kmh, duration_s, seed)?;
+        let on;
+        let m = if vehicle {
+            on = self.on_quarter_car(py)?;
+            &on
+        } else {
+            self
+        };
+        let s = m.session(m.params(params)?);
+        if vehicle {
+            seatdyn_app::ride::check_on_vehicle(&s).map_err(app_err)?;
         }
-        let on = self.on_quarter_car(py)?;
-        let p = on.params(params)?;
-        let s = py.detach(|| road.spectrum(&on.desc, &p)).map_err(err)?;
-        ride::dict(py, &on.desc, &s)
+        let r = py
+            .detach(|| seatdyn_app::ride::run(&s, &req))
+            .map_err(app_err)?;
+        ride::dict(py, &r)
     }
 
     /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI; `names` may

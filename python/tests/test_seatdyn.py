@@ -155,17 +155,26 @@ def test_bad_input_is_a_value_error():
 @pytest.mark.parametrize("vehicle", [True, False])
 def test_ride_is_the_cli_ride_frequency_domain(vehicle):
     m = seatdyn.load("case3-21")
-    ours = m.ride("D", 50.0, vehicle=vehicle)
-    args = ["ride", "case3-21", "--road", "D", "--speed-kmh", "50", "--duration-s", "2", "--json"]
+    ours = m.ride("D", 50.0, vehicle=vehicle, duration_s=2.0, seed=3)
+    args = ["ride", "case3-21", "--road", "D", "--speed-kmh", "50", "--duration-s", "2",
+            "--seed", "3", "--json"]
     theirs = cli(*(args + ([] if vehicle else ["--no-vehicle"])))
+    # The time-domain metrics too (issue 21: Python's ride lacked VDV and MTVV): the same
+    # seeded road through the same simulation, so the same numbers exactly.
+    for k in ("vdv_m_s1_75", "mtvv_per_channel_m_s2", "crest_factor_per_channel",
+              "a_w_time_domain_m_s2"):
+        assert ours[k] == theirs[k], k
+    for k in ("mtvv_m_s2", "crest_factor", "duration_s", "absorbed_power_time_domain_w",
+              "comfort"):
+        assert ours[k] == theirs[k], k
     assert ours["a_w_m_s2"] == theirs["a_w_m_s2"]
     assert ours["absorbed_power_w"] == theirs["absorbed_power_w"]
     assert ours["dof_rms"] == theirs["dof_rms"]
-    assert ours["vtv_m_s2"] == pytest.approx(theirs["vtv_m_s2"], rel=1e-12)
-    assert ours["health_a_w_m_s2"] == pytest.approx(theirs["health_a_w_m_s2"], rel=1e-12)
+    assert ours["vtv_m_s2"] == theirs["vtv_m_s2"]
+    assert ours["health_a_w_m_s2"] == theirs["health_a_w_m_s2"]
     for ax, v in theirs["seat_value_percent"].items():
         if isinstance(v, float):
-            assert ours["seat_value_percent"][ax] == pytest.approx(v, rel=1e-12)
+            assert ours["seat_value_percent"][ax] == v
 
 
 def test_named_inputs_by_name_and_the_rigid_floor_by_superposition():

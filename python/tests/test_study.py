@@ -96,7 +96,7 @@ def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
     assert list(out.columns[:len(table.columns)]) == list(table.columns)
     for i, row in enumerate(table.to_dict("records")):
         road, speed = row.pop("road"), row.pop("speed_kmh")
-        one = m.ride(road, speed, **row)
+        one = m.ride(road, speed, duration_s=1.0, **row)
         assert out["vtv_m_s2"][i] == one["vtv_m_s2"]
         assert out["health_a_w_m_s2"][i] == one["health_a_w_m_s2"]
         assert out["absorbed_power_w"][i] == one["absorbed_power_w"]
@@ -107,7 +107,7 @@ def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
     bad.loc[29, "C_sv1"] = -1.0
     with pytest.raises(ValueError, match="X row 29: parameter C_sv1=-1"):
         seatdyn.study.run(None, bad, model=m, fn="ride", chunk_size=5)
-    with pytest.raises(ValueError, match="speed_kmh must be in"):
+    with pytest.raises(ValueError, match="speed_kmh NaN: use 1 to 500 km/h"):
         seatdyn.study.run(None, table.assign(speed_kmh=np.nan), model=m, fn="ride")
     with pytest.raises(ValueError, match="both set it"):
         seatdyn.study.run(None, table, model=m, fn="ride", road="C")

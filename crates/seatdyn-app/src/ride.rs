@@ -10,7 +10,7 @@ use crate::error::{analysis, Error, Result};
 use crate::{Named, Session};
 use seatdyn::iso2631::{self, Rule};
 use seatdyn::ride::{
-    random_grid, spectrum, wheel_delays, History, RandomInput, RideSpectrum, Simulator,
+    random_grid, spectrum, wheel_delays, Channel, History, RandomInput, RideSpectrum, Simulator,
 };
 use serde::Serialize;
 
@@ -194,17 +194,7 @@ pub fn run(s: &Session, r: &Request) -> Result<Ride> {
     let (sim, hist) = simulate(s, f.dt, &f.x0, &f.z0, f.wheels.as_deref())?;
     let fs = 1.0 / f.dt;
     let m = metrics::channel_metrics(&sim, &hist, f.spec.as_ref(), fs)?;
-    let vtv = m
-        .aw_vals
-        .iter()
-        .map(|(c, a)| (c.k_comfort * a).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let health_a_w = m
-        .aw_vals
-        .iter()
-        .filter_map(|(c, a)| c.k_health.map(|k| k * a))
-        .fold(0.0, f64::max);
+    let (vtv, health_a_w) = combined(m.aw_vals.iter().map(|(c, a)| (c, *a)));
     let power = f
         .spec
         .as_ref()
@@ -310,6 +300,20 @@ pub fn run(s: &Session, r: &Request) -> Result<Ride> {
         spectrum: f.spec,
         history,
     })
+}
+
+/// The vibration total value (ISO 2631-1 eq. 10, comfort factors) and the health value
+/// (the largest `k a_w` of the health channels) from each channel's weighted r.m.s.
+pub fn combined<'a>(aw: impl Iterator<Item = (&'a Channel, f64)> + Clone) -> (f64, f64) {
+    let vtv = aw
+        .clone()
+        .map(|(c, a)| (c.k_comfort * a).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let health = aw
+        .filter_map(|(c, a)| c.k_health.map(|k| k * a))
+        .fold(0.0, f64::max);
+    (vtv, health)
 }
 
 /// The frequency-domain part of the ride alone (exact from the road PSD, no simulation):
