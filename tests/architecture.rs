@@ -199,9 +199,10 @@ fn crate_dependencies_follow_the_pipeline() {
         "seatdyn-chart",
         "seatdyn-report",
         "seatdyn-export",
+        "seatdyn-app",
         "seatdyn-cli",
     ];
-    let must_not: [(&str, &[&str]); 8] = [
+    let must_not: [(&str, &[&str]); 9] = [
         ("seatdyn-core", &all),
         ("seatdyn-chart", &all),
         (
@@ -264,6 +265,19 @@ fn crate_dependencies_follow_the_pipeline() {
             ],
         ),
         ("seatdyn-cli", &["seatdyn-codegen"]),
+        // The application layer sits below every front end and knows no format: results
+        // derive `Serialize`, and only the outermost crate picks JSON (docs/architecture.md).
+        (
+            "seatdyn-app",
+            &[
+                "seatdyn-codegen",
+                "seatdyn-report",
+                "seatdyn-chart",
+                "seatdyn-export",
+                "seatdyn-cli",
+                "serde_json",
+            ],
+        ),
     ];
     let root = root();
     for (krate, forbidden) in must_not {
@@ -273,5 +287,23 @@ fn crate_dependencies_follow_the_pipeline() {
                 "{krate} must not depend on {dep}"
             );
         }
+    }
+}
+
+/// The application layer is used by the front ends only (the CLI here; the Python package
+/// in its own workspace): no library crate below it may depend on it.
+#[test]
+fn only_the_front_ends_depend_on_the_app_layer() {
+    let root = root();
+    for e in std::fs::read_dir(root.join("crates")).unwrap().flatten() {
+        let krate = e.file_name().to_string_lossy().to_string();
+        if krate == "seatdyn-cli" {
+            continue;
+        }
+        let deps = dependencies(&e.path().join("Cargo.toml"));
+        assert!(
+            !deps.iter().any(|d| d == "seatdyn-app"),
+            "{krate} depends on seatdyn-app, which sits above it"
+        );
     }
 }

@@ -251,3 +251,7 @@ fn unsafe_code_is_forbidden_but_in_the_runtime_kernels() {
         }
     }
 }
+
+/// The application layer's rules (issue 21 item 1): what the CLI and Python may compute.
+#[path = "house_rules/app_layer.rs"]
+mod app_layer;

@@ -15,6 +15,8 @@ pub mod options;
 pub mod session;
 pub mod specs;
 
+// Commands: one module each, a request and a `Serialize` result (the architecture test
+// checks each has a CLI subcommand and a docs/json.md section).
 pub mod frf;
 pub mod matrices;
 pub mod models;
