@@ -11,11 +11,13 @@ use std::path::Path;
 /// CLI files that only render: every command they serve is computed by `seatdyn_app`.
 const CLI_RENDERERS: &[&str] = &[
     "analysis.rs",
+    "bio_cmd.rs",
     "frf_cmd.rs",
     "matrices_cmd.rs",
     "model.rs",
     "models_cmd.rs",
     "ride_cmd.rs",
+    "statics_cmd.rs",
     "tf_cmd.rs",
 ];
 
@@ -23,7 +25,6 @@ const CLI_RENDERERS: &[&str] = &[
 /// a new command is an app module and a renderer (docs/architecture.md, "Where to add
 /// things"), so a new `*_cmd.rs` must be listed in [`CLI_RENDERERS`].
 const CLI_NOT_YET_MOVED: &[&str] = &[
-    "bio_cmd.rs",
     "compare_cmd.rs",
     "export_cmd.rs",
     "fit_cmd.rs",
@@ -33,7 +34,6 @@ const CLI_NOT_YET_MOVED: &[&str] = &[
     "power_cmd.rs",
     "robust_cmd.rs",
     "simulate_cmd.rs",
-    "statics_cmd.rs",
     "sweep_cmd.rs",
 ];
 
@@ -156,7 +156,7 @@ fn the_cli_renders_what_the_app_computes() {
         }
     }
     // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 12);
+    assert!(CLI_NOT_YET_MOVED.len() <= 10);
 }
 
 #[test]

@@ -17,12 +17,14 @@ pub mod specs;
 
 // Commands: one module each, a request and a `Serialize` result (the architecture test
 // checks each has a CLI subcommand and a docs/json.md section).
+pub mod bio;
 pub mod frf;
 pub mod matrices;
 pub mod models;
 pub mod modes;
 pub mod power;
 pub mod ride;
+pub mod statics;
 pub mod tf;
 
 pub use error::{Error, Result};

@@ -1,64 +1,13 @@
 //! `seatdyn bio`: apparent mass, driving-point impedance and seat-to-head transmissibility
-//! at the spec's tagged seat pan and head (thesis §1.4; ISO 5982 quantities).
+//! at the spec's tagged seat pan and head (thesis §1.4; ISO 5982 quantities), rendered:
+//! the numbers are `seatdyn_app::bio`'s.
 
 use crate::analysis::parse_grid;
 use crate::model::Loaded;
-use seatdyn::biodynamic::{biodynamics, Biodynamics};
+use seatdyn::biodynamic::Biodynamics;
 use seatdyn::C64;
-use serde_json::{json, Value};
 
 const AXES: [&str; 2] = ["x", "z"];
-
-fn pairs(v: &[C64]) -> Value {
-    v.iter().map(|c| json!([c.re, c.im])).collect()
-}
-
-fn per_axis(v: &[Vec<C64>; 2]) -> Value {
-    json!({"x": pairs(&v[0]), "z": pairs(&v[1])})
-}
-
-/// The axes along which the seat pan moves (a quantity over its motion is defined).
-fn moving(v: &[Vec<C64>; 2], moves: [bool; 2]) -> Value {
-    let mut m = serde_json::Map::new();
-    for (a, ax) in AXES.iter().enumerate() {
-        if moves[a] {
-            m.insert(ax.to_string(), pairs(&v[a]));
-        }
-    }
-    Value::Object(m)
-}
-
-fn to_json(l: &Loaded, b: &Biodynamics) -> Value {
-    let mut out = json!({
-        "model": l.desc.name,
-        "freq_hz": b.freq_hz,
-        "apparent_mass_kg": per_axis(&b.apparent_mass),
-        "impedance_n_s_m": per_axis(&b.impedance),
-        "driving_point": {
-            "apparent_mass_kg": moving(&b.apparent_mass_seat, b.seat_moves),
-            "impedance_n_s_m": moving(&b.impedance_seat, b.seat_moves),
-        },
-        "definitions": {
-            "apparent_mass_kg": "seat-pan force on the occupant / floor acceleration, per input axis",
-            "impedance_n_s_m": "seat-pan force on the occupant / floor velocity, per input axis",
-            "driving_point": "the same over the seat-pan surface's motion",
-            "stht": "head motion / seat-pan surface motion; first letter the head axis, second the input axis",
-            "undefined": "quantities over the seat-pan surface's motion along an axis it does not move along (a cushion without x motion) are left out",
-        },
-    });
-    if let Some(t) = &b.stht {
-        let mut m = serde_json::Map::new();
-        for (h, hx) in AXES.iter().enumerate() {
-            for (i, ix) in AXES.iter().enumerate() {
-                if b.seat_moves[i] {
-                    m.insert(format!("{hx}{ix}"), pairs(&t[h][i]));
-                }
-            }
-        }
-        out["stht"] = Value::Object(m);
-    }
-    out
-}
 
 /// Columns of the CSV and text outputs: name, unit, values.
 fn columns(b: &Biodynamics) -> Vec<(String, &'static str, &[C64])> {
@@ -150,16 +99,17 @@ pub enum Format {
     Csv,
 }
 
+/// `seatdyn bio` (computed by `seatdyn_app::bio`) as text, JSON or CSV.
 pub fn run(l: &Loaded, freq: &str, format: Format) -> Result<String, String> {
-    let f = parse_grid(freq)?;
-    let b = biodynamics(&l.desc, &l.params, &f).map_err(|e| e.to_string())?;
+    let bio = seatdyn_app::bio::run(l, &parse_grid(freq)?)?;
+    let b = &bio.curves;
     Ok(match format {
         Format::Json => {
-            let v = to_json(l, &b);
+            let v = crate::csv_out::value(&bio)?;
             crate::validate::whole(&v)?;
             v.to_string()
         }
-        Format::Csv => csv(&b),
-        Format::Text => text(l, &b),
+        Format::Csv => csv(b),
+        Format::Text => text(l, b),
     })
 }

@@ -2,65 +2,25 @@
 
 use crate::model;
 use crate::validate;
-use seatdyn::statics::{self, Equilibrium};
+use seatdyn::statics::Equilibrium;
 use seatdyn_core::{DofKind, ElementKind, ModelDescription};
-use serde_json::{json, Map, Value};
 
-/// Solve and print the equilibrium of `arg` (with `--param` overrides).
+/// Solve (`seatdyn_app::statics`) and print the equilibrium of `arg` (with `--param`
+/// overrides).
 pub fn run(arg: &str, overrides: &[String], json: bool) -> Result<(), String> {
     let l = model::load_reference(arg, overrides)?;
-    let g = statics::STANDARD_GRAVITY;
-    let eq = statics::solve(&l.desc, &l.params, g)
-        .map_err(|e| format!("model `{}` under gravity: {e}", l.desc.name))?;
+    let st = seatdyn_app::statics::run(&l)?;
     if json {
         // The JSON holds the warnings too; stderr tells the person running the script.
-        for w in &eq.warnings {
+        for w in &st.warnings {
             eprintln!("warning: model `{}` under gravity: {w}", l.desc.name);
         }
-        validate::print_json(&to_json(&l.desc, &eq), false)
+        validate::print_json(&crate::csv_out::value(&st)?, false)
     } else {
         // The text ends with the warnings, once (they were also on stderr before).
-        print!("{}", text(&l.desc, &eq));
+        print!("{}", text(&l.desc, &st.equilibrium));
         Ok(())
     }
-}
-
-/// DOF → static displacement (m or rad).
-fn q_map(desc: &ModelDescription, q: &[f64]) -> Value {
-    let mut m = Map::new();
-    for (d, v) in desc.dofs.iter().zip(q) {
-        m.insert(d.name.clone(), json!(v));
-    }
-    Value::Object(m)
-}
-
-fn to_json(desc: &ModelDescription, eq: &Equilibrium) -> Value {
-    let elements: Vec<Value> = desc
-        .elements
-        .iter()
-        .enumerate()
-        .map(|(i, e)| {
-            let rot = e.kind == ElementKind::Rotational;
-            json!({
-                "name": e.name,
-                "group": e.group,
-                "line": if rot { "rotation" } else { e.line.name() },
-                "deflection": eq.deflection[i],
-                "deflection_unit": if rot { "rad" } else { "m" },
-                "force": eq.force[i],
-                "force_unit": if rot { "N m" } else { "N" },
-                "pulling": eq.pulling.contains(&i),
-            })
-        })
-        .collect();
-    json!({
-        "model": desc.name,
-        "g_m_s2": eq.g,
-        "iterations": eq.iterations,
-        "q_static": q_map(desc, &eq.q),
-        "elements": elements,
-        "warnings": eq.warnings,
-    })
 }
 
 fn text(desc: &ModelDescription, eq: &Equilibrium) -> String {
