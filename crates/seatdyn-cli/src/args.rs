@@ -119,6 +119,9 @@ pub(crate) enum Command {
         /// channel's unweighted acceleration, e.g. seat_z_m_s2).
         #[arg(long, value_name = "FILE")]
         history: Option<String>,
+        /// No progress on stderr (it is shown only when stderr is a terminal).
+        #[arg(long)]
+        quiet: bool,
     },
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
     /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the `png`

@@ -40,6 +40,9 @@ pub struct Args {
     population: usize,
     #[arg(long)]
     json: bool,
+    /// No progress on stderr (it is shown only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
     /// Write the fitted model as a model file that `edit:`s the parameters of this one.
     #[arg(long, value_name = "FILE.yaml")]
     write_edit: Option<PathBuf>,
@@ -248,6 +251,14 @@ pub fn main(a: &Args) -> Result<(), String> {
         generations: a.generations,
         ..Settings::default()
     };
+    crate::progress::phase(
+        a.quiet,
+        &format!(
+            "fit: differential evolution ({} generations) then Levenberg-Marquardt over {} parameters...",
+            a.generations,
+            vars.len()
+        ),
+    );
     let t0 = std::time::Instant::now();
     let f = fit(&l.desc, &l.params, &targets, &vars, &settings).map_err(String::from)?;
     let wall_s = t0.elapsed().as_secs_f64();

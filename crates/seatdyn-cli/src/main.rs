@@ -19,6 +19,7 @@ mod optimize_cmd;
 mod outdir;
 mod pareto_cmd;
 mod power_cmd;
+mod progress;
 mod report;
 mod ride_cmd;
 mod ride_text;
@@ -66,10 +67,11 @@ fn run(cli: Cli) -> Result<(), String> {
             json,
             csv,
             history,
+            quiet,
         } => ride(
             &model,
-            vehicle.as_deref(),
-            no_vehicle,
+            (vehicle.as_deref(), no_vehicle),
+            quiet,
             csv_out::Out::from_flags(json, csv),
             &ride_cmd::Request {
                 road: &road,
@@ -237,8 +239,8 @@ fn bio(model: &ModelArgs, freq: &str, json: bool, csv: bool) -> Result<(), Strin
 /// (none with `--no-vehicle` or a measured floor acceleration).
 fn ride(
     model: &ModelArgs,
-    vehicle: Option<&str>,
-    no_vehicle: bool,
+    (vehicle, no_vehicle): (Option<&str>, bool),
+    quiet: bool,
     out_fmt: csv_out::Out,
     req: &ride_cmd::Request,
 ) -> Result<(), String> {
@@ -253,6 +255,18 @@ fn ride(
     if veh.is_some() {
         seatdyn_app::ride::check_on_vehicle(&l)?;
     }
+    progress::phase(
+        quiet,
+        &format!(
+            "ride: simulating {} s at {} Hz and weighting every ISO 2631-1 channel...",
+            if app.floor_accel.is_some() {
+                "the record".to_string()
+            } else {
+                app.duration_s.to_string()
+            },
+            app.fs_hz
+        ),
+    );
     let out = ride_cmd::run(&l, req, &app)?;
     validate::whole(&out)?;
     match out_fmt {

@@ -281,3 +281,22 @@ fn matrices_of_a_jointed_model_give_the_coordinate_map() {
     // A model without joints has no map.
     assert!(json(&["matrices", "case1-21", "--json"]).get("T").is_none());
 }
+
+/// Issue 26 item 5: every long command takes `--quiet` (progress on stderr only when it is a
+/// terminal, and never with `--quiet`), and its `--json` on stdout is the same with it.
+#[test]
+fn every_long_command_takes_quiet() {
+    for cmd in ["report", "optimize", "sweep", "ride", "fit"] {
+        let (ok, out, err) = seatdyn(&[cmd, "--help"]);
+        assert!(ok, "{cmd}: {err}");
+        assert!(out.contains("--quiet"), "`seatdyn {cmd}` has no --quiet");
+    }
+    let ride = ["ride", "case2-21", "--duration-s", "2", "--json"];
+    let (ok, loud, _) = seatdyn(&ride);
+    assert!(ok);
+    let (ok, quiet, err) = seatdyn(&[&ride[..], &["--quiet"]].concat());
+    assert!(ok, "{err}");
+    assert_eq!(loud, quiet);
+    // Not a terminal here: nothing on stderr either way.
+    assert!(err.is_empty(), "{err}");
+}
