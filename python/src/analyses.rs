@@ -6,8 +6,7 @@ use crate::{app_err, err};
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use seatdyn::design::{declared_variables, default_limits, optimize as run_optimize, SeatProblem};
-use seatdyn::optimize::Settings;
+use seatdyn::design::SeatProblem;
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
 use seatdyn_core::ModelDescription;
 
@@ -97,10 +96,11 @@ pub struct OptimizeRequest<'a> {
     pub population: usize,
 }
 
+/// `seatdyn optimize --json`'s optimum: the same variables, limits, search and optimum
+/// (`seatdyn_app::optimize`), one restart, the thesis grid, weighted power.
 pub fn optimize<'py>(
     py: Python<'py>,
-    desc: &ModelDescription,
-    p: &[f64],
+    s: &seatdyn_app::Session,
     r: &OptimizeRequest,
 ) -> PyResult<Bound<'py, PyDict>> {
     let opts = PowerOptions {
@@ -108,44 +108,27 @@ pub fn optimize<'py>(
         weighted: true,
         ..Default::default()
     };
-    let vars = declared_variables(desc);
-    if vars.is_empty() {
-        return Err(err(format!(
-            "model `{}` declares no design variables (`design:`)",
-            desc.name
-        )));
-    }
-    let lim = if r.unconstrained {
-        Vec::new()
-    } else {
-        default_limits(desc, &vars)
-    };
+    let vars = seatdyn_app::optimize::variables(s, &[]).map_err(app_err)?;
+    let lim = seatdyn_app::optimize::limits(s, &vars, r.unconstrained, &[]).map_err(app_err)?;
     let grid = thesis_grid();
-    if r.generations == 0 {
-        return Err(err("generations must be at least 1"));
-    }
     let problem = py
-        .detach(|| SeatProblem::new(desc, p, vars, &grid, &opts, lim))
+        .detach(|| SeatProblem::new(&s.desc, &s.params, vars, &grid, &opts, lim))
         .map_err(err)?;
-    let settings = Settings {
+    let how = seatdyn_app::optimize::Search {
         seed: r.seed,
+        restarts: 1,
         population: r.population,
-        max_generations: r.generations,
-        ..Default::default()
+        generations: r.generations,
     };
-    let (design, objective, baseline) = py.detach(|| {
-        let design = run_optimize(&problem, &settings, &mut |_, _, _| {});
-        let mut best = p.to_vec();
-        for (v, x) in problem.variables.iter().zip(&design.values) {
-            best[desc.param_index(&v.param).expect("declared")] = *x;
-        }
-        let objective = absorbed_power(desc, &best, &grid, &opts).total();
-        (
-            design,
-            objective,
-            absorbed_power(desc, p, &grid, &opts).total(),
-        )
-    });
+    let (design, objective, baseline) = py
+        .detach(|| {
+            let found = seatdyn_app::optimize::search(&problem, &how, &mut |_, _, _| {})?;
+            let best = seatdyn_app::optimize::optimum_params(s, &problem, &found.design)?;
+            let objective = absorbed_power(&s.desc, &best, &grid, &opts).total();
+            let baseline = absorbed_power(&s.desc, &s.params, &grid, &opts).total();
+            Ok((found.design, objective, baseline))
+        })
+        .map_err(app_err)?;
     let out = PyDict::new(py);
     let params = PyDict::new(py);
     for (v, x) in problem.variables.iter().zip(&design.values) {

@@ -278,7 +278,7 @@ impl Model {
         population: usize,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let p = self.params(params)?;
+        let s = self.session(self.params(params)?);
         let req = analyses::OptimizeRequest {
             input,
             unconstrained,
@@ -286,7 +286,7 @@ impl Model {
             generations,
             population,
         };
-        analyses::optimize(py, &self.desc, &p, &req)
+        analyses::optimize(py, &s, &req)
     }
 
     /// Poles, transmission zeros and gain of `input` to `output` (a DOF or `SITE.x|z`),

@@ -22,6 +22,7 @@ pub mod frf;
 pub mod matrices;
 pub mod models;
 pub mod modes;
+pub mod optimize;
 pub mod power;
 pub mod ride;
 pub mod statics;

@@ -1,9 +1,7 @@
 //! `seatdyn optimize`: seat parameters minimising the weighted absorbed power.
 
 use crate::model::Loaded;
-use seatdyn::design::{
-    default_limits, optimize, sensitivity, Design, Limit, LimitKind, SeatProblem, Variable,
-};
+use seatdyn::design::{sensitivity, Design, Limit, LimitKind, SeatProblem, Variable};
 use seatdyn::optimize::Settings;
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, Evaluation, PowerOptions};
 use serde_json::{json, Map, Value};
@@ -79,58 +77,7 @@ fn check_extra(e: &Extra) -> Result<(), String> {
 
 /// Design variables: `--vary` if given, else those the spec declares (`design:`).
 pub fn variables(l: &Loaded, vary: &[String]) -> Result<Vec<Variable>, String> {
-    if !vary.is_empty() {
-        let mut names: Vec<&str> = vary
-            .iter()
-            .filter_map(|v| v.split_once('=').map(|x| x.0))
-            .collect();
-        names.sort_unstable();
-        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
-            return Err(format!("--vary {} is given twice", w[0]));
-        }
-        return vary
-            .iter()
-            .map(|v| {
-                let (name, range) = v
-                    .split_once('=')
-                    .ok_or_else(|| format!("--vary `{v}`: expected NAME=LOWER:UPPER"))?;
-                let (a, b) = range
-                    .split_once(':')
-                    .ok_or_else(|| format!("--vary `{v}`: expected NAME=LOWER:UPPER"))?;
-                let lower = a
-                    .parse::<f64>()
-                    .map_err(|_| format!("--vary {name}: `{a}` is not a number"))?;
-                let upper = b
-                    .parse::<f64>()
-                    .map_err(|_| format!("--vary {name}: `{b}` is not a number"))?;
-                Ok(Variable {
-                    param: name.to_string(),
-                    lower,
-                    upper,
-                })
-            })
-            .collect();
-    }
-    let v = seatdyn::design::declared_variables(&l.desc);
-    if v.is_empty() {
-        let knobs: Vec<&str> = seatdyn::design::seat_parameters(&l.desc)
-            .into_iter()
-            .map(|i| l.desc.params[i].name.as_str())
-            .collect();
-        let hint = match knobs.first() {
-            Some(k) => format!(
-                "; e.g. `design: {{{k}: {{min: …, max: …}}}}` (SI). Its seat parameters: {}",
-                knobs.join(", ")
-            ),
-            None => "; it has no part with `role: seat` and so no seat parameters".to_string(),
-        };
-        return Err(format!(
-            "model `{}` declares no design variables: add a `design:` section with bounds to \
-             the model or seat part file, or pass --vary NAME=LOWER:UPPER{hint}",
-            l.desc.name
-        ));
-    }
-    Ok(v)
+    Ok(seatdyn_app::optimize::variables(l, vary)?)
 }
 
 /// `ELEMENT:static=MM` or `ELEMENT:travel=MM` overrides/additions to the default limits.
@@ -140,33 +87,12 @@ pub fn limits(
     unconstrained: bool,
     extra: &[String],
 ) -> Result<Vec<Limit>, String> {
-    if unconstrained {
-        return Ok(Vec::new());
-    }
-    let mut lim = default_limits(&l.desc, vars);
-    for e in extra {
-        let (el, rest) = e.rsplit_once(':').ok_or_else(|| {
-            format!("--limit `{e}`: expected ELEMENT:static=MM or ELEMENT:travel=MM")
-        })?;
-        let (kind, mm) = rest
-            .split_once('=')
-            .ok_or_else(|| format!("--limit `{e}`: expected ELEMENT:static=MM"))?;
-        let kind = match kind {
-            "static" => LimitKind::Static,
-            "travel" => LimitKind::Travel,
-            _ => return Err(format!("--limit `{e}`: kind must be static or travel")),
-        };
-        let mm = crate::validate::limit_mm("--limit", e, mm)?;
-        lim.retain(|x| !(x.element == el && x.kind == kind));
-        if mm > 0.0 {
-            lim.push(Limit {
-                element: el.to_string(),
-                kind,
-                max_m: mm / 1000.0,
-            });
-        }
-    }
-    Ok(lim)
+    Ok(seatdyn_app::optimize::limits(
+        l,
+        vars,
+        unconstrained,
+        extra,
+    )?)
 }
 
 /// Search for the seat minimising the weighted absorbed power, then print the optimum
@@ -245,8 +171,8 @@ pub fn run(l: &Loaded, r: &Request) -> Result<(), String> {
         design,
         evaluations,
         wall,
-    } = search(&problem, r, tty);
-    let p = optimum_params(l, &problem, &design)?;
+    } = search(&problem, r, tty)?;
+    let p = seatdyn_app::optimize::optimum_params(l, &problem, &design)?;
     let objective = absorbed_power(&l.desc, &p, &grid, &opts).total();
     let baseline = absorbed_power(&l.desc, &l.params, &grid, &opts).total();
     let base_vals: Vec<f64> = problem
@@ -286,9 +212,9 @@ struct Search {
     wall: f64,
 }
 
-/// `r.restarts` runs with seeds `seed, seed + 1, …`, keeping the best (feasible first);
-/// progress on stderr unless quiet (a bar on a terminal, deciles otherwise).
-fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Search {
+/// `r.restarts` runs (`seatdyn_app::optimize::search`), progress on stderr unless quiet (a
+/// bar on a terminal, deciles otherwise).
+fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Result<Search, String> {
     let mut last_decile = 0;
     let mut progress = |g: usize, max: usize, best: f64| {
         if r.quiet {
@@ -309,51 +235,22 @@ fn search(problem: &SeatProblem, r: &Request, tty: bool) -> Search {
         }
     };
     let t = Instant::now();
-    let mut design: Option<seatdyn::design::Design> = None;
-    let mut evaluations = 0;
-    for k in 0..r.restarts {
-        let settings = Settings {
-            seed: r.seed.wrapping_add(k),
-            population: r.population,
-            max_generations: r.generations,
-            ..Default::default()
-        };
-        let d = optimize(problem, &settings, &mut progress);
-        evaluations += d.outcome.evaluations;
-        let better = match &design {
-            None => true,
-            Some(b) => seatdyn::optimize::better(
-                (d.evaluation.power, d.violation),
-                (b.evaluation.power, b.violation),
-            ),
-        };
-        if better {
-            design = Some(d);
-        }
-    }
-    let design = design.expect("at least one run");
+    let how = seatdyn_app::optimize::Search {
+        seed: r.seed,
+        restarts: r.restarts,
+        population: r.population,
+        generations: r.generations,
+    };
+    let found = seatdyn_app::optimize::search(problem, &how, &mut progress)?;
     let wall = t.elapsed().as_secs_f64();
     if !r.quiet && tty {
         eprintln!();
     }
-    Search {
-        design,
-        evaluations,
+    Ok(Search {
+        design: found.design,
+        evaluations: found.evaluations,
         wall,
-    }
-}
-
-/// The model's parameters with the optimum's values, checked solvable.
-fn optimum_params(l: &Loaded, problem: &SeatProblem, design: &Design) -> Result<Vec<f64>, String> {
-    // Report the objective through the same reference computation as `seatdyn power`.
-    let p = seatdyn::design::with_design(&l.desc, &l.params, &problem.variables, &design.values);
-    // The box corners were checked; the optimum must pass the same check `power --param` does.
-    if let Some(msg) = seatdyn_derive::ill_posed(&l.desc, &p) {
-        return Err(format!(
-            "the optimum found is not a solvable model ({msg}); narrow --vary"
-        ));
-    }
-    Ok(p)
+    })
 }
 
 /// The optimum and the baseline (the model's own seat) it is compared with.
