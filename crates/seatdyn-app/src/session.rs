@@ -328,3 +328,65 @@ pub fn set_param(
 pub const ONE_OPERATING_POINT: &str = "under gravity, every design is linearised about the \
     static equilibrium of the starting parameters (not its own); `seatdyn statics --param ...` \
     or `power --gravity --param ...` gives a design's own";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A front end with no file system at all: the built-in models still resolve, on the
+    /// built-in quarter car too (from the embedded specs), so the app itself reads nothing.
+    fn no_disk(_: &Path) -> std::io::Result<String> {
+        Err(std::io::Error::new(std::io::ErrorKind::NotFound, "no disk"))
+    }
+
+    #[test]
+    fn built_in_models_load_on_the_quarter_car_without_a_disk() {
+        let alone = Session::load(
+            &LoadRequest {
+                model: "case3-21",
+                ..Default::default()
+            },
+            &no_disk,
+        )
+        .unwrap();
+        let req = LoadRequest {
+            model: "case3-21",
+            vehicle: Vehicle::QuarterCar,
+            ..Default::default()
+        };
+        let on = Session::load(&req, &no_disk).unwrap();
+        // The quarter car adds its own DOFs below the seat (its spec: body and wheel).
+        assert!(on.desc.n_dof() > alone.desc.n_dof());
+        assert!(on.desc.has_role(PartRole::Vehicle) && !alone.desc.has_role(PartRole::Vehicle));
+    }
+
+    #[test]
+    fn errors_name_the_option_and_the_model() {
+        let bad = |params: &[String]| {
+            let req = LoadRequest {
+                model: "case3-21",
+                params,
+                ..Default::default()
+            };
+            Session::load(&req, &no_disk).unwrap_err()
+        };
+        let e = bad(&["K_sv1".into()]);
+        assert_eq!(e.option_name(), Some("--param"));
+        assert!(e.to_string().contains("expected NAME=VALUE"), "{e}");
+        // Written non-zero but below the smallest normal double: refused, not read as 0.
+        let e = bad(&["K_sv1=1e-400".into()]);
+        assert!(e.to_string().contains("write 0 for zero"), "{e}");
+        let e = bad(&["K_svv1=1".into()]);
+        assert!(e.to_string().contains("did you mean `K_sv1`"), "{e}");
+        let e = Session::load(
+            &LoadRequest {
+                model: "case3-2l",
+                ..Default::default()
+            },
+            &no_disk,
+        )
+        .unwrap_err();
+        assert!(matches!(e, Error::NotAModel { .. }), "{e:?}");
+        assert!(e.to_string().contains("did you mean `case3-21`"), "{e}");
+    }
+}
