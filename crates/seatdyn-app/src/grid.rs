@@ -123,49 +123,6 @@ fn list(option: &str, s: &str) -> Result<Vec<f64>> {
     Ok(f)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::parse;
-
-    #[test]
-    fn the_three_forms() {
-        assert_eq!(
-            parse("--freq", "1,2,4,8").unwrap(),
-            vec![1.0, 2.0, 4.0, 8.0]
-        );
-        assert_eq!(parse("--freq", "5").unwrap(), vec![5.0]);
-        let l = parse("--freq", "log:0.5:80:200").unwrap();
-        assert_eq!((l.len(), l[0], l[199]), (200, 0.5, 80.0));
-        // Geometric: a constant ratio (80/0.5)^(1/199) between neighbours.
-        let r = (80.0f64 / 0.5).powf(1.0 / 199.0);
-        assert!(l.windows(2).all(|w| (w[1] / w[0] - r).abs() < 1e-12));
-        let lin = parse("--freq", "0.05:0.3:0.05").unwrap();
-        // 0.05 + 2·0.05 is 0.15000000000000002 in binary; the grid point is 0.15.
-        assert_eq!(lin, vec![0.05, 0.1, 0.15, 0.2, 0.25, 0.3]);
-        assert_eq!(lin[2].to_string(), "0.15");
-        // Exponent notation is left as computed.
-        assert_eq!(parse("--freq", "1e0:3:1").unwrap(), vec![1.0, 2.0, 3.0]);
-    }
-
-    #[test]
-    fn bad_grids_name_the_option() {
-        for bad in [
-            "log:0.5:80:1",
-            "log:80:0.5:10",
-            "log:0:80:10",
-            "log:0.5:80",
-            "1,1,2",
-            "2,1",
-            "1,x",
-            "",
-            "1e9",
-        ] {
-            let e = parse("--freq", bad).unwrap_err().to_string();
-            assert!(e.starts_with("--freq"), "{bad}: {e}");
-        }
-    }
-}
-
 /// A grid given as numbers (Python's sequences): the bounds and order of a written list.
 pub fn from_values(option: &str, f: &[f64]) -> Result<Vec<f64>> {
     let s = format!("{f:?}");
@@ -192,4 +149,57 @@ pub fn from_values(option: &str, f: &[f64]) -> Result<Vec<f64>> {
         ));
     }
     Ok(f.to_vec())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse;
+
+    #[test]
+    fn the_three_forms() {
+        assert_eq!(
+            parse("--freq", "1,2,4,8").unwrap(),
+            vec![1.0, 2.0, 4.0, 8.0]
+        );
+        assert_eq!(parse("--freq", "5").unwrap(), vec![5.0]);
+        let l = parse("--freq", "log:0.5:80:200").unwrap();
+        assert_eq!((l.len(), l[0], l[199]), (200, 0.5, 80.0));
+        // Geometric: a constant ratio (80/0.5)^(1/199) between neighbours.
+        let r = (80.0f64 / 0.5).powf(1.0 / 199.0);
+        assert!(l.windows(2).all(|w| (w[1] / w[0] - r).abs() < 1e-12));
+        let lin = parse("--freq", "0.05:0.3:0.05").unwrap();
+        // 0.05 + 2·0.05 is 0.15000000000000002 in binary; the grid point is 0.15.
+        assert_eq!(lin, vec![0.05, 0.1, 0.15, 0.2, 0.25, 0.3]);
+        assert_eq!(lin[2].to_string(), "0.15");
+        // Exponent notation is left as computed.
+        assert_eq!(parse("--freq", "1e0:3:1").unwrap(), vec![1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn a_grid_of_numbers_has_the_written_lists_bounds() {
+        use super::from_values;
+        assert_eq!(from_values("--freq", &[1.0, 2.0]).unwrap(), vec![1.0, 2.0]);
+        for bad in [&[][..], &[2.0, 1.0], &[0.001], &[f64::NAN], &[1.0, 1.0]] {
+            let e = from_values("--freq", bad).unwrap_err();
+            assert_eq!(e.option_name(), Some("--freq"), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn bad_grids_name_the_option() {
+        for bad in [
+            "log:0.5:80:1",
+            "log:80:0.5:10",
+            "log:0:80:10",
+            "log:0.5:80",
+            "1,1,2",
+            "2,1",
+            "1,x",
+            "",
+            "1e9",
+        ] {
+            let e = parse("--freq", bad).unwrap_err().to_string();
+            assert!(e.starts_with("--freq"), "{bad}: {e}");
+        }
+    }
 }

@@ -7,6 +7,9 @@
 //! No I/O here: a model is resolved by [`Session::load`] through the front end's `read`
 //! callback, diagnostics are returned (not printed), and no format is chosen (no JSON).
 
+// `!(x > 0.0)` is deliberate in the bounds: NaN must be rejected (as in the CLI).
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod bounds;
 pub mod error;
 pub mod grid;

@@ -219,7 +219,6 @@ pub fn run(s: &Session, r: &Request) -> Result<Ride> {
     };
     let (sz, sz_aw) = m
         .seat_z
-        .clone()
         .ok_or_else(|| Error::Model("no seat.z channel".into()))?;
     let seat = metrics::seat_values_percent(
         &sim,
