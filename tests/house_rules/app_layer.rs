@@ -13,6 +13,7 @@ const CLI_RENDERERS: &[&str] = &[
     "analysis.rs",
     "bio_cmd.rs",
     "frf_cmd.rs",
+    "iso2631_cmd.rs",
     "matrices_cmd.rs",
     "model.rs",
     "models_cmd.rs",
@@ -28,7 +29,6 @@ const CLI_NOT_YET_MOVED: &[&str] = &[
     "compare_cmd.rs",
     "export_cmd.rs",
     "fit_cmd.rs",
-    "iso2631_cmd.rs",
     "optimize_cmd.rs",
     "pareto_cmd.rs",
     "power_cmd.rs",
@@ -156,7 +156,7 @@ fn the_cli_renders_what_the_app_computes() {
         }
     }
     // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 10);
+    assert!(CLI_NOT_YET_MOVED.len() <= 9);
 }
 
 #[test]

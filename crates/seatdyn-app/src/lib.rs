@@ -22,6 +22,7 @@ pub mod specs;
 // checks each has a CLI subcommand and a docs/json.md section).
 pub mod bio;
 pub mod frf;
+pub mod iso2631;
 pub mod matrices;
 pub mod models;
 pub mod modes;

@@ -4,9 +4,7 @@
 //! `seatdyn::record_csv` (the reader `ride --floor-accel` uses too). Each axis's mean is
 //! removed before weighting and reported.
 
-use seatdyn::iso2631::{Axis, HealthZone, Location};
-use seatdyn::record::{evaluate_record, AxisEvaluation, RecordEvaluation};
-use serde_json::{json, Map, Value};
+use seatdyn_app::iso2631::{axis_name, zone, Iso2631};
 
 pub struct Request<'a> {
     pub path: &'a str,
@@ -18,109 +16,23 @@ pub struct Request<'a> {
     pub csv: bool,
 }
 
-/// The record as read (means removed) and the means it had.
-pub(crate) struct Record {
-    pub(crate) fs_hz: f64,
-    pub(crate) axes: Vec<(Axis, Vec<f64>)>,
-    /// Each axis's mean (m/s²), removed before weighting: a static offset (gravity, a
-    /// sensor's bias) is not vibration, and would count as a step at the record's start.
-    pub(crate) means: Vec<(Axis, f64)>,
-}
+pub(crate) use seatdyn_app::iso2631::Record;
 
+/// A record read and parsed (means removed), for `simulate --input record:FILE`.
 pub(crate) fn read(path: &str) -> Result<Record, String> {
-    let text = crate::files::read_bounded(path.as_ref(), crate::files::MAX_CSV_BYTES)
-        .map_err(|e| format!("{path}: {e}"))?;
-    let mut rec = seatdyn::record_csv::parse(&text, path)?;
-    let means = rec.remove_means();
-    Ok(Record {
-        fs_hz: rec.fs_hz,
-        axes: rec.axes,
-        means,
-    })
-}
-
-fn axis_name(a: Axis) -> &'static str {
-    match a {
-        Axis::X => "x",
-        Axis::Y => "y",
-        _ => "z",
-    }
-}
-
-fn axis_json(e: &AxisEvaluation, mean: f64) -> Value {
-    let mut v = json!({
-        "weighting": e.weighting.name(),
-        "k_comfort": e.k_comfort,
-        "a_w_m_s2": e.summary.a_w,
-        "vdv_m_s1_75": e.summary.vdv,
-        "mtvv_m_s2": e.summary.mtvv,
-        "additional_methods_needed": e.additional_methods_needed,
-        "mean_removed_m_s2": mean,
-    });
-    // Peak over r.m.s. is undefined for an axis without vibration: left out.
-    if e.summary.crest_factor.is_finite() {
-        v["crest_factor"] = json!(e.summary.crest_factor);
-    }
-    v
-}
-
-fn mean_of(rec: &Record, axis: Axis) -> f64 {
-    rec.means
-        .iter()
-        .find(|(a, _)| *a == axis)
-        .map_or(0.0, |m| m.1)
-}
-
-fn zone(z: HealthZone) -> &'static str {
-    match z {
-        HealthZone::Below => "below the caution zone",
-        HealthZone::Caution => "in the caution zone",
-        HealthZone::Above => "above the caution zone",
-    }
-}
-
-fn to_json(r: &Request, rec: &Record, ev: &RecordEvaluation, pick: &AxisEvaluation) -> Value {
-    let mut axes = Map::new();
-    for e in &ev.axes {
-        axes.insert(axis_name(e.axis).into(), axis_json(e, mean_of(rec, e.axis)));
-    }
-    let mut out = json!({
-        "file": r.path,
-        "site": r.site,
-        "fs_hz": rec.fs_hz,
-        "duration_s": pick.summary.duration_s,
-        "axis": r.axis,
-        "a_w_m_s2": pick.summary.a_w,
-        "vdv_m_s1_75": pick.summary.vdv,
-        "mtvv_m_s2": pick.summary.mtvv,
-        "axes": axes,
-        "vector_sum_m_s2": ev.vector_sum,
-        "comfort": ev.comfort.primary.label(),
-    });
-    if pick.summary.crest_factor.is_finite() {
-        out["crest_factor"] = json!(pick.summary.crest_factor);
-    }
-    if let Some(m) = ev.msdv_z {
-        out["msdv_m_s1_5"] = json!(m);
-    }
-    if let Some(h) = &ev.health {
-        out["health"] = json!({
-            "a_w_m_s2": h.a_w,
-            "a8_m_s2": h.a8,
-            "exposure_h": h.exposure_h,
-            "caution_zone": zone(h.zone),
-        });
-    }
-    out
+    Ok(seatdyn_app::iso2631::record(&crate::ride_cmd::read_text(
+        path,
+    )?)?)
 }
 
 /// The text: every axis, `>` marking the `--axis` one (the axis `--json` reports on top).
-fn text(r: &Request, rec: &Record, ev: &RecordEvaluation, picked: Axis) -> String {
+fn text(r: &Request, out: &Iso2631) -> String {
+    let (ev, picked) = (&out.evaluation, out.picked);
     let mut s = format!(
         "{}: {} samples at {} Hz, {} site\n{:>4} {:>6} {:>10} {:>10} {:>10} {:>7}\n",
         r.path,
-        rec.axes[0].1.len(),
-        rec.fs_hz,
+        out.samples,
+        out.fs_hz,
         r.site,
         "axis",
         "W",
@@ -155,7 +67,7 @@ fn text(r: &Request, rec: &Record, ev: &RecordEvaluation, picked: Axis) -> Strin
         "> the --axis axis ({}): the one `--json` reports as a_w_m_s2, vdv_m_s1_75, mtvv_m_s2\n",
         axis_name(picked)
     );
-    let means: Vec<String> = rec
+    let means: Vec<String> = out
         .means
         .iter()
         .filter(|m| m.1 != 0.0)
@@ -187,35 +99,19 @@ fn text(r: &Request, rec: &Record, ev: &RecordEvaluation, picked: Axis) -> Strin
     s
 }
 
+/// `seatdyn iso2631`: the options checked, the record read, evaluated by
+/// `seatdyn_app::iso2631`, rendered as text, JSON or CSV.
 pub fn run(r: &Request) -> Result<String, String> {
-    let location = match r.site {
-        "seat" => Location::SeatSurface,
-        "backrest" => Location::Backrest,
-        "feet" => Location::Feet,
-        other => return Err(format!("--site `{other}`: use seat, backrest or feet")),
+    let options = seatdyn_app::iso2631::Options {
+        axis: r.axis.to_string(),
+        site: r.site.to_string(),
+        exposure_h: r.exposure_h,
     };
-    let want = match r.axis {
-        "x" => Axis::X,
-        "y" => Axis::Y,
-        "z" => Axis::Z,
-        other => return Err(format!("--axis `{other}`: use x, y or z")),
-    };
-    if !(r.exposure_h > 10.0 / 60.0 && r.exposure_h <= 24.0) {
-        return Err(format!(
-            "--exposure-h {}: ISO 2631-1 Figure B.1 covers 10 min to 24 h",
-            r.exposure_h
-        ));
-    }
-    let rec = read(r.path)?;
-    let axes: Vec<(Axis, &[f64])> = rec.axes.iter().map(|(a, v)| (*a, v.as_slice())).collect();
-    let ev =
-        evaluate_record(location, rec.fs_hz, &axes, r.exposure_h).map_err(|e| e.to_string())?;
-    let pick = ev.axes.iter().find(|e| e.axis == want).ok_or(format!(
-        "--axis {}: the record has no `a{}_m_s2` column",
-        r.axis, r.axis
-    ))?;
+    options.check()?;
+    let record = crate::ride_cmd::read_text(r.path)?;
+    let out = seatdyn_app::iso2631::run(&options, &record)?;
     Ok(if r.json || r.csv {
-        let v = to_json(r, &rec, &ev, pick);
+        let v = crate::csv_out::value(&out)?;
         crate::validate::whole(&v)?;
         if r.csv {
             crate::csv_out::leaves(&v)?
@@ -223,6 +119,6 @@ pub fn run(r: &Request) -> Result<String, String> {
             v.to_string() + "\n"
         }
     } else {
-        text(r, &rec, &ev, pick.axis)
+        text(r, &out)
     })
 }
