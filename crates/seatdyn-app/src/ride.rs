@@ -232,25 +232,7 @@ pub fn run(s: &Session, r: &Request) -> Result<Ride> {
     let extra = iso2631::additional_methods(sz.crest_factor, sz_aw, sz.mtvv, sz.vdv, sz.duration_s)
         .map_err(analysis)?;
     let exposure_s = r.exposure_h * 3600.0;
-    // Directive 2002/44/EC: the highest of 1.4 VDV_x, 1.4 VDV_y, VDV_z at the seat pan.
-    let vdv_health = m
-        .vdv_vals
-        .iter()
-        .filter_map(|(c, v)| c.k_health.map(|k| k * v))
-        .fold(0.0, f64::max);
-    let vdv_day = iso2631::daily_vdv(vdv_health, sz.duration_s, exposure_s);
-    let a8 = iso2631::daily_exposure_a8(health_a_w, r.exposure_h);
-    let history = r.history.then(|| Histories {
-        dt: f.dt,
-        x0: f.x0.clone(),
-        z0: f.z0.clone(),
-        channels: sim
-            .channels()
-            .iter()
-            .zip(&hist.accel)
-            .map(|(c, a)| (c.name.clone(), a.clone()))
-            .collect(),
-    });
+    let history = r.history.then(|| histories(&f, &sim, &hist));
     Ok(Ride {
         model: s.desc.name.clone(),
         input: input_record(r, f.x0.len(), fs),
@@ -271,14 +253,7 @@ pub fn run(s: &Session, r: &Request) -> Result<Ride> {
         hgcz_hours: reach(health_a_w, Rule::B1)?,
         hgcz_hours_eq_b2: reach(health_a_w, Rule::B2)?,
         exposure_h: r.exposure_h,
-        eu_2002_44: Eu200244 {
-            a8_m_s2: a8,
-            a8_level: level(iso2631::assess_a8(a8)),
-            hours_to_action: iso2631::hours_to_a8(health_a_w, iso2631::EU_A8_ACTION),
-            hours_to_limit: iso2631::hours_to_a8(health_a_w, iso2631::EU_A8_LIMIT),
-            vdv_day_m_s1_75: vdv_day,
-            vdv_level: level(iso2631::assess_vdv(vdv_day)),
-        },
+        eu_2002_44: directive(&m.vdv_vals, health_a_w, sz.duration_s, r.exposure_h),
         dof_rms,
         absorbed_power_w: power,
         absorbed_power_time_domain_w: hist.absorbed_power_w,
@@ -315,6 +290,21 @@ pub fn combined<'a>(aw: impl Iterator<Item = (&'a Channel, f64)> + Clone) -> (f6
     (vtv, health)
 }
 
+/// The simulated histories kept for `--history`.
+fn histories(f: &floor::FloorInput, sim: &Simulator, hist: &History) -> Histories {
+    Histories {
+        dt: f.dt,
+        x0: f.x0.clone(),
+        z0: f.z0.clone(),
+        channels: sim
+            .channels()
+            .iter()
+            .zip(&hist.accel)
+            .map(|(c, a)| (c.name.clone(), a.clone()))
+            .collect(),
+    }
+}
+
 /// The frequency-domain part of the ride alone (exact from the road PSD, no simulation):
 /// what a batch of designs needs (Python's `ride_batch`). Floor axes only.
 pub fn spectrum_only(s: &Session, r: &Request) -> Result<RideSpectrum> {
@@ -334,6 +324,30 @@ fn road_name(r: &Request) -> String {
     r.road_psd
         .as_ref()
         .map_or_else(|| r.road.clone(), |f| f.name.clone())
+}
+
+/// Directive 2002/44/EC: the daily exposure A(8) and the daily VDV (the highest of 1.4
+/// VDV_x, 1.4 VDV_y, VDV_z at the seat pan), against the action and limit values.
+fn directive(
+    vdv: &[(Channel, f64)],
+    health_a_w: f64,
+    measured_s: f64,
+    exposure_h: f64,
+) -> Eu200244 {
+    let vdv_health = vdv
+        .iter()
+        .filter_map(|(c, v)| c.k_health.map(|k| k * v))
+        .fold(0.0, f64::max);
+    let vdv_day = iso2631::daily_vdv(vdv_health, measured_s, exposure_h * 3600.0);
+    let a8 = iso2631::daily_exposure_a8(health_a_w, exposure_h);
+    Eu200244 {
+        a8_m_s2: a8,
+        a8_level: level(iso2631::assess_a8(a8)),
+        hours_to_action: iso2631::hours_to_a8(health_a_w, iso2631::EU_A8_ACTION),
+        hours_to_limit: iso2631::hours_to_a8(health_a_w, iso2631::EU_A8_LIMIT),
+        vdv_day_m_s1_75: vdv_day,
+        vdv_level: level(iso2631::assess_vdv(vdv_day)),
+    }
 }
 
 /// Hours to the health guidance caution zone's lower and upper bound.
