@@ -8,9 +8,9 @@ mod bio_cmd;
 mod compare_cmd;
 mod csv_out;
 mod export_cmd;
+mod files;
 mod fit_cmd;
 mod frf_cmd;
-mod grid;
 mod iso2631_cmd;
 mod matrices_cmd;
 mod model;
@@ -19,6 +19,7 @@ mod optimize_cmd;
 mod outdir;
 mod pareto_cmd;
 mod power_cmd;
+mod progress;
 mod report;
 mod ride_cmd;
 mod ride_text;
@@ -26,7 +27,6 @@ mod robust_cmd;
 mod seat_test_cmd;
 mod seat_test_models;
 mod simulate_cmd;
-mod specs;
 mod statics_cmd;
 mod sweep_cmd;
 mod tf_cmd;
@@ -69,10 +69,11 @@ fn run(cli: Cli) -> Result<(), String> {
             json,
             csv,
             history,
+            quiet,
         } => ride(
             &model,
-            vehicle.as_deref(),
-            no_vehicle,
+            (vehicle.as_deref(), no_vehicle),
+            quiet,
             csv_out::Out::from_flags(json, csv),
             &ride_cmd::Request {
                 road: &road,
@@ -187,10 +188,7 @@ fn run_simple(command: Command) -> Result<(), String> {
             );
             Ok(())
         }
-        Command::Models { json, csv } => {
-            models_cmd::run(json, csv);
-            Ok(())
-        }
+        Command::Models { json, csv } => models_cmd::run(json, csv),
         Command::Report {
             out,
             quiet,
@@ -247,12 +245,13 @@ fn bio(model: &ModelArgs, freq: &str, json: bool, csv: bool) -> Result<(), Strin
 /// (none with `--no-vehicle` or a measured floor acceleration).
 fn ride(
     model: &ModelArgs,
-    vehicle: Option<&str>,
-    no_vehicle: bool,
+    (vehicle, no_vehicle): (Option<&str>, bool),
+    quiet: bool,
     out_fmt: csv_out::Out,
     req: &ride_cmd::Request,
 ) -> Result<(), String> {
     validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
+    let app = req.to_app()?;
     let veh = if no_vehicle || req.floor_accel.is_some() {
         None
     } else {
@@ -260,9 +259,21 @@ fn ride(
     };
     let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
     if veh.is_some() {
-        seatdyn::wheels::check_seat_on_vehicle(&l.desc)?;
+        seatdyn_app::ride::check_on_vehicle(&l)?;
     }
-    let out = ride_cmd::run(&l, req)?;
+    progress::phase(
+        quiet,
+        &format!(
+            "ride: simulating {} s at {} Hz and weighting every ISO 2631-1 channel...",
+            if app.floor_accel.is_some() {
+                "the record".to_string()
+            } else {
+                app.duration_s.to_string()
+            },
+            app.fs_hz
+        ),
+    );
+    let out = ride_cmd::run(&l, req, &app)?;
     validate::whole(&out)?;
     match out_fmt {
         csv_out::Out::Json => println!("{out}"),

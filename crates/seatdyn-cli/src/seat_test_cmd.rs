@@ -64,7 +64,7 @@ fn persons(s: &str) -> Result<Vec<f64>, String> {
 }
 
 fn read(option: &str, path: &str) -> Result<String, String> {
-    crate::specs::read_bounded(std::path::Path::new(path), crate::specs::MAX_SPEC_BYTES)
+    crate::files::read_bounded(std::path::Path::new(path), crate::files::MAX_SPEC_BYTES)
         .map_err(|e| format!("{option} {path}: {e}"))
 }
 

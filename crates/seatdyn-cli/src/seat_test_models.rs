@@ -14,12 +14,12 @@ type Reader<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
 
 /// The model file of `arg` (built-in name or path) and the reader for it.
 fn source(arg: &str) -> Result<(PathBuf, Reader<'static>), String> {
-    if let Some(p) = crate::specs::model_path(arg) {
-        return Ok((PathBuf::from(p), &crate::specs::read));
+    if let Some(p) = seatdyn_app::specs::model_path(arg) {
+        return Ok((PathBuf::from(p), &crate::files::read_builtin_first));
     }
     let p = Path::new(arg);
     if p.exists() {
-        return Ok((p.to_path_buf(), &crate::specs::read_disk_first));
+        return Ok((p.to_path_buf(), &crate::files::read_disk_first));
     }
     Err(format!(
         "`{arg}` is neither a built-in model nor a spec file{}",
@@ -38,7 +38,7 @@ pub fn occupant_part(name: &str) -> Result<String, String> {
     }
     let shipped: Vec<(&str, String)> =
         std::iter::once(("human", "model-spec/parts/human.yaml".to_string()))
-            .chain(crate::specs::FILES.iter().filter_map(|(f, _)| {
+            .chain(seatdyn_app::specs::FILES.iter().filter_map(|(f, _)| {
                 let stem = f
                     .strip_prefix("model-spec/parts/occupants/")?
                     .strip_suffix(".yaml")?;
