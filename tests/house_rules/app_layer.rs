@@ -18,6 +18,7 @@ const CLI_RENDERERS: &[&str] = &[
     "model.rs",
     "models_cmd.rs",
     "ride_cmd.rs",
+    "seat_test_cmd.rs",
     "statics_cmd.rs",
     "tf_cmd.rs",
 ];
@@ -213,7 +214,12 @@ fn every_app_command_has_a_subcommand_and_a_json_section() {
     let commands = app_commands();
     assert!(commands.len() >= 7, "{commands:?}");
     for c in &commands {
-        let variant = format!("{}{}", c[..1].to_uppercase(), &c[1..]);
+        // `seat_test` is the subcommand `SeatTest`, spelled `seat-test`.
+        let variant: String = c
+            .split('_')
+            .map(|w| format!("{}{}", w[..1].to_uppercase(), &w[1..]))
+            .collect();
+        let spelled = c.replace('_', "-");
         assert!(
             args.contains(&format!("    {variant} {{"))
                 || args.contains(&format!("    {variant}(")),
@@ -221,8 +227,8 @@ fn every_app_command_has_a_subcommand_and_a_json_section() {
         );
         assert!(
             json.lines()
-                .any(|l| l == format!("## {c}") || l.starts_with(&format!("## {c} "))),
-            "seatdyn-app command `{c}` has no `## {c}` section in docs/json.md"
+                .any(|l| l == format!("## {spelled}") || l.starts_with(&format!("## {spelled} "))),
+            "seatdyn-app command `{c}` has no `## {spelled}` section in docs/json.md"
         );
     }
 }

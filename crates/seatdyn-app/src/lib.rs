@@ -29,6 +29,7 @@ pub mod modes;
 pub mod optimize;
 pub mod power;
 pub mod ride;
+pub mod seat_test;
 pub mod statics;
 pub mod tf;
 

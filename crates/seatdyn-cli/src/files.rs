@@ -50,9 +50,3 @@ pub fn read_bounded(p: &Path, limit: u64) -> std::io::Result<String> {
 pub fn read_builtin_first(p: &Path) -> std::io::Result<String> {
     seatdyn_app::specs::builtin_first(&read_spec)(p)
 }
-
-/// A spec named by path: the disk first, then a shipped file's embedded copy
-/// (`seatdyn_app::specs::disk_first` over [`read_spec`]).
-pub fn read_disk_first(p: &Path) -> std::io::Result<String> {
-    seatdyn_app::specs::disk_first(&read_spec)(p)
-}

@@ -25,7 +25,6 @@ mod ride_cmd;
 mod ride_text;
 mod robust_cmd;
 mod seat_test_cmd;
-mod seat_test_models;
 mod simulate_cmd;
 mod statics_cmd;
 mod sweep_cmd;

@@ -55,8 +55,9 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
     };
     // A shipped example by its repository path, from the embedded copy.
     let model_spec = |path: &str| {
-        let model = seatdyn_spec::load_model_with(Path::new(path), &crate::files::read_builtin_first)
-            .map_err(|e| e.to_string())?;
+        let model =
+            seatdyn_spec::load_model_with(Path::new(path), &crate::files::read_builtin_first)
+                .map_err(|e| e.to_string())?;
         Ok(seatdyn_derive::derive(&model)
             .map_err(|e| e.to_string())?
             .description)

@@ -1,11 +1,10 @@
-//! `seatdyn seat-test`: the virtual seat-test lab (issue 23). Thin: the arguments become a
-//! [`seatdyn::seat_test::Request`], the models are loaded and composed
-//! (`seat_test_models`), the runtime runs the procedure, and this renders text or JSON and
-//! writes the record and the test sheet.
+//! `seatdyn seat-test`: the virtual seat-test lab (issue 23). A renderer: the arguments and
+//! the files they name become a `seatdyn_app::seat_test::Request`, the app runs the test,
+//! and this renders text or JSON and writes the record and the test sheet.
 
 use crate::model;
-use crate::seat_test_models as models;
-use seatdyn::seat_test::{self, classes, limits, spinal::Exposure, Request, SeatTest};
+use seatdyn::seat_test::{self, SeatTest};
+use seatdyn_app::seat_test::Source;
 use serde_json::{json, Value};
 
 /// The command's arguments.
@@ -51,97 +50,53 @@ pub struct Args {
     json: bool,
 }
 
-fn persons(s: &str) -> Result<Vec<f64>, String> {
-    s.split(',')
-        .map(|x| {
-            x.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or(format!("--persons {s}: `{x}` is not a mass in kg"))
-        })
-        .collect()
+fn read(option: &str, path: &str) -> Result<Source, String> {
+    let text = crate::files::read_bounded(std::path::Path::new(path), crate::files::MAX_SPEC_BYTES)
+        .map_err(|e| format!("{option} {path}: {e}"))?;
+    Ok(Source {
+        name: path.to_string(),
+        text,
+    })
 }
 
-fn read(option: &str, path: &str) -> Result<String, String> {
-    crate::files::read_bounded(std::path::Path::new(path), crate::files::MAX_SPEC_BYTES)
-        .map_err(|e| format!("{option} {path}: {e}"))
-}
-
-/// Run the command; the text or JSON to print.
+/// Run the command (`seatdyn_app::seat_test`); the text or JSON to print.
 pub fn run(a: &Args) -> Result<String, String> {
-    if model::gravity_requested() {
-        return Err("--gravity: seat-test runs a linear seat about its drawn reference (the thesis's convention) and a nonlinear one from its static equilibrium under gravity, which it solves itself; run it without --gravity".into());
-    }
-    let table = match &a.classes {
-        Some(f) => classes::parse(&read("--classes", f)?, f),
-        None => classes::builtin(),
-    }
-    .map_err(|e| e.to_string())?;
-    let class = classes::find(&table, &a.class).map_err(|e| e.to_string())?;
-    let limits = match &a.limits {
-        Some(f) => {
-            limits::parse(&read("--limits", f)?, f, &class.name).map_err(|e| e.to_string())?
-        }
-        None => limits::Limits::default(),
-    };
-    let persons = persons(&a.persons)?;
-    let main = model::load_reference(&a.model.model, &a.model.params)?;
-    let on_floor = main
-        .desc
-        .site(seatdyn_core::SiteTag::SeatPan)
-        .is_some_and(|s| s.on_ground());
-    // A hard seat's part has no bodies of its own (the seat pan is the floor), so the model
-    // shows no seat role; any other seat must have one.
-    if !models::has_seat(&main.desc) && !on_floor {
-        return Err(format!(
-            "model `{}` has no part with `role: seat`: the seat test tests a seat (its \
-             suspension and cushions), and the damping test loads that seat with an inert mass",
-            main.desc.name
-        ));
-    }
-    let desc = match &a.occupant {
-        Some(o) => models::with_part(&a.model.model, &models::occupant_part(o)?, "occupant")
-            .map_err(|e| format!("--occupant {o}: {e}"))?,
-        None => main.desc.clone(),
-    };
-    let params = if a.occupant.is_some() {
-        overrides(&desc, &a.model.params)?
-    } else {
-        main.params.clone()
-    };
-    let hard = desc
-        .site(seatdyn_core::SiteTag::SeatPan)
-        .is_some_and(|s| s.on_ground());
-    let inert = if hard {
-        None
-    } else {
-        let d = models::with_part(
-            &a.model.model,
-            &format!("/{}", models::INERT_MASS),
-            "damping-test",
-        )
-        .map_err(|e| format!("damping test: {e}"))?;
-        let p = overrides(&d, &a.model.params)?;
-        Some((d, p))
-    };
-    let req = Request {
-        class,
-        persons_kg: &persons,
+    let classes = a
+        .classes
+        .as_deref()
+        .map(|f| read("--classes", f))
+        .transpose()?;
+    let limits = a
+        .limits
+        .as_deref()
+        .map(|f| read("--limits", f))
+        .transpose()?;
+    // A part file the user named, made absolute so it resolves from the model's folder.
+    let occupant = a.occupant.as_deref().map(|o| {
+        let p = std::path::Path::new(o);
+        let canonical = p
+            .is_file()
+            .then(|| std::fs::canonicalize(p).ok())
+            .flatten()
+            .map(|c| c.to_string_lossy().into_owned());
+        (o, canonical)
+    });
+    let req = seatdyn_app::seat_test::Request {
+        model: &a.model.model,
+        params: &a.model.params,
+        class: &a.class,
+        classes,
+        limits,
+        persons: &a.persons,
+        occupant,
         runs: a.runs,
         seed: a.seed,
         duration_s: a.duration_s,
-        limits,
-        exposure: Exposure::default(),
-        damping_amplitude_m: damping_amplitude(&main.desc),
+        gravity: model::gravity_requested(),
     };
-    let t = seat_test::seat_test(
-        &desc,
-        &params,
-        inert.as_ref().map(|(d, p)| (d, p.as_slice())),
-        &req,
-    )
-    .map_err(|e| format!("model `{}`: {e}", desc.name))?;
+    let out =
+        seatdyn_app::seat_test::run(&req, &crate::files::read_spec).map_err(|e| e.to_string())?;
+    let t = &out.test;
     if let Some(path) = &a.input_record {
         let rec = &t.first_record;
         let mut s = String::from("time_s,az_m_s2\n");
@@ -152,51 +107,16 @@ pub fn run(a: &Args) -> Result<String, String> {
                 crate::csv_out::num(*v)?
             );
         }
-        std::fs::write(path, s).map_err(|e| format!("--input-record {path}: {e}"))?;
+        crate::outdir::write_file(std::path::Path::new(path), "--input-record", s.as_bytes())?;
     }
-    let doc = to_json(&t, hard)?;
+    let doc = to_json(t, out.hard)?;
     if let Some(dir) = &a.report {
-        write_sheet(dir, &desc.name, &t)?;
+        write_sheet(dir, &out.model, t)?;
     }
     if a.json {
         return Ok(serde_json::to_string(&doc).map_err(|e| e.to_string())? + "\n");
     }
-    Ok(text(&desc.name, &t))
-}
-
-/// `--param` overrides on a composed model: those it has (the occupant's may be gone).
-fn overrides(desc: &seatdyn_core::ModelDescription, given: &[String]) -> Result<Vec<f64>, String> {
-    let mut p = desc.defaults();
-    for o in given {
-        if let Some((n, v)) = o.split_once('=') {
-            if let Some(i) = desc.param_index(n.trim()) {
-                p[i] = v
-                    .trim()
-                    .parse()
-                    .map_err(|_| format!("--param {o}: not a number"))?;
-            }
-        }
-    }
-    Ok(p)
-}
-
-/// The damping test's platform amplitude: 40 % of the seat's stroke peak to peak (the
-/// stroke twice the largest `travel_mm` limit the seat declares), else ±15 mm.
-fn damping_amplitude(desc: &seatdyn_core::ModelDescription) -> f64 {
-    let travel = desc
-        .limits
-        .iter()
-        .filter(|l| {
-            desc.element_index(&l.element)
-                .is_some_and(|i| desc.elements[i].part_role == seatdyn_core::PartRole::Seat)
-        })
-        .filter_map(|l| l.travel_m)
-        .fold(0.0f64, f64::max);
-    if travel > 0.0 {
-        0.4 * travel
-    } else {
-        0.015
-    }
+    Ok(text(&out.model, t))
 }
 
 fn num(x: f64, what: &str) -> Result<Value, String> {

@@ -10,8 +10,8 @@
 //! that stroke can follow it. Seeds change only the phases.
 
 use super::classes::InputClass;
-use seatdyn_rng::Rng;
 use crate::Error;
+use seatdyn_rng::Rng;
 use std::f64::consts::PI;
 
 /// Sample rate of the synthesis and of every run (Hz): 1024, so a run of 64 s is 2^16

@@ -4,41 +4,28 @@
 //! vehicle, with their `set:`/`edit:` as written) and add one part file, by writing a
 //! model file in memory beside the original (so its relative paths resolve as before).
 
+use crate::specs::{self, Read};
 use seatdyn_core::ModelDescription;
 use std::path::{Path, PathBuf};
 
 /// The shipped inert mass (docs/spec.md; `model-spec/parts/inert-mass-75kg.yaml`).
 pub const INERT_MASS: &str = "model-spec/parts/inert-mass-75kg.yaml";
 
-type Reader<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+type Reader<'a> = &'a Read<'a>;
 
-/// The model file of `arg` (built-in name or path) and the reader for it.
-fn source(arg: &str) -> Result<(PathBuf, Reader<'static>), String> {
-    if let Some(p) = seatdyn_app::specs::model_path(arg) {
-        return Ok((PathBuf::from(p), &crate::files::read_builtin_first));
-    }
-    let p = Path::new(arg);
-    if p.exists() {
-        return Ok((p.to_path_buf(), &crate::files::read_disk_first));
-    }
-    Err(format!(
-        "`{arg}` is neither a built-in model nor a spec file{}",
-        seatdyn_core::suggest::did_you_mean(arg, seatdyn_models::names())
-    ))
+/// The model file of `arg` (a built-in name's embedded spec, or the path itself); the
+/// caller reads it through [`specs::for_model`].
+fn source(arg: &str) -> PathBuf {
+    PathBuf::from(specs::path_of(arg))
 }
 
-/// A part file named by `--occupant`: a file on disk, or a shipped occupant by name
-/// (`human` or one of `model-spec/parts/occupants/`).
-pub fn occupant_part(name: &str) -> Result<String, String> {
-    let p = Path::new(name);
-    if p.is_file() {
-        return std::fs::canonicalize(p)
-            .map(|c| c.to_string_lossy().into_owned())
-            .map_err(|e| format!("--occupant {name}: {e}"));
-    }
+/// A part file named by `--occupant`: a shipped occupant by name (`human` or one of
+/// `model-spec/parts/occupants/`), else a file the front end gave as an absolute path
+/// (`canonical`, the CLI's resolution of what the user typed, when it is a file).
+pub fn occupant_part(name: &str, canonical: Option<&str>) -> Result<String, String> {
     let shipped: Vec<(&str, String)> =
         std::iter::once(("human", "model-spec/parts/human.yaml".to_string()))
-            .chain(seatdyn_app::specs::FILES.iter().filter_map(|(f, _)| {
+            .chain(specs::FILES.iter().filter_map(|(f, _)| {
                 let stem = f
                     .strip_prefix("model-spec/parts/occupants/")?
                     .strip_suffix(".yaml")?;
@@ -49,6 +36,7 @@ pub fn occupant_part(name: &str) -> Result<String, String> {
         // Absolute, so it resolves from any model's folder; not on disk, the reader serves
         // the embedded copy.
         Some((_, f)) => Ok(format!("/{f}")),
+        None if canonical.is_some() => Ok(canonical.unwrap_or_default().to_string()),
         None => Err(format!(
             "--occupant {name}: neither a part file nor a shipped occupant{} (shipped: {})",
             seatdyn_core::suggest::did_you_mean(name, shipped.iter().map(|(n, _)| *n)),
@@ -124,15 +112,15 @@ fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<St
     Ok(out)
 }
 
-/// Whether the model named by `arg` has a part of `role: seat`.
-pub fn has_seat(desc: &ModelDescription) -> bool {
-    desc.has_role(seatdyn_core::PartRole::Seat)
-}
-
 /// `arg`'s seat (and vehicle) parts with the part file `part` instead of its occupant,
 /// about the drawn reference with the laws kept; `suffix` names the composed model.
-pub fn with_part(arg: &str, part: &str, suffix: &str) -> Result<ModelDescription, String> {
-    let (model, read) = source(arg)?;
+pub fn with_part(
+    arg: &str,
+    part: &str,
+    suffix: &str,
+    read: Reader,
+) -> Result<ModelDescription, String> {
+    let model = source(arg);
     let text = model_text(&model, read, part, suffix)?;
     let virtual_path = model.with_file_name(format!("{suffix}.seat-test.yaml"));
     let vp = virtual_path.clone();
