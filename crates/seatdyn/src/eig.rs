@@ -2,10 +2,14 @@
 //! and the modal expansion of the symmetric second-order system used for fast frequency
 //! response ([`QuadraticModes`]).
 //!
-//! nalgebra gives the real Schur form and the complex eigenvalues of a general matrix but no
-//! eigenvectors. [`schur_eigenvectors`] back-substitutes on the quasi-triangular factor (as
-//! LAPACK's trevc does) and takes exact conjugates for the partner of each complex pair, so
-//! real inputs give real outputs; [`quadratic_modes`] checks every eigenpair before use.
+//! One implementation at every size (issue 21: the report is held to 1e-12, no longer to
+//! nalgebra's bits): own Householder Hessenberg reduction ([`hessenberg`]) and Francis
+//! double-shift QR ([`francis`]); with Schur vectors and back substitution on the
+//! quasi-triangular factor ([`vectors`], as LAPACK's trevc) for [`schur_eigenvectors`] and
+//! [`quadratic_modes`], without them (the window alone updated, about half the work) for
+//! [`eigenvalues`]. (Eigenvalues alone plus each pole's shape by inverse iteration on the
+//! n × n quadratic matrix, 8 poles per vector lane, measured slower on case3-21: 83 + 74 µs
+//! against 137 µs for the Schur vectors.)
 
 mod francis;
 mod hessenberg;
@@ -25,8 +29,7 @@ pub enum EigenError {
 /// Eigenvalues of a real square matrix, conjugate pairs adjacent (positive imaginary first),
 /// sorted by modulus.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
-    let schur = nalgebra::linalg::Schur::try_new(a.clone(), 1e-14, 10_000)?;
-    let mut ev: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    let mut ev = unsorted_eigenvalues(a)?;
     // Pair conjugates exactly: keep the upper half-plane values and mirror them.
     let scale = ev.iter().map(|z| z.norm()).fold(0.0, f64::max).max(1.0);
     let mut out = Vec::with_capacity(ev.len());
@@ -94,8 +97,19 @@ pub fn quadratic_modes(
     let knorm = k.iter().fold(0.0_f64, |a, x| a.max(x.abs())).max(1.0);
     let mut vectors = DMatrix::<C64>::zeros(n, 2 * n);
     let mut inv_a = vec![C64::new(0.0, 0.0); 2 * n];
+    // A conjugate pair's partner takes the conjugates of the first's value and vectors.
+    let partner =
+        |values: &[C64], idx: usize| values[idx].im < 0.0 && idx > 0 && values[idx - 1].im > 0.0;
     for idx in 0..2 * n {
         let mut lam = values[idx];
+        if partner(&values, idx) {
+            // The partner of the pair before: conjugate value, shape and 1/a.
+            values[idx] = values[idx - 1].conj();
+            let partner = vectors.column(idx - 1).map(|z| z.conj());
+            vectors.set_column(idx, &partner);
+            inv_a[idx] = inv_a[idx - 1].conj();
+            continue;
+        }
         // The displacement half of the state eigenvector [φ; λφ].
         let mut v: DVector<C64> = xs.column(idx).rows(0, n).into_owned();
         let nv = v.norm();
@@ -151,130 +165,24 @@ pub fn quadratic_modes(
 /// Eigenvalues and right eigenvectors of a real matrix from its real Schur form
 /// `A = Q T Qᵀ` by back substitution on the quasi-triangular `T` (as LAPACK's trevc does),
 /// then `x = Q y`. Complex pairs are adjacent, positive imaginary part first, the partner's
-/// vector the exact conjugate.
-///
-/// From [`large::LARGE_STATE`] rows on (state matrices of models with `COST_AWARE_DOF`
-/// DOFs or more) the decomposition is this crate's own ([`large`]), several times faster
-/// than nalgebra's generic `Schur` there; below, nalgebra's, so shipped models keep their
-/// bits.
+/// vector the exact conjugate; every vector has unit norm. `None` if the QR iteration does
+/// not converge.
 pub fn schur_eigenvectors(a: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
-    let n = a.nrows();
-    if n >= large::LARGE_STATE {
-        return large::schur_eigenvectors(a);
+    large::schur_eigenvectors(a)
+}
+
+/// The eigenvalues of `a` in the order of its Schur form's diagonal blocks (complex pairs
+/// adjacent, positive imaginary part first): Hessenberg reduction and QR without vectors.
+pub(crate) fn unsorted_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
+    if !a.is_square() || a.iter().any(|x| !x.is_finite()) {
+        return None;
     }
-    let (q, t) = nalgebra::linalg::Schur::try_new(a.clone(), 1e-14, 10_000)?.unpack();
-    let tnorm = t
-        .iter()
-        .fold(0.0_f64, |m, x| m.max(x.abs()))
-        .max(f64::MIN_POSITIVE);
-    let small = 1e-14 * tnorm;
-    // Diagonal blocks.
-    let mut blocks = Vec::new();
-    let mut i = 0;
-    while i < n {
-        if i + 1 < n && t[(i + 1, i)].abs() > 0.0 {
-            blocks.push((i, 2));
-            i += 2;
-        } else {
-            blocks.push((i, 1));
-            i += 1;
-        }
-    }
-    let guard = |z: C64| {
-        if z.norm() < small {
-            C64::new(small, 0.0)
-        } else {
-            z
-        }
+    let mut h = hessenberg::Square {
+        n: a.nrows(),
+        a: a.as_slice().to_vec(),
     };
-    let mut values = Vec::with_capacity(n);
-    let mut vecs = DMatrix::<C64>::zeros(n, n);
-    let mut col = 0;
-    for (bi, &(k0, size)) in blocks.iter().enumerate() {
-        // Eigenvalues of this block and the block part of y.
-        let mut own: Vec<(C64, Vec<C64>)> = Vec::new();
-        if size == 1 {
-            own.push((C64::new(t[(k0, k0)], 0.0), vec![C64::new(1.0, 0.0)]));
-        } else {
-            let (p, b, c, d) = (
-                t[(k0, k0)],
-                t[(k0, k0 + 1)],
-                t[(k0 + 1, k0)],
-                t[(k0 + 1, k0 + 1)],
-            );
-            let tr = 0.5 * (p + d);
-            let det = p * d - b * c;
-            let disc = tr * tr - det;
-            let lams: Vec<C64> = if disc < 0.0 {
-                let l = C64::new(tr, (-disc).sqrt());
-                vec![l, l.conj()]
-            } else {
-                let r = disc.sqrt();
-                vec![C64::new(tr + r, 0.0), C64::new(tr - r, 0.0)]
-            };
-            for l in lams {
-                // Null vector of [[p − λ, b], [c, d − λ]].
-                let y = if b.abs() >= c.abs() {
-                    vec![C64::new(b, 0.0), l - p]
-                } else {
-                    vec![l - d, C64::new(c, 0.0)]
-                };
-                own.push((l, y));
-            }
-        }
-        let conj_pair = size == 2 && own[0].0.im != 0.0;
-        for (which, (lam, yb)) in own.into_iter().enumerate() {
-            if conj_pair && which == 1 {
-                // exact conjugate of the previous column
-                let prev = vecs.column(col - 1).map(|z| z.conj());
-                vecs.set_column(col, &prev);
-                values.push(lam);
-                col += 1;
-                continue;
-            }
-            let mut y = vec![C64::new(0.0, 0.0); n];
-            for (r, v) in yb.iter().enumerate() {
-                y[k0 + r] = *v;
-            }
-            // Back substitution over the blocks above.
-            for &(i0, sz) in blocks[..bi].iter().rev() {
-                let rhs = |row: usize, y: &[C64]| -> C64 {
-                    -(i0 + sz..n).map(|j| y[j] * t[(row, j)]).sum::<C64>()
-                };
-                if sz == 1 {
-                    let r0 = rhs(i0, &y);
-                    y[i0] = r0 / guard(C64::new(t[(i0, i0)], 0.0) - lam);
-                } else {
-                    let (r0, r1) = (rhs(i0, &y), rhs(i0 + 1, &y));
-                    let a11 = C64::new(t[(i0, i0)], 0.0) - lam;
-                    let a12 = C64::new(t[(i0, i0 + 1)], 0.0);
-                    let a21 = C64::new(t[(i0 + 1, i0)], 0.0);
-                    let a22 = C64::new(t[(i0 + 1, i0 + 1)], 0.0) - lam;
-                    let det = guard(a11 * a22 - a12 * a21);
-                    y[i0] = (r0 * a22 - a12 * r1) / det;
-                    y[i0 + 1] = (a11 * r1 - a21 * r0) / det;
-                }
-            }
-            let yv = DVector::from_vec(y);
-            let mut x = DVector::<C64>::zeros(n);
-            for j in 0..n {
-                if yv[j] != C64::new(0.0, 0.0) {
-                    for r in 0..n {
-                        x[r] += yv[j] * q[(r, j)];
-                    }
-                }
-            }
-            let nx = x.norm();
-            if !(nx.is_finite() && nx > 0.0) {
-                return None;
-            }
-            x /= C64::new(nx, 0.0);
-            vecs.set_column(col, &x);
-            values.push(lam);
-            col += 1;
-        }
-    }
-    Some((values, vecs))
+    hessenberg::reduce(&mut h, false);
+    francis::eigenvalues(h)
 }
 
 /// `A v` for real `A`, column by column: `out += v_j · A[:, j]`, real and imaginary parts

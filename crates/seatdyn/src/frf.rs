@@ -117,10 +117,6 @@ fn dot_conj(a: &[C64], u: &[C64]) -> C64 {
     a.iter().zip(u).map(|(a, u)| a.conj() * u).sum()
 }
 
-/// Whether [`FrfSolver::sweep_many`] splits long grids over two threads (same bits either
-/// way; off, see there).
-const SPLIT_GRID_ACROSS_CORES: bool = false;
-
 /// Precomputed solver for many frequencies and inputs of one system.
 pub struct FrfSolver {
     n: usize,
@@ -393,13 +389,10 @@ impl FrfSolver {
 
     /// Responses to several inputs on one grid.
     ///
-    /// The modal path evaluates the modal coefficients of every frequency and input first
-    /// and then forms all responses with real matrix products, `[Re φ | Im φ] × coef`,
-    /// which the BLAS-like kernel behind nalgebra runs at full SIMD speed: in cache-sized
-    /// blocks of frequencies written straight into the outputs (bit for bit the same as
-    /// one product, see `frf/sweep.rs`). One thread: splitting the grid over the two cores
-    /// gives the same bits, but beside another job it measured 877 µs against 375 µs on
-    /// one thread (314 µs at best when the other core was idle), and the report's
+    /// The modal path evaluates the modal coefficients of a block of frequencies and forms
+    /// the responses as the real product `[Re φ | Im φ] × coef` in one vector kernel
+    /// (`frf/sweep.rs`). One thread: splitting the grid over the two cores measured
+    /// 877 µs against 375 µs on one thread beside another job (issue 15), and the report's
     /// optimiser and sweeps already use every core.
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
         let n = self.n;
@@ -416,11 +409,7 @@ impl FrfSolver {
             }
             return outs;
         };
-        let sweep = sweep::ModalSweep::new(m, n, inputs);
-        if sweep.fast_layout_applies(nf) {
-            return sweep.run(freqs_hz, SPLIT_GRID_ACROSS_CORES);
-        }
-        sweep.general(freqs_hz)
+        sweep::ModalSweep::new(m, n, inputs).run(freqs_hz)
     }
 }
 

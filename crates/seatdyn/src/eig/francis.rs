@@ -20,7 +20,10 @@ pub(crate) struct Schur {
 /// State of the iteration over the active window `l..=hi`.
 struct Iteration {
     h: Square,
-    z: Square,
+    /// The Schur vectors, or `None` for eigenvalues alone: then every transformation is
+    /// applied to the active window only (LAPACK's `wantt = wantz = false`), about a third
+    /// of the work, and only T's diagonal blocks are meaningful.
+    z: Option<Square>,
     exshift: f64,
     norm: f64,
 }
@@ -34,6 +37,27 @@ const MAX_STALL: usize = 100;
 /// `h` Hessenberg, `z` the transformation that produced it (`A = z h zᵀ`): the real Schur
 /// form of A with its Schur vectors, or `None` if an eigenvalue does not converge.
 pub(crate) fn schur(h: Square, z: Square) -> Option<Schur> {
+    let (t, z) = iterate(h, Some(z))?;
+    Some(Schur { t, z: z? })
+}
+
+/// The eigenvalues of a Hessenberg matrix (conventions of [`super::vectors::block_eigen`]:
+/// diagonal block by diagonal block, a complex pair's positive imaginary part first).
+pub(crate) fn eigenvalues(h: Square) -> Option<Vec<crate::system::C64>> {
+    let (t, _) = iterate(h, None)?;
+    let blocks = super::vectors::blocks(&t);
+    Some(
+        blocks
+            .iter()
+            .flat_map(|&(k0, size)| super::vectors::block_eigen(&t, k0, size))
+            .map(|(lam, _)| lam)
+            .collect(),
+    )
+}
+
+/// The QR iteration to convergence: the quasi-triangular T (only its diagonal blocks
+/// without `z`) and the accumulated `z`.
+fn iterate(h: Square, z: Option<Square>) -> Option<(Square, Option<Square>)> {
     let n = h.n;
     let norm = (0..n)
         .map(|j| {
@@ -78,7 +102,7 @@ pub(crate) fn schur(h: Square, z: Square) -> Option<Schur> {
             t.set(i, j, 0.0);
         }
     }
-    Some(Schur { t, z: it.z })
+    Some((t, it.z))
 }
 
 impl Iteration {
@@ -110,7 +134,7 @@ impl Iteration {
         let zr = q.abs().sqrt();
         h.set(n, n, h.at(n, n) + self.exshift);
         h.set(n - 1, n - 1, h.at(n - 1, n - 1) + self.exshift);
-        if q < 0.0 {
+        if q < 0.0 || self.z.is_none() {
             return;
         }
         let zz = if p >= 0.0 { p + zr } else { p - zr };
@@ -130,8 +154,10 @@ impl Iteration {
         }
         // Column modification of H and of Z.
         rotate_columns(h, n - 1, 0, n + 1, p, q);
-        let zn = self.z.n;
-        rotate_columns(&mut self.z, n - 1, 0, zn, p, q);
+        if let Some(z) = self.z.as_mut() {
+            let zn = z.n;
+            rotate_columns(z, n - 1, 0, zn, p, q);
+        }
         self.h.set(n, n - 1, 0.0);
     }
 
@@ -248,11 +274,18 @@ impl Iteration {
                 r: r / pp,
                 three: notlast,
             };
-            let nn = h.n;
-            refl.rows(h, k, k, nn);
-            refl.columns(h, k, 0, (k + 4).min(n + 1));
-            let zn = self.z.n;
-            refl.columns(&mut self.z, k, 0, zn);
+            // The whole of H and Z for the Schur form; the window alone for eigenvalues.
+            let (row_end, col_start) = if self.z.is_some() {
+                (h.n, 0)
+            } else {
+                (n + 1, l)
+            };
+            refl.rows(h, k, k, row_end);
+            refl.columns(h, k, col_start, (k + 4).min(n + 1));
+            if let Some(z) = self.z.as_mut() {
+                let zn = z.n;
+                refl.columns(z, k, 0, zn);
+            }
         }
     }
 }

@@ -100,19 +100,20 @@ fn take_reflector(h: &mut Square, k: usize) -> (Vec<f64>, f64) {
     }
 }
 
-/// Reduces `h` (overwritten) to upper Hessenberg form and returns `Q` with `A = Q H Qᵀ`;
-/// entries below the subdiagonal are exactly zero.
+/// Reduces `h` (overwritten) to upper Hessenberg form and returns `Q` with `A = Q H Qᵀ`
+/// (`None` unless `want_q`: eigenvalues alone need no Q); entries below the subdiagonal
+/// are exactly zero.
 ///
 /// Each reflector `P_k = I − β v vᵀ` acts on rows and columns `k+1..`. The right-hand
 /// update of step k (`H −= β (H v) vᵀ`, needing all of `w = H v` first) is fused with the
 /// left-hand update of step k+1 and with the accumulation of the next `w`: one read-write
 /// pass over the trailing columns per step instead of three, which is what bounds this
 /// memory-bound loop.
-pub(crate) fn reduce(h: &mut Square) -> Square {
+pub(crate) fn reduce(h: &mut Square, want_q: bool) -> Option<Square> {
     let n = h.n;
     let mut reflectors: Vec<(usize, Vec<f64>, f64)> = Vec::new();
     if n < 3 {
-        return Square::identity(n);
+        return want_q.then(|| Square::identity(n));
     }
     // Step 0's reflector and its left update; w = H[:, 1..] v.
     let (mut v, mut beta) = take_reflector(h, 0);
@@ -144,10 +145,15 @@ pub(crate) fn reduce(h: &mut Square) -> Square {
                 axpy(v2[j - lo - 1], col, &mut w2);
             }
         }
-        reflectors.push((lo, std::mem::take(&mut v), beta));
+        if want_q {
+            reflectors.push((lo, std::mem::take(&mut v), beta));
+        }
         v = v2;
         beta = beta2;
         w = w2;
+    }
+    if !want_q {
+        return None;
     }
     // Q = P₀ P₁ … accumulated backwards: each P_k touches only the trailing block.
     let mut q = Square::identity(n);
@@ -160,7 +166,7 @@ pub(crate) fn reduce(h: &mut Square) -> Square {
             }
         }
     }
-    q
+    Some(q)
 }
 
 #[cfg(test)]
@@ -183,7 +189,7 @@ mod tests {
             a: (0..n * n).map(|_| rnd()).collect(),
         };
         let mut h = a.clone();
-        let q = reduce(&mut h);
+        let q = reduce(&mut h, true).unwrap();
         for j in 0..n {
             for i in j + 2..n {
                 assert_eq!(h.at(i, j), 0.0);

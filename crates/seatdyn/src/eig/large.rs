@@ -1,15 +1,11 @@
-//! The eigen-decomposition of large state matrices (from `2·COST_AWARE_DOF` rows): own
-//! Householder Hessenberg reduction, Francis double-shift QR and column-oriented
-//! eigenvectors, each pass over contiguous column segments, in place of nalgebra's generic
-//! `Schur` (≈ 80 % of `modes` on a 600-DOF model). Smaller matrices, every shipped model's,
-//! keep nalgebra's path and its bits.
+//! The eigen-decomposition with vectors: own Householder Hessenberg reduction, Francis
+//! double-shift QR and column-oriented eigenvectors, each pass over contiguous column
+//! segments (several times faster than nalgebra's generic `Schur`, which it replaced at
+//! every size in issue 21).
 
 use super::{francis, hessenberg, vectors};
 use crate::system::C64;
 use nalgebra::DMatrix;
-
-/// From this many rows on, [`super::schur_eigenvectors`] takes this path.
-pub(crate) const LARGE_STATE: usize = 2 * crate::frf::COST_AWARE_DOF;
 
 /// Eigenvalues and unit right eigenvectors of a real square matrix (conventions of
 /// [`super::schur_eigenvectors`]), or `None` if the QR iteration does not converge.
@@ -19,7 +15,7 @@ pub(crate) fn schur_eigenvectors(a: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<
         n,
         a: a.as_slice().to_vec(),
     };
-    let q = hessenberg::reduce(&mut h);
+    let q = hessenberg::reduce(&mut h, true)?;
     let s = francis::schur(h, q)?;
     vectors::eigenvectors(&s.t, &s.z)
 }

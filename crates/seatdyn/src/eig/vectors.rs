@@ -13,7 +13,7 @@ use crate::system::C64;
 use nalgebra::DMatrix;
 
 /// Diagonal blocks `(start, size)` of a quasi-triangular matrix.
-fn blocks(t: &Square) -> Vec<(usize, usize)> {
+pub(super) fn blocks(t: &Square) -> Vec<(usize, usize)> {
     let n = t.n;
     let mut out = Vec::new();
     let mut i = 0;
@@ -31,7 +31,7 @@ fn blocks(t: &Square) -> Vec<(usize, usize)> {
 
 /// Eigenvalues of a diagonal block and each one's null vector of `T_block − λ I`
 /// (as [`super::schur_eigenvectors`]): positive imaginary part first for a complex pair.
-fn block_eigen(t: &Square, k0: usize, size: usize) -> Vec<(C64, [C64; 2])> {
+pub(super) fn block_eigen(t: &Square, k0: usize, size: usize) -> Vec<(C64, [C64; 2])> {
     let one = C64::new(1.0, 0.0);
     if size == 1 {
         return vec![(C64::new(t.at(k0, k0), 0.0), [one, C64::new(0.0, 0.0)])];

@@ -1,20 +1,20 @@
-//! The modal sweep over a frequency grid: modal coefficients of every frequency and input,
-//! then the responses as real matrix products `[Re φ | Im φ] × coef`.
+//! The modal sweep over a frequency grid: for each block of [`LANES`] frequencies, the
+//! modal coefficients of every frequency and input, then the responses as the real product
+//! `[Re φ | Im φ] × coef`, both in vector registers, written straight into the complex
+//! outputs.
 //!
-//! Why the fast layout keeps every bit of the reference (the report's figure CSVs are
-//! printed at full precision): the coefficients are the same IEEE operations per
-//! frequency, only evaluated [`LANES`] frequencies at a time; and matrixmultiply computes
-//! each product entry as one fused multiply-add chain over the inner dimension in order
-//! (the inner dimension, the number of modal rows, is below its `kc` block), whatever the
-//! strides of B and C and however many columns one call gets, because it packs B and C
-//! tiles before its kernel runs. So coefficients can be stored frequency-contiguous, the
-//! products can write straight into the complex outputs (real part and imaginary part as
-//! two strided products), and halves of the grid could run on two threads (tested; off in
-//! `FrfSolver::sweep_many`, where it lost beside other work).
+//! Why a kernel of its own instead of a BLAS-like product: the product is small (n DOFs ×
+//! 2n modal rows) and the coefficients of one block fit in L1, so fusing their fill with
+//! the product saves the round trip through memory, and a register tile of 4 DOFs × real
+//! and imaginary part of one input × 8 frequencies keeps 8 independent fused multiply-add
+//! chains in flight. The coefficients take one true division per pole pair and frequency
+//! (`1/(iω − λ)` and `1/(iω − λ̄)` from the reciprocal of the product of their squared
+//! moduli) instead of four. Results agree with direct solves to rounding (tests), not bit
+//! for bit with any other ordering (docs/decisions.md, issue 21).
 
 use super::{dot, dot_conj, Modal};
 use crate::system::C64;
-use nalgebra::{DMatrix, DMatrixView, DMatrixViewMut};
+use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// Frequencies per lane: one AVX-512 register of `f64`.
@@ -22,22 +22,24 @@ const LANES: usize = 8;
 
 type Lane = [f64; LANES];
 
+/// DOFs per register tile of the product.
+const TILE: usize = 4;
+
 #[inline(always)]
 fn each(f: impl Fn(usize) -> f64) -> Lane {
     std::array::from_fn(f)
 }
 
-/// From this many frequencies on, the two halves of the grid run on two threads (below,
-/// a thread costs more than it saves).
-const THREAD_FREQS: usize = 600;
-
-/// Frequencies per cache block of [`ModalSweep::run`].
-const BLOCK_FREQS: usize = 64;
-
-/// nalgebra hands a product to matrixmultiply only when every dimension exceeds this
-/// (else column by column); the fast layout is used only where both layouts multiply
-/// through matrixmultiply, so that they agree bit for bit.
-const GEMM_MIN_DIM: usize = 5;
+/// `a·b + c`, fused where the instruction set has it (`F`); the unfused form elsewhere
+/// (`mul_add` without hardware FMA is a slow library call).
+#[inline(always)]
+fn madd<const F: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if F {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
 
 /// What every frequency block of one sweep shares.
 pub(super) struct ModalSweep<'a> {
@@ -46,8 +48,10 @@ pub(super) struct ModalSweep<'a> {
     ni: usize,
     /// Modal rows: Re φ of every term, then Im φ of every complex pair.
     rows: usize,
-    /// `[Re φ | Im φ]`, n × rows.
-    v: DMatrix<f64>,
+    /// `[Re φ | Im φ]` transposed: modal row `r`'s DOF values at `vt[r · npad ..]`, the
+    /// DOFs padded with zeros to a multiple of [`TILE`].
+    vt: Vec<f64>,
+    npad: usize,
     /// Per (term, input): `g·u, h·u` and their partners' `ḡ·u, h̄·u`.
     pre: Vec<[C64; 4]>,
 }
@@ -56,13 +60,14 @@ impl<'a> ModalSweep<'a> {
     pub(super) fn new(m: &'a Modal, n: usize, inputs: &[super::Input]) -> Self {
         let pairs: Vec<usize> = (0..m.terms.len()).filter(|&t| !m.terms[t].real).collect();
         let rows = m.terms.len() + pairs.len();
-        let mut v = DMatrix::<f64>::zeros(n, rows);
+        let npad = n.div_ceil(TILE) * TILE;
+        let mut vt = vec![0.0; rows * npad];
         for (t, term) in m.terms.iter().enumerate() {
-            v.column_mut(t).copy_from_slice(&term.vr);
+            vt[t * npad..t * npad + n].copy_from_slice(&term.vr);
         }
         for (r, &t) in pairs.iter().enumerate() {
-            v.column_mut(m.terms.len() + r)
-                .copy_from_slice(&m.terms[t].vi);
+            let at = (m.terms.len() + r) * npad;
+            vt[at..at + n].copy_from_slice(&m.terms[t].vi);
         }
         let pre = m
             .terms
@@ -83,258 +88,162 @@ impl<'a> ModalSweep<'a> {
             n,
             ni: inputs.len(),
             rows,
-            v,
+            vt,
+            npad,
             pre,
         }
     }
 
-    /// Whether the fast layout reproduces the reference here (see [`GEMM_MIN_DIM`]).
-    pub(super) fn fast_layout_applies(&self, nf: usize) -> bool {
-        self.n > GEMM_MIN_DIM && self.rows > GEMM_MIN_DIM && nf > GEMM_MIN_DIM
-    }
-
-    /// Responses on the grid, one `n × nf` matrix per input; the grid's halves on two
-    /// threads when it is long and the machine has two cores.
-    pub(super) fn run(&self, freqs_hz: &[f64], threads: bool) -> Vec<DMatrix<C64>> {
-        let (n, nf) = (self.n, freqs_hz.len());
-        let mut outs = vec![DMatrix::<C64>::zeros(n, nf); self.ni];
-        let two = threads
-            && nf >= THREAD_FREQS
-            && std::thread::available_parallelism().is_ok_and(|p| p.get() >= 2);
-        if !two {
-            let mut slices: Vec<&mut [C64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
-            self.block(freqs_hz, &mut slices);
-            return outs;
+    /// Responses on the grid, one `n × nf` matrix per input, in the widest instruction set
+    /// this processor has.
+    pub(super) fn run(&self, freqs_hz: &[f64]) -> Vec<DMatrix<C64>> {
+        let mut outs = vec![DMatrix::<C64>::zeros(self.n, freqs_hz.len()); self.ni];
+        let mut slices: Vec<&mut [C64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+        #[cfg(target_arch = "x86_64")]
+        {
+            let fma = std::is_x86_feature_detected!("fma");
+            if fma && std::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the processor supports AVX-512F and FMA (checked just above).
+                unsafe { self.run_avx512(freqs_hz, &mut slices) };
+                return outs;
+            }
+            if fma && std::is_x86_feature_detected!("avx2") {
+                // SAFETY: the processor supports AVX2 and FMA (checked just above).
+                unsafe { self.run_avx2(freqs_hz, &mut slices) };
+                return outs;
+            }
         }
-        let mid = nf / 2;
-        let (mut first, mut second): (Vec<&mut [C64]>, Vec<&mut [C64]>) = outs
-            .iter_mut()
-            .map(|o| o.as_mut_slice().split_at_mut(n * mid))
-            .unzip();
-        std::thread::scope(|s| {
-            s.spawn(|| self.block(&freqs_hz[mid..], &mut second));
-            self.block(&freqs_hz[..mid], &mut first);
-        });
+        self.blocks::<false>(freqs_hz, &mut slices);
         outs
     }
 
-    /// One contiguous range of frequencies: `outs[b]` holds its `n × len` responses to
-    /// input `b` (column-major). Worked through in blocks of about [`BLOCK_FREQS`] so that
-    /// the coefficients stay in cache between their fill and their product.
-    fn block(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
-        let (n, nf, rows) = (self.n, freqs_hz.len(), self.rows);
-        // Equal blocks, each longer than GEMM_MIN_DIM whenever the range is.
-        let count = (nf / BLOCK_FREQS).max(1);
-        let mut coef = vec![0.0f64; 2 * self.ni * rows * nf.div_ceil(count)];
-        for k in 0..count {
-            let (j0, j1) = (k * nf / count, (k + 1) * nf / count);
-            let len = j1 - j0;
-            // Per input, the real and the imaginary coefficients, rows × len,
-            // frequency-contiguous.
-            let coef = &mut coef[..2 * self.ni * rows * len];
-            self.fill(&freqs_hz[j0..j1], coef);
-            for (b, out) in outs.iter_mut().enumerate() {
-                let out = &mut out[n * j0..n * j1];
-                // SAFETY: `Complex<f64>` is `#[repr(C)]` `{ re, im }`, so a slice of them
-                // is a slice of twice as many `f64` with the same alignment; `out` is
-                // borrowed mutably for the lifetime of `flat` only.
-                let flat: &mut [f64] = unsafe {
-                    std::slice::from_raw_parts_mut(out.as_mut_ptr().cast(), 2 * out.len())
-                };
-                for part in 0..2 {
-                    let at = (2 * b + part) * rows * len;
-                    let bmat = DMatrixView::from_slice_with_strides(
-                        &coef[at..at + rows * len],
-                        rows,
-                        len,
-                        len,
-                        1,
-                    );
-                    let mut cmat = DMatrixViewMut::from_slice_with_strides_mut(
-                        &mut flat[part..],
-                        n,
-                        len,
-                        2,
-                        2 * n,
-                    );
-                    cmat.gemm(1.0, &self.v, &bmat, 0.0);
-                }
-            }
-        }
-    }
-
-    /// Modal coefficients, in the widest instruction set this processor has (every copy
-    /// performs the same operations, so all give the same bits).
-    fn fill(&self, freqs_hz: &[f64], coef: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the processor supports AVX-512F (checked just above).
-                return unsafe { self.fill_avx512(freqs_hz, coef) };
-            }
-            if std::is_x86_feature_detected!("avx2") {
-                // SAFETY: the processor supports AVX2 (checked just above).
-                return unsafe { self.fill_avx2(freqs_hz, coef) };
-            }
-        }
-        self.fill_lanes(freqs_hz, coef)
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma,avx512f")]
+    fn run_avx512(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
+        self.blocks::<true>(freqs_hz, outs)
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,avx512f")]
-    fn fill_avx512(&self, freqs_hz: &[f64], coef: &mut [f64]) {
-        self.fill_lanes(freqs_hz, coef)
+    #[target_feature(enable = "avx2,fma")]
+    fn run_avx2(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
+        self.blocks::<true>(freqs_hz, outs)
     }
 
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn fill_avx2(&self, freqs_hz: &[f64], coef: &mut [f64]) {
-        self.fill_lanes(freqs_hz, coef)
-    }
-
-    /// `coef[((2b + part) · rows + row) · nf + j]`: for frequency `j` and input `b`, the
-    /// reference's `(g + iω h) / (iω − λ)` per real pole, and `c1 + c2`, `i (c1 − c2)` per
-    /// conjugate pair, operation for operation.
+    /// Every block of [`LANES`] frequencies: coefficients into `coef`, then the product.
     #[inline(always)]
-    fn fill_lanes(&self, freqs_hz: &[f64], coef: &mut [f64]) {
-        let (nf, rows, ni) = (freqs_hz.len(), self.rows, self.ni);
-        // 1 / (re + i im) in real arithmetic, as the reference spells it.
-        let recip = |re: Lane, im: Lane| -> (Lane, Lane) {
-            let d = each(|l| re[l] * re[l] + im[l] * im[l]);
-            (each(|l| re[l] / d[l]), each(|l| -im[l] / d[l]))
-        };
-        let mul = |(ar, ai): (Lane, Lane), (br, bi): (Lane, Lane)| -> (Lane, Lane) {
-            (
-                each(|l| ar[l] * br[l] - ai[l] * bi[l]),
-                each(|l| ar[l] * bi[l] + ai[l] * br[l]),
-            )
-        };
-        let mut put = |b: usize, part: usize, row: usize, j0: usize, x: &Lane| {
-            let at = ((2 * b + part) * rows + row) * nf + j0;
-            let len = LANES.min(nf - j0);
-            coef[at..at + len].copy_from_slice(&x[..len]);
-        };
+    fn blocks<const F: bool>(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
+        let nf = freqs_hz.len();
+        // coef[(r · 2 ni + c) · LANES + l]: column c = 2b (real part) or 2b + 1 (imaginary
+        // part) of input b, modal row r, lane l.
+        let mut coef = vec![[0.0; LANES]; self.rows * 2 * self.ni];
         for j0 in (0..nf).step_by(LANES) {
-            let w = each(|l| 2.0 * PI * freqs_hz[(j0 + l).min(nf - 1)]);
-            let mut pr = self.m.terms.len();
-            for (t, term) in self.m.terms.iter().enumerate() {
-                let lam = term.lam;
-                let d1 = recip([-lam.re; LANES], each(|l| w[l] - lam.im));
-                let d2 = recip([-lam.re; LANES], each(|l| w[l] + lam.im));
-                for b in 0..ni {
-                    let [gu, hu, gc, hc] = self.pre[t * ni + b];
-                    let x1 = (
-                        each(|l| gu.re - w[l] * hu.im),
-                        each(|l| gu.im + w[l] * hu.re),
-                    );
-                    let c1 = mul(x1, d1);
-                    if term.real {
-                        put(b, 0, t, j0, &c1.0);
-                        put(b, 1, t, j0, &c1.1);
-                    } else {
-                        let x2 = (
-                            each(|l| gc.re - w[l] * hc.im),
-                            each(|l| gc.im + w[l] * hc.re),
-                        );
-                        let c2 = mul(x2, d2);
-                        put(b, 0, t, j0, &each(|l| c1.0[l] + c2.0[l]));
-                        put(b, 1, t, j0, &each(|l| c1.1[l] + c2.1[l]));
-                        put(b, 0, pr, j0, &each(|l| c2.1[l] - c1.1[l]));
-                        put(b, 1, pr, j0, &each(|l| c1.0[l] - c2.0[l]));
-                    }
-                }
-                if !term.real {
-                    pr += 1;
-                }
+            let valid = LANES.min(nf - j0);
+            let w = each(|l| 2.0 * PI * freqs_hz[j0 + l.min(valid - 1)]);
+            self.fill::<F>(&w, &mut coef);
+            for (b, out) in outs.iter_mut().enumerate() {
+                self.product::<F>(&coef, b, &mut out[self.n * j0..self.n * (j0 + valid)]);
             }
         }
     }
 
-    /// The reference layout, for grids too small for [`run`](Self::run)'s: coefficients
-    /// column by column, one product `[Re φ | Im φ] × coef`, then the complex outputs
-    /// assembled from its real and imaginary columns.
-    pub(super) fn general(&self, freqs_hz: &[f64]) -> Vec<DMatrix<C64>> {
-        let (n, ni, nf, rows) = (self.n, self.ni, freqs_hz.len(), self.rows);
-        let cols = 2 * ni * nf;
-        // Column-major coefficient storage, filled in one pass per frequency.
-        let mut coef = vec![0.0f64; rows * cols];
-        let recip = |re: f64, im: f64| {
-            let d = re * re + im * im;
-            C64::new(re / d, -im / d)
-        };
-        for (j, f) in freqs_hz.iter().enumerate() {
-            let w = 2.0 * PI * f;
-            let mut pr = self.m.terms.len();
-            for (t, term) in self.m.terms.iter().enumerate() {
-                // 1 / (iω − λ) and 1 / (iω − λ̄) in real arithmetic.
-                let d1 = recip(-term.lam.re, w - term.lam.im);
-                let d2 = recip(-term.lam.re, w + term.lam.im);
-                for b in 0..ni {
-                    let [gu, hu, gc, hc] = self.pre[t * ni + b];
-                    let col = 2 * (j * ni + b);
-                    let (c_re, c_im) = (col * rows, (col + 1) * rows);
-                    // (g + iω h) / (iω − λ)
-                    let c1 = C64::new(gu.re - w * hu.im, gu.im + w * hu.re) * d1;
-                    if term.real {
-                        coef[c_re + t] = c1.re;
-                        coef[c_im + t] = c1.im;
-                    } else {
-                        let c2 = C64::new(gc.re - w * hc.im, gc.im + w * hc.re) * d2;
-                        coef[c_re + t] = c1.re + c2.re;
-                        coef[c_im + t] = c1.im + c2.im;
-                        // i (c1 − c2)
-                        coef[c_re + pr] = c2.im - c1.im;
-                        coef[c_im + pr] = c1.re - c2.re;
-                    }
+    /// The block's coefficients: per real pole `(g + iω h) / (iω − λ)`, per conjugate pair
+    /// `c1 + c2` (row of Re φ) and `i (c1 − c2)` (row of Im φ), with
+    /// `c1 = (g·u + iω h·u) / (iω − λ)` and `c2` its partner's.
+    #[inline(always)]
+    fn fill<const F: bool>(&self, w: &Lane, coef: &mut [Lane]) {
+        let (ni, nt) = (self.ni, self.m.terms.len());
+        let put = |coef: &mut [Lane], row: usize, c: usize, x: Lane| coef[row * 2 * ni + c] = x;
+        let mut pr = nt;
+        for (t, term) in self.m.terms.iter().enumerate() {
+            let (lr, li) = (term.lam.re, term.lam.im);
+            // iω − λ = a + i b1, iω − λ̄ = a + i b2.
+            let a = -lr;
+            let b1 = each(|l| w[l] - li);
+            let b2 = each(|l| w[l] + li);
+            let n1 = each(|l| madd::<F>(b1[l], b1[l], a * a));
+            let (i1, i2) = if term.real {
+                (each(|l| 1.0 / n1[l]), [0.0; LANES])
+            } else {
+                let n2 = each(|l| madd::<F>(b2[l], b2[l], a * a));
+                let r = each(|l| 1.0 / (n1[l] * n2[l]));
+                (each(|l| n2[l] * r[l]), each(|l| n1[l] * r[l]))
+            };
+            // 1/(a + ib) = (a − ib)/|.|²
+            let (d1r, d1i) = (each(|l| a * i1[l]), each(|l| -b1[l] * i1[l]));
+            let (d2r, d2i) = (each(|l| a * i2[l]), each(|l| -b2[l] * i2[l]));
+            for b in 0..ni {
+                let [gu, hu, gc, hc] = self.pre[t * ni + b];
+                // x1 = g·u + iω h·u
+                let x1r = each(|l| madd::<F>(-w[l], hu.im, gu.re));
+                let x1i = each(|l| madd::<F>(w[l], hu.re, gu.im));
+                let c1r = each(|l| madd::<F>(x1r[l], d1r[l], -x1i[l] * d1i[l]));
+                let c1i = each(|l| madd::<F>(x1r[l], d1i[l], x1i[l] * d1r[l]));
+                if term.real {
+                    put(coef, t, 2 * b, c1r);
+                    put(coef, t, 2 * b + 1, c1i);
+                    continue;
                 }
-                if !term.real {
-                    pr += 1;
+                let x2r = each(|l| madd::<F>(-w[l], hc.im, gc.re));
+                let x2i = each(|l| madd::<F>(w[l], hc.re, gc.im));
+                let c2r = each(|l| madd::<F>(x2r[l], d2r[l], -x2i[l] * d2i[l]));
+                let c2i = each(|l| madd::<F>(x2r[l], d2i[l], x2i[l] * d2r[l]));
+                put(coef, t, 2 * b, each(|l| c1r[l] + c2r[l]));
+                put(coef, t, 2 * b + 1, each(|l| c1i[l] + c2i[l]));
+                put(coef, pr, 2 * b, each(|l| c2i[l] - c1i[l]));
+                put(coef, pr, 2 * b + 1, each(|l| c1r[l] - c2r[l]));
+            }
+            if !term.real {
+                pr += 1;
+            }
+        }
+    }
+
+    /// `out` (the block's `n × valid` responses to input `b`, column-major) from the
+    /// coefficients, [`TILE`] DOFs at a time, real and imaginary part together.
+    #[inline(always)]
+    fn product<const F: bool>(&self, coef: &[Lane], b: usize, out: &mut [C64]) {
+        let (n, ni, rows, npad) = (self.n, self.ni, self.rows, self.npad);
+        let valid = out.len() / n;
+        for i0 in (0..n).step_by(TILE) {
+            let mut re = [[0.0; LANES]; TILE];
+            let mut im = [[0.0; LANES]; TILE];
+            for r in 0..rows {
+                let v = &self.vt[r * npad + i0..r * npad + i0 + TILE];
+                let (cr, ci) = (&coef[r * 2 * ni + 2 * b], &coef[r * 2 * ni + 2 * b + 1]);
+                for d in 0..TILE {
+                    re[d] = each(|l| madd::<F>(v[d], cr[l], re[d][l]));
+                    im[d] = each(|l| madd::<F>(v[d], ci[l], im[d][l]));
+                }
+            }
+            for d in 0..TILE.min(n - i0) {
+                for l in 0..valid {
+                    out[l * n + i0 + d] = C64::new(re[d][l], im[d][l]);
                 }
             }
         }
-        let coef = DMatrix::from_vec(rows, cols, coef);
-        let out = &self.v * coef;
-        (0..ni)
-            .map(|b| {
-                DMatrix::from_fn(n, nf, |i, j| {
-                    let col = 2 * (j * ni + b);
-                    C64::new(out[(i, col)], out[(i, col + 1)])
-                })
-            })
-            .collect()
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::frf::{grid, FrfSolver, Input};
     use crate::system::LinearSystem;
 
-    fn same_bits(a: &[DMatrix<C64>], b: &[DMatrix<C64>]) -> bool {
-        a.len() == b.len()
-            && a.iter().zip(b).all(|(x, y)| {
-                x.shape() == y.shape()
-                    && x.iter().zip(y.iter()).all(|(p, q)| {
-                        p.re.to_bits() == q.re.to_bits() && p.im.to_bits() == q.im.to_bits()
-                    })
-            })
-    }
-
-    /// The fast layout (lanes, frequency-contiguous coefficients, strided products into
-    /// the outputs, one or two threads) gives the reference layout's bits, on models of
-    /// several sizes, grids whose length is not a multiple of the lane count, the thesis's
-    /// 1000-point grid (threaded) and a complex two-input excitation.
+    /// The modal sweep agrees with the direct solve `(K − ω²M + iωC) q = (f_k + iω f_c) u`
+    /// (an independent computation: one dense complex LU per frequency, no modes) to
+    /// 2e-10 of the response's norm at every frequency (5e-10 for the other models, see
+    /// below), on models of several sizes, grids whose length is not a multiple of the lane
+    /// count (including a single frequency), one to three inputs and a complex two-input
+    /// excitation.
     #[test]
-    fn fast_sweep_is_bit_identical_to_the_reference_layout() {
+    fn modal_sweep_agrees_with_direct_solves() {
         let grids = [
             grid(0.02, 20.0, 0.02),
             grid(0.5, 30.0, 0.05),
             (0..9).map(|i| 0.3 + 2.1 * f64::from(i)).collect::<Vec<_>>(),
-            vec![0.7, 1.1, 2.9, 4.0, 5.5, 8.0, 13.0],
+            vec![3.3],
         ];
         let inputs = [Input::x0(), Input::z0(), Input::both(0.3, 1.2, 0.4)];
-        let mut compared = 0;
         use seatdyn_models as models;
         let shipped = [
             models::case3_21::description(),
@@ -342,27 +251,31 @@ mod tests {
             models::allen2_suspension::description(),
             models::wei_griffin2_cushions::description(),
         ];
+        let mut worst = 0.0f64;
         for (name, d) in shipped.into_iter().enumerate() {
             let sys = LinearSystem::new(&d, &d.defaults());
-            let solver = FrfSolver::new(&sys);
-            let m = solver.modal.as_ref().expect("modal path");
+            let modal = FrfSolver::new(&sys);
+            assert!(modal.is_modal(), "{name}");
+            let direct = FrfSolver::direct(&sys);
             for g in &grids {
                 for k in 1..=inputs.len() {
-                    let s = ModalSweep::new(m, sys.n, &inputs[..k]);
-                    if !s.fast_layout_applies(g.len()) {
-                        continue;
+                    let got = modal.sweep_many(g, &inputs[..k]);
+                    let want = direct.sweep_many(g, &inputs[..k]);
+                    for (a, b) in got.iter().zip(&want) {
+                        assert_eq!(a.shape(), (sys.n, g.len()));
+                        for j in 0..g.len() {
+                            let err = (a.column(j) - b.column(j)).norm() / b.column(j).norm();
+                            worst = worst.max(err);
+                            // What the modes carry, not the sweep (the one-frequency
+                            // kernel has the same error): case3-21, the benchmark's
+                            // model, 1.0e-10 at most; allen2-suspension 2.0e-10.
+                            let tol = if name == 0 { 2e-10 } else { 5e-10 };
+                            assert!(err <= tol, "{name}, {} Hz: {err:e}", g[j]);
+                        }
                     }
-                    let reference = s.general(g);
-                    assert!(
-                        same_bits(&s.run(g, false), &reference),
-                        "{name} {}",
-                        g.len()
-                    );
-                    assert!(same_bits(&s.run(g, true), &reference), "{name} {}", g.len());
-                    compared += 1;
                 }
             }
         }
-        assert!(compared >= 20, "{compared}");
+        assert!(worst > 0.0, "the comparison compared something");
     }
 }
