@@ -128,8 +128,7 @@ pub struct FrfSolver {
 }
 
 /// From this many DOFs on, [`FrfSolver::for_grid`] chooses its path by predicted cost;
-/// below, the modal path always (its set-up is well under a millisecond there, and the
-/// shipped models' figures stay bit for bit).
+/// below, the modal path always (its set-up is well under a millisecond there).
 pub const COST_AWARE_DOF: usize = 100;
 
 /// Which path a solver takes.

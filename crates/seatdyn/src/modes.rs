@@ -9,7 +9,7 @@
 //! From [`crate::frf::COST_AWARE_DOF`] DOFs on, a classically damped model (the undamped
 //! modes diagonalise C, checked on the computed modes) takes its poles mode by mode
 //! ([`classical`]) instead of from the dense Schur form; smaller models (every shipped one)
-//! always take the Schur path, so their figures stay bit for bit.
+//! always take the Schur path.
 
 mod classical;
 

@@ -422,7 +422,8 @@ impl PowerEvaluator {
     /// [`evaluate`](Self::evaluate) through the fixed-size kernel of [`total`](Self::total)
     /// where the condensed system is small (the sweeps' and the Pareto front's path): the
     /// same quantities, equal to rounding, at little more than the cost of the power alone.
-    /// The thesis optimiser keeps the general path so that its report stays bit for bit.
+    /// The thesis optimiser takes the general path by `design`'s choice (from the days of
+    /// the bit-for-bit report; the two agree to 1e-12, tested).
     pub fn evaluate_fast(&self, values: &[f64]) -> Evaluation {
         if self.travel_stat != TravelStatistic::Peak {
             return self.evaluate(values);

@@ -2,14 +2,13 @@
 //! time, struct-of-arrays (the real parts of one matrix entry at every lane side by side,
 //! then the imaginary parts), so that each arithmetic step is one vector instruction.
 //!
-//! Why this keeps every bit of the one-frequency-at-a-time kernel (the thesis optimiser's
-//! objective and the report's tables depend on it): every lane performs exactly the scalar
-//! kernel's IEEE operations in the same order — num-complex's `Mul` (`ac − bd`, `ad + bc`)
-//! and `Div` (by `c² + d²`) spelled out, the partial-pivoting choice made per lane with the
-//! same strict `>` and the row swap applied per lane — and the total is summed afterwards
-//! in the original order (frequency by frequency, input by input, the varying counted
-//! dampers after the quadratic form). Rust never contracts `a*b + c` into a fused
-//! multiply-add and no `fma` feature is enabled, so vector and scalar code round alike.
+//! Each lane performs the IEEE operations of the general path (`solve_dynamic`) in its
+//! order — num-complex's `Mul` (`ac − bd`, `ad + bc`) and `Div` (by `c² + d²`) spelled
+//! out, the partial-pivoting choice made per lane with the same strict `>` and the row swap
+//! applied per lane — and the total is summed afterwards frequency by frequency, input by
+//! input, and no `fma` feature is enabled, so every instruction set gives the same result
+//! (the optimiser's runs do not depend on the processor). Since issue 21 no copy is kept
+//! for bits: the tests hold this kernel to direct solves of the whole model.
 
 use super::{FreqData, PowerEvaluator};
 use crate::system::C64;
