@@ -46,8 +46,32 @@ impl TransferFunction {
         let Some(log10_k) = self.gain.log10() else {
             return C64::new(0.0, 0.0);
         };
-        let num: C64 = self.zeros.iter().map(|z| (s - z).ln()).sum();
-        let den: C64 = self.poles.iter().map(|p| (s - p).ln()).sum();
+        // A zero and a pole exactly at `s` cancel (a pure feedthrough's zeros are its
+        // poles, computed by the same eigen-solve: ln 0 − ln 0 would be NaN); one left over
+        // makes H zero or infinite there.
+        let at_s = |r: &&C64| s - **r == C64::new(0.0, 0.0);
+        let (zs, ps) = (
+            self.zeros.iter().filter(at_s).count(),
+            self.poles.iter().filter(at_s).count(),
+        );
+        if zs > ps {
+            return C64::new(0.0, 0.0);
+        }
+        if ps > zs {
+            return C64::new(f64::INFINITY, 0.0);
+        }
+        let num: C64 = self
+            .zeros
+            .iter()
+            .filter(|r| !at_s(r))
+            .map(|z| (s - z).ln())
+            .sum();
+        let den: C64 = self
+            .poles
+            .iter()
+            .filter(|r| !at_s(r))
+            .map(|p| (s - p).ln())
+            .sum();
         let ln_k = log10_k * std::f64::consts::LN_10;
         (num - den + ln_k).exp() * self.gain.sign()
     }
