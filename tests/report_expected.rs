@@ -267,7 +267,7 @@ fn a_series_keeps_its_style_across_figures() {
 /// row's unit.
 #[test]
 fn every_csv_column_names_its_unit() {
-    const LABELS: [&str; 24] = [
+    const LABELS: [&str; 25] = [
         "case",
         "seat",
         "model",
@@ -276,6 +276,7 @@ fn every_csv_column_names_its_unit() {
         "design",
         "element",
         "occupant",
+        "class",
         "dominant",
         "dominant DOF",
         "input",
@@ -300,7 +301,9 @@ fn every_csv_column_names_its_unit() {
         "optimum: parameter",
         "comfort",
     ];
-    const SUFFIXES: [&str; 8] = ["_hz", "_w", "_kmh", "_m_s2", "_m", "_s", "_kg", "_n"];
+    const SUFFIXES: [&str; 10] = [
+        "_hz", "_w", "_kmh", "_m_s2", "_m_s1_75", "_percent", "_m", "_s", "_kg", "_n",
+    ];
     let mut missing = Vec::new();
     let mut csvs = 0;
     for d in report().iter().filter(|d| d.path.ends_with(".csv")) {

@@ -254,13 +254,15 @@ fn iso_2631_5_dose_of_a_hand_computed_peak_series() {
     assert_eq!(spinal::positive_peaks(&r), vec![1.0, 3.0, 0.5]);
     let d = 1.07 * (1.0f64 + 729.0 + 0.015625).powf(1.0 / 6.0);
     assert!((spinal::dose_of_response(&r) - d).abs() < 1e-12);
-    // R over one year from age 20: S_d N^(1/6) / (6.75 − 0.066·21 − 0.25).
+    // R over one year from age 20 (ISO 2631-5:2018 C.3/C.4, male):
+    // S_d N^(1/6) / (6.75 − 0.052·20 − 0.029·9.81).
     let exp = spinal::Exposure {
         years: 1,
         ..Default::default()
     };
-    let want = 0.5 * 240f64.powf(1.0 / 6.0) / (6.75 - 0.066 * 21.0 - 0.25);
-    assert!((spinal::r_factor(0.5, &exp) - want).abs() < 1e-12);
+    let want = 0.5 * 240f64.powf(1.0 / 6.0) / (6.75 - 0.052 * 20.0 - 0.029 * 9.81);
+    let r = spinal::r_factor(0.5, &exp, spinal::M_Z_MALE, spinal::STRENGTH_AGE_SLOPE_MALE);
+    assert!((r - want).abs() < 1e-12);
     // The spine transfer: unit gain at rest, and a 5 Hz sine comes out with the magnitude
     // of the zeros and poles evaluated here.
     let fs = 1024.0;

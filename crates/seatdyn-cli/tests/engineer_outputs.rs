@@ -598,10 +598,6 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
     assert_eq!(csv.lines().count(), 1 + 2001, "1 kHz over 2 s");
     for (args, want) in [
         (
-            vec!["simulate", ex, "--input", "class:EM1"],
-            "not available yet",
-        ),
-        (
             vec!["simulate", ex, "--input", "sine:2:1", "--large-motion"],
             "--large-motion",
         ),

@@ -211,7 +211,7 @@ fn spinal_table(t: &SeatTest) -> Table {
             .map(String::from)
             .to_vec(),
         rows,
-        note: "R over 40 years from age 20, 240 days a year (ISO 2631-5:2004 Annex B form); constants as docs/decisions.md lists them, their second-source check open.".into(),
+        note: "R over 40 years from age 20, 240 days a year, 8 h a day (ISO 2631-5:2018 Annex C, Formulae C.1-C.5); the constants are checked against the standard's Annex C worked example (docs/decisions.md).".into(),
     }
 }
 

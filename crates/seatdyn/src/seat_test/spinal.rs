@@ -2,12 +2,15 @@
 //! transfer, the dose of the response's positive peaks, the daily dose, the compressive
 //! stress and the risk factor R with its probability. Model-free.
 //!
-//! Constants (docs/decisions.md "ISO 2631-5"): transfer zeros and poles, `D_z = 1.07 (Σ
-//! A_i⁶)^(1/6)`, `m_z` and the Weibull constants as issue 23 transcribes ISO 2631-5:2018
-//! clause 5 and Annex C; the R factor's form and its constants (`S_u,i = 6.75 − 0.066 (b +
-//! i)` MPa, `c = 0.25` MPa, 240 exposure days a year) as ISO 2631-5:2004 Annex B. A second
-//! source for each was sought and not reached (the standard's text is not public): the
-//! check is open and said so.
+//! Constants (docs/decisions.md "ISO 2631-5"): the transfer's zero and poles, `D_z = 1.07
+//! (Σ A_i⁶)^(1/6)`, `m_z`, the ultimate strength `S_u,i = 6.75 − S_age (b + i)` MPa with
+//! `S_age` 0.052 (male) / 0.039 (female) MPa a year, the static stress `m_z · 9.81` and the
+//! Weibull constants, all of ISO 2631-5:2018 clause 5 and Annex C (Formulae C.1–C.5,
+//! Table C.1). Second source: the standard's own Annex C worked example (five 40 m/s² peaks
+//! a day, male, from age 20 for 20 years at 120 days a year: D_zd = 55.97 m/s², R = 1.22,
+//! P = 0.37), as the public `phonometry` implementation transcribes it; the unit test below
+//! reproduces it. (An earlier draft took the 2004 edition's `6.75 − 0.066 (b + i)` and
+//! `c = 0.25`, which gives R = 1.36 there.)
 
 use crate::Error;
 use std::f64::consts::PI;
@@ -28,6 +31,11 @@ pub const DOSE_FACTOR: f64 = 1.07;
 /// Compressive stress per unit dose, male and female (MPa per m/s²).
 pub const M_Z_MALE: f64 = 0.029;
 pub const M_Z_FEMALE: f64 = 0.025;
+/// Age slope of the ultimate lumbar strength, male and female (MPa a year, Formula C.4).
+pub const STRENGTH_AGE_SLOPE_MALE: f64 = 0.052;
+pub const STRENGTH_AGE_SLOPE_FEMALE: f64 = 0.039;
+/// The acceleration of gravity in the static stress `m_z · 9.81` (Annex C, as printed).
+const STATIC_G: f64 = 9.81;
 /// Weibull scale and shape of the probability of an adverse effect, male and female.
 pub const WEIBULL_MALE: (f64, f64) = (1.613, 2.799);
 pub const WEIBULL_FEMALE: (f64, f64) = (0.959, 3.709);
@@ -145,13 +153,14 @@ pub fn dose_of_response(r: &[f64]) -> f64 {
     DOSE_FACTOR * s.powf(1.0 / 6.0)
 }
 
-/// R = [Σ_{i=1..n} (S_d N^(1/6) / (S_u,i − c))⁶]^(1/6) over the years of `exp`.
-pub fn r_factor(s_d_mpa: f64, exp: &Exposure) -> f64 {
+/// R = [Σ_{i=0..n−1} (S_d N^(1/6) / (S_u,i − S_stat))⁶]^(1/6) over the years of `exp`
+/// (Formula C.3), with `S_u,i = 6.75 − age_slope (b + i)` (C.4) and `S_stat = m_z · 9.81`.
+pub fn r_factor(s_d_mpa: f64, exp: &Exposure, m_z: f64, age_slope: f64) -> f64 {
     let n6 = exp.days_per_year.powf(1.0 / 6.0);
-    let sum: f64 = (1..=exp.years)
+    let sum: f64 = (0..exp.years)
         .map(|i| {
-            let s_u = 6.75 - 0.066 * (exp.start_age_years + f64::from(i));
-            (s_d_mpa * n6 / (s_u - 0.25)).powi(6)
+            let s_u = 6.75 - age_slope * (exp.start_age_years + f64::from(i));
+            (s_d_mpa * n6 / (s_u - m_z * STATIC_G)).powi(6)
         })
         .sum();
     sum.powf(1.0 / 6.0)
@@ -173,7 +182,8 @@ pub fn spinal_dose(a: &[f64], fs_hz: f64, exp: &Exposure) -> Result<SpinalDose, 
     let d_z = dose_of_response(&spine_response(a, fs_hz)?);
     let d_zd = d_z * (exp.daily_s / t_m).powf(1.0 / 6.0);
     let (sm, sf) = (M_Z_MALE * d_zd, M_Z_FEMALE * d_zd);
-    let (rm, rf) = (r_factor(sm, exp), r_factor(sf, exp));
+    let rm = r_factor(sm, exp, M_Z_MALE, STRENGTH_AGE_SLOPE_MALE);
+    let rf = r_factor(sf, exp, M_Z_FEMALE, STRENGTH_AGE_SLOPE_FEMALE);
     Ok(SpinalDose {
         d_z_m_s2: d_z,
         d_zd_m_s2: d_zd,
@@ -196,4 +206,30 @@ pub fn transfer_magnitude(f_hz: f64) -> f64 {
         m *= p.0 * p.0 / pair(p);
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ISO 2631-5:2018 Annex C's worked example: five response peaks of 40 m/s² a day, a
+    /// male exposed from age 20 for 20 years at 120 days a year: D_zd = 55.97 m/s²,
+    /// R = 1.22, P = 0.37 (the standard's printed values, to their digits).
+    #[test]
+    fn annex_c_worked_example() {
+        let d_zd = dose_of_response(&[
+            0.0, 40.0, -1.0, 40.0, -1.0, 40.0, -1.0, 40.0, -1.0, 40.0, 0.0,
+        ]);
+        assert!((d_zd - 55.97).abs() < 0.005, "{d_zd}");
+        let exp = Exposure {
+            daily_s: 1.0,
+            days_per_year: 120.0,
+            start_age_years: 20.0,
+            years: 20,
+        };
+        let r = r_factor(M_Z_MALE * d_zd, &exp, M_Z_MALE, STRENGTH_AGE_SLOPE_MALE);
+        assert!((r - 1.22).abs() < 0.005, "{r}");
+        let p = probability(r, WEIBULL_MALE);
+        assert!((p - 0.37).abs() < 0.005, "{p}");
+    }
 }
