@@ -49,6 +49,7 @@
 pub mod conditioning;
 pub mod digital;
 pub mod error;
+pub mod fft;
 pub mod iso2631;
 pub mod metrics;
 pub mod record;

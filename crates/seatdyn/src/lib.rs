@@ -42,12 +42,13 @@
 //! use seatdyn::system::LinearSystem;
 //! use seatdyn_core::DofKind;
 //!
-//! let d = seatdyn_models::by_name("case3-21").unwrap();
+//! let name = seatdyn_models::names()[0]; // the first built-in model
+//! let d = seatdyn_models::by_name(name).unwrap();
 //! let solver = FrfSolver::new(&LinearSystem::new(&d, &d.defaults()));
 //! let q = solver.response(1e-4, &Input::z0()); // 0.1 mHz: quasi-static
 //! for (dof, x) in d.dofs.iter().zip(q.iter()) {
 //!     let rigid = if dof.kind == DofKind::Z { 1.0 } else { 0.0 };
-//!     assert!((x - rigid).norm() < 1e-6, "{}: {x}", dof.name);
+//!     assert!((x - rigid).norm() < 1e-6, "{name} {}: {x}", dof.name);
 //! }
 //! ```
 //!

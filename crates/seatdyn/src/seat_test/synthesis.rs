@@ -12,6 +12,7 @@
 use super::classes::InputClass;
 use crate::Error;
 use seatdyn_rng::Rng;
+use seatdyn_signal::fft::fft_in_place as fft;
 use std::f64::consts::PI;
 
 /// Sample rate of the synthesis and of every run (Hz): 1024, so a run of 64 s is 2^16
@@ -179,41 +180,5 @@ fn check(class: &InputClass, accel: &[f64], dt: f64) -> InputCheck {
         worst_band_deviation: worst,
         bands,
         displacement_peak_m: 0.0,
-    }
-}
-
-/// Iterative radix-2 FFT of `re + j im` in place (length a power of two); `inverse` sums
-/// phasors `e^{+j2πkn/N}` without the `1/N`. (The same kernel as the road synthesis; kept
-/// here so this module stays free of the road's.)
-fn fft(re: &mut [f64], im: &mut [f64], inverse: bool) {
-    let n = re.len();
-    if n < 2 {
-        return;
-    }
-    let bits = n.trailing_zeros();
-    for i in 0..n {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            re.swap(i, j);
-            im.swap(i, j);
-        }
-    }
-    let sign = if inverse { 1.0 } else { -1.0 };
-    let mut len = 2;
-    while len <= n {
-        let half = len / 2;
-        let theta = sign * 2.0 * PI / len as f64;
-        for start in (0..n).step_by(len) {
-            for j in 0..half {
-                let (s, c) = (theta * j as f64).sin_cos();
-                let (a, b) = (start + j, start + j + half);
-                let (xr, xi) = (re[b] * c - im[b] * s, re[b] * s + im[b] * c);
-                re[b] = re[a] - xr;
-                im[b] = im[a] - xi;
-                re[a] += xr;
-                im[a] += xi;
-            }
-        }
-        len <<= 1;
     }
 }
