@@ -309,7 +309,7 @@ fn every_csv_column_names_its_unit() {
     for d in report().iter().filter(|d| d.path.ends_with(".csv")) {
         csvs += 1;
         let text = String::from_utf8_lossy(&d.contents);
-        let header = split_csv_line(text.lines().next().unwrap_or(""));
+        let header = seatdyn_suite::fixture_diff::fields(text.lines().next().unwrap_or(""));
         let row_units = header.iter().any(|c| c == "unit" || c.ends_with("(unit)"));
         for cell in header {
             let unit = row_units
@@ -329,23 +329,4 @@ fn every_csv_column_names_its_unit() {
         "columns without a unit:\n{}",
         missing.join("\n")
     );
-}
-
-/// The cells of one CSV line (RFC 4180 quoting).
-fn split_csv_line(line: &str) -> Vec<String> {
-    let (mut cells, mut cur, mut quoted) = (Vec::new(), String::new(), false);
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => cells.push(std::mem::take(&mut cur)),
-            _ => cur.push(c),
-        }
-    }
-    cells.push(cur);
-    cells
 }
