@@ -139,7 +139,7 @@ fn generated_case3_matches_the_print_or_is_listed_in_the_errata() {
         let (m, r, c, p) = key;
         let (pv, tol) = want.get(key).copied().unwrap_or((0.0, 0.0));
         let g = have.get(key).copied().unwrap_or(0.0);
-        let agree = (pv - g).abs() <= tol + 1e-12 * g.abs().max(1.0);
+        let agree = agrees(pv, tol, g);
         let label = format!("{m}({r},{c})");
         match (agree, listed.get(&(label.clone(), p.clone()))) {
             (true, None) => matched += 1,
@@ -181,6 +181,11 @@ fn generated_case3_matches_the_print_or_is_listed_in_the_errata() {
     assert!(matched > 250, "only {matched} printed terms match");
 }
 
+/// A generated coefficient `g` matches the printed `pv` to its printed rounding `tol`.
+fn agrees(pv: f64, tol: f64, g: f64) -> bool {
+    (pv - g).abs() <= tol + 1e-12 * g.abs().max(1.0)
+}
+
 /// The kind `cargo xtask bless` gives a difference that an edit of `model-spec` made.
 const EDITED: &str = "edited-geometry";
 
@@ -207,7 +212,7 @@ fn bless(
         let label = format!("{m}({r},{c})");
         let (pv, tol) = want.get(key).copied().unwrap_or((0.0, 0.0));
         let g = have.get(key).copied().unwrap_or(0.0);
-        let agree = (pv - g).abs() <= tol + 1e-12 * g.abs().max(1.0);
+        let agree = agrees(pv, tol, g);
         let old = errata
             .entries
             .iter()

@@ -32,12 +32,12 @@ pub fn occupant_part(name: &str, canonical: Option<&str>) -> Result<String, Stri
                 Some((stem, f.to_string()))
             }))
             .collect();
-    match shipped.iter().find(|(n, _)| *n == name) {
+    match (shipped.iter().find(|(n, _)| *n == name), canonical) {
         // Absolute, so it resolves from any model's folder; not on disk, the reader serves
         // the embedded copy.
-        Some((_, f)) => Ok(format!("/{f}")),
-        None if canonical.is_some() => Ok(canonical.unwrap_or_default().to_string()),
-        None => Err(format!(
+        (Some((_, f)), _) => Ok(format!("/{f}")),
+        (None, Some(file)) => Ok(file.to_string()),
+        (None, None) => Err(format!(
             "--occupant {name}: neither a part file nor a shipped occupant{} (shipped: {})",
             seatdyn_core::suggest::did_you_mean(name, shipped.iter().map(|(n, _)| *n)),
             shipped
