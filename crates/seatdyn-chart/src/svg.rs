@@ -339,9 +339,9 @@ pub(crate) fn fit_size(s: &str, size: f64, max_w: f64, bold: bool) -> f64 {
     }
 }
 
+/// The SVG path of marker `kind` (cycling through [`N_MARKERS`] shapes) of radius `r` at
+/// (`x`, `y`), and whether it is filled (the crosses are strokes only).
 pub(crate) fn marker_path(kind: usize, x: f64, y: f64, r: f64) -> (String, bool) {
-    // Returns (path data, filled?)
-    let (x, y) = (x, y);
     match kind % N_MARKERS {
         0 => (
             format!(
@@ -355,98 +355,60 @@ pub(crate) fn marker_path(kind: usize, x: f64, y: f64, r: f64) -> (String, bool)
         ),
         1 => {
             let s = r * 0.9;
-            (
-                format!(
-                    "M{} {}h{d}v{d}h-{d}z",
-                    num(x - s),
-                    num(y - s),
-                    d = num(2.0 * s)
-                ),
-                true,
-            )
+            let (x0, y0, d) = (num(x - s), num(y - s), num(2.0 * s));
+            (format!("M{x0} {y0}h{d}v{d}h-{d}z"), true)
         }
+        // Triangle up, diamond, triangle down.
         2 => {
             let s = r * 1.15;
-            (
-                format!(
-                    "M{} {}L{} {}L{} {}z",
-                    num(x),
-                    num(y - s),
-                    num(x + s * 0.95),
-                    num(y + s * 0.7),
-                    num(x - s * 0.95),
-                    num(y + s * 0.7)
-                ),
-                true,
-            )
+            let (w, h) = (s * 0.95, s * 0.7);
+            (polygon(&[(x, y - s), (x + w, y + h), (x - w, y + h)]), true)
         }
         3 => {
             let s = r * 1.2;
             (
-                format!(
-                    "M{} {}L{} {}L{} {}L{} {}z",
-                    num(x),
-                    num(y - s),
-                    num(x + s),
-                    num(y),
-                    num(x),
-                    num(y + s),
-                    num(x - s),
-                    num(y)
-                ),
+                polygon(&[(x, y - s), (x + s, y), (x, y + s), (x - s, y)]),
                 true,
             )
         }
         4 => {
             let s = r * 1.15;
-            (
-                format!(
-                    "M{} {}L{} {}L{} {}z",
-                    num(x),
-                    num(y + s),
-                    num(x + s * 0.95),
-                    num(y - s * 0.7),
-                    num(x - s * 0.95),
-                    num(y - s * 0.7)
-                ),
-                true,
-            )
+            let (w, h) = (s * 0.95, s * 0.7);
+            (polygon(&[(x, y + s), (x + w, y - h), (x - w, y - h)]), true)
         }
+        // Diagonal cross, upright cross.
         5 => {
             let s = r;
-            (
-                format!(
-                    "M{} {}L{} {}M{} {}L{} {}",
-                    num(x - s),
-                    num(y - s),
-                    num(x + s),
-                    num(y + s),
-                    num(x - s),
-                    num(y + s),
-                    num(x + s),
-                    num(y - s)
-                ),
-                false,
-            )
+            let a = [(x - s, y - s), (x + s, y + s)];
+            let b = [(x - s, y + s), (x + s, y - s)];
+            (strokes(&[a, b]), false)
         }
         _ => {
             let s = r * 1.2;
-            (
-                format!(
-                    "M{} {}L{} {}M{} {}L{} {}",
-                    num(x - s),
-                    num(y),
-                    num(x + s),
-                    num(y),
-                    num(x),
-                    num(y - s),
-                    num(x),
-                    num(y + s)
-                ),
-                false,
-            )
+            let a = [(x - s, y), (x + s, y)];
+            let b = [(x, y - s), (x, y + s)];
+            (strokes(&[a, b]), false)
         }
     }
+}
+
+/// A closed polygon through `points`: `M x y L x y … z`.
+fn polygon(points: &[(f64, f64)]) -> String {
+    let mut d = String::new();
+    for (i, (x, y)) in points.iter().enumerate() {
+        d.push(if i == 0 { 'M' } else { 'L' });
+        d.push_str(&format!("{} {}", num(*x), num(*y)));
+    }
+    d.push('z');
+    d
+}
+
+/// Open line segments, each `M x y L x y`.
+fn strokes(segments: &[[(f64, f64); 2]]) -> String {
+    segments
+        .iter()
+        .map(|[(x0, y0), (x1, y1)]| format!("M{} {}L{} {}", num(*x0), num(*y0), num(*x1), num(*y1)))
+        .collect()
 }
 
 pub(crate) fn draw_marker(svg: &mut Svg, kind: usize, color: &str, x: f64, y: f64) {

@@ -167,24 +167,6 @@ impl Simulator {
         }
         let n2 = self.n2;
         let dt = self.dt;
-        let vel = |s: &[f64], k: usize| -> f64 {
-            if n < 2 {
-                0.0
-            } else if k == 0 {
-                (s[1] - s[0]) / dt
-            } else if k == n - 1 {
-                (s[n - 1] - s[n - 2]) / dt
-            } else {
-                (s[k + 1] - s[k - 1]) / (2.0 * dt)
-            }
-        };
-        let acc = |s: &[f64], k: usize| -> f64 {
-            if n < 3 || k == 0 || k == n - 1 {
-                0.0
-            } else {
-                (s[k + 1] - 2.0 * s[k] + s[k - 1]) / (dt * dt)
-            }
-        };
         // Start in static equilibrium with the first input sample, at rest.
         let mut y = vec![0.0; n2];
         if n > 0 {
@@ -200,42 +182,12 @@ impl Simulator {
         for k in 0..n {
             for j in 0..ni {
                 u[j] = u_hist[j][k];
-                u[ni + j] = vel(u_hist[j], k);
+                u[ni + j] = central_rate(u_hist[j], k, dt);
             }
-            for (ci, o) in self.out.iter().enumerate() {
-                let a = match o {
-                    ChannelOut::Input(c) => c.iter().zip(u_hist).fold(0.0, |a, (c, h)| {
-                        a + if *c == 0.0 { 0.0 } else { c * acc(h, k) }
-                    }),
-                    ChannelOut::State(ra, rb) => {
-                        let mut s = 0.0;
-                        for i in 0..n2 {
-                            s += ra[i] * y[i];
-                        }
-                        for i in 0..2 * ni {
-                            s += rb[i] * u[i];
-                        }
-                        s
-                    }
-                };
-                outs[ci].push(a);
+            for (o, out) in self.out.iter().zip(outs.iter_mut()) {
+                out.push(channel_accel(o, &y, &u, u_hist, k, dt));
             }
-            for (c, row, sr) in &self.dampers {
-                let mut d = sr.iter().zip(&u[ni..]).fold(0.0, |a, (s, v)| a + s * v);
-                for (i, r) in row {
-                    d += y[*i] * r;
-                }
-                energy += c * d * d;
-            }
-            // y ← Φ y + Γ u (column-major axpy form, vectorises).
-            next.iter_mut().for_each(|v| *v = 0.0);
-            for j in 0..n2 {
-                let yj = y[j];
-                let col = &self.phi[j * n2..(j + 1) * n2];
-                for i in 0..n2 {
-                    next[i] += col[i] * yj;
-                }
-            }
+            energy += self.damper_power(&y, &u[ni..]);
             // First-order hold: the input and its slope over [k, k+1].
             for j in 0..ni {
                 hold[j] = u[j];
@@ -245,18 +197,100 @@ impl Simulator {
                     0.0
                 };
             }
-            for (j, uj) in hold.iter().enumerate() {
-                let col = &self.gamma[j * n2..(j + 1) * n2];
-                for i in 0..n2 {
-                    next[i] += col[i] * uj;
-                }
-            }
+            self.step(&y, &hold, &mut next);
             std::mem::swap(&mut y, &mut next);
         }
         Ok(History {
             accel: outs,
             absorbed_power_w: if n > 0 { energy / n as f64 } else { 0.0 },
         })
+    }
+
+    /// The dampers' instantaneous power `Σ c Δ̇²` at state `y` and input rates `u_rate`.
+    fn damper_power(&self, y: &[f64], u_rate: &[f64]) -> f64 {
+        let mut p = 0.0;
+        for (c, row, sr) in &self.dampers {
+            let mut d = sr.iter().zip(u_rate).fold(0.0, |a, (s, v)| a + s * v);
+            for (i, r) in row {
+                d += y[*i] * r;
+            }
+            p += c * d * d;
+        }
+        p
+    }
+
+    /// One step `next = Φ y + Γ hold` (column-major axpy form, which vectorises).
+    fn step(&self, y: &[f64], hold: &[f64], next: &mut [f64]) {
+        let n2 = self.n2;
+        next.iter_mut().for_each(|v| *v = 0.0);
+        for (j, yj) in y.iter().enumerate() {
+            let col = &self.phi[j * n2..(j + 1) * n2];
+            for i in 0..n2 {
+                next[i] += col[i] * yj;
+            }
+        }
+        for (j, uj) in hold.iter().enumerate() {
+            let col = &self.gamma[j * n2..(j + 1) * n2];
+            for i in 0..n2 {
+                next[i] += col[i] * uj;
+            }
+        }
+    }
+}
+
+/// The rate of sampled signal `s` at sample `k`: central difference inside, one-sided at
+/// the ends, zero for fewer than two samples.
+fn central_rate(s: &[f64], k: usize, dt: f64) -> f64 {
+    let n = s.len();
+    if n < 2 {
+        0.0
+    } else if k == 0 {
+        (s[1] - s[0]) / dt
+    } else if k == n - 1 {
+        (s[n - 1] - s[n - 2]) / dt
+    } else {
+        (s[k + 1] - s[k - 1]) / (2.0 * dt)
+    }
+}
+
+/// The second difference of `s` at sample `k` (zero at the ends).
+fn second_rate(s: &[f64], k: usize, dt: f64) -> f64 {
+    let n = s.len();
+    if n < 3 || k == 0 || k == n - 1 {
+        0.0
+    } else {
+        (s[k + 1] - 2.0 * s[k] + s[k - 1]) / (dt * dt)
+    }
+}
+
+/// A channel's acceleration at sample `k`, from the state `y` and inputs `u` (a point on a
+/// body) or from the inputs' second differences alone (a point on a ground).
+fn channel_accel(
+    o: &ChannelOut,
+    y: &[f64],
+    u: &[f64],
+    u_hist: &[&[f64]],
+    k: usize,
+    dt: f64,
+) -> f64 {
+    match o {
+        ChannelOut::Input(c) => c.iter().zip(u_hist).fold(0.0, |a, (c, h)| {
+            a + if *c == 0.0 {
+                0.0
+            } else {
+                c * second_rate(h, k, dt)
+            }
+        }),
+        ChannelOut::State(ra, rb) => {
+            let mut s = 0.0;
+            for (r, yi) in ra.iter().zip(y) {
+                s += r * yi;
+            }
+            for (r, ui) in rb.iter().zip(u) {
+                s += r * ui;
+            }
+            s
+        }
     }
 }
 
