@@ -252,6 +252,71 @@ fn unsafe_code_is_forbidden_but_in_the_runtime_kernels() {
     }
 }
 
+/// Guard rail (issue 21 item 2): a library crate's failures are its error type, which says
+/// what kind of failure it is (an option, a spec, the numerics), never a bare `String`. Only
+/// the front ends (the CLI, which prints, and xtask) may speak `Result<_, String>`.
+#[test]
+fn no_string_errors_outside_the_front_ends() {
+    let found: Vec<String> = sources()
+        .iter()
+        .filter(|p| {
+            let s = shown(p);
+            !s.starts_with("crates/seatdyn-cli/") && !s.starts_with("xtask/")
+        })
+        .flat_map(|p| {
+            let text = std::fs::read_to_string(p).unwrap();
+            let code = String::from_utf8_lossy(&code_only(&text)).into_owned();
+            code.lines()
+                .enumerate()
+                .filter(|(_, l)| string_error(l))
+                .map(|(i, _)| format!("{}:{}", shown(p), i + 1))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(
+        found.is_empty(),
+        "`Result<_, String>` in a library crate (use the crate's error type):\n{}",
+        found.join("\n")
+    );
+}
+
+/// Whether a line names a `Result` whose error type is `String`.
+fn string_error(line: &str) -> bool {
+    let mut rest = line;
+    while let Some(i) = rest.find("Result<") {
+        let after = &rest[i + "Result<".len()..];
+        let mut depth = 1;
+        let mut last_comma = None;
+        for (j, c) in after.char_indices() {
+            match c {
+                '<' | '(' | '[' => depth += 1,
+                '>' | ')' | ']' => depth -= 1,
+                ',' if depth == 1 => last_comma = Some(j),
+                _ => {}
+            }
+            if depth == 0 {
+                if let Some(k) = last_comma {
+                    if after[k + 1..j].trim() == "String" {
+                        return true;
+                    }
+                }
+                break;
+            }
+        }
+        rest = after;
+    }
+    false
+}
+
+#[test]
+fn the_string_error_scanner_reads_nested_types() {
+    assert!(string_error("fn f() -> Result<Vec<(u8, f64)>, String> {"));
+    assert!(string_error("let r: std::result::Result<(), String> = x;"));
+    assert!(!string_error("fn f() -> Result<String> {"));
+    assert!(!string_error("fn f() -> Result<(String, u8), Error> {"));
+    assert!(!string_error("fn f() -> io::Result<String> {"));
+}
+
 /// The application layer's rules (issue 21 item 1): what the CLI and Python may compute.
 #[path = "house_rules/app_layer.rs"]
 mod app_layer;

@@ -116,9 +116,9 @@ pub(crate) fn figure_documents(f: &Figure) -> Result<Vec<Document>, ReportError>
     #[cfg(feature = "png")]
     docs.push(Document {
         path: format!("figures/{}.png", f.id),
-        contents: png::svg_to_png(&f.svg, 1.5).map_err(|message| ReportError::Png {
+        contents: png::svg_to_png(&f.svg, 1.5).map_err(|e| ReportError::Png {
             figure: f.id.clone(),
-            message,
+            message: e.to_string(),
         })?,
     });
     docs.push(Document {

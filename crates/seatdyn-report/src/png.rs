@@ -22,6 +22,18 @@ use resvg::usvg::fontdb;
 /// Largest PNG side, in pixels, that [`svg_to_png`] will produce.
 pub const MAX_PNG_SIDE: u32 = 16_384;
 
+/// Why an SVG could not be rasterised (the message names the cause).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PngError(pub String);
+
+impl std::fmt::Display for PngError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PngError {}
+
 /// The font database: DejaVu Sans regular and bold, shared (not copied) from
 /// the binary, with every generic family mapped to DejaVu Sans so any
 /// `font-family` an SVG asks for resolves to it.
@@ -46,25 +58,28 @@ fn fonts() -> Arc<fontdb::Database> {
 ///
 /// Errors: unparsable SVG, a non-positive or non-finite `scale`, or an image
 /// larger than [`MAX_PNG_SIDE`] on either side.
-pub fn svg_to_png(svg: &str, scale: f32) -> Result<Vec<u8>, String> {
+pub fn svg_to_png(svg: &str, scale: f32) -> Result<Vec<u8>, PngError> {
     if !(scale.is_finite() && scale > 0.0) {
-        return Err(format!("invalid scale {scale}"));
+        return Err(PngError(format!("invalid scale {scale}")));
     }
     let opt = usvg::Options {
         font_family: "DejaVu Sans".to_string(),
         fontdb: fonts(),
         ..usvg::Options::default()
     };
-    let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| format!("SVG parse error: {e}"))?;
+    let tree =
+        usvg::Tree::from_str(svg, &opt).map_err(|e| PngError(format!("SVG parse error: {e}")))?;
 
     let size = tree.size();
     let w = (size.width() * scale).ceil();
     let h = (size.height() * scale).ceil();
     if !(w >= 1.0 && h >= 1.0 && w <= MAX_PNG_SIDE as f32 && h <= MAX_PNG_SIDE as f32) {
-        return Err(format!("PNG size {w}×{h} px is outside 1..={MAX_PNG_SIDE}"));
+        return Err(PngError(format!(
+            "PNG size {w}×{h} px is outside 1..={MAX_PNG_SIDE}"
+        )));
     }
     let mut pixmap = tiny_skia::Pixmap::new(w as u32, h as u32)
-        .ok_or_else(|| format!("cannot allocate a {w}×{h} pixmap"))?;
+        .ok_or_else(|| PngError(format!("cannot allocate a {w}×{h} pixmap")))?;
     pixmap.fill(tiny_skia::Color::WHITE);
     resvg::render(
         &tree,
@@ -73,7 +88,7 @@ pub fn svg_to_png(svg: &str, scale: f32) -> Result<Vec<u8>, String> {
     );
     pixmap
         .encode_png()
-        .map_err(|e| format!("PNG encoding failed: {e}"))
+        .map_err(|e| PngError(format!("PNG encoding failed: {e}")))
 }
 
 #[cfg(test)]

@@ -79,7 +79,7 @@ fn column(name: &str) -> Option<(Axis, f64)> {
 const HEADER: &str = "time_s,ax_m_s2,ay_m_s2,az_m_s2 (or ax_g, ay_g, az_g)";
 
 /// The header's acceleration columns: axis and scale to m/s².
-fn header(origin: &str, line: usize, names: &[&str]) -> Result<Vec<(Axis, f64)>, String> {
+fn header(origin: &str, line: usize, names: &[&str]) -> crate::error::Result<Vec<(Axis, f64)>> {
     let first = names.first().copied().unwrap_or("");
     // `t_s` is what `ride --floor-accel` documented before the readers were one.
     if first != "time_s" && first != "t_s" {
@@ -93,10 +93,10 @@ fn header(origin: &str, line: usize, names: &[&str]) -> Result<Vec<(Axis, f64)>,
             }
             _ => String::new(),
         };
-        return Err(format!(
+        return Err(crate::Error::Invalid(format!(
             "{origin}:{line}: the first column must be `time_s`, got `{}`{why} (header with units: {HEADER})",
             quote(first)
-        ));
+        )));
     }
     let mut cols: Vec<(Axis, f64)> = Vec::new();
     for n in &names[1..] {
@@ -105,24 +105,26 @@ fn header(origin: &str, line: usize, names: &[&str]) -> Result<Vec<(Axis, f64)>,
             quote(n)
         ))?;
         if cols.iter().any(|(b, _)| *b == c.0) {
-            return Err(format!("{origin}:{line}: axis of `{n}` appears twice"));
+            return Err(crate::Error::Invalid(format!(
+                "{origin}:{line}: axis of `{n}` appears twice"
+            )));
         }
         cols.push(c);
     }
     if cols.is_empty() {
-        return Err(format!(
+        return Err(crate::Error::Invalid(format!(
             "{origin}:{line}: no acceleration column ({HEADER})"
-        ));
+        )));
     }
     Ok(cols)
 }
 
 /// Parse a record; every problem is a message naming `origin:line` and the column.
 pub fn parse(text: &str, origin: &str) -> crate::error::Result<AccelRecord> {
-    parse_text(text, origin).map_err(crate::Error::Invalid)
+    parse_text(text, origin)
 }
 
-fn parse_text(text: &str, origin: &str) -> Result<AccelRecord, String> {
+fn parse_text(text: &str, origin: &str) -> crate::error::Result<AccelRecord> {
     let mut lines = text
         .lines()
         .enumerate()
@@ -139,15 +141,15 @@ fn parse_text(text: &str, origin: &str) -> Result<AccelRecord, String> {
     for (i, line) in lines {
         let v: Vec<&str> = line.split(',').map(str::trim).collect();
         if v.len() != names.len() {
-            return Err(format!(
+            return Err(crate::Error::Invalid(format!(
                 "{origin}:{}: expected {} columns ({}), got {}",
                 i + 1,
                 names.len(),
                 names.join(","),
                 v.len()
-            ));
+            )));
         }
-        let num = |s: &str, k: usize, scale: f64| -> Result<f64, String> {
+        let num = |s: &str, k: usize, scale: f64| -> crate::error::Result<f64> {
             let x = s
                 .parse::<f64>()
                 .ok()
@@ -159,13 +161,13 @@ fn parse_text(text: &str, origin: &str) -> Result<AccelRecord, String> {
                     names[k]
                 ))?;
             if (x * scale).abs() > MAX_ACCEL && k > 0 {
-                return Err(format!(
+                return Err(crate::Error::Invalid(format!(
                     "{origin}:{}: `{}` in column `{}` is beyond any vibration record \
                      (|a| <= {MAX_ACCEL:e} m/s2)",
                     i + 1,
                     quote(s),
                     names[k]
-                ));
+                )));
             }
             Ok(x * scale)
         };
@@ -175,14 +177,18 @@ fn parse_text(text: &str, origin: &str) -> Result<AccelRecord, String> {
         }
     }
     if t.len() < 2 {
-        return Err(format!("{origin}: needs at least two samples"));
+        return Err(crate::Error::Invalid(format!(
+            "{origin}: needs at least two samples"
+        )));
     }
     let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     let uniform = t
         .windows(2)
         .all(|w| ((w[1] - w[0]) - dt).abs() <= 1e-6 * dt);
     if !(dt > 0.0) || !uniform {
-        return Err(format!("{origin}: `time_s` must increase in uniform steps"));
+        return Err(crate::Error::Invalid(format!(
+            "{origin}: `time_s` must increase in uniform steps"
+        )));
     }
     Ok(AccelRecord {
         fs_hz: 1.0 / dt,

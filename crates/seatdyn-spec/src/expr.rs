@@ -66,22 +66,28 @@ pub(crate) fn abbrev(text: &str) -> String {
 
 /// A literal's value if it is a normal double (or written as zero): `1e400` (infinite) and
 /// `1e-400` (rounds to 0, or to a subnormal without precision) are refused with the reason.
-pub(crate) fn literal_range(text: &str, v: f64) -> Result<f64, String> {
+pub(crate) fn literal_range(text: &str, v: f64) -> Result<f64, ExprError> {
     let written_zero = !text
         .split(['e', 'E'])
         .next()
         .is_some_and(|m| m.chars().any(|c| ('1'..='9').contains(&c)));
     if v.is_infinite() {
-        Err(format!(
-            "`{}` is beyond double precision (largest 1.8e308)",
-            abbrev(text)
-        ))
+        Err(ExprError {
+            offset: 0,
+            message: format!(
+                "`{}` is beyond double precision (largest 1.8e308)",
+                abbrev(text)
+            ),
+        })
     } else if !written_zero && v.abs() < f64::MIN_POSITIVE {
-        Err(format!(
-            "`{}` is below the smallest normal double (2.2e-308) and would be read as 0 \
-             or without precision; write 0 for zero",
-            abbrev(text)
-        ))
+        Err(ExprError {
+            offset: 0,
+            message: format!(
+                "`{}` is below the smallest normal double (2.2e-308) and would be read as 0 \
+                 or without precision; write 0 for zero",
+                abbrev(text)
+            ),
+        })
     } else {
         Ok(v)
     }
@@ -236,13 +242,9 @@ impl Parser<'_> {
             offset: start,
             message: format!("`{}` is not a number", abbrev(&text)),
         })?;
-        let message = match literal_range(&text, v) {
-            Ok(v) => return Ok(v),
-            Err(m) => m,
-        };
-        Err(ExprError {
-            offset: start,
-            message,
+        literal_range(&text, v).map_err(|e| ExprError {
+            offset: start + e.offset,
+            message: e.message,
         })
     }
 }

@@ -244,7 +244,7 @@ impl<'r> Loader<'r> {
         let v = match t.parse::<f64>() {
             Ok(v) if v.is_finite() => match crate::expr::literal_range(t, v) {
                 Ok(v) => v,
-                Err(m) => return self.err(s.span(), m),
+                Err(e) => return self.err(s.span(), e.message),
             },
             Ok(v) => v,
             Err(_) => match crate::expr::eval(t, vars) {

@@ -153,7 +153,7 @@ fn ground_feedthrough(desc: &ModelDescription, site: &seatdyn_core::Site, axis: 
 
 /// The output a name means: a DOF name, or `SITE.x` / `SITE.z` for a tagged site
 /// (`seat_pan.z`, `head.x`), or `POINT.x` / `POINT.z` for a named point (`head.cg.z`).
-pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, String> {
+pub fn output_row(desc: &ModelDescription, name: &str) -> crate::error::Result<OutputRow> {
     let n = desc.n_dof();
     if let Some(i) = desc.dof_index(name) {
         let mut row = DVector::zeros(n);
@@ -204,7 +204,7 @@ pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, Stri
         .iter()
         .map(|s| format!("{}.x, {}.z", s.tag.name(), s.tag.name()))
         .collect();
-    Err(format!(
+    Err(crate::error::Error::Invalid(format!(
         "model `{}` has no output `{name}`: use a DOF ({}){}",
         desc.name,
         dofs.join(", "),
@@ -213,7 +213,7 @@ pub fn output_row(desc: &ModelDescription, name: &str) -> Result<OutputRow, Stri
         } else {
             format!(", a site ({})", sites.join(", "))
         }
-    ))
+    )))
 }
 
 /// The single-input realization `(A, b)` of floor input `input` (0 = x0, 1 = z0).

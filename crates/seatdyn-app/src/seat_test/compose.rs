@@ -4,6 +4,7 @@
 //! vehicle, with their `set:`/`edit:` as written) and add one part file, by writing a
 //! model file in memory beside the original (so its relative paths resolve as before).
 
+use crate::error::{Error, Result};
 use crate::specs::{self, Read};
 use seatdyn_core::ModelDescription;
 use std::path::{Path, PathBuf};
@@ -22,7 +23,7 @@ fn source(arg: &str) -> PathBuf {
 /// A part file named by `--occupant`: a shipped occupant by name (`human` or one of
 /// `model-spec/parts/occupants/`), else a file the front end gave as an absolute path
 /// (`canonical`, the CLI's resolution of what the user typed, when it is a file).
-pub fn occupant_part(name: &str, canonical: Option<&str>) -> Result<String, String> {
+pub fn occupant_part(name: &str, canonical: Option<&str>) -> Result<String> {
     let shipped: Vec<(&str, String)> =
         std::iter::once(("human", "model-spec/parts/human.yaml".to_string()))
             .chain(specs::FILES.iter().filter_map(|(f, _)| {
@@ -37,22 +38,26 @@ pub fn occupant_part(name: &str, canonical: Option<&str>) -> Result<String, Stri
         // the embedded copy.
         (Some((_, f)), _) => Ok(format!("/{f}")),
         (None, Some(file)) => Ok(file.to_string()),
-        (None, None) => Err(format!(
-            "--occupant {name}: neither a part file nor a shipped occupant{} (shipped: {})",
-            seatdyn_core::suggest::did_you_mean(name, shipped.iter().map(|(n, _)| *n)),
-            shipped
-                .iter()
-                .map(|(n, _)| *n)
-                .collect::<Vec<_>>()
-                .join(", ")
+        (None, None) => Err(Error::option(
+            "--occupant",
+            format!(
+                "--occupant {name}: neither a part file nor a shipped occupant{} (shipped: {})",
+                seatdyn_core::suggest::did_you_mean(name, shipped.iter().map(|(n, _)| *n)),
+                shipped
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
         )),
     }
 }
 
 /// The top-level `role:` of the part file at `path`.
-fn part_role(path: &Path, read: Reader) -> Result<Option<String>, String> {
-    let text = read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let node = marked_yaml::parse_yaml(0, &text).map_err(|e| format!("{}: {e}", path.display()))?;
+fn part_role(path: &Path, read: Reader) -> Result<Option<String>> {
+    let at = |e: &dyn std::fmt::Display| Error::Spec(format!("{}: {e}", path.display()));
+    let text = read(path).map_err(|e| at(&e))?;
+    let node = marked_yaml::parse_yaml(0, &text).map_err(|e| at(&e))?;
     Ok(node
         .as_mapping()
         .and_then(|m| m.get_scalar("role"))
@@ -60,25 +65,26 @@ fn part_role(path: &Path, read: Reader) -> Result<Option<String>, String> {
 }
 
 /// The text of a model with `arg`'s non-occupant parts and `part` (a path) instead.
-fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<String, String> {
+fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<String> {
     let where_ = model.display();
-    let text = read(model).map_err(|e| format!("{where_}: {e}"))?;
-    let root = marked_yaml::parse_yaml(0, &text).map_err(|e| format!("{where_}: {e}"))?;
+    let at = |m: String| Error::Spec(format!("{where_}{m}"));
+    let text = read(model).map_err(|e| at(format!(": {e}")))?;
+    let root = marked_yaml::parse_yaml(0, &text).map_err(|e| at(format!(": {e}")))?;
     let map = root
         .as_mapping()
-        .ok_or(format!("{where_}: not a model file"))?;
+        .ok_or_else(|| at(": not a model file".into()))?;
     let name = map.get_scalar("model").map_or("model", |s| s.as_str());
     let parts = map
         .get_sequence("parts")
-        .ok_or(format!("{where_}: no `parts:` list"))?;
+        .ok_or_else(|| at(": no `parts:` list".into()))?;
     let lines: Vec<&str> = text.lines().collect();
     let starts: Vec<usize> = parts
         .iter()
         .map(|n| n.span().start().map_or(0, |m| m.line()))
         .collect();
     if starts.contains(&0) || starts.windows(2).any(|w| w[0] >= w[1]) {
-        return Err(format!(
-            "{where_}: seat-test needs `parts:` as a block list, one part per item"
+        return Err(at(
+            ": seat-test needs `parts:` as a block list, one part per item".into(),
         ));
     }
     // The block ends at the next line starting in column 1 (another top-level key).
@@ -96,7 +102,7 @@ fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<St
         let file = item
             .as_mapping()
             .and_then(|m| m.get_scalar("file"))
-            .ok_or(format!("{where_}:{}: a part without `file:`", starts[i]))?;
+            .ok_or_else(|| at(format!(":{}: a part without `file:`", starts[i])))?;
         let (from, to) = (starts[i] - 1, starts.get(i + 1).map_or(end, |s| s - 1));
         let first = lines[from];
         indent = first[..first.find('-').unwrap_or(0)].to_string();
@@ -114,12 +120,7 @@ fn model_text(model: &Path, read: Reader, part: &str, suffix: &str) -> Result<St
 
 /// `arg`'s seat (and vehicle) parts with the part file `part` instead of its occupant,
 /// about the drawn reference with the laws kept; `suffix` names the composed model.
-pub fn with_part(
-    arg: &str,
-    part: &str,
-    suffix: &str,
-    read: Reader,
-) -> Result<ModelDescription, String> {
+pub fn with_part(arg: &str, part: &str, suffix: &str, read: Reader) -> Result<ModelDescription> {
     let model = source(arg);
     let text = model_text(&model, read, part, suffix)?;
     let virtual_path = model.with_file_name(format!("{suffix}.seat-test.yaml"));
@@ -131,9 +132,9 @@ pub fn with_part(
             read(p)
         }
     };
-    let resolved =
-        seatdyn_spec::load_model_with(&virtual_path, &reader).map_err(|e| e.to_string())?;
+    let resolved = seatdyn_spec::load_model_with(&virtual_path, &reader)
+        .map_err(|e| Error::Spec(e.to_string()))?;
     Ok(seatdyn_derive::derive(&resolved)
-        .map_err(|e| e.to_string())?
+        .map_err(|e| Error::Spec(e.to_string()))?
         .description)
 }

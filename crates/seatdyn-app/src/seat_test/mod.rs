@@ -94,8 +94,7 @@ pub fn run(req: &Request, read: &Read) -> Result<Outcome> {
     let model_read = specs::for_model(req.model, read);
     let (desc, params) = match &req.occupant {
         Some((o, canonical)) => {
-            let part = compose::occupant_part(o, canonical.as_deref())
-                .map_err(|e| Error::option("--occupant", e))?;
+            let part = compose::occupant_part(o, canonical.as_deref())?;
             let d = compose::with_part(req.model, &part, "occupant", &*model_read)
                 .map_err(|e| Error::option("--occupant", format!("--occupant {o}: {e}")))?;
             let p = overrides(&d, req.params)?;

@@ -163,9 +163,9 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
         &Settings::default(),
         &mut |_, _| {},
     )
-    .map_err(|message| ReportError::Analysis {
+    .map_err(|e| ReportError::Analysis {
         step: "design space",
-        message,
+        message: e.to_string(),
     })?;
     let mut header = vec![
         "seat".into(),

@@ -69,7 +69,7 @@ pub fn front(
     levels: usize,
     settings: &Settings,
     progress: &mut dyn FnMut(usize, usize),
-) -> Result<Vec<FrontPoint>, String> {
+) -> crate::error::Result<Vec<FrontPoint>> {
     if levels == 0 {
         return Err("at least one level per limit kind".into());
     }
@@ -84,7 +84,7 @@ pub fn front(
         p.opts,
         p.limits.to_vec(),
     )?;
-    let run = |scale: [f64; 2]| -> Result<Option<FrontPoint>, String> {
+    let run = |scale: [f64; 2]| -> crate::error::Result<Option<FrontPoint>> {
         let scaled: Vec<Limit> = p
             .limits
             .iter()
