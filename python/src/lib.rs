@@ -174,10 +174,10 @@ impl Model {
             .detach(|| seatdyn_app::matrices::run(&s))
             .map_err(app_err)?;
         let d = PyDict::new(py);
-        d.set_item("M", rows(py, &m.m))?;
-        d.set_item("C", rows(py, &m.c))?;
-        d.set_item("K", rows(py, &m.k))?;
-        d.set_item("f_c", rows(py, &m.f_c))?;
+        d.set_item("M", rows(py, &m.m.to_rows()))?;
+        d.set_item("C", rows(py, &m.c.to_rows()))?;
+        d.set_item("K", rows(py, &m.k.to_rows()))?;
+        d.set_item("f_c", rows(py, &m.f_c.to_rows()))?;
         Ok(d)
     }
 
@@ -197,10 +197,10 @@ impl Model {
         PyTuple::new(
             py,
             [
-                rows(py, &ss.a),
-                rows(py, &ss.b),
-                rows(py, &ss.c),
-                rows(py, &ss.d),
+                rows(py, &ss.a.to_rows()),
+                rows(py, &ss.b.to_rows()),
+                rows(py, &ss.c.to_rows()),
+                rows(py, &ss.d.to_rows()),
             ],
         )
     }

@@ -35,4 +35,4 @@ pub mod tf;
 
 pub use error::{Error, Result};
 pub use named::Named;
-pub use session::{Diagnostic, LoadRequest, Session, Vehicle};
+pub use session::{Diagnostic, LoadRequest, Progress, Session, Vehicle};

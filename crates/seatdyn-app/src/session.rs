@@ -22,6 +22,33 @@ pub struct LoadRequest<'a> {
     pub vehicle: Vehicle<'a>,
     /// Keep the drawn reference and the nonlinear laws (`statics`, `simulate`).
     pub reference: bool,
+    /// Told each phase of the load as it starts (a front end shows the long ones).
+    pub progress: Progress<'a>,
+}
+
+/// A callback told the name of each phase of a load as it starts: reading the spec, the
+/// derivation's stages ([`seatdyn_derive::Stage`]), the static equilibrium. The library
+/// never prints; a 2000-DOF chain loads in a fifth of a second, so only models far beyond
+/// the shipped ones take long enough for a front end to show it.
+#[derive(Clone, Copy, Default)]
+pub struct Progress<'a>(pub Option<&'a (dyn Fn(&str) + Sync)>);
+
+impl Progress<'_> {
+    fn say(&self, phase: &str) {
+        if let Some(f) = self.0 {
+            f(phase);
+        }
+    }
+}
+
+impl std::fmt::Debug for Progress<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Progress(..)"
+        } else {
+            "Progress(None)"
+        })
+    }
 }
 
 /// The vehicle a model is composed on.
@@ -74,6 +101,7 @@ impl Session {
         };
         if !req.reference {
             if s.desc.gravity || req.gravity {
+                req.progress.say("static equilibrium under gravity");
                 s.linearise_loaded()?;
             } else {
                 s.tangent(None);
@@ -159,7 +187,7 @@ fn resolve(req: &LoadRequest, read: &Read) -> Result<ModelDescription> {
     };
     let own = match builtin {
         Some(d) => d,
-        None => derive(&path, &[], read, false)?,
+        None => derive(&path, &[], read, false, req.progress)?,
     };
     let Some(v) = vehicle else {
         return Ok(own);
@@ -184,6 +212,7 @@ fn resolve(req: &LoadRequest, read: &Read) -> Result<ModelDescription> {
         &[PathBuf::from(v)],
         read,
         specs::model_path(req.model).is_some(),
+        req.progress,
     )
 }
 
@@ -204,8 +233,15 @@ fn probe(given: &str, read: &Read) -> Result<()> {
 
 /// Load, compose and derive a spec: a built-in model's embedded files first, a path's
 /// files from the reader first.
-fn derive(path: &str, extra: &[PathBuf], read: &Read, builtin: bool) -> Result<ModelDescription> {
+fn derive(
+    path: &str,
+    extra: &[PathBuf],
+    read: &Read,
+    builtin: bool,
+    progress: Progress,
+) -> Result<ModelDescription> {
     let spec = |e: &dyn std::fmt::Display| Error::Spec(e.to_string());
+    progress.say("reading the spec");
     let model = if builtin {
         let r = specs::builtin_first(read);
         seatdyn_spec::load_model_composed(Path::new(path), extra, &r)
@@ -214,7 +250,8 @@ fn derive(path: &str, extra: &[PathBuf], read: &Read, builtin: bool) -> Result<M
         seatdyn_spec::load_model_composed(Path::new(path), extra, &r)
     }
     .map_err(|e| spec(&e))?;
-    Ok(seatdyn_derive::derive(&model)
+    let mut stage = |st: seatdyn_derive::Stage| progress.say(&st.to_string());
+    Ok(seatdyn_derive::derive_with_progress(&model, &mut stage)
         .map_err(|e| spec(&e))?
         .description)
 }

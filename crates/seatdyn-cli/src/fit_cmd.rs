@@ -42,7 +42,7 @@ pub struct Args {
     json: bool,
     /// No progress on stderr (it is shown only when stderr is a terminal).
     #[arg(long)]
-    quiet: bool,
+    pub(crate) quiet: bool,
     /// Write the fitted model as a model file that `edit:`s the parameters of this one.
     #[arg(long, value_name = "FILE.yaml")]
     write_edit: Option<PathBuf>,

@@ -27,6 +27,7 @@ mod robust_cmd;
 mod seat_test_cmd;
 mod simulate_cmd;
 mod statics_cmd;
+mod stdout;
 mod sweep_cmd;
 mod tf_cmd;
 mod validate;
@@ -37,9 +38,22 @@ use clap::Parser;
 use std::path::Path;
 use std::process::ExitCode;
 
+/// Whether the command was given `--quiet` (no progress on stderr, also while loading).
+fn quiet(c: &Command) -> bool {
+    match c {
+        Command::Ride { quiet, .. }
+        | Command::Report { quiet, .. }
+        | Command::Optimize { quiet, .. } => *quiet,
+        Command::Sweep(a) => a.quiet,
+        Command::Fit(a) => a.quiet,
+        _ => false,
+    }
+}
+
 /// One command, dispatched to its function (or to its module, when that is all it does).
 fn run(cli: Cli) -> Result<(), String> {
     model::set_gravity(cli.gravity);
+    progress::set_quiet(quiet(&cli.command));
     // A record or the model list has no model to load under gravity: refused, not ignored.
     if cli.gravity
         && matches!(

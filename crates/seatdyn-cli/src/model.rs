@@ -2,7 +2,7 @@
 //! overrides, resolved by `seatdyn_app::Session` through the CLI's file reader; this file
 //! holds the `--gravity` flag and prints the session's diagnostics on stderr.
 
-use seatdyn_app::{Diagnostic, LoadRequest, Session, Vehicle};
+use seatdyn_app::{Diagnostic, LoadRequest, Progress, Session, Vehicle};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// `--gravity` (a global flag): every model loaded is linearised about its static
@@ -31,7 +31,14 @@ pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
     if let Some(why) = dangling_link(req.model) {
         return Err(why);
     }
-    match Session::load(&req, &crate::files::read_spec) {
+    let loaded = crate::progress::during_load(req.model, |say| {
+        let req = LoadRequest {
+            progress: Progress(Some(say)),
+            ..req.clone()
+        };
+        Session::load(&req, &crate::files::read_spec)
+    });
+    match loaded {
         Ok(s) => {
             for d in &s.diagnostics {
                 match d {

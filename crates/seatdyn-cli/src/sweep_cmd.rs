@@ -65,7 +65,7 @@ pub struct Args {
     csv: Option<String>,
     /// No progress on stderr.
     #[arg(long)]
-    quiet: bool,
+    pub(crate) quiet: bool,
     #[arg(long)]
     json: bool,
 }

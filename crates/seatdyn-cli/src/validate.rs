@@ -29,23 +29,19 @@ pub fn first_null(v: &serde_json::Value) -> Option<String> {
 pub fn whole(v: &serde_json::Value) -> Result<(), String> {
     match first_null(v) {
         None => Ok(()),
-        Some(p) => Err(format!(
-            "the result `{}` is not a finite number for these inputs; nothing was printed              (the model or the options are beyond what double precision resolves)",
-            p.trim_start_matches('.')
-        )),
+        Some(p) => Err(not_finite(p.trim_start_matches('.'))),
     }
+}
+
+/// The message for a result whose number at JSON path `p` is not finite.
+pub fn not_finite(p: &str) -> String {
+    format!(
+        "the result `{p}` is not a finite number for these inputs; nothing was printed              (the model or the options are beyond what double precision resolves)"
+    )
 }
 
 /// Print `v` as one line of JSON, or pretty, after [`whole`].
 pub fn print_json(v: &serde_json::Value, pretty: bool) -> Result<(), String> {
     whole(v)?;
-    if pretty {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(v).map_err(|e| e.to_string())?
-        );
-    } else {
-        println!("{v}");
-    }
-    Ok(())
+    crate::stdout::json(v, pretty)
 }

@@ -1,6 +1,8 @@
 //! The `seatdyn` binary: JSON shapes, agreement between commands, clear errors.
 
 mod common;
+#[path = "cli/large_model.rs"]
+mod large_model;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::path::Path;

@@ -94,8 +94,6 @@ impl ModelDescription {
         let n = self.n_dof();
         let mut k = DMatrix::zeros(n, n);
         let mut c = DMatrix::zeros(n, n);
-        let ni = self.n_inputs();
-        let mut f_c = DMatrix::zeros(n, 2 * ni);
         for e in &self.elements {
             let ke = e.stiffness.map_or(0.0, |i| p[i]);
             let ce = e.damping.map_or(0.0, |i| p[i]);
@@ -107,6 +105,30 @@ impl ModelDescription {
                     k[(i, j)] += ke * rr;
                     c[(i, j)] += ce * rr;
                 }
+            }
+        }
+        if let Some(op) = &self.operating_point {
+            k += &op.k_geo;
+        }
+        Matrices {
+            m: self.mass_matrix(p),
+            c,
+            k,
+            f_c: self.input_matrix(p),
+        }
+    }
+
+    /// `f_c` at `p` alone (`n × 2m`, [`Matrices::f_c`]), without the `n²` K and C: the
+    /// element rows' input coefficients, the force inputs' rows and, at a linearised
+    /// operating point, the geometric input terms.
+    pub fn input_matrix(&self, p: &[f64]) -> DMatrix<f64> {
+        let n = self.n_dof();
+        let ni = self.n_inputs();
+        let mut f_c = DMatrix::zeros(n, 2 * ni);
+        for e in &self.elements {
+            let ke = e.stiffness.map_or(0.0, |i| p[i]);
+            let ce = e.damping.map_or(0.0, |i| p[i]);
+            for &(i, ri) in &e.dof_row {
                 for (col, s) in e.input_row.iter().enumerate() {
                     f_c[(i, col)] -= ke * ri * s;
                     f_c[(i, col + ni)] -= ce * ri * s;
@@ -119,7 +141,6 @@ impl ModelDescription {
             }
         }
         if let Some(op) = &self.operating_point {
-            k += &op.k_geo;
             // The geometric input terms are solved for the displacement columns the
             // operating point was linearised with.
             for i in 0..n {
@@ -128,12 +149,7 @@ impl ModelDescription {
                 }
             }
         }
-        Matrices {
-            m: self.mass_matrix(p),
-            c,
-            k,
-            f_c,
-        }
+        f_c
     }
 
     /// Generalised gravity load (N, N m) for gravitational acceleration `g` acting in −z
