@@ -110,6 +110,15 @@ impl<'r> Loader<'r> {
         file: usize,
         node: &Node,
     ) -> Result<T> {
+        // Decoded without path tracking first: `from_node`'s `serde_path_to_error` wrapper
+        // records every key and index on the way down (clones of its path per node), three
+        // quarters of a 600-DOF spec's decode (22 of 28 ms). Only a file that fails is
+        // decoded again with it, for the path its message names; the two decodes accept
+        // the same documents (the wrapper only observes).
+        let plain = marked_yaml::spanned_serde::NodeDeserializer::new(node);
+        if let Ok(v) = T::deserialize(plain) {
+            return Ok(v);
+        }
         marked_yaml::from_node::<T>(node).map_err(|e| {
             let msg = crate::schema::describe(&e.to_string(), e.path());
             // An unknown key is found by name (the mark points at its mapping).
