@@ -332,10 +332,10 @@ fn the_files_a_new_law_touches_are_listed() {
             } else if rel.ends_with(".rs") && rel.contains("/src/") {
                 let text = std::fs::read_to_string(&p).unwrap();
                 if [
-                    "Law::Stop",
-                    "Law::Friction",
-                    "Law::Curve",
-                    "Law::DamperCurve",
+                    "Term::Stop",
+                    "Term::Friction",
+                    "Term::Curve",
+                    "Term::DamperCurve",
                 ]
                 .iter()
                 .any(|v| text.contains(v))
@@ -355,7 +355,7 @@ fn the_files_a_new_law_touches_are_listed() {
     let unlisted: Vec<&String> = naming.iter().filter(|f| !listed.contains(f)).collect();
     assert!(
         unlisted.is_empty(),
-        "files matching on Law not listed in docs/architecture.md: {unlisted:?}"
+        "files matching on a law's Term not listed in docs/architecture.md: {unlisted:?}"
     );
 }
 

@@ -106,7 +106,7 @@ fn the_low_frequency_apparent_mass_is_the_seat_supported_static_mass() {
         .filter(|e| seat.groups.contains(&e.group))
         .map(|e| {
             let delta: f64 = e.dof_row.iter().map(|&(i, r)| r * qs[i]).sum();
-            -p[e.stiffness.unwrap()] * delta * e.axis[1]
+            -p[e.stiffness().unwrap()] * delta * e.axis[1]
         })
         .sum();
     let total: f64 = d.bodies.iter().map(|b| p[b.mass]).sum();
@@ -139,8 +139,8 @@ fn fore_aft_apparent_mass_of_the_planar_human() {
                 let delta: C64 = e.dof_row.iter().map(|&(i, r)| q[i] * r).sum::<C64>()
                     + C64::new(e.input_row[0], 0.0);
                 let z = C64::new(
-                    e.stiffness.map_or(0.0, |i| p[i]),
-                    w * e.damping.map_or(0.0, |i| p[i]),
+                    e.stiffness().map_or(0.0, |i| p[i]),
+                    w * e.damping().map_or(0.0, |i| p[i]),
                 );
                 -z * delta * e.axis[0]
             })

@@ -158,10 +158,10 @@ fn energies(m: &ResolvedModel, p: &[f64], s: &State) -> (Hd, Hd) {
                 theta(*a, false) - theta(*b, false),
             ),
         };
-        if let Some(k) = e.stiffness {
+        if let Some(k) = e.stiffness() {
             v = v + Hd::k(0.5 * p[k]) * delta * delta;
         }
-        if let Some(c) = e.damping {
+        if let Some(c) = e.damping() {
             d = d + Hd::k(0.5 * p[c]) * rate * rate;
         }
     }

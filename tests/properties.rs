@@ -198,8 +198,8 @@ fn floor_power(d: &ModelDescription, p: &[f64], hz: f64, u: [f64; 2], a: f64) ->
     for e in &d.elements {
         let s = a * (e.input_row[0] * u[0] + e.input_row[1] * u[1]);
         let delta: C64 = e.dof_row.iter().map(|(i, r)| q[*i] * *r).sum::<C64>() + s;
-        let k = e.stiffness.map_or(0.0, |i| p[i]);
-        let c = e.damping.map_or(0.0, |i| p[i]);
+        let k = e.stiffness().map_or(0.0, |i| p[i]);
+        let c = e.damping().map_or(0.0, |i| p[i]);
         let f = C64::new(k, w * c) * delta;
         total += 0.5 * (f * C64::new(0.0, w * s).conj()).re;
     }

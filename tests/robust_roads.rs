@@ -63,7 +63,7 @@ fn coermann() -> (
     let p = d.defaults();
     assert_eq!(d.n_dof(), 1);
     let e = &d.elements[0];
-    let (ki, ci) = (e.stiffness.unwrap(), e.damping.unwrap());
+    let (ki, ci) = (e.stiffness().unwrap(), e.damping().unwrap());
     let m = d.params[d.bodies[0].mass].default;
     let one = OneMass {
         m,

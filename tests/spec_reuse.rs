@@ -228,7 +228,14 @@ fn an_edit_equals_the_hand_edited_copy() {
     let geo = |m: &seatdyn_spec::ResolvedModel| {
         m.elements
             .iter()
-            .map(|e| (e.name.clone(), e.geometry.clone(), e.stiffness, e.damping))
+            .map(|e| {
+                (
+                    e.name.clone(),
+                    e.geometry.clone(),
+                    e.stiffness(),
+                    e.damping(),
+                )
+            })
             .collect::<Vec<_>>()
     };
     assert_eq!(geo(&edited), geo(&copy));

@@ -50,7 +50,7 @@ impl<'a> Potential<'a> {
             .elements
             .iter()
             .zip(self.deflections(q, [0.0, 0.0]))
-            .filter_map(|(e, d)| e.stiffness.map(|k| 0.5 * self.p[k] * d * d))
+            .filter_map(|(e, d)| e.stiffness().map(|k| 0.5 * self.p[k] * d * d))
             .sum();
         let mut st = vec![[0.0; 3]; m.bodies.len()];
         for (i, &(b, k)) in self.coords.iter().enumerate() {
@@ -311,8 +311,8 @@ fn damping_and_input_matrices_are_the_hessians_at_the_equilibrium() {
                 let (mut c, mut fk) = (0.0, 0.0);
                 for (ei, e) in resolved.elements.iter().enumerate() {
                     let gg = grads[i][ei] * grads[j][ei];
-                    c += e.damping.map_or(0.0, |k| p[k] * gg);
-                    fk -= e.stiffness.map_or(0.0, |k| p[k] * gg);
+                    c += e.damping().map_or(0.0, |k| p[k] * gg);
+                    fk -= e.stiffness().map_or(0.0, |k| p[k] * gg);
                 }
                 if j < n {
                     let got = mats.c[(i, j)];
@@ -347,7 +347,7 @@ fn damping_and_input_matrices_are_the_hessians_at_the_equilibrium() {
                                 (pot.deflections(&qp, u)[ei] - pot.deflections(&qm, u)[ei])
                                     / (2.0 * h)
                             };
-                            e.stiffness
+                            e.stiffness()
                                 .map_or(0.0, |k| p[k] * eq.deflection[ei] * (d(up) - d(um)) / 2e-5)
                         })
                         .sum();

@@ -37,7 +37,7 @@ pub fn run(
     if let Some(e) = derived.description.elements.iter().find(|e| !e.is_linear()) {
         // The exporters write M, C, K and f_c; a stop, friction or a measured curve has no
         // place in them, and a tangent would silently be a different seat.
-        let laws: Vec<&str> = e.laws.iter().map(|l| l.name()).collect();
+        let laws: Vec<&str> = e.terms().iter().map(|l| l.name()).collect();
         return Err(format!(
             "model `{model}`: element `{}` has a nonlinear force law ({}), which export cannot \
              write (the FMU and the modules are linear state spaces); simulate it with \

@@ -354,8 +354,8 @@ fn element_tokens(e: &Element) -> TokenStream {
         ElementKind::Rotational => quote!(ElementKind::Rotational),
     };
     let axis = pair(e.axis);
-    let k = opt(e.stiffness);
-    let c = opt(e.damping);
+    let k = opt(e.law.k);
+    let c = opt(e.law.c);
     let w = weighting(e.weighting);
     let r = sparse(&e.dof_row);
     let s = dense(&e.input_row);
@@ -363,15 +363,16 @@ fn element_tokens(e: &Element) -> TokenStream {
     let pr = part_role(e.part_role);
     let ends = e.ends.map(pair);
     let normal = e.normal;
-    let laws = e.laws.iter().map(law);
+    let laws = e.terms().iter().map(law);
     let line = match e.line {
         Line::World => quote!(Line::World),
         Line::WithTo => quote!(Line::WithTo),
         Line::EndToEnd => quote!(Line::EndToEnd),
     };
     quote!(Element { name: #nm.into(), group: #g.into(), part: #pa.into(), part_role: #pr, kind: #kind, axis: #axis,
-        stiffness: #k, damping: #c, weighting: #w, dof_row: #r, input_row: #s,
-        bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal, laws: vec![#(#laws),*] })
+        weighting: #w, dof_row: #r, input_row: #s,
+        bodies: [#b0.into(), #b1.into()], ends: [#(#ends),*], line: #line, normal: #normal,
+        law: seatdyn_core::Law { k: #k, c: #c, terms: vec![#(#laws),*] } })
 }
 
 /// `description()`: the runtime description with the element table, as literals.

@@ -78,10 +78,10 @@ impl ModelDescription {
     ///     bodies: vec![body("a", [None, Some(0), None]), body("b", [None, Some(1), None])],
     ///     elements: vec![Element { name: "s".into(), group: "s".into(), part: "p".into(),
     ///         part_role: PartRole::Occupant, kind: ElementKind::Translational,
-    ///         axis: [0.0, 1.0], stiffness: Some(1), damping: None,
-    ///         weighting: WeightingClass::Wk, dof_row: vec![(0, 1.0), (1, -1.0)],
-    ///         input_row: vec![0.0, 0.0], bodies: ["a".into(), "b".into()],
-    ///         ends: [[0.0; 2]; 2], line: Line::World, normal: false, laws: vec![] }],
+    ///         axis: [0.0, 1.0], weighting: WeightingClass::Wk,
+    ///         dof_row: vec![(0, 1.0), (1, -1.0)], input_row: vec![0.0, 0.0],
+    ///         bodies: ["a".into(), "b".into()], ends: [[0.0; 2]; 2], line: Line::World,
+    ///         normal: false, law: Law::linear(Some(1), None) }],
     ///     points: vec![], sites: vec![], limits: vec![], design: vec![], carried: vec![],
     ///     gravity: false, operating_point: None, reduction: None,
     ///     inputs: ModelInput::defaults() };
@@ -95,8 +95,8 @@ impl ModelDescription {
         let mut k = DMatrix::zeros(n, n);
         let mut c = DMatrix::zeros(n, n);
         for e in &self.elements {
-            let ke = e.stiffness.map_or(0.0, |i| p[i]);
-            let ce = e.damping.map_or(0.0, |i| p[i]);
+            let ke = e.stiffness().map_or(0.0, |i| p[i]);
+            let ce = e.damping().map_or(0.0, |i| p[i]);
             for &(i, ri) in &e.dof_row {
                 for &(j, rj) in &e.dof_row {
                     // ke * (ri * rj): the same rounding for (i, j) and (j, i), so K and C
@@ -126,8 +126,8 @@ impl ModelDescription {
         let ni = self.n_inputs();
         let mut f_c = DMatrix::zeros(n, 2 * ni);
         for e in &self.elements {
-            let ke = e.stiffness.map_or(0.0, |i| p[i]);
-            let ce = e.damping.map_or(0.0, |i| p[i]);
+            let ke = e.stiffness().map_or(0.0, |i| p[i]);
+            let ce = e.damping().map_or(0.0, |i| p[i]);
             for &(i, ri) in &e.dof_row {
                 for (col, s) in e.input_row.iter().enumerate() {
                     f_c[(i, col)] -= ke * ri * s;

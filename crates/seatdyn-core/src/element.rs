@@ -1,7 +1,7 @@
 //! One row of the element table: an element's line of action (`Δ = r·q + s·u`, its ends and
 //! how its line turns) and its force law.
 
-use crate::{Law, PartRole, WeightingClass};
+use crate::{Law, PartRole, Term, WeightingClass};
 
 /// Whether an element acts on a translation along an axis or on a relative rotation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -52,10 +52,6 @@ pub struct Element {
     /// World direction of the element axis in the reference configuration (unit vector;
     /// `[0, 0]` for rotational elements).
     pub axis: [f64; 2],
-    /// Parameter index of the stiffness, if the element has a spring.
-    pub stiffness: Option<usize>,
-    /// Parameter index of the damping, if the element has a damper.
-    pub damping: Option<usize>,
     pub weighting: WeightingClass,
     /// Sparse row `r_e`: `(dof index, coefficient)`.
     pub dof_row: Vec<(usize, f64)>,
@@ -75,15 +71,29 @@ pub struct Element {
     /// the surface to the point resting on it: it can push but not pull, so the statics
     /// warn when it ends up in tension.
     pub normal: bool,
-    /// Nonlinear terms of the force besides the linear `k Δ + c Δ̇` ([`Law`]); empty for
-    /// a linear element.
-    pub laws: Vec<Law>,
+    /// The force along the line: `k Δ + c Δ̇` and any nonlinear terms ([`Law`]).
+    pub law: Law,
 }
 
 impl Element {
     /// Whether the element's force is `k Δ + c Δ̇` alone.
     pub fn is_linear(&self) -> bool {
-        self.laws.is_empty()
+        self.law.is_linear()
+    }
+
+    /// Parameter index of the stiffness, if the element has a spring ([`Law::k`]).
+    pub fn stiffness(&self) -> Option<usize> {
+        self.law.k
+    }
+
+    /// Parameter index of the damping, if the element has a damper ([`Law::c`]).
+    pub fn damping(&self) -> Option<usize> {
+        self.law.c
+    }
+
+    /// The nonlinear terms of the force ([`Law::terms`]); empty for a linear element.
+    pub fn terms(&self) -> &[Term] {
+        &self.law.terms
     }
 
     /// `r_e` as a dense vector of length `n`.

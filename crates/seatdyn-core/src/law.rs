@@ -1,18 +1,61 @@
-//! Force laws beyond an element's linear `k` and `c`.
+//! An element's force law: the linear `F = k Δ + c Δ̇` and the nonlinear terms beside it.
 //!
-//! An element is a line of action (its row `Δ = r·q + s·u` and geometry) plus a force law.
-//! The linear law is the element's `stiffness` and `damping` parameters, `F = k Δ + c Δ̇`;
-//! each [`Law`] in [`crate::Element::laws`] adds a term to that force. Every law is stated
-//! in the element's own coordinates (its deflection `Δ` and force `F`, positive where a
-//! linear spring's `k Δ` is), so the runtime never needs to know which way an element
-//! closes: the spec loader turns "compression" and "rebound" into signs. Parameters are
-//! indices into the model's parameter vector, as for `k` and `c`.
+//! An element is a line of action (its row `Δ = r·q + s·u` and geometry) plus a [`Law`]:
+//! its stiffness and damping parameters (either may be absent) and a list of [`Term`]s, each
+//! adding to (or, for a curve, replacing) that force. Every term is stated in the element's
+//! own coordinates (its deflection `Δ` and force `F`, positive where a linear spring's `k Δ`
+//! is), so the runtime never needs to know which way an element closes: the spec loader
+//! turns "compression" and "rebound" into signs. Parameters are indices into the model's
+//! parameter vector.
 
 use crate::{Element, ElementKind, ModelDescription, Param, ParamRole};
 
+/// An element's force: `F = k Δ + c Δ̇` plus its nonlinear [`Term`]s.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Law {
+    /// Parameter index of the stiffness `k`, if the element has a spring.
+    pub k: Option<usize>,
+    /// Parameter index of the damping `c`, if the element has a damper.
+    pub c: Option<usize>,
+    /// Nonlinear terms besides `k Δ + c Δ̇`; empty for a linear element.
+    pub terms: Vec<Term>,
+}
+
+impl Law {
+    /// `F = k Δ + c Δ̇` alone.
+    pub fn linear(k: Option<usize>, c: Option<usize>) -> Law {
+        Law {
+            k,
+            c,
+            terms: Vec::new(),
+        }
+    }
+
+    /// Parameter index of the stiffness, if the element has a spring.
+    pub fn stiffness(&self) -> Option<usize> {
+        self.k
+    }
+
+    /// Parameter index of the damping, if the element has a damper.
+    pub fn damping(&self) -> Option<usize> {
+        self.c
+    }
+
+    /// Whether the force is `k Δ + c Δ̇` alone.
+    pub fn is_linear(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// Every parameter the law reads, by index: `k`, `c`, then the terms'.
+    pub fn params(&self) -> Vec<usize> {
+        let terms = self.terms.iter().flat_map(Term::params);
+        self.k.into_iter().chain(self.c).chain(terms).collect()
+    }
+}
+
 /// A nonlinear term of an element's force.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Law {
+pub enum Term {
     /// An end-stop (bump or rebound buffer): free travel between `lower` and `upper` (m or
     /// rad of deflection measured from the static equilibrium under gravity, `lower < 0 <
     /// upper`; infinite for a side without a stop), and beyond it, penetration `p`,
@@ -46,7 +89,7 @@ pub enum Law {
         deflection: Vec<f64>,
         force: Vec<f64>,
     },
-    /// A measured force–velocity curve (replaces `c`), interpolated as [`Law::Curve`];
+    /// A measured force–velocity curve (replaces `c`), interpolated as [`Term::Curve`];
     /// no force at rest.
     DamperCurve { velocity: Vec<f64>, force: Vec<f64> },
 }
@@ -55,27 +98,27 @@ pub enum Law {
 /// secant stiffness there, whatever its exponent.
 pub const STOP_REFERENCE: f64 = 1e-3;
 
-impl Law {
-    /// The spelling of the law in specs (`stop`, `friction`, `curve`, `damper_curve`).
+impl Term {
+    /// The spelling of the term in specs (`stop`, `friction`, `curve`, `damper_curve`).
     pub fn name(&self) -> &'static str {
         match self {
-            Law::Stop { .. } => "stop",
-            Law::Friction { .. } => "friction",
-            Law::Curve { .. } => "curve",
-            Law::DamperCurve { .. } => "damper_curve",
+            Term::Stop { .. } => "stop",
+            Term::Friction { .. } => "friction",
+            Term::Curve { .. } => "curve",
+            Term::DamperCurve { .. } => "damper_curve",
         }
     }
 
-    /// The parameters the law reads, by index.
+    /// The parameters the term reads, by index.
     pub fn params(&self) -> Vec<usize> {
         match self {
-            Law::Stop { k, c, .. } => std::iter::once(*k).chain(*c).collect(),
-            Law::Friction {
+            Term::Stop { k, c, .. } => std::iter::once(*k).chain(*c).collect(),
+            Term::Friction {
                 force,
                 static_force,
                 ..
             } => std::iter::once(*force).chain(*static_force).collect(),
-            Law::Curve { .. } | Law::DamperCurve { .. } => Vec::new(),
+            Term::Curve { .. } | Term::DamperCurve { .. } => Vec::new(),
         }
     }
 }
@@ -242,36 +285,35 @@ impl ModelDescription {
         for (ei, e) in d.elements.iter_mut().enumerate() {
             let at = deflection.map_or(0.0, |x| x[ei]);
             let rotational = e.kind == ElementKind::Rotational;
-            for law in std::mem::take(&mut e.laws) {
+            for law in std::mem::take(&mut e.law.terms) {
                 let how = match &law {
-                    Law::Curve { deflection, force } => {
+                    Term::Curve { deflection, force } => {
                         let slope = Table::new(deflection, force).map_or(0.0, |t| t.eval(at).1);
                         let role = if rotational {
                             ParamRole::RotationalStiffness
                         } else {
                             ParamRole::TranslationalStiffness
                         };
-                        e.stiffness =
-                            Some(push_tangent(&mut d.params, &mut params, e, role, slope));
+                        e.law.k = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
                         format!("curve: its slope {slope:.6e} {} at {at:e}", role.si_unit())
                     }
-                    Law::DamperCurve { velocity, force } => {
+                    Term::DamperCurve { velocity, force } => {
                         let slope = Table::new(velocity, force).map_or(0.0, |t| t.eval(0.0).1);
                         let role = if rotational {
                             ParamRole::RotationalDamping
                         } else {
                             ParamRole::TranslationalDamping
                         };
-                        e.damping = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
+                        e.law.c = Some(push_tangent(&mut d.params, &mut params, e, role, slope));
                         format!(
                             "damper_curve: its slope at rest {slope:.6e} {}",
                             role.si_unit()
                         )
                     }
-                    Law::Stop { .. } => {
+                    Term::Stop { .. } => {
                         "stop: out of contact at the equilibrium (zero tangent), left out".into()
                     }
-                    Law::Friction { .. } => {
+                    Term::Friction { .. } => {
                         "friction: no tangent (sliding freely), left out".into()
                     }
                 };

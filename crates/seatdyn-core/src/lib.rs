@@ -37,7 +37,7 @@ mod sparse_order;
 pub mod suggest;
 pub use element::{Element, ElementKind, Line};
 pub use inputs::{InputKind, ModelInput, INPUTS};
-pub use law::{Law, Linearised, Table, STOP_REFERENCE};
+pub use law::{Law, Linearised, Table, Term, STOP_REFERENCE};
 pub use roles::{ParamRole, PartRole, SiteTag, WeightingClass};
 pub use softest::SoftestMode;
 

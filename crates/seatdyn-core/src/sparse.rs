@@ -85,7 +85,7 @@ impl ModelDescription {
     /// a linearised operating point): the dense [`ModelDescription::matrices`]'s K without
     /// the `n²` storage.
     pub fn sparse_stiffness(&self, p: &[f64]) -> SparseSym {
-        let mut a = self.sparse_from_elements(|e| e.stiffness.map_or(0.0, |i| p[i]));
+        let mut a = self.sparse_from_elements(|e| e.stiffness().map_or(0.0, |i| p[i]));
         if let Some(op) = &self.operating_point {
             let extra = (0..self.n_dof()).flat_map(|i| {
                 (0..self.n_dof()).filter_map(move |j| {
@@ -107,7 +107,7 @@ impl ModelDescription {
 
     /// C at `p` as a sparse matrix, from the element rows.
     pub fn sparse_damping(&self, p: &[f64]) -> SparseSym {
-        self.sparse_from_elements(|e| e.damping.map_or(0.0, |i| p[i]))
+        self.sparse_from_elements(|e| e.damping().map_or(0.0, |i| p[i]))
     }
 
     fn sparse_from_elements(&self, coef: impl Fn(&crate::Element) -> f64) -> SparseSym {

@@ -4,7 +4,7 @@
 //! these elements' rows at the reference.
 
 use super::{end_bodies, geometry_row, BodyDofs};
-use seatdyn_core::{Element, ElementKind, Line, ModelInput, PartRole, WeightingClass};
+use seatdyn_core::{Element, ElementKind, Law, Line, ModelInput, PartRole, WeightingClass};
 use seatdyn_spec::{ElementGeometry, JointKind, ResolvedJoint, ResolvedModel};
 
 /// The element of condition `what` of joint `j` with geometry `g`: a pin's x and z along
@@ -42,8 +42,6 @@ pub(crate) fn element(
         part_role,
         kind,
         axis,
-        stiffness: None,
-        damping: None,
         weighting: WeightingClass::None,
         dof_row,
         input_row,
@@ -51,6 +49,6 @@ pub(crate) fn element(
         ends,
         line,
         normal: false,
-        laws: Vec::new(),
+        law: Law::default(),
     }
 }

@@ -369,8 +369,6 @@ fn element(
         part_role: e.part_role,
         kind,
         axis,
-        stiffness: e.stiffness,
-        damping: e.damping,
         weighting: e.weighting,
         dof_row,
         input_row,
@@ -381,7 +379,7 @@ fn element(
         },
         line: e.line,
         normal: e.normal,
-        laws: e.laws.clone(),
+        law: e.law.clone(),
     }
 }
 
@@ -495,7 +493,8 @@ fn element_terms(description: &ModelDescription) -> (Terms, Terms, Terms) {
     let mut fm = BTreeMap::new();
     let ni = description.n_inputs();
     for e in &description.elements {
-        for (param, target, col0) in [(e.stiffness, &mut km, 0usize), (e.damping, &mut cm, ni)] {
+        for (param, target, col0) in [(e.stiffness(), &mut km, 0usize), (e.damping(), &mut cm, ni)]
+        {
             let Some(p) = param else { continue };
             for &(i, ri) in &e.dof_row {
                 for &(j, rj) in &e.dof_row {

@@ -103,12 +103,28 @@ pub struct ResolvedElement {
     pub line: Line,
     /// A contact's surface-normal axis (`normal: true`): it can push, not pull.
     pub normal: bool,
-    pub stiffness: Option<usize>,
-    pub damping: Option<usize>,
     pub weighting: WeightingClass,
-    /// Nonlinear force laws (`stop`, `friction`, `curve`, `damper_curve`).
-    pub laws: Vec<seatdyn_core::Law>,
+    /// Its force: stiffness, damping and nonlinear terms (`stop`, `friction`, `curve`,
+    /// `damper_curve`).
+    pub law: seatdyn_core::Law,
     pub loc: Loc,
+}
+
+impl ResolvedElement {
+    /// Parameter index of the stiffness, if the element has a spring.
+    pub fn stiffness(&self) -> Option<usize> {
+        self.law.k
+    }
+
+    /// Parameter index of the damping, if the element has a damper.
+    pub fn damping(&self) -> Option<usize> {
+        self.law.c
+    }
+
+    /// The nonlinear terms of its force.
+    pub fn terms(&self) -> &[seatdyn_core::Term] {
+        &self.law.terms
+    }
 }
 
 /// What an ideal joint holds fixed.

@@ -35,14 +35,14 @@ pub(super) fn bound(x: f64) -> TokenStream {
 
 /// One nonlinear law of an element, written with its full path so the generated `use`
 /// lines of linear models do not change.
-pub(super) fn law(l: &seatdyn_core::Law) -> TokenStream {
-    use seatdyn_core::Law;
+pub(super) fn law(l: &seatdyn_core::Term) -> TokenStream {
+    use seatdyn_core::Term;
     let list = |v: &[f64]| {
         let items = v.iter().map(|x| bound(*x));
         quote!(vec![#(#items),*])
     };
     match l {
-        Law::Stop {
+        Term::Stop {
             lower,
             upper,
             k,
@@ -52,9 +52,9 @@ pub(super) fn law(l: &seatdyn_core::Law) -> TokenStream {
             let (lo, hi, e) = (bound(*lower), bound(*upper), bound(*exponent));
             let k = Literal::usize_unsuffixed(*k);
             let c = opt(*c);
-            quote!(seatdyn_core::Law::Stop { lower: #lo, upper: #hi, k: #k, exponent: #e, c: #c })
+            quote!(seatdyn_core::Term::Stop { lower: #lo, upper: #hi, k: #k, exponent: #e, c: #c })
         }
-        Law::Friction {
+        Term::Friction {
             force,
             static_force,
             stribeck_velocity,
@@ -62,15 +62,15 @@ pub(super) fn law(l: &seatdyn_core::Law) -> TokenStream {
             let f = Literal::usize_unsuffixed(*force);
             let s = opt(*static_force);
             let v = bound(*stribeck_velocity);
-            quote!(seatdyn_core::Law::Friction { force: #f, static_force: #s, stribeck_velocity: #v })
+            quote!(seatdyn_core::Term::Friction { force: #f, static_force: #s, stribeck_velocity: #v })
         }
-        Law::Curve { deflection, force } => {
+        Term::Curve { deflection, force } => {
             let (x, y) = (list(deflection), list(force));
-            quote!(seatdyn_core::Law::Curve { deflection: #x, force: #y })
+            quote!(seatdyn_core::Term::Curve { deflection: #x, force: #y })
         }
-        Law::DamperCurve { velocity, force } => {
+        Term::DamperCurve { velocity, force } => {
             let (x, y) = (list(velocity), list(force));
-            quote!(seatdyn_core::Law::DamperCurve { velocity: #x, force: #y })
+            quote!(seatdyn_core::Term::DamperCurve { velocity: #x, force: #y })
         }
     }
 }

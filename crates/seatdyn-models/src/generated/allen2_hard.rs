@@ -221,8 +221,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(2),
-                damping: Some(3),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -230,7 +228,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(2),
+                    c: Some(3),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "s2.z".into(),
@@ -239,8 +241,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(4),
-                damping: Some(5),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, -1.0), (1, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -248,7 +248,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(4),
+                    c: Some(5),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

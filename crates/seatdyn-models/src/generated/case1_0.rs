@@ -1069,8 +1069,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(17),
-                damping: Some(33),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
                 input_row: vec![-1.0, 0.0],
@@ -1078,7 +1076,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(17),
+                    c: Some(33),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J1.z".into(),
@@ -1087,8 +1089,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(17),
-                damping: Some(33),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0), (2, 0.196)],
                 input_row: vec![0.0, -1.0],
@@ -1096,7 +1096,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(17),
+                    c: Some(33),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J1.rot".into(),
@@ -1105,8 +1109,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(21),
-                damping: Some(37),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1114,7 +1116,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(21),
+                    c: Some(37),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.x".into(),
@@ -1123,8 +1129,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(18),
-                damping: Some(34),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (0, -1.0),
@@ -1137,7 +1141,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(18),
+                    c: Some(34),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.z".into(),
@@ -1146,8 +1154,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(18),
-                damping: Some(34),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (1, -1.0),
@@ -1160,7 +1166,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(18),
+                    c: Some(34),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.rot".into(),
@@ -1169,8 +1179,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(22),
-                damping: Some(38),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, -1.0), (5, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1178,7 +1186,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(22),
+                    c: Some(38),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.x".into(),
@@ -1187,8 +1199,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(19),
-                damping: Some(35),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (3, -1.0),
@@ -1201,7 +1211,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(19),
+                    c: Some(35),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.z".into(),
@@ -1210,8 +1224,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(19),
-                damping: Some(35),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (4, -1.0),
@@ -1224,7 +1236,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(19),
+                    c: Some(35),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.rot".into(),
@@ -1233,8 +1249,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(23),
-                damping: Some(39),
                 weighting: WeightingClass::We,
                 dof_row: vec![(5, -1.0), (8, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1242,7 +1256,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(23),
+                    c: Some(39),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.x".into(),
@@ -1251,8 +1269,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(20),
-                damping: Some(36),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (6, -1.0),
@@ -1268,7 +1284,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(20),
+                    c: Some(36),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.z".into(),
@@ -1277,8 +1297,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(20),
-                damping: Some(36),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (7, -1.0),
@@ -1294,7 +1312,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(20),
+                    c: Some(36),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.rot".into(),
@@ -1303,8 +1325,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(24),
-                damping: Some(40),
                 weighting: WeightingClass::We,
                 dof_row: vec![(8, -1.0), (11, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1312,7 +1332,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(24),
+                    c: Some(40),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c1.h1".into(),
@@ -1321,8 +1345,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(9),
-                damping: Some(25),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.07)],
                 input_row: vec![-1.0, 0.0],
@@ -1330,7 +1352,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(9),
+                    c: Some(25),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c1.v1".into(),
@@ -1339,8 +1365,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(10),
-                damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -1348,7 +1372,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(10),
+                    c: Some(26),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c2.h2".into(),
@@ -1357,8 +1385,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(11),
-                damping: Some(27),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, 1.0), (5, 0.097)],
                 input_row: vec![-1.0, 0.0],
@@ -1366,7 +1392,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(11),
+                    c: Some(27),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c2.v2".into(),
@@ -1375,8 +1405,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(12),
-                damping: Some(28),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, 1.0), (5, 0.004)],
                 input_row: vec![0.0, -1.0],
@@ -1384,7 +1412,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(12),
+                    c: Some(28),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c3.h3".into(),
@@ -1393,8 +1425,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(13),
-                damping: Some(29),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![(6, 1.0), (8, 0.0879613131134182)],
                 input_row: vec![-1.0, 0.0],
@@ -1405,7 +1435,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(13),
+                    c: Some(29),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c3.v3".into(),
@@ -1414,8 +1448,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(14),
-                damping: Some(30),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![(7, 1.0), (8, -0.02840945961054521)],
                 input_row: vec![0.0, -1.0],
@@ -1426,7 +1458,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(14),
+                    c: Some(30),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "v5".into(),
@@ -1435,8 +1471,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [-0.03188176194315262, -0.9994916474165255],
-                stiffness: Some(16),
-                damping: Some(32),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (3, 0.03188176194315262),
@@ -1453,7 +1487,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(16),
+                    c: Some(32),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "h5".into(),
@@ -1462,8 +1500,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9999998134218362, -0.0006108652002066609],
-                stiffness: Some(15),
-                damping: Some(31),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (6, -0.9999998134218362),
@@ -1480,7 +1516,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(15),
+                    c: Some(31),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

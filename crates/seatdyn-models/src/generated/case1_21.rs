@@ -1100,8 +1100,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(17),
-                damping: Some(33),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.018000000000000002)],
                 input_row: vec![-1.0, 0.0],
@@ -1109,7 +1107,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(17),
+                    c: Some(33),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J1.z".into(),
@@ -1118,8 +1120,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(17),
-                damping: Some(33),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0), (2, 0.196)],
                 input_row: vec![0.0, -1.0],
@@ -1127,7 +1127,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(17),
+                    c: Some(33),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J1.rot".into(),
@@ -1136,8 +1140,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(21),
-                damping: Some(37),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1145,7 +1147,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(21),
+                    c: Some(37),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.x".into(),
@@ -1154,8 +1160,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(18),
-                damping: Some(34),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (0, -1.0),
@@ -1168,7 +1172,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(18),
+                    c: Some(34),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.z".into(),
@@ -1177,8 +1185,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(18),
-                damping: Some(34),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (1, -1.0),
@@ -1191,7 +1197,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.017, 0.084], [-0.017, 0.084]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(18),
+                    c: Some(34),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J2.rot".into(),
@@ -1200,8 +1210,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(22),
-                damping: Some(38),
                 weighting: WeightingClass::We,
                 dof_row: vec![(2, -1.0), (5, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1209,7 +1217,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(22),
+                    c: Some(38),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.x".into(),
@@ -1218,8 +1230,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(19),
-                damping: Some(35),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, -1.0), (5, 0.04200000000000001), (6, 1.0), (8, 0.3326)],
                 input_row: vec![0.0, 0.0],
@@ -1227,7 +1237,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(19),
+                    c: Some(35),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.z".into(),
@@ -1236,8 +1250,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(19),
-                damping: Some(35),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (4, -1.0),
@@ -1250,7 +1262,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.084, 0.139], [-0.084, 0.139]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(19),
+                    c: Some(35),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J3.rot".into(),
@@ -1259,8 +1275,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(23),
-                damping: Some(39),
                 weighting: WeightingClass::We,
                 dof_row: vec![(5, -1.0), (8, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1268,7 +1282,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(23),
+                    c: Some(39),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.x".into(),
@@ -1277,8 +1295,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(20),
-                damping: Some(36),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(6, -1.0), (8, 0.1493), (9, 1.0), (11, 0.09999999999999998)],
                 input_row: vec![0.0, 0.0],
@@ -1286,7 +1302,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(20),
+                    c: Some(36),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.z".into(),
@@ -1295,8 +1315,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(20),
-                damping: Some(36),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (7, -1.0),
@@ -1309,7 +1327,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.1876, 0.6209], [-0.1876, 0.6209]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(20),
+                    c: Some(36),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "J4.rot".into(),
@@ -1318,8 +1340,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Rotational,
                 axis: [0.0, 0.0],
-                stiffness: Some(24),
-                damping: Some(40),
                 weighting: WeightingClass::We,
                 dof_row: vec![(8, -1.0), (11, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -1327,7 +1347,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.0], [0.0, 0.0]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(24),
+                    c: Some(40),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c1.h1".into(),
@@ -1336,8 +1360,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(9),
-                damping: Some(25),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0), (2, 0.07)],
                 input_row: vec![-1.0, 0.0],
@@ -1345,7 +1367,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(9),
+                    c: Some(25),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c1.v1".into(),
@@ -1354,8 +1380,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(10),
-                damping: Some(26),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -1363,7 +1387,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.133, 0.0], [0.133, 0.0]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(10),
+                    c: Some(26),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c2.h2".into(),
@@ -1372,8 +1400,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(11),
-                damping: Some(27),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(3, 1.0), (5, 0.097)],
                 input_row: vec![-1.0, 0.0],
@@ -1381,7 +1407,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(11),
+                    c: Some(27),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c2.v2".into(),
@@ -1390,8 +1420,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(12),
-                damping: Some(28),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(4, 1.0), (5, 0.004)],
                 input_row: vec![0.0, -1.0],
@@ -1399,7 +1427,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.019, 0.0], [-0.019, 0.0]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(12),
+                    c: Some(28),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c3.h3".into(),
@@ -1408,8 +1440,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9335804264972017, 0.35836794954530027],
-                stiffness: Some(13),
-                damping: Some(29),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![
                     (6, 0.9335804264972017),
@@ -1424,7 +1454,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(13),
+                    c: Some(29),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "c3.v3".into(),
@@ -1433,8 +1467,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [-0.35836794954530027, 0.9335804264972017],
-                stiffness: Some(14),
-                damping: Some(30),
                 weighting: WeightingClass::Wc,
                 dof_row: vec![
                     (6, -0.35836794954530027),
@@ -1449,7 +1481,11 @@ pub fn description() -> ModelDescription {
                 ],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(14),
+                    c: Some(30),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "v5".into(),
@@ -1458,8 +1494,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.32842158335994387, -0.9445312401309697],
-                stiffness: Some(16),
-                damping: Some(32),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (3, -0.32842158335994387),
@@ -1473,7 +1507,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(16),
+                    c: Some(32),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "h5".into(),
@@ -1482,8 +1520,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.9337991668207266, 0.35779759088752505],
-                stiffness: Some(15),
-                damping: Some(31),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (6, -0.9337991668207266),
@@ -1497,7 +1533,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.0659, 0.2509], [-0.0659, 0.2509]],
                 line: Line::World,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(15),
+                    c: Some(31),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

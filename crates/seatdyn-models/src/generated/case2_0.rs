@@ -852,167 +852,173 @@ pub fn description() -> ModelDescription {
         elements: vec![
             Element { name : "cushion.ch1".into(), group : "cushion".into(), part :
             "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(2), damping :
-            Some(3), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
-            : vec![- 1.0, 0.0], bodies : ["cushion".into(), "ground".into()], ends :
-            [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal : false, laws
-            : vec![] }, Element { name : "cushion.cv1".into(), group : "cushion".into(),
-            part : "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(4), damping :
-            Some(5), weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row
-            : vec![0.0, - 1.0], bodies : ["cushion".into(), "ground".into()], ends :
-            [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal : true, laws
-            : vec![] }, Element { name : "backrest_cushion.ch2".into(), group :
-            "backrest_cushion".into(), part : "cushions".into(), part_role :
-            PartRole::Seat, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(6), damping : Some(7), weighting : WeightingClass::Wd,
-            dof_row : vec![(2, 1.0)], input_row : vec![- 1.0, 0.0], bodies :
-            ["backrest_cushion".into(), "ground".into()], ends : [[- 0.17, 0.385], [-
-            0.17, 0.385]], line : Line::WithTo, normal : true, laws : vec![] }, Element {
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row : vec![- 1.0, 0.0],
+            bodies : ["cushion".into(), "ground".into()], ends : [[0.057, - 0.02],
+            [0.057, - 0.02]], line : Line::WithTo, normal : false, law :
+            seatdyn_core::Law { k : Some(2), c : Some(3), terms : vec![] } }, Element {
+            name : "cushion.cv1".into(), group : "cushion".into(), part : "cushions"
+            .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
+            : [0.0, 1.0], weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)],
+            input_row : vec![0.0, - 1.0], bodies : ["cushion".into(), "ground".into()],
+            ends : [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal :
+            true, law : seatdyn_core::Law { k : Some(4), c : Some(5), terms : vec![] } },
+            Element { name : "backrest_cushion.ch2".into(), group : "backrest_cushion"
+            .into(), part : "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(2, 1.0)], input_row : vec![- 1.0, 0.0],
+            bodies : ["backrest_cushion".into(), "ground".into()], ends : [[- 0.17,
+            0.385], [- 0.17, 0.385]], line : Line::WithTo, normal : true, law :
+            seatdyn_core::Law { k : Some(6), c : Some(7), terms : vec![] } }, Element {
             name : "backrest_cushion.cv2".into(), group : "backrest_cushion".into(), part
             : "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(8), damping :
-            Some(9), weighting : WeightingClass::Wk, dof_row : vec![(3, 1.0)], input_row
-            : vec![0.0, - 1.0], bodies : ["backrest_cushion".into(), "ground".into()],
-            ends : [[- 0.17, 0.385], [- 0.17, 0.385]], line : Line::WithTo, normal :
-            false, laws : vec![] }, Element { name : "J1.x".into(), group : "J1".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(27), damping
-            : Some(43), weighting : WeightingClass::Wd, dof_row : vec![(4, 1.0), (6,
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(3, 1.0)], input_row : vec![0.0, - 1.0],
+            bodies : ["backrest_cushion".into(), "ground".into()], ends : [[- 0.17,
+            0.385], [- 0.17, 0.385]], line : Line::WithTo, normal : false, law :
+            seatdyn_core::Law { k : Some(8), c : Some(9), terms : vec![] } }, Element {
+            name : "J1.x".into(), group : "J1".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(4, 1.0), (6,
             0.018000000000000002)], input_row : vec![- 1.0, 0.0], bodies : ["thighs"
             .into(), "ground".into()], ends : [[0.329, 0.052000000000000005], [0.329,
-            0.052000000000000005]], line : Line::World, normal : false, laws : vec![] },
-            Element { name : "J1.z".into(), group : "J1".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
-            WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)], input_row :
-            vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()], ends :
-            [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J1.rot"
-            .into(), group : "J1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(31), damping : Some(47), weighting : WeightingClass::We,
+            0.052000000000000005]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(27), c : Some(43), terms : vec![] } }, Element {
+            name : "J1.z".into(), group : "J1".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)],
+            input_row : vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()],
+            ends : [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(27), c :
+            Some(43), terms : vec![] } }, Element { name : "J1.rot".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Rotational, axis : [0.0, 0.0], weighting : WeightingClass::We,
             dof_row : vec![(6, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs"
             .into(), "ground".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J2.x".into(),
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(31), c :
+            Some(47), terms : vec![] } }, Element { name : "J2.x".into(), group : "J2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(4, - 1.0), (6, 0.013999999999999999), (7,
+            1.0), (9, 0.012999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(28), c : Some(44), terms : vec![] } }, Element { name : "J2.z".into(),
             group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(28),
-            damping : Some(44), weighting : WeightingClass::Wd, dof_row : vec![(4, -
-            1.0), (6, 0.013999999999999999), (7, 1.0), (9, 0.012999999999999998)],
-            input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends
-            : [[- 0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false,
-            laws : vec![] }, Element { name : "J2.z".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(28), damping
-            : Some(44), weighting : WeightingClass::Wk, dof_row : vec![(5, - 1.0), (6,
-            0.15000000000000002), (8, 1.0), (9, 0.005999999999999998)], input_row :
-            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[-
-            0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false, laws :
-            vec![] }, Element { name : "J2.rot".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(32), damping :
-            Some(48), weighting : WeightingClass::We, dof_row : vec![(6, - 1.0), (9,
-            1.0)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs"
-            .into()], ends : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal :
-            false, laws : vec![] }, Element { name : "J3.x".into(), group : "J3".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(29), damping
-            : Some(45), weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
+            kind : ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(5, - 1.0), (6, 0.15000000000000002), (8,
+            1.0), (9, 0.005999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(28), c : Some(44), terms : vec![] } }, Element { name : "J2.rot".into(),
+            group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Rotational, axis : [0.0, 0.0], weighting :
+            WeightingClass::We, dof_row : vec![(6, - 1.0), (9, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[0.0,
+            0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(32), c : Some(48), terms : vec![] } }, Element {
+            name : "J3.x".into(), group : "J3".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
             0.04200000000000001), (10, 1.0), (12, 0.3349853808069133)], input_row :
             vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084,
-            0.139], [- 0.084, 0.139]], line : Line::World, normal : false, laws : vec![]
-            }, Element { name : "J3.z".into(), group : "J3".into(), part : "human"
-            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
-            axis : [0.0, 1.0], stiffness : Some(29), damping : Some(45), weighting :
-            WeightingClass::Wk, dof_row : vec![(8, - 1.0), (9, 0.061000000000000006),
-            (11, 1.0), (12, - 0.05542963688900798)], input_row : vec![0.0, 0.0], bodies :
-            ["torso".into(), "pelvis".into()], ends : [[- 0.084, 0.139], [- 0.084,
-            0.139]], line : Line::World, normal : false, laws : vec![] }, Element { name
-            : "J3.rot".into(), group : "J3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(33), damping : Some(49), weighting : WeightingClass::We,
-            dof_row : vec![(9, - 1.0), (12, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["torso".into(), "pelvis".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J4.x".into(),
-            group : "J4".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(30),
-            damping : Some(46), weighting : WeightingClass::Wd, dof_row : vec![(10, -
-            1.0), (12, 0.15203394629498124), (13, 1.0), (15, 0.09999999999999998)],
-            input_row : vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends :
-            [[- 0.008021417299229894, 0.6260193271018946], [- 0.008021417299229894,
-            0.6260193271018946]], line : Line::World, normal : false, laws : vec![] },
-            Element { name : "J4.z".into(), group : "J4".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(30), damping : Some(46), weighting :
-            WeightingClass::Wk, dof_row : vec![(11, - 1.0), (12, - 0.02054894581176213),
-            (14, 1.0), (15, - 0.026099999999999984)], input_row : vec![0.0, 0.0], bodies
-            : ["head".into(), "torso".into()], ends : [[- 0.008021417299229894,
-            0.6260193271018946], [- 0.008021417299229894, 0.6260193271018946]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J4.rot"
-            .into(), group : "J4".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(34), damping : Some(50), weighting : WeightingClass::We,
-            dof_row : vec![(12, - 1.0), (15, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["head".into(), "torso".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "c1.h1"
-            .into(), group : "c1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(19), damping : Some(35), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 1.0), (4, 1.0), (6, 0.07)], input_row : vec![0.0, 0.0],
-            bodies : ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133,
-            0.0]], line : Line::WithTo, normal : false, laws : vec![] }, Element { name :
-            "c1.v1".into(), group : "c1".into(), part : "human".into(), part_role :
+            0.139], [- 0.084, 0.139]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(29), c : Some(45), terms : vec![] } }, Element {
+            name : "J3.z".into(), group : "J3".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(20), damping : Some(36), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (5, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133, 0.0]],
-            line : Line::WithTo, normal : true, laws : vec![] }, Element { name : "c2.h2"
-            .into(), group : "c2".into(), part : "human".into(), part_role :
+            weighting : WeightingClass::Wk, dof_row : vec![(8, - 1.0), (9,
+            0.061000000000000006), (11, 1.0), (12, - 0.05542963688900798)], input_row :
+            vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084,
+            0.139], [- 0.084, 0.139]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(29), c : Some(45), terms : vec![] } }, Element {
+            name : "J3.rot".into(), group : "J3".into(), part : "human".into(), part_role
+            : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            weighting : WeightingClass::We, dof_row : vec![(9, - 1.0), (12, 1.0)],
+            input_row : vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends
+            : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(33), c : Some(49), terms : vec![] } }, Element {
+            name : "J4.x".into(), group : "J4".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(21), damping : Some(37), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 1.0), (7, 1.0), (9, 0.097)], input_row : vec![0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()], ends : [[- 0.019, 0.0], [-
-            0.019, 0.0]], line : Line::WithTo, normal : false, laws : vec![] }, Element {
-            name : "c2.v2".into(), group : "c2".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(22), damping : Some(38), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)], input_row : vec![0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()], ends : [[- 0.019, 0.0], [-
-            0.019, 0.0]], line : Line::WithTo, normal : true, laws : vec![] }, Element {
-            name : "c3.h3".into(), group : "c3".into(), part : "human".into(), part_role
+            weighting : WeightingClass::Wd, dof_row : vec![(10, - 1.0), (12,
+            0.15203394629498124), (13, 1.0), (15, 0.09999999999999998)], input_row :
+            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[-
+            0.008021417299229894, 0.6260193271018946], [- 0.008021417299229894,
+            0.6260193271018946]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(30), c : Some(46), terms : vec![] } }, Element {
+            name : "J4.z".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(11, - 1.0), (12, -
+            0.02054894581176213), (14, 1.0), (15, - 0.026099999999999984)], input_row :
+            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[-
+            0.008021417299229894, 0.6260193271018946], [- 0.008021417299229894,
+            0.6260193271018946]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(30), c : Some(46), terms : vec![] } }, Element {
+            name : "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role
+            : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            weighting : WeightingClass::We, dof_row : vec![(12, - 1.0), (15, 1.0)],
+            input_row : vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends :
+            [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(34), c : Some(50), terms : vec![] } }, Element {
+            name : "c1.h1".into(), group : "c1".into(), part : "human".into(), part_role
             : PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(23), damping : Some(39), weighting : WeightingClass::Wc,
-            dof_row : vec![(2, - 1.0), (10, 1.0), (12, 0.0879613131134182)], input_row :
-            vec![0.0, 0.0], bodies : ["torso".into(), "backrest_cushion".into()], ends :
-            [[- 0.05697982272153723, 0.3860240676934951], [- 0.05697982272153723,
-            0.3860240676934951]], line : Line::WithTo, normal : true, laws : vec![] },
-            Element { name : "c3.v3".into(), group : "c3".into(), part : "human".into(),
+            weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (4, 1.0), (6,
+            0.07)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            false, law : seatdyn_core::Law { k : Some(19), c : Some(35), terms : vec![] }
+            }, Element { name : "c1.v1".into(), group : "c1".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [0.0, 1.0], weighting : WeightingClass::Wk, dof_row : vec![(1, - 1.0),
+            (5, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            true, law : seatdyn_core::Law { k : Some(20), c : Some(36), terms : vec![] }
+            }, Element { name : "c2.h2".into(), group : "c2".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0),
+            (7, 1.0), (9, 0.097)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(),
+            "cushion".into()], ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(21), c :
+            Some(37), terms : vec![] } }, Element { name : "c2.v2".into(), group : "c2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)],
+            input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()],
+            ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line : Line::WithTo, normal : true,
+            law : seatdyn_core::Law { k : Some(22), c : Some(38), terms : vec![] } },
+            Element { name : "c3.h3".into(), group : "c3".into(), part : "human".into(),
             part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(24), damping : Some(40), weighting :
+            [1.0, 0.0], weighting : WeightingClass::Wc, dof_row : vec![(2, - 1.0), (10,
+            1.0), (12, 0.0879613131134182)], input_row : vec![0.0, 0.0], bodies :
+            ["torso".into(), "backrest_cushion".into()], ends : [[- 0.05697982272153723,
+            0.3860240676934951], [- 0.05697982272153723, 0.3860240676934951]], line :
+            Line::WithTo, normal : true, law : seatdyn_core::Law { k : Some(23), c :
+            Some(39), terms : vec![] } }, Element { name : "c3.v3".into(), group : "c3"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
             WeightingClass::Wc, dof_row : vec![(3, - 1.0), (11, 1.0), (12, -
             0.02840945961054521)], input_row : vec![0.0, 0.0], bodies : ["torso".into(),
             "backrest_cushion".into()], ends : [[- 0.05697982272153723,
             0.3860240676934951], [- 0.05697982272153723, 0.3860240676934951]], line :
-            Line::WithTo, normal : false, laws : vec![] }, Element { name : "v5".into(),
-            group : "v5".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [- 0.03188176194315262, -
-            0.9994916474165255], stiffness : Some(26), damping : Some(42), weighting :
-            WeightingClass::Wk, dof_row : vec![(7, 0.03188176194315262), (8,
-            0.9994916474165255), (9, - 0.008461633869672202), (16, -
-            0.03188176194315262), (17, - 0.9994916474165255)], input_row : vec![0.0,
-            0.0], bodies : ["viscera".into(), "pelvis".into()], ends : [[-
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(24), c :
+            Some(40), terms : vec![] } }, Element { name : "v5".into(), group : "v5"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [- 0.03188176194315262, -
+            0.9994916474165255], weighting : WeightingClass::Wk, dof_row : vec![(7,
+            0.03188176194315262), (8, 0.9994916474165255), (9, - 0.008461633869672202),
+            (16, - 0.03188176194315262), (17, - 0.9994916474165255)], input_row :
+            vec![0.0, 0.0], bodies : ["viscera".into(), "pelvis".into()], ends : [[-
             0.027000820726281544, 0.23698118983826694], [- 0.027000820726281544,
-            0.23698118983826694]], line : Line::World, normal : false, laws : vec![] },
-            Element { name : "h5".into(), group : "h5".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.9999998134218362, - 0.0006108652002066609], stiffness : Some(25), damping
-            : Some(41), weighting : WeightingClass::Wd, dof_row : vec![(10, -
-            0.9999998134218362), (11, 0.0006108652002066609), (12, -
-            0.23700318797001657), (16, 0.9999998134218362), (17, -
-            0.0006108652002066609)], input_row : vec![0.0, 0.0], bodies : ["viscera"
-            .into(), "torso".into()], ends : [[- 0.027000820726281544,
-            0.23698118983826694], [- 0.027000820726281544, 0.23698118983826694]], line :
-            Line::World, normal : false, laws : vec![] }
+            0.23698118983826694]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(26), c : Some(42), terms : vec![] } }, Element {
+            name : "h5".into(), group : "h5".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9999998134218362, - 0.0006108652002066609], weighting :
+            WeightingClass::Wd, dof_row : vec![(10, - 0.9999998134218362), (11,
+            0.0006108652002066609), (12, - 0.23700318797001657), (16,
+            0.9999998134218362), (17, - 0.0006108652002066609)], input_row : vec![0.0,
+            0.0], bodies : ["viscera".into(), "torso".into()], ends : [[-
+            0.027000820726281544, 0.23698118983826694], [- 0.027000820726281544,
+            0.23698118983826694]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(25), c : Some(41), terms : vec![] } }
         ],
         points: vec![
             OutputPoint { name : "cushion.cg".into(), body : "cushion".into(), position :

@@ -914,170 +914,174 @@ pub fn description() -> ModelDescription {
         elements: vec![
             Element { name : "cushion.ch1".into(), group : "cushion".into(), part :
             "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(2), damping :
-            Some(3), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
-            : vec![- 1.0, 0.0], bodies : ["cushion".into(), "ground".into()], ends :
-            [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal : false, laws
-            : vec![] }, Element { name : "cushion.cv1".into(), group : "cushion".into(),
-            part : "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(4), damping :
-            Some(5), weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row
-            : vec![0.0, - 1.0], bodies : ["cushion".into(), "ground".into()], ends :
-            [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal : true, laws
-            : vec![] }, Element { name : "backrest_cushion.ch2".into(), group :
-            "backrest_cushion".into(), part : "cushions".into(), part_role :
-            PartRole::Seat, kind : ElementKind::Translational, axis :
-            [0.9335804264972017, 0.35836794954530027], stiffness : Some(6), damping :
-            Some(7), weighting : WeightingClass::Wd, dof_row : vec![(2,
-            0.9335804264972017), (3, 0.35836794954530027)], input_row : vec![-
-            0.9335804264972017, - 0.35836794954530027], bodies : ["backrest_cushion"
-            .into(), "ground".into()], ends : [[- 0.17, 0.385], [- 0.17, 0.385]], line :
-            Line::WithTo, normal : true, laws : vec![] }, Element { name :
-            "backrest_cushion.cv2".into(), group : "backrest_cushion".into(), part :
-            "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [- 0.35836794954530027,
-            0.9335804264972017], stiffness : Some(8), damping : Some(9), weighting :
-            WeightingClass::Wk, dof_row : vec![(2, - 0.35836794954530027), (3,
-            0.9335804264972017)], input_row : vec![0.35836794954530027, -
-            0.9335804264972017], bodies : ["backrest_cushion".into(), "ground".into()],
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row : vec![- 1.0, 0.0],
+            bodies : ["cushion".into(), "ground".into()], ends : [[0.057, - 0.02],
+            [0.057, - 0.02]], line : Line::WithTo, normal : false, law :
+            seatdyn_core::Law { k : Some(2), c : Some(3), terms : vec![] } }, Element {
+            name : "cushion.cv1".into(), group : "cushion".into(), part : "cushions"
+            .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
+            : [0.0, 1.0], weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)],
+            input_row : vec![0.0, - 1.0], bodies : ["cushion".into(), "ground".into()],
+            ends : [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo, normal :
+            true, law : seatdyn_core::Law { k : Some(4), c : Some(5), terms : vec![] } },
+            Element { name : "backrest_cushion.ch2".into(), group : "backrest_cushion"
+            .into(), part : "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
+            weighting : WeightingClass::Wd, dof_row : vec![(2, 0.9335804264972017), (3,
+            0.35836794954530027)], input_row : vec![- 0.9335804264972017, -
+            0.35836794954530027], bodies : ["backrest_cushion".into(), "ground".into()],
             ends : [[- 0.17, 0.385], [- 0.17, 0.385]], line : Line::WithTo, normal :
-            false, laws : vec![] }, Element { name : "J1.x".into(), group : "J1".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(27), damping
-            : Some(43), weighting : WeightingClass::Wd, dof_row : vec![(4, 1.0), (6,
-            0.018000000000000002)], input_row : vec![- 1.0, 0.0], bodies : ["thighs"
-            .into(), "ground".into()], ends : [[0.329, 0.052000000000000005], [0.329,
-            0.052000000000000005]], line : Line::World, normal : false, laws : vec![] },
-            Element { name : "J1.z".into(), group : "J1".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
+            true, law : seatdyn_core::Law { k : Some(6), c : Some(7), terms : vec![] } },
+            Element { name : "backrest_cushion.cv2".into(), group : "backrest_cushion"
+            .into(), part : "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [- 0.35836794954530027,
+            0.9335804264972017], weighting : WeightingClass::Wk, dof_row : vec![(2, -
+            0.35836794954530027), (3, 0.9335804264972017)], input_row :
+            vec![0.35836794954530027, - 0.9335804264972017], bodies : ["backrest_cushion"
+            .into(), "ground".into()], ends : [[- 0.17, 0.385], [- 0.17, 0.385]], line :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(8), c :
+            Some(9), terms : vec![] } }, Element { name : "J1.x".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(4, 1.0), (6, 0.018000000000000002)],
+            input_row : vec![- 1.0, 0.0], bodies : ["thighs".into(), "ground".into()],
+            ends : [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(27), c :
+            Some(43), terms : vec![] } }, Element { name : "J1.z".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
             WeightingClass::Wk, dof_row : vec![(5, 1.0), (6, 0.196)], input_row :
             vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()], ends :
             [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J1.rot"
-            .into(), group : "J1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(31), damping : Some(47), weighting : WeightingClass::We,
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(27), c :
+            Some(43), terms : vec![] } }, Element { name : "J1.rot".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Rotational, axis : [0.0, 0.0], weighting : WeightingClass::We,
             dof_row : vec![(6, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs"
             .into(), "ground".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J2.x".into(),
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(31), c :
+            Some(47), terms : vec![] } }, Element { name : "J2.x".into(), group : "J2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(4, - 1.0), (6, 0.013999999999999999), (7,
+            1.0), (9, 0.012999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(28), c : Some(44), terms : vec![] } }, Element { name : "J2.z".into(),
             group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(28),
-            damping : Some(44), weighting : WeightingClass::Wd, dof_row : vec![(4, -
-            1.0), (6, 0.013999999999999999), (7, 1.0), (9, 0.012999999999999998)],
-            input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends
-            : [[- 0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false,
-            laws : vec![] }, Element { name : "J2.z".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(28), damping
-            : Some(44), weighting : WeightingClass::Wk, dof_row : vec![(5, - 1.0), (6,
-            0.15000000000000002), (8, 1.0), (9, 0.005999999999999998)], input_row :
-            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[-
-            0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false, laws :
-            vec![] }, Element { name : "J2.rot".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(32), damping :
-            Some(48), weighting : WeightingClass::We, dof_row : vec![(6, - 1.0), (9,
-            1.0)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs"
-            .into()], ends : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal :
-            false, laws : vec![] }, Element { name : "J3.x".into(), group : "J3".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(29), damping
-            : Some(45), weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
+            kind : ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(5, - 1.0), (6, 0.15000000000000002), (8,
+            1.0), (9, 0.005999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(28), c : Some(44), terms : vec![] } }, Element { name : "J2.rot".into(),
+            group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Rotational, axis : [0.0, 0.0], weighting :
+            WeightingClass::We, dof_row : vec![(6, - 1.0), (9, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[0.0,
+            0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(32), c : Some(48), terms : vec![] } }, Element {
+            name : "J3.x".into(), group : "J3".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(7, - 1.0), (9,
             0.04200000000000001), (10, 1.0), (12, 0.3326)], input_row : vec![0.0, 0.0],
             bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084, 0.139], [-
-            0.084, 0.139]], line : Line::World, normal : false, laws : vec![] }, Element
-            { name : "J3.z".into(), group : "J3".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(29), damping : Some(45), weighting : WeightingClass::Wk,
-            dof_row : vec![(8, - 1.0), (9, 0.061000000000000006), (11, 1.0), (12,
-            0.06830000000000001)], input_row : vec![0.0, 0.0], bodies : ["torso".into(),
-            "pelvis".into()], ends : [[- 0.084, 0.139], [- 0.084, 0.139]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J3.rot"
+            0.084, 0.139]], line : Line::World, normal : false, law : seatdyn_core::Law {
+            k : Some(29), c : Some(45), terms : vec![] } }, Element { name : "J3.z"
             .into(), group : "J3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(33), damping : Some(49), weighting : WeightingClass::We,
-            dof_row : vec![(9, - 1.0), (12, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["torso".into(), "pelvis".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J4.x".into(),
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(8, - 1.0), (9,
+            0.061000000000000006), (11, 1.0), (12, 0.06830000000000001)], input_row :
+            vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084,
+            0.139], [- 0.084, 0.139]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(29), c : Some(45), terms : vec![] } }, Element {
+            name : "J3.rot".into(), group : "J3".into(), part : "human".into(), part_role
+            : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            weighting : WeightingClass::We, dof_row : vec![(9, - 1.0), (12, 1.0)],
+            input_row : vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends
+            : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(33), c : Some(49), terms : vec![] } }, Element {
+            name : "J4.x".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(10, - 1.0), (12, 0.1493),
+            (13, 1.0), (15, 0.09999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["head".into(), "torso".into()], ends : [[- 0.1876, 0.6209], [- 0.1876,
+            0.6209]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(30), c : Some(46), terms : vec![] } }, Element { name : "J4.z".into(),
             group : "J4".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(30),
-            damping : Some(46), weighting : WeightingClass::Wd, dof_row : vec![(10, -
-            1.0), (12, 0.1493), (13, 1.0), (15, 0.09999999999999998)], input_row :
-            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[- 0.1876,
-            0.6209], [- 0.1876, 0.6209]], line : Line::World, normal : false, laws :
-            vec![] }, Element { name : "J4.z".into(), group : "J4".into(), part : "human"
-            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
-            axis : [0.0, 1.0], stiffness : Some(30), damping : Some(46), weighting :
+            kind : ElementKind::Translational, axis : [0.0, 1.0], weighting :
             WeightingClass::Wk, dof_row : vec![(11, - 1.0), (12, 0.03529999999999997),
             (14, 1.0), (15, - 0.026099999999999984)], input_row : vec![0.0, 0.0], bodies
             : ["head".into(), "torso".into()], ends : [[- 0.1876, 0.6209], [- 0.1876,
-            0.6209]], line : Line::World, normal : false, laws : vec![] }, Element { name
-            : "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(34), damping : Some(50), weighting : WeightingClass::We,
-            dof_row : vec![(12, - 1.0), (15, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["head".into(), "torso".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "c1.h1"
+            0.6209]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(30), c : Some(46), terms : vec![] } }, Element { name : "J4.rot".into(),
+            group : "J4".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Rotational, axis : [0.0, 0.0], weighting :
+            WeightingClass::We, dof_row : vec![(12, - 1.0), (15, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[0.0, 0.0],
+            [0.0, 0.0]], line : Line::World, normal : false, law : seatdyn_core::Law { k
+            : Some(34), c : Some(50), terms : vec![] } }, Element { name : "c1.h1"
             .into(), group : "c1".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(19), damping : Some(35), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 1.0), (4, 1.0), (6, 0.07)], input_row : vec![0.0, 0.0],
-            bodies : ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133,
-            0.0]], line : Line::WithTo, normal : false, laws : vec![] }, Element { name :
-            "c1.v1".into(), group : "c1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(20), damping : Some(36), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (5, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133, 0.0]],
-            line : Line::WithTo, normal : true, laws : vec![] }, Element { name : "c2.h2"
-            .into(), group : "c2".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(21), damping : Some(37), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 1.0), (7, 1.0), (9, 0.097)], input_row : vec![0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()], ends : [[- 0.019, 0.0], [-
-            0.019, 0.0]], line : Line::WithTo, normal : false, laws : vec![] }, Element {
-            name : "c2.v2".into(), group : "c2".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(22), damping : Some(38), weighting : WeightingClass::Wk,
-            dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)], input_row : vec![0.0, 0.0],
-            bodies : ["pelvis".into(), "cushion".into()], ends : [[- 0.019, 0.0], [-
-            0.019, 0.0]], line : Line::WithTo, normal : true, laws : vec![] }, Element {
-            name : "c3.h3".into(), group : "c3".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.9335804264972017, 0.35836794954530027], stiffness : Some(23), damping :
-            Some(39), weighting : WeightingClass::Wc, dof_row : vec![(2, -
-            0.9335804264972017), (3, - 0.35836794954530027), (10, 0.9335804264972017),
-            (11, 0.35836794954530027), (12, 0.08796131311341822)], input_row : vec![0.0,
-            0.0], bodies : ["torso".into(), "backrest_cushion".into()], ends : [[-
-            0.14730000000000001, 0.3793], [- 0.14730000000000001, 0.3793]], line :
-            Line::WithTo, normal : true, laws : vec![] }, Element { name : "c3.v3"
-            .into(), group : "c3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [-
-            0.35836794954530027, 0.9335804264972017], stiffness : Some(24), damping :
-            Some(40), weighting : WeightingClass::Wc, dof_row : vec![(2,
+            weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (4, 1.0), (6,
+            0.07)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            false, law : seatdyn_core::Law { k : Some(19), c : Some(35), terms : vec![] }
+            }, Element { name : "c1.v1".into(), group : "c1".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [0.0, 1.0], weighting : WeightingClass::Wk, dof_row : vec![(1, - 1.0),
+            (5, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            true, law : seatdyn_core::Law { k : Some(20), c : Some(36), terms : vec![] }
+            }, Element { name : "c2.h2".into(), group : "c2".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0),
+            (7, 1.0), (9, 0.097)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(),
+            "cushion".into()], ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(21), c :
+            Some(37), terms : vec![] } }, Element { name : "c2.v2".into(), group : "c2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (8, 1.0), (9, 0.004)],
+            input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()],
+            ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line : Line::WithTo, normal : true,
+            law : seatdyn_core::Law { k : Some(22), c : Some(38), terms : vec![] } },
+            Element { name : "c3.h3".into(), group : "c3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9335804264972017, 0.35836794954530027], weighting : WeightingClass::Wc,
+            dof_row : vec![(2, - 0.9335804264972017), (3, - 0.35836794954530027), (10,
+            0.9335804264972017), (11, 0.35836794954530027), (12, 0.08796131311341822)],
+            input_row : vec![0.0, 0.0], bodies : ["torso".into(), "backrest_cushion"
+            .into()], ends : [[- 0.14730000000000001, 0.3793], [- 0.14730000000000001,
+            0.3793]], line : Line::WithTo, normal : true, law : seatdyn_core::Law { k :
+            Some(23), c : Some(39), terms : vec![] } }, Element { name : "c3.v3".into(),
+            group : "c3".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Translational, axis : [- 0.35836794954530027,
+            0.9335804264972017], weighting : WeightingClass::Wc, dof_row : vec![(2,
             0.35836794954530027), (3, - 0.9335804264972017), (10, - 0.35836794954530027),
             (11, 0.9335804264972017), (12, - 0.0284094596105452)], input_row : vec![0.0,
             0.0], bodies : ["torso".into(), "backrest_cushion".into()], ends : [[-
             0.14730000000000001, 0.3793], [- 0.14730000000000001, 0.3793]], line :
-            Line::WithTo, normal : false, laws : vec![] }, Element { name : "v5".into(),
-            group : "v5".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [0.32842158335994387, -
-            0.9445312401309697], stiffness : Some(26), damping : Some(42), weighting :
-            WeightingClass::Wk, dof_row : vec![(7, - 0.32842158335994387), (8,
-            0.9445312401309697), (9, 0.010023691477476768), (16, 0.32842158335994387),
-            (17, - 0.9445312401309697)], input_row : vec![0.0, 0.0], bodies : ["viscera"
-            .into(), "pelvis".into()], ends : [[- 0.0659, 0.2509], [- 0.0659, 0.2509]],
-            line : Line::World, normal : false, laws : vec![] }, Element { name : "h5"
-            .into(), group : "h5".into(), part : "human".into(), part_role :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(24), c :
+            Some(40), terms : vec![] } }, Element { name : "v5".into(), group : "v5"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.32842158335994387, -
+            0.9445312401309697], weighting : WeightingClass::Wk, dof_row : vec![(7, -
+            0.32842158335994387), (8, 0.9445312401309697), (9, 0.010023691477476768),
+            (16, 0.32842158335994387), (17, - 0.9445312401309697)], input_row : vec![0.0,
+            0.0], bodies : ["viscera".into(), "pelvis".into()], ends : [[- 0.0659,
+            0.2509], [- 0.0659, 0.2509]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(26), c : Some(42), terms : vec![] } }, Element {
+            name : "h5".into(), group : "h5".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.9337991668207266, 0.35779759088752505], stiffness : Some(25), damping :
-            Some(41), weighting : WeightingClass::Wd, dof_row : vec![(10, -
-            0.9337991668207266), (11, - 0.35779759088752505), (12, -
-            0.23700318797001652), (16, 0.9337991668207266), (17, 0.35779759088752505)],
+            [0.9337991668207266, 0.35779759088752505], weighting : WeightingClass::Wd,
+            dof_row : vec![(10, - 0.9337991668207266), (11, - 0.35779759088752505), (12,
+            - 0.23700318797001652), (16, 0.9337991668207266), (17, 0.35779759088752505)],
             input_row : vec![0.0, 0.0], bodies : ["viscera".into(), "torso".into()], ends
             : [[- 0.0659, 0.2509], [- 0.0659, 0.2509]], line : Line::World, normal :
-            false, laws : vec![] }
+            false, law : seatdyn_core::Law { k : Some(25), c : Some(41), terms : vec![] }
+            }
         ],
         points: vec![
             OutputPoint { name : "cushion.cg".into(), body : "cushion".into(), position :

@@ -979,182 +979,187 @@ pub fn description() -> ModelDescription {
         elements: vec![
             Element { name : "suspension.sh1".into(), group : "suspension".into(), part :
             "suspension".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(1), damping :
-            Some(2), weighting : WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row
-            : vec![- 1.0, 0.0], bodies : ["seat".into(), "ground".into()], ends : [[0.0,
-            - 0.08], [0.0, - 0.08]], line : Line::WithTo, normal : false, laws : vec![]
-            }, Element { name : "suspension.sv1".into(), group : "suspension".into(),
-            part : "suspension".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(3), damping :
-            Some(4), weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row
-            : vec![0.0, - 1.0], bodies : ["seat".into(), "ground".into()], ends : [[0.0,
-            - 0.08], [0.0, - 0.08]], line : Line::WithTo, normal : false, laws : vec![]
-            }, Element { name : "cushion.ch1".into(), group : "cushion".into(), part :
-            "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(7), damping :
-            Some(8), weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (2,
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(0, 1.0)], input_row : vec![- 1.0, 0.0],
+            bodies : ["seat".into(), "ground".into()], ends : [[0.0, - 0.08], [0.0, -
+            0.08]], line : Line::WithTo, normal : false, law : seatdyn_core::Law { k :
+            Some(1), c : Some(2), terms : vec![] } }, Element { name : "suspension.sv1"
+            .into(), group : "suspension".into(), part : "suspension".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(1, 1.0)], input_row :
+            vec![0.0, - 1.0], bodies : ["seat".into(), "ground".into()], ends : [[0.0, -
+            0.08], [0.0, - 0.08]], line : Line::WithTo, normal : false, law :
+            seatdyn_core::Law { k : Some(3), c : Some(4), terms : vec![] } }, Element {
+            name : "cushion.ch1".into(), group : "cushion".into(), part : "cushions"
+            .into(), part_role : PartRole::Seat, kind : ElementKind::Translational, axis
+            : [1.0, 0.0], weighting : WeightingClass::Wd, dof_row : vec![(0, - 1.0), (2,
             1.0)], input_row : vec![0.0, 0.0], bodies : ["cushion".into(), "seat"
             .into()], ends : [[0.057, - 0.02], [0.057, - 0.02]], line : Line::WithTo,
-            normal : false, laws : vec![] }, Element { name : "cushion.cv1".into(), group
-            : "cushion".into(), part : "cushions".into(), part_role : PartRole::Seat,
-            kind : ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(9),
-            damping : Some(10), weighting : WeightingClass::Wk, dof_row : vec![(1, -
-            1.0), (3, 1.0)], input_row : vec![0.0, 0.0], bodies : ["cushion".into(),
-            "seat".into()], ends : [[0.057, - 0.02], [0.057, - 0.02]], line :
-            Line::WithTo, normal : true, laws : vec![] }, Element { name :
-            "backrest_cushion.ch2".into(), group : "backrest_cushion".into(), part :
-            "cushions".into(), part_role : PartRole::Seat, kind :
+            normal : false, law : seatdyn_core::Law { k : Some(7), c : Some(8), terms :
+            vec![] } }, Element { name : "cushion.cv1".into(), group : "cushion".into(),
+            part : "cushions".into(), part_role : PartRole::Seat, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(1, - 1.0), (3, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["cushion".into(), "seat".into()], ends : [[0.057, -
+            0.02], [0.057, - 0.02]], line : Line::WithTo, normal : true, law :
+            seatdyn_core::Law { k : Some(9), c : Some(10), terms : vec![] } }, Element {
+            name : "backrest_cushion.ch2".into(), group : "backrest_cushion".into(), part
+            : "cushions".into(), part_role : PartRole::Seat, kind :
             ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
-            stiffness : Some(11), damping : Some(12), weighting : WeightingClass::Wd,
-            dof_row : vec![(0, - 0.9335804264972017), (1, - 0.35836794954530027), (4,
-            0.9335804264972017), (5, 0.35836794954530027)], input_row : vec![0.0, 0.0],
-            bodies : ["backrest_cushion".into(), "seat".into()], ends : [[- 0.17, 0.385],
-            [- 0.17, 0.385]], line : Line::WithTo, normal : true, laws : vec![] },
-            Element { name : "backrest_cushion.cv2".into(), group : "backrest_cushion"
-            .into(), part : "cushions".into(), part_role : PartRole::Seat, kind :
-            ElementKind::Translational, axis : [- 0.35836794954530027,
-            0.9335804264972017], stiffness : Some(13), damping : Some(14), weighting :
-            WeightingClass::Wk, dof_row : vec![(0, 0.35836794954530027), (1, -
-            0.9335804264972017), (4, - 0.35836794954530027), (5, 0.9335804264972017)],
+            weighting : WeightingClass::Wd, dof_row : vec![(0, - 0.9335804264972017), (1,
+            - 0.35836794954530027), (4, 0.9335804264972017), (5, 0.35836794954530027)],
             input_row : vec![0.0, 0.0], bodies : ["backrest_cushion".into(), "seat"
             .into()], ends : [[- 0.17, 0.385], [- 0.17, 0.385]], line : Line::WithTo,
-            normal : false, laws : vec![] }, Element { name : "J1.x".into(), group : "J1"
-            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(32), damping
-            : Some(48), weighting : WeightingClass::Wd, dof_row : vec![(6, 1.0), (8,
+            normal : true, law : seatdyn_core::Law { k : Some(11), c : Some(12), terms :
+            vec![] } }, Element { name : "backrest_cushion.cv2".into(), group :
+            "backrest_cushion".into(), part : "cushions".into(), part_role :
+            PartRole::Seat, kind : ElementKind::Translational, axis : [-
+            0.35836794954530027, 0.9335804264972017], weighting : WeightingClass::Wk,
+            dof_row : vec![(0, 0.35836794954530027), (1, - 0.9335804264972017), (4, -
+            0.35836794954530027), (5, 0.9335804264972017)], input_row : vec![0.0, 0.0],
+            bodies : ["backrest_cushion".into(), "seat".into()], ends : [[- 0.17, 0.385],
+            [- 0.17, 0.385]], line : Line::WithTo, normal : false, law :
+            seatdyn_core::Law { k : Some(13), c : Some(14), terms : vec![] } }, Element {
+            name : "J1.x".into(), group : "J1".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(6, 1.0), (8,
             0.018000000000000002)], input_row : vec![- 1.0, 0.0], bodies : ["thighs"
             .into(), "ground".into()], ends : [[0.329, 0.052000000000000005], [0.329,
-            0.052000000000000005]], line : Line::World, normal : false, laws : vec![] },
-            Element { name : "J1.z".into(), group : "J1".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(32), damping : Some(48), weighting :
-            WeightingClass::Wk, dof_row : vec![(7, 1.0), (8, 0.196)], input_row :
-            vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()], ends :
-            [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J1.rot"
-            .into(), group : "J1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(36), damping : Some(52), weighting : WeightingClass::We,
+            0.052000000000000005]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(32), c : Some(48), terms : vec![] } }, Element {
+            name : "J1.z".into(), group : "J1".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(7, 1.0), (8, 0.196)],
+            input_row : vec![0.0, - 1.0], bodies : ["thighs".into(), "ground".into()],
+            ends : [[0.329, 0.052000000000000005], [0.329, 0.052000000000000005]], line :
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(32), c :
+            Some(48), terms : vec![] } }, Element { name : "J1.rot".into(), group : "J1"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Rotational, axis : [0.0, 0.0], weighting : WeightingClass::We,
             dof_row : vec![(8, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs"
             .into(), "ground".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J2.x".into(),
+            Line::World, normal : false, law : seatdyn_core::Law { k : Some(36), c :
+            Some(52), terms : vec![] } }, Element { name : "J2.x".into(), group : "J2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [1.0, 0.0], weighting :
+            WeightingClass::Wd, dof_row : vec![(6, - 1.0), (8, 0.013999999999999999), (9,
+            1.0), (11, 0.012999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(33), c : Some(49), terms : vec![] } }, Element { name : "J2.z".into(),
             group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(33),
-            damping : Some(49), weighting : WeightingClass::Wd, dof_row : vec![(6, -
-            1.0), (8, 0.013999999999999999), (9, 1.0), (11, 0.012999999999999998)],
-            input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends
-            : [[- 0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false,
-            laws : vec![] }, Element { name : "J2.z".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [0.0, 1.0], stiffness : Some(33), damping
-            : Some(49), weighting : WeightingClass::Wk, dof_row : vec![(7, - 1.0), (8,
-            0.15000000000000002), (10, 1.0), (11, 0.005999999999999998)], input_row :
-            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[-
-            0.017, 0.084], [- 0.017, 0.084]], line : Line::World, normal : false, laws :
-            vec![] }, Element { name : "J2.rot".into(), group : "J2".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Rotational, axis : [0.0, 0.0], stiffness : Some(37), damping :
-            Some(53), weighting : WeightingClass::We, dof_row : vec![(8, - 1.0), (11,
-            1.0)], input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs"
-            .into()], ends : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal :
-            false, laws : vec![] }, Element { name : "J3.x".into(), group : "J3".into(),
-            part : "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(34), damping
-            : Some(50), weighting : WeightingClass::Wd, dof_row : vec![(9, - 1.0), (11,
+            kind : ElementKind::Translational, axis : [0.0, 1.0], weighting :
+            WeightingClass::Wk, dof_row : vec![(7, - 1.0), (8, 0.15000000000000002), (10,
+            1.0), (11, 0.005999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["pelvis".into(), "thighs".into()], ends : [[- 0.017, 0.084], [- 0.017,
+            0.084]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(33), c : Some(49), terms : vec![] } }, Element { name : "J2.rot".into(),
+            group : "J2".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Rotational, axis : [0.0, 0.0], weighting :
+            WeightingClass::We, dof_row : vec![(8, - 1.0), (11, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["pelvis".into(), "thighs".into()], ends : [[0.0,
+            0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(37), c : Some(53), terms : vec![] } }, Element {
+            name : "J3.x".into(), group : "J3".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(9, - 1.0), (11,
             0.04200000000000001), (12, 1.0), (14, 0.3326)], input_row : vec![0.0, 0.0],
             bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084, 0.139], [-
-            0.084, 0.139]], line : Line::World, normal : false, laws : vec![] }, Element
-            { name : "J3.z".into(), group : "J3".into(), part : "human".into(), part_role
-            : PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(34), damping : Some(50), weighting : WeightingClass::Wk,
-            dof_row : vec![(10, - 1.0), (11, 0.061000000000000006), (13, 1.0), (14,
-            0.06830000000000001)], input_row : vec![0.0, 0.0], bodies : ["torso".into(),
-            "pelvis".into()], ends : [[- 0.084, 0.139], [- 0.084, 0.139]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J3.rot"
+            0.084, 0.139]], line : Line::World, normal : false, law : seatdyn_core::Law {
+            k : Some(34), c : Some(50), terms : vec![] } }, Element { name : "J3.z"
             .into(), group : "J3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(38), damping : Some(54), weighting : WeightingClass::We,
-            dof_row : vec![(11, - 1.0), (14, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["torso".into(), "pelvis".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "J4.x".into(),
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
+            weighting : WeightingClass::Wk, dof_row : vec![(10, - 1.0), (11,
+            0.061000000000000006), (13, 1.0), (14, 0.06830000000000001)], input_row :
+            vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends : [[- 0.084,
+            0.139], [- 0.084, 0.139]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(34), c : Some(50), terms : vec![] } }, Element {
+            name : "J3.rot".into(), group : "J3".into(), part : "human".into(), part_role
+            : PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
+            weighting : WeightingClass::We, dof_row : vec![(11, - 1.0), (14, 1.0)],
+            input_row : vec![0.0, 0.0], bodies : ["torso".into(), "pelvis".into()], ends
+            : [[0.0, 0.0], [0.0, 0.0]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(38), c : Some(54), terms : vec![] } }, Element {
+            name : "J4.x".into(), group : "J4".into(), part : "human".into(), part_role :
+            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
+            weighting : WeightingClass::Wd, dof_row : vec![(12, - 1.0), (14, 0.1493),
+            (15, 1.0), (17, 0.09999999999999998)], input_row : vec![0.0, 0.0], bodies :
+            ["head".into(), "torso".into()], ends : [[- 0.1876, 0.6209], [- 0.1876,
+            0.6209]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(35), c : Some(51), terms : vec![] } }, Element { name : "J4.z".into(),
             group : "J4".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [1.0, 0.0], stiffness : Some(35),
-            damping : Some(51), weighting : WeightingClass::Wd, dof_row : vec![(12, -
-            1.0), (14, 0.1493), (15, 1.0), (17, 0.09999999999999998)], input_row :
-            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[- 0.1876,
-            0.6209], [- 0.1876, 0.6209]], line : Line::World, normal : false, laws :
-            vec![] }, Element { name : "J4.z".into(), group : "J4".into(), part : "human"
-            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
-            axis : [0.0, 1.0], stiffness : Some(35), damping : Some(51), weighting :
+            kind : ElementKind::Translational, axis : [0.0, 1.0], weighting :
             WeightingClass::Wk, dof_row : vec![(13, - 1.0), (14, 0.03529999999999997),
             (16, 1.0), (17, - 0.026099999999999984)], input_row : vec![0.0, 0.0], bodies
             : ["head".into(), "torso".into()], ends : [[- 0.1876, 0.6209], [- 0.1876,
-            0.6209]], line : Line::World, normal : false, laws : vec![] }, Element { name
-            : "J4.rot".into(), group : "J4".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Rotational, axis : [0.0, 0.0],
-            stiffness : Some(39), damping : Some(55), weighting : WeightingClass::We,
-            dof_row : vec![(14, - 1.0), (17, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["head".into(), "torso".into()], ends : [[0.0, 0.0], [0.0, 0.0]], line :
-            Line::World, normal : false, laws : vec![] }, Element { name : "c1.h1"
+            0.6209]], line : Line::World, normal : false, law : seatdyn_core::Law { k :
+            Some(35), c : Some(51), terms : vec![] } }, Element { name : "J4.rot".into(),
+            group : "J4".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Rotational, axis : [0.0, 0.0], weighting :
+            WeightingClass::We, dof_row : vec![(14, - 1.0), (17, 1.0)], input_row :
+            vec![0.0, 0.0], bodies : ["head".into(), "torso".into()], ends : [[0.0, 0.0],
+            [0.0, 0.0]], line : Line::World, normal : false, law : seatdyn_core::Law { k
+            : Some(39), c : Some(55), terms : vec![] } }, Element { name : "c1.h1"
             .into(), group : "c1".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(24), damping : Some(40), weighting : WeightingClass::Wd,
-            dof_row : vec![(2, - 1.0), (6, 1.0), (8, 0.07)], input_row : vec![0.0, 0.0],
-            bodies : ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133,
-            0.0]], line : Line::WithTo, normal : false, laws : vec![] }, Element { name :
-            "c1.v1".into(), group : "c1".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [0.0, 1.0],
-            stiffness : Some(25), damping : Some(41), weighting : WeightingClass::Wk,
-            dof_row : vec![(3, - 1.0), (7, 1.0)], input_row : vec![0.0, 0.0], bodies :
-            ["thighs".into(), "cushion".into()], ends : [[0.133, 0.0], [0.133, 0.0]],
-            line : Line::WithTo, normal : true, laws : vec![] }, Element { name : "c2.h2"
-            .into(), group : "c2".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [1.0, 0.0],
-            stiffness : Some(26), damping : Some(42), weighting : WeightingClass::Wd,
-            dof_row : vec![(2, - 1.0), (9, 1.0), (11, 0.097)], input_row : vec![0.0,
-            0.0], bodies : ["pelvis".into(), "cushion".into()], ends : [[- 0.019, 0.0],
-            [- 0.019, 0.0]], line : Line::WithTo, normal : false, laws : vec![] },
-            Element { name : "c2.v2".into(), group : "c2".into(), part : "human".into(),
-            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.0, 1.0], stiffness : Some(27), damping : Some(43), weighting :
+            weighting : WeightingClass::Wd, dof_row : vec![(2, - 1.0), (6, 1.0), (8,
+            0.07)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            false, law : seatdyn_core::Law { k : Some(24), c : Some(40), terms : vec![] }
+            }, Element { name : "c1.v1".into(), group : "c1".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [0.0, 1.0], weighting : WeightingClass::Wk, dof_row : vec![(3, - 1.0),
+            (7, 1.0)], input_row : vec![0.0, 0.0], bodies : ["thighs".into(), "cushion"
+            .into()], ends : [[0.133, 0.0], [0.133, 0.0]], line : Line::WithTo, normal :
+            true, law : seatdyn_core::Law { k : Some(25), c : Some(41), terms : vec![] }
+            }, Element { name : "c2.h2".into(), group : "c2".into(), part : "human"
+            .into(), part_role : PartRole::Occupant, kind : ElementKind::Translational,
+            axis : [1.0, 0.0], weighting : WeightingClass::Wd, dof_row : vec![(2, - 1.0),
+            (9, 1.0), (11, 0.097)], input_row : vec![0.0, 0.0], bodies : ["pelvis"
+            .into(), "cushion".into()], ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(26), c :
+            Some(42), terms : vec![] } }, Element { name : "c2.v2".into(), group : "c2"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.0, 1.0], weighting :
             WeightingClass::Wk, dof_row : vec![(3, - 1.0), (10, 1.0), (11, 0.004)],
             input_row : vec![0.0, 0.0], bodies : ["pelvis".into(), "cushion".into()],
             ends : [[- 0.019, 0.0], [- 0.019, 0.0]], line : Line::WithTo, normal : true,
-            laws : vec![] }, Element { name : "c3.h3".into(), group : "c3".into(), part :
-            "human".into(), part_role : PartRole::Occupant, kind :
-            ElementKind::Translational, axis : [0.9335804264972017, 0.35836794954530027],
-            stiffness : Some(28), damping : Some(44), weighting : WeightingClass::Wc,
+            law : seatdyn_core::Law { k : Some(27), c : Some(43), terms : vec![] } },
+            Element { name : "c3.h3".into(), group : "c3".into(), part : "human".into(),
+            part_role : PartRole::Occupant, kind : ElementKind::Translational, axis :
+            [0.9335804264972017, 0.35836794954530027], weighting : WeightingClass::Wc,
             dof_row : vec![(4, - 0.9335804264972017), (5, - 0.35836794954530027), (12,
             0.9335804264972017), (13, 0.35836794954530027), (14, 0.08796131311341822)],
             input_row : vec![0.0, 0.0], bodies : ["torso".into(), "backrest_cushion"
             .into()], ends : [[- 0.14730000000000001, 0.3793], [- 0.14730000000000001,
-            0.3793]], line : Line::WithTo, normal : true, laws : vec![] }, Element { name
-            : "c3.v3".into(), group : "c3".into(), part : "human".into(), part_role :
-            PartRole::Occupant, kind : ElementKind::Translational, axis : [-
-            0.35836794954530027, 0.9335804264972017], stiffness : Some(29), damping :
-            Some(45), weighting : WeightingClass::Wc, dof_row : vec![(4,
+            0.3793]], line : Line::WithTo, normal : true, law : seatdyn_core::Law { k :
+            Some(28), c : Some(44), terms : vec![] } }, Element { name : "c3.v3".into(),
+            group : "c3".into(), part : "human".into(), part_role : PartRole::Occupant,
+            kind : ElementKind::Translational, axis : [- 0.35836794954530027,
+            0.9335804264972017], weighting : WeightingClass::Wc, dof_row : vec![(4,
             0.35836794954530027), (5, - 0.9335804264972017), (12, - 0.35836794954530027),
             (13, 0.9335804264972017), (14, - 0.0284094596105452)], input_row : vec![0.0,
             0.0], bodies : ["torso".into(), "backrest_cushion".into()], ends : [[-
             0.14730000000000001, 0.3793], [- 0.14730000000000001, 0.3793]], line :
-            Line::WithTo, normal : false, laws : vec![] }, Element { name : "v5".into(),
-            group : "v5".into(), part : "human".into(), part_role : PartRole::Occupant,
-            kind : ElementKind::Translational, axis : [0.32842158335994387, -
-            0.9445312401309697], stiffness : Some(31), damping : Some(47), weighting :
-            WeightingClass::Wk, dof_row : vec![(9, - 0.32842158335994387), (10,
-            0.9445312401309697), (11, 0.010023691477476768), (18, 0.32842158335994387),
-            (19, - 0.9445312401309697)], input_row : vec![0.0, 0.0], bodies : ["viscera"
-            .into(), "pelvis".into()], ends : [[- 0.0659, 0.2509], [- 0.0659, 0.2509]],
-            line : Line::World, normal : false, laws : vec![] }, Element { name : "h5"
-            .into(), group : "h5".into(), part : "human".into(), part_role :
+            Line::WithTo, normal : false, law : seatdyn_core::Law { k : Some(29), c :
+            Some(45), terms : vec![] } }, Element { name : "v5".into(), group : "v5"
+            .into(), part : "human".into(), part_role : PartRole::Occupant, kind :
+            ElementKind::Translational, axis : [0.32842158335994387, -
+            0.9445312401309697], weighting : WeightingClass::Wk, dof_row : vec![(9, -
+            0.32842158335994387), (10, 0.9445312401309697), (11, 0.010023691477476768),
+            (18, 0.32842158335994387), (19, - 0.9445312401309697)], input_row : vec![0.0,
+            0.0], bodies : ["viscera".into(), "pelvis".into()], ends : [[- 0.0659,
+            0.2509], [- 0.0659, 0.2509]], line : Line::World, normal : false, law :
+            seatdyn_core::Law { k : Some(31), c : Some(47), terms : vec![] } }, Element {
+            name : "h5".into(), group : "h5".into(), part : "human".into(), part_role :
             PartRole::Occupant, kind : ElementKind::Translational, axis :
-            [0.9337991668207266, 0.35779759088752505], stiffness : Some(30), damping :
-            Some(46), weighting : WeightingClass::Wd, dof_row : vec![(12, -
-            0.9337991668207266), (13, - 0.35779759088752505), (14, -
-            0.23700318797001652), (18, 0.9337991668207266), (19, 0.35779759088752505)],
+            [0.9337991668207266, 0.35779759088752505], weighting : WeightingClass::Wd,
+            dof_row : vec![(12, - 0.9337991668207266), (13, - 0.35779759088752505), (14,
+            - 0.23700318797001652), (18, 0.9337991668207266), (19, 0.35779759088752505)],
             input_row : vec![0.0, 0.0], bodies : ["viscera".into(), "torso".into()], ends
             : [[- 0.0659, 0.2509], [- 0.0659, 0.2509]], line : Line::World, normal :
-            false, laws : vec![] }
+            false, law : seatdyn_core::Law { k : Some(30), c : Some(46), terms : vec![] }
+            }
         ],
         points: vec![
             OutputPoint { name : "seat.cg".into(), body : "seat".into(), position : [0.0,

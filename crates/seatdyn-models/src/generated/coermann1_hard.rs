@@ -156,8 +156,6 @@ pub fn description() -> ModelDescription {
             part_role: PartRole::Occupant,
             kind: ElementKind::Translational,
             axis: [0.0, 1.0],
-            stiffness: Some(1),
-            damping: Some(2),
             weighting: WeightingClass::Wk,
             dof_row: vec![(0, 1.0)],
             input_row: vec![0.0, -1.0],
@@ -165,7 +163,11 @@ pub fn description() -> ModelDescription {
             ends: [[0.0, 0.3], [0.0, 0.3]],
             line: Line::WithTo,
             normal: true,
-            laws: vec![],
+            law: seatdyn_core::Law {
+                k: Some(1),
+                c: Some(2),
+                terms: vec![],
+            },
         }],
         points: vec![OutputPoint {
             name: "whole_body.cg".into(),

@@ -477,8 +477,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(1),
-                damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
                 input_row: vec![-1.0, 0.0],
@@ -486,7 +484,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(1),
+                    c: Some(2),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -495,8 +497,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(3),
-                damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -504,7 +504,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(3),
+                    c: Some(4),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -513,8 +517,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(7),
-                damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -522,7 +524,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(7),
+                    c: Some(8),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -531,8 +537,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(9),
-                damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -540,7 +544,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(9),
+                    c: Some(10),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -549,8 +557,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.9335804264972017, 0.35836794954530027],
-                stiffness: Some(11),
-                damping: Some(12),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (0, -0.9335804264972017),
@@ -563,7 +569,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(11),
+                    c: Some(12),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -572,8 +582,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [-0.35836794954530027, 0.9335804264972017],
-                stiffness: Some(13),
-                damping: Some(14),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (0, 0.35836794954530027),
@@ -586,7 +594,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(13),
+                    c: Some(14),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "s1.z".into(),
@@ -595,8 +607,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(16),
-                damping: Some(17),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -604,7 +614,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(16),
+                    c: Some(17),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

@@ -169,8 +169,6 @@ pub fn description() -> ModelDescription {
             part_role: PartRole::Occupant,
             kind: ElementKind::Translational,
             axis: [0.0, 1.0],
-            stiffness: Some(2),
-            damping: Some(3),
             weighting: WeightingClass::Wk,
             dof_row: vec![(0, 1.0)],
             input_row: vec![0.0, -1.0],
@@ -178,7 +176,11 @@ pub fn description() -> ModelDescription {
             ends: [[0.0, 0.3], [0.0, 0.3]],
             line: Line::WithTo,
             normal: true,
-            laws: vec![],
+            law: seatdyn_core::Law {
+                k: Some(2),
+                c: Some(3),
+                terms: vec![],
+            },
         }],
         points: vec![OutputPoint {
             name: "upper_body.cg".into(),

@@ -490,8 +490,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(1),
-                damping: Some(2),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, 1.0)],
                 input_row: vec![-1.0, 0.0],
@@ -499,7 +497,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(1),
+                    c: Some(2),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "suspension.sv1".into(),
@@ -508,8 +510,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(3),
-                damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -517,7 +517,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, -0.08], [0.0, -0.08]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(3),
+                    c: Some(4),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "cushion.ch1".into(),
@@ -526,8 +530,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [1.0, 0.0],
-                stiffness: Some(7),
-                damping: Some(8),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![(0, -1.0), (2, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -535,7 +537,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(7),
+                    c: Some(8),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "cushion.cv1".into(),
@@ -544,8 +550,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(9),
-                damping: Some(10),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, -1.0), (3, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -553,7 +557,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.057, -0.02], [0.057, -0.02]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(9),
+                    c: Some(10),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "backrest_cushion.ch2".into(),
@@ -562,8 +570,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [0.9335804264972017, 0.35836794954530027],
-                stiffness: Some(11),
-                damping: Some(12),
                 weighting: WeightingClass::Wd,
                 dof_row: vec![
                     (0, -0.9335804264972017),
@@ -576,7 +582,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(11),
+                    c: Some(12),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "backrest_cushion.cv2".into(),
@@ -585,8 +595,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Seat,
                 kind: ElementKind::Translational,
                 axis: [-0.35836794954530027, 0.9335804264972017],
-                stiffness: Some(13),
-                damping: Some(14),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![
                     (0, 0.35836794954530027),
@@ -599,7 +607,11 @@ pub fn description() -> ModelDescription {
                 ends: [[-0.17, 0.385], [-0.17, 0.385]],
                 line: Line::WithTo,
                 normal: false,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(13),
+                    c: Some(14),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "s1.z".into(),
@@ -608,8 +620,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(17),
-                damping: Some(18),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(3, -1.0), (6, 1.0)],
                 input_row: vec![0.0, 0.0],
@@ -617,7 +627,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(17),
+                    c: Some(18),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

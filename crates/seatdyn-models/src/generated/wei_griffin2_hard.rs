@@ -234,8 +234,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(3),
-                damping: Some(4),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(0, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -243,7 +241,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.3], [0.0, 0.3]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(3),
+                    c: Some(4),
+                    terms: vec![],
+                },
             },
             Element {
                 name: "s2.z".into(),
@@ -252,8 +254,6 @@ pub fn description() -> ModelDescription {
                 part_role: PartRole::Occupant,
                 kind: ElementKind::Translational,
                 axis: [0.0, 1.0],
-                stiffness: Some(5),
-                damping: Some(6),
                 weighting: WeightingClass::Wk,
                 dof_row: vec![(1, 1.0)],
                 input_row: vec![0.0, -1.0],
@@ -261,7 +261,11 @@ pub fn description() -> ModelDescription {
                 ends: [[0.0, 0.7000000000000001], [0.0, 0.7000000000000001]],
                 line: Line::WithTo,
                 normal: true,
-                laws: vec![],
+                law: seatdyn_core::Law {
+                    k: Some(5),
+                    c: Some(6),
+                    terms: vec![],
+                },
             },
         ],
         points: vec![

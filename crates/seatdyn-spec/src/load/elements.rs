@@ -110,10 +110,12 @@ impl<'a, 'r> Ctx<'a, 'r> {
             geometry: ElementGeometry::Translational { a, b, axis },
             line,
             normal,
-            stiffness,
-            damping,
             weighting,
-            laws,
+            law: seatdyn_core::Law {
+                k: stiffness,
+                c: damping,
+                terms: laws,
+            },
             loc: loc.clone(),
         });
         Ok(())

@@ -61,7 +61,7 @@ pub fn default_limits(desc: &ModelDescription, variables: &[Variable]) -> Vec<Li
     let varies = |element: &str| {
         desc.element_index(element).is_some_and(|i| {
             let el = &desc.elements[i];
-            [el.stiffness, el.damping]
+            [el.stiffness(), el.damping()]
                 .iter()
                 .flatten()
                 .any(|p| variables.iter().any(|v| v.param == desc.params[*p].name))

@@ -149,10 +149,10 @@ impl Probe {
         let d = &self.desc;
         let mut elements = Vec::new();
         for (i, e) in d.elements.iter().enumerate() {
-            if e.stiffness == Some(k) {
+            if e.stiffness() == Some(k) {
                 elements.push((i, false));
             }
-            if e.damping == Some(k) {
+            if e.damping() == Some(k) {
                 elements.push((i, true));
             }
         }
@@ -278,18 +278,18 @@ impl Probe {
             let e = &self.desc.elements[ci];
             let ax = e.axis[1];
             let z = C64::new(
-                e.stiffness.map_or(0.0, |i| p[i]),
-                w * e.damping.map_or(0.0, |i| p[i]),
+                e.stiffness().map_or(0.0, |i| p[i]),
+                w * e.damping().map_or(0.0, |i| p[i]),
             );
             let delta: C64 = e.dof_row.iter().map(|&(i, c)| q[i] * c).sum::<C64>() + e.input_row[1];
             f -= z * delta * ax;
             for (k, d) in dq.iter().enumerate() {
                 let dd: C64 = e.dof_row.iter().map(|&(i, c)| d[i] * c).sum();
                 let mut dz = C64::new(0.0, 0.0);
-                if e.stiffness == Some(vary[k]) {
+                if e.stiffness() == Some(vary[k]) {
                     dz += 1.0;
                 }
-                if e.damping == Some(vary[k]) {
+                if e.damping() == Some(vary[k]) {
                     dz += C64::new(0.0, w);
                 }
                 df[k] -= (dz * delta + z * dd) * ax;

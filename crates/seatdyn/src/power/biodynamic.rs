@@ -37,8 +37,8 @@ pub fn interface_force(
                 })
                 .map(|e| {
                     let z = C64::new(
-                        e.stiffness.map_or(0.0, |i| p[i]),
-                        w * e.damping.map_or(0.0, |i| p[i]),
+                        e.stiffness().map_or(0.0, |i| p[i]),
+                        w * e.damping().map_or(0.0, |i| p[i]),
                     );
                     -z * element_delta(e, q.as_slice(), input.as_array()) * e.axis[axis]
                 })
@@ -241,8 +241,8 @@ pub fn biodynamics(
             let mut force = C64::new(carried * accel, 0.0) * s;
             for e in &contacts {
                 let z = C64::new(
-                    e.stiffness.map_or(0.0, |i| p[i]),
-                    w * e.damping.map_or(0.0, |i| p[i]),
+                    e.stiffness().map_or(0.0, |i| p[i]),
+                    w * e.damping().map_or(0.0, |i| p[i]),
                 );
                 let static_part: f64 =
                     e.dof_row.iter().map(|&(i, r)| r * qs[i]).sum::<f64>() + e.input_row[b];

@@ -107,7 +107,7 @@ impl PowerEvaluator {
         // DOFs touched by what changes.
         let mut in_s = vec![false; n];
         for e in &desc.elements {
-            if is_var(e.stiffness) || is_var(e.damping) {
+            if is_var(e.stiffness()) || is_var(e.damping()) {
                 for (i, _) in &e.dof_row {
                     in_s[*i] = true;
                 }
@@ -144,7 +144,7 @@ impl PowerEvaluator {
         let mut fixed = desc.clone();
         fixed
             .elements
-            .retain(|e| !(is_var(e.stiffness) || is_var(e.damping)));
+            .retain(|e| !(is_var(e.stiffness()) || is_var(e.damping())));
         let mut pfix = base.to_vec();
         for &(_, p) in &var_masses {
             pfix[p] = 0.0;
@@ -154,11 +154,11 @@ impl PowerEvaluator {
         let var_elems: Vec<VarElement> = desc
             .elements
             .iter()
-            .filter(|e| is_var(e.stiffness) || is_var(e.damping))
+            .filter(|e| is_var(e.stiffness()) || is_var(e.damping()))
             .map(|e| VarElement {
                 name: e.name.clone(),
-                k: e.stiffness,
-                c: e.damping,
+                k: e.stiffness(),
+                c: e.damping(),
                 rs: e
                     .dof_row
                     .iter()
@@ -175,9 +175,9 @@ impl PowerEvaluator {
         let counted: Vec<Counted> = chosen
             .iter()
             .map(|e| Counted {
-                c: e.damping.unwrap(),
+                c: e.damping().unwrap(),
                 class: class_of(opts, e),
-                varying: is_var(e.damping),
+                varying: is_var(e.damping()),
             })
             .collect();
 

@@ -51,7 +51,7 @@ fn direct_reference(
     let rigid = d.rigid_axes();
     let sys = LinearSystem::new(&rigid, p);
     let varies = |e: &Element| {
-        [e.stiffness, e.damping]
+        [e.stiffness(), e.damping()]
             .iter()
             .flatten()
             .any(|i| vars.contains(i))
@@ -65,7 +65,7 @@ fn direct_reference(
         for u in unit_inputs(opts) {
             let q = sys.solve(w, &u).expect("a regular system");
             for e in rigid.elements.iter().filter(|e| opts.dampers.selects(e)) {
-                let c = p[e.damping.unwrap()];
+                let c = p[e.damping().unwrap()];
                 let delta = crate::power::element_delta(e, q.as_slice(), &u);
                 let wsq = weight_squared(class_of(opts, e), f);
                 power += 0.5 * c * w * w * delta.norm_sqr() * wsq * amp * amp;

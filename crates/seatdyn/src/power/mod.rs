@@ -137,7 +137,7 @@ pub enum DamperSet {
 
 impl DamperSet {
     pub fn selects(&self, e: &Element) -> bool {
-        if e.damping.is_none() {
+        if e.damping().is_none() {
             return false;
         }
         match self {
@@ -314,7 +314,7 @@ pub fn absorbed_power(
             };
             solver.response_into(w, &inp, &mut q);
             for (i, e) in chosen.iter().enumerate() {
-                let c = p[e.damping.expect("selected dampers have damping")];
+                let c = p[e.damping().expect("selected dampers have damping")];
                 let d = element_delta(e, &q, inp.as_array());
                 per[(i, j)] +=
                     0.5 * c * w * w * d.norm_sqr() * weight_squared(class_of(opts, e), f);
@@ -340,8 +340,8 @@ pub fn floor_power(desc: &ModelDescription, p: &[f64], f_hz: f64, u: Input) -> f
     let mut force = vec![C64::new(0.0, 0.0); m];
     for e in &desc.elements {
         let z = C64::new(
-            e.stiffness.map_or(0.0, |i| p[i]),
-            w * e.damping.map_or(0.0, |i| p[i]),
+            e.stiffness().map_or(0.0, |i| p[i]),
+            w * e.damping().map_or(0.0, |i| p[i]),
         );
         let t = z * element_delta(e, q.as_slice(), ua);
         for (f, s) in force.iter_mut().zip(&e.input_row) {

@@ -360,7 +360,7 @@ pub fn mean_absorbed_power(
         .elements
         .iter()
         .filter(|e| opts.dampers.selects(e))
-        .map(|e| (e, p[e.damping.expect("selected dampers have damping")]))
+        .map(|e| (e, p[e.damping().expect("selected dampers have damping")]))
         .collect();
     let sum = |v: &[Vec<f64>]| v.iter().map(|x| x.iter().sum::<f64>()).sum::<f64>();
     // Points per decade start at 100 and double until the total settles.

@@ -193,7 +193,7 @@ pub(crate) fn spectrum_of_sources(
             }
         }
         for e in desc.elements.iter().filter(|e| set.selects(e)) {
-            let c = p[e.damping.unwrap()];
+            let c = p[e.damping().unwrap()];
             let sum = q.iter().zip(src).fold(0.0, |acc, (qk, sk)| {
                 acc + element_delta(e, qk, &sk.u[j]).norm_sqr() * sk.s[j]
             });

@@ -113,7 +113,7 @@ impl Simulator {
             .filter(|e| DamperSet::Thesis.selects(e))
             .map(|e| {
                 (
-                    p[e.damping.unwrap()],
+                    p[e.damping().unwrap()],
                     e.dof_row.iter().map(|(i, c)| (n + i, *c)).collect(),
                     e.input_row.clone(),
                 )

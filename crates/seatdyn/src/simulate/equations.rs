@@ -10,7 +10,7 @@ use super::forces::ElementLaw;
 use super::{equilibrium, Model, Request};
 use crate::Error;
 use nalgebra::DMatrix;
-use seatdyn_core::{InputKind, Law, ModelDescription};
+use seatdyn_core::{InputKind, ModelDescription, Term};
 
 /// One element of [`Equations`].
 #[derive(Clone, Debug)]
@@ -94,11 +94,11 @@ pub fn equations(desc: &ModelDescription, req: &Request) -> Result<Equations, Er
         .map(|(e, d)| {
             let l = ElementLaw::new(e, req.params, *d);
             let table = |name: &str| {
-                e.laws.iter().find_map(|law| match law {
-                    Law::Curve { deflection, force } if name == "curve" => {
+                e.terms().iter().find_map(|law| match law {
+                    Term::Curve { deflection, force } if name == "curve" => {
                         Some((deflection.clone(), force.clone()))
                     }
-                    Law::DamperCurve { velocity, force } if name == "damper_curve" => {
+                    Term::DamperCurve { velocity, force } if name == "damper_curve" => {
                         Some((velocity.clone(), force.clone()))
                     }
                     _ => None,

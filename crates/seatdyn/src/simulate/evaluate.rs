@@ -132,7 +132,7 @@ fn absorbed_power(desc: &ModelDescription, p: &[f64], out: &Outcome) -> f64 {
         if !DamperSet::Thesis.selects(e) {
             continue;
         }
-        let c = e.damping.map_or(0.0, |i| p[i]);
+        let c = e.damping().map_or(0.0, |i| p[i]);
         for k in 1..n - 1 {
             let rate = (d[k + 1] - d[k - 1]) / (2.0 * out.dt);
             sum += c * rate * rate;

@@ -8,7 +8,7 @@
 //! energy. Friction is set-valued and resolved by the step's active set (`step.rs`); here it
 //! gives its sliding force. One function per law.
 
-use seatdyn_core::{Element, Law, Table, STOP_REFERENCE};
+use seatdyn_core::{Element, Table, Term, STOP_REFERENCE};
 
 /// Below this step in deflection (m, rad) the secant is taken at the midpoint (the two are
 /// equal to rounding; the secant's difference quotient would lose the digits).
@@ -71,18 +71,18 @@ pub(crate) struct StepForce {
 impl ElementLaw {
     pub fn new(e: &Element, p: &[f64], static_deflection: f64) -> ElementLaw {
         let mut l = ElementLaw {
-            k: e.stiffness.map_or(0.0, |i| p[i]),
-            c: e.damping.map_or(0.0, |i| p[i]),
+            k: e.stiffness().map_or(0.0, |i| p[i]),
+            c: e.damping().map_or(0.0, |i| p[i]),
             curve: None,
             damper: None,
             stop: None,
             friction: None,
         };
-        for law in &e.laws {
+        for law in e.terms() {
             match law {
-                Law::Curve { deflection, force } => l.curve = Table::new(deflection, force),
-                Law::DamperCurve { velocity, force } => l.damper = Table::new(velocity, force),
-                Law::Stop {
+                Term::Curve { deflection, force } => l.curve = Table::new(deflection, force),
+                Term::DamperCurve { velocity, force } => l.damper = Table::new(velocity, force),
+                Term::Stop {
                     lower,
                     upper,
                     k,
@@ -97,7 +97,7 @@ impl ElementLaw {
                         c: c.map_or(0.0, |i| p[i]),
                     })
                 }
-                Law::Friction {
+                Term::Friction {
                     force,
                     static_force,
                     stribeck_velocity,

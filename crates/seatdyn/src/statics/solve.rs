@@ -3,7 +3,7 @@
 use super::kinematics::{Derivs, Geometry};
 use crate::Error;
 use nalgebra::{DMatrix, DVector};
-use seatdyn_core::{Element, ElementKind, Law, ModelDescription, SoftestMode, Table};
+use seatdyn_core::{Element, ElementKind, ModelDescription, SoftestMode, Table, Term};
 
 /// Newton iterations of one load step before the step is halved.
 const MAX_ITERATIONS: usize = 30;
@@ -62,12 +62,12 @@ pub(super) struct Eval {
 /// measured curve's; `None` without either). Stops, whose gaps are measured from this
 /// equilibrium, and friction, which holds no static load here, take no part.
 pub(crate) fn spring(e: &Element, p: &[f64], d: f64) -> Option<(f64, f64, f64)> {
-    if let Some(ki) = e.stiffness {
+    if let Some(ki) = e.stiffness() {
         let k = p[ki];
         return Some((0.5 * k * d * d, k * d, k));
     }
-    e.laws.iter().find_map(|l| match l {
-        Law::Curve { deflection, force } => {
+    e.terms().iter().find_map(|l| match l {
+        Term::Curve { deflection, force } => {
             let t = Table::new(deflection, force)?;
             let (f, k, v) = t.eval(d);
             // Energy from the drawn reference (Δ = 0), where the linear spring's is zero.

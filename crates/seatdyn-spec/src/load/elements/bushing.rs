@@ -112,10 +112,8 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 },
                 line: Line::World,
                 normal: false,
-                stiffness,
-                damping,
                 weighting,
-                laws: Vec::new(),
+                law: seatdyn_core::Law::linear(stiffness, damping),
                 loc: loc.clone(),
             });
         }

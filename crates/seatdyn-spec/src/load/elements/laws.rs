@@ -11,7 +11,7 @@ use super::End;
 use crate::decl::*;
 use crate::load::{at, Ctx, Result};
 use crate::*;
-use seatdyn_core::{Law as ForceLaw, Table};
+use seatdyn_core::{Table, Term};
 
 /// The sign of the deflection when the ends of a translational element approach: `+1` for
 /// a line between its end points (`Δ = L₀ − |p_b − p_a|`) or an axis pointing from the first
@@ -39,7 +39,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         c: &Option<S<String>>,
         closing: f64,
         rotational: bool,
-    ) -> Result<Vec<ForceLaw>> {
+    ) -> Result<Vec<Term>> {
         let mut out = Vec::new();
         let length = if rotational {
             1f64.to_radians()
@@ -61,7 +61,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
             }
             let x = self.list(&cv.deflection, length)?;
             let f = self.list(&cv.force, 1.0)?;
-            out.push(ForceLaw::Curve {
+            out.push(Term::Curve {
                 deflection: oriented(&x, closing),
                 force: oriented(&f, closing),
             });
@@ -85,7 +85,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                      `friction:`)",
                 ));
             }
-            out.push(ForceLaw::DamperCurve {
+            out.push(Term::DamperCurve {
                 velocity: oriented(&v, closing),
                 force: oriented(&f, closing),
             });
@@ -99,7 +99,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         closing: f64,
         length: f64,
         rotational: bool,
-    ) -> Result<ForceLaw> {
+    ) -> Result<Term> {
         let vars = self.scope.1.clone();
         let gap = |cx: &Self, g: &Option<S<String>>| -> Result<f64> {
             let Some(g) = g else {
@@ -156,7 +156,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         } else {
             (rebound, -compression)
         };
-        Ok(ForceLaw::Stop {
+        Ok(Term::Stop {
             lower,
             upper,
             k,
@@ -165,7 +165,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
         })
     }
 
-    fn friction(&mut self, f: &S<FrictionDecl>, rotational: bool) -> Result<ForceLaw> {
+    fn friction(&mut self, f: &S<FrictionDecl>, rotational: bool) -> Result<Term> {
         let role = if rotational {
             ParamRole::Moment
         } else {
@@ -205,7 +205,7 @@ impl<'a, 'r> Ctx<'a, 'r> {
                 x
             }
         };
-        Ok(ForceLaw::Friction {
+        Ok(Term::Friction {
             force,
             static_force,
             stribeck_velocity,

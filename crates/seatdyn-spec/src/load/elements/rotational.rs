@@ -58,10 +58,12 @@ impl<'a, 'r> Ctx<'a, 'r> {
             },
             line: Line::World,
             normal: false,
-            stiffness,
-            damping,
             weighting,
-            laws,
+            law: seatdyn_core::Law {
+                k: stiffness,
+                c: damping,
+                terms: laws,
+            },
             loc,
         });
         Ok(())
