@@ -357,7 +357,7 @@ const CASES: &[(&str, &str, &str)] = &[
     (
         "input-rate-collision",
         "parts/input-rate-collision.yaml:10:3",
-        "input name `z_rate` collides with the rate column of input `z`",
+        "input names `z` and `z_dot` collide: `z_dot` names the rate column of input `z`",
     ),
     (
         "input-drives-nothing",

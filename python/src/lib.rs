@@ -156,10 +156,11 @@ impl Model {
         Ok(d)
     }
 
-    /// Inputs of `f_c`'s columns: x0, z0, xd0, zd0.
+    /// Names of `f_c`'s columns: x0, z0, x0_dot, z0_dot (a model's named inputs, then
+    /// `NAME_dot`), as `seatdyn matrices --json`'s `inputs`.
     #[getter]
-    fn inputs(&self) -> Vec<&'static str> {
-        seatdyn_core::INPUTS.to_vec()
+    fn inputs(&self) -> Vec<String> {
+        self.desc.input_columns()
     }
 
     /// `{"M", "C", "K", "f_c"}` as numpy arrays (SI), as `seatdyn matrices --json`.

@@ -31,7 +31,7 @@ def test_models_and_dof_names_match_the_cli():
     assert seatdyn.models() == listed
     m = seatdyn.load("case3-21")
     assert m.dof_names == cli("matrices", "case3-21", "--json")["dof"]
-    assert m.inputs == ["x0", "z0", "xd0", "zd0"]
+    assert m.inputs == ["x0", "z0", "x0_dot", "z0_dot"]
 
 
 @pytest.mark.parametrize("model", ["case1-21", "case3-21", "boileau-rakheja4-suspension"])

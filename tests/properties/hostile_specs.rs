@@ -72,7 +72,7 @@ const NAMES: &[&str] = &[
     "floor",
     "world",
     "x0",
-    "a_rate",
+    "a_dot",
     "",
     "1abc",
     "a.b",

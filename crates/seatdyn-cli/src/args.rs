@@ -373,7 +373,7 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
   seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
   seatdyn tf case1-21 --input x0 --output head.x")]
     Tf(tf_cmd::Args),
-    /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
+    /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, x0_dot, z0_dot).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]
     Matrices {
         #[command(flatten)]

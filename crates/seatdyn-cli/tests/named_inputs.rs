@@ -16,7 +16,7 @@ fn matrices_name_the_inputs_and_their_rates() {
         .iter()
         .map(|v| v.as_str().unwrap())
         .collect();
-    assert_eq!(names, ["z_front", "z_rear", "z_front_rate", "z_rear_rate"]);
+    assert_eq!(names, ["z_front", "z_rear", "z_front_dot", "z_rear_dot"]);
     assert!(m["f_c"]
         .as_array()
         .unwrap()
@@ -24,7 +24,7 @@ fn matrices_name_the_inputs_and_their_rates() {
         .all(|r| r.as_array().unwrap().len() == 4));
     // A built-in model keeps x0, z0.
     let b = json(&["matrices", "case3-21", "--json"]);
-    assert_eq!(b["inputs"], serde_json::json!(["x0", "z0", "xd0", "zd0"]));
+    assert_eq!(b["inputs"], serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"]));
 }
 
 #[test]

@@ -4,8 +4,32 @@
 use crate::GROUND;
 
 /// Names of the thesis's input vector `X0` (columns of `f_c` of a model that declares no
-/// inputs: the ground moving rigidly in x0 and z0).
-pub const INPUTS: [&str; 4] = ["x0", "z0", "xd0", "zd0"];
+/// inputs: the ground moving rigidly in x0 and z0, then their derivatives, named by
+/// [`derivative_name`]).
+pub const INPUTS: [&str; 4] = ["x0", "z0", "x0_dot", "z0_dot"];
+
+/// The suffix that names a time derivative: `x0_dot` is `ẋ0`, `a_dot` the rate of input
+/// `a` (docs/json.md, "Names").
+pub const DERIVATIVE_SUFFIX: &str = "_dot";
+
+/// The name of the time derivative of the input (or DOF) `name`: `name` + `_dot`. The one
+/// place the spelling is made; `f_c`'s rate columns and every front end use it.
+pub fn derivative_name(name: &str) -> String {
+    format!("{name}{DERIVATIVE_SUFFIX}")
+}
+
+/// The name of one axis of a site or point: `<site>.<axis>` (`seat_pan.z`, `head.x`). The
+/// one place the spelling is made: `tf --output`, `frf`'s site rows, the exports' outputs and
+/// every CSV header built from a site use it; a target language that needs an identifier
+/// mangles it (`seatdyn_export::identifier`: `seat_pan_z`).
+pub fn channel_name(site: &str, axis: &str) -> String {
+    format!("{site}.{axis}")
+}
+
+/// The name `name` is the derivative of, if it is spelled as one (`a_dot` → `a`).
+pub fn derivative_of(name: &str) -> Option<&str> {
+    name.strip_suffix(DERIVATIVE_SUFFIX)
+}
 
 /// What a prescribed input is physically; fixes its unit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -48,7 +72,7 @@ impl InputKind {
 }
 
 /// One named prescribed input `u_j`: column `j` of `f_c` multiplies `u_j`, column `m + j`
-/// its rate `u̇_j` (zero for a force).
+/// its rate `u̇_j` (`NAME_dot`; zero for a force).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInput {
     pub name: String,
@@ -84,5 +108,21 @@ impl ModelInput {
                 force_row: Vec::new(),
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn derivatives_are_spelled_dot_and_read_back() {
+        assert_eq!(derivative_name("a"), "a_dot");
+        assert_eq!(derivative_of("a_dot"), Some("a"));
+        assert_eq!(derivative_of("a"), None);
+        // The defaults' rate columns are the same spelling as a named input's.
+        assert_eq!(INPUTS[2], derivative_name(INPUTS[0]));
+        assert_eq!(INPUTS[3], derivative_name(INPUTS[1]));
+        assert_eq!(channel_name("seat_pan", "z"), "seat_pan.z");
     }
 }

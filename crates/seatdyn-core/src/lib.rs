@@ -36,7 +36,7 @@ pub mod sparse;
 mod sparse_order;
 pub mod suggest;
 pub use element::{Element, ElementKind, Line};
-pub use inputs::{InputKind, ModelInput, INPUTS};
+pub use inputs::{channel_name, derivative_name, derivative_of, InputKind, ModelInput, INPUTS};
 pub use law::{Law, Linearised, Table, STOP_REFERENCE};
 pub use roles::{ParamRole, PartRole, SiteTag, WeightingClass};
 pub use softest::SoftestMode;
@@ -275,14 +275,14 @@ impl ModelDescription {
         self.inputs.iter().position(|u| u.name == name)
     }
 
-    /// Names of the `2m` columns of `f_c`: the inputs, then their rates (`x0, z0, xd0, zd0`
-    /// for a model that declares none; `NAME_rate` otherwise).
+    /// Names of the `2m` columns of `f_c`: the inputs, then their rates (`x0, z0, x0_dot,
+    /// z0_dot` for a model that declares none; `NAME_dot` otherwise).
     pub fn input_columns(&self) -> Vec<String> {
         if self.inputs == ModelInput::defaults() {
             return INPUTS.iter().map(|s| s.to_string()).collect();
         }
         let names = self.inputs.iter().map(|u| u.name.clone());
-        let rates = self.inputs.iter().map(|u| format!("{}_rate", u.name));
+        let rates = self.inputs.iter().map(|u| derivative_name(&u.name));
         names.chain(rates).collect()
     }
 

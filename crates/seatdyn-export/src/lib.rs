@@ -33,9 +33,9 @@ pub mod zip;
 use seatdyn_core::{DofKind, ModelDescription, Param};
 use seatdyn_derive::{Derived, SymMatrix};
 
-/// Names of the columns of `f_c` (the core's `x0, z0, xd0, zd0`): the floor displacements
-/// and their rates.
-pub const F_C_COLUMNS: [&str; 4] = ["x0", "z0", "x0_dot", "z0_dot"];
+/// Names of the columns of `f_c` (the core's [`seatdyn_core::INPUTS`]): the floor
+/// displacements and their rates.
+pub const F_C_COLUMNS: [&str; 4] = seatdyn_core::INPUTS;
 /// Units of [`F_C_COLUMNS`].
 pub const F_C_COLUMN_UNITS: [&str; 4] = ["m", "m", "m/s", "m/s"];
 /// Names of the state-space inputs: the floor displacements only.
@@ -140,7 +140,7 @@ impl<'a> Export<'a> {
                     continue;
                 }
                 out.push(Output {
-                    name: format!("{}_{axis}", s.tag.name()),
+                    name: seatdyn_core::channel_name(s.tag.name(), axis),
                     unit: units::dof(DofKind::X),
                     row,
                     description: format!(
@@ -162,7 +162,12 @@ impl<'a> Export<'a> {
     }
 }
 
-/// A name as an identifier: letters, digits and `_`, not starting with a digit.
+/// A name as an identifier, for the few places a target language needs one (a module or
+/// function name; the collision check of every name): the one mangling rule of the
+/// exports (docs/json.md, "Names"): every character other than an ASCII letter, digit or
+/// `_` becomes `_` (`seat_pan.z` → `seat_pan_z`, `case3-21` → `case3_21`), and `m_` goes
+/// before a name that does not start with a letter. Strings (output names, CSV headers, FMI
+/// structured names, dict keys) keep the name as it is.
 pub fn identifier(name: &str) -> String {
     let mut s: String = name
         .chars()
@@ -237,5 +242,6 @@ mod tests {
     fn identifiers() {
         assert_eq!(identifier("case3-21"), "case3_21");
         assert_eq!(identifier("3dof"), "m_3dof");
+        assert_eq!(identifier("seat_pan.z"), "seat_pan_z");
     }
 }

@@ -106,6 +106,16 @@ fn printable(what: &str, name: &str) -> Result<(), NameError> {
     }
 }
 
+/// Whether `name` is an FMI 2.0 structured name without array subscripts (FMI 2.0.4
+/// §2.2.9: `B-name {"." B-name}`, `B-name = nondigit {digit | nondigit}`, nondigit a letter
+/// or `_`): `seat_pan.z` is the component `z` of `seat_pan`.
+fn fmi_structured(name: &str) -> bool {
+    name.split('.').all(|b| {
+        b.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+            && b.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    })
+}
+
 impl Export<'_> {
     /// Check every name the exports write ([`NameError`] says which and why).
     pub fn check_names(&self) -> Result<(), NameError> {
@@ -129,6 +139,25 @@ impl Export<'_> {
         ] {
             for n in names.iter() {
                 printable(what, n)?;
+                if !fmi_structured(n) {
+                    return Err(NameError(format!(
+                        "{what} `{n}` is not an FMI 2.0 structured name (letters, digits and \
+                         `_`, not starting with a digit, parts joined by `.`); rename it"
+                    )));
+                }
+            }
+        }
+        // Structured names are a hierarchy: `seat_pan.z` makes `seat_pan` a record, which
+        // no scalar may also be called.
+        let all: Vec<&String> = states.iter().chain(&outputs).chain(&params).collect();
+        for n in &all {
+            if let Some(record) = all.iter().find(|m| {
+                m.len() > n.len() && m.starts_with(n.as_str()) && m[n.len()..].starts_with('.')
+            }) {
+                return Err(NameError(format!(
+                    "`{n}` is a name and also the record of `{record}` in the FMU's structured \
+                     names; rename one"
+                )));
             }
         }
         // Within one namespace (states and outputs; parameters), identifiers are distinct.
@@ -153,5 +182,20 @@ impl Export<'_> {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmi_structured;
+
+    #[test]
+    fn structured_names_follow_fmi_2() {
+        for ok in ["x0", "seat_pan.z", "K_sv1", "_a.b_2", "x1_v"] {
+            assert!(fmi_structured(ok), "{ok}");
+        }
+        for bad in ["1x", "a..b", "a.", ".a", "a-b", "der(x)", "seat pan", ""] {
+            assert!(!fmi_structured(bad), "{bad}");
+        }
     }
 }

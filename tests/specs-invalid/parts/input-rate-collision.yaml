@@ -7,6 +7,6 @@ bodies:
   - {name: box, mass: m, cg: [0, 0]}
 inputs:
   z: {kind: displacement, ground: road, axis: z}
-  z_rate: {kind: force, point: box, axis: x}
+  z_dot: {kind: force, point: box, axis: x}
 elements:
   - contact: {name: mount, point: box, to: road, axes: [{name: x, axis: x, k: k}, {name: z, axis: z, k: k}]}

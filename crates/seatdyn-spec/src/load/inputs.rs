@@ -3,6 +3,7 @@
 //! none keeps the default inputs `x0, z0` of the ground.
 
 use super::{at, is_ident, Ctx, Loader, PartWork, Result};
+use seatdyn_core::derivative_of;
 use crate::decl::{InputDecl, S};
 use crate::*;
 use std::collections::HashMap;
@@ -75,12 +76,15 @@ impl<'a, 'r> Ctx<'a, 'r> {
                     ));
                 }
                 if let Some(o) = out.iter().find(|u| {
-                    n.strip_suffix("_rate") == Some(u.name.as_str())
-                        || u.name.strip_suffix("_rate") == Some(n)
+                    derivative_of(n) == Some(u.name.as_str()) || derivative_of(&u.name) == Some(n)
                 }) {
+                    let (input, rate) = match derivative_of(n) {
+                        Some(_) => (o.name.as_str(), n),
+                        None => (n, o.name.as_str()),
+                    };
                     return Err(at(
                         &loc,
-                        format!("input name `{n}` collides with the rate column of input `{}` (`NAME_rate` names each input's rate)", o.name),
+                        format!("input names `{input}` and `{rate}` collide: `{rate}` names the rate column of input `{input}` (`NAME_dot` is each input's derivative); rename one"),
                     ));
                 }
                 let u = self.input(n, d, part, loc)?;
