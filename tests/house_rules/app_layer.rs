@@ -12,6 +12,9 @@ use std::path::Path;
 const CLI_RENDERERS: &[&str] = &[
     "analysis.rs",
     "bio_cmd.rs",
+    "compare_cmd.rs",
+    "export_cmd.rs",
+    "fit_cmd.rs",
     "frf_cmd.rs",
     "iso2631_cmd.rs",
     "matrices_cmd.rs",
@@ -27,9 +30,6 @@ const CLI_RENDERERS: &[&str] = &[
 /// a new command is an app module and a renderer (docs/architecture.md, "Where to add
 /// things"), so a new `*_cmd.rs` must be listed in [`CLI_RENDERERS`].
 const CLI_NOT_YET_MOVED: &[&str] = &[
-    "compare_cmd.rs",
-    "export_cmd.rs",
-    "fit_cmd.rs",
     "optimize_cmd.rs",
     "pareto_cmd.rs",
     "power_cmd.rs",

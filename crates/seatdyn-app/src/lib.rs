@@ -21,6 +21,9 @@ pub mod specs;
 // Commands: one module each, a request and a `Serialize` result (the architecture test
 // checks each has a CLI subcommand and a docs/json.md section).
 pub mod bio;
+pub mod compare;
+pub mod export;
+pub mod fit;
 pub mod frf;
 pub mod iso2631;
 pub mod matrices;

@@ -1,13 +1,12 @@
-//! `seatdyn compare`: a model's biodynamic curve against measured or published targets —
-//! the error measures of `seatdyn::fit::measures` and an overlay figure. Reading the
-//! target files is here; parsing and every computation are in `seatdyn::fit`.
+//! `seatdyn compare`: a model's biodynamic curve against measured or published targets,
+//! computed by `seatdyn_app::compare`; reading the target files, the text table and the
+//! overlay figure are here.
 
 use crate::ModelArgs;
-use seatdyn::fit::measures::{compare, Compared, Comparison};
-use seatdyn::fit::{reference, target_csv, Target};
+use seatdyn::fit::Target;
 use seatdyn::C64;
+use seatdyn_app::compare::Comparison;
 use seatdyn_report::sections::validation;
-use serde_json::{json, Value};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -30,44 +29,21 @@ pub struct Args {
     figure: Option<PathBuf>,
 }
 
-/// The targets named on the command line: built-in curves on `freq`, files read and parsed.
+/// The targets named on the command line: built-in curves on `freq`, files read here and
+/// parsed by the app.
 pub fn load_targets(names: &[String], freq: &str) -> Result<Vec<Target>, String> {
-    let grid = seatdyn_app::grid::parse("--freq", freq)?;
-    let mut out = Vec::new();
-    for n in names {
-        if let Some(t) = reference::builtin(n, &grid).map_err(String::from)? {
-            out.push(t);
-            continue;
-        }
-        let path = std::path::Path::new(n);
-        if !path.exists() {
-            return Err(format!(
-                "--target `{n}`: neither a built-in curve ({}) nor a file",
-                reference::BUILTIN.join(", ")
-            ));
-        }
-        let text = crate::files::read_bounded(path, crate::files::MAX_CSV_BYTES)
-            .map_err(|e| format!("--target {n}: {e}"))?;
-        out.extend(target_csv::parse(n, &text)?);
-    }
-    Ok(out)
+    Ok(seatdyn_app::compare::targets(names, freq, &read_target)?)
 }
 
-/// One comparison as JSON (the contract's keys, then the other measures).
-pub fn comparison_json(c: &Comparison) -> Value {
-    let mut v = json!({
-        "name": c.name,
-        "nrmse": c.nrmse,
-        "nrmse_magnitude": c.nrmse_magnitude,
-        "peak_hz_model": c.peak_hz_model,
-        "peak_hz_target": c.peak_hz_target,
-        "peak_model": c.peak_model,
-        "peak_target": c.peak_target,
-    });
-    if let Some(x) = c.nrmse_complex {
-        v["nrmse_complex"] = json!(x);
+/// A `--target` file's text (`None`: no such file), bounded in size.
+fn read_target(n: &str) -> Result<Option<String>, String> {
+    let path = std::path::Path::new(n);
+    if !path.exists() {
+        return Ok(None);
     }
-    v
+    crate::files::read_bounded(path, crate::files::MAX_CSV_BYTES)
+        .map(Some)
+        .map_err(|e| e.to_string())
 }
 
 /// The comparison table as text.
@@ -122,30 +98,23 @@ pub fn overlay(model: &str, curves: &[(&Target, &[C64])]) -> String {
 pub fn main(a: &Args) -> Result<(), String> {
     let targets = load_targets(&a.targets, &a.freq)?;
     let l = crate::model::load(&a.model.model, &a.model.params)?;
-    let out: Vec<Compared> = compare(&l.desc, &l.params, &targets).map_err(String::from)?;
+    let out = seatdyn_app::compare::run(&l, targets)?;
     if let Some(path) = &a.figure {
-        let curves: Vec<_> = targets
+        let curves: Vec<_> = out
+            .against
             .iter()
-            .zip(&out)
+            .zip(&out.compared)
             .map(|(t, c)| (t, c.model.as_slice()))
             .collect();
-        std::fs::write(path, overlay(&l.desc.name, &curves))
-            .map_err(|e| format!("--figure {}: {e}", path.display()))?;
+        crate::outdir::write_file(path, "--figure", overlay(&out.model, &curves).as_bytes())?;
     }
     if a.json {
-        let v = json!({
-            "model": l.desc.name,
-            "targets": out.iter().map(|c| comparison_json(&c.comparison)).collect::<Vec<_>>(),
-        });
-        return crate::validate::print_json(&v, false);
+        return crate::validate::print_json(&crate::csv_out::value(&out)?, false);
     }
-    let rows: Vec<_> = targets
-        .iter()
-        .zip(out.iter().map(|c| &c.comparison))
-        .collect();
+    let rows: Vec<_> = out.against.iter().zip(&out.targets).collect();
     print!(
         "{}: against the targets\n{}",
-        l.desc.name,
+        out.model,
         comparison_text(&rows)
     );
     Ok(())

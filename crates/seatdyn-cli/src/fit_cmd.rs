@@ -1,13 +1,10 @@
 //! `seatdyn fit`: identify a model's parameters from target curves. Options, file I/O and
-//! rendering only; the fit is `seatdyn::fit::solve::fit`, the written edit
-//! `seatdyn_spec::write_edit`.
+//! rendering only; the fit and the written edit are `seatdyn_app::fit`'s.
 
-use crate::compare_cmd::{comparison_json, load_targets};
+use crate::compare_cmd::load_targets;
 use crate::ModelArgs;
-use seatdyn::design::Variable;
-use seatdyn::fit::solve::{default_variables, fit, Fit, Settings, Weighted};
-use seatdyn_core::ModelDescription;
-use serde_json::{json, Value};
+use seatdyn::fit::solve::Settings;
+use seatdyn_app::fit::{Fit, Request};
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
@@ -48,96 +45,8 @@ pub struct Args {
     write_edit: Option<PathBuf>,
 }
 
-/// `--vary NAME[=LO:HI]`: bounds in SI, or a decade either side of the current value.
-fn variables(desc: &ModelDescription, p: &[f64], vary: &[String]) -> Result<Vec<Variable>, String> {
-    if vary.is_empty() {
-        return Ok(default_variables(desc, p));
-    }
-    vary.iter()
-        .map(|s| {
-            let (name, range) = match s.split_once('=') {
-                Some((n, r)) => (n.trim(), Some(r)),
-                None => (s.trim(), None),
-            };
-            let i = desc.param_index(name).ok_or_else(|| {
-                format!("--vary: model `{}` has no parameter `{name}`", desc.name)
-            })?;
-            let (lower, upper) = match range {
-                Some(r) => {
-                    let (lo, hi) = r
-                        .split_once(':')
-                        .ok_or_else(|| format!("--vary {s}: expected NAME=LO:HI"))?;
-                    let num = |t: &str| {
-                        t.trim()
-                            .parse::<f64>()
-                            .map_err(|_| format!("--vary {s}: `{t}` is not a number"))
-                    };
-                    (num(lo)?, num(hi)?)
-                }
-                None if p[i] > 0.0 => (p[i] / 10.0, p[i] * 10.0),
-                None => {
-                    return Err(format!(
-                        "--vary {name}: its value is {}; give bounds as {name}=LO:HI",
-                        p[i]
-                    ))
-                }
-            };
-            Ok(Variable {
-                param: name.to_string(),
-                lower,
-                upper,
-            })
-        })
-        .collect()
-}
-
-fn check(a: &Args) -> Result<(), String> {
-    if !a.weights.is_empty() && a.weights.len() != a.targets.len() {
-        return Err(format!(
-            "--weight: {} weights for {} targets; give one per --target, or none",
-            a.weights.len(),
-            a.targets.len()
-        ));
-    }
-    if let Some(w) = a.weights.iter().find(|w| !(**w > 0.0 && w.is_finite())) {
-        return Err(format!(
-            "--weight {w}: a weight must be positive and finite"
-        ));
-    }
-    crate::validate::optimizer(a.population, a.generations.max(1), 1)?;
-    Ok(())
-}
-
-fn to_json(name: &str, f: &Fit, wall_s: f64) -> Value {
-    let params: serde_json::Map<String, Value> = f
-        .estimates
-        .iter()
-        .map(|e| (e.name.clone(), json!(e.value)))
-        .collect();
-    let ci: serde_json::Map<String, Value> = f
-        .estimates
-        .iter()
-        .map(|e| (e.name.clone(), json!(e.ci95)))
-        .collect();
-    json!({
-        "model": name,
-        "names": f.estimates.iter().map(|e| &e.name).collect::<Vec<_>>(),
-        "params": params,
-        "ci95": ci,
-        "correlation": f.correlation,
-        "undetermined": f.estimates.iter().filter(|e| !e.determined).map(|e| &e.name).collect::<Vec<_>>(),
-        "residual": f.residual,
-        "residual_before": f.residual_before,
-        "dof": f.dof,
-        "targets": f.targets.iter().map(comparison_json).collect::<Vec<_>>(),
-        "warnings": f.warnings,
-        "evaluations": f.evaluations,
-        "jacobians": f.jacobians,
-        "wall_s": wall_s,
-    })
-}
-
-fn text(name: &str, start: &[f64], f: &Fit, wall_s: f64) -> String {
+fn text(fit: &Fit) -> String {
+    let (name, start, f, wall_s) = (&fit.model, &fit.start, &fit.solved, fit.wall_s);
     let mut s = format!(
         "{name}: {} parameters fitted to {} residuals (residual {:.6e}, before {:.6e})\n\
          {:<12} {:>13} {:>13} {:>13} {:>13}  determined\n",
@@ -186,91 +95,47 @@ fn relocate(p: &Path) -> String {
     }
 }
 
-fn write_edit(
-    out: &Path,
-    model: &str,
-    l: &crate::model::Loaded,
-    f: &Fit,
-    targets: &[String],
-) -> Result<(), String> {
-    let desc = &l.desc;
-    let path = PathBuf::from(seatdyn_app::specs::path_of(model));
-    let read = seatdyn_app::specs::for_model(model, &crate::files::read_spec);
-    // The fitted values, and the --param overrides the fit ran with.
-    let values: Vec<_> = desc
-        .params
-        .iter()
-        .zip(&l.params)
-        .filter_map(|(p, &v0)| {
-            let fitted = f
-                .estimates
-                .iter()
-                .find(|e| e.name == p.name)
-                .map(|e| e.value);
-            let value = fitted.or((v0 != p.default).then_some(v0))?;
-            Some(seatdyn_spec::write_edit::NewValue {
-                name: p.name.clone(),
-                part: p.part.clone(),
-                value,
-                unit: p.role.si_unit().to_string(),
-            })
-        })
-        .collect();
-    let name = format!("{}-fit", desc.name);
-    let header = format!(
-        "{} with {} fitted to {} by `seatdyn fit` (residual {:e}).\nPart files of a built-in model are named by their repository path: seatdyn reads its\nembedded copy when no such file is on disk.",
-        desc.name,
-        values.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", "),
-        targets.join(", "),
-        f.residual
-    );
-    let text =
-        seatdyn_spec::write_edit::parameter_edit(&path, &*read, &relocate, &name, &header, &values)
-            .map_err(|e| e.to_string())?;
-    std::fs::write(out, text).map_err(|e| format!("--write-edit {}: {e}", out.display()))
-}
-
 pub fn main(a: &Args) -> Result<(), String> {
-    check(a)?;
     let l = crate::model::load(&a.model.model, &a.model.params)?;
     let mut targets = Vec::new();
-    for (k, t) in a.targets.iter().enumerate() {
-        let weight = a.weights.get(k).copied().unwrap_or(1.0);
-        for target in load_targets(std::slice::from_ref(t), &a.freq)? {
-            targets.push(Weighted { target, weight });
-        }
+    for t in &a.targets {
+        targets.push(load_targets(std::slice::from_ref(t), &a.freq)?);
     }
-    let vars = variables(&l.desc, &l.params, &a.vary)?;
-    let start: Vec<f64> = vars
-        .iter()
-        .map(|v| l.params[l.desc.param_index(&v.param).expect("checked")])
-        .collect();
     let settings = Settings {
         seed: a.seed,
         population: a.population,
         generations: a.generations,
         ..Settings::default()
     };
+    let req = Request::new(&l, targets, &a.weights, &a.vary, settings)?;
     crate::progress::phase(
         a.quiet,
         &format!(
             "fit: differential evolution ({} generations) then Levenberg-Marquardt over {} parameters...",
             a.generations,
-            vars.len()
+            req.vars.len()
         ),
     );
-    let t0 = std::time::Instant::now();
-    let f = fit(&l.desc, &l.params, &targets, &vars, &settings).map_err(String::from)?;
-    let wall_s = t0.elapsed().as_secs_f64();
+    let f = seatdyn_app::fit::run(&l, &req)?;
     if let Some(out) = &a.write_edit {
-        write_edit(out, &a.model.model, &l, &f, &a.targets)?;
+        let text = seatdyn_app::fit::edit_text(
+            &a.model.model,
+            &l,
+            &f,
+            &a.targets,
+            &crate::files::read_spec,
+            &relocate,
+        )?;
+        let sources = seatdyn_app::export::sources(&a.model.model, &crate::files::read_spec)?;
+        crate::outdir::refuse_sources(out, "--write-edit", &sources)?;
+        crate::outdir::write_file(out, "--write-edit", text.as_bytes())?;
     }
     if a.json {
         for w in &f.warnings {
             eprintln!("warning: {w}");
         }
-        return crate::validate::print_json(&to_json(&l.desc.name, &f, wall_s), false);
+        return crate::validate::print_json(&crate::csv_out::value(&f)?, false);
     }
-    print!("{}", text(&l.desc.name, &start, &f, wall_s));
+    print!("{}", text(&f));
     Ok(())
 }

@@ -1,17 +1,7 @@
-//! `seatdyn matrices`: M, C, K, f_c and the state space, as JSON or aligned text; and the
-//! JSON form of a matrix, shared with the JSON export.
+//! `seatdyn matrices`: M, C, K, f_c and the state space, as JSON or aligned text.
 
 use crate::validate;
 use crate::{model, ModelArgs};
-use serde_json::{json, Value};
-
-pub fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
-            .collect(),
-    )
-}
 
 fn print_matrix(name: &str, m: &nalgebra::DMatrix<f64>, rows_names: &[String], cols: &[String]) {
     println!("{name}:");

@@ -10,7 +10,10 @@ fn matrices_json_has_the_documented_shape() {
     let v = json(&["matrices", "case3-21", "--json"]);
     let dof = v["dof"].as_array().unwrap();
     assert_eq!(dof.len(), 20);
-    assert_eq!(v["inputs"], serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"]));
+    assert_eq!(
+        v["inputs"],
+        serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"])
+    );
     for m in ["M", "C", "K"] {
         assert_eq!(v[m].as_array().unwrap().len(), 20);
         assert_eq!(v[m][0].as_array().unwrap().len(), 20);

@@ -426,8 +426,8 @@ fn fmu_validates_and_its_sine_response_matches_frf() {
     std::fs::write(dir.join("sim.py"), FMPY).unwrap();
     // The thesis's Case 3 and a literature occupant; a changed stiffness as a tunable parameter.
     for (model, f_hz, dofs, start) in [
-        ("case3-21", 4.0, "z4,x1,z_st,seat_pan_z,backrest_x", None),
-        ("boileau-rakheja4-suspension", 2.5, "z1,z3,seat_pan_z", None),
+        ("case3-21", 4.0, "z4,x1,z_st,seat_pan.z,backrest.x", None),
+        ("boileau-rakheja4-suspension", 2.5, "z1,z3,seat_pan.z", None),
         ("case3-21", 2.0, "z4,z_st", Some(("K_sv1", 4000.0))),
     ] {
         let fmu = dir.join(format!("{}.fmu", seatdyn_module(model)));

@@ -24,7 +24,10 @@ fn matrices_name_the_inputs_and_their_rates() {
         .all(|r| r.as_array().unwrap().len() == 4));
     // A built-in model keeps x0, z0.
     let b = json(&["matrices", "case3-21", "--json"]);
-    assert_eq!(b["inputs"], serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"]));
+    assert_eq!(
+        b["inputs"],
+        serde_json::json!(["x0", "z0", "x0_dot", "z0_dot"])
+    );
 }
 
 #[test]

@@ -24,6 +24,7 @@ use crate::zip::{archive, Entry, TooLarge};
 use crate::Export;
 
 /// What goes into an FMU before compilation.
+#[derive(Clone, Debug)]
 pub struct Sources {
     /// The model identifier: the C file's stem and the shared library's name.
     pub id: String,

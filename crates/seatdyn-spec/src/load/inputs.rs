@@ -3,9 +3,9 @@
 //! none keeps the default inputs `x0, z0` of the ground.
 
 use super::{at, is_ident, Ctx, Loader, PartWork, Result};
-use seatdyn_core::derivative_of;
 use crate::decl::{InputDecl, S};
 use crate::*;
+use seatdyn_core::derivative_of;
 use std::collections::HashMap;
 
 impl<'r> Loader<'r> {
