@@ -1,9 +1,11 @@
 //! `seatdyn export`: the model for another tool (Octave/MATLAB, Python, an FMI 2.0 FMU, JSON,
-//! CSV), computed by `seatdyn_app::export`; this module writes the files (atomically, never
-//! over a file the model was read from) and, for an FMU, compiles its C source with the
-//! system's C compiler.
+//! CSV). `seatdyn_app::export` validates the request and derives the model; this module
+//! renders it with `seatdyn-export`'s emitters, writes the files (atomically, never over a
+//! file the model was read from) and, for an FMU, compiles its C source with the system's C
+//! compiler.
 
-use seatdyn_app::export::{Exported, FmuBuild, Format, Request};
+use seatdyn_app::export::{Exportable, Format, Request};
+use seatdyn_export::{document, fmu, matlab, python, tables, Export};
 use std::path::{Path, PathBuf};
 
 /// Export `model` (with `--param` overrides as the defaults) as `format` into `out`; returns
@@ -20,45 +22,54 @@ pub fn run(
         format: Format::parse(format)?,
         gravity: crate::model::gravity_requested(),
     };
-    let e = seatdyn_app::export::run(&req, &crate::files::read_spec)?;
-    write_all(&e, out)
+    let x = seatdyn_app::export::run(&req, &crate::files::read_spec)?;
+    let e = Export {
+        derived: &x.derived,
+        values: x.values.clone(),
+        generator: x.generator.clone(),
+    };
+    e.check_names()
+        .map_err(|err| format!("--format {format}: {err}"))?;
+    write_all(&x, &e, out)
 }
 
-fn write_all(e: &Exported, out: &Path) -> Result<Vec<PathBuf>, String> {
-    let sources = &e.sources;
-    match e.format {
+fn write_all(x: &Exportable, e: &Export, out: &Path) -> Result<Vec<PathBuf>, String> {
+    let sources = &x.sources;
+    let m = e.module_name();
+    match x.format {
         Format::Matlab => {
             if out == Path::new("-") {
                 return Err("--out: matlab writes three function files; name a folder".into());
             }
             std::fs::create_dir_all(out)
                 .map_err(|err| format!("--out {}: {err}", out.display()))?;
-            e.files
-                .iter()
-                .map(|f| write(&out.join(&f.name), &f.bytes, sources))
+            matlab::files(e)
+                .into_iter()
+                .map(|(name, text)| write(&out.join(name), text.as_bytes(), sources))
                 .collect()
         }
+        Format::Python => emit(
+            out,
+            &format!("{m}.py"),
+            python::module(e).as_bytes(),
+            sources,
+        ),
         Format::Json => {
-            let json = e.json.as_ref().expect("a json export has its content");
-            let text = serde_json::to_string_pretty(json).map_err(|err| err.to_string())?;
-            emit(
-                out,
-                &format!("{}.json", e.module),
-                format!("{text}\n").as_bytes(),
-                sources,
-            )
+            let text = serde_json::to_string_pretty(&document::document(e))
+                .map_err(|err| err.to_string())?;
+            let bytes = format!("{text}\n");
+            emit(out, &format!("{m}.json"), bytes.as_bytes(), sources)
         }
-        Format::Python | Format::Csv => {
-            let f = &e.files[0];
-            emit(out, &f.name, &f.bytes, sources)
+        Format::Csv => {
+            let text = tables::csv(&tables::tables(e));
+            emit(out, &format!("{m}.csv"), text.as_bytes(), sources)
         }
         Format::Fmu => {
             if out == Path::new("-") {
                 return Err("--out: an FMU is a binary archive; name a file".into());
             }
-            let build = e.fmu.as_ref().expect("an fmu export has its sources");
-            let bytes = build_fmu(build)?;
-            let path = target(out, &build.file_name());
+            let bytes = build_fmu(e)?;
+            let path = target(out, &format!("{m}.fmu"));
             write(&path, &bytes, sources).map(|p| vec![p])
         }
     }
@@ -97,12 +108,12 @@ fn write(path: &Path, bytes: &[u8], sources: &[String]) -> Result<PathBuf, Strin
     Ok(path.to_path_buf())
 }
 
-/// The FMU: C source and description from `seatdyn_app::export`, the library compiled by
-/// `cc` (or `$CC`) in a temporary folder.
-fn build_fmu(build: &FmuBuild) -> Result<Vec<u8>, String> {
-    let src = &build.sources;
+/// The FMU: C source and description from `seatdyn-export`, the library compiled by `cc`
+/// (or `$CC`) in a temporary folder.
+fn build_fmu(e: &Export) -> Result<Vec<u8>, String> {
+    let src = fmu::sources(e);
     let os = std::env::consts::OS;
-    let ext = FmuBuild::library_extension(os);
+    let ext = fmu::library_extension(os);
     let dir = std::env::temp_dir().join(format!(
         "seatdyn-fmu-{}-{}",
         std::process::id(),
@@ -111,12 +122,14 @@ fn build_fmu(build: &FmuBuild) -> Result<Vec<u8>, String> {
             .map_or(0, |d| d.as_nanos())
     ));
     std::fs::create_dir_all(&dir).map_err(|err| format!("{}: {err}", dir.display()))?;
-    let result = compile(src, &dir, ext);
+    let result = compile(&src, &dir, ext);
     let _ = std::fs::remove_dir_all(&dir);
-    Ok(build.package(os, result?)?)
+    let library = result?;
+    fmu::package(&src, &fmu::platform(os, usize::BITS as usize), ext, library)
+        .map_err(|_| "the FMU would exceed the ZIP format's 4 GiB".to_string())
 }
 
-fn compile(src: &seatdyn_export::fmu::Sources, dir: &Path, ext: &str) -> Result<Vec<u8>, String> {
+fn compile(src: &fmu::Sources, dir: &Path, ext: &str) -> Result<Vec<u8>, String> {
     let c = dir.join(format!("{}.c", src.id));
     let lib = dir.join(format!("{}.{ext}", src.id));
     std::fs::write(&c, &src.c_source).map_err(|err| format!("{}: {err}", c.display()))?;

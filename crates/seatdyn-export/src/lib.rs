@@ -20,8 +20,10 @@
 //! - [`matlab`]: Octave/MATLAB function files;
 //! - [`python`]: a numpy-only Python module;
 //! - [`fmu`]: FMI 2.0 C source and `modelDescription.xml`, and [`zip`] to package them;
-//! - [`tables`]: the numeric matrices and state space with names and units, and their CSV.
+//! - [`tables`]: the numeric matrices and state space with names and units, and their CSV;
+//! - [`document`]: the JSON export's content as a `Serialize` value.
 
+pub mod document;
 pub mod fmu;
 pub mod matlab;
 pub mod names;
