@@ -1,5 +1,5 @@
 //! The JSON export's content as a `Serialize` value (`export --format json`; docs/json.md,
-//! "seatdyn export --format json"): names, units, parameters, the numeric `M, C, K, f_c`,
+//! "export"): names, units, parameters, the numeric `M, C, K, f_c`,
 //! the state space and the symbolic entries. The front end picks the encoder.
 
 use crate::{tables, Export, F_C_COLUMNS, F_C_COLUMN_UNITS, INPUT_NAMES, INPUT_UNITS};
@@ -71,7 +71,7 @@ pub struct StateSpace {
     pub outputs: Vec<String>,
 }
 
-/// `export --format json` (docs/json.md, "seatdyn export --format json").
+/// `export --format json` (docs/json.md, "export").
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Document {
     pub model: String,
