@@ -18,10 +18,10 @@ pub fn derivative_name(name: &str) -> String {
     format!("{name}{DERIVATIVE_SUFFIX}")
 }
 
-/// The name of one axis of a site or point: `<site>.<axis>` (`seat_pan.z`, `head.x`). The
-/// one place the spelling is made: `tf --output`, `frf`'s site rows, the exports' outputs and
-/// every CSV header built from a site use it; a target language that needs an identifier
-/// mangles it (`seatdyn_export::identifier`: `seat_pan_z`).
+/// The name of one axis of a site or point: `<site>.<axis>` (`seat_pan.z`, `head.x`;
+/// docs/json.md, "Names"), as `tf --output` reads it (`seatdyn::transfer::output_row`) and
+/// the exports' outputs write it; a target language that needs an identifier mangles it
+/// (`seatdyn_export::identifier`: `seat_pan_z`).
 pub fn channel_name(site: &str, axis: &str) -> String {
     format!("{site}.{axis}")
 }

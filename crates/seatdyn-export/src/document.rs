@@ -114,26 +114,10 @@ fn strings(s: &[&str]) -> Vec<String> {
     s.iter().map(|s| s.to_string()).collect()
 }
 
-/// The JSON export's content.
-pub fn document(e: &Export) -> Document {
+/// `M`, `C`, `K`, `f_c` as `Σ coef · param`, by name.
+fn symbolic(e: &Export) -> Named<Symbolic> {
     let desc = e.desc();
-    let outputs = e.outputs();
-    let tables = tables::tables(e);
-    let table = |name: &str| {
-        rows(
-            &tables
-                .iter()
-                .find(|t| t.name == name)
-                .expect("every table is built")
-                .values,
-        )
-    };
-    let units = tables
-        .iter()
-        .map(|t| (t.name.to_string(), t.units.clone()))
-        .collect();
-    let symbolic = e
-        .symbolic()
+    e.symbolic()
         .into_iter()
         .map(|(name, sym)| {
             let entries = sym
@@ -159,7 +143,28 @@ pub fn document(e: &Export) -> Document {
             };
             (name.to_string(), s)
         })
+        .collect()
+}
+
+/// The JSON export's content.
+pub fn document(e: &Export) -> Document {
+    let desc = e.desc();
+    let outputs = e.outputs();
+    let tables = tables::tables(e);
+    let table = |name: &str| {
+        rows(
+            &tables
+                .iter()
+                .find(|t| t.name == name)
+                .expect("every table is built")
+                .values,
+        )
+    };
+    let units = tables
+        .iter()
+        .map(|t| (t.name.to_string(), t.units.clone()))
         .collect();
+    let symbolic = symbolic(e);
     let out_names: Vec<String> = outputs.iter().map(|o| o.name.clone()).collect();
     Document {
         model: desc.name.clone(),
