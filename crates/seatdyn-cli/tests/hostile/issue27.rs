@@ -434,6 +434,13 @@ fn i12_export_refuses_names_its_targets_cannot_carry() {
         &["export", &clash, "--format", "csv", "--out", "-"],
         "are both `a_b` as identifiers",
     );
+    // FMI 2.0 structured names (docs/json.md, "Names"): `a.b` makes `a` a record, which a
+    // scalar of the same name cannot also be.
+    let record = write("record", "box", "a, a.b");
+    refused(
+        &["export", &record, "--format", "fmu", "--out", "-"],
+        "`a` is a name and also the record of `a.b`",
+    );
     let fine = write("fine", "box", "bx, bz");
     let (code, out, err) = run(&["export", &fine, "--format", "python", "--out", "-"]);
     assert_eq!(code, 0, "{err}");
