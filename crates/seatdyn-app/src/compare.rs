@@ -94,3 +94,28 @@ pub fn run(s: &Session, targets: Vec<Target>) -> Result<Compare> {
         compared,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn targets_come_from_the_builtins_or_the_reader_and_errors_name_the_option() {
+        let none = |_: &str| Ok(None);
+        let t = targets(&["iso5982-stht".into()], "1:4:1", &none).unwrap();
+        assert_eq!(t.len(), 1);
+        assert_eq!(t[0].freq_hz, [1.0, 2.0, 3.0, 4.0]);
+        let e = targets(&["nope.csv".into()], "1:4:1", &none).unwrap_err();
+        assert_eq!(e.option_name(), Some("--target"));
+        assert!(e.to_string().contains("neither a built-in curve"), "{e}");
+        let denied = |_: &str| Err("permission denied".to_string());
+        let e = targets(&["t.csv".into()], "1:4:1", &denied).unwrap_err();
+        assert_eq!(e.to_string(), "--target t.csv: permission denied");
+        // A file's text is parsed by the runtime's reader: two curves from one file.
+        let text = "freq_hz,stht_zz_mag,apparent_mass_kg_mag\n1,1.1,60\n2,1.3,70\n";
+        let read = |_: &str| Ok(Some(text.to_string()));
+        let t = targets(&["m.csv".into()], "1:4:1", &read).unwrap();
+        assert_eq!(t.len(), 2);
+        assert_eq!(t[0].freq_hz, [1.0, 2.0]);
+    }
+}

@@ -172,3 +172,47 @@ fn exportable(model: &str, derived: &seatdyn_derive::Derived, session: &Session)
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn no_disk(p: &Path) -> std::io::Result<String> {
+        Err(std::io::Error::other(format!("no disk: {}", p.display())))
+    }
+
+    #[test]
+    fn requests_are_checked_and_a_built_in_derives_with_its_sources() {
+        let e = Format::parse("pdf").unwrap_err();
+        assert_eq!(e.option_name(), Some("--format"));
+        assert!(e.to_string().contains(FORMATS), "{e}");
+        let req = |format, gravity| Request {
+            model: "case3-21",
+            params: &[],
+            format,
+            gravity,
+        };
+        let e = run(&req(Format::Fmu, true), &no_disk).unwrap_err();
+        assert_eq!(e.option_name(), Some("--gravity"));
+        let x = run(&req(Format::Json, false), &no_disk).unwrap();
+        assert_eq!(x.format, Format::Json);
+        assert_eq!(x.derived.description.n_dof(), 20);
+        assert_eq!(x.values, x.derived.description.defaults());
+        assert!(
+            x.sources.iter().any(|s| s.ends_with("human.yaml")),
+            "{:?}",
+            x.sources
+        );
+        let params = ["K_sv1=4000".to_string()];
+        let x = run(
+            &Request {
+                params: &params,
+                ..req(Format::Csv, false)
+            },
+            &no_disk,
+        )
+        .unwrap();
+        let i = x.derived.description.param_index("K_sv1").unwrap();
+        assert_eq!(x.values[i], 4000.0);
+    }
+}

@@ -225,3 +225,20 @@ pub fn edit_text(
     seatdyn_spec::write_edit::parameter_edit(&path, &*read, relocate, &name, &header, &values)
         .map_err(|e| Error::Spec(e.to_string()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weights_default_to_one_and_are_checked_against_the_targets() {
+        assert_eq!(weights(&[], 3).unwrap(), [1.0, 1.0, 1.0]);
+        assert_eq!(weights(&[2.0, 0.5], 2).unwrap(), [2.0, 0.5]);
+        let e = weights(&[1.0], 2).unwrap_err();
+        assert_eq!(e.option_name(), Some("--weight"));
+        assert!(e.to_string().contains("1 weights for 2 targets"), "{e}");
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(weights(&[bad], 1).is_err(), "{bad}");
+        }
+    }
+}
