@@ -1,19 +1,9 @@
-//! `seatdyn matrices`: M, C, K, f_c and the state space, as JSON or aligned text; and the
-//! JSON form of a matrix, shared with the JSON export.
+//! `seatdyn matrices`: M, C, K, f_c and the state space, as JSON or aligned text.
 
 use crate::{model, ModelArgs};
 use crate::{stdout, validate};
 use seatdyn_app::matrices::{Matrices, Matrix};
-use serde_json::{json, Value};
 use std::io::Write;
-
-pub fn rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
-            .collect(),
-    )
-}
 
 /// One matrix as aligned text, a row at a time.
 fn print_matrix(
