@@ -17,9 +17,13 @@ const CLI_RENDERERS: &[&str] = &[
     "matrices_cmd.rs",
     "model.rs",
     "models_cmd.rs",
+    "optimize_cmd.rs",
+    "pareto_cmd.rs",
     "ride_cmd.rs",
+    "robust_cmd.rs",
     "seat_test_cmd.rs",
     "statics_cmd.rs",
+    "sweep_cmd.rs",
     "tf_cmd.rs",
 ];
 
@@ -30,12 +34,8 @@ const CLI_NOT_YET_MOVED: &[&str] = &[
     "compare_cmd.rs",
     "export_cmd.rs",
     "fit_cmd.rs",
-    "optimize_cmd.rs",
-    "pareto_cmd.rs",
     "power_cmd.rs",
-    "robust_cmd.rs",
     "simulate_cmd.rs",
-    "sweep_cmd.rs",
 ];
 
 /// Python files with a runtime call left, and why; may only shrink.
@@ -157,7 +157,7 @@ fn the_cli_renders_what_the_app_computes() {
         }
     }
     // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 9);
+    assert!(CLI_NOT_YET_MOVED.len() <= 5);
 }
 
 #[test]

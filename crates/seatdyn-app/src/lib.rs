@@ -31,6 +31,7 @@ pub mod power;
 pub mod ride;
 pub mod seat_test;
 pub mod statics;
+pub mod sweep;
 pub mod tf;
 
 pub use error::{Error, Result};

@@ -194,7 +194,7 @@ pub(crate) enum Command {
     /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
     /// variables) on every core: the best one, and every design as CSV.
     #[command(
-        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --csv designs.csv\n  seatdyn sweep case3-21 --samples 1000000 --unconstrained --quiet\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
+        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --out designs.csv\n  seatdyn sweep case3-21 --samples 1000000 --unconstrained --quiet\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
     )]
     Sweep(sweep_cmd::Args),
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the

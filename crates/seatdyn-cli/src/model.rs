@@ -20,8 +20,6 @@ pub fn gravity_requested() -> bool {
 /// A model ready for analysis: its description and parameter vector (SI).
 pub type Loaded = Session;
 
-pub use seatdyn_app::session::ONE_OPERATING_POINT;
-
 /// Load through the application layer and show what it noted.
 pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
     let req = LoadRequest {
@@ -92,14 +90,6 @@ pub fn load_reference(arg: &str, overrides: &[String]) -> Result<Loaded, String>
         reference: true,
         ..Default::default()
     })
-}
-
-/// Mark a design study's JSON with [`ONE_OPERATING_POINT`] when the model is loaded under
-/// gravity (key `linearised_about`).
-pub fn mark_operating_point(l: &Loaded, out: &mut serde_json::Value) {
-    if l.desc.operating_point.is_some() {
-        out["linearised_about"] = serde_json::json!(ONE_OPERATING_POINT);
-    }
 }
 
 /// A link that resolves to nothing (a loop, a missing target) is said to be one, not

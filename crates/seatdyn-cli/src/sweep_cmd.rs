@@ -1,13 +1,9 @@
-//! `seatdyn sweep`: every design of a Sobol, Latin-hypercube or grid plan over the design
-//! variables, evaluated on all cores; the best design, and optionally every design as CSV.
+//! `seatdyn sweep`: its clap options, where every design's CSV row goes (stdout with
+//! `--csv`, a file written whole with `--out FILE`) and the summary; the plan, the
+//! evaluations and every number are `seatdyn_app::sweep`'s.
 
-use crate::model::Loaded;
-use seatdyn::design::{SeatProblem, Variable};
-use seatdyn::power::absorbed_power;
-use seatdyn::sweep::sampling::{Design, Plan};
-use seatdyn::sweep::{sweep, Mode, Record, Summary};
-use serde_json::{json, Map, Value};
-use std::time::Instant;
+use seatdyn_app::sweep;
+use std::io::Write as _;
 
 /// `seatdyn sweep`'s options.
 #[derive(clap::Args)]
@@ -60,9 +56,14 @@ pub struct Args {
     /// Worker threads (0: every core).
     #[arg(long, default_value_t = 0)]
     threads: usize,
-    /// Write every design and its figures to this CSV file, in design order.
+    /// Print every design and its figures as CSV on stdout, in design order (the summary
+    /// goes to stderr). `--csv FILE` is the old spelling of `--out FILE` (deprecated).
+    #[arg(long, value_name = "FILE", num_args = 0..=1)]
+    csv: Option<Option<String>>,
+    /// Write every design and its figures to this CSV file, in design order (written whole
+    /// or not at all: an interrupted sweep leaves an old FILE as it was).
     #[arg(long, value_name = "FILE")]
-    csv: Option<String>,
+    out: Option<String>,
     /// No progress on stderr.
     #[arg(long)]
     quiet: bool,
@@ -70,364 +71,159 @@ pub struct Args {
     json: bool,
 }
 
-/// Loads the model and runs the sweep.
+/// Where every design goes.
+enum Rows<'a> {
+    None,
+    Stdout,
+    /// A file, and the option that named it (for its errors).
+    File(&'a str, &'static str),
+}
+
+/// `--csv`, `--csv FILE` (deprecated) and `--out FILE`.
+fn rows(a: &Args) -> Result<Rows<'_>, String> {
+    match (&a.csv, &a.out) {
+        (Some(_), Some(_)) => Err(
+            "--csv prints every design on stdout and --out FILE writes them to FILE: give one"
+                .into(),
+        ),
+        (Some(Some(path)), None) => {
+            eprintln!("note: `--csv FILE` is deprecated; write `--out {path}`");
+            Ok(Rows::File(path, "--csv"))
+        }
+        (Some(None), None) if a.json => {
+            Err("--csv prints every design as CSV on stdout, --json prints the summary: give one (or --out FILE --json)".into())
+        }
+        (Some(None), None) => Ok(Rows::Stdout),
+        (None, Some(path)) => Ok(Rows::File(path, "--out")),
+        (None, None) => Ok(Rows::None),
+    }
+}
+
+/// Loads the model, runs the sweep (`seatdyn_app::sweep`) and shows it.
 pub fn main(a: &Args) -> Result<(), String> {
-    crate::validate::amplitude("--input", &a.input)?;
+    let rows = rows(a)?;
+    seatdyn_app::bounds::amplitude("--input", &a.input)?;
     let l = crate::model::load(&a.model, &a.params)?;
-    run(&l, a)
-}
-
-/// Largest Latin hypercube, in designs × variables (4 bytes each).
-const MAX_LHS_CELLS: u64 = 250_000_000;
-/// Most worker threads.
-const MAX_THREADS: usize = 256;
-
-/// Most designs one sweep evaluates.
-const MAX_SAMPLES: u64 = 1 << 32;
-
-/// `--vary NAME=LO:HI[:N]`: the variables and, per variable, its grid level count if given.
-fn variables(l: &Loaded, vary: &[String]) -> Result<(Vec<Variable>, Vec<Option<usize>>), String> {
-    let mut plain = Vec::new();
-    let mut levels = Vec::new();
-    for v in vary {
-        let (name, range) = v
-            .split_once('=')
-            .ok_or_else(|| format!("--vary `{v}`: expected NAME=LOWER:UPPER[:LEVELS]"))?;
-        let parts: Vec<&str> = range.split(':').collect();
-        match parts.len() {
-            2 => levels.push(None),
-            3 => {
-                let n: usize = parts[2]
-                    .parse()
-                    .ok()
-                    .filter(|n| (1..=1_000_000).contains(n))
-                    .ok_or_else(|| {
-                        format!(
-                            "--vary {name}: `{}` is not a level count from 1 to 1000000",
-                            parts[2]
-                        )
-                    })?;
-                levels.push(Some(n));
-            }
-            _ => return Err(format!("--vary `{v}`: expected NAME=LOWER:UPPER[:LEVELS]")),
-        }
-        plain.push(format!("{name}={}:{}", parts[0], parts[1]));
-    }
-    let vars = crate::optimize_cmd::variables(l, &plain)?;
-    if levels.is_empty() {
-        levels = vec![None; vars.len()];
-    }
-    Ok((vars, levels))
-}
-
-/// The plan: `--design`, or a grid when some `--vary` gives its levels, else Latin hypercube.
-fn plan(r: &Args, levels: &[Option<usize>]) -> Result<Plan, String> {
-    if !(1..=MAX_SAMPLES).contains(&r.samples) {
-        return Err(format!(
-            "--samples must be from 1 to {MAX_SAMPLES}, got {}",
-            r.samples
-        ));
-    }
-    let n = r.samples as usize;
-    let any_levels = levels.iter().any(Option::is_some);
-    let kind = r
-        .design
-        .as_deref()
-        .unwrap_or(if any_levels { "grid" } else { "lhs" });
-    if any_levels && kind != "grid" {
-        return Err(format!(
-            "--vary NAME=LO:HI:LEVELS sets grid levels; they do not apply to --design {kind}"
-        ));
-    }
-    match kind {
-        "lhs" => Ok(Plan::Lhs { n, seed: r.seed }),
-        "sobol" => Ok(Plan::Sobol { n }),
-        "grid" => {
-            let d = levels.len() as f64;
-            let default = ((r.samples as f64).powf(1.0 / d).floor() as usize).max(2);
-            Ok(Plan::Grid {
-                levels: levels.iter().map(|l| l.unwrap_or(default)).collect(),
-            })
-        }
-        _ => Err(format!("--design `{kind}`: use lhs, sobol or grid")),
-    }
-}
-
-fn plan_name(p: &Plan) -> &'static str {
-    match p {
-        Plan::Lhs { .. } => "lhs",
-        Plan::Sobol { .. } => "sobol",
-        Plan::Grid { .. } => "grid",
-    }
-}
-
-pub fn run(l: &Loaded, r: &Args) -> Result<(), String> {
-    if r.objective != "power" {
-        return Err(format!(
-            "--objective `{}`: the sweep's objective is `power` (the tone-sum absorbed power of `seatdyn power`)",
-            r.objective
-        ));
-    }
-    let opts =
-        crate::analysis::power_options(l, &r.input, r.weighted, "thesis", "independent", &[])?;
-    let grid = crate::analysis::parse_grid(&r.freq)?;
-    let (vars, levels) = variables(l, &r.vary)?;
-    crate::validate::design_box(l, &vars)?;
-    let plan = plan(r, &levels)?;
-    if let Plan::Lhs { n, .. } = plan {
-        // The hypercube keeps one stratum index (4 bytes) per design and variable.
-        if n as u64 * vars.len() as u64 > MAX_LHS_CELLS {
-            return Err(format!(
-                "--samples {n} with {} variables: a Latin hypercube that size needs more than 1 GB; use --design sobol (no memory per design)",
-                vars.len()
-            ));
-        }
-    }
-    if r.threads > MAX_THREADS {
-        return Err(format!(
-            "--threads must be at most {MAX_THREADS}, got {}",
-            r.threads
-        ));
-    }
-    let design = Design::new(&plan, vars.len())?;
-    if design.len() as u64 > MAX_SAMPLES {
-        return Err(format!(
-            "the grid has {} designs, more than {MAX_SAMPLES}",
-            design.len()
-        ));
-    }
-    let constrained = !r.unconstrained;
-    let lim = if constrained {
-        crate::optimize_cmd::limits(l, &vars, false, &r.limits)?
-    } else if !r.limits.is_empty() {
-        return Err("--limit: no limits are checked with --unconstrained".into());
-    } else {
-        Vec::new()
+    let req = sweep::Request {
+        input: a.input.clone(),
+        weighted: a.weighted,
+        freq: a.freq.clone(),
+        vary: a.vary.clone(),
+        samples: a.samples,
+        design: a.design.clone(),
+        seed: a.seed,
+        unconstrained: a.unconstrained,
+        limits: a.limits.clone(),
+        objective: a.objective.clone(),
+        threads: a.threads,
+        csv: match rows {
+            Rows::File(path, _) => Some(path.to_string()),
+            _ => None,
+        },
     };
-    let mut problem = SeatProblem::new(&l.desc, &l.params, vars, &grid, &opts, lim)?;
-    problem.fast = true;
-    let mode = if constrained {
-        Mode::Constrained
-    } else {
-        Mode::Power
-    };
-    let mut csv = match r.csv.as_deref() {
+    let p = sweep::prepare(&l, &req)?;
+    let header = format!("{}\n", p.csv_header());
+    let mut file = match rows {
         // Streamed into a partial file renamed over FILE only when the sweep is complete:
         // an interrupt leaves the old CSV whole.
-        Some(path) => {
-            let mut w = crate::outdir::AtomicFile::create(path.as_ref(), "--csv")?;
-            w.write(format!("{}\n", csv_header(&problem, mode)).as_bytes())?;
+        Rows::File(path, option) => {
+            let mut w = crate::outdir::AtomicFile::create(path.as_ref(), option)?;
+            w.write(header.as_bytes())?;
             Some(w)
         }
-        None => None,
+        Rows::Stdout => {
+            print!("{header}");
+            None
+        }
+        Rows::None => None,
     };
-    let want_csv = csv.is_some();
-    let t = Instant::now();
-    let total_blocks = design.len().div_ceil(2048).max(1);
-    let mut done = 0usize;
+    let to_stdout = matches!(rows, Rows::Stdout);
     let mut write_err = None;
-    let summary = sweep(
-        &problem,
-        &design,
-        mode,
-        r.threads,
-        &|records: &[Record]| {
-            if want_csv {
-                csv_rows(records)
-            } else {
-                String::new()
+    let mut stdout = std::io::stdout().lock();
+    let out = sweep::run(
+        &l,
+        &req,
+        &p,
+        !matches!(rows, Rows::None),
+        &mut |text, done, total| {
+            if write_err.is_none() {
+                let r = match file.as_mut() {
+                    Some(w) => w.write(text.as_bytes()),
+                    None if to_stdout => stdout
+                        .write_all(text.as_bytes())
+                        .map_err(|e| format!("stdout: {e}")),
+                    None => Ok(()),
+                };
+                write_err = r.err();
+            }
+            if !a.quiet && (done * 10 / total) > ((done - 1) * 10 / total) {
+                eprintln!("{} %", done * 100 / total);
             }
         },
-        &mut |text: String| {
-            done += 1;
-            if let Some(w) = csv.as_mut() {
-                if write_err.is_none() {
-                    if let Err(e) = w.write(text.as_bytes()) {
-                        write_err = Some(e);
-                    }
-                }
-            }
-            if !r.quiet && (done * 10 / total_blocks) > ((done - 1) * 10 / total_blocks) {
-                eprintln!("{} %", done * 100 / total_blocks);
-            }
-        },
-    );
-    let wall = t.elapsed().as_secs_f64();
+    )?;
     if let Some(e) = write_err {
         return Err(e);
     }
-    if let Some(w) = csv {
+    drop(stdout);
+    if let Some(w) = file {
         w.commit()?;
     }
-    let out = result_json(l, r, &problem, &plan, &summary, wall, &opts, &grid)?;
-    crate::validate::whole(&out)?;
-    if r.json {
-        println!("{out}");
+    let v = serde_json::to_value(&out).map_err(|e| e.to_string())?;
+    crate::validate::whole(&v)?;
+    if a.json {
+        println!("{v}");
+    } else if to_stdout {
+        // stdout holds the CSV: the summary goes beside the progress.
+        if !a.quiet {
+            eprint!("{}", text(&out));
+        }
     } else {
-        print_text(&out);
+        print!("{}", text(&out));
     }
     Ok(())
 }
 
-fn csv_header(problem: &SeatProblem, mode: Mode) -> String {
-    let mut h = vec!["index".to_string()];
-    h.extend(problem.variables.iter().map(|v| v.param.clone()));
-    h.push("objective_w".into());
-    if mode == Mode::Constrained {
-        let names = problem.evaluator.varying_elements();
-        h.extend(names.iter().map(|n| format!("static_m:{n}")));
-        h.extend(names.iter().map(|n| format!("travel_m:{n}")));
-        h.push("violation".into());
-        h.push("feasible".into());
-    }
-    h.join(",")
-}
-
-/// CSV lines of a block; numbers in Rust's shortest round-trip form, so that a row's
-/// values passed to `seatdyn power --param` are the very numbers evaluated.
-fn csv_rows(records: &[Record]) -> String {
+/// The text summary.
+fn text(out: &sweep::Sweep) -> String {
     use std::fmt::Write as _;
-    let mut s = String::with_capacity(records.len() * 256);
-    for r in records {
-        let _ = write!(s, "{}", r.index);
-        for v in &r.values {
-            let _ = write!(s, ",{v}");
-        }
-        let _ = write!(s, ",{}", r.power);
-        if !r.peak_travel.is_empty() || !r.static_deflection.is_empty() {
-            for v in r.static_deflection.iter().chain(&r.peak_travel) {
-                let _ = write!(s, ",{v}");
-            }
-            let _ = write!(s, ",{},{}", r.violation, r.feasible());
-        }
-        s.push('\n');
+    let mut s = String::new();
+    if let Some(note) = out.linearised_about {
+        let _ = writeln!(s, "note: {note}");
     }
-    s
-}
-
-#[allow(clippy::too_many_arguments)]
-fn result_json(
-    l: &Loaded,
-    r: &Args,
-    problem: &SeatProblem,
-    plan: &Plan,
-    s: &Summary,
-    wall: f64,
-    opts: &seatdyn::power::PowerOptions,
-    grid: &[f64],
-) -> Result<Value, String> {
-    let best = s
-        .best
-        .as_ref()
-        .ok_or("no design of the sweep has a finite objective; narrow --vary")?;
-    let p = seatdyn::design::with_design(&l.desc, &l.params, &problem.variables, &best.values);
-    let params: Map<String, Value> = problem
-        .variables
-        .iter()
-        .zip(&best.values)
-        .map(|(v, x)| (v.param.clone(), json!(x)))
-        .collect();
-    // The best design's objective through the same computation as `seatdyn power`.
-    let objective = absorbed_power(&l.desc, &p, grid, opts).total();
-    let names = problem.evaluator.varying_elements();
-    let map = |v: &[f64]| -> Value {
-        names
-            .iter()
-            .zip(v)
-            .map(|(n, x)| (n.to_string(), json!(x)))
-            .collect::<Map<_, _>>()
-            .into()
-    };
-    let mut best_json = json!({
-        "index": best.index,
-        "params": params,
-        "objective_w": objective,
-        "sweep_objective_w": best.power,
-    });
-    if !r.unconstrained {
-        best_json["feasible"] = json!(best.feasible());
-        best_json["violation"] = json!(best.violation);
-        best_json["static_deflection_m"] = map(&best.static_deflection);
-        best_json["travel_m"] = map(&best.peak_travel);
-    }
-    let limits = crate::optimize_cmd::limits_json(&problem.limit_list);
-    let variables: Vec<Value> = problem
-        .variables
-        .iter()
-        .enumerate()
-        .map(|(k, v)| {
-            let mut o =
-                json!({"param": v.param, "lower": v.lower, "upper": v.upper, "spacing": "log"});
-            if let Plan::Grid { levels } = plan {
-                o["levels"] = json!(levels[k]);
-            }
-            o
-        })
-        .collect();
-    let mut out = json!({
-        "model": l.desc.name,
-        "input": r.input,
-        "weighted": r.weighted,
-        "objective": "power",
-        "design": plan_name(plan),
-        "seed": r.seed,
-        "evaluations": s.evaluations,
-        "wall_s": wall,
-        "designs_per_s": s.evaluations as f64 / wall.max(1e-9),
-        "constrained": !r.unconstrained,
-        "limits": limits,
-        "non_finite": s.non_finite,
-        "variables": variables,
-        "best": best_json,
-    });
-    // An unconstrained sweep checks no limit, so it counts no feasible design.
-    if !r.unconstrained {
-        out["feasible"] = json!(s.feasible);
-    }
-    if let Some(path) = &r.csv {
-        out["csv"] = json!(path);
-    }
-    crate::model::mark_operating_point(l, &mut out);
-    Ok(out)
-}
-
-fn print_text(out: &Value) {
-    if let Some(note) = out["linearised_about"].as_str() {
-        println!("note: {note}");
-    }
-    let best = &out["best"];
-    let limits = match out.get("feasible") {
+    let limits = match out.feasible {
         Some(n) => format!("{n} within the sag and travel limits"),
         None => "unconstrained: sag and travel not checked".into(),
     };
-    println!(
+    let _ = writeln!(
+        s,
         "{}: {} designs ({}, {}) in {:.3} s, {:.0} designs/s; {limits}",
-        out["model"].as_str().unwrap_or(""),
-        out["evaluations"],
-        out["design"].as_str().unwrap_or(""),
-        if out["weighted"] == json!(true) {
+        out.model,
+        out.evaluations,
+        out.design,
+        if out.weighted {
             "weighted power"
         } else {
             "unweighted power"
         },
-        out["wall_s"].as_f64().unwrap_or(0.0),
-        out["designs_per_s"].as_f64().unwrap_or(0.0),
+        out.wall_s,
+        out.designs_per_s,
     );
-    println!(
+    let best = &out.best;
+    let _ = writeln!(
+        s,
         "best design #{}: {:.6} W{}",
-        best["index"],
-        best["objective_w"].as_f64().unwrap_or(f64::NAN),
-        match best.get("feasible") {
-            Some(Value::Bool(false)) => " (NO design meets the limits: least violating shown)",
+        best.index,
+        best.objective_w,
+        match best.feasible {
+            Some(false) => " (NO design meets the limits: least violating shown)",
             _ => "",
         }
     );
-    if let Some(Value::Object(m)) = best.get("params") {
-        for (k, v) in m {
-            println!("  {k:<10} {:>14.6}", v.as_f64().unwrap_or(f64::NAN));
-        }
+    for (k, v) in best.params.iter() {
+        let _ = writeln!(s, "  {k:<10} {v:>14.6}");
     }
-    if let Some(p) = out.get("csv") {
-        println!("every design: {}", p.as_str().unwrap_or(""));
+    if let Some(p) = &out.csv {
+        let _ = writeln!(s, "every design: {p}");
     }
+    s
 }
