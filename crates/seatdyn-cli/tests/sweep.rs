@@ -317,3 +317,47 @@ fn bad_options_get_clear_errors() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+/// Issue 26: `--csv` is a flag here as everywhere (every design on stdout), the file is
+/// `--out FILE` (written whole), and the old `--csv FILE` still writes the file with a
+/// one-line deprecation note. All three spellings give the same rows.
+#[test]
+fn csv_is_a_flag_out_is_the_file_and_the_old_spelling_still_works() {
+    let base = ["sweep", "case2-21", "--samples", "300", "--quiet"];
+    let with = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        seatdyn(&a)
+    };
+    // The flag: the CSV alone on stdout, a header and one row per design.
+    let (ok, stdout, err) = with(&["--csv"]);
+    assert!(ok, "{err}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert!(lines[0].starts_with("index,"), "{}", lines[0]);
+    assert_eq!(lines.len(), 301, "a header and 300 designs");
+    assert!(lines[1..].iter().enumerate().all(|(i, l)| l.starts_with(&format!("{i},"))));
+    // --out FILE: the same rows in the file, the summary (JSON) on stdout naming it.
+    let path = tmp("out.csv");
+    let (ok, js, err) = with(&["--out", &path, "--json"]);
+    assert!(ok, "{err}");
+    assert!(!err.contains("deprecated"), "{err}");
+    let doc: Value = serde_json::from_str(&js).unwrap();
+    assert_eq!(doc["csv"], path.as_str());
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), stdout);
+    // The old spelling: the same file, and a one-line note on stderr.
+    let old = tmp("old.csv");
+    let (ok, _, err) = with(&["--csv", &old, "--json"]);
+    assert!(ok, "{err}");
+    assert_eq!(err.lines().filter(|l| l.contains("deprecated")).count(), 1, "{err}");
+    assert!(err.contains(&format!("--out {old}")), "{err}");
+    assert_eq!(std::fs::read_to_string(&old).unwrap(), stdout);
+    // Both at once, or the CSV and the JSON both on stdout, are refused by name.
+    for bad in [vec!["--csv", "--json"], vec!["--csv", "--out", &path]] {
+        let (ok, _, err) = with(&bad);
+        assert!(!ok, "{bad:?}");
+        assert!(err.contains("--csv"), "{bad:?}: {err}");
+    }
+    // A file that cannot be written is named by the option that named it.
+    let (ok, _, err) = with(&["--out", "/nonexistent-dir/x.csv"]);
+    assert!(!ok && err.contains("--out"), "{err}");
+}
