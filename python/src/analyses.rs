@@ -1,13 +1,11 @@
-//! Modes, absorbed power and optimisation as Python dicts: modes and power from the
-//! application layer's results (the CLI's `modes` and `power`); optimisation still through
-//! the runtime calls of the CLI's `optimize` (not yet moved into `seatdyn-app`).
+//! Modes and absorbed power as Python dicts, from the application layer's results (the
+//! CLI's `modes` and `power`).
 
-use crate::{app_err, err};
+use crate::app_err;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use seatdyn::design::SeatProblem;
-use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
+use seatdyn_app::optimize::thesis_grid;
 use seatdyn_core::ModelDescription;
 
 /// `seatdyn modes --json`'s numbers as columns: `undamped_hz`, `undamped_dominant_dof`,
@@ -86,60 +84,4 @@ pub fn power<'py>(
     }
     d.set_item("per_body_w", body)?;
     Ok(d)
-}
-
-pub struct OptimizeRequest<'a> {
-    pub input: &'a str,
-    pub unconstrained: bool,
-    pub seed: u64,
-    pub generations: usize,
-    pub population: usize,
-}
-
-/// `seatdyn optimize --json`'s optimum: the same variables, limits, search and optimum
-/// (`seatdyn_app::optimize`), one restart, the thesis grid, weighted power.
-pub fn optimize<'py>(
-    py: Python<'py>,
-    s: &seatdyn_app::Session,
-    r: &OptimizeRequest,
-) -> PyResult<Bound<'py, PyDict>> {
-    let opts = PowerOptions {
-        amplitude: Amplitude::parse(r.input).map_err(|e| err(format!("input: {e}")))?,
-        weighted: true,
-        ..Default::default()
-    };
-    let vars = seatdyn_app::optimize::variables(s, &[]).map_err(app_err)?;
-    let lim = seatdyn_app::optimize::limits(s, &vars, r.unconstrained, &[]).map_err(app_err)?;
-    let grid = thesis_grid();
-    let problem = py
-        .detach(|| SeatProblem::new(&s.desc, &s.params, vars, &grid, &opts, lim))
-        .map_err(err)?;
-    let how = seatdyn_app::optimize::Search {
-        seed: r.seed,
-        restarts: 1,
-        population: r.population,
-        generations: r.generations,
-    };
-    let (design, objective, baseline) = py
-        .detach(|| {
-            let found = seatdyn_app::optimize::search(&problem, &how, &mut |_, _, _| {})?;
-            let best = seatdyn_app::optimize::optimum_params(s, &problem, &found.design)?;
-            let objective = absorbed_power(&s.desc, &best, &grid, &opts).total();
-            let baseline = absorbed_power(&s.desc, &s.params, &grid, &opts).total();
-            Ok((found.design, objective, baseline))
-        })
-        .map_err(app_err)?;
-    let out = PyDict::new(py);
-    let params = PyDict::new(py);
-    for (v, x) in problem.variables.iter().zip(&design.values) {
-        params.set_item(&v.param, *x)?;
-    }
-    out.set_item("params", params)?;
-    out.set_item("objective_w", objective)?;
-    out.set_item("baseline_w", baseline)?;
-    out.set_item("optimizer_objective_w", design.evaluation.power)?;
-    out.set_item("feasible", design.violation <= seatdyn::optimize::FEASIBLE)?;
-    out.set_item("violation", design.violation)?;
-    out.set_item("generations", design.outcome.generations)?;
-    Ok(out)
 }

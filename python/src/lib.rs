@@ -15,6 +15,7 @@ use seatdyn_core::ModelDescription;
 
 mod analyses;
 mod batch;
+mod design;
 mod ride;
 mod source;
 
@@ -279,14 +280,55 @@ impl Model {
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let s = self.session(self.params(params)?);
-        let req = analyses::OptimizeRequest {
-            input,
+        let req = seatdyn_app::optimize::Request {
+            input: input.to_string(),
             unconstrained,
-            seed,
-            generations,
-            population,
+            search: seatdyn_app::optimize::Search {
+                seed,
+                restarts: 1,
+                population,
+                generations,
+            },
+            ..Default::default()
         };
-        analyses::optimize(py, &s, &req)
+        design::optimize(py, &s, &req)
+    }
+
+    /// Every design of a Latin-hypercube, Sobol or grid plan over the spec's design
+    /// variables (or `vary`, `["NAME=LO:HI[:LEVELS]", …]`), and the best one within the sag
+    /// and travel limits unless `unconstrained`, as `seatdyn sweep --json`.
+    #[pyo3(signature = (samples = 10000, design = None, seed = 1, input = "displacement:0.005", weighted = false, freq_hz = "1:20:1", vary = Vec::new(), unconstrained = false, limits = Vec::new(), threads = 0, **params))]
+    #[allow(clippy::too_many_arguments)]
+    fn design_sweep<'py>(
+        &self,
+        py: Python<'py>,
+        samples: u64,
+        design: Option<String>,
+        seed: u64,
+        input: &str,
+        weighted: bool,
+        freq_hz: &str,
+        vary: Vec<String>,
+        unconstrained: bool,
+        limits: Vec<String>,
+        threads: usize,
+        params: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let s = self.session(self.params(params)?);
+        let req = seatdyn_app::sweep::Request {
+            input: input.to_string(),
+            weighted,
+            freq: freq_hz.to_string(),
+            vary,
+            samples,
+            design,
+            seed,
+            unconstrained,
+            limits,
+            threads,
+            ..Default::default()
+        };
+        design::design_sweep(py, &s, &req)
     }
 
     /// Poles, transmission zeros and gain of `input` to `output` (a DOF or `SITE.x|z`),

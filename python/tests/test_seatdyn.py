@@ -121,14 +121,57 @@ def test_power_is_the_cli_power():
     assert g["total_w"] == t["total_w"]
 
 
+def _without_clock(d):
+    """A result without its wall-clock figures (the only keys two runs may differ in)."""
+    if isinstance(d, dict):
+        return {k: _without_clock(v) for k, v in d.items() if k not in ("wall_s", "designs_per_s")}
+    if isinstance(d, list):
+        return [_without_clock(v) for v in d]
+    return d
+
+
 def test_optimize_is_the_cli_optimize():
     ours = seatdyn.load("case3-21").optimize("acceleration:1", seed=3, generations=40)
     theirs = cli("optimize", "case3-21", "--input", "acceleration:1", "--seed", "3",
                  "--generations", "40", "--json", "--quiet")
-    assert ours["params"] == theirs["params"]
-    assert ours["objective_w"] == theirs["objective_w"]
-    assert ours["baseline_w"] == theirs["baseline_w"]
-    assert ours["feasible"] == theirs["feasible"]
+    # The same function (seatdyn_app::optimize): every key and number of the JSON.
+    assert list(ours) == list(theirs)
+    assert _without_clock(ours) == _without_clock(theirs)
+    assert ours["baseline_w"] > ours["objective_w"] > 0
+    free = seatdyn.load("case2-21").optimize("displacement:0.005", unconstrained=True,
+                                              seed=7, generations=20)
+    t = cli("optimize", "case2-21", "--unconstrained", "--seed", "7", "--generations", "20",
+            "--json", "--quiet")
+    assert _without_clock(free) == _without_clock(t)
+    assert free["constrained"] is False
+
+
+@pytest.mark.parametrize("extra", [
+    {"design": "sobol", "samples": 512},
+    {"samples": 300, "seed": 4, "unconstrained": True},
+    {"vary": ["K_cv1=5000:50000:4", "C_cv1=100:1000:3"], "weighted": True},
+])
+def test_design_sweep_is_the_cli_sweep(extra):
+    ours = seatdyn.load("case2-21").design_sweep(input="acceleration:1", **extra)
+    args = ["sweep", "case2-21", "--input", "acceleration:1", "--json", "--quiet"]
+    for k, v in extra.items():
+        if v is True:
+            args.append("--" + k)
+        elif isinstance(v, list):
+            for x in v:
+                args += ["--" + k, x]
+        else:
+            args += ["--" + k, str(v)]
+    theirs = cli(*args)
+    assert list(ours) == list(theirs)
+    assert _without_clock(ours) == _without_clock(theirs)
+    # The best design re-evaluates to its objective through `power` at its parameters.
+    best = ours["best"]
+    p = seatdyn.load("case2-21").power("acceleration:1", weighted=ours["weighted"],
+                                       **best["params"])
+    assert p["total_w"] == best["objective_w"]
+    with pytest.raises(ValueError, match="design"):
+        seatdyn.load("case2-21").design_sweep(design="halton")
 
 
 def test_tf_is_the_cli_tf():

@@ -38,8 +38,9 @@ const CLI_NOT_YET_MOVED: &[&str] = &[
     "simulate_cmd.rs",
 ];
 
-/// Python files with a runtime call left, and why; may only shrink.
-const PYTHON_NOT_YET_MOVED: &[&str] = &["analyses.rs"];
+/// Python files with a runtime call left, and why; may only shrink (empty since
+/// `optimize` moved into `seatdyn_app::optimize`).
+const PYTHON_NOT_YET_MOVED: &[&str] = &[];
 
 /// Runtime types whose constructors a renderer may call (values, not analyses).
 const DATA_TYPES: &[&str] = &["C64"];
@@ -188,7 +189,7 @@ fn python_calls_the_app_and_includes_no_other_crates_source() {
         "python/src computes (call the seatdyn-app function the CLI calls):\n{}",
         found.join("\n")
     );
-    assert!(PYTHON_NOT_YET_MOVED.len() <= 1);
+    assert_eq!(PYTHON_NOT_YET_MOVED.len(), 0);
 }
 
 /// The command modules of `crates/seatdyn-app/src/lib.rs` (after its `// Commands` line).

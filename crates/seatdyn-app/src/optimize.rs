@@ -480,3 +480,6 @@ pub(crate) fn by_variable(vars: &[Variable], v: &[f64]) -> crate::Named<f64> {
         .zip(v.iter().copied())
         .collect()
 }
+
+/// The tone grid every `optimize` variant sums over: 1, 2, …, 20 Hz (thesis ch. 5).
+pub use seatdyn::power::thesis_grid;

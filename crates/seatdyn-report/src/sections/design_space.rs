@@ -6,17 +6,11 @@
 
 use super::{ids, Contents, Findings, Section};
 use crate::document::{fx, param_label, series_csv, Figure, Table};
-use crate::thesis_data::{design_variables, limits, model};
+use crate::thesis_data::model;
 use crate::{Inputs, ReportError};
-use seatdyn::design::{SeatProblem, Variable};
-use seatdyn::optimize::{minimize, Settings, FEASIBLE};
-use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions};
-use seatdyn::robust::{occupant_mass, scaled_occupant, Combine, RobustProblem};
-use seatdyn::sweep::pareto::{front, FrontProblem};
-use seatdyn::sweep::sampling::{Design, Plan};
-use seatdyn::sweep::{sweep, Mode};
+use seatdyn_app::optimize::{self, pareto, robust, Extra, Prepared, Request};
+use seatdyn_app::{sweep, Session};
 use seatdyn_chart::{LineChart, Scale, Series};
-use seatdyn_core::ModelDescription;
 
 pub const SECTION: Section = Section {
     anchor: "design-space",
@@ -35,46 +29,17 @@ parameters are rounded here for reading; each table's CSV holds them in full, so
 const SWEEP: usize = 4096;
 /// ε-constraint levels per limit kind of the front.
 const LEVELS: usize = 2;
-/// The population of the robust table: ISO 7096's light and heavy test persons (body mass,
-/// kg) beside the model's own occupant.
-const OCCUPANTS: [(&str, Option<f64>); 3] =
-    [("p5", Some(53.5)), ("p50", None), ("p95", Some(100.5))];
+/// The population of the robust table: ISO 7096's light and heavy test persons beside the
+/// model's own occupant (`seatdyn optimize --occupants p5,p50,p95`).
+const OCCUPANTS: &str = "p5,p50,p95";
+/// The excitation of every table: 1 m/s² tones, weighted power.
+const INPUT: &str = "acceleration:1";
 
-struct Setup {
-    d: ModelDescription,
-    base: Vec<f64>,
-    vars: Vec<Variable>,
-    opts: PowerOptions,
-    grid: Vec<f64>,
-}
-
-impl Setup {
-    fn with(&self, base: &[f64], vals: &[f64]) -> Vec<f64> {
-        let mut p = base.to_vec();
-        for (v, x) in self.vars.iter().zip(vals) {
-            p[self.d.param_index(&v.param).expect("declared")] = *x;
-        }
-        p
-    }
-    /// The tone sum of `seatdyn power` at `base` with the design `vals`.
-    fn power(&self, base: &[f64], vals: &[f64]) -> f64 {
-        absorbed_power(&self.d, &self.with(base, vals), &self.grid, &self.opts).total()
-    }
-    fn problem(&self, base: &[f64]) -> Result<SeatProblem, ReportError> {
-        let mut p = SeatProblem::new(
-            &self.d,
-            base,
-            self.vars.clone(),
-            &self.grid,
-            &self.opts,
-            limits(&self.d, &self.vars),
-        )
-        .map_err(|e| ReportError::Analysis {
-            step: "design space",
-            message: e.to_string(),
-        })?;
-        p.fast = true;
-        Ok(p)
+/// An application-layer error as the report's.
+fn app(e: seatdyn_app::Error) -> ReportError {
+    ReportError::Analysis {
+        step: "design space",
+        message: e.to_string(),
     }
 }
 
@@ -82,31 +47,32 @@ fn full(x: f64) -> String {
     format!("{x}")
 }
 
+/// `seatdyn optimize case3-21 --input acceleration:1` with `extra`, checked.
+fn request(s: &Session, extra: Extra) -> Result<(Request, Prepared), ReportError> {
+    let req = Request {
+        input: INPUT.into(),
+        extra,
+        ..Default::default()
+    };
+    let prepared = optimize::prepare(s, &req).map_err(app)?;
+    Ok((req, prepared))
+}
+
 fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportError> {
     (inputs.progress)(
         "design space: Sobol sweep, Pareto front, robust seat for p5/p50/p95 occupants",
     );
     let d = model("case3-21");
-    let vars = design_variables(&d).ok_or(ReportError::Analysis {
-        step: "design space",
-        message: "no design variables".into(),
-    })?;
-    let s = Setup {
-        base: d.defaults(),
-        d,
-        vars,
-        opts: PowerOptions {
-            amplitude: Amplitude::Acceleration(1.0),
-            weighted: true,
-            ..Default::default()
-        },
-        grid: thesis_grid(),
-    };
-    let names: Vec<String> = s.vars.iter().map(|v| v.param.clone()).collect();
+    let s = Session::of(d.clone(), d.defaults());
+    let names: Vec<String> = optimize::variables(&s, &[])
+        .map_err(app)?
+        .into_iter()
+        .map(|v| v.param)
+        .collect();
     let sweep = sweep_table(&s, &names)?;
     let (pareto, figure) = pareto_table(&s, &names)?;
     Ok(Contents {
-        tables: [vec![sweep, pareto], robust_tables(&s, findings)?]
+        tables: [vec![sweep, pareto], robust_tables(&s, &names, findings)?]
             .into_iter()
             .flatten()
             .collect(),
@@ -114,31 +80,29 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
     })
 }
 
-fn sweep_table(s: &Setup, names: &[String]) -> Result<Table, ReportError> {
-    let problem = s.problem(&s.base)?;
-    let plan = Design::new(&Plan::Sobol { n: SWEEP }, s.vars.len()).map_err(|e| {
-        ReportError::Analysis {
-            step: "design space",
-            message: e.to_string(),
-        }
-    })?;
-    let sum = sweep(&problem, &plan, Mode::Constrained, 0, &|_| (), &mut |_| {});
-    let best = sum.best.ok_or(ReportError::Analysis {
-        step: "design space",
-        message: "no finite design".into(),
-    })?;
+/// `seatdyn sweep case3-21 --design sobol --samples 4096 --input acceleration:1 --weighted`.
+fn sweep_table(s: &Session, names: &[String]) -> Result<Table, ReportError> {
+    let req = sweep::Request {
+        input: INPUT.into(),
+        weighted: true,
+        design: Some("sobol".into()),
+        samples: SWEEP as u64,
+        ..Default::default()
+    };
+    let prepared = sweep::prepare(s, &req).map_err(app)?;
+    let out = sweep::run(s, &req, &prepared, false, &mut |_, _, _| {}).map_err(app)?;
     let mut header = vec![
         "designs".into(),
         "within the limits".into(),
         "best power (W)".into(),
     ];
-    header.extend(names.iter().map(|n| param_label(&s.d, n)));
+    header.extend(names.iter().map(|n| param_label(&s.desc, n)));
     let mut row = vec![
         SWEEP.to_string(),
-        sum.feasible.to_string(),
-        full(s.power(&s.base, &best.values)),
+        out.feasible.unwrap_or(0).to_string(),
+        full(out.best.objective_w),
     ];
-    row.extend(best.values.iter().map(|x| full(*x)));
+    row.extend(out.best.values.iter().map(|x| full(*x)));
     Ok(Table {
         id: "table-sweep".into(),
         caption: format!("Sobol sweep of the 12 seat parameters (first {SWEEP} points, log-uniform within Table 5.2's bounds): how many designs meet the sag and travel limits, and the best of them"),
@@ -148,45 +112,35 @@ fn sweep_table(s: &Setup, names: &[String]) -> Result<Table, ReportError> {
     })
 }
 
-fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportError> {
-    let lim = limits(&s.d, &s.vars);
-    let pts = front(
-        &FrontProblem {
-            desc: &s.d,
-            base: &s.base,
-            variables: &s.vars,
-            freq_hz: &s.grid,
-            opts: &s.opts,
-            limits: &lim,
-        },
-        LEVELS,
-        &Settings::default(),
-        &mut |_, _| {},
-    )
-    .map_err(|message| ReportError::Analysis {
-        step: "design space",
-        message,
-    })?;
+/// `seatdyn optimize case3-21 --input acceleration:1 --pareto --pareto-levels 2`.
+fn pareto_table(s: &Session, names: &[String]) -> Result<(Table, Figure), ReportError> {
+    let extra = Extra {
+        pareto: true,
+        pareto_levels: Some(LEVELS),
+        ..Default::default()
+    };
+    let (req, prepared) = request(s, extra)?;
+    let pts = pareto::run(s, &req, &prepared, &mut |_| {}).map_err(app)?.front;
     let mut header = vec![
         "seat".into(),
         "power (W)".into(),
         "sag use (-)".into(),
         "travel use (-)".into(),
     ];
-    header.extend(names.iter().map(|n| param_label(&s.d, n)));
+    header.extend(names.iter().map(|n| param_label(&s.desc, n)));
     let mut rows = Vec::new();
     for (i, p) in pts.iter().enumerate() {
         let mut r = vec![
             (i + 1).to_string(),
-            full(s.power(&s.base, &p.values)),
+            full(p.objective_w),
             fx(p.sag_use, 3),
             fx(p.travel_use, 3),
         ];
         r.extend(p.values.iter().map(|x| full(*x)));
         rows.push(r);
     }
-    let by = |f: fn(&seatdyn::sweep::pareto::FrontPoint) -> f64, name: &str| {
-        let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f(p), p.evaluation.power)).collect();
+    let by = |f: fn(&pareto::Seat) -> f64, name: &str| {
+        let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f(p), p.optimizer_objective_w)).collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         Series::new(
             name,
@@ -227,71 +181,55 @@ fn pareto_table(s: &Setup, names: &[String]) -> Result<(Table, Figure), ReportEr
 
 /// The robust seat: power per occupant (table-robust) and its parameters beside the thesis
 /// occupant's optimum (table-robust-seat, one row per design variable, so the page fits).
-fn robust_tables(s: &Setup, findings: &Findings) -> Result<Vec<Table>, ReportError> {
-    let own = occupant_mass(&s.d, &s.base);
-    let bases: Vec<(String, f64, Vec<f64>)> = OCCUPANTS
-        .iter()
-        .map(|(label, kg)| {
-            let f = kg.map_or(1.0, |m| m / own);
-            let mut p = s.base.clone();
-            for (i, v) in scaled_occupant(&s.d, &s.base, f) {
-                p[i] = v;
-            }
-            (label.to_string(), f, p)
-        })
-        .collect();
-    let cases = bases
-        .iter()
-        .map(|b| s.problem(&b.2))
-        .collect::<Result<Vec<_>, _>>()?;
-    let robust = RobustProblem {
-        cases,
-        combine: Combine::Worst,
+/// `seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95`.
+fn robust_tables(
+    s: &Session,
+    names: &[String],
+    findings: &Findings,
+) -> Result<Vec<Table>, ReportError> {
+    let extra = Extra {
+        occupants: Some(OCCUPANTS.into()),
+        ..Default::default()
     };
-    let out = minimize(&robust, &Settings::default(), &mut |_, _, _| {});
-    let x = robust.cases[0].values(&out.y);
+    let (req, prepared) = request(s, extra)?;
+    let cases = robust::build(s, &req, &prepared).map_err(app)?;
+    let out = cases.search(&req.search.settings(), &mut |_, _, _| {});
+    let x = cases.values(&out.y);
+    let at_robust = cases.at(s, &x).map_err(app)?;
     let nominal: Vec<f64> = findings
         .optimized
         .iter()
         .find(|(c, _)| c == "case3")
         .map(|(_, o)| {
-            s.vars
+            names
                 .iter()
-                .map(|v| {
-                    o.iter()
-                        .find(|(n, _)| *n == v.param)
-                        .map_or(f64::NAN, |x| x.1)
-                })
+                .map(|v| o.iter().find(|(n, _)| n == v).map_or(f64::NAN, |x| x.1))
                 .collect()
         })
         .unwrap_or_default();
+    let at_nominal = if nominal.len() == x.len() {
+        Some(cases.at(s, &nominal).map_err(app)?)
+    } else {
+        None
+    };
+    let yes = |ok: bool| if ok { "yes" } else { "no" }.to_string();
     let mut rows = Vec::new();
-    for ((label, f, base), case) in bases.iter().zip(&robust.cases) {
-        let ok = |vals: &[f64]| {
-            if case.assess(vals).1 <= FEASIBLE {
-                "yes"
-            } else {
-                "no"
-            }
-        };
-        let mut r = vec![label.clone(), fx(occupant_mass(&s.d, base), 2), fx(*f, 4)];
-        if nominal.len() == x.len() {
-            r.push(full(s.power(base, &nominal)));
-            r.push(ok(&nominal).into());
-        } else {
-            r.extend(["-".to_string(), "-".to_string()]);
+    for (k, c) in at_robust.iter().enumerate() {
+        let mut r = vec![c.occupant.clone(), fx(c.occupant_mass_kg, 2), fx(c.mass_factor, 4)];
+        match &at_nominal {
+            Some(n) => r.extend([full(n[k].objective_w), yes(n[k].feasible)]),
+            None => r.extend(["-".to_string(), "-".to_string()]),
         }
-        r.push(full(s.power(base, &x)));
-        r.push(ok(&x).into());
+        r.push(full(c.objective_w));
+        r.push(yes(c.feasible));
         rows.push(r);
     }
-    let seat_rows = s
-        .vars
+    let seat_rows = names
         .iter()
         .enumerate()
         .map(|(i, v)| {
             vec![
-                param_label(&s.d, &v.param),
+                param_label(&s.desc, v),
                 nominal.get(i).map_or("-".into(), |y| full(*y)),
                 full(x[i]),
             ]
