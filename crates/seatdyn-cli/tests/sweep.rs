@@ -335,7 +335,10 @@ fn csv_is_a_flag_out_is_the_file_and_the_old_spelling_still_works() {
     let lines: Vec<&str> = stdout.lines().collect();
     assert!(lines[0].starts_with("index,"), "{}", lines[0]);
     assert_eq!(lines.len(), 301, "a header and 300 designs");
-    assert!(lines[1..].iter().enumerate().all(|(i, l)| l.starts_with(&format!("{i},"))));
+    assert!(lines[1..]
+        .iter()
+        .enumerate()
+        .all(|(i, l)| l.starts_with(&format!("{i},"))));
     // --out FILE: the same rows in the file, the summary (JSON) on stdout naming it.
     let path = tmp("out.csv");
     let (ok, js, err) = with(&["--out", &path, "--json"]);
@@ -348,7 +351,11 @@ fn csv_is_a_flag_out_is_the_file_and_the_old_spelling_still_works() {
     let old = tmp("old.csv");
     let (ok, _, err) = with(&["--csv", &old, "--json"]);
     assert!(ok, "{err}");
-    assert_eq!(err.lines().filter(|l| l.contains("deprecated")).count(), 1, "{err}");
+    assert_eq!(
+        err.lines().filter(|l| l.contains("deprecated")).count(),
+        1,
+        "{err}"
+    );
     assert!(err.contains(&format!("--out {old}")), "{err}");
     assert_eq!(std::fs::read_to_string(&old).unwrap(), stdout);
     // Both at once, or the CSV and the JSON both on stdout, are refused by name.

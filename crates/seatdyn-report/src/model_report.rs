@@ -9,9 +9,8 @@ use crate::document::{fx, series_csv, Figure, Table};
 use crate::html;
 use crate::{Document, ReportError};
 use seatdyn::biodynamic::biodynamics;
-use seatdyn::design::{declared_variables, default_limits, optimize, SeatProblem};
+use seatdyn::design::declared_variables;
 use seatdyn::frf::{grid, FrfSolver, Input};
-use seatdyn::optimize::Settings;
 use seatdyn::power::{absorbed_power, Amplitude, PowerOptions};
 use seatdyn::ride::{random_grid, spectrum, RandomInput};
 use seatdyn::road::{RoadClass, RoadPsd};
@@ -269,33 +268,30 @@ fn ride_table(v: &ModelDescription) -> Result<Table, ReportError> {
     })
 }
 
-/// The constrained optimum for 1 m/s² acceleration tones, where the spec declares variables.
+/// The constrained optimum for 1 m/s² acceleration tones, where the spec declares variables:
+/// `seatdyn optimize MODEL --input acceleration:1` (`seatdyn_app::optimize`).
 fn optimum_table(d: &ModelDescription) -> Result<Option<Table>, ReportError> {
-    let vars = declared_variables(d);
-    if vars.is_empty() {
+    if declared_variables(d).is_empty() {
         return Ok(None);
     }
-    let base = d.defaults();
-    let opts = PowerOptions {
-        amplitude: Amplitude::Acceleration(1.0),
-        weighted: true,
+    let s = seatdyn_app::Session::of(d.clone(), d.defaults());
+    let req = seatdyn_app::optimize::Request {
+        input: "acceleration:1".into(),
         ..Default::default()
     };
-    let limits = default_limits(d, &vars);
-    let f = grid(1.0, 20.0, 1.0);
-    let problem = SeatProblem::new(d, &base, vars.clone(), &f, &opts, limits)
+    let prepared = seatdyn_app::optimize::prepare(&s, &req).map_err(analysis("optimisation"))?;
+    let o = seatdyn_app::optimize::optimum::run(&s, &req, &prepared, &mut |_| {})
         .map_err(analysis("optimisation"))?;
-    let design = optimize(&problem, &Settings::default(), &mut |_, _, _| {});
-    let before = absorbed_power(d, &base, &f, &opts).total();
-    let mut rows: Vec<Vec<String>> = vars
+    let mut rows: Vec<Vec<String>> = o
+        .variables
         .iter()
-        .zip(&design.values)
-        .map(|(v, x)| {
-            let i = d.param_index(&v.param).expect("declared variable");
+        .zip(o.params.iter())
+        .zip(&o.baseline_values)
+        .map(|((v, (_, x)), b)| {
             vec![
                 v.param.clone(),
-                d.params[i].role.si_unit().to_string(),
-                fx(base[i], 1),
+                o.units.get(&v.param).copied().unwrap_or("").to_string(),
+                fx(*b, 1),
                 fx(*x, 1),
                 fx(v.lower, 1),
                 fx(v.upper, 1),
@@ -305,8 +301,8 @@ fn optimum_table(d: &ModelDescription) -> Result<Option<Table>, ReportError> {
     rows.push(vec![
         "weighted power (W)".into(),
         "W".into(),
-        fx(before, 4),
-        fx(design.evaluation.power, 4),
+        fx(o.baseline_w, 4),
+        fx(o.optimizer_objective_w, 4),
         String::new(),
         String::new(),
     ]);
@@ -325,7 +321,7 @@ fn optimum_table(d: &ModelDescription) -> Result<Option<Table>, ReportError> {
             "upper".into(),
         ],
         rows,
-        note: if design.violation <= seatdyn::optimize::FEASIBLE {
+        note: if o.feasible {
             "Every declared limit is met.".into()
         } else {
             "The limits could not all be met within the bounds.".into()

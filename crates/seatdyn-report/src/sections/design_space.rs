@@ -120,7 +120,9 @@ fn pareto_table(s: &Session, names: &[String]) -> Result<(Table, Figure), Report
         ..Default::default()
     };
     let (req, prepared) = request(s, extra)?;
-    let pts = pareto::run(s, &req, &prepared, &mut |_| {}).map_err(app)?.front;
+    let pts = pareto::run(s, &req, &prepared, &mut |_| {})
+        .map_err(app)?
+        .front;
     let mut header = vec![
         "seat".into(),
         "power (W)".into(),
@@ -140,7 +142,10 @@ fn pareto_table(s: &Session, names: &[String]) -> Result<(Table, Figure), Report
         rows.push(r);
     }
     let by = |f: fn(&pareto::Seat) -> f64, name: &str| {
-        let mut v: Vec<(f64, f64)> = pts.iter().map(|p| (f(p), p.optimizer_objective_w)).collect();
+        let mut v: Vec<(f64, f64)> = pts
+            .iter()
+            .map(|p| (f(p), p.optimizer_objective_w))
+            .collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         Series::new(
             name,
@@ -215,7 +220,11 @@ fn robust_tables(
     let yes = |ok: bool| if ok { "yes" } else { "no" }.to_string();
     let mut rows = Vec::new();
     for (k, c) in at_robust.iter().enumerate() {
-        let mut r = vec![c.occupant.clone(), fx(c.occupant_mass_kg, 2), fx(c.mass_factor, 4)];
+        let mut r = vec![
+            c.occupant.clone(),
+            fx(c.occupant_mass_kg, 2),
+            fx(c.mass_factor, 4),
+        ];
         match &at_nominal {
             Some(n) => r.extend([full(n[k].objective_w), yes(n[k].feasible)]),
             None => r.extend(["-".to_string(), "-".to_string()]),
