@@ -473,6 +473,26 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
                 "--json",
                 "--quiet",
             ],
+            // A grid plan (each variable's `levels`) written to a file (`csv`).
+            vec![
+                "sweep",
+                "case2-21",
+                "--vary",
+                "K_cv1=5000:50000:3",
+                "--vary",
+                "C_cv1=100:1000:2",
+                "--unconstrained",
+                "--out",
+                Box::leak(
+                    std::env::temp_dir()
+                        .join(format!("seatdyn-json-doc-{}.csv", std::process::id()))
+                        .to_string_lossy()
+                        .into_owned()
+                        .into_boxed_str(),
+                ),
+                "--json",
+                "--quiet",
+            ],
         ],
         other => panic!("docs/json.md documents `{other}`, which this test has no case for"),
     }
