@@ -359,14 +359,15 @@ fn the_files_a_new_law_touches_are_listed() {
     );
 }
 
-/// The application layer is used by the front ends only (the CLI here; the Python package
+/// The application layer is used by the front ends only (the CLI and the report here,
+/// which compute what the commands their tables name compute — issue 21; the Python package
 /// in its own workspace): no library crate below it may depend on it.
 #[test]
 fn only_the_front_ends_depend_on_the_app_layer() {
     let root = root();
     for e in std::fs::read_dir(root.join("crates")).unwrap().flatten() {
         let krate = e.file_name().to_string_lossy().to_string();
-        if krate == "seatdyn-cli" {
+        if krate == "seatdyn-cli" || krate == "seatdyn-report" {
             continue;
         }
         let deps = dependencies(&e.path().join("Cargo.toml"));

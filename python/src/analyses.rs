@@ -35,6 +35,16 @@ pub fn modes<'py>(py: Python<'py>, s: &seatdyn_app::Session) -> PyResult<Bound<'
     Ok(d)
 }
 
+/// `--freq`-style grid: a string in the CLI's grammar (`START:STOP:STEP`,
+/// `log:START:STOP:N`, `F1,F2,…`) or a sequence of frequencies (Hz), within its bounds.
+pub(crate) fn grid(freq: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    match freq.extract::<String>() {
+        Ok(s) => seatdyn_app::grid::parse("--freq", &s),
+        Err(_) => seatdyn_app::grid::from_values("--freq", &freq.extract::<Vec<f64>>()?),
+    }
+    .map_err(app_err)
+}
+
 /// The request of `power(...)`: the CLI's grammar for the amplitude and the damper set
 /// (`thesis`, `occupant`, `all` or element names), the thesis grid by default.
 pub fn power_request(
@@ -54,7 +64,7 @@ pub fn power_request(
         options: seatdyn_app::options::power(desc, &spec).map_err(app_err)?,
         input: input.to_string(),
         freq_hz: match freq_hz {
-            Some(f) => crate::grid(f)?,
+            Some(f) => grid(f)?,
             None => thesis_grid(),
         },
     })

@@ -124,16 +124,6 @@ impl Model {
     }
 }
 
-/// `--freq`-style grid: a string in the CLI's grammar (`START:STOP:STEP`,
-/// `log:START:STOP:N`, `F1,F2,…`) or a sequence of frequencies (Hz), within its bounds.
-fn grid(freq: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    match freq.extract::<String>() {
-        Ok(s) => seatdyn_app::grid::parse("--freq", &s),
-        Err(_) => seatdyn_app::grid::from_values("--freq", &freq.extract::<Vec<f64>>()?),
-    }
-    .map_err(app_err)
-}
-
 #[pymethods]
 impl Model {
     #[getter]
@@ -218,7 +208,7 @@ impl Model {
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
         let req = seatdyn_app::frf::Request {
             input: input.to_string(),
-            freq_hz: grid(freq_hz)?,
+            freq_hz: analyses::grid(freq_hz)?,
         };
         let s = self.session(self.params(params)?);
         let r = py
@@ -237,7 +227,7 @@ impl Model {
         py: Python<'py>,
         freq_hz: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(grid(freq_hz)?.into_pyarray(py))
+        Ok(analyses::grid(freq_hz)?.into_pyarray(py))
     }
 
     /// Undamped modes and damped poles, as `seatdyn modes --json`.
