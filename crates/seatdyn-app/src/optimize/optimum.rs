@@ -131,3 +131,10 @@ pub fn run(
         baseline_values,
     })
 }
+
+impl Optimum {
+    /// The optimum's values, in the order of the design variables.
+    pub fn values(&self) -> Vec<f64> {
+        self.params.iter().map(|(_, x)| *x).collect()
+    }
+}

@@ -9,9 +9,10 @@ use crate::thesis_data::{
     design_variables, limits, model, optimisation_tables, printed_optimum_power, Bound, INPUTS,
 };
 use crate::{Inputs, ReportError};
-use seatdyn::design::{optimize, sensitivity, Design, SeatProblem, Variable};
-use seatdyn::optimize::{Settings, FEASIBLE};
-use seatdyn::power::{absorbed_power, thesis_grid, AbsorbedPower, PowerOptions};
+use seatdyn::design::{SeatProblem, Variable};
+use seatdyn::optimize::FEASIBLE;
+use seatdyn::power::{absorbed_power, thesis_grid, AbsorbedPower, Amplitude, PowerOptions};
+use seatdyn_app::optimize::{self, optimum::Optimum};
 use seatdyn_chart::{BarChart, LineChart, Scale, Series};
 use seatdyn_core::ModelDescription;
 use std::fmt::Write as _;
@@ -71,8 +72,9 @@ impl CaseProblem {
 struct Solved {
     printed_opt: Vec<f64>,
     constrained: SeatProblem,
-    dc: Design,
-    du: Design,
+    /// `seatdyn optimize` within the limits and `--unconstrained`.
+    dc: Optimum,
+    du: Optimum,
     /// In [`DESIGNS`] order.
     power: [AbsorbedPower; 4],
     ga_feasible: bool,
@@ -113,8 +115,8 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             for (r, b) in table.rows.iter_mut().zip(p.bounds) {
                 let i = p.vars.iter().position(|v| v.param == b.param).unwrap();
                 r.push(as_printed(s.printed_opt[i]));
-                r.push(fx(s.du.values[i], 1));
-                r.push(fx(s.dc.values[i], 1));
+                r.push(fx(s.du.values()[i], 1));
+                r.push(fx(s.dc.values()[i], 1));
             }
             table.header.push(format!("thesis GA ({iname})"));
             table
@@ -124,7 +126,7 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
             record(&p, ii, &s, &mut rows);
             if ii == 1 {
                 let vals = p.vars.iter().map(|v| v.param.clone());
-                let vals = vals.zip(s.dc.values.iter().copied()).collect();
+                let vals = vals.zip(s.dc.values()).collect();
                 findings.optimized.push((case.to_string(), vals));
             }
             for (lab, ap) in DESIGNS.iter().zip(&s.power) {
@@ -186,14 +188,27 @@ fn solve(p: &CaseProblem, ii: usize, fgrid: &[f64]) -> Result<Solved, ReportErro
     let (d, base, vars) = (&p.d, &p.base, &p.vars);
     let constrained = SeatProblem::new(d, base, vars.clone(), fgrid, &opts, limits(d, vars))
         .map_err(|e| analysis(e.to_string()))?;
-    let free = SeatProblem::new(d, base, vars.clone(), fgrid, &opts, Vec::new())
-        .map_err(|e| analysis(e.to_string()))?;
-    let dc = optimize(&constrained, &Settings::default(), &mut |_, _, _| {});
-    let du = optimize(&free, &Settings::default(), &mut |_, _, _| {});
+    let session = seatdyn_app::Session::of(d.clone(), base.clone());
+    let input = match INPUTS[ii].1 {
+        Amplitude::Displacement(x) => format!("displacement:{x}"),
+        Amplitude::Acceleration(a) => format!("acceleration:{a}"),
+    };
+    // `seatdyn optimize CASE-21 --input INPUT [--unconstrained]`.
+    let run = |unconstrained: bool| {
+        let req = optimize::Request {
+            input: input.clone(),
+            unconstrained,
+            ..Default::default()
+        };
+        let prepared = optimize::prepare(&session, &req)?;
+        optimize::optimum::run(&session, &req, &prepared, &mut |_| {})
+    };
+    let dc = run(false).map_err(|e| analysis(e.to_string()))?;
+    let du = run(true).map_err(|e| analysis(e.to_string()))?;
     let power = [
         absorbed_power(d, base, fgrid, &opts),
-        absorbed_power(d, &p.with(&dc.values), fgrid, &opts),
-        absorbed_power(d, &p.with(&du.values), fgrid, &opts),
+        absorbed_power(d, &p.with(&dc.values()), fgrid, &opts),
+        absorbed_power(d, &p.with(&du.values()), fgrid, &opts),
         absorbed_power(d, &p.with(&printed_opt), fgrid, &opts),
     ];
     let (_, ga_viol) = constrained.assess(&printed_opt);
@@ -210,21 +225,15 @@ fn solve(p: &CaseProblem, ii: usize, fgrid: &[f64]) -> Result<Solved, ReportErro
 /// Adds problem (`p`, input `ii`) to the sensitivity, Table 5.3, deflection and totals rows.
 fn record(p: &CaseProblem, ii: usize, s: &Solved, rows: &mut Rows) {
     let problem = format!("{} {}", p.label(), INPUTS[ii].0);
-    let base_vals: Vec<f64> = p
-        .vars
-        .iter()
-        .map(|v| p.base[p.d.param_index(&v.param).unwrap()])
-        .collect();
-    let sb = sensitivity(&s.constrained, &base_vals);
-    let so = sensitivity(&s.constrained, &s.dc.values);
-    for (k, (b, o)) in sb.iter().zip(&so).enumerate() {
+    let (sb, so) = (&s.dc.sensitivity_baseline, &s.dc.sensitivity_optimum);
+    for (k, (b, o)) in sb.iter().zip(so).enumerate() {
         rows.sensitivity.push(vec![
             problem.clone(),
             format!("{}", k + 1),
-            b.0.clone(),
-            format!("{:+.4}", b.1),
-            o.0.clone(),
-            format!("{:+.4}", o.1),
+            b.param.clone(),
+            format!("{:+.4}", b.dp_dlnx_w),
+            o.param.clone(),
+            format!("{:+.4}", o.dp_dlnx_w),
         ]);
     }
     let (po, pp) = printed_optimum_power(p.case, ii);
@@ -245,7 +254,7 @@ fn record(p: &CaseProblem, ii: usize, s: &Solved, rows: &mut Rows) {
     ]);
     // Both designs are judged against the constrained problem's limits.
     for (which, design) in [("constrained", &s.dc), ("unconstrained", &s.du)] {
-        let (e, viol) = s.constrained.assess(&design.values);
+        let (e, viol) = s.constrained.assess(&design.values());
         for (k, n) in s
             .constrained
             .evaluator
