@@ -483,3 +483,73 @@ pub(crate) fn by_variable(vars: &[Variable], v: &[f64]) -> crate::Named<f64> {
 
 /// The tone grid every `optimize` variant sums over: 1, 2, …, 20 Hz (thesis ch. 5).
 pub use seatdyn::power::thesis_grid;
+
+#[cfg(test)]
+mod tests {
+    use super::{Extra, Request};
+
+    /// Options that only mean something with another are refused without it, by name (so
+    /// Python can rename them), before any model is loaded.
+    #[test]
+    fn a_request_is_refused_by_the_option_at_fault() {
+        let with = |extra: Extra, unconstrained: bool| Request {
+            extra,
+            unconstrained,
+            ..Default::default()
+        };
+        let robust = |s: &str| Extra {
+            robust: s.into(),
+            ..Default::default()
+        };
+        let cases = [
+            (with(robust("best"), false), "--robust"),
+            (with(robust("mean"), false), "--robust"),
+            (
+                with(
+                    Extra {
+                        weights: Some("1".into()),
+                        ..Default::default()
+                    },
+                    false,
+                ),
+                "--weights",
+            ),
+            (
+                with(
+                    Extra {
+                        pareto_levels: Some(2),
+                        ..Default::default()
+                    },
+                    false,
+                ),
+                "--pareto-levels",
+            ),
+            (
+                with(
+                    Extra {
+                        pareto: true,
+                        ..Default::default()
+                    },
+                    true,
+                ),
+                "--pareto",
+            ),
+            (
+                with(
+                    Extra {
+                        pareto: true,
+                        occupants: Some("p5".into()),
+                        ..Default::default()
+                    },
+                    false,
+                ),
+                "--pareto",
+            ),
+        ];
+        for (req, option) in cases {
+            let e = req.check().unwrap_err();
+            assert_eq!(e.option_name(), Some(option), "{e}");
+        }
+        assert!(Request::default().check().is_ok());
+    }
+}

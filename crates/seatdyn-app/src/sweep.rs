@@ -443,3 +443,34 @@ fn best(s: &Session, r: &Request, p: &Prepared, summary: &Summary) -> Result<Bes
         values: best.values.clone(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{plan, Plan, Request};
+
+    #[test]
+    fn the_plan_follows_the_levels_and_refuses_by_option() {
+        let r = |samples: u64, design: Option<&str>| Request {
+            samples,
+            design: design.map(str::to_string),
+            ..Default::default()
+        };
+        // Levels on one variable make a grid; the other gets floor(N^(1/d)) = 10 levels.
+        match plan(&r(100, None), &[Some(3), None]).unwrap() {
+            Plan::Grid { levels } => assert_eq!(levels, vec![3, 10]),
+            p => panic!("{p:?}"),
+        }
+        assert!(matches!(
+            plan(&r(100, None), &[None, None]).unwrap(),
+            Plan::Lhs { n: 100, seed: 1 }
+        ));
+        for (req, levels, option) in [
+            (r(100, Some("sobol")), vec![Some(3)], "--design"),
+            (r(100, Some("halton")), vec![None], "--design"),
+            (r(0, None), vec![None], "--samples"),
+        ] {
+            let e = plan(&req, &levels).unwrap_err();
+            assert_eq!(e.option_name(), Some(option), "{e}");
+        }
+    }
+}
