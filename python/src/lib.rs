@@ -15,6 +15,7 @@ use seatdyn_core::ModelDescription;
 
 mod analyses;
 mod batch;
+mod design;
 mod ride;
 mod source;
 
@@ -123,16 +124,6 @@ impl Model {
     }
 }
 
-/// `--freq`-style grid: a string in the CLI's grammar (`START:STOP:STEP`,
-/// `log:START:STOP:N`, `F1,F2,…`) or a sequence of frequencies (Hz), within its bounds.
-fn grid(freq: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    match freq.extract::<String>() {
-        Ok(s) => seatdyn_app::grid::parse("--freq", &s),
-        Err(_) => seatdyn_app::grid::from_values("--freq", &freq.extract::<Vec<f64>>()?),
-    }
-    .map_err(app_err)
-}
-
 #[pymethods]
 impl Model {
     #[getter]
@@ -218,7 +209,7 @@ impl Model {
     ) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
         let req = seatdyn_app::frf::Request {
             input: input.to_string(),
-            freq_hz: grid(freq_hz)?,
+            freq_hz: analyses::grid(freq_hz)?,
         };
         let s = self.session(self.params(params)?);
         let r = py
@@ -237,7 +228,7 @@ impl Model {
         py: Python<'py>,
         freq_hz: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(grid(freq_hz)?.into_pyarray(py))
+        Ok(analyses::grid(freq_hz)?.into_pyarray(py))
     }
 
     /// Undamped modes and damped poles, as `seatdyn modes --json`.
@@ -280,14 +271,55 @@ impl Model {
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let s = self.session(self.params(params)?);
-        let req = analyses::OptimizeRequest {
-            input,
+        let req = seatdyn_app::optimize::Request {
+            input: input.to_string(),
             unconstrained,
-            seed,
-            generations,
-            population,
+            search: seatdyn_app::optimize::Search {
+                seed,
+                restarts: 1,
+                population,
+                generations,
+            },
+            ..Default::default()
         };
-        analyses::optimize(py, &s, &req)
+        design::optimize(py, &s, &req)
+    }
+
+    /// Every design of a Latin-hypercube, Sobol or grid plan over the spec's design
+    /// variables (or `vary`, `["NAME=LO:HI[:LEVELS]", …]`), and the best one within the sag
+    /// and travel limits unless `unconstrained`, as `seatdyn sweep --json`.
+    #[pyo3(signature = (samples = 10000, design = None, seed = 1, input = "displacement:0.005", weighted = false, freq_hz = "1:20:1", vary = Vec::new(), unconstrained = false, limits = Vec::new(), threads = 0, **params))]
+    #[allow(clippy::too_many_arguments)]
+    fn design_sweep<'py>(
+        &self,
+        py: Python<'py>,
+        samples: u64,
+        design: Option<String>,
+        seed: u64,
+        input: &str,
+        weighted: bool,
+        freq_hz: &str,
+        vary: Vec<String>,
+        unconstrained: bool,
+        limits: Vec<String>,
+        threads: usize,
+        params: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let s = self.session(self.params(params)?);
+        let req = seatdyn_app::sweep::Request {
+            input: input.to_string(),
+            weighted,
+            freq: freq_hz.to_string(),
+            vary,
+            samples,
+            design,
+            seed,
+            unconstrained,
+            limits,
+            threads,
+            ..Default::default()
+        };
+        design::design_sweep(py, &s, &req)
     }
 
     /// Poles, transmission zeros and gain of `input` to `output` (a DOF or `SITE.x|z`),

@@ -20,9 +20,13 @@ const CLI_RENDERERS: &[&str] = &[
     "matrices_cmd.rs",
     "model.rs",
     "models_cmd.rs",
+    "optimize_cmd.rs",
+    "pareto_cmd.rs",
     "ride_cmd.rs",
+    "robust_cmd.rs",
     "seat_test_cmd.rs",
     "statics_cmd.rs",
+    "sweep_cmd.rs",
     "tf_cmd.rs",
 ];
 
@@ -30,16 +34,13 @@ const CLI_RENDERERS: &[&str] = &[
 /// a new command is an app module and a renderer (docs/architecture.md, "Where to add
 /// things"), so a new `*_cmd.rs` must be listed in [`CLI_RENDERERS`].
 const CLI_NOT_YET_MOVED: &[&str] = &[
-    "optimize_cmd.rs",
-    "pareto_cmd.rs",
     "power_cmd.rs",
-    "robust_cmd.rs",
     "simulate_cmd.rs",
-    "sweep_cmd.rs",
 ];
 
-/// Python files with a runtime call left, and why; may only shrink.
-const PYTHON_NOT_YET_MOVED: &[&str] = &["analyses.rs"];
+/// Python files with a runtime call left, and why; may only shrink (empty since
+/// `optimize` moved into `seatdyn_app::optimize`).
+const PYTHON_NOT_YET_MOVED: &[&str] = &[];
 
 /// Runtime types whose constructors a renderer may call (values, not analyses).
 const DATA_TYPES: &[&str] = &["C64"];
@@ -157,7 +158,7 @@ fn the_cli_renders_what_the_app_computes() {
         }
     }
     // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 9);
+    assert!(CLI_NOT_YET_MOVED.len() <= 5);
 }
 
 #[test]
@@ -188,7 +189,7 @@ fn python_calls_the_app_and_includes_no_other_crates_source() {
         "python/src computes (call the seatdyn-app function the CLI calls):\n{}",
         found.join("\n")
     );
-    assert!(PYTHON_NOT_YET_MOVED.len() <= 1);
+    assert_eq!(PYTHON_NOT_YET_MOVED.len(), 0);
 }
 
 /// The command modules of `crates/seatdyn-app/src/lib.rs` (after its `// Commands` line).
