@@ -12,6 +12,7 @@
 
 pub mod bounds;
 pub mod error;
+pub mod excitation;
 pub mod grid;
 pub mod named;
 pub mod options;
