@@ -377,6 +377,19 @@ impl Excitation {
         }
     }
 
+    /// The file this excitation names, for the front end to read (`record:`, `psd:`, a
+    /// road-profile `road:FILE:KMH`).
+    pub fn path(&self) -> Option<&str> {
+        match self {
+            Excitation::Record { path } | Excitation::Psd { path } => Some(path),
+            Excitation::Road {
+                profile: RoadProfile::File(f),
+                ..
+            } => Some(f),
+            _ => None,
+        }
+    }
+
     /// A tone amplitude as the power options take it (`displacement:0.005`,
     /// `acceleration:0,1`); `None` for the other kinds.
     pub fn amplitude_text(&self) -> Option<String> {
@@ -518,51 +531,6 @@ pub fn from_cli(
         inputs,
         excitations,
     })
-}
-
-/// `--limit ELEMENT:static_m=M` / `ELEMENT:travel_m=M` (metres; 0 removes the limit), or
-/// the deprecated `ELEMENT:static=MM` / `travel=MM` (millimetres, with a note). The element,
-/// whether the limit is the static sag (`true`) or the travel, and the limit in metres.
-pub fn limit(text: &str, notes: &mut Vec<String>) -> Result<(String, bool, f64)> {
-    let bad = |m: String| Error::option("--limit", m);
-    let expected = || {
-        bad(format!("--limit `{text}`: expected ELEMENT:static_m=M or ELEMENT:travel_m=M (metres), e.g. suspension.sv1:static_m=0.06"))
-    };
-    let (el, rest) = text.rsplit_once(':').ok_or_else(expected)?;
-    let (kind, v) = rest.split_once('=').ok_or_else(expected)?;
-    let (is_static, metres) = match kind.trim() {
-        "static_m" => (true, true),
-        "travel_m" => (false, true),
-        "static" => (true, false),
-        "travel" => (false, false),
-        other => {
-            let kinds = ["static_m", "travel_m"];
-            return Err(bad(format!(
-                "--limit `{text}`: kind `{other}`{} must be static_m or travel_m (metres)",
-                seatdyn_core::suggest::did_you_mean(other, kinds)
-            )));
-        }
-    };
-    if metres {
-        let x: f64 = v
-            .trim()
-            .parse()
-            .map_err(|_| bad(format!("--limit `{text}`: `{v}` is not a number of metres")))?;
-        let max = crate::bounds::MAX_LIMIT_MM / 1000.0;
-        if !(x >= 0.0 && x <= max) {
-            return Err(bad(format!(
-                "--limit `{text}`: the limit must be in [0, {max}] m (0 removes it)"
-            )));
-        }
-        return Ok((el.to_string(), is_static, x));
-    }
-    let mm = crate::bounds::limit_mm("--limit", text, v)?;
-    let new_kind = if is_static { "static_m" } else { "travel_m" };
-    notes.push(deprecated(
-        &format!("--limit {text}"),
-        &format!("--limit {el}:{new_kind}={}", mm / 1000.0),
-    ));
-    Ok((el.to_string(), is_static, mm / 1000.0))
 }
 
 #[cfg(test)]

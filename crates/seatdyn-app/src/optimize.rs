@@ -62,8 +62,8 @@ fn variable(v: &str) -> Result<Variable> {
     })
 }
 
-/// The default sag and travel limits with `ELEMENT:static=MM` / `ELEMENT:travel=MM`
-/// overrides (0 removes one); none when `unconstrained`.
+/// The default sag and travel limits with `ELEMENT:static_m=M` / `ELEMENT:travel_m=M`
+/// overrides in metres (0 removes one); none when `unconstrained`.
 pub fn limits(
     s: &Session,
     vars: &[Variable],
@@ -75,35 +75,20 @@ pub fn limits(
     }
     let mut lim = default_limits(&s.desc, vars);
     for e in extra {
-        let (el, rest) = e.rsplit_once(':').ok_or_else(|| {
-            bad(
-                "--limit",
-                format!("--limit `{e}`: expected ELEMENT:static=MM or ELEMENT:travel=MM"),
-            )
-        })?;
-        let (kind, mm) = rest.split_once('=').ok_or_else(|| {
-            bad(
-                "--limit",
-                format!("--limit `{e}`: expected ELEMENT:static=MM"),
-            )
-        })?;
-        let kind = match kind {
-            "static" => LimitKind::Static,
-            "travel" => LimitKind::Travel,
-            _ => {
-                return Err(bad(
-                    "--limit",
-                    format!("--limit `{e}`: kind must be static or travel"),
-                ))
-            }
+        // `ELEMENT:static_m=M` / `travel_m=M` (or the deprecated mm spelling, whose note the
+        // front end printed when it checked the request).
+        let (el, is_static, max_m) = crate::options::limit(e, &mut Vec::new())?;
+        let kind = if is_static {
+            LimitKind::Static
+        } else {
+            LimitKind::Travel
         };
-        let mm = crate::bounds::limit_mm("--limit", e, mm)?;
         lim.retain(|x| !(x.element == el && x.kind == kind));
-        if mm > 0.0 {
+        if max_m > 0.0 {
             lim.push(Limit {
-                element: el.to_string(),
+                element: el,
                 kind,
-                max_m: mm / 1000.0,
+                max_m,
             });
         }
     }

@@ -111,3 +111,84 @@ pub fn power(desc: &ModelDescription, p: &PowerSpec) -> Result<PowerOptions> {
         weighting: weightings(desc, p.weightings)?,
     })
 }
+
+/// `--limit ELEMENT:static_m=M` / `ELEMENT:travel_m=M` (metres; 0 removes the limit), or
+/// the deprecated `ELEMENT:static=MM` / `travel=MM` (millimetres, with a note). The element,
+/// whether the limit is the static sag (`true`) or the travel, and the limit in metres.
+pub fn limit(text: &str, notes: &mut Vec<String>) -> Result<(String, bool, f64)> {
+    let bad = |m: String| Error::option("--limit", m);
+    let expected = || {
+        bad(format!("--limit `{text}`: expected ELEMENT:static_m=M or ELEMENT:travel_m=M (metres), e.g. suspension.sv1:static_m=0.06"))
+    };
+    let (el, rest) = text.rsplit_once(':').ok_or_else(expected)?;
+    let (kind, v) = rest.split_once('=').ok_or_else(expected)?;
+    let (is_static, metres) = match kind.trim() {
+        "static_m" => (true, true),
+        "travel_m" => (false, true),
+        "static" => (true, false),
+        "travel" => (false, false),
+        other => {
+            let kinds = ["static_m", "travel_m"];
+            return Err(bad(format!(
+                "--limit `{text}`: kind `{other}`{} must be static_m or travel_m (metres)",
+                seatdyn_core::suggest::did_you_mean(other, kinds)
+            )));
+        }
+    };
+    if metres {
+        let x: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("--limit `{text}`: `{v}` is not a number of metres")))?;
+        let max = crate::bounds::MAX_LIMIT_MM / 1000.0;
+        if !(x >= 0.0 && x <= max) {
+            return Err(bad(format!(
+                "--limit `{text}`: the limit must be in [0, {max}] m (0 removes it)"
+            )));
+        }
+        return Ok((el.to_string(), is_static, x));
+    }
+    let mm = crate::bounds::limit_mm("--limit", text, v)?;
+    let new_kind = if is_static { "static_m" } else { "travel_m" };
+    notes.push(crate::excitation::deprecated(
+        &format!("--limit {text}"),
+        &format!("--limit {el}:{new_kind}={}", mm / 1000.0),
+    ));
+    Ok((el.to_string(), is_static, mm / 1000.0))
+}
+
+/// The kinds `optimize` (and `sweep`'s tone objective) take: a tone amplitude.
+pub const TONE_KINDS: &[crate::excitation::Kind] = &[
+    crate::excitation::Kind::Displacement,
+    crate::excitation::Kind::Acceleration,
+];
+
+/// `optimize`'s excitation and limits in the one grammar: the tone amplitude as the power
+/// options take it (default `displacement:0.005`) and the limits as written, each checked
+/// (the deprecated `--input KIND:…` and `--limit …:static=MM` with a note each).
+pub fn tone_and_limits(
+    command: &'static str,
+    input: &[String],
+    excitation: &[String],
+    limits: &[String],
+    notes: &mut Vec<String>,
+) -> Result<String> {
+    let accepts = crate::excitation::Accepts {
+        command,
+        kinds: TONE_KINDS,
+        per_input: false,
+        default: Some("displacement:0.005"),
+    };
+    let d = crate::excitation::from_cli(input, excitation, &accepts, notes)?;
+    if let Some(n) = d.inputs.first() {
+        return Err(Error::option(
+            "--input",
+            format!("--input {n}: {command}'s tone amplitude drives x0 and z0 (one axis: --excitation acceleration:0,1)"),
+        ));
+    }
+    for l in limits {
+        limit(l, notes)?;
+    }
+    let amplitude = d.single().and_then(|e| e.amplitude_text());
+    amplitude.ok_or_else(|| Error::option("--excitation", "--excitation: give one tone amplitude"))
+}

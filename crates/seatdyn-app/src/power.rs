@@ -1,6 +1,9 @@
 //! `power`: the thesis's tone sum of absorbed power (eq. 4.60–4.61), by damper, body,
 //! frequency and floor axis.
 
+pub mod drive;
+pub mod mean;
+
 use crate::error::Result;
 use crate::{Named, Session};
 use seatdyn::power::{absorbed_power, Amplitude, Combination, PowerOptions};
@@ -8,7 +11,7 @@ use serde::Serialize;
 
 /// What the tone sum is, said beside every total.
 pub const TONE_SUM: &str = "sum over the grid's tones of the mean power of each tone (thesis \
-eq. 4.60-4.61): it grows with the number of tones; --spectrum gives a grid-independent mean power";
+eq. 4.60-4.61): it grows with the number of tones; a random --excitation (white:, road:, psd:) gives a grid-independent mean power";
 
 #[derive(Clone, Debug)]
 pub struct Request {

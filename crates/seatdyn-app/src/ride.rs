@@ -3,6 +3,7 @@
 //! caution zone, VDV, MTVV) and the EU whole-body vibration directive, with the SEAT value
 //! and the absorbed power as fatigue indicator.
 
+pub mod drive;
 mod floor;
 mod metrics;
 

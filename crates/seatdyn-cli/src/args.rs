@@ -16,10 +16,13 @@ const EXAMPLES: &str = "Examples:
   seatdyn modes case2-0
   seatdyn tf case3-21 --input z0 --output z4 --json
   seatdyn statics case3-21               # the equilibrium under gravity; --gravity on any command
-  seatdyn power case3-21 --input acceleration:1 --weighted
+  seatdyn power case3-21 --excitation acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
   seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv
-  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted";
+  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted
+
+--input names what moves (x0, z0 or a model's named inputs), --excitation how, in SI:
+see `seatdyn power --help` (or docs/cli.md) for the grammar.";
 
 #[derive(Parser)]
 #[command(name = "seatdyn", version, about = ABOUT, after_help = EXAMPLES)]
@@ -32,6 +35,75 @@ pub(crate) struct Cli {
     /// and keep it for every design (said in their output as `linearised_about`).
     #[arg(long, global = true)]
     pub(crate) gravity: bool,
+}
+
+/// The excitation grammar, printed after the examples of every command that drives a model
+/// (docs/cli.md says the same).
+pub(crate) const GRAMMAR: &str = "\
+What moves is --input NAME[,NAME...] (x0, z0 or the model's named inputs; `matrices` lists
+them); how it moves is --excitation KIND:ARGS, in SI (a command names the kinds it takes):
+  displacement:0.005        tone amplitude (peak) in m; per axis x0,z0: displacement:0,0.005
+  acceleration:1            tone amplitude (peak) in m/s^2; per axis: acceleration:0,1
+  sine:2:1.5                one sine of floor acceleration, 1.5 m/s^2 at 2 Hz
+  white:0.1                 white floor-acceleration PSD, (m/s^2)^2/Hz
+  road:C:60                 ISO 8608 class C road at 60 km/h; road:my-road.csv:60 reads a
+                            road-profile PSD (n_cycles_per_m,G_d_m3)
+  record:floor.csv          measured floor acceleration (time_s, az_m_s2 [, ax_m_s2])
+  psd:floor-psd.csv         floor-acceleration PSD, CSV f_hz,psd_m2_s4_per_hz
+  class:EM6                 a seat-test input class (EN ISO 7096, EN 13490, ISO 5007)
+  z_front=white:0.1         one named input's own excitation (repeat --excitation)
+Old spellings (--input displacement:..., --spectrum, --road/--speed-kmh, --floor-accel,
+--road-psd, --axis, --limit ...:static=MM) work for this release with a note on stderr.";
+
+/// What moves (`--input NAME,…`) and how (`--excitation KIND:ARGS`): flatten into any
+/// command that drives a model and call [`ExcitationArgs::drive`] with what it accepts.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub(crate) struct ExcitationArgs {
+    /// What moves: the model's inputs by name, NAME[,NAME...] (x0, z0 or its named inputs).
+    #[arg(long = "input", value_name = "NAME[,NAME...]")]
+    pub(crate) input: Vec<String>,
+    /// How it moves, in SI: KIND:ARGS, or NAME=KIND:ARGS for one input (repeatable); the
+    /// kinds are listed below.
+    #[arg(long = "excitation", value_name = "KIND:ARGS")]
+    pub(crate) excitation: Vec<String>,
+}
+
+impl ExcitationArgs {
+    /// The parsed drive; the notes of old spellings are printed on stderr.
+    #[allow(dead_code)] // simulate and sweep adopt it when they move into the app layer.
+    pub(crate) fn drive(
+        &self,
+        accepts: &seatdyn_app::excitation::Accepts,
+    ) -> Result<seatdyn_app::excitation::Drive, String> {
+        let mut notes = Vec::new();
+        let d =
+            seatdyn_app::excitation::from_cli(&self.input, &self.excitation, accepts, &mut notes);
+        print_notes(&notes);
+        Ok(d?)
+    }
+}
+
+/// The deprecation notes of old spellings, on stderr (never in `--json` stdout).
+pub(crate) fn print_notes(notes: &[String]) {
+    for n in notes {
+        eprintln!("{n}");
+    }
+}
+
+fn optimize_help() -> String {
+    format!(
+        "Examples:
+  seatdyn optimize case3-21 --excitation acceleration:1 --json
+  seatdyn optimize case2-21 --excitation displacement:0.005 --unconstrained --seed 7
+  seatdyn optimize case3-21 --limit suspension.sv1:static_m=0.06 --vary K_sv1=2000:20000
+  seatdyn optimize case3-21 --excitation acceleration:1 --pareto --json
+  seatdyn optimize case3-21 --excitation acceleration:1 --occupants p5,p50,p95 --robust worst
+  seatdyn optimize case2-21 --excitation acceleration:1 --also-input displacement:0.005 --robust mean
+
+optimize takes displacement and acceleration (a tone amplitude per tone, default
+displacement:0.005).
+{GRAMMAR}"
+    )
 }
 
 /// Arguments naming a model and its parameter overrides.
@@ -68,61 +140,8 @@ pub(crate) enum Command {
     },
     /// The driver on a real road: ISO 8608 road class at a speed, a vehicle under the seat,
     /// ISO 2631-1 comfort and health evaluation, EU 2002/44/EC values, absorbed power.
-    #[command(
-        after_help = "Examples:\n  seatdyn ride case3-21 --road C --speed-kmh 60 --json\n  seatdyn ride case3-21 --duration-s 60 --csv --history ride-history.csv\n  seatdyn ride case2-21 --road D --speed-kmh 40 --duration-s 300 --vehicle my-truck.yaml\n  seatdyn ride case3-21 --floor-accel measured.csv --json"
-    )]
-    Ride {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// ISO 8608 road class A (smoothest) to H.
-        #[arg(long, default_value = "C")]
-        road: String,
-        /// User road PSD instead of a class: CSV `n_cycles_per_m,G_d_m3` (one-sided).
-        #[arg(long)]
-        road_psd: Option<String>,
-        /// Vehicle speed (km/h), 1 to 500.
-        #[arg(long, default_value_t = 60.0)]
-        speed_kmh: f64,
-        /// Simulated duration (s) for the time-domain metrics (VDV, MTVV, crest factor);
-        /// at most 16777216 samples, i.e. duration × fs <= 16777216 (16777 s at 1000 Hz).
-        #[arg(long, default_value_t = 600.0)]
-        duration_s: f64,
-        /// Vehicle part file composed below the seat (default: the built-in quarter car, unless
-        /// the model has its own vehicle); its wheel inputs see the road a wheelbase apart.
-        #[arg(long)]
-        vehicle: Option<String>,
-        /// No vehicle: the road moves the floor directly.
-        #[arg(long)]
-        no_vehicle: bool,
-        /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
-        #[arg(long)]
-        fore_aft_psd: Option<String>,
-        /// Measured floor acceleration as CSV with a header naming each column and unit, as
-        /// `iso2631` reads it: `time_s`, `az_m_s2` (or `az_g`) and optionally `ax_m_s2`
-        /// (`ax_g`), any order; each axis's mean is removed (replaces road and vehicle).
-        #[arg(long)]
-        floor_accel: Option<String>,
-        /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].
-        #[arg(long, default_value_t = 8.0)]
-        exposure_h: f64,
-        /// Time-domain sample rate (Hz), above 200 (the weightings' 100 Hz corner) and at most 20000.
-        #[arg(long, default_value_t = 1000.0)]
-        fs: f64,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        #[arg(long, conflicts_with = "csv")]
-        json: bool,
-        /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).
-        #[arg(long)]
-        csv: bool,
-        /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
-        /// channel's unweighted acceleration, e.g. seat_z_m_s2).
-        #[arg(long, value_name = "FILE")]
-        history: Option<String>,
-        /// No progress on stderr (it is shown only when stderr is a terminal).
-        #[arg(long)]
-        quiet: bool,
-    },
+    #[command(after_help = crate::ride_cmd::after_help())]
+    Ride(ride_cmd::Args),
     /// Every table and figure of thesis chapters 3-5 (or, with --model, the report of any
     /// one model): HTML, figures as SVG, PNG and CSV (PNG only with the `png`
     /// feature), tables as CSV.
@@ -149,14 +168,13 @@ pub(crate) enum Command {
     /// Seat stiffness and damping minimising the weighted absorbed power (thesis ch. 5),
     /// within sag and travel limits unless --unconstrained.
     #[command(
-        after_help = "Examples:\n  seatdyn optimize case3-21 --input acceleration:1 --json\n  seatdyn optimize case2-21 --input displacement:0.005 --unconstrained --seed 7\n  seatdyn optimize case3-21 --limit suspension.sv1:static=60 --vary K_sv1=2000:20000\n  seatdyn optimize case3-21 --input acceleration:1 --pareto --json\n  seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 --robust worst\n  seatdyn optimize case2-21 --input acceleration:1 --also-input displacement:0.005 --robust mean"
+        after_help = optimize_help()
     )]
     Optimize {
         #[command(flatten)]
         model: ModelArgs,
-        /// displacement:METRES (at most 1) or acceleration:M_PER_S2 (at most 1000).
-        #[arg(long, default_value = "displacement:0.005")]
-        input: String,
+        #[command(flatten)]
+        drive: ExcitationArgs,
         /// Bounds only (the thesis's problem): no sag or travel limits.
         #[arg(long)]
         unconstrained: bool,
@@ -172,8 +190,10 @@ pub(crate) enum Command {
         /// Maximum DE generations, 1 to 100000.
         #[arg(long, default_value_t = 300)]
         generations: usize,
-        /// Change a limit: ELEMENT:static=MM or ELEMENT:travel=MM, MM in (0, 10000] (0 removes it; repeatable).
-        #[arg(long = "limit", value_name = "ELEMENT:KIND=MM")]
+        /// Change a limit, in metres: ELEMENT:static_m=M (the sag under gravity) or
+        /// ELEMENT:travel_m=M, M in (0, 10] (0 removes it; repeatable), e.g.
+        /// suspension.sv1:static_m=0.06. The old ELEMENT:static=MM (millimetres) is deprecated.
+        #[arg(long = "limit", value_name = "ELEMENT:KIND_M=M")]
         limits: Vec<String>,
         /// Design variable and bounds NAME=LOWER:UPPER in SI (repeatable; default: thesis Tables 5.1/5.2).
         #[arg(long = "vary", value_name = "NAME=LO:HI")]
@@ -294,57 +314,9 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
         damped: bool,
     },
     /// Absorbed power of the occupant: the thesis's tone sum (chapter 4; x0 and z0 applied
-    /// independently) or, with --spectrum, the mean power for a random floor motion.
-    #[command(
-        after_help = "Examples:\n  seatdyn power case3-21 --input displacement:0.005 --json\n  seatdyn power case3-21 --input acceleration:1 --weighted --freq log:0.5:80:100 --csv\n  seatdyn power case3-21 --input acceleration:1 --weighted --dampers all\n  seatdyn power case3-21 --spectrum white:0.1 --weighted --axis z"
-    )]
-    Power {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Tone amplitude (peak): displacement:METRES (at most 1) or acceleration:M_PER_S2
-        /// (at most 1000), the same in x and z, or per axis as acceleration:AX,AZ (e.g.
-        /// acceleration:0,1 for vertical only).
-        #[arg(long, default_value = "displacement:0.005")]
-        input: String,
-        /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
-        #[arg(long)]
-        weighted: bool,
-        /// Tone grid in Hz within [0.01, 10000], at most 100000 points: START:STOP:STEP,
-        /// log:START:STOP:N or F1,F2,... (the
-        /// thesis sums f = 1..20 Hz). The tone sum grows with the number of tones; --spectrum
-        /// gives a grid-independent mean power.
-        #[arg(long, default_value = "1:20:1")]
-        freq: String,
-        /// Floor axes excited: x, z or both.
-        #[arg(long, default_value = "both")]
-        axis: String,
-        /// Mean absorbed power for a random floor motion instead of the tone sum:
-        /// white:S_A (floor acceleration PSD, (m/s2)^2/Hz, on each excited axis),
-        /// road:CLASS:KMH (ISO 8608 road, vertical; under every wheel with the wheelbase
-        /// delay on a model with named inputs), a CSV `f_hz,psd_m2_s4_per_hz` of floor
-        /// acceleration, or NAME=SPEC,... one independent spectrum per named input.
-        #[arg(long)]
-        spectrum: Option<String>,
-        /// Band of the mean-power integral, LOW:HIGH in Hz.
-        #[arg(long, default_value = "0.5:80")]
-        band: String,
-        /// Which dampers count: thesis (the occupant's translational dampers), occupant (all of the occupant's), all, or a comma list of element names.
-        #[arg(long, default_value = "thesis")]
-        dampers: String,
-        /// independent (powers of x0 and z0 add) or coherent:PHASE_DEG (applied together,
-        /// phase in [-360, 360]).
-        #[arg(long, default_value = "independent")]
-        combine: String,
-        /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
-        #[arg(long = "weighting", value_name = "ELEMENT=CLASS")]
-        weightings: Vec<String>,
-        #[arg(long, conflicts_with = "csv")]
-        json: bool,
-        /// CSV: per tone freq_hz, total_w and each damper's <damper>_w; with --spectrum,
-        /// damper, body, mean_power_w.
-        #[arg(long)]
-        csv: bool,
-    },
+    /// independently) or, with a random --excitation, the mean power for a random floor motion.
+    #[command(after_help = crate::power_cmd::after_help())]
+    Power(power_cmd::Args),
     /// Write the model for another tool, parameters kept symbolic with the spec's defaults (or
     /// the --param values): Octave/MATLAB function files, a numpy Python module, an FMI 2.0
     /// FMU (model exchange and co-simulation; needs a C compiler, `cc` or $CC), or the

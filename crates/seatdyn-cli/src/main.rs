@@ -52,44 +52,11 @@ fn run(cli: Cli) -> Result<(), String> {
         );
     }
     match cli.command {
-        Command::Ride {
-            model,
-            road,
-            road_psd,
-            speed_kmh,
-            duration_s,
-            vehicle,
-            no_vehicle,
-            fore_aft_psd,
-            floor_accel,
-            exposure_h,
-            fs,
-            seed,
-            json,
-            csv,
-            history,
-            quiet,
-        } => ride(
-            &model,
-            (vehicle.as_deref(), no_vehicle),
-            quiet,
-            csv_out::Out::from_flags(json, csv),
-            &ride_cmd::Request {
-                road: &road,
-                road_psd: road_psd.as_deref(),
-                speed_kmh,
-                duration_s,
-                seed,
-                fs_hz: fs,
-                fore_aft_psd: fore_aft_psd.as_deref(),
-                floor_accel: floor_accel.as_deref(),
-                exposure_h,
-                history: history.as_deref(),
-            },
-        ),
+        Command::Ride(a) => ride_cmd::main(&a),
+        Command::Power(a) => power_cmd::main(&a),
         Command::Optimize {
             model,
-            input,
+            drive,
             unconstrained,
             seed,
             restarts,
@@ -102,8 +69,9 @@ fn run(cli: Cli) -> Result<(), String> {
             extra,
         } => optimize(
             &model,
+            &drive,
             &optimize_cmd::Request {
-                input: &input,
+                input: "",
                 unconstrained,
                 seed,
                 restarts,
@@ -114,34 +82,6 @@ fn run(cli: Cli) -> Result<(), String> {
                 quiet,
                 json,
                 extra: &extra,
-            },
-        ),
-        Command::Power {
-            model,
-            input,
-            weighted,
-            freq,
-            axis,
-            spectrum,
-            band,
-            dampers,
-            combine,
-            weightings,
-            json,
-            csv,
-        } => power(
-            &model,
-            &PowerArgs {
-                input: &input,
-                weighted,
-                freq: &freq,
-                axis: &axis,
-                spectrum: spectrum.as_deref(),
-                band: &band,
-                dampers: &dampers,
-                combine: &combine,
-                weightings: &weightings,
-                out: csv_out::Out::from_flags(json, csv),
             },
         ),
         other => run_simple(other),
@@ -219,7 +159,7 @@ fn run_simple(command: Command) -> Result<(), String> {
         Command::Compare(a) => compare_cmd::main(&a),
         Command::Fit(a) => fit_cmd::main(&a),
         Command::Sweep(a) => sweep_cmd::main(&a),
-        Command::Ride { .. } | Command::Optimize { .. } | Command::Power { .. } => {
+        Command::Ride(_) | Command::Optimize { .. } | Command::Power(_) => {
             Err("internal error: this command is dispatched by `run`".into())
         }
     }
@@ -236,48 +176,6 @@ fn bio(model: &ModelArgs, freq: &str, json: bool, csv: bool) -> Result<(), Strin
     print!("{}", bio_cmd::run(&l, freq, format)?);
     if json {
         println!();
-    }
-    Ok(())
-}
-
-/// `seatdyn ride`: the numbers are checked before the model is loaded on its vehicle
-/// (none with `--no-vehicle` or a measured floor acceleration).
-fn ride(
-    model: &ModelArgs,
-    (vehicle, no_vehicle): (Option<&str>, bool),
-    quiet: bool,
-    out_fmt: csv_out::Out,
-    req: &ride_cmd::Request,
-) -> Result<(), String> {
-    validate::ride(req.speed_kmh, req.duration_s, req.fs_hz, req.exposure_h)?;
-    let app = req.to_app()?;
-    let veh = if no_vehicle || req.floor_accel.is_some() {
-        None
-    } else {
-        Some(vehicle.unwrap_or(""))
-    };
-    let l = model::load_on_vehicle(&model.model, veh, &model.params)?;
-    if veh.is_some() {
-        seatdyn_app::ride::check_on_vehicle(&l)?;
-    }
-    progress::phase(
-        quiet,
-        &format!(
-            "ride: simulating {} s at {} Hz and weighting every ISO 2631-1 channel...",
-            if app.floor_accel.is_some() {
-                "the record".to_string()
-            } else {
-                app.duration_s.to_string()
-            },
-            app.fs_hz
-        ),
-    );
-    let out = ride_cmd::run(&l, req, &app)?;
-    validate::whole(&out)?;
-    match out_fmt {
-        csv_out::Out::Json => println!("{out}"),
-        csv_out::Out::Csv => print!("{}", csv_out::leaves(&out)?),
-        csv_out::Out::Text => print!("{}", ride_text::render(&out)),
     }
     Ok(())
 }
@@ -333,37 +231,28 @@ fn thesis_report(out: &Path, quiet: bool, list_files: bool) -> Result<(), String
 }
 
 /// `seatdyn optimize`: the numbers are checked before the model is loaded.
-fn optimize(model: &ModelArgs, req: &optimize_cmd::Request) -> Result<(), String> {
-    validate::amplitude("--input", req.input)?;
+fn optimize(
+    model: &ModelArgs,
+    drive: &args::ExcitationArgs,
+    req: &optimize_cmd::Request,
+) -> Result<(), String> {
+    let mut notes = Vec::new();
+    let input = seatdyn_app::options::tone_and_limits(
+        "optimize",
+        &drive.input,
+        &drive.excitation,
+        req.limits,
+        &mut notes,
+    );
+    args::print_notes(&notes);
+    let input = input?;
+    let req = &optimize_cmd::Request {
+        input: &input,
+        ..*req
+    };
     validate::optimizer(req.population, req.generations, req.restarts)?;
     let l = model::load(&model.model, &model.params)?;
     optimize_cmd::run(&l, req)
-}
-
-/// The options of `seatdyn power`, borrowed from the command line.
-struct PowerArgs<'a> {
-    input: &'a str,
-    weighted: bool,
-    freq: &'a str,
-    axis: &'a str,
-    spectrum: Option<&'a str>,
-    band: &'a str,
-    dampers: &'a str,
-    combine: &'a str,
-    weightings: &'a [String],
-    out: csv_out::Out,
-}
-
-/// `seatdyn power`: the tone sum, or the mean power for a `--spectrum`.
-fn power(model: &ModelArgs, a: &PowerArgs) -> Result<(), String> {
-    let l = model::load(&model.model, &model.params)?;
-    let mut opts =
-        analysis::power_options(&l, a.input, a.weighted, a.dampers, a.combine, a.weightings)?;
-    power_cmd::select_axis(&mut opts, a.axis)?;
-    match a.spectrum {
-        Some(s) => power_cmd::mean_power(&l, &opts, s, a.band, a.out),
-        None => analysis::power(&l, &opts, a.input, a.freq, a.out),
-    }
 }
 
 fn main() -> ExitCode {

@@ -1,23 +1,149 @@
-//! `seatdyn ride`: the files the request names read here (bounded), the ride computed by
-//! `seatdyn_app::ride`, its histories written here (`--history`).
+//! `seatdyn ride`: its options, the files the request names read here (bounded), the ride
+//! computed by `seatdyn_app::ride`, its histories written here (`--history`).
 
+use crate::args::GRAMMAR;
 use crate::model::Loaded;
-use seatdyn_app::ride::{Histories, Request as AppRequest, Text};
+use crate::ModelArgs;
+use seatdyn_app::ride::{drive, Histories, Request as AppRequest, Text};
 use serde_json::Value;
 
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// How the floor moves, in SI: road:CLASS:KMH (ISO 8608 class A-H at a speed, 1 to
+    /// 500 km/h; default road:C:60), road:FILE.csv:KMH (a road-profile PSD
+    /// `n_cycles_per_m,G_d_m3`, one-sided) or record:FILE.csv (a measured floor
+    /// acceleration with a header naming each column and unit, as `iso2631` reads it:
+    /// `time_s`, `az_m_s2` (or `az_g`) and optionally `ax_m_s2` (`ax_g`); each axis's mean
+    /// is removed; replaces road and vehicle).
+    #[arg(long, value_name = "KIND:ARGS")]
+    excitation: Vec<String>,
+    /// Deprecated: --excitation road:CLASS:KMH.
+    #[arg(long, hide = true)]
+    road: Option<String>,
+    /// Deprecated: --excitation road:FILE.csv:KMH.
+    #[arg(long, hide = true)]
+    road_psd: Option<String>,
+    /// Deprecated: --excitation road:CLASS:KMH.
+    #[arg(long, hide = true)]
+    speed_kmh: Option<f64>,
+    /// Simulated duration (s) for the time-domain metrics (VDV, MTVV, crest factor);
+    /// at most 16777216 samples, i.e. duration × fs <= 16777216 (16777 s at 1000 Hz).
+    #[arg(long, default_value_t = 600.0)]
+    duration_s: f64,
+    /// Vehicle part file composed below the seat (default: the built-in quarter car, unless
+    /// the model has its own vehicle); its wheel inputs see the road a wheelbase apart.
+    #[arg(long)]
+    vehicle: Option<String>,
+    /// No vehicle: the road moves the floor directly.
+    #[arg(long)]
+    no_vehicle: bool,
+    /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
+    #[arg(long)]
+    fore_aft_psd: Option<String>,
+    /// Deprecated: --excitation record:FILE.csv.
+    #[arg(long, hide = true)]
+    floor_accel: Option<String>,
+    /// Daily exposure (h) for A(8), daily VDV and absorbed energy, in (0, 24].
+    #[arg(long, default_value_t = 8.0)]
+    exposure_h: f64,
+    /// Time-domain sample rate (Hz), above 200 (the weightings' 100 Hz corner) and at most 20000.
+    #[arg(long, default_value_t = 1000.0)]
+    fs: f64,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    #[arg(long, conflicts_with = "csv")]
+    json: bool,
+    /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).
+    #[arg(long)]
+    csv: bool,
+    /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
+    /// channel's unweighted acceleration, e.g. seat_z_m_s2).
+    #[arg(long, value_name = "FILE")]
+    history: Option<String>,
+    /// No progress on stderr (it is shown only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// The help after the options: examples, then the excitation grammar.
+pub fn after_help() -> String {
+    format!(
+        "Examples:
+  seatdyn ride case3-21 --excitation road:C:60 --json
+  seatdyn ride case3-21 --duration-s 60 --csv --history ride-history.csv
+  seatdyn ride case2-21 --excitation road:D:40 --duration-s 300 --vehicle my-truck.yaml
+  seatdyn ride case3-21 --excitation road:my-road-psd.csv:50 --json
+  seatdyn ride case3-21 --excitation record:measured.csv --json
+
+ride takes road and record.
+{GRAMMAR}"
+    )
+}
+
 pub struct Request<'a> {
-    pub road: &'a str,
-    /// User road PSD, CSV `n_cycles_per_m,G_d_m3` (replaces the class).
-    pub road_psd: Option<&'a str>,
-    pub speed_kmh: f64,
-    pub duration_s: f64,
-    pub seed: u64,
-    pub fs_hz: f64,
-    pub fore_aft_psd: Option<&'a str>,
-    pub floor_accel: Option<&'a str>,
-    pub exposure_h: f64,
-    /// `--history FILE`: write the simulated time histories there as CSV.
     pub history: Option<&'a str>,
+}
+
+/// `seatdyn ride`: the numbers are checked before the model is loaded on its vehicle
+/// (none with `--no-vehicle` or a measured floor acceleration).
+pub fn main(a: &Args) -> Result<(), String> {
+    let mut notes = Vec::new();
+    let old = drive::Old {
+        road: a.road.as_deref(),
+        speed_kmh: a.speed_kmh,
+        road_psd: a.road_psd.as_deref(),
+        floor_accel: a.floor_accel.as_deref(),
+    };
+    let e = drive::parse(&a.excitation, &old, &mut notes);
+    crate::args::print_notes(&notes);
+    let e = e?;
+    let mut app = AppRequest {
+        duration_s: a.duration_s,
+        seed: a.seed,
+        fs_hz: a.fs,
+        fore_aft_psd: a.fore_aft_psd.as_deref().map(read_text).transpose()?,
+        exposure_h: a.exposure_h,
+        history: a.history.is_some(),
+        ..AppRequest::default()
+    };
+    drive::apply(&mut app, &e, &|p| {
+        read_text(p).map_err(|m| seatdyn_app::Error::option("--excitation", m))
+    })?;
+    crate::validate::ride(app.speed_kmh, app.duration_s, app.fs_hz, app.exposure_h)?;
+    let veh = if a.no_vehicle || app.floor_accel.is_some() {
+        None
+    } else {
+        Some(a.vehicle.as_deref().unwrap_or(""))
+    };
+    let l = crate::model::load_on_vehicle(&a.model.model, veh, &a.model.params)?;
+    if veh.is_some() {
+        seatdyn_app::ride::check_on_vehicle(&l)?;
+    }
+    crate::progress::phase(
+        a.quiet,
+        &format!(
+            "ride: simulating {} s at {} Hz and weighting every ISO 2631-1 channel...",
+            if app.floor_accel.is_some() {
+                "the record".to_string()
+            } else {
+                app.duration_s.to_string()
+            },
+            app.fs_hz
+        ),
+    );
+    let r = Request {
+        history: a.history.as_deref(),
+    };
+    let out = run(&l, &r, &app)?;
+    crate::validate::whole(&out)?;
+    match crate::csv_out::Out::from_flags(a.json, a.csv) {
+        crate::csv_out::Out::Json => println!("{out}"),
+        crate::csv_out::Out::Csv => print!("{}", crate::csv_out::leaves(&out)?),
+        crate::csv_out::Out::Text => print!("{}", crate::ride_text::render(&out)),
+    }
+    Ok(())
 }
 
 /// A CSV the user named, read whole (bounded).
@@ -28,30 +154,6 @@ pub(crate) fn read_text(path: &str) -> Result<Text, String> {
         name: path.to_string(),
         text,
     })
-}
-
-/// `f_hz,psd` rows (one-sided m²/Hz) from a CSV file; `#` comments and a header allowed.
-pub(crate) fn read_psd(path: &str) -> Result<Vec<(f64, f64)>, String> {
-    Ok(seatdyn_app::ride::psd_table(&read_text(path)?)?)
-}
-
-impl Request<'_> {
-    /// The application layer's request, the files it names read.
-    pub fn to_app(&self) -> Result<AppRequest, String> {
-        let read = |p: Option<&str>| p.map(read_text).transpose();
-        Ok(AppRequest {
-            road: self.road.to_string(),
-            road_psd: read(self.road_psd)?,
-            speed_kmh: self.speed_kmh,
-            duration_s: self.duration_s,
-            seed: self.seed,
-            fs_hz: self.fs_hz,
-            fore_aft_psd: read(self.fore_aft_psd)?,
-            floor_accel: read(self.floor_accel)?,
-            exposure_h: self.exposure_h,
-            history: self.history.is_some(),
-        })
-    }
 }
 
 /// Evaluate the ride, write `--history`, and give the JSON document.

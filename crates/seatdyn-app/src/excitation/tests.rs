@@ -1,4 +1,5 @@
 use super::*;
+use crate::options::limit;
 
 fn err(text: &str) -> String {
     Excitation::parse(text).unwrap_err().to_string()
