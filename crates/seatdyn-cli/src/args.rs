@@ -90,6 +90,11 @@ pub(crate) fn print_notes(notes: &[String]) {
     }
 }
 
+/// A command's examples, what it takes, and the grammar.
+fn with_grammar(examples: &str, takes: &str) -> String {
+    format!("{examples}\n\n{takes}\n\n{GRAMMAR}")
+}
+
 fn optimize_help() -> String {
     format!(
         "Examples:
@@ -102,6 +107,7 @@ fn optimize_help() -> String {
 
 optimize takes displacement and acceleration (a tone amplitude per tone, default
 displacement:0.005).
+
 {GRAMMAR}"
     )
 }
@@ -208,7 +214,7 @@ pub(crate) enum Command {
     },
     /// Frequency response of every DOF to a unit input (complex; m/m for floor motion).
     #[command(
-        after_help = "Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex\n  seatdyn frf model-spec/examples/half-car-seat.yaml --input z_rear"
+        after_help = with_grammar("Examples:\n  seatdyn frf case3-21 --input z0 --freq 0.5:20:0.5 --json\n  seatdyn frf case3-21 --freq log:0.5:80:200 --csv --dofs z_st,z4 > frf.csv\n  seatdyn frf case1-21 --freq 1,2,4,8 --csv --complex\n  seatdyn frf model-spec/examples/half-car-seat.yaml --input z_rear", "frf is the response to a unit input: --input names it; it takes no --excitation.")
     )]
     Frf(frf_cmd::Args),
     /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
@@ -260,15 +266,15 @@ pub(crate) enum Command {
     /// ISO 5007 on a model — an input class synthesised and checked, light and heavy test
     /// persons, three runs each, SEAT and the corrected seat value, the damping test with a
     /// 75 kg inert mass, ISO 2631-5 spinal dose, pass/fail against your own limits.
-    #[command(after_help = "Examples:
-  seatdyn seat-test case3-21 --class EM6
-  seatdyn seat-test case3-21 --class EM6 --persons 55,98 --runs 3 --seed 1 --json
+    #[command(after_help = with_grammar("Examples:
+  seatdyn seat-test case3-21 --excitation class:EM6
+  seatdyn seat-test case3-21 --excitation class:EM6 --persons 55,98 --runs 3 --seed 1 --json
   seatdyn seat-test model-spec/examples/suspension-endstops.yaml --class EM3 --limits examples/seat-test/limits-example.yaml
-  seatdyn seat-test case3-21 --class EM6 --occupant coermann1 --input-record em6.csv --report sheet
+  seatdyn seat-test case3-21 --excitation class:EM6 --occupant coermann1 --write-input em6.csv --report sheet
 
 seat_value is a ratio (1.0 = 100 %); a person of the occupant model's own mass is the model
 unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
-  EM6: {seat_value: 0.9, damping_transmissibility: 1.5}")]
+  EM6: {seat_value: 0.9, damping_transmissibility: 1.5}", "seat-test takes class (--class NAME says the same)."))]
     SeatTest(seat_test_cmd::Args),
     /// A measured acceleration record (CSV: time_s, ax_m_s2, ay_m_s2, az_m_s2) evaluated per
     /// ISO 2631-1: weighted r.m.s., MTVV, VDV, crest factor, vector sum, A(8), health
@@ -340,10 +346,10 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
     },
     /// Transfer function of one floor input to one output: poles, transmission zeros (from
     /// the system pencil) and gain, H(s) = k prod(s - z) / prod(s - p), SI, s in rad/s.
-    #[command(after_help = "Examples:
+    #[command(after_help = with_grammar("Examples:
   seatdyn tf case3-21 --input z0 --output z4 --json
   seatdyn tf case3-21 --input z0 --output seat_pan.z --coefficients
-  seatdyn tf case1-21 --input x0 --output head.x")]
+  seatdyn tf case1-21 --input x0 --output head.x", "tf is a transfer function of one input: --input names it; it takes no --excitation."))]
     Tf(tf_cmd::Args),
     /// Print M, C, K and f_c (SI units; rows follow the DOFs, f_c columns x0, z0, xd0, zd0).
     #[command(after_help = "Example:\n  seatdyn matrices case3-21 --param K_sv1=4000 --json")]

@@ -62,6 +62,7 @@ pub fn after_help() -> String {
 
 power takes displacement, acceleration (the tone sum: peak amplitude per tone), white,
 road and psd (the mean power); --input picks the floor axes (x0, z0 or x0,z0; default both).
+
 {GRAMMAR}"
     )
 }

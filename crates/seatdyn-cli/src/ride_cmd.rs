@@ -78,6 +78,7 @@ pub fn after_help() -> String {
   seatdyn ride case3-21 --excitation record:measured.csv --json
 
 ride takes road and record.
+
 {GRAMMAR}"
     )
 }

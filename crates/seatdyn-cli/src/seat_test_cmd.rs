@@ -13,9 +13,12 @@ pub struct Args {
     #[command(flatten)]
     model: crate::ModelArgs,
     /// Input spectral class: EM1-EM9 (EN ISO 7096), IT1-IT4 (EN 13490), AG1-AG3 (ISO 5007),
-    /// or one of --classes.
-    #[arg(long)]
-    class: String,
+    /// or one of --classes; the same as --excitation class:NAME.
+    #[arg(long, required_unless_present = "excitation", conflicts_with = "excitation")]
+    class: Option<String>,
+    /// The input class in the excitation grammar: class:NAME (the only kind seat-test takes).
+    #[arg(long, value_name = "class:NAME")]
+    excitation: Option<String>,
     /// A class table of your own (YAML, the format of model-spec/seat-test/input-classes.yaml).
     #[arg(long, value_name = "FILE.yaml")]
     classes: Option<String>,
@@ -41,6 +44,9 @@ pub struct Args {
     limits: Option<String>,
     /// Write the first run's synthesised platform acceleration (time_s,az_m_s2).
     #[arg(long, value_name = "FILE.csv")]
+    write_input: Option<String>,
+    /// Deprecated: --write-input FILE.csv (it writes the record; `record:FILE` reads one).
+    #[arg(long, value_name = "FILE.csv", hide = true, conflicts_with = "write_input")]
     input_record: Option<String>,
     /// Write the lab test sheet (index.html, figures as SVG, tables as CSV) to DIR.
     #[arg(long, value_name = "DIR")]
@@ -59,8 +65,39 @@ fn read(option: &str, path: &str) -> Result<Source, String> {
     })
 }
 
+/// `--class NAME` or `--excitation class:NAME`.
+fn class(a: &Args) -> Result<String, String> {
+    match (&a.class, &a.excitation) {
+        (Some(c), _) => Ok(c.clone()),
+        (None, Some(e)) => {
+            use seatdyn_app::excitation::{Excitation, Kind};
+            let x = Excitation::parse(e)?;
+            x.accept("seat-test", &[Kind::Class])?;
+            match x {
+                Excitation::Class { name } => Ok(name),
+                _ => Err(format!("--excitation {e}: expected class:NAME")),
+            }
+        }
+        (None, None) => Err("give the input class: --excitation class:NAME (e.g. class:EM6)".into()),
+    }
+}
+
+/// `--write-input FILE` (or its deprecated name `--input-record`, with a note).
+fn write_input(a: &Args) -> Option<(&str, &'static str)> {
+    if let Some(p) = &a.input_record {
+        crate::args::print_notes(&[seatdyn_app::excitation::deprecated(
+            &format!("--input-record {p}"),
+            &format!("--write-input {p}"),
+        )]);
+        return Some((p, "--input-record"));
+    }
+    a.write_input.as_deref().map(|p| (p, "--write-input"))
+}
+
 /// Run the command (`seatdyn_app::seat_test`); the text or JSON to print.
 pub fn run(a: &Args) -> Result<String, String> {
+    let class = class(a)?;
+    let write = write_input(a);
     let classes = a
         .classes
         .as_deref()
@@ -84,7 +121,7 @@ pub fn run(a: &Args) -> Result<String, String> {
     let req = seatdyn_app::seat_test::Request {
         model: &a.model.model,
         params: &a.model.params,
-        class: &a.class,
+        class: &class,
         classes,
         limits,
         persons: &a.persons,
@@ -97,7 +134,7 @@ pub fn run(a: &Args) -> Result<String, String> {
     let out =
         seatdyn_app::seat_test::run(&req, &crate::files::read_spec).map_err(|e| e.to_string())?;
     let t = &out.test;
-    if let Some(path) = &a.input_record {
+    if let Some((path, option)) = write {
         let rec = &t.first_record;
         let mut s = String::from("time_s,az_m_s2\n");
         for (k, v) in rec.accel.iter().enumerate() {
@@ -107,7 +144,7 @@ pub fn run(a: &Args) -> Result<String, String> {
                 crate::csv_out::num(*v)?
             );
         }
-        crate::outdir::write_file(std::path::Path::new(path), "--input-record", s.as_bytes())?;
+        crate::outdir::write_file(std::path::Path::new(path), option, s.as_bytes())?;
     }
     let doc = to_json(t, out.hard)?;
     if let Some(dir) = &a.report {

@@ -150,7 +150,7 @@ fn bad_input_is_a_clear_error_not_a_panic() {
         (vec!["frf", "case3-21", "--freq", "5:1:1"], "--freq"),
         (
             vec!["power", "case3-21", "--input", "velocity:3"],
-            "use displacement or acceleration",
+            "unknown kind `velocity`",
         ),
         (vec!["ride", "case3-21", "--road", "Z"], "road class"),
         (
