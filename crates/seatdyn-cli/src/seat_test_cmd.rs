@@ -14,7 +14,11 @@ pub struct Args {
     model: crate::ModelArgs,
     /// Input spectral class: EM1-EM9 (EN ISO 7096), IT1-IT4 (EN 13490), AG1-AG3 (ISO 5007),
     /// or one of --classes; the same as --excitation class:NAME.
-    #[arg(long, required_unless_present = "excitation", conflicts_with = "excitation")]
+    #[arg(
+        long,
+        required_unless_present = "excitation",
+        conflicts_with = "excitation"
+    )]
     class: Option<String>,
     /// The input class in the excitation grammar: class:NAME (the only kind seat-test takes).
     #[arg(long, value_name = "class:NAME")]
@@ -46,7 +50,12 @@ pub struct Args {
     #[arg(long, value_name = "FILE.csv")]
     write_input: Option<String>,
     /// Deprecated: --write-input FILE.csv (it writes the record; `record:FILE` reads one).
-    #[arg(long, value_name = "FILE.csv", hide = true, conflicts_with = "write_input")]
+    #[arg(
+        long,
+        value_name = "FILE.csv",
+        hide = true,
+        conflicts_with = "write_input"
+    )]
     input_record: Option<String>,
     /// Write the lab test sheet (index.html, figures as SVG, tables as CSV) to DIR.
     #[arg(long, value_name = "DIR")]
@@ -78,7 +87,9 @@ fn class(a: &Args) -> Result<String, String> {
                 _ => Err(format!("--excitation {e}: expected class:NAME")),
             }
         }
-        (None, None) => Err("give the input class: --excitation class:NAME (e.g. class:EM6)".into()),
+        (None, None) => {
+            Err("give the input class: --excitation class:NAME (e.g. class:EM6)".into())
+        }
     }
 }
 
