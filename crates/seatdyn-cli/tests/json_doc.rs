@@ -328,14 +328,19 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
             vec!["power", "case3-21", "--json"],
             vec!["power", "case3-21", "--combine", "coherent:30", "--json"],
         ],
-        "seatdyn power --spectrum --json" => vec![vec![
-            "power",
-            "case3-21",
-            "--spectrum",
-            "white:0.1",
-            "--weighted",
-            "--json",
-        ]],
+        "seatdyn power --excitation RANDOM --json" => vec![
+            vec!["power", "case3-21", "--excitation", "white:0.1", "--weighted", "--json"],
+            vec!["power", "case3-21", "--excitation", "road:C:60", "--json"],
+            vec![
+                "power",
+                "model-spec/examples/half-car-seat.yaml",
+                "--excitation",
+                "z_front=white:0.1",
+                "--excitation",
+                "z_rear=white:0.1",
+                "--json",
+            ],
+        ],
         "seatdyn bio --json" => vec![
             vec!["bio", "case1-21", "--json"],
             vec!["bio", "coermann1-hard", "--json"],
