@@ -30,7 +30,8 @@ __all__ = ["run", "INPUTS"]
 
 # The options of each `fn` a case table may vary per case, as columns (the input axis of a
 # study: amplitude, road class, speed, …); any other column is a parameter.
-INPUTS = {"power": ("input", "weighted", "dampers"), "ride": ("road", "speed_kmh", "vehicle")}
+INPUTS = {"power": ("excitation", "input", "weighted", "dampers"),
+          "ride": ("excitation", "road", "speed_kmh", "vehicle")}
 
 
 def _chunk(model, names, x, fn, options, rows):

@@ -15,6 +15,7 @@ use seatdyn_core::ModelDescription;
 
 mod analyses;
 mod batch;
+mod excite;
 mod ride;
 mod source;
 
@@ -249,38 +250,47 @@ impl Model {
         analyses::modes(py, &self.session(self.params(params)?))
     }
 
-    /// The thesis's tone sum of absorbed power, as `seatdyn power --json`.
-    #[pyo3(signature = (input = "displacement:0.005", freq_hz = None, weighted = false, dampers = "thesis", **params))]
+    /// The thesis's tone sum of absorbed power, as `seatdyn power --excitation … --json`:
+    /// `excitation` a tone amplitude, `displacement:M` or `acceleration:M_S2` (per axis
+    /// `acceleration:AX,AZ`; default `displacement:0.005`); `input=` as the amplitude is
+    /// deprecated.
+    #[pyo3(signature = (excitation = None, freq_hz = None, weighted = false, dampers = "thesis", input = None, **params))]
+    #[allow(clippy::too_many_arguments)]
     fn power<'py>(
         &self,
         py: Python<'py>,
-        input: &str,
+        excitation: Option<&str>,
         freq_hz: Option<&Bound<'py, PyAny>>,
         weighted: bool,
         dampers: &str,
+        input: Option<&str>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let req = analyses::power_request(&self.desc, input, freq_hz, weighted, dampers)?;
+        let input = excite::tone(py, "power", excitation, input)?;
+        let req = analyses::power_request(&self.desc, &input, freq_hz, weighted, dampers)?;
         analyses::power(py, &self.session(self.params(params)?), &req)
     }
 
     /// The seat minimising the weighted absorbed power over the spec's design variables,
     /// within its default sag and travel limits, as `seatdyn optimize --json`.
-    #[pyo3(signature = (input = "displacement:0.005", unconstrained = false, seed = 1, generations = 300, population = 0, **params))]
+    /// `excitation` as `power`'s (`input=` as the amplitude is deprecated).
+    #[pyo3(signature = (excitation = None, unconstrained = false, seed = 1, generations = 300, population = 0, input = None, **params))]
     #[allow(clippy::too_many_arguments)]
     fn optimize<'py>(
         &self,
         py: Python<'py>,
-        input: &str,
+        excitation: Option<&str>,
         unconstrained: bool,
         seed: u64,
         generations: usize,
         population: usize,
+        input: Option<&str>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let input = excite::tone(py, "optimize", excitation, input)?;
         let s = self.session(self.params(params)?);
         let req = analyses::OptimizeRequest {
-            input,
+            input: &input,
             unconstrained,
             seed,
             generations,
@@ -324,22 +334,25 @@ impl Model {
         Ok(d)
     }
 
-    /// The ride on an ISO 8608 road (`seatdyn ride --road R --speed-kmh V --duration-s T
-    /// --seed N --json`); `vehicle=False` is `--no-vehicle`. Parameters apply to the seat
-    /// model (not the vehicle's).
-    #[pyo3(signature = (road = "C", speed_kmh = 60.0, vehicle = true, duration_s = 600.0, seed = 1, **params))]
+    /// The ride on an ISO 8608 road (`seatdyn ride --excitation road:CLASS:KMH
+    /// --duration-s T --seed N --json`; default `road:C:60`); `vehicle=False` is
+    /// `--no-vehicle`. Parameters apply to the seat model (not the vehicle's). `road=` and
+    /// `speed_kmh=` (or a bare class first) are deprecated.
+    #[pyo3(signature = (excitation = None, speed_kmh = None, vehicle = true, duration_s = 600.0, seed = 1, road = None, **params))]
     #[allow(clippy::too_many_arguments)]
     fn ride<'py>(
         &self,
         py: Python<'py>,
-        road: &str,
-        speed_kmh: f64,
+        excitation: Option<&str>,
+        speed_kmh: Option<f64>,
         vehicle: bool,
         duration_s: f64,
         seed: u64,
+        road: Option<&str>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let req = ride::request(road, speed_kmh, duration_s, seed)?;
+        let (road, speed_kmh) = excite::road(py, excitation, road, speed_kmh)?;
+        let req = ride::request(&road, speed_kmh, duration_s, seed)?;
         let on;
         let m = if vehicle {
             on = self.on_quarter_car(py)?;
@@ -360,18 +373,21 @@ impl Model {
     /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI; `names` may
     /// be left out when `X` is a DataFrame: its columns), as a numpy array: the same
     /// numbers as one `power(..., **row)` per row, the GIL released.
-    #[pyo3(signature = (x, names = None, input = "displacement:0.005", freq_hz = None, weighted = false, dampers = "thesis"))]
+    #[pyo3(signature = (x, names = None, excitation = None, freq_hz = None, weighted = false, dampers = "thesis", input = None))]
     #[allow(clippy::too_many_arguments)]
     fn power_batch<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         names: Option<Vec<String>>,
-        input: &str,
+        excitation: Option<&str>,
         freq_hz: Option<&Bound<'py, PyAny>>,
         weighted: bool,
         dampers: &str,
+        input: Option<&str>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let input = excite::tone(py, "power_batch", excitation, input)?;
+        let input = input.as_str();
         let rows = batch::Rows {
             x,
             names,
@@ -382,16 +398,20 @@ impl Model {
 
     /// `ride(...)`'s scalars for every row of `X` (cases × `names`): a dict of numpy
     /// arrays `a_w_m_s2.<channel>`, `vtv_m_s2`, `health_a_w_m_s2`, `absorbed_power_w`.
-    #[pyo3(signature = (x, names = None, road = "C", speed_kmh = 60.0, vehicle = true))]
+    #[pyo3(signature = (x, names = None, excitation = None, speed_kmh = None, vehicle = true, road = None))]
+    #[allow(clippy::too_many_arguments)]
     fn ride_batch<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
         names: Option<Vec<String>>,
-        road: &str,
-        speed_kmh: f64,
+        excitation: Option<&str>,
+        speed_kmh: Option<f64>,
         vehicle: bool,
+        road: Option<&str>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let (road, speed_kmh) = excite::road(py, excitation, road, speed_kmh)?;
+        let road = road.as_str();
         let rows = batch::Rows {
             x,
             names,
@@ -424,7 +444,9 @@ impl Model {
         let out = PyDict::new(py);
         match r#fn {
             "power" => {
-                let input: String = o.take("input", "displacement:0.005".to_string())?;
+                let excitation: Option<String> = o.take("excitation", None)?;
+                let input: Option<String> = o.take("input", None)?;
+                let input = excite::tone(py, "sweep", excitation.as_deref(), input.as_deref())?;
                 let freq = o.take_any("freq_hz")?;
                 let weighted = o.take("weighted", false)?;
                 let dampers: String = o.take("dampers", "thesis".to_string())?;
@@ -433,8 +455,10 @@ impl Model {
                 out.set_item("total_w", t)?;
             }
             "ride" => {
-                let road: String = o.take("road", "C".to_string())?;
-                let speed = o.take("speed_kmh", 60.0)?;
+                let excitation: Option<String> = o.take("excitation", None)?;
+                let road: Option<String> = o.take("road", None)?;
+                let speed: Option<f64> = o.take("speed_kmh", None)?;
+                let (road, speed) = excite::road(py, excitation.as_deref(), road.as_deref(), speed)?;
                 let vehicle = o.take("vehicle", true)?;
                 o.finish()?;
                 return self.ride_rows(py, rows, &road, speed, vehicle);

@@ -110,8 +110,8 @@ def test_modes_are_the_cli_modes():
 
 
 def test_power_is_the_cli_power():
-    ours = seatdyn.load("case3-21").power("acceleration:1", weighted=True)
-    theirs = cli("power", "case3-21", "--input", "acceleration:1", "--weighted", "--json")
+    ours = seatdyn.load("case3-21").power(excitation="acceleration:1", weighted=True)
+    theirs = cli("power", "case3-21", "--excitation", "acceleration:1", "--weighted", "--json")
     assert ours["total_w"] == theirs["total_w"]
     np.testing.assert_array_equal(ours["per_freq_w"], theirs["per_freq_w"])
     assert ours["per_damper_w"] == theirs["per_damper_w"]
@@ -122,13 +122,43 @@ def test_power_is_the_cli_power():
 
 
 def test_optimize_is_the_cli_optimize():
-    ours = seatdyn.load("case3-21").optimize("acceleration:1", seed=3, generations=40)
-    theirs = cli("optimize", "case3-21", "--input", "acceleration:1", "--seed", "3",
+    ours = seatdyn.load("case3-21").optimize(excitation="acceleration:1", seed=3, generations=40)
+    theirs = cli("optimize", "case3-21", "--excitation", "acceleration:1", "--seed", "3",
                  "--generations", "40", "--json", "--quiet")
     assert ours["params"] == theirs["params"]
     assert ours["objective_w"] == theirs["objective_w"]
     assert ours["baseline_w"] == theirs["baseline_w"]
     assert ours["feasible"] == theirs["feasible"]
+
+
+def test_the_excitation_keyword_is_the_cli_grammar_and_the_old_keywords_warn():
+    """One excitation grammar (issue 26 item 1): `excitation=` parsed by the CLI's parser;
+    the old `input=` amplitude and ride's `road=`/`speed_kmh=` (or a bare class first)
+    give the same numbers with a DeprecationWarning naming the new spelling."""
+    m = seatdyn.load("case3-21")
+    new = m.power(excitation="acceleration:0,1", weighted=True)
+    with pytest.warns(DeprecationWarning, match='write excitation="acceleration:0,1"'):
+        old = m.power(input="acceleration:0,1", weighted=True)
+    assert new["total_w"] == old["total_w"] and new["per_damper_w"] == old["per_damper_w"]
+    with pytest.warns(DeprecationWarning, match="excitation="):
+        old_batch = m.power_batch(np.array([[4000.0]]), ["K_sv1"], input="acceleration:1")
+    new_batch = m.power_batch(np.array([[4000.0]]), ["K_sv1"], excitation="acceleration:1")
+    assert old_batch[0] == new_batch[0]
+    with pytest.warns(DeprecationWarning, match='write excitation="road:D:50"'):
+        old = m.ride("D", 50.0, duration_s=1.0)
+    with pytest.warns(DeprecationWarning, match='write excitation="road:E:30"'):
+        kw = m.ride(road="E", speed_kmh=30.0, duration_s=1.0)
+    assert old["a_w_m_s2"] == m.ride("road:D:50", duration_s=1.0)["a_w_m_s2"]
+    assert kw["a_w_m_s2"] == m.ride(excitation="road:E:30", duration_s=1.0)["a_w_m_s2"]
+    # The CLI's refusals, word for word: a kind the call cannot use, a mistyped kind.
+    with pytest.raises(ValueError, match="`power` cannot use a white excitation"):
+        m.power(excitation="white:0.1")
+    with pytest.raises(ValueError, match="did you mean `acceleration`"):
+        m.power(excitation="acceleraton:1")
+    with pytest.raises(ValueError, match="`ride` cannot use a sine excitation"):
+        m.ride(excitation="sine:2:1")
+    with pytest.raises(ValueError, match="1 to 500 km/h"):
+        m.ride(excitation="road:C:900")
 
 
 def test_tf_is_the_cli_tf():
@@ -155,8 +185,8 @@ def test_bad_input_is_a_value_error():
 @pytest.mark.parametrize("vehicle", [True, False])
 def test_ride_is_the_cli_ride_frequency_domain(vehicle):
     m = seatdyn.load("case3-21")
-    ours = m.ride("D", 50.0, vehicle=vehicle, duration_s=2.0, seed=3)
-    args = ["ride", "case3-21", "--road", "D", "--speed-kmh", "50", "--duration-s", "2",
+    ours = m.ride("road:D:50", vehicle=vehicle, duration_s=2.0, seed=3)
+    args = ["ride", "case3-21", "--excitation", "road:D:50", "--duration-s", "2",
             "--seed", "3", "--json"]
     theirs = cli(*(args + ([] if vehicle else ["--no-vehicle"])))
     # The time-domain metrics too (issue 21: Python's ride lacked VDV and MTVV): the same

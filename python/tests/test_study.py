@@ -107,10 +107,17 @@ def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
     bad.loc[29, "C_sv1"] = -1.0
     with pytest.raises(ValueError, match="X row 29: parameter C_sv1=-1"):
         seatdyn.study.run(None, bad, model=m, fn="ride", chunk_size=5)
-    with pytest.raises(ValueError, match="speed_kmh NaN: use 1 to 500 km/h"):
+    # The deprecated speed_kmh column is read as the road excitation it spells.
+    with pytest.raises(ValueError, match=r"road:[C-E]:NaN`: speed \(km/h\) must be finite"):
         seatdyn.study.run(None, table.assign(speed_kmh=np.nan), model=m, fn="ride")
     with pytest.raises(ValueError, match="both set it"):
         seatdyn.study.run(None, table, model=m, fn="ride", road="C")
+    # The new spelling as a column: the same numbers as the old road and speed columns.
+    new = table.head(8).copy()
+    new.insert(0, "excitation", [f"road:{r}:{v:g}" for r, v in zip(new.pop("road"),
+                                                                   new.pop("speed_kmh"))])
+    got = seatdyn.study.run(None, new, model=m, fn="ride", quiet=True)
+    assert got["vtv_m_s2"].tolist() == out["vtv_m_s2"][:8].tolist()
 
 
 def test_a_worker_killed_mid_study_is_recovered_and_the_result_is_identical(client):

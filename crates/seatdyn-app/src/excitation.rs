@@ -441,6 +441,34 @@ pub struct Accepts {
     pub default: Option<&'static str>,
 }
 
+/// `frf`'s and `tf`'s `--input`: one of the model's inputs by name. An excitation or a
+/// list there is refused with what the command does take (they are per unit input).
+pub fn one_input(command: &str, input: &str) -> Result<()> {
+    if input.contains(':') {
+        return Err(Error::option(
+            "--input",
+            format!("--input {input}: `{command}` is the response to a unit input, so it takes no excitation; --input names the input (x0, z0 or the model's named inputs)"),
+        ));
+    }
+    if input.contains(',') {
+        return Err(Error::option(
+            "--input",
+            format!("--input {input}: `{command}` takes one input; run it once per input"),
+        ));
+    }
+    Ok(())
+}
+
+/// What `simulate` takes (issue 22's `--input sine:F:A | road:CLASS:KMH | record:FILE |
+/// class:NAME`, read by [`from_cli`] from `--input` as the old spelling, with its note, or
+/// from `--excitation`), for the lead's wiring after simulate moves into the app layer.
+pub const SIMULATE: Accepts = Accepts {
+    command: "simulate",
+    kinds: &[Kind::Sine, Kind::Road, Kind::Record, Kind::Class],
+    per_input: false,
+    default: None,
+};
+
 /// What the command line said moves, and how.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Drive {

@@ -28,6 +28,7 @@ pub struct Args {
 }
 
 pub fn main(a: &Args) -> Result<(), String> {
+    seatdyn_app::excitation::one_input("frf", &a.input)?;
     let l = crate::model::load(&a.model.model, &a.model.params)?;
     let fmt = crate::analysis::FrfFormat {
         json: a.json,

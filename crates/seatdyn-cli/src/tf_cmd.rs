@@ -27,6 +27,7 @@ pub struct Args {
 
 /// `seatdyn tf`: load the model, print the transfer function.
 pub fn main(a: &Args) -> Result<(), String> {
+    seatdyn_app::excitation::one_input("tf", &a.input)?;
     let l = crate::model::load(&a.model.model, &a.model.params)?;
     let req = seatdyn_app::tf::Request {
         input: a.input.clone(),

@@ -107,6 +107,17 @@ fn a_command_refuses_a_kind_it_cannot_use_naming_what_it_takes() {
             "displacement:M, acceleration:M_S2",
         ],
     );
+    for cmd in ["frf", "tf"] {
+        let mut a = vec![cmd, "case3-21", "--input", "acceleration:1"];
+        if cmd == "tf" {
+            a.extend(["--output", "z4"]);
+        }
+        fails(&a, &[&format!("`{cmd}` is the response to a unit input"), "takes no excitation"]);
+    }
+    fails(
+        &["frf", "case3-21", "--input", "x0,z0"],
+        &["`frf` takes one input"],
+    );
     fails(
         &["seat-test", "case3-21", "--excitation", "record:x.csv"],
         &["`seat-test` cannot use a record excitation", "class:NAME"],

@@ -207,3 +207,26 @@ fn limits_are_metres_and_the_old_millimetres_say_so() {
     let e = limit("sv:statc_m=0.1", &mut notes).unwrap_err().to_string();
     assert!(e.contains("did you mean `static_m`?"), "{e}");
 }
+
+#[test]
+fn simulates_old_input_is_exactly_its_excitation() {
+    let s = |v: &[&str]| v.iter().map(|t| t.to_string()).collect::<Vec<_>>();
+    let mut notes = Vec::new();
+    let old = from_cli(&s(&["sine:2:1.5"]), &[], &SIMULATE, &mut notes).unwrap();
+    let new = from_cli(&[], &s(&["sine:2:1.5"]), &SIMULATE, &mut Vec::new()).unwrap();
+    assert_eq!(old, new);
+    assert_eq!(
+        old.single(),
+        Some(&Excitation::Sine {
+            freq_hz: 2.0,
+            amplitude_m_s2: 1.5
+        })
+    );
+    assert_eq!(notes.len(), 1);
+    for k in ["road:C:60", "record:examples/records/cab-floor.csv", "class:EM6"] {
+        let d = from_cli(&s(&[k]), &[], &SIMULATE, &mut notes).unwrap();
+        assert_eq!(d.single().unwrap().text(), k);
+    }
+    let e = from_cli(&[], &s(&["white:1"]), &SIMULATE, &mut notes).unwrap_err();
+    assert!(e.to_string().contains("`simulate` cannot use a white excitation"));
+}
