@@ -112,7 +112,13 @@ fn a_command_refuses_a_kind_it_cannot_use_naming_what_it_takes() {
         if cmd == "tf" {
             a.extend(["--output", "z4"]);
         }
-        fails(&a, &[&format!("`{cmd}` is the response to a unit input"), "takes no excitation"]);
+        fails(
+            &a,
+            &[
+                &format!("`{cmd}` is the response to a unit input"),
+                "takes no excitation",
+            ],
+        );
     }
     fails(
         &["frf", "case3-21", "--input", "x0,z0"],

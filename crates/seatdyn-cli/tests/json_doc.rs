@@ -329,7 +329,14 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
             vec!["power", "case3-21", "--combine", "coherent:30", "--json"],
         ],
         "seatdyn power --excitation RANDOM --json" => vec![
-            vec!["power", "case3-21", "--excitation", "white:0.1", "--weighted", "--json"],
+            vec![
+                "power",
+                "case3-21",
+                "--excitation",
+                "white:0.1",
+                "--weighted",
+                "--json",
+            ],
             vec!["power", "case3-21", "--excitation", "road:C:60", "--json"],
             vec![
                 "power",

@@ -223,10 +223,16 @@ fn simulates_old_input_is_exactly_its_excitation() {
         })
     );
     assert_eq!(notes.len(), 1);
-    for k in ["road:C:60", "record:examples/records/cab-floor.csv", "class:EM6"] {
+    for k in [
+        "road:C:60",
+        "record:examples/records/cab-floor.csv",
+        "class:EM6",
+    ] {
         let d = from_cli(&s(&[k]), &[], &SIMULATE, &mut notes).unwrap();
         assert_eq!(d.single().unwrap().text(), k);
     }
     let e = from_cli(&[], &s(&["white:1"]), &SIMULATE, &mut notes).unwrap_err();
-    assert!(e.to_string().contains("`simulate` cannot use a white excitation"));
+    assert!(e
+        .to_string()
+        .contains("`simulate` cannot use a white excitation"));
 }
