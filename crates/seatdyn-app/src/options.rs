@@ -192,3 +192,53 @@ pub fn tone_and_limits(
     let amplitude = d.single().and_then(|e| e.amplitude_text());
     amplitude.ok_or_else(|| Error::option("--excitation", "--excitation: give one tone amplitude"))
 }
+
+/// `optimize --also-excitation` (tone amplitudes and `road:CLASS:KMH`) with the deprecated
+/// `--also-input AMPLITUDE` and `--also-road CLASS:KMH` (a note each): the robust cases'
+/// tones and roads (`CLASS:KMH`), in the order given.
+pub fn also(
+    also_excitation: &[String],
+    also_input: &[String],
+    also_road: &[String],
+    notes: &mut Vec<String>,
+) -> Result<(Vec<String>, Vec<String>)> {
+    use crate::excitation::{deprecated, Excitation, Kind, RoadProfile};
+    let option = "--also-excitation";
+    let mut tones = Vec::new();
+    let mut roads = Vec::new();
+    for a in also_input {
+        notes.push(deprecated(
+            &format!("--also-input {a}"),
+            &format!("{option} {a}"),
+        ));
+        tones.push(a.clone());
+    }
+    for r in also_road {
+        notes.push(deprecated(
+            &format!("--also-road {r}"),
+            &format!("{option} road:{r}"),
+        ));
+        roads.push(r.clone());
+    }
+    for e in also_excitation {
+        let x = Excitation::parse_as(option, e)?;
+        let kinds = [Kind::Displacement, Kind::Acceleration, Kind::Road];
+        x.accept("optimize --also-excitation", &kinds)?;
+        match x {
+            Excitation::Road {
+                profile: RoadProfile::Class(c),
+                speed_kmh,
+            } => roads.push(format!("{c}:{speed_kmh}")),
+            Excitation::Road { .. } => {
+                return Err(Error::option(
+                    option,
+                    format!(
+                        "{option} {e}: a robust road case is an ISO 8608 class, road:CLASS:KMH"
+                    ),
+                ))
+            }
+            other => tones.push(other.text()),
+        }
+    }
+    Ok((tones, roads))
+}

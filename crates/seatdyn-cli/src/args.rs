@@ -53,7 +53,8 @@ them); how it moves is --excitation KIND:ARGS, in SI (a command names the kinds 
   class:EM6                 a seat-test input class (EN ISO 7096, EN 13490, ISO 5007)
   z_front=white:0.1         one named input's own excitation (repeat --excitation)
 Old spellings (--input displacement:..., --spectrum, --road/--speed-kmh, --floor-accel,
---road-psd, --axis, --limit ...:static=MM) work for this release with a note on stderr.";
+--road-psd, --axis, --also-input, --also-road, --limit ...:static=MM) work for this
+release with a note on stderr.";
 
 /// What moves (`--input NAME,…`) and how (`--excitation KIND:ARGS`): flatten into any
 /// command that drives a model and call [`ExcitationArgs::drive`] with what it accepts.
@@ -103,7 +104,8 @@ fn optimize_help() -> String {
   seatdyn optimize case3-21 --limit suspension.sv1:static_m=0.06 --vary K_sv1=2000:20000
   seatdyn optimize case3-21 --excitation acceleration:1 --pareto --json
   seatdyn optimize case3-21 --excitation acceleration:1 --occupants p5,p50,p95 --robust worst
-  seatdyn optimize case2-21 --excitation acceleration:1 --also-input displacement:0.005 --robust mean
+  seatdyn optimize case2-21 --excitation acceleration:1 --also-excitation displacement:0.005 --robust mean
+  seatdyn optimize model-spec/examples/case2-21-on-quarter-car.yaml --excitation acceleration:1 --also-excitation road:C:60 --robust mean
 
 optimize takes displacement and acceleration (a tone amplitude per tone, default
 displacement:0.005).

@@ -244,10 +244,20 @@ fn optimize(
         req.limits,
         &mut notes,
     );
+    let e = req.extra;
+    let also =
+        seatdyn_app::options::also(&e.also_excitation, &e.also_input, &e.also_road, &mut notes);
     args::print_notes(&notes);
-    let input = input?;
+    let (input, (also_input, also_road)) = (input?, also?);
+    let extra = optimize_cmd::Extra {
+        also_excitation: Vec::new(),
+        also_input,
+        also_road,
+        ..e.clone()
+    };
     let req = &optimize_cmd::Request {
         input: &input,
+        extra: &extra,
         ..*req
     };
     validate::optimizer(req.population, req.generations, req.restarts)?;

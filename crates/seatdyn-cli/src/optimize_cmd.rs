@@ -39,13 +39,18 @@ pub struct Extra {
     /// meet the limits.
     #[arg(long, value_name = "LIST")]
     pub occupants: Option<String>,
-    /// A further excitation for the robust objective (repeatable), as --input.
-    #[arg(long = "also-input", value_name = "AMPLITUDE")]
+    /// A further excitation for the robust objective (repeatable, docs/cli.md): a tone
+    /// amplitude (displacement:M, acceleration:M_S2) or an ISO 8608 road road:CLASS:KMH
+    /// moving the floor vertically, whose case counts the mean weighted power (as `power
+    /// --excitation road:CLASS:KMH --input z0 --weighted`) and limits travel at 3σ. The
+    /// cases: --excitation, then the tones, then the roads, each in the order given.
+    #[arg(long = "also-excitation", value_name = "KIND:ARGS")]
+    pub also_excitation: Vec<String>,
+    /// Deprecated: --also-excitation AMPLITUDE.
+    #[arg(long = "also-input", value_name = "AMPLITUDE", hide = true)]
     pub also_input: Vec<String>,
-    /// A road for the robust objective (repeatable): CLASS:KMH, an ISO 8608 road moving
-    /// the floor vertically at that speed; its case counts the mean weighted power (as
-    /// `power --spectrum road:CLASS:KMH --axis z --weighted`) and limits travel at 3σ.
-    #[arg(long = "also-road", value_name = "CLASS:KMH")]
+    /// Deprecated: --also-excitation road:CLASS:KMH.
+    #[arg(long = "also-road", value_name = "CLASS:KMH", hide = true)]
     pub also_road: Vec<String>,
     /// How the robust objective combines the cases: worst (largest power) or mean
     /// (weighted mean, weights from --weights).

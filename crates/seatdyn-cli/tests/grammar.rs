@@ -369,6 +369,41 @@ fn optimize_old_spellings_equal_the_new_and_limits_are_metres() {
         &o(&["--limit", "suspension.sv1:static_m=0.06"]),
         "write `--limit suspension.sv1:static_m=0.06`",
     );
+    same_numbers(
+        &o(&["--also-input", "displacement:0.005", "--robust", "mean"]),
+        &o(&[
+            "--also-excitation",
+            "displacement:0.005",
+            "--robust",
+            "mean",
+        ]),
+        "write `--also-excitation displacement:0.005`",
+    );
+    let q = |rest: &[&'static str]| {
+        let mut a = vec![
+            "optimize",
+            "model-spec/examples/case2-21-on-quarter-car.yaml",
+            "--generations",
+            "2",
+            "--population",
+            "8",
+            "--json",
+            "--quiet",
+            "--robust",
+            "mean",
+        ];
+        a.extend_from_slice(rest);
+        a
+    };
+    same_numbers(
+        &q(&["--also-road", "C:60"]),
+        &q(&["--also-excitation", "road:C:60"]),
+        "write `--also-excitation road:C:60`",
+    );
+    fails(
+        &q(&["--also-excitation", "white:0.1"]),
+        &["`optimize --also-excitation` cannot use a white excitation"],
+    );
     let (v, _) = run(&o(&["--limit", "suspension.sv1:travel_m=0.035"]));
     let lim = v["limits"].as_array().unwrap();
     let travel = lim
