@@ -34,8 +34,7 @@ pub fn tone(
     }
     let written: Vec<String> = excitation.or(input).into_iter().map(String::from).collect();
     let mut notes = Vec::new();
-    seatdyn_app::options::tone_and_limits(command, &[], &written, &[], &mut notes)
-        .map_err(app_err)
+    seatdyn_app::options::tone_and_limits(command, &[], &written, &[], &mut notes).map_err(app_err)
 }
 
 /// The road and speed of `ride`: `excitation="road:CLASS:KMH"`, or the deprecated
@@ -76,7 +75,89 @@ pub fn road(
         if let Some(v) = speed_kmh {
             was.push(format!("speed_kmh={v}"));
         }
-        warn(py, &was.join(", "), &format!("excitation=\"road:{c}:{kmh}\""))?;
+        warn(
+            py,
+            &was.join(", "),
+            &format!("excitation=\"road:{c}:{kmh}\""),
+        )?;
     }
     Ok((c.to_string(), kmh))
+}
+
+/// What `power(excitation=…)` asks: the thesis's tone sum of an amplitude, or the mean
+/// power for a random excitation (`white:S`, `road:CLASS:KMH`, `NAME=white:S`, …).
+pub enum PowerAsk {
+    Tone(String),
+    Mean(Vec<seatdyn_app::excitation::Targeted>),
+}
+
+/// `power`'s excitation: one string (`"acceleration:1"`, `"white:0.1"`, `"road:C:60"`) or a
+/// list of `NAME=KIND:ARGS`, or the deprecated `input=` amplitude.
+pub fn power(
+    py: Python<'_>,
+    excitation: Option<&Bound<'_, PyAny>>,
+    input: Option<&str>,
+) -> PyResult<PowerAsk> {
+    let written: Vec<String> = match excitation {
+        None => Vec::new(),
+        Some(e) => match e.extract::<String>() {
+            Ok(s) => vec![s],
+            Err(_) => e.extract::<Vec<String>>().map_err(|_| {
+                crate::err("excitation: a string KIND:ARGS or a list of NAME=KIND:ARGS")
+            })?,
+        },
+    };
+    if input.is_some() || written.is_empty() {
+        let one = written.first().map(String::as_str);
+        return tone(py, "power", one, input).map(PowerAsk::Tone);
+    }
+    let mut notes = Vec::new();
+    let d =
+        seatdyn_app::power::drive::parse(&[], &written, None, None, &mut notes).map_err(app_err)?;
+    if let Some(p) = seatdyn_app::power::drive::files(&d).first() {
+        return Err(crate::err(format!(
+            "excitation: {p} is a file; the package reads none (white:S or road:CLASS:KMH here, files with `seatdyn power --excitation`)"
+        )));
+    }
+    if d.random.is_empty() {
+        Ok(PowerAsk::Tone(d.amplitude))
+    } else {
+        Ok(PowerAsk::Mean(d.random))
+    }
+}
+
+/// `seatdyn power --excitation RANDOM --json`'s numbers (docs/json.md), over 0.5–80 Hz.
+pub fn mean_power<'py>(
+    py: Python<'py>,
+    s: &seatdyn_app::Session,
+    (weighted, dampers): (bool, &str),
+    excitations: Vec<seatdyn_app::excitation::Targeted>,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use seatdyn_app::power::mean;
+    let req = crate::analyses::power_request(&s.desc, "displacement:1", None, weighted, dampers)?;
+    let req = mean::MeanRequest {
+        options: req.options,
+        excitations,
+        files: Vec::new(),
+        band: mean::band("0.5:80").map_err(app_err)?,
+    };
+    let r = py.detach(|| mean::run(s, &req)).map_err(app_err)?;
+    let d = pyo3::types::PyDict::new(py);
+    d.set_item("spectrum", &r.spectrum)?;
+    d.set_item("band_hz", r.band_hz.to_vec())?;
+    d.set_item("mean_power_w", r.mean_power_w)?;
+    d.set_item("total_w", r.total_w)?;
+    let named = |m: &seatdyn_app::Named<f64>| -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let d = pyo3::types::PyDict::new(py);
+        for (k, v) in m.iter() {
+            d.set_item(k, *v)?;
+        }
+        Ok(d)
+    };
+    d.set_item("per_source_w", named(&r.per_source_w)?)?;
+    d.set_item("per_damper_w", named(&r.per_damper_w)?)?;
+    d.set_item("per_body_w", named(&r.per_body_w)?)?;
+    d.set_item("grid_points", r.grid_points)?;
+    d.set_item("relative_change", r.relative_change)?;
+    Ok(d)
 }

@@ -254,19 +254,27 @@ impl Model {
     /// `excitation` a tone amplitude, `displacement:M` or `acceleration:M_S2` (per axis
     /// `acceleration:AX,AZ`; default `displacement:0.005`); `input=` as the amplitude is
     /// deprecated.
+    /// A random excitation (`white:S`, `road:CLASS:KMH`, a list of `NAME=white:S`) gives the
+    /// mean power instead, as `seatdyn power --excitation RANDOM --json`.
     #[pyo3(signature = (excitation = None, freq_hz = None, weighted = false, dampers = "thesis", input = None, **params))]
     #[allow(clippy::too_many_arguments)]
     fn power<'py>(
         &self,
         py: Python<'py>,
-        excitation: Option<&str>,
+        excitation: Option<&Bound<'py, PyAny>>,
         freq_hz: Option<&Bound<'py, PyAny>>,
         weighted: bool,
         dampers: &str,
         input: Option<&str>,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let input = excite::tone(py, "power", excitation, input)?;
+        let input = match excite::power(py, excitation, input)? {
+            excite::PowerAsk::Tone(a) => a,
+            excite::PowerAsk::Mean(random) => {
+                let s = self.session(self.params(params)?);
+                return excite::mean_power(py, &s, (weighted, dampers), random);
+            }
+        };
         let req = analyses::power_request(&self.desc, &input, freq_hz, weighted, dampers)?;
         analyses::power(py, &self.session(self.params(params)?), &req)
     }
@@ -458,7 +466,8 @@ impl Model {
                 let excitation: Option<String> = o.take("excitation", None)?;
                 let road: Option<String> = o.take("road", None)?;
                 let speed: Option<f64> = o.take("speed_kmh", None)?;
-                let (road, speed) = excite::road(py, excitation.as_deref(), road.as_deref(), speed)?;
+                let (road, speed) =
+                    excite::road(py, excitation.as_deref(), road.as_deref(), speed)?;
                 let vehicle = o.take("vehicle", true)?;
                 o.finish()?;
                 return self.ride_rows(py, rows, &road, speed, vehicle);

@@ -150,9 +150,23 @@ def test_the_excitation_keyword_is_the_cli_grammar_and_the_old_keywords_warn():
         kw = m.ride(road="E", speed_kmh=30.0, duration_s=1.0)
     assert old["a_w_m_s2"] == m.ride("road:D:50", duration_s=1.0)["a_w_m_s2"]
     assert kw["a_w_m_s2"] == m.ride(excitation="road:E:30", duration_s=1.0)["a_w_m_s2"]
+    # A random excitation: the CLI's mean power, the same numbers.
+    for exc in ("white:0.1", "road:C:60"):
+        ours = m.power(excitation=exc, weighted=True)
+        theirs = cli("power", "case3-21", "--excitation", exc, "--weighted", "--json")
+        for k in ("total_w", "per_source_w", "per_damper_w", "per_body_w", "grid_points"):
+            assert ours[k] == theirs[k], (exc, k)
+    half = "model-spec/examples/half-car-seat.yaml"
+    ours = seatdyn.load(os.path.join(ROOT, half)).power(
+        excitation=["z_front=white:0.1", "z_rear=white:0.2"])
+    theirs = cli("power", half, "--excitation", "z_front=white:0.1",
+                 "--excitation", "z_rear=white:0.2", "--json")
+    assert ours["per_source_w"] == theirs["per_source_w"]
     # The CLI's refusals, word for word: a kind the call cannot use, a mistyped kind.
-    with pytest.raises(ValueError, match="`power` cannot use a white excitation"):
-        m.power(excitation="white:0.1")
+    with pytest.raises(ValueError, match="`power` cannot use a sine excitation"):
+        m.power(excitation="sine:2:1")
+    with pytest.raises(ValueError, match="reads none"):
+        m.power(excitation="psd:floor.csv")
     with pytest.raises(ValueError, match="did you mean `acceleration`"):
         m.power(excitation="acceleraton:1")
     with pytest.raises(ValueError, match="`ride` cannot use a sine excitation"):
