@@ -59,9 +59,11 @@ pub fn after_help() -> String {
   seatdyn power case3-21 --excitation road:C:60 --weighted
   seatdyn power case3-21 --excitation psd:floor-psd.csv
   seatdyn power model-spec/examples/half-car-seat.yaml --excitation z_front=white:0.1 --excitation z_rear=white:0.1
+  seatdyn power model-spec/examples/half-car-seat.yaml --input z_front,z_rear --excitation white:0.1
 
 power takes displacement, acceleration (the tone sum: peak amplitude per tone), white,
-road and psd (the mean power); --input picks the floor axes (x0, z0 or x0,z0; default both).
+road and psd (the mean power); --input picks the floor axes (x0, z0 or x0,z0; default both),
+or named inputs that each get their own independent copy of one random excitation.
 
 {GRAMMAR}"
     )

@@ -157,7 +157,11 @@ fn a_mistyped_kind_gets_the_nearest_and_bad_arguments_name_the_option() {
             "--excitation",
             "white:1",
         ],
-        &["--input z9", "did you mean `z0`?"],
+        &["no input `z9`", "did you mean `z0`?"],
+    );
+    fails(
+        &["power", "case3-21", "--input", "z9"],
+        &["--input z9 (did you mean `z0`?)"],
     );
     fails(
         &["power", HALF_CAR, "--excitation", "z_frnt=white:0.1"],
@@ -254,6 +258,34 @@ fn power_old_spellings_equal_the_new() {
             "z_rear=white:0.2",
         ]),
         "--excitation z_front=white:0.1 --excitation z_rear=white:0.2",
+    );
+}
+
+/// `--input A,B --excitation white:S` is each named input its own white spectrum, the
+/// same numbers as one `--excitation NAME=white:S` per input.
+#[test]
+fn named_inputs_and_one_spectrum_are_one_spectrum_per_input() {
+    let p = |rest: &[&'static str]| {
+        let mut a = vec!["power", HALF_CAR, "--weighted", "--json"];
+        a.extend_from_slice(rest);
+        a
+    };
+    let (a, _) = run(&p(&[
+        "--input",
+        "z_front,z_rear",
+        "--excitation",
+        "white:0.1",
+    ]));
+    let (b, _) = run(&p(&[
+        "--excitation",
+        "z_front=white:0.1",
+        "--excitation",
+        "z_rear=white:0.1",
+    ]));
+    assert_eq!(a, b);
+    fails(
+        &p(&["--input", "z_front", "--excitation", "acceleration:1"]),
+        &["the tone sum moves x0 and z0"],
     );
 }
 

@@ -75,6 +75,34 @@ fn axes_of(names: &[String]) -> Result<[f64; 2]> {
     Ok(axes)
 }
 
+/// `--input A,B` with one random excitation: `A=…`, `B=…` (independent inputs). The tone
+/// sum moves x0 and z0 only, so named inputs need a random excitation.
+fn per_named_input(inputs: &[String], random: Vec<Targeted>) -> Result<Vec<Targeted>> {
+    let bad = |m: String| Error::option("--input", m);
+    let names = inputs.join(",");
+    let [t] = &random[..] else {
+        let guess: String = inputs
+            .iter()
+            .map(|n| seatdyn_core::suggest::did_you_mean(n, ["x0", "z0"]))
+            .collect();
+        return Err(bad(format!(
+            "--input {names}{guess}: named inputs are driven by one random excitation each (--input {names} --excitation white:S, or --excitation NAME=white:S per input); the tone sum moves x0 and z0"
+        )));
+    };
+    if t.input.is_some() {
+        return Err(bad(format!(
+            "--input {names}: the excitations already name their inputs; drop --input"
+        )));
+    }
+    Ok(inputs
+        .iter()
+        .map(|n| Targeted {
+            input: Some(n.clone()),
+            excitation: t.excitation.clone(),
+        })
+        .collect())
+}
+
 /// The old `--axis x|z|both`.
 fn old_axis(axis: &str) -> Result<[f64; 2]> {
     match axis {
@@ -140,14 +168,22 @@ pub fn parse(
     let amplitude = tones
         .first()
         .map_or(DEFAULT_AMPLITUDE.to_string(), |t| t.excitation.text());
-    let axes = match (d.inputs.is_empty(), axis) {
+    // `--input A,B --excitation white:S`: each named input its own (independent) spectrum.
+    let named = d.inputs.iter().any(|n| n != "x0" && n != "z0");
+    let mut random = random;
+    let mut inputs = d.inputs;
+    if named {
+        random = per_named_input(&inputs, random)?;
+        inputs.clear();
+    }
+    let axes = match (inputs.is_empty(), axis) {
         (false, Some(_)) => {
             return Err(Error::option(
                 "--axis",
                 "--axis: give the axes as --input x0,z0 (not both)",
             ))
         }
-        (false, None) => axes_of(&d.inputs)?,
+        (false, None) => axes_of(&inputs)?,
         (true, Some(a)) => {
             let new = match a {
                 "x" => "x0",
