@@ -96,7 +96,7 @@ pub fn main(a: &Args) -> Result<(), String> {
     }
     let files = drive::files(&d)
         .iter()
-        .map(|p| crate::ride_cmd::read_text(p))
+        .map(|p| crate::ride_cmd::read_text(p).map_err(|m| format!("--excitation: {m}")))
         .collect::<Result<Vec<_>, _>>()?;
     let req = mean::MeanRequest {
         options: opts,

@@ -110,7 +110,8 @@ pub fn main(a: &Args) -> Result<(), String> {
         ..AppRequest::default()
     };
     drive::apply(&mut app, &e, &|p| {
-        read_text(p).map_err(|m| seatdyn_app::Error::option("--excitation", m))
+        read_text(p)
+            .map_err(|m| seatdyn_app::Error::option("--excitation", format!("--excitation: {m}")))
     })?;
     crate::validate::ride(app.speed_kmh, app.duration_s, app.fs_hz, app.exposure_h)?;
     let veh = if a.no_vehicle || app.floor_accel.is_some() {

@@ -167,6 +167,13 @@ fn a_mistyped_kind_gets_the_nearest_and_bad_arguments_name_the_option() {
         &["power", HALF_CAR, "--excitation", "z_frnt=white:0.1"],
         &["has no input `z_frnt`", "did you mean `z_front`?"],
     );
+    // A file the excitation names that is not there: the option and the file.
+    for args in [
+        &["ride", "case3-21", "--excitation", "record:no-such.csv"][..],
+        &["power", "case3-21", "--excitation", "psd:no-such.csv"][..],
+    ] {
+        fails(args, &["--excitation: no-such.csv: "]);
+    }
     // The old and the new spelling together are ambiguous, not merged.
     fails(
         &[
