@@ -110,8 +110,8 @@ def test_modes_are_the_cli_modes():
 
 
 def test_power_is_the_cli_power():
-    ours = seatdyn.load("case3-21").power("acceleration:1", weighted=True)
-    theirs = cli("power", "case3-21", "--input", "acceleration:1", "--weighted", "--json")
+    ours = seatdyn.load("case3-21").power(excitation="acceleration:1", weighted=True)
+    theirs = cli("power", "case3-21", "--excitation", "acceleration:1", "--weighted", "--json")
     assert ours["total_w"] == theirs["total_w"]
     np.testing.assert_array_equal(ours["per_freq_w"], theirs["per_freq_w"])
     assert ours["per_damper_w"] == theirs["per_damper_w"]
@@ -131,8 +131,8 @@ def _without_clock(d):
 
 
 def test_optimize_is_the_cli_optimize():
-    ours = seatdyn.load("case3-21").optimize("acceleration:1", seed=3, generations=40)
-    theirs = cli("optimize", "case3-21", "--input", "acceleration:1", "--seed", "3",
+    ours = seatdyn.load("case3-21").optimize(excitation="acceleration:1", seed=3, generations=40)
+    theirs = cli("optimize", "case3-21", "--excitation", "acceleration:1", "--seed", "3",
                  "--generations", "40", "--json", "--quiet")
     # The same function (seatdyn_app::optimize): every key and number of the JSON.
     assert list(ours) == list(theirs)
@@ -152,8 +152,8 @@ def test_optimize_is_the_cli_optimize():
     {"vary": ["K_cv1=5000:50000:4", "C_cv1=100:1000:3"], "weighted": True},
 ])
 def test_design_sweep_is_the_cli_sweep(extra):
-    ours = seatdyn.load("case2-21").design_sweep(input="acceleration:1", **extra)
-    args = ["sweep", "case2-21", "--input", "acceleration:1", "--json", "--quiet"]
+    ours = seatdyn.load("case2-21").design_sweep(excitation="acceleration:1", **extra)
+    args = ["sweep", "case2-21", "--excitation", "acceleration:1", "--json", "--quiet"]
     for k, v in extra.items():
         if v is True:
             args.append("--" + k)
@@ -172,6 +172,50 @@ def test_design_sweep_is_the_cli_sweep(extra):
     assert p["total_w"] == best["objective_w"]
     with pytest.raises(ValueError, match="design"):
         seatdyn.load("case2-21").design_sweep(design="halton")
+
+
+def test_the_excitation_keyword_is_the_cli_grammar_and_the_old_keywords_warn():
+    """One excitation grammar (issue 26 item 1): `excitation=` parsed by the CLI's parser;
+    the old `input=` amplitude and ride's `road=`/`speed_kmh=` (or a bare class first)
+    give the same numbers with a DeprecationWarning naming the new spelling."""
+    m = seatdyn.load("case3-21")
+    new = m.power(excitation="acceleration:0,1", weighted=True)
+    with pytest.warns(DeprecationWarning, match='write excitation="acceleration:0,1"'):
+        old = m.power(input="acceleration:0,1", weighted=True)
+    assert new["total_w"] == old["total_w"] and new["per_damper_w"] == old["per_damper_w"]
+    with pytest.warns(DeprecationWarning, match="excitation="):
+        old_batch = m.power_batch(np.array([[4000.0]]), ["K_sv1"], input="acceleration:1")
+    new_batch = m.power_batch(np.array([[4000.0]]), ["K_sv1"], excitation="acceleration:1")
+    assert old_batch[0] == new_batch[0]
+    with pytest.warns(DeprecationWarning, match='write excitation="road:D:50"'):
+        old = m.ride("D", 50.0, duration_s=1.0)
+    with pytest.warns(DeprecationWarning, match='write excitation="road:E:30"'):
+        kw = m.ride(road="E", speed_kmh=30.0, duration_s=1.0)
+    assert old["a_w_m_s2"] == m.ride("road:D:50", duration_s=1.0)["a_w_m_s2"]
+    assert kw["a_w_m_s2"] == m.ride(excitation="road:E:30", duration_s=1.0)["a_w_m_s2"]
+    # A random excitation: the CLI's mean power, the same numbers.
+    for exc in ("white:0.1", "road:C:60"):
+        ours = m.power(excitation=exc, weighted=True)
+        theirs = cli("power", "case3-21", "--excitation", exc, "--weighted", "--json")
+        for k in ("total_w", "per_source_w", "per_damper_w", "per_body_w", "grid_points"):
+            assert ours[k] == theirs[k], (exc, k)
+    half = "model-spec/examples/half-car-seat.yaml"
+    ours = seatdyn.load(os.path.join(ROOT, half)).power(
+        excitation=["z_front=white:0.1", "z_rear=white:0.2"])
+    theirs = cli("power", half, "--excitation", "z_front=white:0.1",
+                 "--excitation", "z_rear=white:0.2", "--json")
+    assert ours["per_source_w"] == theirs["per_source_w"]
+    # The CLI's refusals, word for word: a kind the call cannot use, a mistyped kind.
+    with pytest.raises(ValueError, match="`power` cannot use a sine excitation"):
+        m.power(excitation="sine:2:1")
+    with pytest.raises(ValueError, match="reads none"):
+        m.power(excitation="psd:floor.csv")
+    with pytest.raises(ValueError, match="did you mean `acceleration`"):
+        m.power(excitation="acceleraton:1")
+    with pytest.raises(ValueError, match="`ride` cannot use a sine excitation"):
+        m.ride(excitation="sine:2:1")
+    with pytest.raises(ValueError, match="1 to 500 km/h"):
+        m.ride(excitation="road:C:900")
 
 
 def test_tf_is_the_cli_tf():
@@ -198,8 +242,8 @@ def test_bad_input_is_a_value_error():
 @pytest.mark.parametrize("vehicle", [True, False])
 def test_ride_is_the_cli_ride_frequency_domain(vehicle):
     m = seatdyn.load("case3-21")
-    ours = m.ride("D", 50.0, vehicle=vehicle, duration_s=2.0, seed=3)
-    args = ["ride", "case3-21", "--road", "D", "--speed-kmh", "50", "--duration-s", "2",
+    ours = m.ride("road:D:50", vehicle=vehicle, duration_s=2.0, seed=3)
+    args = ["ride", "case3-21", "--excitation", "road:D:50", "--duration-s", "2",
             "--seed", "3", "--json"]
     theirs = cli(*(args + ([] if vehicle else ["--no-vehicle"])))
     # The time-domain metrics too (issue 21: Python's ride lacked VDV and MTVV): the same

@@ -22,6 +22,7 @@ const CLI_RENDERERS: &[&str] = &[
     "models_cmd.rs",
     "optimize_cmd.rs",
     "pareto_cmd.rs",
+    "power_cmd.rs",
     "ride_cmd.rs",
     "robust_cmd.rs",
     "seat_test_cmd.rs",
@@ -33,10 +34,7 @@ const CLI_RENDERERS: &[&str] = &[
 /// CLI command files whose logic has not moved into `seatdyn_app` yet. May only shrink:
 /// a new command is an app module and a renderer (docs/architecture.md, "Where to add
 /// things"), so a new `*_cmd.rs` must be listed in [`CLI_RENDERERS`].
-const CLI_NOT_YET_MOVED: &[&str] = &[
-    "power_cmd.rs",
-    "simulate_cmd.rs",
-];
+const CLI_NOT_YET_MOVED: &[&str] = &["simulate_cmd.rs"];
 
 /// Python files with a runtime call left, and why; may only shrink (empty since
 /// `optimize` moved into `seatdyn_app::optimize`).

@@ -111,3 +111,134 @@ pub fn power(desc: &ModelDescription, p: &PowerSpec) -> Result<PowerOptions> {
         weighting: weightings(desc, p.weightings)?,
     })
 }
+
+/// `--limit ELEMENT:static_m=M` / `ELEMENT:travel_m=M` (metres; 0 removes the limit), or
+/// the deprecated `ELEMENT:static=MM` / `travel=MM` (millimetres, with a note). The element,
+/// whether the limit is the static sag (`true`) or the travel, and the limit in metres.
+pub fn limit(text: &str, notes: &mut Vec<String>) -> Result<(String, bool, f64)> {
+    let bad = |m: String| Error::option("--limit", m);
+    let expected = || {
+        bad(format!("--limit `{text}`: expected ELEMENT:static_m=M or ELEMENT:travel_m=M (metres), e.g. suspension.sv1:static_m=0.06"))
+    };
+    let (el, rest) = text.rsplit_once(':').ok_or_else(expected)?;
+    let (kind, v) = rest.split_once('=').ok_or_else(expected)?;
+    let (is_static, metres) = match kind.trim() {
+        "static_m" => (true, true),
+        "travel_m" => (false, true),
+        "static" => (true, false),
+        "travel" => (false, false),
+        other => {
+            let kinds = ["static_m", "travel_m"];
+            return Err(bad(format!(
+                "--limit `{text}`: kind `{other}`{} must be static_m or travel_m (metres)",
+                seatdyn_core::suggest::did_you_mean(other, kinds)
+            )));
+        }
+    };
+    if metres {
+        let x: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("--limit `{text}`: `{v}` is not a number of metres")))?;
+        let max = crate::bounds::MAX_LIMIT_MM / 1000.0;
+        if !(x >= 0.0 && x <= max) {
+            return Err(bad(format!(
+                "--limit `{text}`: the limit must be in [0, {max}] m (0 removes it)"
+            )));
+        }
+        return Ok((el.to_string(), is_static, x));
+    }
+    let mm = crate::bounds::limit_mm("--limit", text, v)?;
+    let new_kind = if is_static { "static_m" } else { "travel_m" };
+    notes.push(crate::excitation::deprecated(
+        &format!("--limit {text}"),
+        &format!("--limit {el}:{new_kind}={}", mm / 1000.0),
+    ));
+    Ok((el.to_string(), is_static, mm / 1000.0))
+}
+
+/// The kinds `optimize` (and `sweep`'s tone objective) take: a tone amplitude.
+pub const TONE_KINDS: &[crate::excitation::Kind] = &[
+    crate::excitation::Kind::Displacement,
+    crate::excitation::Kind::Acceleration,
+];
+
+/// `optimize`'s excitation and limits in the one grammar: the tone amplitude as the power
+/// options take it (default `displacement:0.005`) and the limits as written, each checked
+/// (the deprecated `--input KIND:…` and `--limit …:static=MM` with a note each).
+pub fn tone_and_limits(
+    command: &'static str,
+    input: &[String],
+    excitation: &[String],
+    limits: &[String],
+    notes: &mut Vec<String>,
+) -> Result<String> {
+    let accepts = crate::excitation::Accepts {
+        command,
+        kinds: TONE_KINDS,
+        per_input: false,
+        default: Some("displacement:0.005"),
+    };
+    let d = crate::excitation::from_cli(input, excitation, &accepts, notes)?;
+    if let Some(n) = d.inputs.first() {
+        return Err(Error::option(
+            "--input",
+            format!("--input {n}: {command}'s tone amplitude drives x0 and z0 (one axis: --excitation acceleration:0,1)"),
+        ));
+    }
+    for l in limits {
+        limit(l, notes)?;
+    }
+    let amplitude = d.single().and_then(|e| e.amplitude_text());
+    amplitude.ok_or_else(|| Error::option("--excitation", "--excitation: give one tone amplitude"))
+}
+
+/// `optimize --also-excitation` (tone amplitudes and `road:CLASS:KMH`) with the deprecated
+/// `--also-input AMPLITUDE` and `--also-road CLASS:KMH` (a note each): the robust cases'
+/// tones and roads (`CLASS:KMH`), in the order given.
+pub fn also(
+    also_excitation: &[String],
+    also_input: &[String],
+    also_road: &[String],
+    notes: &mut Vec<String>,
+) -> Result<(Vec<String>, Vec<String>)> {
+    use crate::excitation::{deprecated, Excitation, Kind, RoadProfile};
+    let option = "--also-excitation";
+    let mut tones = Vec::new();
+    let mut roads = Vec::new();
+    for a in also_input {
+        notes.push(deprecated(
+            &format!("--also-input {a}"),
+            &format!("{option} {a}"),
+        ));
+        tones.push(a.clone());
+    }
+    for r in also_road {
+        notes.push(deprecated(
+            &format!("--also-road {r}"),
+            &format!("{option} road:{r}"),
+        ));
+        roads.push(r.clone());
+    }
+    for e in also_excitation {
+        let x = Excitation::parse_as(option, e)?;
+        let kinds = [Kind::Displacement, Kind::Acceleration, Kind::Road];
+        x.accept("optimize --also-excitation", &kinds)?;
+        match x {
+            Excitation::Road {
+                profile: RoadProfile::Class(c),
+                speed_kmh,
+            } => roads.push(format!("{c}:{speed_kmh}")),
+            Excitation::Road { .. } => {
+                return Err(Error::option(
+                    option,
+                    format!(
+                        "{option} {e}: a robust road case is an ISO 8608 class, road:CLASS:KMH"
+                    ),
+                ))
+            }
+            other => tones.push(other.text()),
+        }
+    }
+    Ok((tones, roads))
+}

@@ -122,7 +122,8 @@ pub fn front(
         opts: p.opts,
         limits: p.limits,
     };
-    let pts = runtime_front(&fp, p.levels, &p.settings, progress).map_err(crate::error::analysis)?;
+    let pts =
+        runtime_front(&fp, p.levels, &p.settings, progress).map_err(crate::error::analysis)?;
     if pts.is_empty() {
         return Err(Error::Analysis(
             "no run of the front met its limits; loosen --limit or widen --vary".into(),

@@ -8,7 +8,6 @@ use crate::{Named, Session};
 use seatdyn::design::{SeatProblem, Variable};
 use seatdyn::optimize::{minimize, Outcome, Settings, FEASIBLE};
 use seatdyn::power::{absorbed_power, thesis_grid, Amplitude, PowerOptions, TravelStatistic};
-use seatdyn::road::{RoadClass, RoadPsd};
 use seatdyn::robust::{all_feasible, occupant_mass, scaled_occupant, Combine, RobustProblem};
 use seatdyn::spectral_power::{
     equivalent_tones, first_level_points, mean_absorbed_power, Band, Spectrum,
@@ -95,29 +94,16 @@ struct Excitation {
     road: Option<RoadCase>,
 }
 
-/// `--also-road CLASS:KMH`, read as `power --spectrum road:CLASS:KMH` reads it.
-fn road_case(road: &str) -> Result<RoadCase> {
-    let bad = |m: String| Error::option("--also-road", format!("--also-road {road}: {m}"));
-    let (class, kmh) = road.split_once(':').ok_or_else(|| {
-        bad(format!(
-            "road:{road}: expected road:CLASS:KMH, e.g. road:C:60"
-        ))
-    })?;
-    let psd = RoadPsd::class(RoadClass::parse(class).map_err(|e| bad(e.to_string()))?);
-    let speed: f64 = kmh
-        .parse()
-        .map_err(|_| bad(format!("road: `{kmh}` is not a speed in km/h")))?;
-    use crate::bounds::{MAX_SPEED_KMH, MIN_SPEED_KMH};
-    if !(MIN_SPEED_KMH..=MAX_SPEED_KMH).contains(&speed) {
-        return Err(bad(format!(
-            "road: speed must be {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h, got {speed:?}"
-        )));
+/// `--also-excitation road:CLASS:KMH` (given here as `CLASS:KMH`), read by the one
+/// excitation grammar and turned into its spectrum as `power --excitation road:…` does.
+fn road_case(desc: &seatdyn_core::ModelDescription, road: &str) -> Result<RoadCase> {
+    const OPTION: &str = "--also-excitation";
+    let bad = |m: String| Error::option(OPTION, format!("{OPTION} road:{road}: {m}"));
+    let ex = crate::excitation::Targeted::parse_as(OPTION, &format!("road:{road}"))?;
+    if !matches!(ex.excitation, crate::excitation::Excitation::Road { .. }) {
+        return Err(bad("expected road:CLASS:KMH, e.g. road:C:60".into()));
     }
-    let v = speed / 3.6;
-    let label = format!("ISO 8608 class {class} road at {speed} km/h (vertical)");
-    let (lo, hi) = psd.temporal_support(v);
-    let spectrum =
-        Spectrum::displacement(|_| 0.0, move |f| psd.temporal(f, v), label).with_support(lo, hi);
+    let spectrum = crate::power::mean::spectrum(desc, &[ex], [0.0, 1.0], &[])?;
     let band = Band::new(ROAD_BAND_HZ.0, ROAD_BAND_HZ.1).map_err(analysis)?;
     let band = spectrum.clip(band).map_err(|e| bad(e.to_string()))?;
     let tones = equivalent_tones(|f| spectrum.psd(1, f), band, first_level_points(band));
@@ -152,7 +138,7 @@ fn excitations(s: &Session, req: &Request) -> Result<Vec<Excitation>> {
     for road in &req.extra.also_road {
         out.push(Excitation {
             label: format!("road:{road}"),
-            road: Some(road_case(road)?),
+            road: Some(road_case(&s.desc, road)?),
         });
     }
     Ok(out)
