@@ -21,11 +21,13 @@ mod equilibrium;
 mod evaluate;
 pub(crate) mod forces;
 mod input;
+mod large;
 mod step;
 
 pub use equations::{equations, ElementEquation, Equations, SiteRows, StopEquation};
 pub use evaluate::{evaluate, Evaluation, Metrics};
 pub use input::{histories, Excitation};
+pub use large::simulate_large_motion;
 
 use crate::Error;
 use forces::ElementLaw;

@@ -244,7 +244,7 @@ pub(super) fn run(
 /// Merge friction chatter: a stick (or slip) undone within `window` (s) by the opposite
 /// change of the same element is dropped with it, so the log keeps the changes that last
 /// (the histories keep every step).
-fn debounce(events: &mut Vec<Event>, window: f64) {
+pub(in crate::simulate) fn debounce(events: &mut Vec<Event>, window: f64) {
     let mut kept: Vec<Event> = Vec::with_capacity(events.len());
     for e in events.drain(..) {
         let friction = matches!(e.kind, EventKind::Stick | EventKind::Slip);
@@ -304,5 +304,5 @@ fn solve_small(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
 }
 
 mod advance;
-mod record;
+pub(in crate::simulate) mod record;
 use record::Recorder;

@@ -120,7 +120,11 @@ impl<'m, 'a> Recorder<'m, 'a> {
 
 /// A ground site's motion along `axis` per unit of each input (`x0`, `z0` for the
 /// default ground).
-fn ground_coefficients(site: &seatdyn_core::Site, axis: usize, ni: usize) -> Vec<f64> {
+pub(in crate::simulate) fn ground_coefficients(
+    site: &seatdyn_core::Site,
+    axis: usize,
+    ni: usize,
+) -> Vec<f64> {
     let c = if axis == 0 {
         &site.input_x
     } else {
@@ -138,7 +142,10 @@ fn ground_coefficients(site: &seatdyn_core::Site, axis: usize, ni: usize) -> Vec
 
 /// Inputs at sample `k`, their rates and accelerations (central differences, one-sided
 /// rates and zero acceleration at the ends, as the first-order-hold simulator's outputs).
-fn input_derivatives(req: &Request, k: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+pub(in crate::simulate) fn input_derivatives(
+    req: &Request,
+    k: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let n = req.inputs[0].len();
     let dt = req.dt;
     let mut u = Vec::new();
