@@ -19,6 +19,7 @@ const CLI_RENDERERS: &[&str] = &[
     "models_cmd.rs",
     "ride_cmd.rs",
     "seat_test_cmd.rs",
+    "simulate_cmd.rs",
     "statics_cmd.rs",
     "tf_cmd.rs",
 ];
@@ -34,7 +35,6 @@ const CLI_NOT_YET_MOVED: &[&str] = &[
     "pareto_cmd.rs",
     "power_cmd.rs",
     "robust_cmd.rs",
-    "simulate_cmd.rs",
     "sweep_cmd.rs",
 ];
 
@@ -157,7 +157,7 @@ fn the_cli_renders_what_the_app_computes() {
         }
     }
     // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 9);
+    assert!(CLI_NOT_YET_MOVED.len() <= 8);
 }
 
 #[test]

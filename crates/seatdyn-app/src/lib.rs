@@ -30,6 +30,7 @@ pub mod optimize;
 pub mod power;
 pub mod ride;
 pub mod seat_test;
+pub mod simulate;
 pub mod statics;
 pub mod tf;
 

@@ -24,6 +24,11 @@ pub use seatdyn_app::session::ONE_OPERATING_POINT;
 
 /// Load through the application layer and show what it noted.
 pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
+    open_with(req, false)
+}
+
+/// As [`open`]; with `quiet` the notes and warnings are not printed (`--quiet`).
+pub fn open_with(req: &LoadRequest, quiet: bool) -> Result<Loaded, String> {
     let req = LoadRequest {
         gravity: gravity_requested(),
         ..req.clone()
@@ -33,7 +38,7 @@ pub fn open(req: &LoadRequest) -> Result<Loaded, String> {
     }
     match Session::load(&req, &crate::files::read_spec) {
         Ok(s) => {
-            for d in &s.diagnostics {
+            for d in s.diagnostics.iter().filter(|_| !quiet) {
                 match d {
                     Diagnostic::Note(n) => eprintln!("note: {n}"),
                     Diagnostic::Warning(w) => eprintln!("warning: {w}"),
@@ -61,19 +66,6 @@ pub fn load_on_vehicle(
         model: arg,
         params: overrides,
         vehicle,
-        ..Default::default()
-    })
-}
-
-/// As [`load_on_vehicle`] with the built-in quarter car, about the drawn reference and
-/// with the nonlinear laws kept (for `seatdyn simulate`); a model with its own vehicle is
-/// loaded alone.
-pub fn load_reference_on_quarter_car(arg: &str, overrides: &[String]) -> Result<Loaded, String> {
-    open(&LoadRequest {
-        model: arg,
-        params: overrides,
-        vehicle: Vehicle::QuarterCar,
-        reference: true,
         ..Default::default()
     })
 }

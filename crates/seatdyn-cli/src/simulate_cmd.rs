@@ -1,18 +1,15 @@
-//! `seatdyn simulate`: a model with nonlinear laws in the time domain. Parses the input,
-//! loads the model, calls `seatdyn::simulate` and renders text, JSON and the history CSV.
+//! `seatdyn simulate`: a model with nonlinear laws in the time domain. A renderer: the
+//! arguments (and a record's file) become a `seatdyn_app::simulate::SimulateRequest`, the
+//! app runs it, and this renders text, JSON and the history CSV.
 
-use crate::model::{self, Loaded};
-use seatdyn::iso2631::Axis;
-use seatdyn::road::RoadClass;
-use seatdyn::simulate::{self, Evaluation, Excitation, Outcome, Request as SimRequest};
+use crate::model;
+use seatdyn::simulate::{self, Outcome};
+use seatdyn_app::simulate::{Parsed, SimulateRequest, Simulation};
 use seatdyn_core::{DofKind, ElementKind, ModelDescription};
-use serde_json::{json, Map, Value};
+use serde_json::{json, Value};
 
-/// Output sample interval (s): 1 kHz.
-const OUTPUT_DT: f64 = 1e-3;
-/// The integrator's longest step (s): the trapezoidal rule's relative frequency error is
-/// `(ωh)²/12`, 3e-4 at 20 Hz (docs/decisions.md).
-const MAX_STEP: f64 = 5e-4;
+/// Above this simulated time (s) the command says on stderr what it is doing.
+const ANNOUNCE_S: f64 = 30.0;
 
 /// The command's arguments.
 #[derive(clap::Args)]
@@ -29,7 +26,10 @@ pub struct Args {
     /// Road profile (or class:NAME record) seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Exact finite-rotation kinematics (not available yet).
+    /// Exact finite-rotation kinematics (as `statics`: every element's deflection an exact
+    /// function of the body coordinates, pins and sliders held exactly as constraints),
+    /// integrated from the exact static equilibrium; the default is the element table's
+    /// linear rows about the drawn reference (docs/decisions.md).
     #[arg(long)]
     large_motion: bool,
     /// Write the time histories to FILE as CSV (time_s, DOFs, element deflections and
@@ -38,198 +38,68 @@ pub struct Args {
     history: Option<String>,
     /// Write the equations integrated (mass matrix, gravity load, every element's rows and
     /// laws, the static equilibrium, the input histories) to FILE as JSON, for another
-    /// solver (docs/json.md; bench/simulate_peer.py).
+    /// solver (docs/json.md; bench/simulate_peer.py). Linear kinematics only.
     #[arg(long, value_name = "FILE")]
     equations: Option<String>,
-    /// JSON: a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor, seat_value_percent,
-    /// peak_travel_m, absorbed_power_w, events, duration_s, wall_s.
+    /// Print nothing on stderr but errors (no notes about linearised laws, no progress).
+    #[arg(long)]
+    quiet: bool,
+    /// JSON: duration_s, kinematics, a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor,
+    /// seat_value_percent, peak_travel_m, absorbed_power_w, events, wall_s.
     #[arg(long)]
     json: bool,
 }
 
-/// The parsed `--input`.
-enum Input {
-    Sine(f64, f64),
-    Road(RoadClass, f64),
-    Record(String),
-    /// A seat-test input class (the platform acceleration, synthesised with `--seed`).
-    Class(String),
-}
-
-fn parse_input(s: &str) -> Result<Input, String> {
-    let parts: Vec<&str> = s.split(':').collect();
-    let num = |x: &str, what: &str| -> Result<f64, String> {
-        x.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite() && *v > 0.0)
-            .ok_or(format!(
-                "--input {s}: {what} `{x}` is not a positive number"
-            ))
-    };
-    match parts.as_slice() {
-        ["sine", f, a] => Ok(Input::Sine(
-            num(f, "frequency (Hz)")?,
-            num(a, "amplitude (m/s^2)")?,
-        )),
-        ["road", c, v] => {
-            let kmh = num(v, "speed (km/h)")?;
-            if kmh > 500.0 {
-                return Err(format!("--input {s}: speed {kmh} km/h is above 500"));
-            }
-            Ok(Input::Road(
-                RoadClass::parse(c).map_err(|e| format!("--input {s}: {e}"))?,
-                kmh / 3.6,
-            ))
-        }
-        ["record", ..] if s.len() > 7 => Ok(Input::Record(s[7..].to_string())),
-        ["class", name] => Ok(Input::Class(name.to_string())),
-        _ => Err(format!(
-            "--input `{s}`: expected sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE or class:NAME"
-        )),
-    }
-}
-
 /// Run the command; the JSON document (printed by the caller) or the text.
 pub fn run(r: &Args) -> Result<String, String> {
-    if r.large_motion {
+    let input = match seatdyn_app::simulate::parse_input(&r.input)? {
+        Parsed::Ready(i) => i,
+        Parsed::RecordFile(path) => {
+            seatdyn_app::simulate::record_input(&crate::iso2631_cmd::read(&path)?)?
+        }
+    };
+    let mut req = SimulateRequest::new(input, &r.input, r.duration_s, r.seed)?;
+    req.large_motion = r.large_motion;
+    req.equations = r.equations.is_some();
+    if r.large_motion && r.equations.is_some() {
         return Err(
-            "--large-motion: exact finite-rotation kinematics in the time domain are not \
-             available yet; simulate uses the element table's linear rows (the default)"
+            "--equations: the equations written are the linear kinematics'; \
+                    run without --large-motion to write them"
                 .into(),
         );
     }
-    if !(r.duration_s > 0.0 && r.duration_s <= 3600.0) {
-        return Err(format!(
-            "--duration-s {}: must be in (0, 3600]",
-            r.duration_s
-        ));
+    let l = model::open_with(&req.load(&r.model.model, &r.model.params), r.quiet)?;
+    if !r.quiet && r.duration_s > ANNOUNCE_S {
+        eprintln!(
+            "simulating {} s of model `{}` ({} kinematics) ...",
+            r.duration_s,
+            l.desc.name,
+            if r.large_motion {
+                "exact finite-rotation"
+            } else {
+                "linear"
+            }
+        );
     }
-    let input = parse_input(&r.input)?;
-    let l = match &input {
-        Input::Road(..) => model::load_reference_on_quarter_car(&r.model.model, &r.model.params)?,
-        _ => model::load_reference(&r.model.model, &r.model.params)?,
-    };
-    let exc = match input {
-        Input::Sine(f, a) => Excitation::Sine { f_hz: f, a_m_s2: a },
-        Input::Road(class, v) => Excitation::Road {
-            class,
-            speed_m_s: v,
-        },
-        Input::Record(path) => record(&path)?,
-        Input::Class(name) => class_record(&name, r.duration_s, r.seed)?,
-    };
-    let start = std::time::Instant::now();
-    let (dt, inputs) = simulate::histories(&l.desc, &exc, r.duration_s, OUTPUT_DT, r.seed)
-        .map_err(|e| format!("--input {}: {e}", r.input))?;
-    let req = SimRequest {
-        params: &l.params,
-        gravity: seatdyn::statics::STANDARD_GRAVITY,
-        inputs,
-        dt,
-        substeps: (dt / MAX_STEP).ceil().max(1.0) as usize,
-    };
-    if let Some(path) = &r.equations {
-        let eq = simulate::equations(&l.desc, &req)
-            .map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
-        let text = serde_json::to_string(&equations_json(&eq)).map_err(|e| e.to_string())?;
+    let sim = seatdyn_app::simulate::run(&l, &req)?;
+    if let (Some(path), Some(eq)) = (&r.equations, &sim.equations) {
+        let text = serde_json::to_string(&equations_json(eq)).map_err(|e| e.to_string())?;
         crate::outdir::write_file(
             std::path::Path::new(path),
             "--equations",
             (text + "\n").as_bytes(),
         )?;
     }
-    let out =
-        simulate::simulate(&l.desc, &req).map_err(|e| format!("model `{}`: {e}", l.desc.name))?;
-    let ev = simulate::evaluate(&l.desc, &l.params, &out).map_err(|e| e.to_string())?;
-    let wall = start.elapsed().as_secs_f64();
     if let Some(path) = &r.history {
-        let csv = history_csv(&l.desc, &out)?;
+        let csv = history_csv(&l.desc, &sim.outcome)?;
         crate::outdir::write_file(std::path::Path::new(path), "--history", csv.as_bytes())?;
     }
-    let doc = to_json(&l, &out, &ev, wall);
     if r.json {
+        let doc = crate::csv_out::value(&sim)?;
         crate::validate::whole(&doc)?;
         return Ok(serde_json::to_string(&doc).map_err(|e| e.to_string())? + "\n");
     }
-    Ok(text(&l.desc, &out, &ev))
-}
-
-/// `class:NAME`: the class's platform acceleration as `seat-test` synthesises it (seed
-/// `--seed`), at least `duration_s` long, as a vertical floor record.
-fn class_record(name: &str, duration_s: f64, seed: u64) -> Result<Excitation, String> {
-    use seatdyn::seat_test::{classes, synthesis};
-    let table = classes::builtin().map_err(|e| e.to_string())?;
-    let class = classes::find(&table, name).map_err(|e| {
-        format!(
-            "--input class:{name}: {}",
-            e.message().trim_start_matches("--class ")
-        )
-    })?;
-    let s = synthesis::synthesize(class, duration_s.max(8.0), seed)
-        .map_err(|e| format!("--input class:{name}: {e}"))?;
-    Ok(Excitation::Record {
-        dt: s.dt,
-        ax: vec![0.0; s.accel.len()],
-        az: s.accel,
-    })
-}
-
-fn record(path: &str) -> Result<Excitation, String> {
-    let rec = crate::iso2631_cmd::read(path)?;
-    let col = |a: Axis| {
-        rec.axes
-            .iter()
-            .find(|(b, _)| *b == a)
-            .map(|(_, v)| v.clone())
-    };
-    let n = rec.axes[0].1.len();
-    Ok(Excitation::Record {
-        dt: 1.0 / rec.fs_hz,
-        ax: col(Axis::X).unwrap_or_else(|| vec![0.0; n]),
-        az: col(Axis::Z).unwrap_or_else(|| vec![0.0; n]),
-    })
-}
-
-fn to_json(l: &Loaded, out: &Outcome, ev: &Evaluation, wall: f64) -> Value {
-    let mut maps: [Map<String, Value>; 4] = Default::default();
-    for (name, m) in &ev.channels {
-        for (map, v) in maps.iter_mut().zip([m.a_w, m.vdv, m.mtvv, m.crest_factor]) {
-            map.insert(name.clone(), json!(v));
-        }
-    }
-    let [a_w, vdv, mtvv, crest] = maps;
-    let seat: Map<String, Value> = ev
-        .seat_value_percent
-        .iter()
-        .map(|(k, v)| (k.clone(), json!(v)))
-        .collect();
-    let travel: Map<String, Value> = l
-        .desc
-        .elements
-        .iter()
-        .zip(&ev.peak_travel)
-        .filter(|(e, _)| e.kind == ElementKind::Translational)
-        .map(|(e, t)| (e.name.clone(), json!(t)))
-        .collect();
-    let events: Vec<Value> = out
-        .events
-        .iter()
-        .map(|e| json!({"t_s": e.t_s, "element": l.desc.elements[e.element].name, "kind": e.kind.name()}))
-        .collect();
-    let n = out.q.first().map_or(0, |q| q.len());
-    json!({
-        "duration_s": (n.saturating_sub(1)) as f64 * out.dt,
-        "a_w_m_s2": a_w,
-        "vdv_m_s1_75": vdv,
-        "mtvv_m_s2": mtvv,
-        "crest_factor": crest,
-        "seat_value_percent": seat,
-        "peak_travel_m": travel,
-        "absorbed_power_w": ev.absorbed_power_w,
-        "events": events,
-        "wall_s": wall,
-    })
+    Ok(text(&l.desc, &sim))
 }
 
 /// `--equations FILE`: [`simulate::Equations`] as JSON (docs/json.md).
@@ -319,15 +189,21 @@ fn history_csv(desc: &ModelDescription, out: &Outcome) -> Result<String, String>
     Ok(s)
 }
 
-fn text(desc: &ModelDescription, out: &Outcome, ev: &Evaluation) -> String {
+fn text(desc: &ModelDescription, sim: &Simulation) -> String {
     use std::fmt::Write;
+    let (out, ev) = (&sim.outcome, &sim.evaluation);
     let mut s = String::new();
     let n = out.q.first().map_or(0, |q| q.len());
     let _ = writeln!(
         s,
-        "model {}: {:.1} s simulated from the static equilibrium under gravity\n",
+        "model {}: {:.1} s simulated from the static equilibrium under gravity ({})\n",
         desc.name,
-        n.saturating_sub(1) as f64 * out.dt
+        n.saturating_sub(1) as f64 * out.dt,
+        if sim.kinematics == "large_motion" {
+            "exact finite-rotation kinematics, --large-motion"
+        } else {
+            "linear kinematics about the drawn reference"
+        }
     );
     let _ = writeln!(
         s,
