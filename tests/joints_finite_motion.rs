@@ -1,4 +1,4 @@
-//! Ideal joints at finite motion (issue 22 item 3): the static equilibrium of the scissor
+//! Ideal joints at finite motion (issue 22 items 2 and 3): the static equilibrium of the scissor
 //! seat `scissor-pinned.yaml` under its occupant's weight, with the joints held exactly,
 //! against the scissor's minimal-coordinate closed form written here.
 //!
@@ -173,5 +173,168 @@ fn without_weight_the_scissor_stays_drawn_and_linearises_to_its_reduced_model() 
     for (x, y) in [(&a.m, &b.m), (&a.c, &b.c), (&a.k, &b.k), (&a.f_c, &b.f_c)] {
         let diff = (x - y).amax();
         assert!(diff <= 1e-9 * x.amax(), "{diff}");
+    }
+}
+
+// ---- `simulate --large-motion` (issue 22 item 2) -------------------------------------
+
+use seatdyn::simulate::{self, Outcome, Request};
+
+/// Floor displacement of a vertical floor acceleration `a sin 2πft` over `t` at `dt`.
+fn floor_sine(f: f64, a: f64, dt: f64, t: f64) -> Vec<f64> {
+    let w = 2.0 * std::f64::consts::PI * f;
+    (0..=(t / dt).round() as usize)
+        .map(|k| -a / (w * w) * (w * k as f64 * dt).sin())
+        .collect()
+}
+
+/// Both kinematics of `d` (parameters `p`) under gravity `g` and floor motion `z0`.
+fn both(d: &seatdyn_core::ModelDescription, p: &[f64], g: f64, z0: Vec<f64>) -> [Outcome; 2] {
+    let req = Request {
+        params: p,
+        gravity: g,
+        inputs: vec![vec![0.0; z0.len()], z0],
+        dt: 1e-3,
+        substeps: 2,
+    };
+    [
+        simulate::simulate(d, &req).unwrap(),
+        simulate::simulate_large_motion(d, &req).unwrap(),
+    ]
+}
+
+/// Largest |difference| of the two runs' DOF histories over the largest |response|.
+fn gap(o: &[Outcome; 2]) -> (f64, f64) {
+    let (mut diff, mut size) = (0.0f64, 0.0f64);
+    for (a, b) in o[0].q.iter().zip(&o[1].q) {
+        for (x, y) in a.iter().zip(b) {
+            diff = diff.max((x - y).abs());
+            size = size.max(x.abs());
+        }
+    }
+    (diff, size)
+}
+
+/// The largest |value| of each DOF's history.
+fn peak(o: &Outcome, i: usize) -> f64 {
+    o.q[i].iter().fold(0.0f64, |a, x| a.max(x.abs()))
+}
+
+/// Without weight both kinematics start from the drawn reference, and the exact one
+/// departs from the linear rows at second order in the motion: the difference of the DOF
+/// histories is `c A²` for a floor amplitude A. Two amplitudes a decade apart therefore
+/// differ by a factor of 100 (the linear rows are the exact kinematics' first derivatives,
+/// so nothing of first order may remain). On a shipped seat (case 3, 20 DOF, the human
+/// pitching at four joints) and on the scissor with its pins and roller held exactly.
+#[test]
+fn large_motion_equals_the_linear_kinematics_at_small_amplitude_to_second_order() {
+    for spec in ["model-spec/models/case3-21.yaml", PINNED] {
+        let d = derive_spec(Path::new(spec)).description;
+        let p = d.defaults();
+        let [(d1, s1), (d2, s2)] = [1e-4, 1e-3].map(|a| {
+            let o = both(&d, &p, 0.0, floor_sine(2.0, a, 1e-3, 2.0));
+            gap(&o)
+        });
+        // Agreement that scales with the amplitude: relative 1e-5 at 1e-4 m/s^2 (case 3
+        // measures 3e-6, the scissor 2e-8).
+        assert!(d1 / s1 < 1e-5, "{spec}: relative difference {:e}", d1 / s1);
+        let ratio = d2 / d1;
+        assert!(
+            (90.0..110.0).contains(&ratio),
+            "{spec}: the difference grows by {ratio} over a decade of amplitude, not 100 \
+             (second order); {d1:e} of {s1:e}, {d2:e} of {s2:e}"
+        );
+    }
+}
+
+/// The flag does something: at large rotation the exact kinematics differ from the
+/// linear rows by `c θ²` (the human's pitch of case 3 driven to ~0.05 and ~0.1 rad without
+/// weight): doubling the amplitude quadruples the difference of the pitch histories, and
+/// at 0.1 rad it is several per cent of the pitch.
+#[test]
+fn large_motion_differs_from_the_linear_kinematics_by_the_rotation_squared() {
+    let d = derive_spec(Path::new("model-spec/models/case3-21.yaml")).description;
+    let p = d.defaults();
+    let theta: Vec<usize> = (0..d.n_dof())
+        .filter(|&i| d.dofs[i].kind == seatdyn_core::DofKind::Theta)
+        .collect();
+    let run = |a: f64| {
+        let o = both(&d, &p, 0.0, floor_sine(2.0, a, 1e-3, 2.0));
+        let (mut diff, mut size) = (0.0f64, 0.0f64);
+        for &i in &theta {
+            size = size.max(peak(&o[0], i));
+            for (x, y) in o[0].q[i].iter().zip(&o[1].q[i]) {
+                diff = diff.max((x - y).abs());
+            }
+        }
+        (diff, size)
+    };
+    let ((d1, t1), (d2, t2)) = (run(4.0), run(8.0));
+    assert!(t2 > 0.05 && t2 < 0.3, "pitch {t2} rad");
+    assert!(d2 / t2 > 0.02, "difference {d2} rad at {t2} rad of pitch");
+    let ratio = (d2 / d1) / (t2 / t1).powi(2);
+    assert!(
+        (0.8..1.25).contains(&ratio),
+        "difference {d1:e} at {t1:e} rad and {d2:e} at {t2:e} rad: not ~θ² (ratio {ratio})"
+    );
+}
+
+/// Statics from `simulate`'s settled state equals `statics`: the scissor under its
+/// occupant's weight, the pins and roller held exactly, (a) left alone from the statics'
+/// equilibrium it does not move (the dynamic forces and joint reactions balance there to
+/// 1e-9 m), and (b) knocked by a 5 mm floor bump it rings down to the same posture: after
+/// 20 s every body coordinate within 1e-4 of the motion's peak and 1e-8 m of statics.
+#[test]
+fn the_settled_large_motion_run_is_the_statics_equilibrium() {
+    let d = derive_spec(Path::new(PINNED)).description;
+    let p = d.defaults();
+    let eq = seatdyn::statics::solve(&d, &p, G).unwrap();
+    let dt = 1e-3;
+    let run = |z0: Vec<f64>| {
+        let req = Request {
+            params: &p,
+            gravity: G,
+            inputs: vec![vec![0.0; z0.len()], z0],
+            dt,
+            substeps: 2,
+        };
+        simulate::simulate_large_motion(&d, &req).unwrap()
+    };
+    let still = run(vec![0.0; 1001]);
+    for (i, dof) in d.dofs.iter().enumerate() {
+        assert_eq!(
+            still.q_static[i], eq.q[i],
+            "{}: the start is the statics",
+            dof.name
+        );
+        assert!(
+            peak(&still, i) < 1e-9,
+            "{}: moves by {:e} at rest",
+            dof.name,
+            peak(&still, i)
+        );
+    }
+    let bump: Vec<f64> = (0..=20_000)
+        .map(|k| {
+            let t = k as f64 * dt;
+            let w = 2.0 * std::f64::consts::PI / 0.2;
+            if t < 0.2 {
+                0.0025 * (1.0 - (w * t).cos())
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let o = run(bump);
+    for (i, dof) in d.dofs.iter().enumerate() {
+        let settled = o.q_static[i] + o.q[i].last().unwrap();
+        let off = (settled - eq.q[i]).abs();
+        assert!(
+            off < 1e-8 && off < 1e-4 * peak(&o, i).max(1e-9),
+            "{}: settles at {settled:e}, statics {:e} (peak motion {:e})",
+            dof.name,
+            eq.q[i],
+            peak(&o, i)
+        );
     }
 }
