@@ -550,10 +550,11 @@ fn compare_draws_the_overlay() {
 }
 
 /// `seatdyn simulate` (issue 22) on the shipped nonlinear seat: the documented history
-/// header, friction events, the refusals that name what is missing, and the other commands
-/// on the same model saying how they linearised it.
+/// header, friction events, both kinematics (`--large-motion` named in the JSON), the
+/// refusals that name the option, and the other commands on the same model saying how
+/// they linearised it.
 #[test]
-fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
+fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_there() {
     let ex = "model-spec/examples/suspension-endstops.yaml";
     let dir = std::env::temp_dir().join(format!("seatdyn-sim-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -598,8 +599,20 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
     assert_eq!(csv.lines().count(), 1 + 2001, "1 kHz over 2 s");
     for (args, want) in [
         (
-            vec!["simulate", ex, "--input", "sine:2:1", "--large-motion"],
-            "--large-motion",
+            vec![
+                "simulate",
+                ex,
+                "--input",
+                "sine:2:1",
+                "--large-motion",
+                "--equations",
+                h,
+            ],
+            "--equations: the equations written are the linear kinematics'",
+        ),
+        (
+            vec!["simulate", ex, "--input", "sine:2:1", "--duration-s", "0"],
+            "--duration-s 0: must be in (0, 3600]",
         ),
         (
             vec!["simulate", ex, "--input", "sine:0:1"],
@@ -613,6 +626,25 @@ fn simulate_writes_its_history_and_refuses_what_is_not_there_yet() {
         let (ok, _, err) = seatdyn(&args);
         assert!(!ok && err.contains(want), "{args:?}: {err}");
     }
+    // --large-motion runs the exact kinematics, says so, and with --quiet prints nothing
+    // on stderr (the linear run notes nothing here either; the stops and friction act).
+    let (ok, out, err) = seatdyn(&[
+        "simulate",
+        ex,
+        "--input",
+        "sine:1.5:4",
+        "--duration-s",
+        "1",
+        "--large-motion",
+        "--quiet",
+        "--json",
+    ]);
+    assert!(ok && err.is_empty(), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["kinematics"], "large_motion");
+    assert!(!v["events"].as_array().unwrap().is_empty());
+    let (ok, out, _) = seatdyn(&["simulate", ex, "--input", "sine:2:1", "--duration-s", "1"]);
+    assert!(ok && out.contains("linear kinematics about the drawn reference"), "{out}");
     let (ok, _, err) = seatdyn(&["modes", ex]);
     assert!(ok, "{err}");
     assert!(
