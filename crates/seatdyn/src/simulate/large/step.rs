@@ -28,6 +28,8 @@ struct State {
 struct Samples {
     y: Vec<Vec<f64>>,
     v: Vec<Vec<f64>>,
+    /// Body accelerations at the samples' instants.
+    a: Vec<Vec<f64>>,
     deflection: Vec<Vec<f64>>,
     force: Vec<Vec<f64>>,
 }
@@ -305,6 +307,8 @@ pub(super) fn run(
 /// Sample `k`: the state and every element's force at its instant.
 fn record(body: &Body, s: &State, req: &Request, k: usize, out: &mut Samples) {
     let (_, ud, _) = input_derivatives(req, k);
+    let n = body.n();
+    let mut gf = body.w.clone();
     if out.deflection.is_empty() {
         out.deflection = vec![Vec::new(); body.laws.len()];
         out.force = vec![Vec::new(); body.laws.len()];
@@ -320,15 +324,44 @@ fn record(body: &Body, s: &State, req: &Request, k: usize, out: &mut Samples) {
             (Some(Fric::Slip(sign)), Some(fr)) => f += sign * fr.sliding(rate).0,
             _ => {}
         }
+        for &(i, g) in &row.grad {
+            gf[i] -= g * f;
+        }
         out.deflection[e].push(d);
         out.force[e].push(f);
     }
+    // The accelerations the forces give with the joints held: `M a + ∇cᵀ μ = f`,
+    // `∇c a = −ẏᵀ ∇²c ẏ` (the joints join bodies, never the ground, so no input terms).
+    let jr = body.joint_rows(&s.y, &[0.0, 0.0], true);
+    let nj = jr.len();
+    let mut kkt = DMatrix::zeros(n + nj, n + nj);
+    let mut rhs = DVector::zeros(n + nj);
+    for i in 0..n {
+        kkt[(i, i)] = body.m[i];
+        rhs[i] = gf[i];
+    }
+    for (j, r) in jr.iter().enumerate() {
+        for &(i, g) in &r.grad {
+            kkt[(i, n + j)] += g;
+            kkt[(n + j, i)] += g;
+        }
+        rhs[n + j] = -r
+            .hess
+            .iter()
+            .map(|&(a, b, h)| s.v[a] * h * s.v[b])
+            .sum::<f64>();
+    }
+    let a = kkt
+        .lu()
+        .solve(&rhs)
+        .map_or(vec![0.0; n], |x| x.rows(0, n).iter().copied().collect());
+    out.a.push(a);
     out.y.push(s.y.clone());
     out.v.push(s.v.clone());
 }
 
-/// The outcome: the model's DOFs from the body coordinates, each body's acceleration by
-/// central differences of the sampled velocities, each site's exact point acceleration.
+/// The outcome: the model's DOFs from the body coordinates, each site's exact point
+/// acceleration from its body's.
 fn finish(
     body: &Body,
     req: &Request,
@@ -340,17 +373,7 @@ fn finish(
 ) -> Outcome {
     let ns = out.y.len();
     let dt = req.dt;
-    let acc: Vec<Vec<f64>> = (0..ns)
-        .map(|k| {
-            let (a, b) = (k.saturating_sub(1), (k + 1).min(ns - 1));
-            let span = (b - a) as f64 * dt;
-            out.v[b]
-                .iter()
-                .zip(&out.v[a])
-                .map(|(x, y)| (x - y) / span)
-                .collect()
-        })
-        .collect();
+    let acc = &out.a;
     let desc = body.full;
     let mut site_accel: Vec<[Vec<f64>; 2]> = vec![[Vec::new(), Vec::new()]; desc.sites.len()];
     let mut ground: [Vec<f64>; 2] = [Vec::new(), Vec::new()];
