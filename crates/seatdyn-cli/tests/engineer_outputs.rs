@@ -644,7 +644,10 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
     assert_eq!(v["kinematics"], "large_motion");
     assert!(!v["events"].as_array().unwrap().is_empty());
     let (ok, out, _) = seatdyn(&["simulate", ex, "--input", "sine:2:1", "--duration-s", "1"]);
-    assert!(ok && out.contains("linear kinematics about the drawn reference"), "{out}");
+    assert!(
+        ok && out.contains("linear kinematics about the drawn reference"),
+        "{out}"
+    );
     let (ok, _, err) = seatdyn(&["modes", ex]);
     assert!(ok, "{err}");
     assert!(

@@ -273,6 +273,17 @@ fn cases(id: &str) -> Vec<Vec<&'static str>> {
                 "2",
                 "--json",
             ],
+            vec![
+                "simulate",
+                "model-spec/examples/scissor-pinned.yaml",
+                "--input",
+                "sine:2:1",
+                "--duration-s",
+                "1",
+                "--large-motion",
+                "--quiet",
+                "--json",
+            ],
         ],
         "seatdyn seat-test --json" => vec![
             vec![
