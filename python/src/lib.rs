@@ -16,6 +16,7 @@ use seatdyn_core::ModelDescription;
 mod analyses;
 mod batch;
 mod ride;
+mod simulate;
 mod source;
 
 use source::Source;
@@ -355,6 +356,29 @@ impl Model {
             .detach(|| seatdyn_app::ride::run(&s, &req))
             .map_err(app_err)?;
         ride::dict(py, &r)
+    }
+
+    /// `seatdyn simulate`: the model with its nonlinear laws in time from its static
+    /// equilibrium under gravity (`input` in the CLI's `--input` grammar), as a dict of
+    /// the CLI's `--json` keys.
+    #[pyo3(signature = (input, duration_s = 10.0, seed = 1, large_motion = false, **params))]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        input: &str,
+        duration_s: f64,
+        seed: u64,
+        large_motion: bool,
+        params: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let req = simulate::request(input, duration_s, seed, large_motion)?;
+        let mut ov = self.overrides.clone();
+        ov.extend(self.overrides(params)?);
+        let s = simulate::session(&self.source, &req, &ov)?;
+        let r = py
+            .detach(|| seatdyn_app::simulate::run(&s, &req))
+            .map_err(app_err)?;
+        simulate::dict(py, &r)
     }
 
     /// `total_w` of `power(...)` for every row of `X` (cases × `names`, SI; `names` may

@@ -72,6 +72,14 @@ impl Source {
             .map(|(_, t)| t.clone())
     }
 
+    /// Read `p` as the model's loader did: a recorded file's text, else from disk.
+    pub fn read(&self, p: &Path) -> std::io::Result<String> {
+        match self.recorded(p) {
+            Some(t) => Ok(t),
+            None => read_disk(p),
+        }
+    }
+
     /// The model composed with the built-in quarter car below the seat: a built-in seat from
     /// the embedded specs, a spec seat from its recorded files (the vehicle, not recorded,
     /// from disk or the embedded copy, as the CLI reads it).

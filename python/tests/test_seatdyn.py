@@ -192,3 +192,26 @@ def test_named_inputs_by_name_and_the_rigid_floor_by_superposition():
             assert rear[j, i] == complex(re, im)
     with pytest.raises(ValueError):
         m.frf(f, "z_middle")
+
+
+@pytest.mark.parametrize("large_motion", [False, True])
+def test_simulate_is_the_cli_simulate(large_motion):
+    # The example seat with end-stops, friction and a foam curve: the same app function
+    # behind both, so the same numbers exactly (wall time aside), in both kinematics; an
+    # override reaches the nonlinear model as --param does.
+    ex = "model-spec/examples/suspension-endstops.yaml"
+    m = seatdyn.load(str(ROOT / ex))
+    ours = m.simulate("sine:1.5:4", duration_s=2.0, large_motion=large_motion, C_sv1=900.0)
+    args = ["simulate", str(ROOT / ex), "--input", "sine:1.5:4", "--duration-s", "2",
+            "--param", "C_sv1=900", "--json", "--quiet"]
+    theirs = cli(*(args + (["--large-motion"] if large_motion else [])))
+    assert set(ours) == set(theirs)
+    for k in theirs:
+        if k != "wall_s":
+            assert ours[k] == theirs[k], k
+    assert ours["kinematics"] == ("large_motion" if large_motion else "linear")
+    assert any(e["kind"] == "slip" for e in ours["events"])
+    with pytest.raises(ValueError, match="duration_s 0: must be in"):
+        m.simulate("sine:1:1", duration_s=0.0)
+    with pytest.raises(ValueError, match="not a positive number"):
+        m.simulate("sine:0:1")
