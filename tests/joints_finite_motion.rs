@@ -338,3 +338,57 @@ fn the_settled_large_motion_run_is_the_statics_equilibrium() {
         );
     }
 }
+
+/// The exact dynamics about the loaded posture are the statics' linear model there: the
+/// scissor under its occupant, driven by a 1e-3 m/s² floor sine at 3 Hz, settles on the
+/// steady response the frequency response of `statics::linearise` (the mechanism's
+/// tangent `T*`, the preloads' and the joints' reactions' geometric stiffness) predicts,
+/// to 2e-4 of it (4e-5 measured: the trapezoidal phase error and what is left of the
+/// start) — where the default kinematics, whose rows stay at the drawn reference, are off
+/// by the sag's change of geometry (6e-3 measured; more than 1e-3 asserted).
+#[test]
+fn small_motion_about_the_loaded_scissor_is_its_linearised_frequency_response() {
+    let d = derive_spec(Path::new(PINNED)).description;
+    let p = d.defaults();
+    let (lin, _) = seatdyn::statics::linearise(&d, &p, G).unwrap();
+    let (f, a, dt, t) = (3.0, 1e-3, 1e-3, 16.0);
+    let w = 2.0 * std::f64::consts::PI * f;
+    let frf = seatdyn::frf::FrequencyResponse::compute(&lin, &p, &[f], seatdyn::frf::Input::z0());
+    let o = both(&d, &p, G, floor_sine(f, a, dt, t));
+    // Least squares of the last 2 s (six periods) on cos ωt, sin ωt: q = Re(c e^{iωt}).
+    let window: Vec<usize> = (((t - 2.0) / dt) as usize..o[1].q[0].len()).collect();
+    let fit = |h: &[f64]| -> (f64, f64) {
+        let (mut cc, mut ss, mut cs, mut yc, mut ys) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for &k in &window {
+            let (s, c) = (w * k as f64 * dt).sin_cos();
+            (cc, ss, cs, yc, ys) = (
+                cc + c * c,
+                ss + s * s,
+                cs + c * s,
+                yc + h[k] * c,
+                ys + h[k] * s,
+            );
+        }
+        let det = cc * ss - cs * cs;
+        let (al, be) = ((yc * ss - ys * cs) / det, (ys * cc - yc * cs) / det);
+        // c = α − iβ; per unit floor displacement Z = i a/ω².
+        let z = a / (w * w);
+        (-be / z, -al / z)
+    };
+    for name in ["z_top", "z_occ"] {
+        let i = d.dofs.iter().position(|x| x.name == name).unwrap();
+        let h = frf.dof(i)[0];
+        for (kin, out) in ["linear", "large"].iter().zip(&o) {
+            let (re, im) = fit(&out.q[i]);
+            let rel = (re - h.re).hypot(im - h.im) / h.norm();
+            if *kin == "large" {
+                assert!(rel < 2e-4, "{name}: {rel:e} from the linearised response");
+            } else {
+                assert!(
+                    rel > 1e-3,
+                    "{name}: the drawn reference's rows agree to {rel:e}?"
+                );
+            }
+        }
+    }
+}
