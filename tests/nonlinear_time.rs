@@ -10,7 +10,9 @@
 //!   for good inside the dead band |x| ≤ F/k;
 //! - energy: input work = dissipation + stored energy to 1e-6 of the input work with stops
 //!   and friction active, the stored energy recomputed here from closed-form potentials;
-//! - spec errors for bad laws at their file:line:column.
+//! - spec errors for bad laws at their file:line:column;
+//! - `--large-motion` on a mass along a fixed world axis (exact kinematics = linear rows):
+//!   the default run's histories, events and energies.
 
 use seatdyn::simulate::{self, EventKind, Request};
 use seatdyn_core::ModelDescription;
@@ -438,4 +440,61 @@ fn the_equations_for_other_solvers_are_the_example_as_specified() {
     }
     assert!(curved.iter().any(|&c| c) && curved.iter().any(|&c| !c));
     assert_eq!(eq.elements.iter().filter(|e| e.stop.is_some()).count(), 1);
+}
+
+/// `--large-motion` runs the same laws: on a mass moving along a fixed world axis the
+/// exact kinematics are the linear rows, so its stops, friction and active set must give
+/// the linear kinematics' run (the same events, histories to 1e-9 of the stroke), and its
+/// stored energy is the closed form's as the default one's is.
+#[test]
+fn large_motion_runs_the_same_laws_where_the_kinematics_are_linear() {
+    let (m, k, c, ks, f, cs) = (40.0, 20000.0, 200.0, 2.0e5, 30.0, 500.0);
+    let params = format!(
+        "  k: {{value: {k}, unit: N/m}}\n  c: {{value: {c}, unit: N*s/m}}\n  kst: {{value: {ks}, unit: N/m}}\n  cst: {{value: {cs}, unit: N*s/m}}\n  F: {{value: {f}, unit: N}}\n"
+    );
+    let desc = model(&mass_on(
+        m,
+        &params,
+        "k: k, c: c, stop: {compression: 5, rebound: 5, k: kst, c: cst}, friction: {force: F}",
+    ))
+    .unwrap();
+    let dt = 1e-3;
+    let z0 = sine(3.0, 8.0, dt, 3.0);
+    let p = desc.defaults();
+    let req = Request {
+        params: &p,
+        gravity: 9.81,
+        inputs: vec![vec![0.0; z0.len()], z0],
+        dt,
+        substeps: 4,
+    };
+    let lin = simulate::simulate(&desc, &req).unwrap();
+    let big = simulate::simulate_large_motion(&desc, &req).unwrap();
+    assert!(
+        (lin.q_static[0] - big.q_static[0]).abs() <= 1e-14,
+        "the same equilibrium"
+    );
+    let stroke = lin.q[0].iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    for (series, name) in [(&lin.q[0], "q"), (&lin.force[0], "force")] {
+        let other = if name == "q" {
+            &big.q[0]
+        } else {
+            &big.force[0]
+        };
+        let scale = series.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let worst = series
+            .iter()
+            .zip(other)
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+        assert!(worst <= 1e-9 * scale, "{name}: {worst:e} of {scale:e}");
+    }
+    assert!(stroke > 0.005, "reaches the stop: {stroke}");
+    let kinds = |o: &simulate::Outcome| o.events.iter().map(|e| e.kind).collect::<Vec<_>>();
+    assert_eq!(kinds(&lin), kinds(&big));
+    for (a, b) in lin.events.iter().zip(&big.events) {
+        assert!((a.t_s - b.t_s).abs() <= dt / 4.0 + 1e-12, "{a:?} vs {b:?}");
+    }
+    let (el, eb) = (lin.energy, big.energy);
+    assert!((el.stored_j - eb.stored_j).abs() <= 1e-6 * el.input_j);
+    assert!((el.dissipated_j - eb.dissipated_j).abs() <= 1e-6 * el.input_j);
 }

@@ -121,10 +121,9 @@ impl Body<'_> {
 pub fn simulate_large_motion(desc: &ModelDescription, req: &Request) -> Result<Outcome, Error> {
     super::check(desc, req)?;
     if desc.inputs != ModelInput::defaults() {
-        return Err(Error::Invalid(format!(
-            "model `{}` declares named inputs: --large-motion moves the ground only by the \
-             default x0, z0 (as statics does); simulate it without --large-motion",
-            desc.name
+        return Err(Error::Invalid(String::from(
+            "it declares named inputs: --large-motion moves the ground only by the default \
+             x0, z0 (as statics does); simulate it without --large-motion",
         )));
     }
     let eq = crate::statics::solve(desc, req.params, req.gravity)?;
