@@ -288,7 +288,13 @@ pub(super) fn run(
                 (u_at(k, f(sub)), u_at(k, f(sub + 1))),
                 t0,
                 &mut events,
-            )?;
+            )
+            .map_err(|e| {
+                Error::Numerical(format!(
+                    "at t = {t0:.4} s: {e}; the motion may carry the mechanism through a dead \
+                     point or beyond what its elements hold (a smaller input?)"
+                ))
+            })?;
         }
     }
     debounce(&mut events, req.dt);
