@@ -7,7 +7,7 @@
 //! static equilibrium is solved first in the same kinematics ([`equilibrium`]); a stop's
 //! gaps are measured from it and friction starts stuck there. [`simulate_large_motion`]
 //! integrates the statics' exact finite-rotation kinematics instead, the joints held as
-//! constraints ([`large`]).
+//! constraints (`simulate/large.rs`).
 //!
 //! The integrator ([`step`]) is the discrete-gradient form of the trapezoidal rule
 //! (Gonzalez 1996): implicit, second order, unconditionally stable for the stiff stops, and
