@@ -8,33 +8,19 @@ use super::{code_only, shown};
 use seatdyn_suite::root;
 use std::path::Path;
 
-/// CLI files that only render: every command they serve is computed by `seatdyn_app`.
-const CLI_RENDERERS: &[&str] = &[
-    "analysis.rs",
-    "bio_cmd.rs",
-    "compare_cmd.rs",
-    "export_cmd.rs",
-    "fit_cmd.rs",
-    "frf_cmd.rs",
-    "iso2631_cmd.rs",
-    "matrices_cmd.rs",
-    "model.rs",
-    "models_cmd.rs",
-    "optimize_cmd.rs",
-    "pareto_cmd.rs",
-    "power_cmd.rs",
-    "ride_cmd.rs",
-    "robust_cmd.rs",
-    "seat_test_cmd.rs",
-    "statics_cmd.rs",
-    "sweep_cmd.rs",
-    "tf_cmd.rs",
-];
-
-/// CLI command files whose logic has not moved into `seatdyn_app` yet. May only shrink:
-/// a new command is an app module and a renderer (docs/architecture.md, "Where to add
-/// things"), so a new `*_cmd.rs` must be listed in [`CLI_RENDERERS`].
-const CLI_NOT_YET_MOVED: &[&str] = &["simulate_cmd.rs"];
+/// Every command is an app command (the not-yet-moved list of issue 21, 12 files when the
+/// app layer began, is empty since `simulate` moved): every file of the CLI only parses,
+/// reads, writes and renders, whatever its name, so a new or renamed file is held too.
+fn cli_sources(dir: &Path) -> Vec<String> {
+    let mut files: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().to_string())
+        .filter(|n| n.ends_with(".rs"))
+        .collect();
+    files.sort();
+    files
+}
 
 /// Python files with a runtime call left, and why; may only shrink (empty since
 /// `optimize` moved into `seatdyn_app::optimize`).
@@ -137,26 +123,19 @@ fn the_cli_renders_what_the_app_computes() {
         manifest.contains("\nseatdyn-app.workspace = true"),
         "the CLI must depend on seatdyn-app"
     );
-    let found = check_files(&cli.join("src"), CLI_RENDERERS);
+    let files = cli_sources(&cli.join("src"));
+    assert!(files.len() > 20, "{files:?}");
+    let names: Vec<&str> = files.iter().map(String::as_str).collect();
+    let found = check_files(&cli.join("src"), &names);
     assert!(
         found.is_empty(),
-        "a CLI renderer computes (move it into crates/seatdyn-app):\n{}",
-        found.join("\n")
+        "the CLI computes (move it into crates/seatdyn-app):
+{}",
+        found.join(
+            "
+"
+        )
     );
-    // Every command file is classified, so a new one cannot slip in with its own logic.
-    for e in std::fs::read_dir(cli.join("src")).unwrap().flatten() {
-        let name = e.file_name().to_string_lossy().to_string();
-        if name.ends_with("_cmd.rs") {
-            assert!(
-                CLI_RENDERERS.contains(&name.as_str())
-                    || CLI_NOT_YET_MOVED.contains(&name.as_str()),
-                "crates/seatdyn-cli/src/{name}: a new command is a seatdyn-app module and a \
-                 renderer listed in CLI_RENDERERS"
-            );
-        }
-    }
-    // The list of files still to move may only shrink (12 when the app layer began).
-    assert!(CLI_NOT_YET_MOVED.len() <= 5);
 }
 
 #[test]

@@ -11,7 +11,7 @@ use serde::Serialize;
 
 /// What the front end's reader says of a `--target` that is not a built-in curve: its text,
 /// `None` when there is no such file, or why it could not be read.
-pub type ReadTarget<'a> = dyn Fn(&str) -> std::result::Result<Option<String>, String> + 'a;
+pub type ReadTarget<'a> = dyn Fn(&str) -> std::io::Result<Option<String>> + 'a;
 
 /// The targets named by `--target` (each a built-in curve on `freq`, or a CSV file read
 /// through `read`), in order; a file may hold several curves.
@@ -108,7 +108,12 @@ mod tests {
         let e = targets(&["nope.csv".into()], "1:4:1", &none).unwrap_err();
         assert_eq!(e.option_name(), Some("--target"));
         assert!(e.to_string().contains("neither a built-in curve"), "{e}");
-        let denied = |_: &str| Err("permission denied".to_string());
+        let denied = |_: &str| {
+            Err(std::io::Error::new(
+                std::io::ErrorKind::PermissionDenied,
+                "permission denied",
+            ))
+        };
         let e = targets(&["t.csv".into()], "1:4:1", &denied).unwrap_err();
         assert_eq!(e.to_string(), "--target t.csv: permission denied");
         // A file's text is parsed by the runtime's reader: two curves from one file.

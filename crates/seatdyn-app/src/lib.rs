@@ -34,6 +34,7 @@ pub mod optimize;
 pub mod power;
 pub mod ride;
 pub mod seat_test;
+pub mod simulate;
 pub mod statics;
 pub mod sweep;
 pub mod tf;

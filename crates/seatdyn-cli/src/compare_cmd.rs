@@ -36,14 +36,12 @@ pub fn load_targets(names: &[String], freq: &str) -> Result<Vec<Target>, String>
 }
 
 /// A `--target` file's text (`None`: no such file), bounded in size.
-fn read_target(n: &str) -> Result<Option<String>, String> {
+fn read_target(n: &str) -> std::io::Result<Option<String>> {
     let path = std::path::Path::new(n);
     if !path.exists() {
         return Ok(None);
     }
-    crate::files::read_bounded(path, crate::files::MAX_CSV_BYTES)
-        .map(Some)
-        .map_err(|e| e.to_string())
+    crate::files::read_bounded(path, crate::files::MAX_CSV_BYTES).map(Some)
 }
 
 /// The comparison table as text.

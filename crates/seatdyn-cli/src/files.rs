@@ -44,9 +44,3 @@ pub fn read_bounded(p: &Path, limit: u64) -> std::io::Result<String> {
     String::from_utf8(bytes)
         .map_err(|e| Error::new(ErrorKind::InvalidData, format!("not UTF-8 text: {e}")))
 }
-
-/// A built-in model's files: the embedded copy first, then the disk
-/// (`seatdyn_app::specs::builtin_first` over [`read_spec`]).
-pub fn read_builtin_first(p: &Path) -> std::io::Result<String> {
-    seatdyn_app::specs::builtin_first(&read_spec)(p)
-}

@@ -55,12 +55,7 @@ pub fn run(out: &Path, quiet: bool) -> Result<Vec<PathBuf>, String> {
     };
     // A shipped example by its repository path, from the embedded copy.
     let model_spec = |path: &str| {
-        let model =
-            seatdyn_spec::load_model_with(Path::new(path), &crate::files::read_builtin_first)
-                .map_err(|e| e.to_string())?;
-        Ok(seatdyn_derive::derive(&model)
-            .map_err(|e| e.to_string())?
-            .description)
+        seatdyn_app::specs::shipped_model(path, &crate::files::read_spec).map_err(Into::into)
     };
     let provenance = provenance();
     let docs = seatdyn_report::build(&seatdyn_report::Inputs {

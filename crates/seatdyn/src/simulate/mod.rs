@@ -5,7 +5,9 @@
 //! reference, as every linear analysis; the practice for seat models), the laws act on
 //! each element's deflection and its rate ([`forces`]), gravity acts on every body. The
 //! static equilibrium is solved first in the same kinematics ([`equilibrium`]); a stop's
-//! gaps are measured from it and friction starts stuck there.
+//! gaps are measured from it and friction starts stuck there. [`simulate_large_motion`]
+//! integrates the statics' exact finite-rotation kinematics instead, the joints held as
+//! constraints (`simulate/large.rs`).
 //!
 //! The integrator ([`step`]) is the discrete-gradient form of the trapezoidal rule
 //! (Gonzalez 1996): implicit, second order, unconditionally stable for the stiff stops, and
@@ -21,11 +23,13 @@ mod equilibrium;
 mod evaluate;
 pub(crate) mod forces;
 mod input;
+mod large;
 mod step;
 
 pub use equations::{equations, ElementEquation, Equations, SiteRows, StopEquation};
 pub use evaluate::{evaluate, Evaluation, Metrics};
 pub use input::{histories, Excitation};
+pub use large::simulate_large_motion;
 
 use crate::Error;
 use forces::ElementLaw;
