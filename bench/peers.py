@@ -169,7 +169,7 @@ def main():
     t = time.perf_counter()
     # Unconstrained: the power alone, as issue 15's 10^6-design target was set (the default
     # sweep also checks sag and travel, about twice the work).
-    out = json.loads(cli("sweep", "case3-21", "--samples", n, "--seed", "1", "--input",
+    out = json.loads(cli("sweep", "case3-21", "--samples", n, "--seed", "1", "--excitation",
                          "acceleration:1", "--weighted", "--unconstrained", "--json",
                          "--quiet"))
     rows.append((f"seatdyn sweep case3-21, {n} designs (CLI wall)", time.perf_counter() - t))

@@ -49,7 +49,7 @@ def child_cpu():
 
 
 def run_seatdyn(args, extra):
-    cmd = [BIN, "simulate", MODEL, "--input", args.input, "--duration-s",
+    cmd = [BIN, "simulate", MODEL, "--excitation", args.input, "--duration-s",
            str(args.duration_s), "--json"] + extra
     c0, w0 = child_cpu(), time.perf_counter()
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout

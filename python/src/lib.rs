@@ -416,19 +416,20 @@ impl Model {
     }
 
     /// `seatdyn simulate`: the model with its nonlinear laws in time from its static
-    /// equilibrium under gravity (`input` in the CLI's `--input` grammar), as a dict of
-    /// the CLI's `--json` keys.
-    #[pyo3(signature = (input, duration_s = 10.0, seed = 1, large_motion = false, **params))]
+    /// equilibrium under gravity (`excitation` in the CLI's `--excitation` grammar:
+    /// `sine:F_HZ:A_M_S2`, `road:CLASS:KMH`, `record:FILE`, `class:NAME`), as a dict of the
+    /// CLI's `--json` keys.
+    #[pyo3(signature = (excitation, duration_s = 10.0, seed = 1, large_motion = false, **params))]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
-        input: &str,
+        excitation: &str,
         duration_s: f64,
         seed: u64,
         large_motion: bool,
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let req = simulate::request(input, duration_s, seed, large_motion)?;
+        let req = simulate::request(excitation, duration_s, seed, large_motion)?;
         let mut ov = self.overrides.clone();
         ov.extend(self.overrides(params)?);
         let s = simulate::session(&self.source, &req, &ov)?;

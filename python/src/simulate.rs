@@ -17,12 +17,14 @@ pub fn request(
     seed: u64,
     large_motion: bool,
 ) -> PyResult<SimulateRequest> {
-    let parsed = simulate::parse_input(input).map_err(app_err)?;
+    // The one excitation grammar (docs/cli.md), as `seatdyn simulate --excitation`.
+    let e = seatdyn_app::excitation::Excitation::parse_as("excitation", input).map_err(app_err)?;
+    let parsed = simulate::from_excitation(&e).map_err(app_err)?;
     let inp = match parsed {
         Parsed::Ready(i) => i,
         Parsed::RecordFile(path) => {
             let text = read_disk(std::path::Path::new(&path))
-                .map_err(|e| err(format!("--input record:{path}: {e}")))?;
+                .map_err(|e| err(format!("excitation record:{path}: {e}")))?;
             let file = seatdyn_app::ride::Text { name: path, text };
             let rec = seatdyn_app::iso2631::record(&file).map_err(app_err)?;
             simulate::record_input(&rec).map_err(app_err)?

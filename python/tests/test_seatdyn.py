@@ -289,7 +289,7 @@ def test_simulate_is_the_cli_simulate(large_motion):
     ex = "model-spec/examples/suspension-endstops.yaml"
     m = seatdyn.load(str(ROOT / ex))
     ours = m.simulate("sine:1.5:4", duration_s=2.0, large_motion=large_motion, C_sv1=900.0)
-    args = ["simulate", str(ROOT / ex), "--input", "sine:1.5:4", "--duration-s", "2",
+    args = ["simulate", str(ROOT / ex), "--excitation", "sine:1.5:4", "--duration-s", "2",
             "--param", "C_sv1=900", "--json", "--quiet"]
     theirs = cli(*(args + (["--large-motion"] if large_motion else [])))
     assert set(ours) == set(theirs)

@@ -242,7 +242,7 @@ pub struct Request {
     /// Bounds only: no sag or travel limits.
     pub unconstrained: bool,
     pub search: Search,
-    /// `ELEMENT:static=MM` / `ELEMENT:travel=MM` overrides.
+    /// `ELEMENT:static_m=M` / `ELEMENT:travel_m=M` overrides (the old `static=MM` with a note).
     pub limits: Vec<String>,
     /// `NAME=LOWER:UPPER` (default: the spec's `design:` variables).
     pub vary: Vec<String>,
@@ -365,7 +365,7 @@ pub fn prepare(s: &Session, req: &Request) -> Result<Prepared> {
         diagnostics.push(Diagnostic::Warning(format!(
             "no default sag or travel limit applies to the elements of `{}` (the defaults \
              name the thesis seat's elements); the optimum may be a seat that sags without \
-             bound — give limits with --limit ELEMENT:static=MM",
+             bound — give limits with --limit ELEMENT:static_m=M",
             s.desc.name
         )));
     }

@@ -83,6 +83,43 @@ pub fn parse_input(s: &str) -> Result<Parsed> {
     }
 }
 
+/// The one excitation grammar's `--excitation` (docs/cli.md; [`crate::excitation::SIMULATE`]
+/// lists the kinds) as `simulate`'s input: a sine, a class road, a record file or a seat-test
+/// class. A road-profile file has no quarter-car synthesis here and is refused.
+pub fn from_excitation(e: &crate::excitation::Excitation) -> Result<Parsed> {
+    use crate::excitation::{Excitation as E, RoadProfile};
+    match e {
+        E::Sine {
+            freq_hz,
+            amplitude_m_s2,
+        } => Ok(Parsed::Ready(Input::Sine {
+            f_hz: *freq_hz,
+            a_m_s2: *amplitude_m_s2,
+        })),
+        E::Road {
+            profile: RoadProfile::Class(c),
+            speed_kmh,
+        } => {
+            let class = RoadClass::parse(&c.to_string())
+                .map_err(|m| Error::option("--excitation", format!("--excitation road: {m}")))?;
+            Ok(Parsed::Ready(Input::Road {
+                class,
+                speed_kmh: *speed_kmh,
+            }))
+        }
+        E::Record { path } => Ok(Parsed::RecordFile(path.clone())),
+        E::Class { name } => Ok(Parsed::Ready(Input::Class(name.clone()))),
+        other => Err(Error::option(
+            "--excitation",
+            format!(
+                "--excitation {}: simulate takes sine:F_HZ:A_M_S2, road:CLASS:KMH, \
+                 record:FILE or class:NAME",
+                other.text()
+            ),
+        )),
+    }
+}
+
 /// A record's columns as `simulate` takes them: fore-aft and vertical (zero where absent).
 pub fn record_input(rec: &crate::iso2631::Record) -> Result<Input> {
     let n = rec.axes.first().map_or(0, |(_, v)| v.len());

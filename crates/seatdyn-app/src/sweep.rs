@@ -37,7 +37,7 @@ pub struct Request {
     pub design: Option<String>,
     pub seed: u64,
     pub unconstrained: bool,
-    /// `ELEMENT:static=MM` / `ELEMENT:travel=MM` overrides.
+    /// `ELEMENT:static_m=M` / `ELEMENT:travel_m=M` overrides (the old `static=MM` with a note).
     pub limits: Vec<String>,
     /// `power` (the only objective).
     pub objective: String,

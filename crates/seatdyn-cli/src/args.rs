@@ -19,7 +19,7 @@ const EXAMPLES: &str = "Examples:
   seatdyn power case3-21 --excitation acceleration:1 --weighted
   seatdyn matrices model-spec/models/case2-0.yaml --param K_cv1=15000 --json
   seatdyn export case3-21 --format fmu --out case3_21.fmu   # also matlab, python, json, csv
-  seatdyn sweep case3-21 --samples 100000 --input acceleration:1 --weighted
+  seatdyn sweep case3-21 --samples 100000 --excitation acceleration:1 --weighted
 
 --input names what moves (x0, z0 or a model's named inputs), --excitation how, in SI:
 see `seatdyn power --help` (or docs/cli.md) for the grammar.";
@@ -71,7 +71,6 @@ pub(crate) struct ExcitationArgs {
 
 impl ExcitationArgs {
     /// The parsed drive; the notes of old spellings are printed on stderr.
-    #[allow(dead_code)] // simulate and sweep adopt it when they move into the app layer.
     pub(crate) fn drive(
         &self,
         accepts: &seatdyn_app::excitation::Accepts,
@@ -222,7 +221,7 @@ pub(crate) enum Command {
     /// Evaluate many seat designs (Latin hypercube, Sobol or grid over the design
     /// variables) on every core: the best one, and every design as CSV.
     #[command(
-        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --input acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --out designs.csv\n  seatdyn sweep case3-21 --samples 1000000 --unconstrained --quiet\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
+        after_help = "Examples:\n  seatdyn sweep case3-21 --samples 1000000 --excitation acceleration:1 --weighted --json --quiet\n  seatdyn sweep case3-21 --design sobol --samples 4096 --out designs.csv\n  seatdyn sweep case3-21 --samples 1000000 --unconstrained --quiet\n  seatdyn sweep case2-21 --vary K_cv1=5000:50000:20 --vary C_cv1=100:2000:20 --weighted"
     )]
     Sweep(sweep_cmd::Args),
     /// Apparent mass, driving-point impedance and seat-to-head transmissibility at the
@@ -260,9 +259,9 @@ pub(crate) enum Command {
     /// from its static equilibrium under gravity: ISO 2631-1 figures, SEAT, absorbed power,
     /// peak travel, stop and stick-slip events.
     #[command(after_help = "Examples:
-  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input sine:2:1.5 --duration-s 10
-  seatdyn simulate model-spec/examples/suspension-endstops.yaml --input road:C:60 --duration-s 60 --json
-  seatdyn simulate case3-21 --input record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --excitation sine:2:1.5 --duration-s 10
+  seatdyn simulate model-spec/examples/suspension-endstops.yaml --excitation road:C:60 --duration-s 60 --json
+  seatdyn simulate case3-21 --excitation record:examples/records/cab-floor.csv --duration-s 30 --history h.csv")]
     Simulate(simulate_cmd::Args),
     /// The virtual seat-test lab: the ISO 10326-1 procedure of EN ISO 7096 / EN 13490 /
     /// ISO 5007 on a model — an input class synthesised and checked, light and heavy test

@@ -18,7 +18,7 @@ pub struct Request<'a> {
 
 pub(crate) use seatdyn_app::iso2631::Record;
 
-/// A record read and parsed (means removed), for `simulate --input record:FILE`.
+/// A record read and parsed (means removed), for `simulate --excitation record:FILE`.
 pub(crate) fn read(path: &str) -> Result<Record, String> {
     Ok(seatdyn_app::iso2631::record(&crate::ride_cmd::read_text(
         path,

@@ -58,7 +58,13 @@ pub fn during_load<T>(what: &str, load: impl FnOnce(&(dyn Fn(&str) + Sync)) -> T
         return load(&|_| {});
     };
     let start = Instant::now();
-    let (state, wake) = (Mutex::new(State::default()), Condvar::new());
+    // A zero threshold is live from the start: the watcher thread might otherwise first see
+    // the lock after a fast load has ended, and print nothing.
+    let state = Mutex::new(State {
+        live: after.is_zero(),
+        ..State::default()
+    });
+    let wake = Condvar::new();
     let line = |phase: &str| {
         eprintln!(
             "loading {what}: {phase} ({:.1} s)",
@@ -71,7 +77,7 @@ pub fn during_load<T>(what: &str, load: impl FnOnce(&(dyn Fn(&str) + Sync)) -> T
             let (mut s, _) = wake
                 .wait_timeout_while(guard, after, |s| !s.done)
                 .unwrap_or_else(|e| e.into_inner());
-            if !s.done {
+            if !s.done && !s.live {
                 s.live = true;
                 if let Some(p) = &s.phase {
                     line(p);

@@ -16,10 +16,11 @@ const ANNOUNCE_S: f64 = 30.0;
 pub struct Args {
     #[command(flatten)]
     model: crate::ModelArgs,
-    /// sine:F_HZ:A_M_S2 (vertical floor acceleration), road:CLASS:KMH (ISO 8608, through
-    /// the built-in quarter car), record:FILE (the iso2631 CSV format) or class:NAME.
-    #[arg(long)]
-    input: String,
+    /// --excitation sine:F_HZ:A_M_S2 (vertical floor acceleration), road:CLASS:KMH (ISO
+    /// 8608, through the built-in quarter car), record:FILE (the iso2631 CSV format) or
+    /// class:NAME (a seat-test input class); `--input KIND:…` is the deprecated spelling.
+    #[command(flatten)]
+    drive: crate::args::ExcitationArgs,
     /// Simulated time (s), at most 3600; a record is cut to it.
     #[arg(long, default_value_t = 10.0)]
     duration_s: f64,
@@ -52,13 +53,24 @@ pub struct Args {
 
 /// Run the command; the JSON document (printed by the caller) or the text.
 pub fn run(r: &Args) -> Result<String, String> {
-    let input = match seatdyn_app::simulate::parse_input(&r.input)? {
+    let drive = r.drive.drive(&seatdyn_app::excitation::SIMULATE)?;
+    if let Some(n) = drive.inputs.first() {
+        return Err(format!(
+            "--input {n}: simulate moves the floor (x0, z0) or the model's road inputs; \
+             say how with --excitation KIND:ARGS"
+        ));
+    }
+    let e = drive
+        .single()
+        .ok_or("--excitation: give one excitation (sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE or class:NAME)")?;
+    let input_text = e.text();
+    let input = match seatdyn_app::simulate::from_excitation(e)? {
         Parsed::Ready(i) => i,
         Parsed::RecordFile(path) => {
             seatdyn_app::simulate::record_input(&crate::iso2631_cmd::read(&path)?)?
         }
     };
-    let mut req = SimulateRequest::new(input, &r.input, r.duration_s, r.seed)?;
+    let mut req = SimulateRequest::new(input, &input_text, r.duration_s, r.seed)?;
     req.large_motion = r.large_motion;
     req.equations = r.equations.is_some();
     if r.large_motion && r.equations.is_some() {

@@ -13,10 +13,10 @@ pub struct Args {
     /// Override a parameter, SI units (repeatable), e.g. --param K_cv1=15000.
     #[arg(long = "param", value_name = "NAME=VALUE")]
     params: Vec<String>,
-    /// Tone amplitude (peak), as for `seatdyn power`: displacement:METRES,
-    /// acceleration:M_PER_S2 or acceleration:AX,AZ.
-    #[arg(long, default_value = "displacement:0.005")]
-    input: String,
+    /// The tone amplitude, as for `seatdyn power`: --excitation displacement:M (default
+    /// displacement:0.005), acceleration:M_S2 or acceleration:AX,AZ.
+    #[command(flatten)]
+    drive: crate::args::ExcitationArgs,
     /// Weight each damper's power with |W(f)|^2 of its ISO 2631-1 class.
     #[arg(long)]
     weighted: bool,
@@ -47,8 +47,9 @@ pub struct Args {
     /// Deprecated: the sweep is constrained by default (accepted, no effect).
     #[arg(long, hide = true, conflicts_with = "unconstrained")]
     constrained: bool,
-    /// Change a limit, ELEMENT:static=MM or ELEMENT:travel=MM (repeatable).
-    #[arg(long = "limit", value_name = "ELEMENT:KIND=MM")]
+    /// Change a limit, in metres: ELEMENT:static_m=M (the sag under gravity) or
+    /// ELEMENT:travel_m=M (0 removes it; repeatable; the old ELEMENT:static=MM is deprecated).
+    #[arg(long = "limit", value_name = "ELEMENT:KIND_M=M")]
     limits: Vec<String>,
     /// What is evaluated: power (the tone-sum absorbed power of `seatdyn power`).
     #[arg(long, default_value = "power")]
@@ -102,10 +103,19 @@ fn rows(a: &Args) -> Result<Rows<'_>, String> {
 /// Loads the model, runs the sweep (`seatdyn_app::sweep`) and shows it.
 pub fn main(a: &Args) -> Result<(), String> {
     let rows = rows(a)?;
-    seatdyn_app::bounds::amplitude("--input", &a.input)?;
+    let mut notes = Vec::new();
+    let input = seatdyn_app::options::tone_and_limits(
+        "sweep",
+        &a.drive.input,
+        &a.drive.excitation,
+        &a.limits,
+        &mut notes,
+    );
+    crate::args::print_notes(&notes);
+    let input = input?;
     let l = crate::model::load(&a.model, &a.params)?;
     let req = sweep::Request {
-        input: a.input.clone(),
+        input,
         weighted: a.weighted,
         freq: a.freq.clone(),
         vary: a.vary.clone(),

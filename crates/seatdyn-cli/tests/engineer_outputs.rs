@@ -563,7 +563,7 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
     let (ok, out, err) = seatdyn(&[
         "simulate",
         ex,
-        "--input",
+        "--excitation",
         "sine:1.5:4",
         "--duration-s",
         "2",
@@ -602,7 +602,7 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
             vec![
                 "simulate",
                 ex,
-                "--input",
+                "--excitation",
                 "sine:2:1",
                 "--large-motion",
                 "--equations",
@@ -611,12 +611,19 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
             "--equations: the equations written are the linear kinematics'",
         ),
         (
-            vec!["simulate", ex, "--input", "sine:2:1", "--duration-s", "0"],
+            vec![
+                "simulate",
+                ex,
+                "--excitation",
+                "sine:2:1",
+                "--duration-s",
+                "0",
+            ],
             "--duration-s 0: must be in (0, 3600]",
         ),
         (
-            vec!["simulate", ex, "--input", "sine:0:1"],
-            "not a positive number",
+            vec!["simulate", ex, "--excitation", "sine:0:1"],
+            "frequency (Hz) must be finite and positive, got 0",
         ),
         (
             vec!["export", ex, "--format", "json", "--out", "-"],
@@ -631,7 +638,7 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
     let (ok, out, err) = seatdyn(&[
         "simulate",
         ex,
-        "--input",
+        "--excitation",
         "sine:1.5:4",
         "--duration-s",
         "1",
@@ -643,7 +650,14 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["kinematics"], "large_motion");
     assert!(!v["events"].as_array().unwrap().is_empty());
-    let (ok, out, _) = seatdyn(&["simulate", ex, "--input", "sine:2:1", "--duration-s", "1"]);
+    let (ok, out, _) = seatdyn(&[
+        "simulate",
+        ex,
+        "--excitation",
+        "sine:2:1",
+        "--duration-s",
+        "1",
+    ]);
     assert!(
         ok && out.contains("linear kinematics about the drawn reference"),
         "{out}"

@@ -295,7 +295,7 @@ fn simulate_takes_a_seat_test_class_as_its_floor() {
     let v = json(&[
         "simulate",
         "case3-21",
-        "--input",
+        "--excitation",
         "class:EM6",
         "--duration-s",
         "16",
@@ -308,7 +308,7 @@ fn simulate_takes_a_seat_test_class_as_its_floor() {
     let floor = v["a_w_m_s2"]["floor.z"].as_f64().unwrap();
     assert!((floor / 1.6126 - 1.0).abs() < 0.02, "{floor}");
     refused(
-        &["simulate", "case3-21", "--input", "class:EM66"],
+        &["simulate", "case3-21", "--excitation", "class:EM66"],
         &["did you mean `EM6`"],
     );
 }

@@ -269,7 +269,7 @@ fn ride_table(v: &ModelDescription) -> Result<Table, ReportError> {
 }
 
 /// The constrained optimum for 1 m/s² acceleration tones, where the spec declares variables:
-/// `seatdyn optimize MODEL --input acceleration:1` (`seatdyn_app::optimize`).
+/// `seatdyn optimize MODEL --excitation acceleration:1` (`seatdyn_app::optimize`).
 fn optimum_table(d: &ModelDescription) -> Result<Option<Table>, ReportError> {
     if declared_variables(d).is_empty() {
         return Ok(None);

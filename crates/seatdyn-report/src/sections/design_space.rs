@@ -18,7 +18,7 @@ pub const SECTION: Section = Section {
     heading: "Design space — sweeps, Pareto front, occupants",
     intro: "<p>The Case 3 seat (backrest at 21°) under 1 m/s² tones at 1–20 Hz, weighted \
 absorbed power, within the seat parts' sag and travel limits (docs/optimisation.md). The \
-parameters are rounded here for reading; each table's CSV holds them in full, so that <code>seatdyn power case3-21 --input acceleration:1 \
+parameters are rounded here for reading; each table's CSV holds them in full, so that <code>seatdyn power case3-21 --excitation acceleration:1 \
 --weighted --param …</code> with its values reproduces every power.</p>",
     figure_ids: || ids(&["fig-pareto"]),
     table_ids: || ids(&["table-sweep", "table-pareto", "table-robust", "table-robust-seat"]),
@@ -47,7 +47,7 @@ fn full(x: f64) -> String {
     format!("{x}")
 }
 
-/// `seatdyn optimize case3-21 --input acceleration:1` with `extra`, checked.
+/// `seatdyn optimize case3-21 --excitation acceleration:1` with `extra`, checked.
 fn request(s: &Session, extra: Extra) -> Result<(Request, Prepared), ReportError> {
     let req = Request {
         input: INPUT.into(),
@@ -80,7 +80,7 @@ fn build(inputs: &Inputs, findings: &mut Findings) -> Result<Contents, ReportErr
     })
 }
 
-/// `seatdyn sweep case3-21 --design sobol --samples 4096 --input acceleration:1 --weighted`.
+/// `seatdyn sweep case3-21 --design sobol --samples 4096 --excitation acceleration:1 --weighted`.
 fn sweep_table(s: &Session, names: &[String]) -> Result<Table, ReportError> {
     let req = sweep::Request {
         input: INPUT.into(),
@@ -108,11 +108,11 @@ fn sweep_table(s: &Session, names: &[String]) -> Result<Table, ReportError> {
         caption: format!("Sobol sweep of the 12 seat parameters (first {SWEEP} points, log-uniform within Table 5.2's bounds): how many designs meet the sag and travel limits, and the best of them"),
         header,
         rows: vec![row],
-        note: "seatdyn sweep case3-21 --design sobol --samples 4096 --input acceleration:1 --weighted gives the same design. A sample this size lands a few per cent above the optimiser's seat (Table 5.2): the search is what the optimiser is for; the sweep maps the space.".into(),
+        note: "seatdyn sweep case3-21 --design sobol --samples 4096 --excitation acceleration:1 --weighted gives the same design. A sample this size lands a few per cent above the optimiser's seat (Table 5.2): the search is what the optimiser is for; the sweep maps the space.".into(),
     })
 }
 
-/// `seatdyn optimize case3-21 --input acceleration:1 --pareto --pareto-levels 2`.
+/// `seatdyn optimize case3-21 --excitation acceleration:1 --pareto --pareto-levels 2`.
 fn pareto_table(s: &Session, names: &[String]) -> Result<(Table, Figure), ReportError> {
     let extra = Extra {
         pareto: true,
@@ -179,14 +179,14 @@ fn pareto_table(s: &Session, names: &[String]) -> Result<(Table, Figure), Report
         caption: "The non-dominated seats (ε-constraint runs of the constrained optimiser, the limits of each kind tightened to 1/2 and 2/2 of what the optimum within the full limits uses)".into(),
         header,
         rows,
-        note: "seatdyn optimize case3-21 --input acceleration:1 --pareto --pareto-levels 2 gives these seats; sag use and travel use are the largest static deflection and peak travel over their limits among the elements with such a limit.".into(),
+        note: "seatdyn optimize case3-21 --excitation acceleration:1 --pareto --pareto-levels 2 gives these seats; sag use and travel use are the largest static deflection and peak travel over their limits among the elements with such a limit.".into(),
     };
     Ok((table, fig))
 }
 
 /// The robust seat: power per occupant (table-robust) and its parameters beside the thesis
 /// occupant's optimum (table-robust-seat, one row per design variable, so the page fits).
-/// `seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95`.
+/// `seatdyn optimize case3-21 --excitation acceleration:1 --occupants p5,p50,p95`.
 fn robust_tables(
     s: &Session,
     names: &[String],
@@ -249,7 +249,7 @@ fn robust_tables(
         caption: "The robust seat's parameters beside the optimum for the thesis occupant alone".into(),
         header: vec!["parameter (unit)".into(), "optimum for p50".into(), "robust seat".into()],
         rows: seat_rows,
-        note: "seatdyn optimize case3-21 --input acceleration:1 --occupants p5,p50,p95 gives the robust seat; the optimum for p50 is Table 5.2's constrained seatdyn column.".into(),
+        note: "seatdyn optimize case3-21 --excitation acceleration:1 --occupants p5,p50,p95 gives the robust seat; the optimum for p50 is Table 5.2's constrained seatdyn column.".into(),
     };
     let power = Table {
         id: "table-robust".into(),
