@@ -17,7 +17,7 @@ mod large;
 mod vectors;
 
 use crate::system::C64;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 /// Why a decomposition was refused (callers fall back to direct solves).
 #[derive(Clone, Debug, PartialEq)]
@@ -95,35 +95,42 @@ pub fn quadratic_modes(
     }
     let scale = values.iter().map(|z| z.norm()).fold(1.0, f64::max);
     let knorm = k.iter().fold(0.0_f64, |a, x| a.max(x.abs())).max(1.0);
-    let mut vectors = DMatrix::<C64>::zeros(n, 2 * n);
-    let mut inv_a = vec![C64::new(0.0, 0.0); 2 * n];
     // A conjugate pair's partner takes the conjugates of the first's value and vectors.
     let partner =
         |values: &[C64], idx: usize| values[idx].im < 0.0 && idx > 0 && values[idx - 1].im > 0.0;
-    for idx in 0..2 * n {
-        let mut lam = values[idx];
-        if partner(&values, idx) {
-            // The partner of the pair before: conjugate value, shape and 1/a.
-            values[idx] = values[idx - 1].conj();
-            let partner = vectors.column(idx - 1).map(|z| z.conj());
-            vectors.set_column(idx, &partner);
-            inv_a[idx] = inv_a[idx - 1].conj();
-            continue;
-        }
-        // The displacement half of the state eigenvector [φ; λφ].
-        let mut v: DVector<C64> = xs.column(idx).rows(0, n).into_owned();
-        let nv = v.norm();
+    let is_partner: Vec<bool> = (0..2 * n).map(|i| partner(&values, i)).collect();
+    let own: Vec<usize> = (0..2 * n).filter(|&i| !is_partner[i]).collect();
+    // The displacement halves of the state eigenvectors [φ; λφ], unit norm, as the real
+    // n × 2m matrix [Re φ | Im φ]: M, C and K applied to all of them in three real
+    // products instead of 3m complex matrix-vector products.
+    let nm = own.len();
+    let mut vv = DMatrix::<f64>::zeros(n, 2 * nm);
+    for (col, &idx) in own.iter().enumerate() {
+        let v = xs.column(idx);
+        let nv = v.rows(0, n).norm();
         if !(nv.is_finite() && nv > 0.0) {
             return Err(EigenError::NoConvergence);
         }
-        v /= C64::new(nv, 0.0);
-        let mv = matvec(m, &v);
-        let cv = matvec(c, &v);
-        let kv = matvec(k, &v);
+        for i in 0..n {
+            vv[(i, col)] = v[i].re / nv;
+            vv[(i, nm + col)] = v[i].im / nv;
+        }
+    }
+    let (mvv, cvv, kvv) = (m * &vv, c * &vv, k * &vv);
+    let cplx = |x: &DMatrix<f64>, col: usize| -> Vec<C64> {
+        (0..n)
+            .map(|i| C64::new(x[(i, col)], x[(i, nm + col)]))
+            .collect()
+    };
+    let mut vectors = DMatrix::<C64>::zeros(n, 2 * n);
+    let mut inv_a = vec![C64::new(0.0, 0.0); 2 * n];
+    for (col, &idx) in own.iter().enumerate() {
+        let mut lam = values[idx];
+        let (v, mv, cv, kv) = (cplx(&vv, col), cplx(&mvv, col), cplx(&cvv, col), cplx(&kvv, col));
         // Two-sided Rayleigh quotient (left = right eigenvector for symmetric M, C, K):
         // the root of φᵀQ(λ)φ = 0 nearest the Schur value sharpens λ.
         let (qa, qb, qc) = (dot(&v, &mv), dot(&v, &cv), dot(&v, &kv));
-        let disc = (qb * qb - qa * qc * 4.0).sqrt();
+        let disc = csqrt(qb * qb - qa * qc * 4.0);
         let r1 = (-qb + disc) / (qa * 2.0);
         let r2 = (-qb - disc) / (qa * 2.0);
         let best = if (r1 - lam).norm() < (r2 - lam).norm() {
@@ -152,14 +159,40 @@ pub fn quadratic_modes(
             return Err(EigenError::IllConditioned(f64::INFINITY));
         }
         values[idx] = lam;
-        vectors.set_column(idx, &v);
         inv_a[idx] = C64::new(1.0, 0.0) / a;
+        for (i, z) in v.iter().enumerate() {
+            vectors[(i, idx)] = *z;
+        }
+        if idx + 1 < 2 * n && is_partner[idx + 1] {
+            // The partner of this pair: conjugate value, shape and 1/a.
+            values[idx + 1] = lam.conj();
+            inv_a[idx + 1] = inv_a[idx].conj();
+            for (i, z) in v.iter().enumerate() {
+                vectors[(i, idx + 1)] = z.conj();
+            }
+        }
     }
     Ok(QuadraticModes {
         values,
         vectors,
         inv_a,
     })
+}
+
+/// The principal square root `√z` in Cartesian form (no trigonometry; the branch that avoids
+/// cancellation in the real or imaginary part).
+fn csqrt(z: C64) -> C64 {
+    let r = z.norm();
+    if r == 0.0 {
+        return C64::new(0.0, 0.0);
+    }
+    if z.re >= 0.0 {
+        let t = (0.5 * (r + z.re)).sqrt();
+        C64::new(t, z.im / (2.0 * t))
+    } else {
+        let t = (0.5 * (r - z.re)).sqrt();
+        C64::new(z.im.abs() / (2.0 * t), t.copysign(z.im))
+    }
 }
 
 /// Eigenvalues and right eigenvectors of a real matrix from its real Schur form
@@ -185,60 +218,40 @@ pub(crate) fn unsorted_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
     francis::eigenvalues(h)
 }
 
-/// `A v` for real `A`, column by column: `out += v_j · A[:, j]`, real and imaginary parts
-/// in separate arrays over the column-major slice so that the loop vectorises; each part
-/// gets the same products and additions in the same order as the complex loop, so the
-/// eigenpairs keep their bits.
-fn matvec(a: &DMatrix<f64>, v: &DVector<C64>) -> DVector<C64> {
-    let n = a.nrows();
-    let (mut re, mut im) = (vec![0.0; n], vec![0.0; n]);
-    if n > 0 {
-        for (col, vj) in a.as_slice().chunks_exact(n).zip(v.as_slice()) {
-            for ((r, i), aij) in re.iter_mut().zip(im.iter_mut()).zip(col) {
-                *r += vj.re * aij;
-                *i += vj.im * aij;
-            }
-        }
-    }
-    DVector::from_fn(n, |i, _| C64::new(re[i], im[i]))
-}
-
-/// Unconjugated dot product `xᵀ y`, summed from zero in order (as `Sum` does).
-fn dot(x: &DVector<C64>, y: &DVector<C64>) -> C64 {
-    (x.as_slice().iter().zip(y.as_slice())).fold(C64::new(0.0, 0.0), |acc, (a, b)| acc + a * b)
+/// Unconjugated dot product `xᵀ y`, summed from zero in order.
+fn dot(x: &[C64], y: &[C64]) -> C64 {
+    (x.iter().zip(y)).fold(C64::new(0.0, 0.0), |acc, (a, b)| acc + a * b)
 }
 
 #[cfg(test)]
 mod helper_tests {
     use super::*;
 
-    /// The slice helpers give the bits of the nalgebra-iterator formulation they replaced.
+    /// The Cartesian square root squares back to its argument and agrees with num-complex's
+    /// polar one (principal branch, both signs of the imaginary part, the negative real
+    /// axis, tiny and huge moduli).
     #[test]
-    fn matvec_and_dot_keep_their_bits() {
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
-        for n in [1, 3, 20, 33] {
-            let a = DMatrix::from_fn(n, n, |_, _| next() * 1e3);
-            let v = DVector::from_fn(n, |_, _| C64::new(next(), next() * 1e-3));
-            let mut reference = DVector::<C64>::zeros(n);
-            for j in 0..n {
-                for i in 0..n {
-                    reference[i] += v[j] * a[(i, j)];
-                }
-            }
-            let got = matvec(&a, &v);
-            let bits = |z: &C64| (z.re.to_bits(), z.im.to_bits());
-            assert!(got
-                .iter()
-                .zip(reference.iter())
-                .all(|(p, q)| bits(p) == bits(q)));
-            let d: C64 = v.iter().zip(got.iter()).map(|(p, q)| p * q).sum();
-            assert_eq!(bits(&dot(&v, &got)), bits(&d));
+    fn cartesian_sqrt_is_the_principal_root() {
+        let zs = [
+            C64::new(4.0, 0.0),
+            C64::new(-4.0, 0.0),
+            C64::new(-4.0, -0.0),
+            C64::new(3.0, 4.0),
+            C64::new(3.0, -4.0),
+            C64::new(-3.0, 4.0),
+            C64::new(-3.0, -4.0),
+            C64::new(-1e6, 1e-9),
+            C64::new(1e-200, -3e-201),
+            C64::new(7e150, -2e151),
+            C64::new(0.0, 2.0),
+        ];
+        for z in zs {
+            let r = csqrt(z);
+            assert!((r * r - z).norm() <= 4.0 * f64::EPSILON * z.norm(), "{z}: {r}");
+            assert!(r.re >= 0.0, "{z}: {r}");
+            let reference = z.sqrt();
+            assert!((r - reference).norm() <= 4.0 * f64::EPSILON * r.norm(), "{z}: {r} vs {reference}");
         }
+        assert_eq!(csqrt(C64::new(0.0, 0.0)), C64::new(0.0, 0.0));
     }
 }

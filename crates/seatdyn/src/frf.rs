@@ -394,11 +394,29 @@ impl FrfSolver {
     /// 877 µs against 375 µs on one thread beside another job (issue 15), and the report's
     /// optimiser and sweeps already use every core.
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
-        let n = self.n;
-        let ni = inputs.len();
-        let nf = freqs_hz.len();
+        let mut outs = Vec::new();
+        self.sweep_many_into(freqs_hz, inputs, &mut outs);
+        outs
+    }
+
+    /// [`Self::sweep_many`] into `outs`, reusing its matrices when they already have the
+    /// shape `n × freqs` (else they are replaced; `outs` ends with one per input). A caller
+    /// sweeping repeatedly saves the allocation of the outputs, which for the benchmark's
+    /// 1000 × 2 × 20 responses (640 kB) is a fresh mapping from the OS on every call
+    /// (glibc trims the heap on free) and costs about as much as the sweep itself
+    /// (docs/performance.md).
+    pub fn sweep_many_into(&self, freqs_hz: &[f64], inputs: &[Input], outs: &mut Vec<DMatrix<C64>>) {
+        let (n, ni, nf) = (self.n, inputs.len(), freqs_hz.len());
+        outs.truncate(ni);
+        for o in outs.iter_mut() {
+            if o.shape() != (n, nf) {
+                *o = DMatrix::zeros(n, nf);
+            }
+        }
+        while outs.len() < ni {
+            outs.push(DMatrix::zeros(n, nf));
+        }
         let Some(m) = &self.modal else {
-            let mut outs = vec![DMatrix::zeros(n, nf); ni];
             let mut buf = vec![C64::new(0.0, 0.0); n * ni];
             for (j, f) in freqs_hz.iter().enumerate() {
                 self.responses_into(2.0 * PI * f, inputs, &mut buf);
@@ -406,9 +424,10 @@ impl FrfSolver {
                     o.column_mut(j).copy_from_slice(&buf[b * n..(b + 1) * n]);
                 }
             }
-            return outs;
+            return;
         };
-        sweep::ModalSweep::new(m, n, inputs).run(freqs_hz)
+        let mut slices: Vec<&mut [C64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+        sweep::ModalSweep::new(m, n, inputs).run_into(freqs_hz, &mut slices);
     }
 }
 

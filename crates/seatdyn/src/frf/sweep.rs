@@ -14,7 +14,6 @@
 
 use super::{dot, dot_conj, Modal};
 use crate::system::C64;
-use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// Frequencies per lane: one AVX-512 register of `f64`.
@@ -48,10 +47,10 @@ pub(super) struct ModalSweep<'a> {
     ni: usize,
     /// Modal rows: Re φ of every term, then Im φ of every complex pair.
     rows: usize,
-    /// `[Re φ | Im φ]` transposed: modal row `r`'s DOF values at `vt[r · npad ..]`, the
-    /// DOFs padded with zeros to a multiple of [`TILE`].
+    /// `[Re φ | Im φ]` in register tiles: DOFs `TILE·q .. TILE·(q+1)` of modal row `r` at
+    /// `vt[(q · rows + r) · TILE ..]`, so that one tile's pass over the modal rows reads one
+    /// contiguous stream; the DOFs padded with zeros to a multiple of [`TILE`].
     vt: Vec<f64>,
-    npad: usize,
     /// Per (term, input): `g·u, h·u` and their partners' `ḡ·u, h̄·u`.
     pre: Vec<[C64; 4]>,
 }
@@ -60,14 +59,13 @@ impl<'a> ModalSweep<'a> {
     pub(super) fn new(m: &'a Modal, n: usize, inputs: &[super::Input]) -> Self {
         let pairs: Vec<usize> = (0..m.terms.len()).filter(|&t| !m.terms[t].real).collect();
         let rows = m.terms.len() + pairs.len();
-        let npad = n.div_ceil(TILE) * TILE;
-        let mut vt = vec![0.0; rows * npad];
-        for (t, term) in m.terms.iter().enumerate() {
-            vt[t * npad..t * npad + n].copy_from_slice(&term.vr);
-        }
-        for (r, &t) in pairs.iter().enumerate() {
-            let at = (m.terms.len() + r) * npad;
-            vt[at..at + n].copy_from_slice(&m.terms[t].vi);
+        let tiles = n.div_ceil(TILE);
+        let mut vt = vec![0.0; rows * tiles * TILE];
+        let row_values = (m.terms.iter().map(|t| &t.vr)).chain(pairs.iter().map(|&t| &m.terms[t].vi));
+        for (r, values) in row_values.enumerate() {
+            for (i, x) in values.iter().enumerate() {
+                vt[((i / TILE) * rows + r) * TILE + i % TILE] = *x;
+            }
         }
         let pre = m
             .terms
@@ -89,49 +87,48 @@ impl<'a> ModalSweep<'a> {
             ni: inputs.len(),
             rows,
             vt,
-            npad,
             pre,
         }
     }
 
-    /// Responses on the grid, one `n × nf` matrix per input, in the widest instruction set
-    /// this processor has.
-    pub(super) fn run(&self, freqs_hz: &[f64]) -> Vec<DMatrix<C64>> {
-        let mut outs = vec![DMatrix::<C64>::zeros(self.n, freqs_hz.len()); self.ni];
-        let mut slices: Vec<&mut [C64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+    /// Responses on the grid into `outs`, one `n × nf` column-major block per input (every
+    /// entry overwritten), in the widest instruction set this processor has.
+    pub(super) fn run_into(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
+        debug_assert!(outs.len() == self.ni);
+        debug_assert!(outs.iter().all(|o| o.len() == self.n * freqs_hz.len()));
         #[cfg(target_arch = "x86_64")]
         {
             let fma = std::is_x86_feature_detected!("fma");
             if fma && std::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the processor supports AVX-512F and FMA (checked just above).
-                unsafe { self.run_avx512(freqs_hz, &mut slices) };
-                return outs;
+                unsafe { self.run_avx512(freqs_hz, outs) };
+                return;
             }
             if fma && std::is_x86_feature_detected!("avx2") {
                 // SAFETY: the processor supports AVX2 and FMA (checked just above).
-                unsafe { self.run_avx2(freqs_hz, &mut slices) };
-                return outs;
+                unsafe { self.run_avx2(freqs_hz, outs) };
+                return;
             }
         }
-        self.blocks::<false>(freqs_hz, &mut slices);
-        outs
+        self.blocks::<false, false>(freqs_hz, outs);
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma,avx512f")]
     fn run_avx512(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
-        self.blocks::<true>(freqs_hz, outs)
+        self.blocks::<true, true>(freqs_hz, outs)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     fn run_avx2(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
-        self.blocks::<true>(freqs_hz, outs)
+        self.blocks::<true, false>(freqs_hz, outs)
     }
 
-    /// Every block of [`LANES`] frequencies: coefficients into `coef`, then the product.
+    /// Every block of [`LANES`] frequencies: coefficients into `coef`, then the product
+    /// (`W`: AVX-512 is available for the transposing stores).
     #[inline(always)]
-    fn blocks<const F: bool>(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
+    fn blocks<const F: bool, const W: bool>(&self, freqs_hz: &[f64], outs: &mut [&mut [C64]]) {
         let nf = freqs_hz.len();
         // coef[(r · 2 ni + c) · LANES + l]: column c = 2b (real part) or 2b + 1 (imaginary
         // part) of input b, modal row r, lane l.
@@ -140,8 +137,15 @@ impl<'a> ModalSweep<'a> {
             let valid = LANES.min(nf - j0);
             let w = each(|l| 2.0 * PI * freqs_hz[j0 + l.min(valid - 1)]);
             self.fill::<F>(&w, &mut coef);
-            for (b, out) in outs.iter_mut().enumerate() {
-                self.product::<F>(&coef, b, &mut out[self.n * j0..self.n * (j0 + valid)]);
+            // Inputs two at a time (the second shares every DOF value's load), an odd
+            // one alone.
+            let mut b = 0;
+            while b + 2 <= self.ni {
+                self.product::<F, W, 2>(&coef, b, outs, j0, valid);
+                b += 2;
+            }
+            if b < self.ni {
+                self.product::<F, W, 1>(&coef, b, outs, j0, valid);
             }
         }
     }
@@ -198,29 +202,94 @@ impl<'a> ModalSweep<'a> {
         }
     }
 
-    /// `out` (the block's `n × valid` responses to input `b`, column-major) from the
-    /// coefficients, [`TILE`] DOFs at a time, real and imaginary part together.
+    /// `out` (the block's `n × valid` responses to inputs `b0 .. b0 + NB`, column-major)
+    /// from the coefficients, [`TILE`] DOFs at a time, real and imaginary part of each
+    /// input together: `TILE × 2·NB` accumulators, each DOF value loaded once for all of
+    /// them.
     #[inline(always)]
-    fn product<const F: bool>(&self, coef: &[Lane], b: usize, out: &mut [C64]) {
-        let (n, ni, rows, npad) = (self.n, self.ni, self.rows, self.npad);
-        let valid = out.len() / n;
-        for i0 in (0..n).step_by(TILE) {
-            let mut re = [[0.0; LANES]; TILE];
-            let mut im = [[0.0; LANES]; TILE];
-            for r in 0..rows {
-                let v = &self.vt[r * npad + i0..r * npad + i0 + TILE];
-                let (cr, ci) = (&coef[r * 2 * ni + 2 * b], &coef[r * 2 * ni + 2 * b + 1]);
+    fn product<const F: bool, const W: bool, const NB: usize>(
+        &self,
+        coef: &[Lane],
+        b0: usize,
+        outs: &mut [&mut [C64]],
+        j0: usize,
+        valid: usize,
+    ) {
+        let (n, ni, rows) = (self.n, self.ni, self.rows);
+        if rows == 0 {
+            return;
+        }
+        for (q, vt) in self.vt.chunks_exact(rows * TILE).enumerate() {
+            let mut acc = [[[[0.0; LANES]; 2]; NB]; TILE];
+            for (v, c) in vt.chunks_exact(TILE).zip(coef.chunks_exact(2 * ni)) {
+                let c = &c[2 * b0..2 * (b0 + NB)];
                 for d in 0..TILE {
-                    re[d] = each(|l| madd::<F>(v[d], cr[l], re[d][l]));
-                    im[d] = each(|l| madd::<F>(v[d], ci[l], im[d][l]));
+                    for k in 0..NB {
+                        for p in 0..2 {
+                            let (x, a) = (&c[2 * k + p], &mut acc[d][k][p]);
+                            *a = each(|l| madd::<F>(v[d], x[l], a[l]));
+                        }
+                    }
                 }
             }
-            for d in 0..TILE.min(n - i0) {
-                for l in 0..valid {
-                    out[l * n + i0 + d] = C64::new(re[d][l], im[d][l]);
+            let i0 = q * TILE;
+            for (k, acc_k) in (0..NB).map(|k| (k, acc.map(|a| a[k]))) {
+                let out = &mut outs[b0 + k][n * j0..n * (j0 + valid)];
+                #[cfg(target_arch = "x86_64")]
+                if W && i0 + TILE <= n {
+                    // SAFETY: W is set only on the path that checked AVX-512F; the tile's
+                    // DOFs i0..i0 + TILE of every valid lane lie inside `out`.
+                    unsafe { store_tile_avx512(&acc_k, out, n, i0, valid) };
+                    continue;
+                }
+                for (d, [re, im]) in acc_k.iter().enumerate().take(n - i0) {
+                    for l in 0..valid {
+                        out[l * n + i0 + d] = C64::new(re[l], im[l]);
+                    }
                 }
             }
         }
+    }
+}
+
+/// Stores one register tile (`acc[d] = [Re, Im]` of DOF `i0 + d` over the block's lanes)
+/// into the column-major complex block `out`: an 8 × 8 transpose of the rows
+/// `Re₀, Im₀, …, Re₃, Im₃` in registers, whose column `l` is DOFs `i0 .. i0 + 4` of lane
+/// `l`, complex interleaved, stored whole (instead of 64 scalar extracts and stores).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn store_tile_avx512(acc: &[[Lane; 2]; TILE], out: &mut [C64], n: usize, i0: usize, valid: usize) {
+    use std::arch::x86_64::*;
+    const _: () = assert!(TILE == 4 && LANES == 8);
+    assert!(i0 + TILE <= n && out.len() >= n * valid && valid <= LANES);
+    let r = |d: usize, p: usize| _mm512_loadu_pd(acc[d][p].as_ptr());
+    let (r0, r1, r2, r3) = (r(0, 0), r(0, 1), r(1, 0), r(1, 1));
+    let (r4, r5, r6, r7) = (r(2, 0), r(2, 1), r(3, 0), r(3, 1));
+    let (t0, t1) = (_mm512_unpacklo_pd(r0, r1), _mm512_unpackhi_pd(r0, r1));
+    let (t2, t3) = (_mm512_unpacklo_pd(r2, r3), _mm512_unpackhi_pd(r2, r3));
+    let (t4, t5) = (_mm512_unpacklo_pd(r4, r5), _mm512_unpackhi_pd(r4, r5));
+    let (t6, t7) = (_mm512_unpacklo_pd(r6, r7), _mm512_unpackhi_pd(r6, r7));
+    // 128-bit lanes 0, 2 of a then of b (0x88); 1, 3 of each (0xDD).
+    let (u0, u1) = (_mm512_shuffle_f64x2::<0x88>(t0, t2), _mm512_shuffle_f64x2::<0xDD>(t0, t2));
+    let (u2, u3) = (_mm512_shuffle_f64x2::<0x88>(t4, t6), _mm512_shuffle_f64x2::<0xDD>(t4, t6));
+    let (u4, u5) = (_mm512_shuffle_f64x2::<0x88>(t1, t3), _mm512_shuffle_f64x2::<0xDD>(t1, t3));
+    let (u6, u7) = (_mm512_shuffle_f64x2::<0x88>(t5, t7), _mm512_shuffle_f64x2::<0xDD>(t5, t7));
+    let cols = [
+        _mm512_shuffle_f64x2::<0x88>(u0, u2),
+        _mm512_shuffle_f64x2::<0x88>(u4, u6),
+        _mm512_shuffle_f64x2::<0x88>(u1, u3),
+        _mm512_shuffle_f64x2::<0x88>(u5, u7),
+        _mm512_shuffle_f64x2::<0xDD>(u0, u2),
+        _mm512_shuffle_f64x2::<0xDD>(u4, u6),
+        _mm512_shuffle_f64x2::<0xDD>(u1, u3),
+        _mm512_shuffle_f64x2::<0xDD>(u5, u7),
+    ];
+    for (l, c) in cols.iter().enumerate().take(valid) {
+        // Four complex values = eight f64 (C64 is `repr(C)` {re, im}), inside `out` by the
+        // assertion above.
+        let dst = out[l * n + i0..l * n + i0 + TILE].as_mut_ptr().cast::<f64>();
+        _mm512_storeu_pd(dst, *c);
     }
 }
 
