@@ -239,7 +239,7 @@ fn unsafe_code_is_forbidden_but_in_the_runtime_kernels() {
         };
         assert!(ok, "{} does not take the unsafe_code lint", shown(&m));
     }
-    let allowed = ["frf.rs", "power/evaluator.rs"];
+    let allowed = ["frf.rs", "eig.rs", "power/evaluator.rs"];
     for f in sources() {
         let text = std::fs::read_to_string(&f).unwrap();
         if text.contains("#[allow(unsafe_code)]") {

@@ -210,9 +210,10 @@ fn non_classical_chain_takes_the_general_path() {
     assert!(classical_poles(&sys, &undamped).is_none());
     let m = modes(&d, &d.defaults());
     assert_eq!(m.damped.len(), 600);
-    // The large-matrix eigen path (own Hessenberg + Francis QR) against nalgebra's Schur
-    // eigenvalues of the same state matrix.
-    let reference = seatdyn::eigenvalues(&sys.state_space().a).expect("nalgebra converges");
+    // The banded route (eigenvalues alone, shapes by inverse iteration) against the dense
+    // route's poles (the Schur form with vectors of the same state matrix).
+    let (reference, _) =
+        seatdyn::schur_eigenvectors(&sys.state_space().a).expect("the QR iteration converges");
     let ours: Vec<C64> = all_poles(&m.damped);
     let worst = worst_mismatch_values(&ours, &reference);
     assert!(worst <= 1.0, "worst relative pole difference {worst:e}");

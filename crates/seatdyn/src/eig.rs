@@ -14,6 +14,9 @@
 mod francis;
 mod hessenberg;
 mod large;
+// The kernels compiled per instruction set, chosen at run time (the crate denies `unsafe`).
+#[allow(unsafe_code)]
+mod simd;
 mod vectors;
 
 use crate::system::C64;
@@ -210,12 +213,7 @@ pub(crate) fn unsorted_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
     if !a.is_square() || a.iter().any(|x| !x.is_finite()) {
         return None;
     }
-    let mut h = hessenberg::Square {
-        n: a.nrows(),
-        a: a.as_slice().to_vec(),
-    };
-    hessenberg::reduce(&mut h, false);
-    francis::eigenvalues(h)
+    simd::eigenvalues(a, simd::best_isa())
 }
 
 /// Unconjugated dot product `xᵀ y`, summed from zero in order.

@@ -23,7 +23,7 @@
 //! assert!(q.iter().any(|x| x.norm() > 1.0));
 //! ```
 
-mod banded;
+pub(crate) mod banded;
 // Vector kernels behind run-time CPU feature detection (the crate denies `unsafe`).
 #[allow(unsafe_code)]
 mod sweep;

@@ -11,6 +11,7 @@
 //! ([`classical`]) instead of from the dense Schur form; smaller models (every shipped one)
 //! always take the Schur path.
 
+mod banded;
 mod classical;
 
 use crate::eig::{eigenvalues, schur_eigenvectors};
@@ -149,10 +150,33 @@ pub fn classical_poles(sys: &LinearSystem, undamped: &[UndampedMode]) -> Option<
     Some(damped)
 }
 
-/// Damped poles from the eigen-decomposition of the 2n state matrix (any damping).
+/// A damped pole as `modes` reports it.
+fn pole(lambda: C64, dominant: Option<usize>) -> DampedPole {
+    let wn = lambda.norm();
+    DampedPole {
+        lambda,
+        freq_hz: wn / (2.0 * PI),
+        damped_hz: lambda.im / (2.0 * PI),
+        zeta: if wn > 0.0 { -lambda.re / wn } else { 0.0 },
+        real: lambda.im == 0.0,
+        dominant,
+    }
+}
+
+/// Damped poles from the eigenvalues of the 2n state matrix (any damping), sorted by
+/// frequency. From [`crate::frf::COST_AWARE_DOF`] DOFs on, a banded model takes each
+/// pole's shape by inverse iteration on the banded quadratic pencil ([`banded`]) instead
+/// of from the Schur vectors; every other model, and a banded one whose shapes miss their
+/// residual check, the Schur form with vectors.
 pub fn general_poles(sys: &LinearSystem) -> Vec<DampedPole> {
     let n = sys.n;
     let ss = sys.state_space();
+    if n >= crate::frf::COST_AWARE_DOF {
+        if let Some(mut damped) = banded::poles(sys, &ss.a) {
+            damped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
+            return damped;
+        }
+    }
     let (values, vectors) = match schur_eigenvectors(&ss.a) {
         Some((v, x)) => (v, Some(x)),
         None => (eigenvalues(&ss.a).unwrap_or_default(), None),
@@ -162,18 +186,10 @@ pub fn general_poles(sys: &LinearSystem) -> Vec<DampedPole> {
         if lam.im < 0.0 {
             continue;
         }
-        let wn = lam.norm();
         let dom = vectors
             .as_ref()
             .map(|v| dominant(&sys.m, (0..n).map(|i| v[(i, k)].norm())).0);
-        damped.push(DampedPole {
-            lambda: *lam,
-            freq_hz: wn / (2.0 * PI),
-            damped_hz: lam.im / (2.0 * PI),
-            zeta: if wn > 0.0 { -lam.re / wn } else { 0.0 },
-            real: lam.im == 0.0,
-            dominant: dom,
-        });
+        damped.push(pole(*lam, dom));
     }
     damped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
     damped

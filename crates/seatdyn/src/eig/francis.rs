@@ -36,6 +36,7 @@ const MAX_STALL: usize = 100;
 
 /// `h` Hessenberg, `z` the transformation that produced it (`A = z h zᵀ`): the real Schur
 /// form of A with its Schur vectors, or `None` if an eigenvalue does not converge.
+#[inline(always)]
 pub(crate) fn schur(h: Square, z: Square) -> Option<Schur> {
     let (t, z) = iterate(h, Some(z))?;
     Some(Schur { t, z: z? })
@@ -43,6 +44,7 @@ pub(crate) fn schur(h: Square, z: Square) -> Option<Schur> {
 
 /// The eigenvalues of a Hessenberg matrix (conventions of [`super::vectors::block_eigen`]:
 /// diagonal block by diagonal block, a complex pair's positive imaginary part first).
+#[inline(always)]
 pub(crate) fn eigenvalues(h: Square) -> Option<Vec<crate::system::C64>> {
     let (t, _) = iterate(h, None)?;
     let blocks = super::vectors::blocks(&t);
@@ -57,6 +59,7 @@ pub(crate) fn eigenvalues(h: Square) -> Option<Vec<crate::system::C64>> {
 
 /// The QR iteration to convergence: the quasi-triangular T (only its diagonal blocks
 /// without `z`) and the accumulated `z`.
+#[inline(always)]
 fn iterate(h: Square, z: Option<Square>) -> Option<(Square, Option<Square>)> {
     let n = h.n;
     let norm = (0..n)
@@ -107,6 +110,7 @@ fn iterate(h: Square, z: Option<Square>) -> Option<(Square, Option<Square>)> {
 
 impl Iteration {
     /// The lowest `l` with a negligible `H[l, l−1]` above `hi` (set to zero), or 0.
+    #[inline(always)]
     fn small_subdiagonal(&mut self, hi: usize) -> usize {
         let h = &mut self.h;
         let mut l = hi;
@@ -126,6 +130,7 @@ impl Iteration {
 
     /// A 2×2 block at `hi−1..=hi` has split off: a complex pair stays as the block, a real
     /// pair is rotated to upper triangular.
+    #[inline(always)]
     fn two_roots(&mut self, n: usize) {
         let h = &mut self.h;
         let w = h.at(n, n - 1) * h.at(n - 1, n);
@@ -164,6 +169,7 @@ impl Iteration {
     /// The shifts of this iteration (Wilkinson's and MATLAB's exceptional ones, alternating
     /// every 10 stalled iterations): `(x, y, w)` as in hqr2, the trailing 2×2 block's diagonal and the product
     /// of its off-diagonals.
+    #[inline(always)]
     fn shifts(&mut self, l: usize, n: usize, stall: usize) -> (f64, f64, f64) {
         let h = &mut self.h;
         let mut x = h.at(n, n);
@@ -204,6 +210,7 @@ impl Iteration {
     }
 
     /// One double-shift QR step on the window `l..=n`.
+    #[inline(always)]
     fn double_step(&mut self, l: usize, n: usize, stall: usize) {
         let (x, y, w) = self.shifts(l, n, stall);
         let h = &mut self.h;
@@ -304,7 +311,7 @@ struct Reflector3 {
 impl Reflector3 {
     /// Rows k..k+2 of columns `from..to` (left application): three adjacent entries per
     /// column, one column after the other.
-    #[inline]
+    #[inline(always)]
     fn rows(&self, h: &mut Square, k: usize, from: usize, to: usize) {
         let n = h.n;
         if from >= to {
@@ -329,32 +336,52 @@ impl Reflector3 {
     }
 
     /// Columns k..k+2 of rows `from..to` (right application): three contiguous streams.
-    #[inline]
+    #[inline(always)]
     fn columns(&self, h: &mut Square, k: usize, from: usize, to: usize) {
         let n = h.n;
         let (before, rest) = h.a.split_at_mut((k + 1) * n);
         let c0 = &mut before[k * n + from..k * n + to];
         let (c1, rest) = rest.split_at_mut(n);
         let c1 = &mut c1[from..to];
+        let (x, y, z, q, r) = (self.x, self.y, self.z, self.q, self.r);
+        // Eight rows at a time as fixed-size arrays (one vector register under AVX-512),
+        // then the rest one by one: the short streams of H (k + 4 rows) would otherwise
+        // run in the scalar remainder of LLVM's unrolled vector loop.
+        let len = c0.len();
         if self.three {
             let c2 = &mut rest[from..to];
-            for ((a, b), c) in c0.iter_mut().zip(c1.iter_mut()).zip(c2.iter_mut()) {
-                let p = self.x * *a + self.y * *b + self.z * *c;
-                *c -= p * self.r;
+            let (c1, c2) = (&mut c1[..len], &mut c2[..len]);
+            let step = |a: &mut f64, b: &mut f64, c: &mut f64| {
+                let p = x * *a + y * *b + z * *c;
+                *c -= p * r;
                 *a -= p;
-                *b -= p * self.q;
+                *b -= p * q;
+            };
+            let mut a8 = c0.chunks_exact_mut(8);
+            let mut b8 = c1.chunks_exact_mut(8);
+            let mut c8 = c2.chunks_exact_mut(8);
+            for ((a, b), c) in (&mut a8).zip(&mut b8).zip(&mut c8) {
+                for l in 0..8 {
+                    step(&mut a[l], &mut b[l], &mut c[l]);
+                }
+            }
+            let (a, b, c) = (a8.into_remainder(), b8.into_remainder(), c8.into_remainder());
+            for i in 0..a.len().min(b.len()).min(c.len()) {
+                step(&mut a[i], &mut b[i], &mut c[i]);
             }
         } else {
-            for (a, b) in c0.iter_mut().zip(c1.iter_mut()) {
-                let p = self.x * *a + self.y * *b;
-                *a -= p;
-                *b -= p * self.q;
+            let c1 = &mut c1[..len];
+            for i in 0..len {
+                let p = x * c0[i] + y * c1[i];
+                c0[i] -= p;
+                c1[i] -= p * q;
             }
         }
     }
 }
 
 /// Columns `c, c+1` of rows `from..to` rotated by `(q, p)`: the real-pair deflation.
+#[inline(always)]
 fn rotate_columns(h: &mut Square, c: usize, from: usize, to: usize, p: f64, q: f64) {
     let n = h.n;
     let (a, b) = h.a.split_at_mut((c + 1) * n);

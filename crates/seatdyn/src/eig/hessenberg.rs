@@ -44,7 +44,7 @@ impl Square {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn dot(x: &[f64], y: &[f64]) -> f64 {
     // Four independent partial sums so the loop vectorises (no bit-compatibility is owed
     // on this path: it serves only models from 2·COST_AWARE_DOF state dimensions).
@@ -60,7 +60,7 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
     (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
-#[inline]
+#[inline(always)]
 fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     for (yi, xi) in y.iter_mut().zip(x) {
         *yi += alpha * xi;
@@ -69,6 +69,7 @@ fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
 
 /// One Householder reflector `P = I − β v vᵀ` (v[0] = 1) that maps `x` onto a multiple of
 /// e₁; `None` when `x` below its first entry is already zero.
+#[inline(always)]
 fn reflector(x: &[f64]) -> Option<(Vec<f64>, f64, f64)> {
     let tail = dot(&x[1..], &x[1..]);
     if tail == 0.0 {
@@ -88,6 +89,7 @@ fn reflector(x: &[f64]) -> Option<(Vec<f64>, f64, f64)> {
 
 /// The reflector of column `k` (rows `k+1..`), written into that column; identity
 /// (β = 0) when the column is already reduced.
+#[inline(always)]
 fn take_reflector(h: &mut Square, k: usize) -> (Vec<f64>, f64) {
     let n = h.n;
     match reflector(h.col(k, k + 1, n)) {
@@ -109,6 +111,7 @@ fn take_reflector(h: &mut Square, k: usize) -> (Vec<f64>, f64) {
 /// left-hand update of step k+1 and with the accumulation of the next `w`: one read-write
 /// pass over the trailing columns per step instead of three, which is what bounds this
 /// memory-bound loop.
+#[inline(always)]
 pub(crate) fn reduce(h: &mut Square, want_q: bool) -> Option<Square> {
     let n = h.n;
     let mut reflectors: Vec<(usize, Vec<f64>, f64)> = Vec::new();

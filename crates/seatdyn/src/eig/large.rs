@@ -3,21 +3,14 @@
 //! segments (several times faster than nalgebra's generic `Schur`, which it replaced at
 //! every size in issue 21).
 
-use super::{francis, hessenberg, vectors};
+use super::simd;
 use crate::system::C64;
 use nalgebra::DMatrix;
 
 /// Eigenvalues and unit right eigenvectors of a real square matrix (conventions of
 /// [`super::schur_eigenvectors`]), or `None` if the QR iteration does not converge.
 pub(crate) fn schur_eigenvectors(a: &DMatrix<f64>) -> Option<(Vec<C64>, DMatrix<C64>)> {
-    let n = a.nrows();
-    let mut h = hessenberg::Square {
-        n,
-        a: a.as_slice().to_vec(),
-    };
-    let q = hessenberg::reduce(&mut h, true)?;
-    let s = francis::schur(h, q)?;
-    vectors::eigenvectors(&s.t, &s.z)
+    simd::schur_eigenvectors(a, simd::best_isa())
 }
 
 #[cfg(test)]

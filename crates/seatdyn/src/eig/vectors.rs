@@ -13,6 +13,7 @@ use crate::system::C64;
 use nalgebra::DMatrix;
 
 /// Diagonal blocks `(start, size)` of a quasi-triangular matrix.
+#[inline(always)]
 pub(super) fn blocks(t: &Square) -> Vec<(usize, usize)> {
     let n = t.n;
     let mut out = Vec::new();
@@ -31,6 +32,7 @@ pub(super) fn blocks(t: &Square) -> Vec<(usize, usize)> {
 
 /// Eigenvalues of a diagonal block and each one's null vector of `T_block − λ I`
 /// (as [`super::schur_eigenvectors`]): positive imaginary part first for a complex pair.
+#[inline(always)]
 pub(super) fn block_eigen(t: &Square, k0: usize, size: usize) -> Vec<(C64, [C64; 2])> {
     let one = C64::new(1.0, 0.0);
     if size == 1 {
@@ -65,6 +67,7 @@ pub(super) fn block_eigen(t: &Square, k0: usize, size: usize) -> Vec<(C64, [C64;
 
 /// `y` of one eigenvalue `lam` of the block at `k0` (entries `0..k0 + size`, the rest zero),
 /// split into real and imaginary parts.
+#[inline(always)]
 fn back_substitute(
     t: &Square,
     blocks: &[(usize, usize)],
@@ -130,6 +133,7 @@ fn back_substitute(
 /// Eigenvalues and unit right eigenvectors of `A = Z T Zᵀ`, in the order of T's diagonal
 /// blocks; complex pairs adjacent, positive imaginary part first, the partner's vector the
 /// exact conjugate. `None` if a vector is not finite.
+#[inline(always)]
 pub(crate) fn eigenvectors(t: &Square, z: &Square) -> Option<(Vec<C64>, DMatrix<C64>)> {
     let n = t.n;
     let tnorm =

@@ -34,14 +34,32 @@ pub struct BandLu {
 }
 
 impl BandLu {
-    pub fn new(sys: &LinearSystem, w: f64, (kl, ku): (usize, usize)) -> Self {
-        let n = sys.n;
+    pub fn new(sys: &LinearSystem, w: f64, band: (usize, usize)) -> Self {
+        Self::from_entries(sys.n, band, |i, j| {
+            C64::new(sys.k[(i, j)] - w * w * sys.m[(i, j)], w * sys.c[(i, j)])
+        })
+    }
+
+    /// The quadratic pencil `Q(s) = s²M + sC + K` at a complex `s` (the pole shapes of
+    /// `modes` on a banded model: inverse iteration at each pole).
+    pub fn quadratic(sys: &LinearSystem, s: C64, band: (usize, usize)) -> Self {
+        let s2 = s * s;
+        Self::from_entries(sys.n, band, |i, j| {
+            s2 * sys.m[(i, j)] + s * sys.c[(i, j)] + C64::new(sys.k[(i, j)], 0.0)
+        })
+    }
+
+    /// Whether a pivot was exactly zero (then [`Self::solve`] refuses).
+    pub fn is_singular(&self) -> bool {
+        self.singular
+    }
+
+    fn from_entries(n: usize, (kl, ku): (usize, usize), entry: impl Fn(usize, usize) -> C64) -> Self {
         let width = 2 * kl + ku + 1;
         let mut a = vec![C64::new(0.0, 0.0); n * width];
         for i in 0..n {
             for j in i.saturating_sub(kl)..(i + ku + 1).min(n) {
-                a[i * width + j + kl - i] =
-                    C64::new(sys.k[(i, j)] - w * w * sys.m[(i, j)], w * sys.c[(i, j)]);
+                a[i * width + j + kl - i] = entry(i, j);
             }
         }
         let mut lu = BandLu {
