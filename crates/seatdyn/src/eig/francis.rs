@@ -361,9 +361,17 @@ impl Reflector3 {
             let mut b8 = c1.chunks_exact_mut(8);
             let mut c8 = c2.chunks_exact_mut(8);
             for ((a, b), c) in (&mut a8).zip(&mut b8).zip(&mut c8) {
+                // Through local arrays: with no aliasing left to prove, LLVM vectorises.
+                let (mut av, mut bv, mut cv) = ([0.0; 8], [0.0; 8], [0.0; 8]);
+                av.copy_from_slice(a);
+                bv.copy_from_slice(b);
+                cv.copy_from_slice(c);
                 for l in 0..8 {
-                    step(&mut a[l], &mut b[l], &mut c[l]);
+                    step(&mut av[l], &mut bv[l], &mut cv[l]);
                 }
+                a.copy_from_slice(&av);
+                b.copy_from_slice(&bv);
+                c.copy_from_slice(&cv);
             }
             let (a, b, c) = (a8.into_remainder(), b8.into_remainder(), c8.into_remainder());
             for i in 0..a.len().min(b.len()).min(c.len()) {
