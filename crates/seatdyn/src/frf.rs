@@ -158,8 +158,8 @@ struct Modal {
 impl FrfSolver {
     pub fn new(sys: &LinearSystem) -> Self {
         let n = sys.n;
-        let ss = sys.state_space();
-        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &ss.a)
+        let a = sys.state_matrix();
+        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &a)
             .ok()
             .map(|qm| {
                 let mut terms = Vec::new();
@@ -218,15 +218,20 @@ impl FrfSolver {
             return false;
         }
         let picks = [w[0] * 0.9, w[w.len() / 2] * 1.07, w[w.len() - 1] * 1.3];
-        let mut q = vec![C64::new(0.0, 0.0); self.n];
-        for wk in picks {
-            // One factorisation per check frequency serves both inputs.
+        // The modal responses at the three frequencies through the sweep kernel (one
+        // block for every input), the direct ones by one factorisation per frequency.
+        let inputs: Vec<Input> = (0..self.sys.fk.ncols()).map(Input::unit).collect();
+        let hz = picks.map(|wk| wk / (2.0 * PI));
+        let mut modal: Vec<Vec<C64>> = vec![vec![C64::new(0.0, 0.0); self.n * hz.len()]; inputs.len()];
+        let mut slices: Vec<&mut [C64]> = modal.iter_mut().map(|o| o.as_mut_slice()).collect();
+        sweep::ModalSweep::new(m, self.n, &inputs).run_into(&hz, &mut slices);
+        for (j, wk) in picks.into_iter().enumerate() {
             let lu = self.sys.dynamic_stiffness(wk).lu();
-            for u in (0..self.sys.fk.ncols()).map(Input::unit) {
+            for (u, got) in inputs.iter().zip(&modal) {
                 let Some(d) = lu.solve(&self.sys.load(wk, u.as_array())) else {
                     return false;
                 };
-                self.responses_into(wk, std::slice::from_ref(&u), &mut q);
+                let q = &got[j * self.n..(j + 1) * self.n];
                 let err: f64 = q
                     .iter()
                     .zip(d.iter())

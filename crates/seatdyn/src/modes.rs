@@ -170,16 +170,16 @@ fn pole(lambda: C64, dominant: Option<usize>) -> DampedPole {
 /// residual check, the Schur form with vectors.
 pub fn general_poles(sys: &LinearSystem) -> Vec<DampedPole> {
     let n = sys.n;
-    let ss = sys.state_space();
+    let a = sys.state_matrix();
     if n >= crate::frf::COST_AWARE_DOF {
-        if let Some(mut damped) = banded::poles(sys, &ss.a) {
+        if let Some(mut damped) = banded::poles(sys, &a) {
             damped.sort_by(|a, b| a.freq_hz.total_cmp(&b.freq_hz));
             return damped;
         }
     }
-    let (values, vectors) = match schur_eigenvectors(&ss.a) {
+    let (values, vectors) = match schur_eigenvectors(&a) {
         Some((v, x)) => (v, Some(x)),
-        None => (eigenvalues(&ss.a).unwrap_or_default(), None),
+        None => (eigenvalues(&a).unwrap_or_default(), None),
     };
     let mut damped = Vec::new();
     for (k, lam) in values.iter().enumerate() {

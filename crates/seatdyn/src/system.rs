@@ -64,6 +64,21 @@ impl LinearSystem {
     /// State space of eq. 3.5: `A = [[0, I], [−M⁻¹K, −M⁻¹C]]`, `B = [[0], [M⁻¹ f_c]]`.
     pub fn state_space(&self) -> StateSpace {
         let n = self.n;
+        let (a, minv) = self.state_matrix_and_minv();
+        let ni = self.n_inputs();
+        let mut b = DMatrix::zeros(2 * n, 2 * ni);
+        b.view_mut((n, 0), (n, ni)).copy_from(&(&minv * &self.fk));
+        b.view_mut((n, ni), (n, ni)).copy_from(&(&minv * &self.fc));
+        StateSpace { n, a, b, minv }
+    }
+
+    /// The state matrix `A` of [`Self::state_space`] alone (the modal set-up needs no `B`).
+    pub fn state_matrix(&self) -> DMatrix<f64> {
+        self.state_matrix_and_minv().0
+    }
+
+    fn state_matrix_and_minv(&self) -> (DMatrix<f64>, DMatrix<f64>) {
+        let n = self.n;
         let minv = self
             .m
             .clone()
@@ -73,11 +88,7 @@ impl LinearSystem {
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &self.k));
         a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &self.c));
-        let ni = self.n_inputs();
-        let mut b = DMatrix::zeros(2 * n, 2 * ni);
-        b.view_mut((n, 0), (n, ni)).copy_from(&(&minv * &self.fk));
-        b.view_mut((n, ni), (n, ni)).copy_from(&(&minv * &self.fc));
-        StateSpace { n, a, b, minv }
+        (a, minv)
     }
 
     /// The state space with the floor displacements as its only inputs (what FMI tools,
