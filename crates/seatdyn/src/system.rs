@@ -79,11 +79,18 @@ impl LinearSystem {
 
     fn state_matrix_and_minv(&self) -> (DMatrix<f64>, DMatrix<f64>) {
         let n = self.n;
-        let minv = self
-            .m
-            .clone()
-            .try_inverse()
-            .expect("M is positive definite: the loader and validation refuse non-positive masses and inertias, and a reduction Tᵀ M T keeps it so");
+        let diagonal = (0..n).all(|j| (0..n).all(|i| i == j || self.m[(i, j)] == 0.0));
+        // A diagonal M (DOFs at the CGs) inverts entry by entry: the bits of the LU inverse
+        // (pivots m_ii, one division each) without its 2n triangular solves. Up to 4 × 4
+        // nalgebra inverts by cofactors (other bits), so those keep its path.
+        let minv = if n > 4 && diagonal && (0..n).all(|i| self.m[(i, i)] != 0.0) {
+            DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 / self.m[(i, i)] } else { 0.0 })
+        } else {
+            self.m
+                .clone()
+                .try_inverse()
+                .expect("M is positive definite: the loader and validation refuse non-positive masses and inertias, and a reduction Tᵀ M T keeps it so")
+        };
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &self.k));
@@ -201,5 +208,28 @@ impl StateSpace {
             }
         }
         (c, d)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The entry-by-entry inverse of a diagonal M gives the bits of nalgebra's LU inverse,
+    /// and so the same state matrix (case3-21's M is diagonal).
+    #[test]
+    fn diagonal_mass_inverts_to_the_lu_bits() {
+        let d = seatdyn_models::case3_21::description();
+        let sys = LinearSystem::new(&d, &d.defaults());
+        let n = sys.n;
+        assert!((0..n).all(|j| (0..n).all(|i| i == j || sys.m[(i, j)] == 0.0)));
+        let (_, minv) = sys.state_matrix_and_minv();
+        let lu = sys.m.clone().try_inverse().unwrap();
+        assert!(minv.iter().zip(lu.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        a.view_mut((0, n), (n, n)).fill_with_identity();
+        a.view_mut((n, 0), (n, n)).copy_from(&(-&lu * &sys.k));
+        a.view_mut((n, n), (n, n)).copy_from(&(-&lu * &sys.c));
+        assert!(sys.state_matrix().iter().zip(a.iter()).all(|(p, q)| p.to_bits() == q.to_bits()));
     }
 }
