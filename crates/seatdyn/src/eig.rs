@@ -129,7 +129,12 @@ pub fn quadratic_modes(
     let mut inv_a = vec![C64::new(0.0, 0.0); 2 * n];
     for (col, &idx) in own.iter().enumerate() {
         let mut lam = values[idx];
-        let (v, mv, cv, kv) = (cplx(&vv, col), cplx(&mvv, col), cplx(&cvv, col), cplx(&kvv, col));
+        let (v, mv, cv, kv) = (
+            cplx(&vv, col),
+            cplx(&mvv, col),
+            cplx(&cvv, col),
+            cplx(&kvv, col),
+        );
         // Two-sided Rayleigh quotient (left = right eigenvector for symmetric M, C, K):
         // the root of φᵀQ(λ)φ = 0 nearest the Schur value sharpens λ.
         let (qa, qb, qc) = (dot(&v, &mv), dot(&v, &cv), dot(&v, &kv));
@@ -245,10 +250,16 @@ mod helper_tests {
         ];
         for z in zs {
             let r = csqrt(z);
-            assert!((r * r - z).norm() <= 4.0 * f64::EPSILON * z.norm(), "{z}: {r}");
+            assert!(
+                (r * r - z).norm() <= 4.0 * f64::EPSILON * z.norm(),
+                "{z}: {r}"
+            );
             assert!(r.re >= 0.0, "{z}: {r}");
             let reference = z.sqrt();
-            assert!((r - reference).norm() <= 4.0 * f64::EPSILON * r.norm(), "{z}: {r} vs {reference}");
+            assert!(
+                (r - reference).norm() <= 4.0 * f64::EPSILON * r.norm(),
+                "{z}: {r} vs {reference}"
+            );
         }
         assert_eq!(csqrt(C64::new(0.0, 0.0)), C64::new(0.0, 0.0));
     }

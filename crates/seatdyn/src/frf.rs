@@ -159,33 +159,31 @@ impl FrfSolver {
     pub fn new(sys: &LinearSystem) -> Self {
         let n = sys.n;
         let a = sys.state_matrix();
-        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &a)
-            .ok()
-            .map(|qm| {
-                let mut terms = Vec::new();
-                let mut k = 0;
-                while k < 2 * n {
-                    let lam = qm.values[k];
-                    let v = &qm.vectors.as_slice()[k * n..(k + 1) * n];
-                    // φᵀ f[:, j] / a, summed from zero in order (as `Sum` does), over the
-                    // column-major slices.
-                    let proj = |f: &DMatrix<f64>, j: usize| -> C64 {
-                        let col = &f.as_slice()[j * n..(j + 1) * n];
-                        let s = (v.iter().zip(col)).fold(C64::new(0.0, 0.0), |s, (x, y)| s + x * y);
-                        s * qm.inv_a[k]
-                    };
-                    terms.push(Term {
-                        lam,
-                        real: lam.im == 0.0,
-                        vr: v.iter().map(|z| z.re).collect(),
-                        vi: v.iter().map(|z| z.im).collect(),
-                        g: (0..sys.fk.ncols()).map(|j| proj(&sys.fk, j)).collect(),
-                        h: (0..sys.fc.ncols()).map(|j| proj(&sys.fc, j)).collect(),
-                    });
-                    k += if lam.im == 0.0 { 1 } else { 2 };
-                }
-                Modal { terms }
-            });
+        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &a).ok().map(|qm| {
+            let mut terms = Vec::new();
+            let mut k = 0;
+            while k < 2 * n {
+                let lam = qm.values[k];
+                let v = &qm.vectors.as_slice()[k * n..(k + 1) * n];
+                // φᵀ f[:, j] / a, summed from zero in order (as `Sum` does), over the
+                // column-major slices.
+                let proj = |f: &DMatrix<f64>, j: usize| -> C64 {
+                    let col = &f.as_slice()[j * n..(j + 1) * n];
+                    let s = (v.iter().zip(col)).fold(C64::new(0.0, 0.0), |s, (x, y)| s + x * y);
+                    s * qm.inv_a[k]
+                };
+                terms.push(Term {
+                    lam,
+                    real: lam.im == 0.0,
+                    vr: v.iter().map(|z| z.re).collect(),
+                    vi: v.iter().map(|z| z.im).collect(),
+                    g: (0..sys.fk.ncols()).map(|j| proj(&sys.fk, j)).collect(),
+                    h: (0..sys.fc.ncols()).map(|j| proj(&sys.fc, j)).collect(),
+                });
+                k += if lam.im == 0.0 { 1 } else { 2 };
+            }
+            Modal { terms }
+        });
         let mut solver = FrfSolver {
             n,
             modal,
@@ -222,7 +220,8 @@ impl FrfSolver {
         // block for every input), the direct ones by one factorisation per frequency.
         let inputs: Vec<Input> = (0..self.sys.fk.ncols()).map(Input::unit).collect();
         let hz = picks.map(|wk| wk / (2.0 * PI));
-        let mut modal: Vec<Vec<C64>> = vec![vec![C64::new(0.0, 0.0); self.n * hz.len()]; inputs.len()];
+        let mut modal: Vec<Vec<C64>> =
+            vec![vec![C64::new(0.0, 0.0); self.n * hz.len()]; inputs.len()];
         let mut slices: Vec<&mut [C64]> = modal.iter_mut().map(|o| o.as_mut_slice()).collect();
         sweep::ModalSweep::new(m, self.n, &inputs).run_into(&hz, &mut slices);
         for (j, wk) in picks.into_iter().enumerate() {
@@ -410,7 +409,12 @@ impl FrfSolver {
     /// 1000 × 2 × 20 responses (640 kB) is a fresh mapping from the OS on every call
     /// (glibc trims the heap on free) and costs about as much as the sweep itself
     /// (docs/performance.md).
-    pub fn sweep_many_into(&self, freqs_hz: &[f64], inputs: &[Input], outs: &mut Vec<DMatrix<C64>>) {
+    pub fn sweep_many_into(
+        &self,
+        freqs_hz: &[f64],
+        inputs: &[Input],
+        outs: &mut Vec<DMatrix<C64>>,
+    ) {
         let (n, ni, nf) = (self.n, inputs.len(), freqs_hz.len());
         outs.truncate(ni);
         for o in outs.iter_mut() {

@@ -225,11 +225,18 @@ mod tests {
         assert!((0..n).all(|j| (0..n).all(|i| i == j || sys.m[(i, j)] == 0.0)));
         let (_, minv) = sys.state_matrix_and_minv();
         let lu = sys.m.clone().try_inverse().unwrap();
-        assert!(minv.iter().zip(lu.iter()).all(|(a, b)| a.to_bits() == b.to_bits()));
+        assert!(minv
+            .iter()
+            .zip(lu.iter())
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         a.view_mut((0, n), (n, n)).fill_with_identity();
         a.view_mut((n, 0), (n, n)).copy_from(&(-&lu * &sys.k));
         a.view_mut((n, n), (n, n)).copy_from(&(-&lu * &sys.c));
-        assert!(sys.state_matrix().iter().zip(a.iter()).all(|(p, q)| p.to_bits() == q.to_bits()));
+        assert!(sys
+            .state_matrix()
+            .iter()
+            .zip(a.iter())
+            .all(|(p, q)| p.to_bits() == q.to_bits()));
     }
 }

@@ -373,7 +373,11 @@ impl Reflector3 {
                 b.copy_from_slice(&bv);
                 c.copy_from_slice(&cv);
             }
-            let (a, b, c) = (a8.into_remainder(), b8.into_remainder(), c8.into_remainder());
+            let (a, b, c) = (
+                a8.into_remainder(),
+                b8.into_remainder(),
+                c8.into_remainder(),
+            );
             for i in 0..a.len().min(b.len()).min(c.len()) {
                 step(&mut a[i], &mut b[i], &mut c[i]);
             }

@@ -133,10 +133,19 @@ mod tests {
             let e0 = eigenvalues(&a, Isa::Baseline).unwrap();
             for &isa in &isas[1..] {
                 let (v, x) = schur_eigenvectors(&a, isa).unwrap();
-                assert!(v.iter().zip(&v0).all(|(p, q)| bits(p) == bits(q)), "{isa:?}, n = {n}");
-                assert!(x.iter().zip(x0.iter()).all(|(p, q)| bits(p) == bits(q)), "{isa:?}");
+                assert!(
+                    v.iter().zip(&v0).all(|(p, q)| bits(p) == bits(q)),
+                    "{isa:?}, n = {n}"
+                );
+                assert!(
+                    x.iter().zip(x0.iter()).all(|(p, q)| bits(p) == bits(q)),
+                    "{isa:?}"
+                );
                 let e = eigenvalues(&a, isa).unwrap();
-                assert!(e.iter().zip(&e0).all(|(p, q)| bits(p) == bits(q)), "{isa:?}");
+                assert!(
+                    e.iter().zip(&e0).all(|(p, q)| bits(p) == bits(q)),
+                    "{isa:?}"
+                );
             }
         }
     }

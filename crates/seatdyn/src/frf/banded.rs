@@ -54,7 +54,11 @@ impl BandLu {
         self.singular
     }
 
-    fn from_entries(n: usize, (kl, ku): (usize, usize), entry: impl Fn(usize, usize) -> C64) -> Self {
+    fn from_entries(
+        n: usize,
+        (kl, ku): (usize, usize),
+        entry: impl Fn(usize, usize) -> C64,
+    ) -> Self {
         let width = 2 * kl + ku + 1;
         let mut a = vec![C64::new(0.0, 0.0); n * width];
         for i in 0..n {

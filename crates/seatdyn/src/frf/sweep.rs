@@ -61,7 +61,8 @@ impl<'a> ModalSweep<'a> {
         let rows = m.terms.len() + pairs.len();
         let tiles = n.div_ceil(TILE);
         let mut vt = vec![0.0; rows * tiles * TILE];
-        let row_values = (m.terms.iter().map(|t| &t.vr)).chain(pairs.iter().map(|&t| &m.terms[t].vi));
+        let row_values =
+            (m.terms.iter().map(|t| &t.vr)).chain(pairs.iter().map(|&t| &m.terms[t].vi));
         for (r, values) in row_values.enumerate() {
             for (i, x) in values.iter().enumerate() {
                 vt[((i / TILE) * rows + r) * TILE + i % TILE] = *x;
@@ -259,7 +260,13 @@ impl<'a> ModalSweep<'a> {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 #[inline]
-unsafe fn store_tile_avx512(acc: &[[Lane; 2]; TILE], out: &mut [C64], n: usize, i0: usize, valid: usize) {
+unsafe fn store_tile_avx512(
+    acc: &[[Lane; 2]; TILE],
+    out: &mut [C64],
+    n: usize,
+    i0: usize,
+    valid: usize,
+) {
     use std::arch::x86_64::*;
     const _: () = assert!(TILE == 4 && LANES == 8);
     assert!(i0 + TILE <= n && out.len() >= n * valid && valid <= LANES);
@@ -271,10 +278,22 @@ unsafe fn store_tile_avx512(acc: &[[Lane; 2]; TILE], out: &mut [C64], n: usize, 
     let (t4, t5) = (_mm512_unpacklo_pd(r4, r5), _mm512_unpackhi_pd(r4, r5));
     let (t6, t7) = (_mm512_unpacklo_pd(r6, r7), _mm512_unpackhi_pd(r6, r7));
     // 128-bit lanes 0, 2 of a then of b (0x88); 1, 3 of each (0xDD).
-    let (u0, u1) = (_mm512_shuffle_f64x2::<0x88>(t0, t2), _mm512_shuffle_f64x2::<0xDD>(t0, t2));
-    let (u2, u3) = (_mm512_shuffle_f64x2::<0x88>(t4, t6), _mm512_shuffle_f64x2::<0xDD>(t4, t6));
-    let (u4, u5) = (_mm512_shuffle_f64x2::<0x88>(t1, t3), _mm512_shuffle_f64x2::<0xDD>(t1, t3));
-    let (u6, u7) = (_mm512_shuffle_f64x2::<0x88>(t5, t7), _mm512_shuffle_f64x2::<0xDD>(t5, t7));
+    let (u0, u1) = (
+        _mm512_shuffle_f64x2::<0x88>(t0, t2),
+        _mm512_shuffle_f64x2::<0xDD>(t0, t2),
+    );
+    let (u2, u3) = (
+        _mm512_shuffle_f64x2::<0x88>(t4, t6),
+        _mm512_shuffle_f64x2::<0xDD>(t4, t6),
+    );
+    let (u4, u5) = (
+        _mm512_shuffle_f64x2::<0x88>(t1, t3),
+        _mm512_shuffle_f64x2::<0xDD>(t1, t3),
+    );
+    let (u6, u7) = (
+        _mm512_shuffle_f64x2::<0x88>(t5, t7),
+        _mm512_shuffle_f64x2::<0xDD>(t5, t7),
+    );
     let cols = [
         _mm512_shuffle_f64x2::<0x88>(u0, u2),
         _mm512_shuffle_f64x2::<0x88>(u4, u6),
@@ -288,7 +307,9 @@ unsafe fn store_tile_avx512(acc: &[[Lane; 2]; TILE], out: &mut [C64], n: usize, 
     for (l, c) in cols.iter().enumerate().take(valid) {
         // Four complex values = eight f64 (C64 is `repr(C)` {re, im}), inside `out` by the
         // assertion above.
-        let dst = out[l * n + i0..l * n + i0 + TILE].as_mut_ptr().cast::<f64>();
+        let dst = out[l * n + i0..l * n + i0 + TILE]
+            .as_mut_ptr()
+            .cast::<f64>();
         _mm512_storeu_pd(dst, *c);
     }
 }

@@ -68,7 +68,10 @@ pub(super) fn shape(
     // Start: a fixed sequence of magnitude ~1 and varying sign, so that no shape is
     // orthogonal to it by symmetry.
     let mut x: Vec<C64> = (0..n)
-        .map(|i| C64::new(1.0 + ((i * 7919) % 13) as f64 / 13.0, 0.0) * if i % 3 == 1 { -1.0 } else { 1.0 })
+        .map(|i| {
+            C64::new(1.0 + ((i * 7919) % 13) as f64 / 13.0, 0.0)
+                * if i % 3 == 1 { -1.0 } else { 1.0 }
+        })
         .collect();
     for _ in 0..2 {
         if !lu.solve(&mut x) {
@@ -124,7 +127,11 @@ mod tests {
         }
         let model = "model: chain\ndescription: chain\nparts:\n  - file: chain-part.yaml\n";
         let read = |p: &std::path::Path| -> std::io::Result<String> {
-            Ok(if p.ends_with("chain-part.yaml") { part.clone() } else { model.to_string() })
+            Ok(if p.ends_with("chain-part.yaml") {
+                part.clone()
+            } else {
+                model.to_string()
+            })
         };
         let m = seatdyn_spec::load_model_with(std::path::Path::new("chain.yaml"), &read).unwrap();
         let d = seatdyn_derive::derive(&m).unwrap().description;
@@ -152,13 +159,22 @@ mod tests {
         let (values, x) = crate::eig::schur_eigenvectors(&a).unwrap();
         let s = values.iter().map(|z| z.norm()).fold(0.0, f64::max);
         let minv = sys.m.clone().try_inverse().unwrap();
-        let a_norm = a.row_iter().map(|r| r.iter().map(|x| x.abs()).sum::<f64>()).fold(0.0, f64::max);
+        let a_norm = a
+            .row_iter()
+            .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
         let mut worst_res = 0.0_f64;
         for p in &fast {
             let (phi, _) = shape(&sys, band, p.lambda, norms).unwrap();
             let l = p.lambda;
             let q: Vec<C64> = (0..n)
-                .map(|i| (0..n).map(|j| (l * l * sys.m[(i, j)] + l * sys.c[(i, j)] + sys.k[(i, j)]) * phi[j]).sum())
+                .map(|i| {
+                    (0..n)
+                        .map(|j| {
+                            (l * l * sys.m[(i, j)] + l * sys.c[(i, j)] + sys.k[(i, j)]) * phi[j]
+                        })
+                        .sum()
+                })
                 .collect();
             let r = (0..n)
                 .map(|i| (0..n).map(|j| q[j] * minv[(i, j)]).sum::<C64>().norm())
@@ -173,12 +189,21 @@ mod tests {
                 .unwrap();
             let bound = 1e-9 * p.lambda.norm() + 10.0 * f64::EPSILON * s * s / p.lambda.norm();
             assert!(d <= bound, "{}: off the dense pole by {d:e}", p.lambda);
-            let energy: Vec<f64> = (0..n).map(|i| sys.m[(i, i)] * x[(i, k)].norm_sqr()).collect();
+            let energy: Vec<f64> = (0..n)
+                .map(|i| sys.m[(i, i)] * x[(i, k)].norm_sqr())
+                .collect();
             let best = energy.iter().cloned().fold(0.0, f64::max);
             let ours = energy[p.dominant.unwrap()];
-            assert!(ours >= best * (1.0 - 1e-6), "{}: dominant share {ours:e} < {best:e}", p.lambda);
+            assert!(
+                ours >= best * (1.0 - 1e-6),
+                "{}: dominant share {ours:e} < {best:e}",
+                p.lambda
+            );
         }
-        assert!(worst_res <= 16.0 * (2 * n) as f64 * f64::EPSILON, "residual {worst_res:e}");
+        assert!(
+            worst_res <= 16.0 * (2 * n) as f64 * f64::EPSILON,
+            "residual {worst_res:e}"
+        );
         assert!(worst_res > 0.0);
     }
 
