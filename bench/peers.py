@@ -151,8 +151,26 @@ def non_classical_chain_peers(spec):
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
     return {"numpy eig of the non-classical chain's 2n state matrix (values and vectors)":
             best_of(lambda: np.linalg.eig(A), 1),
+            "numpy eig of the non-classical chain's 2n state matrix, one thread":
+            eig_one_thread(A),
             "seatdyn modes, non-classical chain (CLI, incl. loading)":
             best_of(lambda: cli("modes", spec, "--json"), 1)}
+
+
+def eig_one_thread(A):
+    """numpy's `eig` of `A` in a child process with one BLAS thread, best of 2 (s): on the
+    shared 2-core machine OpenBLAS's threads spin against the other jobs and its default
+    figure can be several times its speed; seatdyn's `modes` is single-threaded too."""
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "a.npy")
+        np.save(path, A)
+        code = ("import time, numpy as np\nA = np.load(%r)\nts = []\nfor _ in range(2):\n"
+                "    t = time.perf_counter(); np.linalg.eig(A); ts.append(time.perf_counter() - t)\n"
+                "print(min(ts))" % path)
+        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1", MKL_NUM_THREADS="1")
+        out = subprocess.run([sys.executable, "-c", code], env=env, check=True,
+                             capture_output=True, text=True).stdout
+        return float(out.strip())
 
 
 def main():
@@ -206,6 +224,8 @@ TARGETS = [
      ("numpy eig of the 2n state matrix",), 1.5),
     ("600-DOF chain modes, non-classical damping, vs LAPACK eig", ("chain600/modes", "non-classical"),
      ("numpy eig", "non-classical"), 1.5),
+    ("600-DOF chain modes, non-classical damping, vs one-thread LAPACK eig",
+     ("chain600/modes", "non-classical"), ("numpy eig", "non-classical", "one thread"), 1.5),
     ("case3-21 frf 1000 x 2 incl. modal setup", ("frf case3-21 1000 freqs x 2 inputs (setup + sweep)",),
      None, 0.3e-3),
     ("weighted power, case3-21, 1..20 Hz", ("weighted power case3-21",), None, 3e-6),
