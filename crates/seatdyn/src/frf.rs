@@ -23,7 +23,7 @@
 //! assert!(q.iter().any(|x| x.norm() > 1.0));
 //! ```
 
-mod banded;
+pub(crate) mod banded;
 // Vector kernels behind run-time CPU feature detection (the crate denies `unsafe`).
 #[allow(unsafe_code)]
 mod sweep;
@@ -158,34 +158,32 @@ struct Modal {
 impl FrfSolver {
     pub fn new(sys: &LinearSystem) -> Self {
         let n = sys.n;
-        let ss = sys.state_space();
-        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &ss.a)
-            .ok()
-            .map(|qm| {
-                let mut terms = Vec::new();
-                let mut k = 0;
-                while k < 2 * n {
-                    let lam = qm.values[k];
-                    let v = &qm.vectors.as_slice()[k * n..(k + 1) * n];
-                    // φᵀ f[:, j] / a, summed from zero in order (as `Sum` does), over the
-                    // column-major slices.
-                    let proj = |f: &DMatrix<f64>, j: usize| -> C64 {
-                        let col = &f.as_slice()[j * n..(j + 1) * n];
-                        let s = (v.iter().zip(col)).fold(C64::new(0.0, 0.0), |s, (x, y)| s + x * y);
-                        s * qm.inv_a[k]
-                    };
-                    terms.push(Term {
-                        lam,
-                        real: lam.im == 0.0,
-                        vr: v.iter().map(|z| z.re).collect(),
-                        vi: v.iter().map(|z| z.im).collect(),
-                        g: (0..sys.fk.ncols()).map(|j| proj(&sys.fk, j)).collect(),
-                        h: (0..sys.fc.ncols()).map(|j| proj(&sys.fc, j)).collect(),
-                    });
-                    k += if lam.im == 0.0 { 1 } else { 2 };
-                }
-                Modal { terms }
-            });
+        let a = sys.state_matrix();
+        let modal = quadratic_modes(&sys.m, &sys.c, &sys.k, &a).ok().map(|qm| {
+            let mut terms = Vec::new();
+            let mut k = 0;
+            while k < 2 * n {
+                let lam = qm.values[k];
+                let v = &qm.vectors.as_slice()[k * n..(k + 1) * n];
+                // φᵀ f[:, j] / a, summed from zero in order (as `Sum` does), over the
+                // column-major slices.
+                let proj = |f: &DMatrix<f64>, j: usize| -> C64 {
+                    let col = &f.as_slice()[j * n..(j + 1) * n];
+                    let s = (v.iter().zip(col)).fold(C64::new(0.0, 0.0), |s, (x, y)| s + x * y);
+                    s * qm.inv_a[k]
+                };
+                terms.push(Term {
+                    lam,
+                    real: lam.im == 0.0,
+                    vr: v.iter().map(|z| z.re).collect(),
+                    vi: v.iter().map(|z| z.im).collect(),
+                    g: (0..sys.fk.ncols()).map(|j| proj(&sys.fk, j)).collect(),
+                    h: (0..sys.fc.ncols()).map(|j| proj(&sys.fc, j)).collect(),
+                });
+                k += if lam.im == 0.0 { 1 } else { 2 };
+            }
+            Modal { terms }
+        });
         let mut solver = FrfSolver {
             n,
             modal,
@@ -218,15 +216,21 @@ impl FrfSolver {
             return false;
         }
         let picks = [w[0] * 0.9, w[w.len() / 2] * 1.07, w[w.len() - 1] * 1.3];
-        let mut q = vec![C64::new(0.0, 0.0); self.n];
-        for wk in picks {
-            // One factorisation per check frequency serves both inputs.
+        // The modal responses at the three frequencies through the sweep kernel (one
+        // block for every input), the direct ones by one factorisation per frequency.
+        let inputs: Vec<Input> = (0..self.sys.fk.ncols()).map(Input::unit).collect();
+        let hz = picks.map(|wk| wk / (2.0 * PI));
+        let mut modal: Vec<Vec<C64>> =
+            vec![vec![C64::new(0.0, 0.0); self.n * hz.len()]; inputs.len()];
+        let mut slices: Vec<&mut [C64]> = modal.iter_mut().map(|o| o.as_mut_slice()).collect();
+        sweep::ModalSweep::new(m, self.n, &inputs).run_into(&hz, &mut slices);
+        for (j, wk) in picks.into_iter().enumerate() {
             let lu = self.sys.dynamic_stiffness(wk).lu();
-            for u in (0..self.sys.fk.ncols()).map(Input::unit) {
+            for (u, got) in inputs.iter().zip(&modal) {
                 let Some(d) = lu.solve(&self.sys.load(wk, u.as_array())) else {
                     return false;
                 };
-                self.responses_into(wk, std::slice::from_ref(&u), &mut q);
+                let q = &got[j * self.n..(j + 1) * self.n];
                 let err: f64 = q
                     .iter()
                     .zip(d.iter())
@@ -394,11 +398,34 @@ impl FrfSolver {
     /// 877 µs against 375 µs on one thread beside another job (issue 15), and the report's
     /// optimiser and sweeps already use every core.
     pub fn sweep_many(&self, freqs_hz: &[f64], inputs: &[Input]) -> Vec<DMatrix<C64>> {
-        let n = self.n;
-        let ni = inputs.len();
-        let nf = freqs_hz.len();
+        let mut outs = Vec::new();
+        self.sweep_many_into(freqs_hz, inputs, &mut outs);
+        outs
+    }
+
+    /// [`Self::sweep_many`] into `outs`, reusing its matrices when they already have the
+    /// shape `n × freqs` (else they are replaced; `outs` ends with one per input). A caller
+    /// sweeping repeatedly saves the allocation of the outputs, which for the benchmark's
+    /// 1000 × 2 × 20 responses (640 kB) is a fresh mapping from the OS on every call
+    /// (glibc trims the heap on free) and costs about as much as the sweep itself
+    /// (docs/performance.md).
+    pub fn sweep_many_into(
+        &self,
+        freqs_hz: &[f64],
+        inputs: &[Input],
+        outs: &mut Vec<DMatrix<C64>>,
+    ) {
+        let (n, ni, nf) = (self.n, inputs.len(), freqs_hz.len());
+        outs.truncate(ni);
+        for o in outs.iter_mut() {
+            if o.shape() != (n, nf) {
+                *o = DMatrix::zeros(n, nf);
+            }
+        }
+        while outs.len() < ni {
+            outs.push(DMatrix::zeros(n, nf));
+        }
         let Some(m) = &self.modal else {
-            let mut outs = vec![DMatrix::zeros(n, nf); ni];
             let mut buf = vec![C64::new(0.0, 0.0); n * ni];
             for (j, f) in freqs_hz.iter().enumerate() {
                 self.responses_into(2.0 * PI * f, inputs, &mut buf);
@@ -406,9 +433,10 @@ impl FrfSolver {
                     o.column_mut(j).copy_from_slice(&buf[b * n..(b + 1) * n]);
                 }
             }
-            return outs;
+            return;
         };
-        sweep::ModalSweep::new(m, n, inputs).run(freqs_hz)
+        let mut slices: Vec<&mut [C64]> = outs.iter_mut().map(|o| o.as_mut_slice()).collect();
+        sweep::ModalSweep::new(m, n, inputs).run_into(freqs_hz, &mut slices);
     }
 }
 
