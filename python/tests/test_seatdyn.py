@@ -300,5 +300,5 @@ def test_simulate_is_the_cli_simulate(large_motion):
     assert any(e["kind"] == "slip" for e in ours["events"])
     with pytest.raises(ValueError, match="duration_s 0: must be in"):
         m.simulate("sine:1:1", duration_s=0.0)
-    with pytest.raises(ValueError, match="not a positive number"):
+    with pytest.raises(ValueError, match="frequency \\(Hz\\) must be finite and positive"):
         m.simulate("sine:0:1")
