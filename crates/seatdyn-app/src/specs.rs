@@ -286,6 +286,17 @@ pub fn shipped_path(p: &Path) -> Option<String> {
         .map(|(f, _)| f.to_string())
 }
 
+/// A shipped model file by its repository path (an example a report shows), read through
+/// [`builtin_first`] and derived about its drawn reference.
+pub fn shipped_model(path: &str, read: &Read) -> crate::Result<seatdyn_core::ModelDescription> {
+    let spec = |e: &dyn std::fmt::Display| crate::Error::Spec(e.to_string());
+    let reader = builtin_first(read);
+    let model = seatdyn_spec::load_model_with(Path::new(path), &reader).map_err(|e| spec(&e))?;
+    Ok(seatdyn_derive::derive(&model)
+        .map_err(|e| spec(&e))?
+        .description)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -322,15 +333,4 @@ mod tests {
             "edited"
         );
     }
-}
-
-/// A shipped model file by its repository path (an example a report shows), read through
-/// [`builtin_first`] and derived about its drawn reference.
-pub fn shipped_model(path: &str, read: &Read) -> crate::Result<seatdyn_core::ModelDescription> {
-    let spec = |e: &dyn std::fmt::Display| crate::Error::Spec(e.to_string());
-    let reader = builtin_first(read);
-    let model = seatdyn_spec::load_model_with(Path::new(path), &reader).map_err(|e| spec(&e))?;
-    Ok(seatdyn_derive::derive(&model)
-        .map_err(|e| spec(&e))?
-        .description)
 }
