@@ -26,6 +26,10 @@ use crate::error::{Error, Result};
 /// The option every excitation is written in.
 pub const OPTION: &str = "--excitation";
 
+/// The fastest `sine:` tone (Hz): the top of ISO 2631-1's band (80 Hz); `simulate` samples
+/// its input history at 1 kHz and holds it linearly, which a faster tone would alias.
+pub const MAX_SINE_HZ: f64 = 80.0;
+
 /// The kinds of excitation, as written before the first `:`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -223,8 +227,9 @@ fn road(option: &str, whole: &str, args: &str) -> Result<Excitation> {
             format!("{option} `{whole}`: speed must be {MIN_SPEED_KMH} to {MAX_SPEED_KMH} km/h, got {kmh}"),
         ));
     }
-    // One or two characters is a class; anything longer names a road-profile PSD file.
-    let profile = if profile.chars().count() <= 2 {
+    // One character is a class; anything longer names a road-profile PSD file (so a file
+    // named `c` is never read as class C: a one-letter file name needs a path, `./c`).
+    let profile = if profile.chars().count() == 1 {
         match profile.to_ascii_uppercase().as_str() {
             c @ ("A" | "B" | "C" | "D" | "E" | "F" | "G" | "H") => {
                 RoadProfile::Class(c.chars().next().unwrap_or('C'))
@@ -293,6 +298,13 @@ impl Excitation {
                 })?;
                 let freq_hz = number(option, text, "frequency (Hz)", f, false)?;
                 let amplitude_m_s2 = number(option, text, "amplitude (m/s²)", a, false)?;
+                if freq_hz > MAX_SINE_HZ {
+                    // The input history is sampled at 1 kHz: a faster tone would alias.
+                    return Err(Error::option(
+                        option,
+                        format!("{option} `{text}`: the frequency must be at most {MAX_SINE_HZ} Hz (the top of ISO 2631-1's band; a faster tone would alias in the 1 kHz input history)"),
+                    ));
+                }
                 if amplitude_m_s2 > MAX_ACCELERATION_M_S2 {
                     return Err(Error::option(
                         option,

@@ -1,7 +1,7 @@
 //! `optimize`: seat parameters minimising the weighted absorbed power, in three variants —
 //! one seat for the model's occupant ([`optimum`]), the Pareto front of power against sag
 //! and travel (`--pareto`, [`pareto`]) and one seat for several occupants and excitations
-//! (`--occupants`, `--also-input`, `--also-road`, [`robust`]). Here: the request and its
+//! (`--occupants`, `--also-excitation`, [`robust`]). Here: the request and its
 //! checks, the design variables (`--vary` or the spec's `design:`), the sag and travel
 //! limits (`--limit`, mm), the restarts of the search and the optimum's parameters. The
 //! CLI's `optimize`, the report's design-space section and Python's `Model.optimize` run it.
@@ -195,7 +195,7 @@ impl Default for Search {
     }
 }
 
-/// The Pareto and robust options (`--pareto`, `--occupants`, `--also-input`, …) as written.
+/// The Pareto and robust options (`--pareto`, `--occupants`, `--also-excitation`, …) as written.
 #[derive(Clone, Debug)]
 pub struct Extra {
     pub pareto: bool,
@@ -279,7 +279,7 @@ impl Request {
         if e.robust != "worst" && !e.robust_cases() {
             return Err(bad(
                 "--robust",
-                "--robust applies with --occupants, --also-input or --also-road".into(),
+                "--robust applies with --occupants or --also-excitation".into(),
             ));
         }
         if e.weights.is_some() && e.robust != "mean" {
@@ -306,8 +306,8 @@ impl Request {
         if e.pareto && e.robust_cases() {
             return Err(bad(
                 "--pareto",
-                "--pareto is for one occupant and one input; drop \
-                 --occupants/--also-input/--also-road"
+                "--pareto is for one occupant and one excitation; drop \
+                 --occupants/--also-excitation"
                     .into(),
             ));
         }
@@ -322,7 +322,7 @@ pub enum Variant {
     Optimum,
     /// `--pareto`.
     Pareto,
-    /// `--occupants`, `--also-input`, `--also-road`.
+    /// `--occupants`, `--also-excitation` (tones and roads).
     Robust,
 }
 

@@ -140,10 +140,14 @@ pub fn limit(text: &str, notes: &mut Vec<String>) -> Result<(String, bool, f64)>
             .trim()
             .parse()
             .map_err(|_| bad(format!("--limit `{text}`: `{v}` is not a number of metres")))?;
-        let max = crate::bounds::MAX_LIMIT_MM / 1000.0;
-        if !(x >= 0.0 && x <= max) {
+        // A seat's sag and travel are centimetres: a limit of a metre or more is a number
+        // written in the wrong unit (`static_m=60` meaning mm), refused rather than a limit
+        // that never binds.
+        let max = crate::bounds::MAX_DISPLACEMENT_M;
+        if !(x >= 0.0 && x < max) {
             return Err(bad(format!(
-                "--limit `{text}`: the limit must be in [0, {max}] m (0 removes it)"
+                "--limit `{text}`: the limit must be in [0, {max}) m (0 removes it; a seat's sag and travel are centimetres — is `{v}` in mm? write {} m)",
+                x / 1000.0
             )));
         }
         return Ok((el.to_string(), is_static, x));

@@ -18,8 +18,6 @@ pub const OUTPUT_DT: f64 = 1e-3;
 pub const MAX_STEP: f64 = 5e-4;
 /// The longest simulated time (s).
 pub const MAX_DURATION_S: f64 = 3600.0;
-/// The fastest road speed (km/h).
-pub const MAX_SPEED_KMH: f64 = 500.0;
 
 /// What moves the floor, as `--input` names it.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,47 +38,6 @@ pub enum Input {
 pub enum Parsed {
     Ready(Input),
     RecordFile(String),
-}
-
-/// Parse `--input` (sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE, class:NAME).
-pub fn parse_input(s: &str) -> Result<Parsed> {
-    let bad = |m: String| Error::option("--input", m);
-    let parts: Vec<&str> = s.split(':').collect();
-    let num = |x: &str, what: &str| -> Result<f64> {
-        x.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite() && *v > 0.0)
-            .ok_or_else(|| {
-                bad(format!(
-                    "--input {s}: {what} `{x}` is not a positive number"
-                ))
-            })
-    };
-    match parts.as_slice() {
-        ["sine", f, a] => Ok(Parsed::Ready(Input::Sine {
-            f_hz: num(f, "frequency (Hz)")?,
-            a_m_s2: num(a, "amplitude (m/s^2)")?,
-        })),
-        ["road", c, v] => {
-            let kmh = num(v, "speed (km/h)")?;
-            if kmh > MAX_SPEED_KMH {
-                return Err(bad(format!(
-                    "--input {s}: speed {kmh} km/h is above {MAX_SPEED_KMH}"
-                )));
-            }
-            let class = RoadClass::parse(c).map_err(|e| bad(format!("--input {s}: {e}")))?;
-            Ok(Parsed::Ready(Input::Road {
-                class,
-                speed_kmh: kmh,
-            }))
-        }
-        ["record", ..] if s.len() > 7 => Ok(Parsed::RecordFile(s[7..].to_string())),
-        ["class", name] => Ok(Parsed::Ready(Input::Class(name.to_string()))),
-        _ => Err(bad(format!(
-            "--input `{s}`: expected sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE or class:NAME"
-        ))),
-    }
 }
 
 /// The one excitation grammar's `--excitation` (docs/cli.md; [`crate::excitation::SIMULATE`]
@@ -131,8 +88,8 @@ pub fn record_input(rec: &crate::iso2631::Record) -> Result<Input> {
     };
     if !(rec.fs_hz > 0.0 && rec.fs_hz.is_finite()) || n < 2 {
         return Err(Error::option(
-            "--input",
-            "--input record: the record needs a positive sample rate and two samples",
+            "--excitation",
+            "--excitation record: the record needs a positive sample rate and two samples",
         ));
     }
     Ok(Input::Record {
@@ -231,7 +188,12 @@ pub fn run(s: &Session, req: &SimulateRequest) -> Result<Simulation> {
     let exc = excitation(req)?;
     let start = std::time::Instant::now();
     let (dt, inputs) = simulate::histories(desc, &exc, req.duration_s, OUTPUT_DT, req.seed)
-        .map_err(|e| Error::option("--input", format!("--input {}: {e}", req.input_text)))?;
+        .map_err(|e| {
+            Error::option(
+                "--excitation",
+                format!("--excitation {}: {e}", req.input_text),
+            )
+        })?;
     let sim = simulate::Request {
         params: &s.params,
         gravity: seatdyn::statics::STANDARD_GRAVITY,
@@ -327,16 +289,16 @@ fn excitation(req: &SimulateRequest) -> Result<Excitation> {
 /// `--seed`), at least `duration_s` long, as a vertical floor record.
 fn class_record(name: &str, duration_s: f64, seed: u64) -> Result<Excitation> {
     use seatdyn::seat_test::{classes, synthesis};
-    let bad = |m: String| Error::option("--input", m);
+    let bad = |m: String| Error::option("--excitation", m);
     let table = classes::builtin().map_err(analysis)?;
     let class = classes::find(&table, name).map_err(|e| {
         bad(format!(
-            "--input class:{name}: {}",
+            "--excitation class:{name}: {}",
             e.message().trim_start_matches("--class ")
         ))
     })?;
     let s = synthesis::synthesize(class, duration_s.max(8.0), seed)
-        .map_err(|e| bad(format!("--input class:{name}: {e}")))?;
+        .map_err(|e| bad(format!("--excitation class:{name}: {e}")))?;
     Ok(Excitation::Record {
         dt: s.dt,
         ax: vec![0.0; s.accel.len()],
@@ -349,19 +311,31 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_input_grammar_names_the_option_and_the_bound() {
-        let e = parse_input("sine:0:1").unwrap_err();
-        assert_eq!(e.option_name(), Some("--input"));
-        assert!(e.to_string().contains("not a positive number"), "{e}");
-        assert!(parse_input("road:C:600")
+    fn the_grammar_s_excitations_become_simulate_s_inputs_and_bounds_name_the_option() {
+        use crate::excitation::Excitation as E;
+        let parse = |t: &str| E::parse_as("--excitation", t).and_then(|e| from_excitation(&e));
+        let e = parse("sine:0:1").unwrap_err();
+        assert_eq!(e.option_name(), Some("--excitation"));
+        assert!(e.to_string().contains("must be finite and positive"), "{e}");
+        // 81 Hz would alias in the 1 kHz input history.
+        assert!(parse("sine:81:1")
             .unwrap_err()
             .to_string()
-            .contains("above 500"));
+            .contains("at most 80 Hz"));
+        assert!(parse("road:C:600").unwrap_err().to_string().contains("500"));
         assert_eq!(
-            parse_input("record:a:b.csv").unwrap(),
+            parse("sine:2:1.5").unwrap(),
+            Parsed::Ready(Input::Sine {
+                f_hz: 2.0,
+                a_m_s2: 1.5
+            })
+        );
+        assert_eq!(
+            parse("record:a:b.csv").unwrap(),
             Parsed::RecordFile("a:b.csv".into())
         );
-        assert!(parse_input("wave:1").is_err());
+        let e = parse("white:1").unwrap_err().to_string();
+        assert!(e.contains("simulate takes"), "{e}");
         let e = SimulateRequest::new(Input::Class("EM6".into()), "class:EM6", 0.0, 1).unwrap_err();
         assert_eq!(e.option_name(), Some("--duration-s"));
         assert!(SimulateRequest::new(Input::Class("EM6".into()), "", f64::NAN, 1).is_err());

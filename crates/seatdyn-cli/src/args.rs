@@ -198,7 +198,7 @@ pub(crate) enum Command {
         #[arg(long, default_value_t = 300)]
         generations: usize,
         /// Change a limit, in metres: ELEMENT:static_m=M (the sag under gravity) or
-        /// ELEMENT:travel_m=M, M in (0, 10] (0 removes it; repeatable), e.g.
+        /// ELEMENT:travel_m=M, M in [0, 1) (0 removes it; repeatable), e.g.
         /// suspension.sv1:static_m=0.06. The old ELEMENT:static=MM (millimetres) is deprecated.
         #[arg(long = "limit", value_name = "ELEMENT:KIND_M=M")]
         limits: Vec<String>,

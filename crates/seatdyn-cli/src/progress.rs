@@ -34,8 +34,7 @@ fn threshold() -> Option<Duration> {
             .trim()
             .parse::<f64>()
             .ok()
-            .filter(|s| s.is_finite() && *s >= 0.0)
-            .map(Duration::from_secs_f64),
+            .and_then(|s| Duration::try_from_secs_f64(s).ok()),
         Err(_) => std::io::stderr()
             .is_terminal()
             .then_some(Duration::from_secs(1)),

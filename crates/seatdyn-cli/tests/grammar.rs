@@ -36,10 +36,10 @@ fn numbers(v: &Value, path: String, out: &mut Vec<(String, f64)>) {
             .iter()
             .enumerate()
             .for_each(|(i, x)| numbers(x, format!("{path}[{i}]"), out)),
-        // The run's own wall time is not a result.
+        // The run's own wall time (and rate) is not a result.
         Value::Object(m) => m
             .iter()
-            .filter(|(k, _)| k.as_str() != "wall_s")
+            .filter(|(k, _)| !["wall_s", "designs_per_s"].contains(&k.as_str()))
             .for_each(|(k, x)| numbers(x, format!("{path}.{k}"), out)),
         _ => {}
     }
@@ -453,7 +453,7 @@ fn optimize_old_spellings_equal_the_new_and_limits_are_metres() {
     // A millimetre number under the metre key is refused, never read as mm.
     fails(
         &o(&["--limit", "suspension.sv1:static_m=60"]),
-        &["--limit", "[0, 10] m"],
+        &["--limit", "[0, 1) m"],
     );
     fails(
         &o(&["--limit", "suspension.sv1:statc_m=0.06"]),
@@ -488,4 +488,52 @@ fn seat_test_class_and_record_spellings_agree() {
     );
     let (x, y) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
     assert!(x.len() > 100 && x == y);
+}
+
+#[test]
+fn simulate_and_sweep_old_spellings_equal_the_new() {
+    // Issue 22's contract `simulate --input KIND:…` stays an alias of `--excitation`.
+    let ex = "model-spec/examples/suspension-endstops.yaml";
+    let sim = |e: &[&'static str]| {
+        let mut v = vec!["simulate", ex, "--duration-s", "1", "--json"];
+        v.extend_from_slice(e);
+        v
+    };
+    same_numbers(
+        &sim(&["--input", "sine:1.5:4"]),
+        &sim(&["--excitation", "sine:1.5:4"]),
+        "write `--excitation sine:1.5:4`",
+    );
+    same_numbers(
+        &sim(&["--input", "record:examples/records/cab-floor.csv"]),
+        &sim(&["--excitation", "record:examples/records/cab-floor.csv"]),
+        "write `--excitation record:examples/records/cab-floor.csv`",
+    );
+    let sweep = |e: &[&'static str]| {
+        let mut v = vec!["sweep", "case2-21", "--samples", "64", "--json", "--quiet"];
+        v.extend_from_slice(e);
+        v
+    };
+    same_numbers(
+        &sweep(&[
+            "--input",
+            "acceleration:1",
+            "--limit",
+            "cushion.cv1:static=60",
+        ]),
+        &sweep(&[
+            "--excitation",
+            "acceleration:1",
+            "--limit",
+            "cushion.cv1:static_m=0.06",
+        ]),
+        "write `--excitation acceleration:1`",
+    );
+    // A tone faster than the ISO band would alias in simulate's 1 kHz input history.
+    fails(
+        &sim(&["--excitation", "sine:81:1"]),
+        &["--excitation", "at most 80 Hz"],
+    );
+    // A one-letter road is a class; `road:cc:60` names a file, never class C.
+    fails(&sim(&["--excitation", "road:cc:60"]), &["cc"]);
 }

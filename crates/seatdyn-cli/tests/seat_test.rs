@@ -1,6 +1,6 @@
 //! `seatdyn seat-test` end to end (issue 23): the contract's JSON, the record it writes,
 //! limits with pass/fail and margin, and bad input refused with the reason; and `simulate
-//! --input class:NAME`.
+//! --excitation class:NAME`.
 
 mod common;
 

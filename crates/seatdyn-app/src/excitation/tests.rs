@@ -203,7 +203,10 @@ fn limits_are_metres_and_the_old_millimetres_say_so() {
     assert_eq!((st, m), (false, 0.0));
     // A millimetre number under the metre key is too long a seat, not silently mm.
     let e = limit("sv:static_m=60", &mut notes).unwrap_err().to_string();
-    assert!(e.contains("[0, 10] m"), "{e}");
+    assert!(e.contains("[0, 1) m") && e.contains("write 0.06 m"), "{e}");
+    // 5 meaning 5 mm would be a limit that never binds: refused too.
+    let e = limit("sv:travel_m=5", &mut notes).unwrap_err().to_string();
+    assert!(e.contains("[0, 1) m"), "{e}");
     let e = limit("sv:statc_m=0.1", &mut notes).unwrap_err().to_string();
     assert!(e.contains("did you mean `static_m`?"), "{e}");
 }

@@ -1,4 +1,4 @@
-//! `optimize --occupants … --also-input … --also-road …`: one seat for several occupants
+//! `optimize --occupants … --also-excitation …`: one seat for several occupants
 //! and excitations, minimising the worst case or a weighted mean, every case within the
 //! limits.
 
@@ -21,9 +21,9 @@ use std::time::Instant;
 pub const P5_KG: f64 = 53.5;
 pub const P95_KG: f64 = 100.5;
 
-/// The band of a road case's mean power: `power --spectrum`'s default.
+/// The band of a road case's mean power: `power --excitation road:…`'s default.
 const ROAD_BAND_HZ: (f64, f64) = (0.5, 80.0);
-/// Relative change at which a road case's mean power is converged (`power --spectrum`'s).
+/// Relative change at which a road case's mean power is converged (`power --excitation road:…`'s).
 const TOLERANCE: f64 = 1e-5;
 
 /// One occupant of the population: its label and mass factor on the model's occupant.
@@ -80,7 +80,7 @@ pub fn occupants(s: &Session, list: Option<&str>) -> Result<Vec<Occupant>> {
 
 /// A road (`CLASS:KMH`, the floor moving vertically): its spectrum, the band of its mean
 /// power and the tones that stand for it in the optimiser — the trapezoid rule in ln f at
-/// `power --spectrum`'s first-level density (100 points per decade), on the part of the
+/// `power --excitation road:…`'s first-level density (100 points per decade), on the part of the
 /// band where the road's PSD is not zero (its ends are jumps that the rule would smear).
 struct RoadCase {
     spectrum: Spectrum<'static>,
@@ -88,7 +88,7 @@ struct RoadCase {
     tones: Vec<(f64, f64)>,
 }
 
-/// One excitation of the robust objective: tones (`--input`, `--also-input`) or a road.
+/// One excitation of the robust objective: tones (`--excitation`, `--also-excitation`) or a road.
 struct Excitation {
     label: String,
     road: Option<RoadCase>,
@@ -121,7 +121,7 @@ fn excitations(s: &Session, req: &Request) -> Result<Vec<Excitation>> {
         road: None,
     }];
     for a in &req.extra.also_input {
-        crate::bounds::amplitude("--also-input", a)?;
+        crate::bounds::amplitude("--also-excitation", a)?;
         out.push(Excitation {
             label: a.clone(),
             road: None,
@@ -129,9 +129,9 @@ fn excitations(s: &Session, req: &Request) -> Result<Vec<Excitation>> {
     }
     if !req.extra.also_road.is_empty() && s.desc.inputs != seatdyn_core::ModelInput::defaults() {
         return Err(Error::Model(format!(
-            "--also-road: model `{}` declares its own inputs; a robust road case moves the floor \
-             axes together, so it would drop the wheelbase delay (use `power --spectrum road:…` \
-             for that model)",
+            "--also-excitation road:…: model `{}` declares its own inputs; a robust road case \
+             moves the floor axes together, so it would drop the wheelbase delay (use `power \
+             --excitation road:…` for that model)",
             s.desc.name
         )));
     }
