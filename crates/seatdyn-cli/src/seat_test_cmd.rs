@@ -5,7 +5,6 @@
 use crate::model;
 use seatdyn::seat_test::{self, SeatTest};
 use seatdyn_app::seat_test::Source;
-use serde_json::{json, Value};
 
 /// The command's arguments.
 #[derive(clap::Args)]
@@ -157,7 +156,7 @@ pub fn run(a: &Args) -> Result<String, String> {
         }
         crate::outdir::write_file(std::path::Path::new(path), option, s.as_bytes())?;
     }
-    let doc = to_json(t, out.hard)?;
+    let doc = seatdyn_app::seat_test::document(t, out.hard)?;
     if let Some(dir) = &a.report {
         write_sheet(dir, &out.model, t)?;
     }
@@ -165,75 +164,6 @@ pub fn run(a: &Args) -> Result<String, String> {
         return Ok(serde_json::to_string(&doc).map_err(|e| e.to_string())? + "\n");
     }
     Ok(text(&out.model, t))
-}
-
-fn num(x: f64, what: &str) -> Result<Value, String> {
-    if x.is_finite() {
-        Ok(json!(x))
-    } else {
-        Err(format!(
-            "the result `{what}` is not a finite number; nothing was printed"
-        ))
-    }
-}
-
-fn to_json(t: &SeatTest, hard: bool) -> Result<Value, String> {
-    let mut persons = Vec::new();
-    for p in &t.persons {
-        let runs: Result<Vec<Value>, String> = p
-            .seat_value_runs
-            .iter()
-            .map(|v| num(*v, "seat_value_runs"))
-            .collect();
-        persons.push(json!({
-            "mass_kg": num(p.mass_kg, "mass_kg")?,
-            "seat_value": num(p.seat_value, "seat_value")?,
-            "seat_value_runs": runs?,
-            "rejected_runs": p.rejected_runs,
-            "a_w_seat_m_s2": num(p.a_w_seat_m_s2, "a_w_seat_m_s2")?,
-            "a_w_seat_measured_m_s2": num(p.a_w_seat_measured_m_s2, "a_w_seat_measured_m_s2")?,
-            "vdv_seat_m_s1_75": num(p.vdv_seat_m_s1_75, "vdv_seat_m_s1_75")?,
-            "spinal_dose": {
-                "d_z_m_s2": num(p.spinal.d_z_m_s2, "d_z_m_s2")?,
-                "r_factor": num(p.spinal.r_factor, "r_factor")?,
-                "d_zd_m_s2": num(p.spinal.d_zd_m_s2, "d_zd_m_s2")?,
-                "r_factor_female": num(p.spinal.r_factor_female, "r_factor_female")?,
-                "probability_male": num(p.spinal.probability_male, "probability_male")?,
-                "probability_female": num(p.spinal.probability_female, "probability_female")?,
-            },
-            "pass": p.verdict.map(|v| v.pass),
-            "margin": p.verdict.map(|v| v.margin),
-        }));
-    }
-    let damping = match &t.damping {
-        Some(d) => json!({
-            "resonance_hz": num(d.resonance_hz, "resonance_hz")?,
-            "transmissibility": num(d.transmissibility, "transmissibility")?,
-            "amplitude_m": d.amplitude_m,
-            "pass": t.damping_verdict.map(|v| v.pass),
-            "margin": t.damping_verdict.map(|v| v.margin),
-        }),
-        None => json!({
-            "resonance_hz": null, "transmissibility": null, "pass": null,
-            "reason": if hard { "a hard seat: the inert mass rests on the floor, there is no suspension to test" }
-                      else { "the loaded seat shows no resonance between 0.3 and 30 Hz" },
-        }),
-    };
-    let i = &t.input;
-    Ok(json!({
-        "class": t.class.name,
-        "input": {
-            "rms_m_s2": num(i.rms_m_s2, "rms_m_s2")?,
-            "psd_within_tolerance": i.psd_within_tolerance,
-            "rms_target_m_s2": i.rms_target_m_s2,
-            "a_w_target_m_s2": num(t.a_w_platform_target_m_s2, "a_w_target_m_s2")?,
-            "worst_band_deviation": i.worst_band_deviation,
-            "displacement_peak_m": i.displacement_peak_m,
-            "duration_s": t.first_record.accel.len() as f64 * t.first_record.dt,
-        },
-        "persons": persons,
-        "damping_test": damping,
-    }))
 }
 
 fn text(name: &str, t: &SeatTest) -> String {

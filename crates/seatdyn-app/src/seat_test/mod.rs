@@ -5,6 +5,7 @@
 //! the runtime's procedure (`seatdyn::seat_test`). The front end reads the files and renders.
 
 mod compose;
+mod document;
 
 use crate::error::{Error, Result};
 use crate::specs::{self, Read};
@@ -13,6 +14,7 @@ use seatdyn::seat_test::{self, classes, limits, spinal::Exposure, SeatTest};
 use seatdyn_core::{ModelDescription, PartRole, SiteTag};
 
 pub use compose::INERT_MASS;
+pub use document::{document, Document};
 
 /// A text the front end read, and the name it was read under (for file:line:column).
 #[derive(Clone, Debug)]
