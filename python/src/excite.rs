@@ -142,11 +142,18 @@ pub fn mean_power<'py>(
         band: mean::band("0.5:80").map_err(app_err)?,
     };
     let r = py.detach(|| mean::run(s, &req)).map_err(app_err)?;
+    // Every key of `seatdyn power --excitation RANDOM --json`, in its order.
     let d = pyo3::types::PyDict::new(py);
+    d.set_item("model", &r.model)?;
+    d.set_item("weighted", r.weighted)?;
     d.set_item("spectrum", &r.spectrum)?;
     d.set_item("band_hz", r.band_hz.to_vec())?;
     d.set_item("mean_power_w", r.mean_power_w)?;
     d.set_item("total_w", r.total_w)?;
+    let axes = pyo3::types::PyDict::new(py);
+    axes.set_item("x", r.per_axis_w.x)?;
+    axes.set_item("z", r.per_axis_w.z)?;
+    d.set_item("per_axis_w", axes)?;
     let named = |m: &seatdyn_app::Named<f64>| -> PyResult<Bound<'py, pyo3::types::PyDict>> {
         let d = pyo3::types::PyDict::new(py);
         for (k, v) in m.iter() {
@@ -157,6 +164,7 @@ pub fn mean_power<'py>(
     d.set_item("per_source_w", named(&r.per_source_w)?)?;
     d.set_item("per_damper_w", named(&r.per_damper_w)?)?;
     d.set_item("per_body_w", named(&r.per_body_w)?)?;
+    d.set_item("definition", r.definition)?;
     d.set_item("grid_points", r.grid_points)?;
     d.set_item("relative_change", r.relative_change)?;
     Ok(d)

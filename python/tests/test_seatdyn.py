@@ -197,7 +197,8 @@ def test_the_excitation_keyword_is_the_cli_grammar_and_the_old_keywords_warn():
     for exc in ("white:0.1", "road:C:60"):
         ours = m.power(excitation=exc, weighted=True)
         theirs = cli("power", "case3-21", "--excitation", exc, "--weighted", "--json")
-        for k in ("total_w", "per_source_w", "per_damper_w", "per_body_w", "grid_points"):
+        assert list(ours) == list(theirs), exc
+        for k in theirs:
             assert ours[k] == theirs[k], (exc, k)
     half = "model-spec/examples/half-car-seat.yaml"
     ours = seatdyn.load(os.path.join(ROOT, half)).power(
