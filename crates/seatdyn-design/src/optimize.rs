@@ -276,12 +276,6 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         return (best.0, best.1 .0, best.1 .1, evals);
     };
     let mut h = vec![vec![0.0; d]; d];
-    let reset = |h: &mut Vec<Vec<f64>>| {
-        for (i, r) in h.iter_mut().enumerate() {
-            r.iter_mut().for_each(|x| *x = 0.0);
-            r[i] = 1.0;
-        }
-    };
     reset(&mut h);
     let span: Vec<f64> = (0..d).map(|k| hi[k] - lo[k]).collect();
     for _iter in 0..200 {
@@ -289,41 +283,16 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         let free: Vec<bool> = (0..d)
             .map(|k| !((y[k] <= lo[k] && g[k] > 0.0) || (y[k] >= hi[k] && g[k] < 0.0)))
             .collect();
-        let mut dir = quasi_newton_direction(&h, &g, &free);
-        let mut slope: f64 = dir.iter().zip(&g).map(|(a, b)| a * b).sum();
-        if !(slope < 0.0) {
-            reset(&mut h);
-            dir = (0..d).map(|i| if free[i] { -g[i] } else { 0.0 }).collect();
-            slope = dir.iter().zip(&g).map(|(a, b)| a * b).sum();
-            if !(slope < 0.0) {
-                break;
-            }
-        }
-        // Scale the first step to a tenth of the box.
-        let dn = dir
-            .iter()
-            .zip(&span)
-            .map(|(a, s)| (a / s).abs())
-            .fold(0.0, f64::max);
-        let mut t = if dn > 0.1 { 0.1 / dn } else { 1.0 };
-        let mut accepted = None;
-        for _ in 0..30 {
-            let yn: Vec<f64> = (0..d)
-                .map(|k| (y[k] + t * dir[k]).clamp(lo[k], hi[k]))
-                .collect();
-            let (fn_, rn) = phi(&yn, &mut evals);
-            let moved: f64 = yn
-                .iter()
-                .zip(&y)
-                .zip(&g)
-                .map(|((a, b), gg)| (a - b) * gg)
-                .sum();
-            if fn_ <= fy + 1e-4 * moved.min(0.0) && fn_ < fy {
-                accepted = Some((yn, fn_, rn));
-                break;
-            }
-            t *= 0.5;
-        }
+        let Some(dir) = descent_direction(&mut h, &g, &free) else {
+            break;
+        };
+        let accepted = line_search(
+            |y: &[f64]| phi(y, &mut evals),
+            (&y, fy, &g),
+            &dir,
+            first_step(&dir, &span),
+            (&lo, &hi),
+        );
         let Some((yn, fnew, rn)) = accepted else {
             break;
         };
@@ -350,6 +319,74 @@ pub fn polish(p: &dyn Problem, y0: &[f64], start: (f64, f64)) -> (Vec<f64>, f64,
         }
     }
     (best.0, best.1 .0, best.1 .1, evals)
+}
+
+/// `H` back to the identity (the steepest-descent metric).
+fn reset(h: &mut [Vec<f64>]) {
+    for (i, r) in h.iter_mut().enumerate() {
+        r.iter_mut().for_each(|x| *x = 0.0);
+        r[i] = 1.0;
+    }
+}
+
+/// The quasi-Newton direction of [`polish`] if it descends, else (with `H` reset) projected
+/// steepest descent if that does; `None` when neither does (a stationary point of the box).
+fn descent_direction(h: &mut [Vec<f64>], g: &[f64], free: &[bool]) -> Option<Vec<f64>> {
+    let dir = quasi_newton_direction(h, g, free);
+    let slope: f64 = dir.iter().zip(g).map(|(a, b)| a * b).sum();
+    if slope < 0.0 {
+        return Some(dir);
+    }
+    reset(h);
+    let dir: Vec<f64> = (0..g.len())
+        .map(|i| if free[i] { -g[i] } else { 0.0 })
+        .collect();
+    let slope: f64 = dir.iter().zip(g).map(|(a, b)| a * b).sum();
+    (slope < 0.0).then_some(dir)
+}
+
+/// The first trial step along `dir`: at most a tenth of the box along any coordinate.
+fn first_step(dir: &[f64], span: &[f64]) -> f64 {
+    let dn = dir
+        .iter()
+        .zip(span)
+        .map(|(a, s)| (a / s).abs())
+        .fold(0.0, f64::max);
+    if dn > 0.1 {
+        0.1 / dn
+    } else {
+        1.0
+    }
+}
+
+/// Backtracking (halving, at most 30 trials) along `dir` from `y` (penalised objective `fy`,
+/// gradient `g`), each trial clamped into the box, to the first point meeting Armijo's
+/// condition on the projected step that also lowers `fy`: `(point, its objective, its raw
+/// (f, v))`, or `None`.
+fn line_search(
+    mut phi: impl FnMut(&[f64]) -> (f64, (f64, f64)),
+    (y, fy, g): (&[f64], f64, &[f64]),
+    dir: &[f64],
+    mut t: f64,
+    (lo, hi): (&[f64], &[f64]),
+) -> Option<(Vec<f64>, f64, (f64, f64))> {
+    for _ in 0..30 {
+        let yn: Vec<f64> = (0..y.len())
+            .map(|k| (y[k] + t * dir[k]).clamp(lo[k], hi[k]))
+            .collect();
+        let (fn_, rn) = phi(&yn);
+        let moved: f64 = yn
+            .iter()
+            .zip(y)
+            .zip(g)
+            .map(|((a, b), gg)| (a - b) * gg)
+            .sum();
+        if fn_ <= fy + 1e-4 * moved.min(0.0) && fn_ < fy {
+            return Some((yn, fn_, rn));
+        }
+        t *= 0.5;
+    }
+    None
 }
 
 /// `−H g` over the free variables (zero along the others): the projected quasi-Newton

@@ -107,18 +107,7 @@ pub fn quadratic_modes(
     // n × 2m matrix [Re φ | Im φ]: M, C and K applied to all of them in three real
     // products instead of 3m complex matrix-vector products.
     let nm = own.len();
-    let mut vv = DMatrix::<f64>::zeros(n, 2 * nm);
-    for (col, &idx) in own.iter().enumerate() {
-        let v = xs.column(idx);
-        let nv = v.rows(0, n).norm();
-        if !(nv.is_finite() && nv > 0.0) {
-            return Err(EigenError::NoConvergence);
-        }
-        for i in 0..n {
-            vv[(i, col)] = v[i].re / nv;
-            vv[(i, nm + col)] = v[i].im / nv;
-        }
-    }
+    let vv = displacement_halves(&xs, &own, n)?;
     let (mvv, cvv, kvv) = (m * &vv, c * &vv, k * &vv);
     let cplx = |x: &DMatrix<f64>, col: usize| -> Vec<C64> {
         (0..n)
@@ -138,21 +127,7 @@ pub fn quadratic_modes(
         // Two-sided Rayleigh quotient (left = right eigenvector for symmetric M, C, K):
         // the root of φᵀQ(λ)φ = 0 nearest the Schur value sharpens λ.
         let (qa, qb, qc) = (dot(&v, &mv), dot(&v, &cv), dot(&v, &kv));
-        let disc = csqrt(qb * qb - qa * qc * 4.0);
-        let r1 = (-qb + disc) / (qa * 2.0);
-        let r2 = (-qb - disc) / (qa * 2.0);
-        let best = if (r1 - lam).norm() < (r2 - lam).norm() {
-            r1
-        } else {
-            r2
-        };
-        if (best - lam).norm() <= 1e-8 * lam.norm().max(1.0) {
-            lam = if lam.im == 0.0 {
-                C64::new(best.re, 0.0)
-            } else {
-                best
-            };
-        }
+        lam = rayleigh_sharpened(lam, (qa, qb, qc));
         // Residual of the eigenpair, relative to the stiffness scale.
         let r: f64 = (0..n)
             .map(|i| (mv[i] * lam * lam + cv[i] * lam + kv[i]).norm_sqr())
@@ -185,6 +160,50 @@ pub fn quadratic_modes(
         vectors,
         inv_a,
     })
+}
+
+/// The displacement halves `φ` of the state eigenvectors `xs` in columns `own`, each scaled
+/// to unit norm, as the real n × 2m matrix `[Re φ | Im φ]`.
+fn displacement_halves(
+    xs: &DMatrix<C64>,
+    own: &[usize],
+    n: usize,
+) -> Result<DMatrix<f64>, EigenError> {
+    let nm = own.len();
+    let mut vv = DMatrix::<f64>::zeros(n, 2 * nm);
+    for (col, &idx) in own.iter().enumerate() {
+        let v = xs.column(idx);
+        let nv = v.rows(0, n).norm();
+        if !(nv.is_finite() && nv > 0.0) {
+            return Err(EigenError::NoConvergence);
+        }
+        for i in 0..n {
+            vv[(i, col)] = v[i].re / nv;
+            vv[(i, nm + col)] = v[i].im / nv;
+        }
+    }
+    Ok(vv)
+}
+
+/// `lam` moved to the root of `φᵀQ(λ)φ = qa λ² + qb λ + qc = 0` nearest it, when that root
+/// is within 1e-8 (relative) of it; a real `lam` stays real.
+fn rayleigh_sharpened(lam: C64, (qa, qb, qc): (C64, C64, C64)) -> C64 {
+    let disc = csqrt(qb * qb - qa * qc * 4.0);
+    let r1 = (-qb + disc) / (qa * 2.0);
+    let r2 = (-qb - disc) / (qa * 2.0);
+    let best = if (r1 - lam).norm() < (r2 - lam).norm() {
+        r1
+    } else {
+        r2
+    };
+    if !((best - lam).norm() <= 1e-8 * lam.norm().max(1.0)) {
+        return lam;
+    }
+    if lam.im == 0.0 {
+        C64::new(best.re, 0.0)
+    } else {
+        best
+    }
 }
 
 /// The principal square root `√z` in Cartesian form (no trigonometry; the branch that avoids

@@ -64,6 +64,48 @@ struct VarElement {
     s: [f64; 2],
 }
 
+impl VarElement {
+    /// The element's `k + iωc` at `p` (a missing law term is zero).
+    fn impedance(&self, p: &[f64], w: f64) -> C64 {
+        C64::new(
+            self.k.map_or(0.0, |i| p[i]),
+            w * self.c.map_or(0.0, |i| p[i]),
+        )
+    }
+}
+
+/// One frequency and input of the general path: the condensed state `q` it solves to and
+/// the power's scale `ω² a² / 2`.
+struct Tone<'a> {
+    fd: &'a FreqData,
+    u: &'a [C64; 2],
+    q: Vec<C64>,
+    scale: f64,
+}
+
+impl Tone<'_> {
+    /// The power of the counted dampers with fixed `c`, the Hermitian form `s vᴴ Q v` of
+    /// `v = [q; u]`; adds its part `s Q v` of the conjugate gradient to `gq`.
+    fn fixed_dampers(&self, ns: usize, gq: &mut [C64]) -> f64 {
+        let nv = ns + 2;
+        let mut v = self.q.clone();
+        v.push(self.u[0]);
+        v.push(self.u[1]);
+        let mut acc = 0.0;
+        for i in 0..nv {
+            let mut sum = C64::new(0.0, 0.0);
+            for j in 0..nv {
+                sum += self.fd.quad[i * nv + j] * v[j];
+            }
+            acc += (v[i].conj() * sum).re;
+            if i < ns {
+                gq[i] += sum * self.scale;
+            }
+        }
+        self.scale * acc
+    }
+}
+
 struct Counted {
     c: usize,
     class: WeightingClass,
@@ -102,43 +144,9 @@ impl PowerEvaluator {
         // The optimiser's excitations are the floor axes: named inputs move together.
         let rigid = desc.rigid_axes();
         let desc = &rigid;
-        let n = desc.n_dof();
         let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
-        // DOFs touched by what changes.
-        let mut in_s = vec![false; n];
-        for e in &desc.elements {
-            if is_var(e.stiffness()) || is_var(e.damping()) {
-                for (i, _) in &e.dof_row {
-                    in_s[*i] = true;
-                }
-            }
-        }
-        let mut var_masses = Vec::new();
-        for b in &desc.bodies {
-            for (slot, d) in b.dofs.iter().enumerate() {
-                let param = if slot < 2 { Some(b.mass) } else { b.inertia };
-                if let (Some(d), true) = (d, is_var(param)) {
-                    in_s[*d] = true;
-                    var_masses.push((*d, param.unwrap()));
-                }
-            }
-        }
-        // A varying carried mass acts on its carrier's translations.
-        for c in desc.carried.iter().filter(|c| is_var(Some(c.mass))) {
-            let Some(bi) = c.carrier else { continue };
-            for d in desc.bodies[bi].dofs[..2].iter().flatten() {
-                in_s[*d] = true;
-                var_masses.push((*d, c.mass));
-            }
-        }
-        let s_dofs: Vec<usize> = (0..n).filter(|i| in_s[*i]).collect();
-        let h_dofs: Vec<usize> = (0..n).filter(|i| !in_s[*i]).collect();
+        let (s_dofs, h_dofs, var_masses) = touched_dofs(desc, varying);
         let ns = s_dofs.len();
-        let local = |i: usize| s_dofs.iter().position(|x| *x == i);
-        var_masses = var_masses
-            .into_iter()
-            .map(|(d, p)| (local(d).unwrap(), p))
-            .collect();
 
         // Fixed part of the system: every element whose parameters do not change.
         let mut fixed = desc.clone();
@@ -151,22 +159,7 @@ impl PowerEvaluator {
         }
         let sys = LinearSystem::new(&fixed, &pfix);
 
-        let var_elems: Vec<VarElement> = desc
-            .elements
-            .iter()
-            .filter(|e| is_var(e.stiffness()) || is_var(e.damping()))
-            .map(|e| VarElement {
-                name: e.name.clone(),
-                k: e.stiffness(),
-                c: e.damping(),
-                rs: e
-                    .dof_row
-                    .iter()
-                    .map(|(i, c)| (local(*i).unwrap(), *c))
-                    .collect(),
-                s: [e.input_row[0], e.input_row[1]],
-            })
-            .collect();
+        let var_elems = var_elements(desc, varying, &s_dofs);
         let chosen: Vec<&Element> = desc
             .elements
             .iter()
@@ -355,91 +348,33 @@ impl PowerEvaluator {
     }
 
     /// General path: objective, optionally peak travel per varying element and the gradient
-    /// with respect to every parameter (accumulated into `grad`).
+    /// with respect to every parameter (accumulated into `grad`). Per frequency: assemble
+    /// and factorise the condensed dynamic stiffness once; per input, solve for the state,
+    /// add the fixed and the varying dampers' power, record travel, and (if asked) solve
+    /// the adjoint for the gradient.
     fn solve_dynamic(
         &self,
         p: &[f64],
         mut travel: Option<&mut [f64]>,
         mut grad: Option<&mut [f64]>,
     ) -> f64 {
-        let ns = self.ns;
-        let nv = ns + 2;
         let mut total = 0.0;
         for fd in &self.freqs {
-            let w = fd.w;
-            let mut a = fd.zred.clone();
-            for ve in &self.var_elems {
-                let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
-                for &(i, ri) in &ve.rs {
-                    for &(j, rj) in &ve.rs {
-                        a[i * ns + j] += z * (ri * rj);
-                    }
-                }
-            }
-            for &(d, pm) in &self.var_masses {
-                a[d * ns + d] -= C64::new(w * w * p[pm], 0.0);
-            }
-            let scale = 0.5 * w * w * fd.amp * fd.amp;
+            let scale = 0.5 * fd.w * fd.w * fd.amp * fd.amp;
             // One factorisation per frequency: every input and the adjoint reuse it.
-            let lu = SmallLu::new(a, ns);
+            let lu = SmallLu::new(self.dynamic_matrix(fd, p), self.ns);
             for u in &self.inputs {
-                let mut b: Vec<C64> = (0..ns)
-                    .map(|i| fd.fred[2 * i] * u[0] + fd.fred[2 * i + 1] * u[1])
-                    .collect();
-                for ve in &self.var_elems {
-                    let z = C64::new(ve.k.map_or(0.0, |i| p[i]), w * ve.c.map_or(0.0, |i| p[i]));
-                    let su = u[0] * ve.s[0] + u[1] * ve.s[1];
-                    for &(i, ri) in &ve.rs {
-                        b[i] -= z * su * ri;
-                    }
-                }
-                let q = lu.solve(&b);
-                let mut v = q.clone();
-                v.push(u[0]);
-                v.push(u[1]);
-                // Power and its conjugate gradient g = ∂P/∂q̄ (P = s vᴴQv + explicit terms).
-                let mut gq = vec![C64::new(0.0, 0.0); ns];
-                let mut acc = 0.0;
-                for i in 0..nv {
-                    let mut sum = C64::new(0.0, 0.0);
-                    for j in 0..nv {
-                        sum += fd.quad[i * nv + j] * v[j];
-                    }
-                    acc += (v[i].conj() * sum).re;
-                    if i < ns {
-                        gq[i] += sum * scale;
-                    }
-                }
-                total += scale * acc;
-                for (k, cnt) in self.counted.iter().enumerate() {
-                    if !cnt.varying {
-                        continue;
-                    }
-                    let row = &fd.d1[k * ns..(k + 1) * ns];
-                    let mut d = fd.d0[k][0] * u[0] + fd.d0[k][1] * u[1];
-                    for l in 0..ns {
-                        d += row[l] * q[l];
-                    }
-                    let wgt = scale * fd.wsq[k];
-                    total += wgt * p[cnt.c] * d.norm_sqr();
-                    if let Some(g) = grad.as_deref_mut() {
-                        g[cnt.c] += wgt * d.norm_sqr();
-                        for l in 0..ns {
-                            gq[l] += row[l].conj() * d * (wgt * p[cnt.c]);
-                        }
-                    }
-                }
-                let deltas: Vec<C64> = self
-                    .var_elems
-                    .iter()
-                    .map(|ve| {
-                        let mut d = u[0] * ve.s[0] + u[1] * ve.s[1];
-                        for &(i, r) in &ve.rs {
-                            d += q[i] * r;
-                        }
-                        d
-                    })
-                    .collect();
+                let tone = Tone {
+                    fd,
+                    u,
+                    q: lu.solve(&self.load(fd, p, u)),
+                    scale,
+                };
+                // The conjugate gradient g = ∂P/∂q̄ (P = s vᴴQv + explicit terms).
+                let mut gq = vec![C64::new(0.0, 0.0); self.ns];
+                total += tone.fixed_dampers(self.ns, &mut gq);
+                self.varying_dampers(&tone, p, &mut total, &mut gq, grad.as_deref_mut());
+                let deltas = self.deltas(&tone.q, u);
                 if let Some(t) = travel.as_deref_mut() {
                     for (slot, d) in t.iter_mut().zip(&deltas) {
                         self.travel_stat.add(slot, d.norm() * fd.amp);
@@ -448,20 +383,7 @@ impl PowerEvaluator {
                 if let Some(g) = grad.as_deref_mut() {
                     // Adjoint: Zᴴ μ = g; dP/dθ = 2 Re μᴴ (∂b/∂θ − ∂Z/∂θ q).
                     let mu = lu.solve_adjoint(&gq);
-                    for (ve, d) in self.var_elems.iter().zip(&deltas) {
-                        // ∂b − ∂Z q = −∂z · r · Δ for this element.
-                        let mr: C64 = ve.rs.iter().map(|&(i, r)| mu[i].conj() * r).sum();
-                        let base = -(mr * d) * 2.0;
-                        if let Some(k) = ve.k {
-                            g[k] += base.re;
-                        }
-                        if let Some(c) = ve.c {
-                            g[c] += (base * C64::new(0.0, w)).re;
-                        }
-                    }
-                    for &(dd, pm) in &self.var_masses {
-                        g[pm] += (mu[dd].conj() * q[dd] * (2.0 * w * w)).re;
-                    }
+                    self.add_adjoint_gradient(&mu, &tone.q, &deltas, fd.w, g);
                 }
             }
         }
@@ -469,6 +391,106 @@ impl PowerEvaluator {
             self.travel_stat.finish(t);
         }
         total
+    }
+
+    /// The condensed dynamic stiffness `Z(ω)` at `p`: the fixed part with the varying
+    /// elements' `k + iωc` and the varying masses' `−ω² m` added, ns × ns row-major.
+    fn dynamic_matrix(&self, fd: &FreqData, p: &[f64]) -> Vec<C64> {
+        let ns = self.ns;
+        let w = fd.w;
+        let mut a = fd.zred.clone();
+        for ve in &self.var_elems {
+            let z = ve.impedance(p, w);
+            for &(i, ri) in &ve.rs {
+                for &(j, rj) in &ve.rs {
+                    a[i * ns + j] += z * (ri * rj);
+                }
+            }
+        }
+        for &(d, pm) in &self.var_masses {
+            a[d * ns + d] -= C64::new(w * w * p[pm], 0.0);
+        }
+        a
+    }
+
+    /// The condensed load of input `u`: the fixed part's and each varying element's pull
+    /// of the moving floor, `−z · (s·u) · r`.
+    fn load(&self, fd: &FreqData, p: &[f64], u: &[C64; 2]) -> Vec<C64> {
+        let mut b: Vec<C64> = (0..self.ns)
+            .map(|i| fd.fred[2 * i] * u[0] + fd.fred[2 * i + 1] * u[1])
+            .collect();
+        for ve in &self.var_elems {
+            let z = ve.impedance(p, fd.w);
+            let su = u[0] * ve.s[0] + u[1] * ve.s[1];
+            for &(i, ri) in &ve.rs {
+                b[i] -= z * su * ri;
+            }
+        }
+        b
+    }
+
+    /// Add the power of the counted dampers whose `c` varies to `total`, their part of the
+    /// conjugate gradient to `gq`, and (if asked) `∂P/∂c` to `grad`.
+    fn varying_dampers(
+        &self,
+        tone: &Tone,
+        p: &[f64],
+        total: &mut f64,
+        gq: &mut [C64],
+        mut grad: Option<&mut [f64]>,
+    ) {
+        let (fd, u, q, ns) = (tone.fd, tone.u, &tone.q, self.ns);
+        for (k, cnt) in self.counted.iter().enumerate() {
+            if !cnt.varying {
+                continue;
+            }
+            let row = &fd.d1[k * ns..(k + 1) * ns];
+            let mut d = fd.d0[k][0] * u[0] + fd.d0[k][1] * u[1];
+            for l in 0..ns {
+                d += row[l] * q[l];
+            }
+            let wgt = tone.scale * fd.wsq[k];
+            *total += wgt * p[cnt.c] * d.norm_sqr();
+            if let Some(g) = grad.as_deref_mut() {
+                g[cnt.c] += wgt * d.norm_sqr();
+                for l in 0..ns {
+                    gq[l] += row[l].conj() * d * (wgt * p[cnt.c]);
+                }
+            }
+        }
+    }
+
+    /// Each varying element's displacement `Δ = s·u + r·q` (complex amplitude).
+    fn deltas(&self, q: &[C64], u: &[C64; 2]) -> Vec<C64> {
+        self.var_elems
+            .iter()
+            .map(|ve| {
+                let mut d = u[0] * ve.s[0] + u[1] * ve.s[1];
+                for &(i, r) in &ve.rs {
+                    d += q[i] * r;
+                }
+                d
+            })
+            .collect()
+    }
+
+    /// Add `dP/dθ = 2 Re μᴴ (∂b/∂θ − ∂Z/∂θ q)` of every varying parameter to `g`, from the
+    /// adjoint solution `mu`.
+    fn add_adjoint_gradient(&self, mu: &[C64], q: &[C64], deltas: &[C64], w: f64, g: &mut [f64]) {
+        for (ve, d) in self.var_elems.iter().zip(deltas) {
+            // ∂b − ∂Z q = −∂z · r · Δ for this element.
+            let mr: C64 = ve.rs.iter().map(|&(i, r)| mu[i].conj() * r).sum();
+            let base = -(mr * d) * 2.0;
+            if let Some(k) = ve.k {
+                g[k] += base.re;
+            }
+            if let Some(c) = ve.c {
+                g[c] += (base * C64::new(0.0, w)).re;
+            }
+        }
+        for &(dd, pm) in &self.var_masses {
+            g[pm] += (mu[dd].conj() * q[dd] * (2.0 * w * w)).re;
+        }
     }
 
     /// Number of condensed DOFs solved per frequency.
@@ -496,6 +518,65 @@ impl PowerEvaluator {
             _ => self.solve_dynamic(p, travel, None),
         }
     }
+}
+
+/// The DOFs touched by what changes (`s`, condensed onto) and the rest (`h`, condensed
+/// out), with every varying mass as `(local s DOF, parameter)`: a body's mass on its
+/// translations, its inertia on its rotation, a carried mass on its carrier's translations.
+fn touched_dofs(
+    desc: &ModelDescription,
+    varying: &[usize],
+) -> (Vec<usize>, Vec<usize>, Vec<(usize, usize)>) {
+    let n = desc.n_dof();
+    let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
+    let mut in_s = vec![false; n];
+    for e in &desc.elements {
+        if is_var(e.stiffness()) || is_var(e.damping()) {
+            for (i, _) in &e.dof_row {
+                in_s[*i] = true;
+            }
+        }
+    }
+    let mut var_masses = Vec::new();
+    for b in &desc.bodies {
+        for (slot, d) in b.dofs.iter().enumerate() {
+            let param = if slot < 2 { Some(b.mass) } else { b.inertia };
+            if let (Some(d), true) = (d, is_var(param)) {
+                in_s[*d] = true;
+                var_masses.push((*d, param.unwrap()));
+            }
+        }
+    }
+    // A varying carried mass acts on its carrier's translations.
+    for c in desc.carried.iter().filter(|c| is_var(Some(c.mass))) {
+        let Some(bi) = c.carrier else { continue };
+        for d in desc.bodies[bi].dofs[..2].iter().flatten() {
+            in_s[*d] = true;
+            var_masses.push((*d, c.mass));
+        }
+    }
+    let s_dofs: Vec<usize> = (0..n).filter(|i| in_s[*i]).collect();
+    let h_dofs: Vec<usize> = (0..n).filter(|i| !in_s[*i]).collect();
+    let local = |i: usize| s_dofs.iter().position(|x| *x == i).unwrap();
+    let var_masses = var_masses.into_iter().map(|(d, p)| (local(d), p)).collect();
+    (s_dofs, h_dofs, var_masses)
+}
+
+/// The elements whose stiffness or damping varies, with their rows on the local `s` DOFs.
+fn var_elements(desc: &ModelDescription, varying: &[usize], s_dofs: &[usize]) -> Vec<VarElement> {
+    let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
+    let local = |i: usize| s_dofs.iter().position(|x| *x == i).unwrap();
+    desc.elements
+        .iter()
+        .filter(|e| is_var(e.stiffness()) || is_var(e.damping()))
+        .map(|e| VarElement {
+            name: e.name.clone(),
+            k: e.stiffness(),
+            c: e.damping(),
+            rs: e.dof_row.iter().map(|(i, c)| (local(*i), *c)).collect(),
+            s: [e.input_row[0], e.input_row[1]],
+        })
+        .collect()
 }
 
 #[path = "evaluator_random.rs"]
