@@ -1,23 +1,31 @@
 //! House rules that keep the code readable for a newcomer (docs/architecture.md, "House
-//! rules"): no hand-written source file over 800 lines and no function over 150 lines.
-//! Generated code (`crates/seatdyn-models/src/generated/`) and the tests are exempt.
+//! rules", invariant (h)): no hand-written source file over 600 lines and no function over
+//! 100 lines (issue 21's "done when"). The scanned folders are `crates/*/src`, `src/`,
+//! `xtask/src` and `python/src` (the Python package is not a workspace member, but it is
+//! hand-written code and is read as text). Generated code
+//! (`crates/seatdyn-models/src/generated/`) and the tests are exempt.
 
 use seatdyn_suite::root;
 use std::path::{Path, PathBuf};
 
 /// The longest a hand-written source file may be, in lines.
-const MAX_FILE_LINES: usize = 800;
+const MAX_FILE_LINES: usize = 600;
 /// The longest a function may be, in lines from its `fn` line to its closing brace.
-const MAX_FN_LINES: usize = 150;
+const MAX_FN_LINES: usize = 100;
 
 /// Functions known to be longer than the limit, as `path::name`, to be split (none now).
 /// Shrink this list; never grow it.
 const KNOWN_LONG_FUNCTIONS: &[&str] = &[];
 
-/// Every hand-written `.rs` file under the source folders, sorted.
+/// Every hand-written `.rs` file under the source folders (`src/`, `xtask/src`, `python/src`
+/// and each crate's `src/`), sorted.
 fn sources() -> Vec<PathBuf> {
     let root = root();
-    let mut dirs = vec![root.join("src"), root.join("xtask/src")];
+    let mut dirs = vec![
+        root.join("src"),
+        root.join("xtask/src"),
+        root.join("python/src"),
+    ];
     for e in std::fs::read_dir(root.join("crates")).unwrap().flatten() {
         dirs.push(e.path().join("src"));
     }
@@ -155,7 +163,7 @@ fn functions(text: &str) -> Vec<(String, usize, usize)> {
 }
 
 #[test]
-fn no_source_file_over_800_lines() {
+fn no_source_file_over_600_lines() {
     let long: Vec<String> = sources()
         .iter()
         .filter_map(|p| {
@@ -171,7 +179,7 @@ fn no_source_file_over_800_lines() {
 }
 
 #[test]
-fn no_function_over_150_lines() {
+fn no_function_over_100_lines() {
     let mut long = Vec::new();
     let mut known_seen = Vec::new();
     for p in sources() {
@@ -254,14 +262,17 @@ fn unsafe_code_is_forbidden_but_in_the_runtime_kernels() {
 
 /// Guard rail (issue 21 item 2): a library crate's failures are its error type, which says
 /// what kind of failure it is (an option, a spec, the numerics), never a bare `String`. Only
-/// the front ends (the CLI, which prints, and xtask) may speak `Result<_, String>`.
+/// the front ends (the CLI, which prints; the Python package, which raises the message as a
+/// `ValueError`; and xtask) may speak `Result<_, String>`.
 #[test]
 fn no_string_errors_outside_the_front_ends() {
     let found: Vec<String> = sources()
         .iter()
         .filter(|p| {
             let s = shown(p);
-            !s.starts_with("crates/seatdyn-cli/") && !s.starts_with("xtask/")
+            !s.starts_with("crates/seatdyn-cli/")
+                && !s.starts_with("python/src/")
+                && !s.starts_with("xtask/")
         })
         .flat_map(|p| {
             let text = std::fs::read_to_string(p).unwrap();

@@ -2,7 +2,7 @@
 //! CLI's `modes` and `power`).
 
 use crate::app_err;
-use numpy::IntoPyArray;
+use numpy::{Complex64, IntoPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use seatdyn_app::optimize::thesis_grid;
@@ -93,5 +93,31 @@ pub fn power<'py>(
         body.set_item(n, v)?;
     }
     d.set_item("per_body_w", body)?;
+    Ok(d)
+}
+
+/// Poles, transmission zeros and gain, as `seatdyn tf --json`: `poles`, `zeros` (complex
+/// arrays), `gain`, `gain_log10`, and `numerator`/`denominator` when the result has them.
+pub fn tf<'py>(
+    py: Python<'py>,
+    s: &seatdyn_app::Session,
+    req: &seatdyn_app::tf::Request,
+) -> PyResult<Bound<'py, PyDict>> {
+    let t = py
+        .detach(|| seatdyn_app::tf::run(s, req))
+        .map_err(app_err)?;
+    let c = |v: &[(f64, f64)]| -> Vec<Complex64> {
+        v.iter().map(|&(re, im)| Complex64::new(re, im)).collect()
+    };
+    let d = PyDict::new(py);
+    d.set_item("poles", c(&t.poles).into_pyarray(py))?;
+    d.set_item("zeros", c(&t.zeros).into_pyarray(py))?;
+    // A gain beyond double precision is inf here; gain_log10 is always its size.
+    d.set_item("gain", t.tf.gain.value())?;
+    d.set_item("gain_log10", t.gain_log10)?;
+    if let (Some(num), Some(den)) = (t.tf.numerator(), t.tf.denominator()) {
+        d.set_item("numerator", num.into_pyarray(py))?;
+        d.set_item("denominator", den.into_pyarray(py))?;
+    }
     Ok(d)
 }

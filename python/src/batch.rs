@@ -3,7 +3,7 @@
 //! and checked exactly as a single call builds it from keywords, and goes through the same
 //! runtime function, so every number equals the per-call one bit for bit.
 
-use crate::{analyses, app_msg, err, param_index, ride, Model};
+use crate::{analyses, app_msg, err, excite, param_index, ride, Model};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -193,6 +193,42 @@ impl Model {
         };
         let d = m.designs(py, rows)?;
         ride_columns(py, &m.desc, &m.values, &d, &road)
+    }
+    /// `Model.sweep`'s analysis `fn` ("power" or "ride", its options taken from `o`) of
+    /// every row: a dict of numpy arrays, one per scalar of the result.
+    pub fn sweep_rows<'py>(
+        &self,
+        py: Python<'py>,
+        rows: Rows<'_, 'py>,
+        r#fn: &str,
+        o: &Options<'_, 'py>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let out = PyDict::new(py);
+        match r#fn {
+            "power" => {
+                let excitation: Option<String> = o.take("excitation", None)?;
+                let input: Option<String> = o.take("input", None)?;
+                let input = excite::tone(py, "sweep", excitation.as_deref(), input.as_deref())?;
+                let freq = o.take_any("freq_hz")?;
+                let weighted = o.take("weighted", false)?;
+                let dampers: String = o.take("dampers", "thesis".to_string())?;
+                o.finish()?;
+                let t = self.power_rows(py, rows, &input, freq.as_ref(), weighted, &dampers)?;
+                out.set_item("total_w", t)?;
+            }
+            "ride" => {
+                let excitation: Option<String> = o.take("excitation", None)?;
+                let road: Option<String> = o.take("road", None)?;
+                let speed: Option<f64> = o.take("speed_kmh", None)?;
+                let (road, speed) =
+                    excite::road(py, excitation.as_deref(), road.as_deref(), speed)?;
+                let vehicle = o.take("vehicle", true)?;
+                o.finish()?;
+                return self.ride_rows(py, rows, &road, speed, vehicle);
+            }
+            other => return Err(err(format!("fn `{other}`: expected \"power\" or \"ride\""))),
+        }
+        Ok(out)
     }
 }
 

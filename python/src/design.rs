@@ -62,7 +62,10 @@ pub fn optimize<'py>(
     d.set_item("peak_travel_m", named(py, &o.peak_travel_m)?)?;
     let base_sag = named(py, &o.baseline_static_deflection_m)?;
     d.set_item("baseline_static_deflection_m", base_sag)?;
-    d.set_item("baseline_peak_travel_m", named(py, &o.baseline_peak_travel_m)?)?;
+    d.set_item(
+        "baseline_peak_travel_m",
+        named(py, &o.baseline_peak_travel_m)?,
+    )?;
     d.set_item("baseline_feasible", o.baseline_feasible)?;
     for (key, list) in [
         ("sensitivity_baseline", &o.sensitivity_baseline),

@@ -8,7 +8,6 @@
 
 use numpy::ndarray::Array2;
 use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use seatdyn_core::ModelDescription;
@@ -16,16 +15,16 @@ use seatdyn_core::ModelDescription;
 mod analyses;
 mod batch;
 mod design;
+mod errors;
 mod excite;
+mod model;
 mod ride;
 mod simulate;
 mod source;
 
+use errors::{app_err, app_msg, err};
+use model::param_index;
 use source::Source;
-
-fn err(msg: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(msg.to_string())
-}
 
 /// A matrix the application layer gives as rows, as a 2-D numpy array.
 fn rows<'py>(py: Python<'py>, m: &[Vec<f64>]) -> Bound<'py, PyArray2<f64>> {
@@ -44,86 +43,6 @@ struct Model {
     overrides: Vec<(String, f64)>,
     /// The spec's defaults with the overrides: the values every call starts from.
     values: Vec<f64>,
-}
-
-/// An application-layer error as Python reads it: the option named as the keyword
-/// (`freq_hz`, `input`, `dampers`, a parameter) instead of the CLI's flag.
-pub(crate) fn app_err(e: seatdyn_app::Error) -> PyErr {
-    err(app_msg(e))
-}
-
-/// [`app_err`]'s message.
-pub(crate) fn app_msg(e: seatdyn_app::Error) -> String {
-    let m = e.to_string();
-    match e.option_name() {
-        Some("--param") => m
-            .replacen("--param: ", "", 1)
-            .replacen("--param ", "parameter ", 1),
-        Some("--freq") => m.replacen("--freq", "freq_hz", 1),
-        Some(o) => m.replacen(o, &o.trim_start_matches('-').replace('-', "_"), 1),
-        None => m,
-    }
-}
-
-/// The index of parameter `name` of `desc`, or the error `seatdyn --param` gives.
-fn param_index(desc: &ModelDescription, name: &str) -> Result<usize, String> {
-    desc.param_index(name)
-        .ok_or_else(|| format!("model `{}` has no parameter `{name}`", desc.name))
-}
-
-/// Parameter values with overrides, each checked as `seatdyn --param` checks it (the
-/// application layer's one check), and the model well posed at them.
-fn with_overrides(
-    desc: &ModelDescription,
-    base: &[f64],
-    ov: &[(String, f64)],
-) -> PyResult<Vec<f64>> {
-    let mut p = base.to_vec();
-    for (name, x) in ov {
-        seatdyn_app::session::set_param(desc, &mut p, name, *x, &x.to_string()).map_err(app_err)?;
-    }
-    seatdyn_app::session::well_posed(desc, &p).map_err(app_err)?;
-    Ok(p)
-}
-
-impl Model {
-    fn new(
-        desc: ModelDescription,
-        source: Source,
-        overrides: Vec<(String, f64)>,
-    ) -> PyResult<Self> {
-        let values = with_overrides(&desc, &desc.defaults(), &overrides)?;
-        Ok(Model {
-            desc,
-            source,
-            overrides,
-            values,
-        })
-    }
-
-    /// Keyword overrides as (name, value) pairs, each checked as `seatdyn --param` checks it.
-    fn overrides(&self, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<(String, f64)>> {
-        let mut out = Vec::new();
-        for (k, v) in kw.into_iter().flat_map(|kw| kw.iter()) {
-            let name: String = k.extract()?;
-            let x: f64 = v
-                .extract()
-                .map_err(|_| err(format!("parameter {name}: not a number")))?;
-            out.push((name, x));
-        }
-        Ok(out)
-    }
-
-    /// The parameter vector: the model's values with keyword overrides (SI), checked as
-    /// `seatdyn --param` checks them.
-    fn params(&self, kw: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<f64>> {
-        with_overrides(&self.desc, &self.values, &self.overrides(kw)?)
-    }
-
-    /// The application layer's view of this model at `p`.
-    fn session(&self, p: Vec<f64>) -> seatdyn_app::Session {
-        seatdyn_app::Session::of(self.desc.clone(), p)
-    }
 }
 
 #[pymethods]
@@ -359,24 +278,7 @@ impl Model {
             output: output.to_string(),
             coefficients: false,
         };
-        let s = self.session(self.params(params)?);
-        let t = py
-            .detach(|| seatdyn_app::tf::run(&s, &req))
-            .map_err(app_err)?;
-        let c = |v: &[(f64, f64)]| -> Vec<Complex64> {
-            v.iter().map(|&(re, im)| Complex64::new(re, im)).collect()
-        };
-        let d = PyDict::new(py);
-        d.set_item("poles", c(&t.poles).into_pyarray(py))?;
-        d.set_item("zeros", c(&t.zeros).into_pyarray(py))?;
-        // A gain beyond double precision is inf here; gain_log10 is always its size.
-        d.set_item("gain", t.tf.gain.value())?;
-        d.set_item("gain_log10", t.gain_log10)?;
-        if let (Some(num), Some(den)) = (t.tf.numerator(), t.tf.denominator()) {
-            d.set_item("numerator", num.into_pyarray(py))?;
-            d.set_item("denominator", den.into_pyarray(py))?;
-        }
-        Ok(d)
+        analyses::tf(py, &self.session(self.params(params)?), &req)
     }
 
     /// The ride on an ISO 8608 road (`seatdyn ride --excitation road:CLASS:KMH
@@ -510,32 +412,7 @@ impl Model {
             names,
             row_offset,
         };
-        let out = PyDict::new(py);
-        match r#fn {
-            "power" => {
-                let excitation: Option<String> = o.take("excitation", None)?;
-                let input: Option<String> = o.take("input", None)?;
-                let input = excite::tone(py, "sweep", excitation.as_deref(), input.as_deref())?;
-                let freq = o.take_any("freq_hz")?;
-                let weighted = o.take("weighted", false)?;
-                let dampers: String = o.take("dampers", "thesis".to_string())?;
-                o.finish()?;
-                let t = self.power_rows(py, rows, &input, freq.as_ref(), weighted, &dampers)?;
-                out.set_item("total_w", t)?;
-            }
-            "ride" => {
-                let excitation: Option<String> = o.take("excitation", None)?;
-                let road: Option<String> = o.take("road", None)?;
-                let speed: Option<f64> = o.take("speed_kmh", None)?;
-                let (road, speed) =
-                    excite::road(py, excitation.as_deref(), road.as_deref(), speed)?;
-                let vehicle = o.take("vehicle", true)?;
-                o.finish()?;
-                return self.ride_rows(py, rows, &road, speed, vehicle);
-            }
-            other => return Err(err(format!("fn `{other}`: expected \"power\" or \"ride\""))),
-        }
-        Ok(out)
+        self.sweep_rows(py, rows, r#fn, &o)
     }
 
     /// The current parameter values (the spec's defaults with `with_params` overrides).
@@ -607,19 +484,6 @@ impl Model {
             self.desc.name,
             self.desc.n_dof()
         )
-    }
-}
-
-impl Model {
-    /// This model composed with the built-in quarter car, with the same overrides (those
-    /// the composed model has: the seat's).
-    fn on_quarter_car(&self, py: Python<'_>) -> PyResult<Model> {
-        let desc = py
-            .detach(|| self.source.on_quarter_car())
-            .map_err(err)?
-            .desc;
-        let ov = self.overrides.clone();
-        Model::new(desc, self.source.clone(), ov)
     }
 }
 
