@@ -78,6 +78,11 @@ const CASES: &[(&str, &str, &str)] = &[
         "stiffness",
     ),
     (
+        "bushing-isotropic-and-per-axis",
+        "parts/bushing-isotropic-and-per-axis.yaml:10:",
+        "bushing `mount`: give either the isotropic value or `kz`, not both",
+    ),
+    (
         "rotation-on-point-mass",
         "parts/rotation-on-point-mass.yaml:10:",
         "a point mass has no rotation",
