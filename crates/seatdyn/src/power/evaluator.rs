@@ -130,7 +130,7 @@ struct FreqData {
 
 #[path = "evaluator_setup.rs"]
 mod setup;
-use setup::{condensed_statics, freq_data, Partition};
+use setup::{condensed_statics, freq_data, touched_dofs, var_elements, Partition};
 
 impl PowerEvaluator {
     /// Precompute for `varying` parameters (indices) around `base`, on grid `freq_hz`.
@@ -518,65 +518,6 @@ impl PowerEvaluator {
             _ => self.solve_dynamic(p, travel, None),
         }
     }
-}
-
-/// The DOFs touched by what changes (`s`, condensed onto) and the rest (`h`, condensed
-/// out), with every varying mass as `(local s DOF, parameter)`: a body's mass on its
-/// translations, its inertia on its rotation, a carried mass on its carrier's translations.
-fn touched_dofs(
-    desc: &ModelDescription,
-    varying: &[usize],
-) -> (Vec<usize>, Vec<usize>, Vec<(usize, usize)>) {
-    let n = desc.n_dof();
-    let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
-    let mut in_s = vec![false; n];
-    for e in &desc.elements {
-        if is_var(e.stiffness()) || is_var(e.damping()) {
-            for (i, _) in &e.dof_row {
-                in_s[*i] = true;
-            }
-        }
-    }
-    let mut var_masses = Vec::new();
-    for b in &desc.bodies {
-        for (slot, d) in b.dofs.iter().enumerate() {
-            let param = if slot < 2 { Some(b.mass) } else { b.inertia };
-            if let (Some(d), true) = (d, is_var(param)) {
-                in_s[*d] = true;
-                var_masses.push((*d, param.unwrap()));
-            }
-        }
-    }
-    // A varying carried mass acts on its carrier's translations.
-    for c in desc.carried.iter().filter(|c| is_var(Some(c.mass))) {
-        let Some(bi) = c.carrier else { continue };
-        for d in desc.bodies[bi].dofs[..2].iter().flatten() {
-            in_s[*d] = true;
-            var_masses.push((*d, c.mass));
-        }
-    }
-    let s_dofs: Vec<usize> = (0..n).filter(|i| in_s[*i]).collect();
-    let h_dofs: Vec<usize> = (0..n).filter(|i| !in_s[*i]).collect();
-    let local = |i: usize| s_dofs.iter().position(|x| *x == i).unwrap();
-    let var_masses = var_masses.into_iter().map(|(d, p)| (local(d), p)).collect();
-    (s_dofs, h_dofs, var_masses)
-}
-
-/// The elements whose stiffness or damping varies, with their rows on the local `s` DOFs.
-fn var_elements(desc: &ModelDescription, varying: &[usize], s_dofs: &[usize]) -> Vec<VarElement> {
-    let is_var = |i: Option<usize>| i.is_some_and(|i| varying.contains(&i));
-    let local = |i: usize| s_dofs.iter().position(|x| *x == i).unwrap();
-    desc.elements
-        .iter()
-        .filter(|e| is_var(e.stiffness()) || is_var(e.damping()))
-        .map(|e| VarElement {
-            name: e.name.clone(),
-            k: e.stiffness(),
-            c: e.damping(),
-            rs: e.dof_row.iter().map(|(i, c)| (local(*i), *c)).collect(),
-            s: [e.input_row[0], e.input_row[1]],
-        })
-        .collect()
 }
 
 #[path = "evaluator_random.rs"]
