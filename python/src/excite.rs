@@ -17,6 +17,20 @@ fn warn(py: Python<'_>, old: &str, new: &str) -> PyResult<()> {
     PyErr::warn(py, py.get_type::<PyDeprecationWarning>().as_any(), &msg, 1)
 }
 
+/// `limits=` as `--limit` reads them: metres (`static_m=`), the deprecated millimetre
+/// spelling with a `DeprecationWarning` naming the new one.
+pub fn limits(py: Python<'_>, limits: &[String]) -> PyResult<()> {
+    let mut notes = Vec::new();
+    for l in limits {
+        seatdyn_app::options::limit(l, &mut notes).map_err(app_err)?;
+    }
+    for n in notes {
+        let msg = CString::new(n).map_err(|e| crate::err(e.to_string()))?;
+        PyErr::warn(py, py.get_type::<PyDeprecationWarning>().as_any(), &msg, 1)?;
+    }
+    Ok(())
+}
+
 /// The tone amplitude of `power`/`optimize`: `excitation=` or the deprecated `input=`.
 pub fn tone(
     py: Python<'_>,

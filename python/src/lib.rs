@@ -246,6 +246,7 @@ impl Model {
         params: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let input = excite::tone(py, "sweep", excitation, input)?;
+        excite::limits(py, &limits)?;
         let s = self.session(self.params(params)?);
         let req = seatdyn_app::sweep::Request {
             input,

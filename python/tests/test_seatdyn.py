@@ -303,3 +303,15 @@ def test_simulate_is_the_cli_simulate(large_motion):
         m.simulate("sine:1:1", duration_s=0.0)
     with pytest.raises(ValueError, match="frequency \\(Hz\\) must be finite and positive"):
         m.simulate("sine:0:1")
+
+
+def test_design_sweep_limits_are_metres_and_the_old_millimetres_warn():
+    m = seatdyn.load("case2-21")
+    new = m.design_sweep(samples=64, excitation="acceleration:1",
+                         limits=["cushion.cv1:static_m=0.06"])
+    with pytest.warns(DeprecationWarning, match="static_m=0.06"):
+        old = m.design_sweep(samples=64, excitation="acceleration:1",
+                             limits=["cushion.cv1:static=60"])
+    assert _without_clock(old) == _without_clock(new)
+    with pytest.raises(ValueError, match=r"\[0, 1\) m"):
+        m.design_sweep(samples=64, limits=["cushion.cv1:static_m=60"])
