@@ -12,8 +12,9 @@
 //!   `transfer`) are one layer, `linear`, as they will be one folder. The graph of these
 //!   modules must have no cycle. Test code (`#[cfg(test)]` modules, `*_tests.rs` files) is
 //!   not part of the layering.
-//! - Files of the runtime crates are at most 600 lines (the stricter limit of issue 21),
-//!   but for the kernels another owner is splitting (`PENDING_SPLIT`).
+//! - Standard gravity is written once (`seatdyn_signal::STANDARD_GRAVITY`); every other name
+//!   for it re-exports that constant. (The 600-line bound on files is `tests/house_rules.rs`'s,
+//!   for every hand-written file.)
 
 use seatdyn_suite::root;
 use std::collections::{BTreeMap, BTreeSet};
@@ -28,23 +29,6 @@ const LEAVES: &[(&str, &[&str])] = &[
 
 /// The flat linear kernels: one layer.
 const LINEAR: &[&str] = &["system", "frf", "eig", "modes", "transfer"];
-
-/// The longest a runtime source file may be, in lines.
-const MAX_RUNTIME_FILE_LINES: usize = 600;
-
-/// The linear and vector kernels, rewritten under issue 21 item 4 (duplicate kernels
-/// deleted, the 0.3 ms frequency response) and exempt until that work lands: path
-/// prefixes under `crates/seatdyn/src`. Of these only `power/evaluator.rs` (665) is over
-/// the limit today. Shrink this list; never grow it.
-const PENDING_SPLIT: &[&str] = &[
-    "frf",
-    "eig",
-    "modes",
-    "system.rs",
-    "transfer.rs",
-    "power/evaluator.rs",
-    "power/lanes",
-];
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap().flatten() {
@@ -446,42 +430,6 @@ fn the_manifest_reader_sees_dependencies() {
 }
 
 #[test]
-fn runtime_files_are_at_most_600_lines() {
-    let mut long = Vec::new();
-    for krate in ["seatdyn", "seatdyn-signal", "seatdyn-design", "seatdyn-rng"] {
-        let src = root().join("crates").join(krate).join("src");
-        let mut files = Vec::new();
-        rust_files(&src, &mut files);
-        for f in files {
-            let rel = f
-                .strip_prefix(&src)
-                .unwrap()
-                .to_string_lossy()
-                .replace('\\', "/");
-            if krate == "seatdyn" && PENDING_SPLIT.iter().any(|p| rel.starts_with(p)) {
-                continue;
-            }
-            let n = std::fs::read_to_string(&f).unwrap().lines().count();
-            if n > MAX_RUNTIME_FILE_LINES {
-                long.push(format!("crates/{krate}/src/{rel}: {n} lines"));
-            }
-        }
-    }
-    assert!(
-        long.is_empty(),
-        "over {MAX_RUNTIME_FILE_LINES} lines (split by concern): {long:#?}"
-    );
-}
-
-/// Copies of standard gravity still written out, by their owners' files: each is to become
-/// `pub use seatdyn_signal::STANDARD_GRAVITY` (as `G` for the power). Shrink this list;
-/// never grow it.
-const GRAVITY_COPIES_PENDING: &[&str] = &[
-    "crates/seatdyn/src/statics/mod.rs",
-    "crates/seatdyn/src/power/evaluator.rs",
-];
-
-#[test]
 fn standard_gravity_is_written_once() {
     let one = "crates/seatdyn-signal/src/lib.rs";
     let mut copies = Vec::new();
@@ -495,10 +443,7 @@ fn standard_gravity_is_written_once() {
                 .to_string_lossy()
                 .replace('\\', "/");
             let code = library_part(&without_comments(&std::fs::read_to_string(&f).unwrap()));
-            if code.contains("9.80665")
-                && shown != one
-                && !GRAVITY_COPIES_PENDING.contains(&shown.as_str())
-            {
+            if code.contains("9.80665") && shown != one {
                 copies.push(shown);
             }
         }
@@ -507,7 +452,7 @@ fn standard_gravity_is_written_once() {
         copies.is_empty(),
         "standard gravity written out again (use seatdyn_signal::STANDARD_GRAVITY): {copies:?}"
     );
-    // The pending copies hold the same value meanwhile.
+    // Every name it goes by is the one constant.
     assert_eq!(seatdyn::STANDARD_GRAVITY, 9.80665);
     assert_eq!(
         seatdyn::statics::STANDARD_GRAVITY,

@@ -39,8 +39,8 @@ struct Statics {
     mass_z: Vec<Option<usize>>,
 }
 
-/// Standard gravity (m/s²) for static sag.
-pub const G: f64 = 9.80665;
+/// Standard gravity (m/s²) for static sag: the one constant of the signal crate.
+pub use seatdyn_signal::STANDARD_GRAVITY as G;
 
 /// What one design evaluation yields beyond the objective.
 #[derive(Clone, Debug, PartialEq)]

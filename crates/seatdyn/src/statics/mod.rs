@@ -24,8 +24,8 @@ mod solve;
 pub use linear::linearise;
 pub use solve::{residual, solve, Equilibrium};
 
-/// Standard gravity (m/s²), ISO 80000-3.
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// Standard gravity (m/s²), ISO 80000-3: the one constant of the signal crate.
+pub use seatdyn_signal::STANDARD_GRAVITY;
 
 /// Offsets and coefficients below this are the rounding of exact zeros (coincident points,
 /// cos 90°), as in the derivation.
