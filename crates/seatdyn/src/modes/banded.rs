@@ -213,7 +213,11 @@ mod tests {
         let d = seatdyn_models::case3_21::description();
         let sys = LinearSystem::new(&d, &d.defaults());
         let (kl, ku) = bandwidth(&sys);
-        assert!(kl * (kl + ku + 1) > sys.n, "case3-21: kl = {kl}, ku = {ku}");
+        assert!(
+            kl * (kl + ku + 1) > sys.n,
+            "{}: kl = {kl}, ku = {ku}",
+            d.name
+        );
         assert!(band_if_it_pays(&sys).is_none());
     }
 }
