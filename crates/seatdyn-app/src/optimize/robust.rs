@@ -99,10 +99,8 @@ struct Excitation {
 fn road_case(desc: &seatdyn_core::ModelDescription, road: &str) -> Result<RoadCase> {
     const OPTION: &str = "--also-excitation";
     let bad = |m: String| Error::option(OPTION, format!("{OPTION} road:{road}: {m}"));
+    // `road:` parses as a road or not at all.
     let ex = crate::excitation::Targeted::parse_as(OPTION, &format!("road:{road}"))?;
-    if !matches!(ex.excitation, crate::excitation::Excitation::Road { .. }) {
-        return Err(bad("expected road:CLASS:KMH, e.g. road:C:60".into()));
-    }
     let spectrum = crate::power::mean::spectrum(desc, &[ex], [0.0, 1.0], &[])?;
     let band = Band::new(ROAD_BAND_HZ.0, ROAD_BAND_HZ.1).map_err(analysis)?;
     let band = spectrum.clip(band).map_err(|e| bad(e.to_string()))?;
