@@ -10,9 +10,16 @@ use pyo3::prelude::*;
 use seatdyn_app::excitation::{Excitation, RoadProfile};
 use std::ffi::CString;
 
-/// One `DeprecationWarning` (`stacklevel=1`: the caller's line).
+/// One `DeprecationWarning` naming the new spelling (`stacklevel=1`: the caller's line).
 fn warn(py: Python<'_>, old: &str, new: &str) -> PyResult<()> {
-    let msg = format!("{old} is deprecated and goes in the next release; write {new}");
+    deprecation(
+        py,
+        &format!("{old} is deprecated and goes in the next release; write {new}"),
+    )
+}
+
+/// One `DeprecationWarning` with `msg` as written (the app's notes say it whole).
+fn deprecation(py: Python<'_>, msg: &str) -> PyResult<()> {
     let msg = CString::new(msg).map_err(|e| crate::err(e.to_string()))?;
     PyErr::warn(py, py.get_type::<PyDeprecationWarning>().as_any(), &msg, 1)
 }
@@ -24,11 +31,7 @@ pub fn limits(py: Python<'_>, limits: &[String]) -> PyResult<()> {
     for l in limits {
         seatdyn_app::options::limit(l, &mut notes).map_err(app_err)?;
     }
-    for n in notes {
-        let msg = CString::new(n).map_err(|e| crate::err(e.to_string()))?;
-        PyErr::warn(py, py.get_type::<PyDeprecationWarning>().as_any(), &msg, 1)?;
-    }
-    Ok(())
+    notes.iter().try_for_each(|n| deprecation(py, n))
 }
 
 /// The tone amplitude of `power`/`optimize`: `excitation=` or the deprecated `input=`.
