@@ -534,6 +534,10 @@ fn simulate_and_sweep_old_spellings_equal_the_new() {
         &sim(&["--excitation", "sine:81:1"]),
         &["--excitation", "at most 80 Hz"],
     );
-    // A one-letter road is a class; `road:cc:60` names a file, never class C.
-    fails(&sim(&["--excitation", "road:cc:60"]), &["cc"]);
+    // A one-letter road is a class; anything longer names a road-profile file (read as one,
+    // not judged as a class name): `road:cc:60` is the file `cc`.
+    fails(
+        &["power", "case3-21", "--excitation", "road:cc:60"],
+        &["cc: No such file"],
+    );
 }
