@@ -38,11 +38,14 @@ pub fn num(x: f64) -> Result<String, String> {
     }
 }
 
-/// A header cell: ASCII letters, digits and `_` only (the names come from specs).
+/// A header cell: ASCII letters, digits, `_` and `.` (the names come from specs, which
+/// allow no other character, and from the runtime's `<site>.<axis>`/`<joint>.<axis>`
+/// names; docs/json.md "Names": a CSV header keeps the dot, so a CSV column and its JSON
+/// key are one string). Anything else, which no spec can write, becomes `_`.
 pub fn name(s: &str) -> String {
     s.chars()
         .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '_' {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '.' {
                 c
             } else {
                 '_'

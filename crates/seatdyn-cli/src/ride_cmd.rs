@@ -59,7 +59,7 @@ pub struct Args {
     #[arg(long)]
     csv: bool,
     /// Write the simulated time histories to FILE as CSV (time_s, x0_m, z0_m, then each
-    /// channel's unweighted acceleration, e.g. seat_z_m_s2).
+    /// channel's unweighted acceleration, e.g. seat.z_m_s2).
     #[arg(long, value_name = "FILE")]
     history: Option<String>,
     /// No progress on stderr (it is shown only when stderr is a terminal).
@@ -169,7 +169,7 @@ pub fn run(l: &Loaded, r: &Request, app: &AppRequest) -> Result<Value, String> {
 
 /// `--history FILE`: the simulated time histories as CSV, `time_s`, the floor
 /// displacements `x0_m`, `z0_m`, then each ISO 2631-1 channel's unweighted acceleration
-/// (`seat_z_m_s2`, …).
+/// (`seat.z_m_s2`, …).
 fn write_history(path: &str, h: &Histories) -> Result<(), String> {
     use crate::csv_out::{name, num};
     let mut head = vec!["time_s".to_string(), "x0_m".into(), "z0_m".into()];

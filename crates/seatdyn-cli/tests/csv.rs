@@ -204,7 +204,7 @@ fn power_csv_is_the_json_tone_sum_per_damper() {
         assert_same(number(&r[1]), j["per_freq_w"][k].as_f64().unwrap(), "total");
     }
     for (c, (name, total)) in per.iter().enumerate() {
-        assert_eq!(head[2 + c], format!("{}_w", name.replace('.', "_")));
+        assert_eq!(head[2 + c], format!("{name}_w"));
         let sum: f64 = rows.iter().map(|r| number(&r[2 + c])).sum();
         let t = total.as_f64().unwrap();
         assert!((sum - t).abs() <= 1e-12 * t.abs(), "{name}: {sum} vs {t}");
@@ -218,7 +218,7 @@ fn power_csv_is_the_json_tone_sum_per_damper() {
             .as_object()
             .unwrap()
             .keys()
-            .find(|k| k.replace('.', "_") == r[0])
+            .find(|k| **k == r[0])
             .unwrap();
         assert_same(number(&r[2]), j["per_damper_w"][key].as_f64().unwrap(), key);
     }
@@ -263,7 +263,7 @@ fn ride_csv_has_every_json_number_and_history_the_time_series() {
     std::fs::remove_file(&hist).ok();
     let (head, rows) = parse(&text);
     assert_eq!(&head[..3], ["time_s", "x0_m", "z0_m"]);
-    assert!(head.contains(&"seat_z_m_s2".to_string()), "{head:?}");
+    assert!(head.contains(&"seat.z_m_s2".to_string()), "{head:?}");
     assert!(head[3..].iter().all(|h| h.ends_with("_m_s2")));
     assert_eq!(rows.len(), 2000, "4 s at 500 Hz");
     for (k, r) in rows.iter().enumerate() {
