@@ -4,7 +4,7 @@ machine (docs/performance.md). Usage, from the repository root:
 
     python3 bench/peers.py [--quick] [--ttfr] > /tmp/peers.md
 
-Runs `cargo bench -p seatdyn --bench hot_paths` (criterion; the middle estimate of each
+Runs `cargo bench -p seatdyn --features bench --bench hot_paths` (criterion; the middle estimate of each
 bench), the numpy and python-control equivalents on the same matrices (from
 `seatdyn matrices --json`), the 600-DOF chain (spec generated here, as in
 tests/large_chain.rs; also with one bushing's damping doubled, for `modes`' general path)
@@ -51,7 +51,7 @@ def criterion(filters):
     out = {}
     for f in filters:
         r = subprocess.run(
-            ["cargo", "bench", "-q", "-p", "seatdyn", "--bench", "hot_paths", "--", f, "--noplot"]
+            ["cargo", "bench", "-q", "-p", "seatdyn", "--features", "bench", "--bench", "hot_paths", "--", f, "--noplot"]
             + (["--warm-up-time", "1", "--measurement-time", "2"] if QUICK else []),
             cwd=ROOT, capture_output=True, text=True)
         name = None
