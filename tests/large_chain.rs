@@ -1,14 +1,15 @@
 //! A 600-DOF chain (200 rigid bodies on bushings, the spec written here into a temporary
 //! folder): the frequency response and the absorbed power take the banded direct path,
-//! agree with dense solves, balance the power the floor delivers, and cost no more than
-//! 1.5× of 20 dense complex solves.
+//! agree with dense solves and balance the power the floor delivers. What they cost against
+//! 20 dense complex solves is measured by the `chain600` benchmarks beside numpy's
+//! (`bench/peers.py`, docs/performance.md), not asserted here: a timed test on a shared
+//! machine measures the machine.
 
 use seatdyn::frf::{FrfSolver, Input, Path as SolverPath};
 use seatdyn::power::{absorbed_power, floor_power, DamperSet, PowerOptions};
 use seatdyn::system::LinearSystem;
 use seatdyn_core::ModelDescription;
 use std::f64::consts::PI;
-use std::time::Instant;
 
 const BODIES: usize = 200;
 
@@ -90,41 +91,4 @@ fn chain_power_balances_the_floor() {
             "{hz} Hz: {absorbed} vs {delivered}"
         );
     }
-}
-
-/// 20 frequencies of the response and the power cost at most 1.5× of 20 dense complex
-/// LU solves of the same system (the reference path; numpy's figure is in
-/// docs/performance.md, measured by bench/peers.py).
-#[test]
-fn chain_costs_at_most_20_dense_solves() {
-    let d = chain();
-    let p = d.defaults();
-    let sys = LinearSystem::new(&d, &p);
-    let freqs: Vec<f64> = (1..=20).map(f64::from).collect();
-    let t = Instant::now();
-    for f in &freqs {
-        let w = 2.0 * PI * f;
-        let q = sys
-            .dynamic_stiffness(w)
-            .lu()
-            .solve(&sys.load(w, Input::z0().as_array()));
-        assert!(q.is_some());
-    }
-    let dense = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let r = seatdyn::frf::FrequencyResponse::compute(&d, &p, &freqs, Input::z0());
-    let frf = t.elapsed().as_secs_f64();
-    assert!(r.q.iter().all(|z| z.is_finite()));
-    let t = Instant::now();
-    let ap = absorbed_power(&d, &p, &freqs, &PowerOptions::default());
-    let power = t.elapsed().as_secs_f64();
-    assert!(ap.total() > 0.0);
-    assert!(
-        frf <= 1.5 * dense,
-        "frf {frf:.3} s vs 20 dense solves {dense:.3} s"
-    );
-    assert!(
-        power <= 1.5 * dense,
-        "power {power:.3} s vs 20 dense solves {dense:.3} s"
-    );
 }

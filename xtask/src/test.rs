@@ -167,8 +167,11 @@ pub fn run(root: &Path, extra: &[&str]) -> ExitCode {
 pub fn bless(root: &Path) -> ExitCode {
     let mut cmd = cargo(root);
     cmd.env("SEATDYN_BLESS", "1")
-        .args(["test", "--release", "--quiet", "--test", "report_expected"])
-        .args(["--", "default_report_tables_and_figure_data_are_unchanged"])
+        .args(["test", "--release", "--quiet", "--test", "acceptance"])
+        .args([
+            "--",
+            "report_expected::default_report_tables_and_figure_data_are_unchanged",
+        ])
         .args(["--nocapture", "--test-threads", "1"]);
     if status(cmd, "the bless run of the report") != ExitCode::SUCCESS {
         return ExitCode::FAILURE;
@@ -176,10 +179,10 @@ pub fn bless(root: &Path) -> ExitCode {
     println!("the Case 3 errata against the thesis's print (tests/fixtures/thesis-errata.yaml):");
     let mut cmd = cargo(root);
     cmd.env("SEATDYN_BLESS", "1")
-        .args(["test", "--release", "--quiet", "--test", "thesis_case3"])
+        .args(["test", "--release", "--quiet", "--test", "acceptance"])
         .args([
             "--",
-            "generated_case3_matches_the_print_or_is_listed_in_the_errata",
+            "thesis_case3::generated_case3_matches_the_print_or_is_listed_in_the_errata",
         ])
         .args(["--nocapture", "--test-threads", "1"]);
     status(cmd, "the bless run of the errata")

@@ -1,0 +1,67 @@
+//! The workspace's acceptance tests, one test binary (issue 26, the suite's wall time): each
+//! file of `tests/` is a module here, so the suite links once instead of once per file, and
+//! the harness spreads every file's tests over both cores instead of running the files one
+//! after another with a core idle behind each file's longest test. Run one file's tests by
+//! its module path: `cargo test --release --test acceptance -- report_expected::`.
+//!
+//! `autotests = false` in the root Cargo.toml: a file of `tests/` that is not listed below
+//! would not run at all, so [`every_file_of_tests_is_a_module_here`] holds the list.
+
+mod architecture;
+mod biodynamics;
+mod codegen_edit;
+mod generated_models;
+mod hostile_numerics;
+mod house_rules;
+mod invalid_specs;
+mod invariants;
+mod joints;
+mod joints_finite_motion;
+mod large_chain;
+mod large_modes;
+mod layering;
+mod literature_occupants;
+mod msrv;
+mod named_inputs;
+mod no_names;
+mod nonlinear_check;
+mod nonlinear_time;
+mod optimisation;
+mod properties;
+mod report_design_space;
+mod report_expected;
+mod ride;
+mod robust_roads;
+mod runtime;
+mod seat_test;
+mod spec_mutation;
+mod spec_reuse;
+mod spectral_power;
+mod statics;
+mod thesis_case3;
+mod transfer;
+
+/// Every `tests/*.rs` file but this one is a `mod` of this binary (with `autotests = false`
+/// cargo no longer finds them by itself).
+#[test]
+fn every_file_of_tests_is_a_module_here() {
+    let this = include_str!("acceptance.rs");
+    let dir = seatdyn_suite::root().join("tests");
+    let mut missing = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
+            continue;
+        };
+        if path.extension().is_some_and(|e| e == "rs")
+            && stem != "acceptance"
+            && !this.lines().any(|l| l == format!("mod {stem};"))
+        {
+            missing.push(stem.to_string());
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "files of tests/ that never run (add `mod NAME;` to tests/acceptance.rs): {missing:?}"
+    );
+}
