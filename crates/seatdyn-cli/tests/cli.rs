@@ -1,6 +1,6 @@
 //! The `seatdyn` binary: JSON shapes, agreement between commands, clear errors.
 
-mod common;
+use crate::common;
 #[path = "cli/large_model.rs"]
 mod large_model;
 use common::{json, seatdyn};

@@ -2,7 +2,7 @@
 //! every numeric cell a number, the values those of the same command's `--json`; log and
 //! explicit frequency grids.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 

@@ -2,7 +2,7 @@
 //! every reported number re-evaluated by `seatdyn power --param`, the front checked for
 //! non-dominance and the limits, and the occupant scaling checked against statics.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 

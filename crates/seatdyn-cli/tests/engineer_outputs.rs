@@ -2,7 +2,7 @@
 //! `iso2631` on a measured record — their documented JSON shapes (outside scripts use them),
 //! CSV headers in ASCII with units, and values against independent expectations.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 
 #[test]

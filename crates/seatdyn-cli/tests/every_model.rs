@@ -3,7 +3,7 @@
 //! model the spec language can state. Failures the spec can cure (no design variables, no
 //! seat-pan site) must say what to add.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::path::PathBuf;

@@ -3,7 +3,7 @@
 //! by FMPy — and the numbers it gives there are compared with seatdyn's own (`matrices
 //! --json`, `frf`). A missing tool fails the test (`.ci/run` installs them); none is skipped.
 
-mod common;
+use crate::common;
 
 use common::{json, seatdyn};
 use serde_json::Value;
@@ -420,64 +420,87 @@ fn frf_magnitude(model: &str, f_hz: f64, output: &str, params: &[&str], dir: &Pa
     re.hypot(im)
 }
 
+// The FMU in FMPy: the thesis's Case 3, a literature occupant, and a changed stiffness as a
+// tunable parameter; one test each, so that their C builds and simulations run side by side.
 #[test]
 fn fmu_validates_and_its_sine_response_matches_frf() {
-    let dir = scratch("fmu");
+    fmu_matches_frf(
+        "case3",
+        "case3-21",
+        4.0,
+        "z4,x1,z_st,seat_pan.z,backrest.x",
+        None,
+    );
+}
+
+#[test]
+fn fmu_of_a_literature_occupant_matches_frf() {
+    fmu_matches_frf(
+        "boileau",
+        "boileau-rakheja4-suspension",
+        2.5,
+        "z1,z3,seat_pan.z",
+        None,
+    );
+}
+
+#[test]
+fn fmu_with_a_tuned_parameter_matches_frf() {
+    fmu_matches_frf("tuned", "case3-21", 2.0, "z4,z_st", Some(("K_sv1", 4000.0)));
+}
+
+/// `model`'s FMU validates in FMPy and its ModelExchange and CoSimulation responses to a sine
+/// at `f_hz` give `frf`'s magnitude (0.5 %) for each of `dofs`, `start` set as a parameter.
+fn fmu_matches_frf(tag: &str, model: &str, f_hz: f64, dofs: &str, start: Option<(&str, f64)>) {
+    let dir = scratch(&format!("fmu-{tag}"));
     std::fs::write(dir.join("sim.py"), FMPY).unwrap();
-    // The thesis's Case 3 and a literature occupant; a changed stiffness as a tunable parameter.
-    for (model, f_hz, dofs, start) in [
-        ("case3-21", 4.0, "z4,x1,z_st,seat_pan.z,backrest.x", None),
-        ("boileau-rakheja4-suspension", 2.5, "z1,z3,seat_pan.z", None),
-        ("case3-21", 2.0, "z4,z_st", Some(("K_sv1", 4000.0))),
+    let fmu = dir.join(format!("{}.fmu", seatdyn_module(model)));
+    export(model, "fmu", &fmu, &[]);
+    let start_json = match start {
+        Some((k, v)) => format!("{{\"{k}\": {v}}}"),
+        None => "{}".into(),
+    };
+    let out = tool(
+        "python3",
+        &[
+            "sim.py",
+            fmu.to_str().unwrap(),
+            &f_hz.to_string(),
+            dofs,
+            &start_json,
+        ],
+        &dir,
+    );
+    let r: Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    assert_eq!(
+        r["problems"],
+        serde_json::json!([]),
+        "{model}: fmpy.validate_fmu"
+    );
+    let files: Vec<&str> = r["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    let id = seatdyn_module(model);
+    for f in [
+        "modelDescription.xml".to_string(),
+        format!("sources/{id}.c"),
+        format!("binaries/linux64/{id}.so"),
     ] {
-        let fmu = dir.join(format!("{}.fmu", seatdyn_module(model)));
-        export(model, "fmu", &fmu, &[]);
-        let start_json = match start {
-            Some((k, v)) => format!("{{\"{k}\": {v}}}"),
-            None => "{}".into(),
-        };
-        let out = tool(
-            "python3",
-            &[
-                "sim.py",
-                fmu.to_str().unwrap(),
-                &f_hz.to_string(),
-                dofs,
-                &start_json,
-            ],
-            &dir,
-        );
-        let r: Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
-        assert_eq!(
-            r["problems"],
-            serde_json::json!([]),
-            "{model}: fmpy.validate_fmu"
-        );
-        let files: Vec<&str> = r["files"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|f| f.as_str().unwrap())
-            .collect();
-        let id = seatdyn_module(model);
-        for f in [
-            "modelDescription.xml".to_string(),
-            format!("sources/{id}.c"),
-            format!("binaries/linux64/{id}.so"),
-        ] {
-            assert!(files.contains(&f.as_str()), "{model}: {f} in {files:?}");
-        }
-        let param = start.map(|(k, v)| format!("{k}={v}"));
-        let params: Vec<&str> = param.iter().map(String::as_str).collect();
-        for dof in dofs.split(',') {
-            let want = frf_magnitude(model, f_hz, dof, &params, &dir);
-            for kind in ["ModelExchange", "CoSimulation"] {
-                let got = r[kind][dof].as_f64().unwrap();
-                assert!(
-                    ((got - want) / want).abs() < 0.005,
-                    "{model} {kind} {dof} at {f_hz} Hz: FMU {got} vs frf {want}"
-                );
-            }
+        assert!(files.contains(&f.as_str()), "{model}: {f} in {files:?}");
+    }
+    let param = start.map(|(k, v)| format!("{k}={v}"));
+    let params: Vec<&str> = param.iter().map(String::as_str).collect();
+    for dof in dofs.split(',') {
+        let want = frf_magnitude(model, f_hz, dof, &params, &dir);
+        for kind in ["ModelExchange", "CoSimulation"] {
+            let got = r[kind][dof].as_f64().unwrap();
+            assert!(
+                ((got - want) / want).abs() < 0.005,
+                "{model} {kind} {dof} at {f_hz} Hz: FMU {got} vs frf {want}"
+            );
         }
     }
 }

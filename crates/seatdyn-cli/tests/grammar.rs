@@ -4,7 +4,7 @@
 //! nearest; limits are metres; every old spelling gives the same numbers as the new one,
 //! with one deprecation line on stderr and nothing but JSON on stdout.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::path::{Path, PathBuf};

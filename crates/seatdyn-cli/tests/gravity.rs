@@ -2,7 +2,7 @@
 //! (issue 14): closed forms for a mass on a spring, the thesis models' known softening, the
 //! errors and warnings.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::path::PathBuf;

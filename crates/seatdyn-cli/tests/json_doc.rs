@@ -3,7 +3,7 @@
 //! every documented key present (unless optional), no undocumented key, every type right;
 //! every optional key is seen in some case; every command with `--json` has a section.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::collections::BTreeSet;

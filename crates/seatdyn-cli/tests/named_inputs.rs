@@ -2,7 +2,7 @@
 //! front and rear axle inputs) through every command, `--input NAME`, per-input spectra and
 //! the wheelbase delay of `ride`.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 
 const EXAMPLE: &str = "model-spec/examples/half-car-seat.yaml";

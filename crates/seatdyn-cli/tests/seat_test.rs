@@ -2,7 +2,7 @@
 //! limits with pass/fail and margin, and bad input refused with the reason; and `simulate
 //! --excitation class:NAME`.
 
-mod common;
+use crate::common;
 
 use common::{json, seatdyn};
 use std::path::PathBuf;

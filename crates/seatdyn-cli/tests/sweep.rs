@@ -2,7 +2,7 @@
 //! `seatdyn power --param`, the CSV's order and completeness, thread independence, the
 //! plans' geometry and clear errors.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 

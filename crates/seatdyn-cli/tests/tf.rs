@@ -3,7 +3,7 @@
 //! `seatdyn matrices --json`, and the frequency response `H(iω)` of that state space. The
 //! test fails (never skips) when python3 or control is missing.
 
-mod common;
+use crate::common;
 use common::{json, seatdyn};
 use serde_json::Value;
 use std::io::Write;
