@@ -274,7 +274,7 @@ pub(super) fn run(
     let mut out = Samples::default();
     let mut events = Vec::new();
     for k in 0..samples {
-        record(body, &s, req, k, &mut out);
+        record(body, &s, req, k, &mut out)?;
         if k + 1 == samples {
             break;
         }
@@ -310,8 +310,17 @@ pub(super) fn run(
     ))
 }
 
-/// Sample `k`: the state and every element's force at its instant.
-fn record(body: &Body, s: &State, req: &Request, k: usize, out: &mut Samples) {
+/// Sample `k`: the state and every element's force at its instant. Fails where the joints'
+/// constraint rows are dependent at this configuration (a dead point of the linkage): the
+/// accelerations are not defined there, and zeros in their place would be a silent wrong
+/// answer.
+fn record(
+    body: &Body,
+    s: &State,
+    req: &Request,
+    k: usize,
+    out: &mut Samples,
+) -> Result<(), Error> {
     let (_, ud, _) = input_derivatives(req, k);
     let n = body.n();
     let mut gf = body.w.clone();
@@ -357,13 +366,23 @@ fn record(body: &Body, s: &State, req: &Request, k: usize, out: &mut Samples) {
             .map(|&(a, b, h)| s.v[a] * h * s.v[b])
             .sum::<f64>();
     }
-    let a = kkt
-        .lu()
-        .solve(&rhs)
-        .map_or(vec![0.0; n], |x| x.rows(0, n).iter().copied().collect());
-    out.a.push(a);
+    let undefined = |why: &str| {
+        Error::Numerical(format!(
+            "at t = {:.4} s: {why}; the motion may carry the mechanism through a dead point \
+             (a smaller input?)",
+            k as f64 * req.dt
+        ))
+    };
+    let x = kkt.lu().solve(&rhs).ok_or_else(|| {
+        undefined("the joints' constraints are dependent, so the accelerations are not defined")
+    })?;
+    if x.iter().any(|v| !v.is_finite()) {
+        return Err(undefined("the accelerations are not finite numbers"));
+    }
+    out.a.push(x.rows(0, n).iter().copied().collect());
     out.y.push(s.y.clone());
     out.v.push(s.v.clone());
+    Ok(())
 }
 
 /// The outcome: the model's DOFs from the body coordinates, each site's exact point
