@@ -5,7 +5,7 @@ repository root, after `pip install ./python` and `pip install "dask[distributed
 
     python3 bench/dask_study.py [--model case3-21] [--cases 100000] > /tmp/dask.md
 
-The study is `seatdyn.study.run(client, cases, model, fn="power", input="acceleration:1",
+The study is `seatdyn.study.run(client, cases, model, fn="power", excitation="acceleration:1",
 weighted=True)` on a table of seat designs × occupants (the designs within case3-21's
 declared bounds, the occupants' masses scaled 0.8–1.25). It is timed in this process
 (`client=None`: the same chunks, no Dask), then on a `LocalCluster` of 1 and of 2 worker
@@ -57,7 +57,7 @@ def timed(client, cases, model, chunk_size):
     """Wall time, CPU seconds of this process and of each worker, and the results."""
     c0 = cpu(client)
     t = time.perf_counter()
-    out = seatdyn.study.run(client, cases, model=model, fn="power", input="acceleration:1",
+    out = seatdyn.study.run(client, cases, model=model, fn="power", excitation="acceleration:1",
                             weighted=True, chunk_size=chunk_size, quiet=True)
     wall = time.perf_counter() - t
     c1 = cpu(client)

@@ -6,11 +6,11 @@
     client = Client("tcp://scheduler:8786")          # or a LocalCluster, or dask-jobqueue
     cases = pd.DataFrame({"K_sv1": ..., "C_sv1": ..., "m1": ...})      # parameter columns, SI
     out = seatdyn.study.run(client, cases, model="case3-21", fn="power",
-                            input="acceleration:1", weighted=True)
+                            excitation="acceleration:1", weighted=True)
     out["total_w"]                                    # one row per case, in order
 
-Columns named after an option of `fn` (`INPUTS`: `road` and `speed_kmh` for ride, `input`
-for power) vary it per case — design × occupant × input in one table. The table is cut
+Columns named after an option of `fn` (`INPUTS`: `excitation` for ride and power, e.g.
+`road:C:60`; `input` for power; the deprecated `road` and `speed_kmh` for ride) vary it per case — design × occupant × input in one table. The table is cut
 into chunks (per input); each chunk is one task, `Model.sweep` on a worker (the model
 travels pickled: its source and parameter overrides, so the workers need no spec files).
 The results are gathered in the cases' order, so the table is bit-identical to the same
@@ -129,7 +129,7 @@ def run(client, cases, model, fn="power", *, chunk_size=None, retries=3, quiet=F
     """Run every row of `cases` through `fn` ("power" or "ride", with that call's keyword
     options) on `client` (a `dask.distributed.Client`; `None` runs here). The columns of
     `cases` (a DataFrame) are parameter names (SI), or options of `fn` that vary per case
-    (`INPUTS`: e.g. `road` and `speed_kmh` for ride). Returns a DataFrame: the cases'
+    (`INPUTS`: e.g. `excitation` for ride). Returns a DataFrame: the cases'
     columns and index, then one column per scalar of the result (`total_w` for power), each
     equal to the single call `Model.<fn>(..., **row)`'s value.
     """

@@ -167,7 +167,7 @@ def python_package(model, vocab):
     check(list(m.params_default), "parameter", fe, vocab, complete=vocab.params)
     # A site channel is taken by the same spelling as on the command line.
     m.tf(vocab.inputs[-1], "seat_pan.z")
-    r = m.ride(road="C", speed_kmh=60.0, duration_s=20.0)
+    r = m.ride(excitation="road:C:60", duration_s=20.0)
     check(list(r["a_w_m_s2"]), "ISO 2631-1 channel", fe, vocab)
 
 

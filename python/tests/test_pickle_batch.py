@@ -62,7 +62,7 @@ REBUILD = """
 import pickle, sys, numpy as np
 m = pickle.loads(open(sys.argv[1], "rb").read())
 mats = m.matrices()
-ride = m.ride("C", 60.0, duration_s=1.0)
+ride = m.ride("road:C:60", duration_s=1.0)
 np.savez(sys.argv[2], M=mats["M"], C=mats["C"], K=mats["K"], f_c=mats["f_c"],
          vtv=ride["vtv_m_s2"], power=m.power("acceleration:1", weighted=True)["total_w"])
 """
@@ -76,7 +76,7 @@ def test_a_spec_file_model_is_rebuilt_where_its_files_do_not_exist(tmp_path):
     shutil.copytree(SPEC / "parts", src / "parts")
     shutil.copy(SPEC / "models" / "case3-21.yaml", src / "models" / "seat.yaml")
     m = seatdyn.load(str(src / "models" / "seat.yaml")).with_params(K_cv1=12000.0)
-    mats, vtv = m.matrices(), m.ride("C", 60.0, duration_s=1.0)["vtv_m_s2"]
+    mats, vtv = m.matrices(), m.ride("road:C:60", duration_s=1.0)["vtv_m_s2"]
     power = m.power("acceleration:1", weighted=True)["total_w"]
     pickled = tmp_path / "model.pickle"
     pickled.write_bytes(pickle.dumps(m))
@@ -131,11 +131,11 @@ def test_power_batch_is_the_per_call_power_bit_for_bit():
 def test_ride_batch_is_the_per_call_ride_bit_for_bit(vehicle):
     m = seatdyn.load("case3-21")
     names, x = designs(6)
-    got = m.ride_batch(x, names, road="D", speed_kmh=50.0, vehicle=vehicle)
-    swept = m.sweep(x, names, fn="ride", road="D", speed_kmh=50.0, vehicle=vehicle)
+    got = m.ride_batch(x, names, excitation="road:D:50", vehicle=vehicle)
+    swept = m.sweep(x, names, fn="ride", excitation="road:D:50", vehicle=vehicle)
     assert {k: v.tolist() for k, v in got.items()} == {k: v.tolist() for k, v in swept.items()}
     for i, row in enumerate(x):
-        one = m.ride("D", 50.0, vehicle=vehicle, duration_s=1.0, **dict(zip(names, row)))
+        one = m.ride("road:D:50", vehicle=vehicle, duration_s=1.0, **dict(zip(names, row)))
         assert got["vtv_m_s2"][i] == one["vtv_m_s2"]
         assert got["health_a_w_m_s2"][i] == one["health_a_w_m_s2"]
         assert got["absorbed_power_w"][i] == one["absorbed_power_w"]

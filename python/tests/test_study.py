@@ -55,12 +55,15 @@ def per_call(model, table, fn="power", **options):
 
 def test_the_contract_call_gives_the_per_call_power(client, capsys):
     table = cases("case3-21", 50, 10)
-    out = seatdyn.study.run(client, table, model="case3-21", fn="power",
-                            input="acceleration:1", weighted=True)
+    # The contract's spelling (issue 25), deprecated by issue 26's one grammar: it warns once
+    # and gives the new spelling's numbers (`per_call` below uses excitation=).
+    with pytest.warns(DeprecationWarning, match='write excitation="acceleration:1"'):
+        out = seatdyn.study.run(client, table, model="case3-21", fn="power",
+                                input="acceleration:1", weighted=True)
     assert list(out.columns) == list(table.columns) + ["total_w"]
     assert out.index.equals(table.index)
     pd.testing.assert_frame_equal(out[table.columns], table)
-    want = [r["total_w"] for r in per_call("case3-21", table, input="acceleration:1",
+    want = [r["total_w"] for r in per_call("case3-21", table, excitation="acceleration:1",
                                            weighted=True)]
     assert out["total_w"].tolist() == want
     err = capsys.readouterr().err
@@ -71,22 +74,22 @@ def test_ten_thousand_cases_on_the_cluster_are_the_single_process_loop(client, c
     model = "boileau-rakheja4-suspension"
     table = cases(model, 1000, 10)
     assert len(table) == 10_000
-    out = seatdyn.study.run(client, table, model=model, fn="power", input="acceleration:1",
+    out = seatdyn.study.run(client, table, model=model, fn="power", excitation="acceleration:1",
                             weighted=True, quiet=True)
     assert capsys.readouterr().err == ""
-    want = [r["total_w"] for r in per_call(model, table, input="acceleration:1",
+    want = [r["total_w"] for r in per_call(model, table, excitation="acceleration:1",
                                            weighted=True)]
     assert out["total_w"].tolist() == want
     # In one process (`client=None`), chunked the same way: the same bits.
-    here = seatdyn.study.run(None, table[:2000], model=model, input="acceleration:1",
+    here = seatdyn.study.run(None, table[:2000], model=model, excitation="acceleration:1",
                              weighted=True)
     assert here["total_w"].tolist() == want[:2000]
 
 
 def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
-    # design × occupant × input: the road class and speed are columns too, shuffled so
+    # design × occupant × input: the road (class and speed) is a column too, shuffled so
     # each input's cases are scattered through the table.
-    inputs = pd.DataFrame({"road": ["C", "D", "C", "E"], "speed_kmh": [40.0, 50.0, 70.0, 30.0]})
+    inputs = pd.DataFrame({"excitation": ["road:C:40", "road:D:50", "road:C:70", "road:E:30"]})
     table = cases("case3-21", 4, 3).merge(inputs, how="cross")
     table = table.sample(frac=1.0, random_state=5).reset_index(drop=True)
     spec = os.path.join(os.path.dirname(__file__), "..", "..", "model-spec", "models",
@@ -95,8 +98,8 @@ def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
     out = seatdyn.study.run(client, table, model=m, fn="ride", chunk_size=5, quiet=True)
     assert list(out.columns[:len(table.columns)]) == list(table.columns)
     for i, row in enumerate(table.to_dict("records")):
-        road, speed = row.pop("road"), row.pop("speed_kmh")
-        one = m.ride(road, speed, duration_s=1.0, **row)
+        excitation = row.pop("excitation")
+        one = m.ride(excitation, duration_s=1.0, **row)
         assert out["vtv_m_s2"][i] == one["vtv_m_s2"]
         assert out["health_a_w_m_s2"][i] == one["health_a_w_m_s2"]
         assert out["absorbed_power_w"][i] == one["absorbed_power_w"]
@@ -107,17 +110,19 @@ def test_a_ride_study_over_roads_and_speeds_with_a_spec_file_model(client):
     bad.loc[29, "C_sv1"] = -1.0
     with pytest.raises(ValueError, match="X row 29: parameter C_sv1=-1"):
         seatdyn.study.run(None, bad, model=m, fn="ride", chunk_size=5)
-    # The deprecated speed_kmh column is read as the road excitation it spells.
-    with pytest.raises(ValueError, match=r"road:[C-E]:NaN`: speed \(km/h\) must be finite"):
-        seatdyn.study.run(None, table.assign(speed_kmh=np.nan), model=m, fn="ride")
     with pytest.raises(ValueError, match="both set it"):
-        seatdyn.study.run(None, table, model=m, fn="ride", road="C")
-    # The new spelling as a column: the same numbers as the old road and speed columns.
-    new = table.head(8).copy()
-    new.insert(0, "excitation", [f"road:{r}:{v:g}" for r, v in zip(new.pop("road"),
-                                                                   new.pop("speed_kmh"))])
-    got = seatdyn.study.run(None, new, model=m, fn="ride", quiet=True)
+        seatdyn.study.run(None, table, model=m, fn="ride", excitation="road:C:40")
+    # The deprecated road and speed_kmh columns: the road excitation they spell, with a
+    # DeprecationWarning, the same numbers.
+    old = table.head(8).copy()
+    road_speed = old.pop("excitation").str.split(":", expand=True)
+    old.insert(0, "road", road_speed[1])
+    old.insert(1, "speed_kmh", road_speed[2].astype(float))
+    with pytest.warns(DeprecationWarning):
+        got = seatdyn.study.run(None, old, model=m, fn="ride", quiet=True)
     assert got["vtv_m_s2"].tolist() == out["vtv_m_s2"][:8].tolist()
+    with pytest.raises(ValueError, match=r"road:[C-E]:NaN`: speed \(km/h\) must be finite"):
+        seatdyn.study.run(None, old.assign(speed_kmh=np.nan), model=m, fn="ride")
 
 
 def test_a_worker_killed_mid_study_is_recovered_and_the_result_is_identical(client):
@@ -141,12 +146,12 @@ def test_a_worker_killed_mid_study_is_recovered_and_the_result_is_identical(clie
 
     killer = threading.Thread(target=kill_when_busy)
     killer.start()
-    out = seatdyn.study.run(client, table, model=model, input="acceleration:1",
+    out = seatdyn.study.run(client, table, model=model, excitation="acceleration:1",
                             weighted=True, chunk_size=50, retries=2, quiet=True)
     finished = time.monotonic()
     killer.join()
     assert "at" in seen and seen["at"] < finished, "the worker was not killed mid-study"
-    want = [r["total_w"] for r in per_call(model, table, input="acceleration:1",
+    want = [r["total_w"] for r in per_call(model, table, excitation="acceleration:1",
                                            weighted=True)]
     assert len(out) == len(table) and out["total_w"].tolist() == want
     client.wait_for_workers(2, timeout=60)
