@@ -34,17 +34,39 @@ fn norm_inf(a: &nalgebra::DMatrix<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Poles closer than this (relative) are one repeated pole to the shapes: two identical
+/// uncoupled subsystems (a left and a right half) give every pole twice, to rounding.
+const REPEATED: f64 = 1e-6;
+
 /// The poles as [`super::general_poles`] reports them, or `None` when the model is not
 /// banded enough, the QR iteration does not converge or a shape misses [`RESIDUAL`].
 pub(super) fn poles(sys: &LinearSystem, a: &nalgebra::DMatrix<f64>) -> Option<Vec<DampedPole>> {
     let band = band_if_it_pays(sys)?;
-    let values = crate::eig::eigenvalues(a)?;
+    let values: Vec<C64> = crate::eig::eigenvalues(a)?
+        .into_iter()
+        .filter(|l| l.im >= 0.0)
+        .collect();
     let norms = (norm_inf(&sys.m), norm_inf(&sys.c), norm_inf(&sys.k));
+    let near = |a: C64, b: C64| (a - b).norm() <= REPEATED * a.norm().max(b.norm());
+    // The shapes already found of poles that have a twin, which the twin's must differ from.
+    let mut twins: Vec<(C64, Vec<C64>)> = Vec::new();
     let mut out = Vec::with_capacity(sys.n);
-    for lam in values.into_iter().filter(|l| l.im >= 0.0) {
-        let (phi, _) = shape(sys, band, lam, norms)?;
+    for (k, &lam) in values.iter().enumerate() {
+        let found: Vec<&[C64]> = twins
+            .iter()
+            .filter(|(l, _)| near(*l, lam))
+            .map(|(_, phi)| phi.as_slice())
+            .collect();
+        let (phi, _) = shape(sys, band, lam, norms, &found)?;
         let dom = dominant(&sys.m, phi.iter().map(|z| z.norm())).0;
         out.push(pole(lam, Some(dom)));
+        if values
+            .iter()
+            .enumerate()
+            .any(|(j, &l)| j != k && near(l, lam))
+        {
+            twins.push((lam, phi));
+        }
     }
     Some(out)
 }
@@ -52,11 +74,20 @@ pub(super) fn poles(sys: &LinearSystem, a: &nalgebra::DMatrix<f64>) -> Option<Ve
 /// The shape of pole `lam` (unit 2-norm) and its relative residual, by two steps of
 /// inverse iteration from a fixed start with every entry nonzero; `None` if the residual
 /// misses [`RESIDUAL`]. `norms` = ∞-norms of M, C, K.
+///
+/// `found`: unit shapes already given to poles equal to `lam` (a repeated pole). The same
+/// start would give the same vector again — the residual cannot see it, any vector of the
+/// eigenspace passes — and `modes` would name one body's DOF for both poles of a symmetric
+/// seat. So when the result lies mostly along a found shape, the iteration is run again
+/// with the found shapes projected out of the start and of every iterate: in a repeated
+/// eigenspace that converges to another eigenvector, which the residual confirms (two
+/// distinct but close poles miss it, and `modes` takes the dense route).
 pub(super) fn shape(
     sys: &LinearSystem,
     band: (usize, usize),
     lam: C64,
     (nm, nc, nk): (f64, f64, f64),
+    found: &[&[C64]],
 ) -> Option<(Vec<C64>, f64)> {
     let n = sys.n;
     let mut lu = BandLu::quadratic(sys, lam, band);
@@ -67,21 +98,18 @@ pub(super) fn shape(
     }
     // Start: a fixed sequence of magnitude ~1 and varying sign, so that no shape is
     // orthogonal to it by symmetry.
-    let mut x: Vec<C64> = (0..n)
+    let start: Vec<C64> = (0..n)
         .map(|i| {
             C64::new(1.0 + ((i * 7919) % 13) as f64 / 13.0, 0.0)
                 * if i % 3 == 1 { -1.0 } else { 1.0 }
         })
         .collect();
-    for _ in 0..2 {
-        if !lu.solve(&mut x) {
-            return None;
-        }
-        let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        if !(nx.is_finite() && nx > 0.0) {
-            return None;
-        }
-        x.iter_mut().for_each(|z| *z /= nx);
+    let mut x = iterate(&lu, start.clone(), &[], 2)?;
+    if found.iter().any(|phi| dot(phi, &x).norm() > 0.5) {
+        // The start's part in the eigenspace came back as a found shape: start again from
+        // the rest of it, and keep the iterates clear of the found shapes. That part starts
+        // small, so it takes more steps (2 left a residual of 2e-9 on twin chains).
+        x = iterate(&lu, start, found, 4)?;
     }
     let (kl, ku) = band;
     let l2 = lam * lam;
@@ -99,6 +127,39 @@ pub(super) fn shape(
     (rel <= RESIDUAL).then_some((x, rel))
 }
 
+/// `steps` steps of inverse iteration from `x` with `lu`, normalised to unit 2-norm, the
+/// `found` shapes projected out before and after each step (Gram–Schmidt, twice against
+/// rounding); `None` if a solve fails or nothing is left.
+fn iterate(lu: &BandLu, mut x: Vec<C64>, found: &[&[C64]], steps: usize) -> Option<Vec<C64>> {
+    let clear = |x: &mut Vec<C64>| -> Option<()> {
+        for _ in 0..2 {
+            for phi in found {
+                let c = dot(phi, x);
+                x.iter_mut().zip(phi.iter()).for_each(|(z, p)| *z -= c * p);
+            }
+        }
+        let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        if !(nx.is_finite() && nx > 0.0) {
+            return None;
+        }
+        x.iter_mut().for_each(|z| *z /= nx);
+        Some(())
+    };
+    clear(&mut x)?;
+    for _ in 0..steps {
+        if !lu.solve(&mut x) {
+            return None;
+        }
+        clear(&mut x)?;
+    }
+    Some(x)
+}
+
+/// `φᴴx`.
+fn dot(phi: &[C64], x: &[C64]) -> C64 {
+    phi.iter().zip(x).map(|(p, z)| p.conj() * z).sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -107,24 +168,37 @@ mod tests {
     /// A chain of `bodies` rigid bodies on bushings (3 DOFs each, half-bandwidth 5), the
     /// translational damping of bushing `odd` doubled: C is not classical.
     fn chain(bodies: usize, odd: usize) -> LinearSystem {
+        chains(bodies, odd, 1)
+    }
+
+    /// `copies` identical [`chain`]s side by side, each on the ground and not joined to
+    /// the others: every pole `copies` times.
+    fn chains(bodies: usize, odd: usize, copies: usize) -> LinearSystem {
         let mut part = String::from(
             "part: chain\nrole: occupant\nlength_unit: mm\nparameters:\n  m: {value: 2, unit: kg}\n  I: {value: 0.01, unit: kg*m^2}\n  k: {value: 50000, unit: N/m}\n  c: {value: 100, unit: N*s/m}\n  c_odd: {value: 200, unit: N*s/m}\n  kr: {value: 500, unit: N*m/rad}\n  cr: {value: 1, unit: N*m*s/rad}\nbodies:\n",
         );
-        for i in 0..bodies as i64 {
-            part += &format!(
-                "  - {{name: b{i}, mass: m, inertia: I, cg: [{}, 0], points: {{j: [{}, 0]}}}}\n",
-                100 * i,
-                100 * i - 50
+        let mut elements = String::from("elements:\n");
+        for copy in 0..copies {
+            let y = 1000 * copy as i64;
+            for i in 0..bodies as i64 {
+                part += &format!(
+                    "  - {{name: b{copy}_{i}, mass: m, inertia: I, cg: [{}, {y}], points: {{j: [{}, {y}]}}}}\n",
+                    100 * i,
+                    100 * i - 50
+                );
+            }
+            elements += &format!(
+                "  - bushing: {{name: e{copy}_0, at: b{copy}_0.j, to: ground, k: k, c: c, kr: kr, cr: cr}}\n"
             );
+            for i in 1..bodies {
+                let c = if i == odd { "c_odd" } else { "c" };
+                elements += &format!(
+                    "  - bushing: {{name: e{copy}_{i}, at: b{copy}_{i}.j, to: b{copy}_{}, k: k, c: {c}, kr: kr, cr: cr}}\n",
+                    i - 1
+                );
+            }
         }
-        part += "elements:\n  - bushing: {name: e0, at: b0.j, to: ground, k: k, c: c, kr: kr, cr: cr}\n";
-        for i in 1..bodies {
-            let c = if i == odd { "c_odd" } else { "c" };
-            part += &format!(
-                "  - bushing: {{name: e{i}, at: b{i}.j, to: b{}, k: k, c: {c}, kr: kr, cr: cr}}\n",
-                i - 1
-            );
-        }
+        part += &elements;
         let model = "model: chain\ndescription: chain\nparts:\n  - file: chain-part.yaml\n";
         let read = |p: &std::path::Path| -> std::io::Result<String> {
             Ok(if p.ends_with("chain-part.yaml") {
@@ -136,6 +210,38 @@ mod tests {
         let m = seatdyn_spec::load_model_with(std::path::Path::new("chain.yaml"), &read).unwrap();
         let d = seatdyn_derive::derive(&m).unwrap().description;
         LinearSystem::new(&d, &d.defaults())
+    }
+
+    /// Two identical chains, not joined: every pole twice. Each pair's two shapes are two
+    /// eigenvectors (residual), not one twice: one lies mostly in one chain, the other in
+    /// the other, so their dominant DOFs are mirror images (the same DOF of the other
+    /// chain). From one start, both got the first chain's DOF.
+    #[test]
+    fn a_repeated_pole_gets_two_shapes_not_one_twice() {
+        let sys = chains(30, 11, 2);
+        let n = sys.n;
+        let half = n / 2;
+        let band = band_if_it_pays(&sys).expect("banded");
+        let fast = poles(&sys, &sys.state_space().a).expect("the banded route");
+        assert_eq!(fast.len(), n);
+        let norms = (norm_inf(&sys.m), norm_inf(&sys.c), norm_inf(&sys.k));
+        let mut pairs = 0;
+        for (i, p) in fast.iter().enumerate() {
+            let Some(q) = fast[i + 1..]
+                .iter()
+                .find(|q| (q.lambda - p.lambda).norm() <= REPEATED * p.lambda.norm())
+            else {
+                continue;
+            };
+            pairs += 1;
+            let (a, b) = (p.dominant.unwrap(), q.dominant.unwrap());
+            assert_ne!(a, b, "{}: one DOF for both poles", p.lambda);
+            assert_eq!(a % half, b % half, "{}: DOFs {a} and {b}", p.lambda);
+            // Both are eigenvectors of the one pole.
+            let (phi, _) = shape(&sys, band, p.lambda, norms, &[]).unwrap();
+            assert!(shape(&sys, band, q.lambda, norms, &[&phi]).is_some());
+        }
+        assert_eq!(pairs, half, "every pole twice");
     }
 
     /// On a 150-DOF non-classical chain the banded route is taken; every shape, as the
@@ -165,7 +271,7 @@ mod tests {
             .fold(0.0, f64::max);
         let mut worst_res = 0.0_f64;
         for p in &fast {
-            let (phi, _) = shape(&sys, band, p.lambda, norms).unwrap();
+            let (phi, _) = shape(&sys, band, p.lambda, norms, &[]).unwrap();
             let l = p.lambda;
             let q: Vec<C64> = (0..n)
                 .map(|i| {

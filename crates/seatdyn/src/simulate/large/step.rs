@@ -314,13 +314,7 @@ pub(super) fn run(
 /// constraint rows are dependent at this configuration (a dead point of the linkage): the
 /// accelerations are not defined there, and zeros in their place would be a silent wrong
 /// answer.
-fn record(
-    body: &Body,
-    s: &State,
-    req: &Request,
-    k: usize,
-    out: &mut Samples,
-) -> Result<(), Error> {
+fn record(body: &Body, s: &State, req: &Request, k: usize, out: &mut Samples) -> Result<(), Error> {
     let (_, ud, _) = input_derivatives(req, k);
     let n = body.n();
     let mut gf = body.w.clone();
