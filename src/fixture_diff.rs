@@ -1,10 +1,13 @@
 //! Comparing the report's CSVs with their reviewed fixtures, number by number.
 //!
 //! Invariant (d) used to hold the report bit for bit, which kept duplicate kernels alive only
-//! to keep the last bits. It is now: a transcribed thesis value (a column whose header says
-//! `printed` or `thesis`) and every text cell are equal to the letter; every computed number
+//! to keep the last bits. It is now: a transcribed thesis value (a column the report itself
+//! shows as printed, [`seatdyn_report::transcribed`]) and every text cell are equal to the
+//! letter; every computed number
 //! is within [`REL_TOL`] relative (or [`ABS_TOL`] absolute, for values that should be zero)
 //! of the fixture. Re-blessing prints, per file, how many numbers moved and the largest move.
+
+use seatdyn_report::transcribed;
 
 /// Relative tolerance of a computed number against its fixture.
 pub const REL_TOL: f64 = 1e-12;
@@ -90,12 +93,6 @@ pub fn fields(line: &str) -> Vec<String> {
     }
     out.push(cur);
     out
-}
-
-/// Whether a column holds values transcribed from the thesis (held to the letter).
-fn transcribed(header: &str) -> bool {
-    let h = header.to_ascii_lowercase();
-    h.contains("printed") || h.contains("thesis")
 }
 
 /// A number cell: its value, or `None` for text (a number with a unit suffix such as
@@ -201,6 +198,26 @@ mod tests {
         assert!(!compare(&e, &csv(&["1,2.5,1.0,x", "2,1,1,x"])).holds());
         assert!(!compare(&e, &csv(&["1,2.5,1.0"])).holds());
         assert!(compare(&e, &e).identical());
+    }
+
+    /// The report's headers (fig-5-01, table-5-1, table-val-2, fig-val-02): the thesis's
+    /// own parameter values are transcribed, a power or a curve computed at them is not.
+    #[test]
+    fn a_number_computed_at_the_thesis_values_is_a_computed_number() {
+        let head = "K_sv1 (N/m),thesis GA (displacement),thesis,\"thesis GA optimum, displacement (W)\",thesis values (-)\n";
+        let e = format!("{head}1,5867.675,16710.0,1.01186172931802595,1.0238387833311373\n");
+        let moved = |col: usize| {
+            let mut cells: Vec<String> = fields(e.lines().nth(1).unwrap());
+            cells[col] = format!("{}", cells[col].parse::<f64>().unwrap() * (1.0 + 1e-14));
+            format!("{head}{}\n", cells.join(","))
+        };
+        assert!(!compare(&e, &moved(1)).holds(), "the GA's printed value");
+        assert!(!compare(&e, &moved(2)).holds(), "the thesis's parameter");
+        assert!(compare(&e, &moved(3)).holds(), "power at the GA optimum");
+        assert!(
+            compare(&e, &moved(4)).holds(),
+            "a curve at the thesis values"
+        );
     }
 
     #[test]

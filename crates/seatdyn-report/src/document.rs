@@ -85,10 +85,15 @@ impl Table {
 /// Significant digits a long computed number is shown with in the HTML tables.
 pub const READING_DIGITS: usize = 4;
 
-/// Whether a column holds values transcribed from the thesis (shown as printed).
+/// Whether a column holds values transcribed from the thesis, shown as printed here and
+/// held to the letter against the reviewed fixtures (`seatdyn_suite::fixture_diff`): its
+/// header says `printed`, or it is a column of the thesis's own parameter values (`thesis`,
+/// `thesis GA (…)`). A number computed *at* the thesis's values — `thesis GA optimum, …`,
+/// `thesis values (-)`, `thesis_ga_w`, `Thesis 14-DOF …` — is seatdyn's, rounded for reading
+/// and held within the computed tolerance like any other.
 pub fn transcribed(header: &str) -> bool {
-    let h = header.to_ascii_lowercase();
-    h.contains("printed") || h.contains("thesis")
+    let h = header.trim().to_ascii_lowercase();
+    h.contains("printed") || h == "thesis" || h.starts_with("thesis ga (")
 }
 
 /// A cell that reads as a number (with an optional trailing unit or `%`): right-aligned.

@@ -21,7 +21,7 @@ pub mod seat_test_sheet;
 pub mod sections;
 pub mod thesis_data;
 
-pub use document::{Figure, Table};
+pub use document::{transcribed, Figure, Table};
 use seatdyn_core::ModelDescription;
 use sections::{Findings, SECTIONS};
 use std::fmt;
