@@ -383,7 +383,8 @@ mod tests {
         let t = Table {
             id: "t".into(),
             caption: "a `code` caption".into(),
-            header: vec!["name".into(), "thesis value".into(), "seatdyn (W)".into()],
+            // The thesis's own value as printed; seatdyn's number at it, rounded.
+            header: vec!["name".into(), "thesis".into(), "thesis values (W)".into()],
             rows: vec![vec!["x".into(), "3304.444123".into(), "3304.444123".into()]],
             note: String::new(),
         };
