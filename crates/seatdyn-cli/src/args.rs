@@ -139,6 +139,7 @@ pub(crate) enum Command {
     },
     /// List the built-in models: DOFs, part roles, measurement sites, design variables.
     Models {
+        /// The models as JSON: name, description, DOFs, part roles, sites, design variables.
         #[arg(long, conflicts_with = "csv")]
         json: bool,
         /// CSV: name, dof, roles, sites, design_variables (lists joined by ;), description.
@@ -208,6 +209,7 @@ pub(crate) enum Command {
         /// No progress on stderr.
         #[arg(long)]
         quiet: bool,
+        /// The optimum as JSON (docs/json.md, `optimize`): parameters, objective, limits, sensitivities.
         #[arg(long)]
         json: bool,
         #[command(flatten)]
@@ -236,6 +238,7 @@ pub(crate) enum Command {
         /// Frequency grid in Hz: START:STOP:STEP, log:START:STOP:N or F1,F2,...
         #[arg(long, default_value = "0.5:20:0.5")]
         freq: String,
+        /// The biodynamic responses as JSON (docs/json.md, `bio`): apparent mass, impedance, STHT.
         #[arg(long, conflicts_with = "csv")]
         json: bool,
         /// CSV with ASCII headers and units (magnitude and phase per quantity).
@@ -297,6 +300,7 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
         /// Daily exposure (h) for A(8) and the health guidance caution zone.
         #[arg(long, default_value_t = 8.0)]
         exposure_h: f64,
+        /// The evaluation as JSON (docs/json.md, `iso2631`): a_w, VDV, MTVV, crest factor per axis, A(8).
         #[arg(long, conflicts_with = "csv")]
         json: bool,
         /// CSV `quantity,value`: every number of the JSON, named by its path.
@@ -310,6 +314,7 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
     Modes {
         #[command(flatten)]
         model: ModelArgs,
+        /// The modes as JSON (docs/json.md, `modes`): undamped frequencies, damped poles.
         #[arg(long, conflicts_with = "csv")]
         json: bool,
         /// CSV of the undamped modes: mode, freq_hz, dominant_dof, energy_share.
@@ -361,4 +366,36 @@ unchanged. No acceptance limits ship: --limits FILE.yaml gives yours, e.g.
         #[arg(long)]
         json: bool,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::CommandFactory;
+
+    /// Every option and argument of every command says what it is in `--help` (issue 26:
+    /// `--json` had no help text in twelve commands); hidden deprecated spellings excepted.
+    #[test]
+    fn every_option_of_every_command_has_help_text() {
+        let cli = Cli::command();
+        let mut bare = Vec::new();
+        for cmd in cli.get_subcommands() {
+            for arg in cmd.get_arguments() {
+                let id = arg.get_id().as_str();
+                if arg.is_hide_set() || id == "help" || id == "version" {
+                    continue;
+                }
+                let said = arg
+                    .get_help()
+                    .is_some_and(|h| !h.to_string().trim().is_empty())
+                    || arg
+                        .get_long_help()
+                        .is_some_and(|h| !h.to_string().trim().is_empty());
+                if !said {
+                    bare.push(format!("seatdyn {} --{id}", cmd.get_name()));
+                }
+            }
+        }
+        assert!(bare.is_empty(), "options without help text: {bare:?}");
+    }
 }

@@ -22,6 +22,7 @@ pub struct Args {
     /// Frequency grid of the built-in curves (a CSV target keeps its own frequencies).
     #[arg(long, default_value = "log:0.5:20:200")]
     pub freq: String,
+    /// The comparison as JSON (docs/json.md, `compare`): per target the NRMSE and the peaks.
     #[arg(long)]
     json: bool,
     /// Write the overlay of model and target magnitudes (one panel per target) as SVG.

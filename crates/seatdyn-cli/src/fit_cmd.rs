@@ -35,6 +35,7 @@ pub struct Args {
     /// DE population: 0 (5 × the number of parameters, at least 20) or 4 to 10000.
     #[arg(long, default_value_t = 0)]
     population: usize,
+    /// The fit as JSON (docs/json.md, `fit`): parameters with 95 % intervals, correlation, residuals.
     #[arg(long)]
     json: bool,
     /// No progress on stderr (it is shown only when stderr is a terminal).

@@ -14,6 +14,7 @@ pub struct Args {
     /// log:START:STOP:N (N log-spaced points) or a list F1,F2,...
     #[arg(long, default_value = "0.5:20:0.5")]
     freq: String,
+    /// The response as JSON (docs/json.md, `frf`): the complex response of every DOF per frequency.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
     /// CSV: freq_hz, then per DOF <dof>_mag and <dof>_phase_deg (_rad_m on rotations).

@@ -39,6 +39,7 @@ pub struct Args {
     /// Override an element's weighting class, e.g. --weighting c1.h1=Wd (repeatable).
     #[arg(long = "weighting", value_name = "ELEMENT=CLASS")]
     weightings: Vec<String>,
+    /// The absorbed power as JSON (docs/json.md, `power`): total, per damper, body and tone.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
     /// CSV: per tone freq_hz, total_w and each damper's <damper>_w; with a random

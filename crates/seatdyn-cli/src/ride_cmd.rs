@@ -51,8 +51,10 @@ pub struct Args {
     /// Time-domain sample rate (Hz), above 200 (the weightings' 100 Hz corner) and at most 20000.
     #[arg(long, default_value_t = 1000.0)]
     fs: f64,
+    /// Seed of the road's random phases in the time-domain run (same seed, same history).
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// The ride as JSON (docs/json.md, `ride`): a_w per channel, VTV, VDV, MTVV, absorbed power.
     #[arg(long, conflicts_with = "csv")]
     json: bool,
     /// CSV `quantity,value`: every number of the JSON, named by its path (units in the names).

@@ -68,6 +68,7 @@ pub struct Args {
     /// No progress on stderr.
     #[arg(long)]
     pub(crate) quiet: bool,
+    /// The summary as JSON (docs/json.md, `sweep`): designs, constrained, feasible, best design.
     #[arg(long)]
     json: bool,
 }

@@ -21,6 +21,7 @@ pub struct Args {
     /// Also the numerator and denominator coefficients (highest power first).
     #[arg(long)]
     coefficients: bool,
+    /// The transfer function as JSON (docs/json.md, `tf`): poles, zeros and gain.
     #[arg(long)]
     json: bool,
 }
