@@ -41,8 +41,8 @@ mod statics;
 mod thesis_case3;
 mod transfer;
 
-/// Every `tests/*.rs` file but this one is a `mod` of this binary (with `autotests = false`
-/// cargo no longer finds them by itself).
+/// Every `tests/*.rs` file but this one is a `mod` of this binary, and no `tests/*/main.rs`
+/// waits to be found (with `autotests = false` cargo no longer finds either by itself).
 #[test]
 fn every_file_of_tests_is_a_module_here() {
     let this = include_str!("acceptance.rs");
@@ -53,6 +53,10 @@ fn every_file_of_tests_is_a_module_here() {
         let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
             continue;
         };
+        // A folder with a `main.rs` was a test target of its own before `autotests = false`.
+        if path.join("main.rs").is_file() {
+            missing.push(format!("{stem}/main.rs"));
+        }
         if path.extension().is_some_and(|e| e == "rs")
             && stem != "acceptance"
             && !this.lines().any(|l| l == format!("mod {stem};"))

@@ -279,14 +279,23 @@ fn a_hundred_thousand_mutated_specs_never_panic() {
         .min(4);
     let accepted = AtomicUsize::new(0);
     let findings: std::sync::Mutex<Vec<String>> = Default::default();
-    // Panics are caught and counted; keep the default hook from printing 100k traces.
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
+    // Panics are caught and counted; keep the hook from printing 100k traces — on this
+    // test's worker threads only: the hook is the process's, and the other tests of the
+    // acceptance binary run beside this one and must still say why they fail.
+    thread_local!(static MUTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) });
+    let prev = std::sync::Arc::new(std::panic::take_hook());
+    let chained = std::sync::Arc::clone(&prev);
+    std::panic::set_hook(Box::new(move |info| {
+        if !MUTED.with(|m| m.get()) {
+            (*chained)(info);
+        }
+    }));
     let t = std::time::Instant::now();
     std::thread::scope(|s| {
         for w in 0..threads {
             let (cases, texts, accepted, findings) = (&cases, &texts, &accepted, &findings);
             s.spawn(move || {
+                MUTED.with(|m| m.set(true));
                 for k in (w..n).step_by(threads) {
                     let mut rng = Rng(0x16_0000 + k as u64);
                     let (model, target) = &cases[rng.below(cases.len())];
@@ -316,7 +325,10 @@ fn a_hundred_thousand_mutated_specs_never_panic() {
             });
         }
     });
-    std::panic::set_hook(hook);
+    drop(std::panic::take_hook());
+    if let Ok(prev) = std::sync::Arc::try_unwrap(prev) {
+        std::panic::set_hook(prev);
+    }
     let findings = findings.into_inner().unwrap();
     let accepted = accepted.into_inner();
     eprintln!(

@@ -25,8 +25,8 @@ mod seat_test;
 mod sweep;
 mod tf;
 
-/// Every `tests/*.rs` file but this one is a `mod` of this binary (with `autotests = false`
-/// cargo no longer finds them by itself).
+/// Every `tests/*.rs` file but this one is a `mod` of this binary, and no `tests/*/main.rs`
+/// waits to be found (with `autotests = false` cargo no longer finds either by itself).
 #[test]
 fn every_file_of_tests_is_a_module_here() {
     let this = include_str!("end_to_end.rs");
@@ -37,6 +37,10 @@ fn every_file_of_tests_is_a_module_here() {
         let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
             continue;
         };
+        // A folder with a `main.rs` was a test target of its own before `autotests = false`.
+        if path.join("main.rs").is_file() {
+            missing.push(format!("{stem}/main.rs"));
+        }
         if path.extension().is_some_and(|e| e == "rs")
             && stem != "end_to_end"
             && !this.lines().any(|l| l == format!("mod {stem};"))
