@@ -38,6 +38,11 @@ fn norm_inf(a: &nalgebra::DMatrix<f64>) -> f64 {
 /// uncoupled subsystems (a left and a right half) give every pole twice, to rounding.
 const REPEATED: f64 = 1e-6;
 
+/// `|φᴴx|` of two unit shapes above which `x` is `φ` again (the same start, the same
+/// vector: 1 − 1e-15 on twin chains). Two distinct close poles can have shapes that overlap
+/// by much more than a half, and each is then its own answer.
+const SAME: f64 = 1.0 - 1e-6;
+
 /// The poles as [`super::general_poles`] reports them, or `None` when the model is not
 /// banded enough, the QR iteration does not converge or a shape misses [`RESIDUAL`].
 pub(super) fn poles(sys: &LinearSystem, a: &nalgebra::DMatrix<f64>) -> Option<Vec<DampedPole>> {
@@ -78,10 +83,12 @@ pub(super) fn poles(sys: &LinearSystem, a: &nalgebra::DMatrix<f64>) -> Option<Ve
 /// `found`: unit shapes already given to poles equal to `lam` (a repeated pole). The same
 /// start would give the same vector again — the residual cannot see it, any vector of the
 /// eigenspace passes — and `modes` would name one body's DOF for both poles of a symmetric
-/// seat. So when the result lies mostly along a found shape, the iteration is run again
+/// seat. So when the result is a found shape again ([`SAME`]), the iteration is run again
 /// with the found shapes projected out of the start and of every iterate: in a repeated
-/// eigenspace that converges to another eigenvector, which the residual confirms (two
-/// distinct but close poles miss it, and `modes` takes the dense route).
+/// eigenspace that converges to another eigenvector, which the residual confirms. Where
+/// there is none — a defective pole (critical damping; a free mode's double pole at 0) has
+/// fewer eigenvectors than its multiplicity — the residual fails and `modes` takes the dense route: slower,
+/// never one shape given twice.
 pub(super) fn shape(
     sys: &LinearSystem,
     band: (usize, usize),
@@ -105,7 +112,7 @@ pub(super) fn shape(
         })
         .collect();
     let mut x = iterate(&lu, start.clone(), &[], 2)?;
-    if found.iter().any(|phi| dot(phi, &x).norm() > 0.5) {
+    if found.iter().any(|phi| dot(phi, &x).norm() > SAME) {
         // The start's part in the eigenspace came back as a found shape: start again from
         // the rest of it, and keep the iterates clear of the found shapes. That part starts
         // small, so it takes more steps (2 left a residual of 2e-9 on twin chains).
@@ -131,9 +138,12 @@ pub(super) fn shape(
 /// `found` shapes projected out before and after each step (Gram–Schmidt, twice against
 /// rounding); `None` if a solve fails or nothing is left.
 fn iterate(lu: &BandLu, mut x: Vec<C64>, found: &[&[C64]], steps: usize) -> Option<Vec<C64>> {
+    // The found shapes of distinct close poles need not be orthogonal: project on an
+    // orthonormal basis of their span.
+    let basis = orthonormal(found);
     let clear = |x: &mut Vec<C64>| -> Option<()> {
         for _ in 0..2 {
-            for phi in found {
+            for phi in &basis {
                 let c = dot(phi, x);
                 x.iter_mut().zip(phi.iter()).for_each(|(z, p)| *z -= c * p);
             }
@@ -153,6 +163,27 @@ fn iterate(lu: &BandLu, mut x: Vec<C64>, found: &[&[C64]], steps: usize) -> Opti
         clear(&mut x)?;
     }
     Some(x)
+}
+
+/// An orthonormal basis of the span of `vs` (Gram–Schmidt, twice per vector; a vector
+/// already in the span of the others is left out).
+fn orthonormal(vs: &[&[C64]]) -> Vec<Vec<C64>> {
+    let mut basis: Vec<Vec<C64>> = Vec::with_capacity(vs.len());
+    for v in vs {
+        let mut x = v.to_vec();
+        for _ in 0..2 {
+            for q in &basis {
+                let c = dot(q, &x);
+                x.iter_mut().zip(q).for_each(|(z, p)| *z -= c * p);
+            }
+        }
+        let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        if nx > 1e-8 {
+            x.iter_mut().for_each(|z| *z /= nx);
+            basis.push(x);
+        }
+    }
+    basis
 }
 
 /// `φᴴx`.
