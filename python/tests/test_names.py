@@ -141,8 +141,7 @@ def cli_fronts(model, vocab, m):
     t = cli_json("tf", model, "--input", inputs[-1], "--output", "seat_pan.z", "--json")
     check([t["output"]], "site channel", fe, vocab)
     check([t["input"]], "input", fe, vocab)
-    r = cli_json("ride", model, "--road", "C", "--speed-kmh", "60", "--duration-s", "20",
-                 "--json")
+    r = cli_json("ride", model, "--excitation", "road:C:60", "--duration-s", "20", "--json")
     check(list(r["a_w_m_s2"]), "ISO 2631-1 channel", fe, vocab)
 
     fe = "CLI CSV"
@@ -150,10 +149,17 @@ def cli_fronts(model, vocab, m):
                "--csv").stdout.splitlines()[0].split(",")
     assert head[0] == "freq_hz"
     check(head[1:], "DOF", fe, vocab)
-    rows = list(csv.reader(io.StringIO(run("ride", model, "--road", "C", "--speed-kmh", "60",
-                                           "--duration-s", "20", "--csv").stdout)))
+    history = ROOT / "target" / f"names-history-{os.getpid()}.csv"
+    rows = list(csv.reader(io.StringIO(run("ride", model, "--excitation", "road:C:60",
+                                           "--duration-s", "20", "--csv",
+                                           "--history", str(history)).stdout)))
     channels = [q for q, *_ in rows[1:] if q.startswith("a_w_m_s2.")]
     check(channels, "ISO 2631-1 channel", fe, vocab)
+    # ride --history: time, the floor, then each channel's acceleration (`seat.z_m_s2`).
+    head = history.read_text().splitlines()[0].split(",")
+    history.unlink()
+    assert head[:3] == ["time_s", "x0_m", "z0_m"], head
+    check(head[3:], "ISO 2631-1 channel", fe, vocab, complete=[c + "_m_s2" for c in r["a_w_m_s2"]])
 
 
 def python_package(model, vocab):
