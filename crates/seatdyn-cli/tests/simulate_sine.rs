@@ -1,0 +1,62 @@
+//! `simulate --excitation sine:F:A` starts the floor from rest (a smooth two-period ramp):
+//! on a linear seat SEAT is then the seat-to-floor transmissibility |H(F)| of the same
+//! model's transfer function, at every frequency. The bare sine's floor started at a
+//! velocity of −A/ω, a step that gave SEAT 3834 % at 0.1 Hz on case3-21.
+
+use crate::common::json;
+use serde_json::Value;
+use std::f64::consts::PI;
+
+/// |H(j 2π f)| from `tf --json`'s poles, zeros and gain.
+fn magnitude(tf: &Value, f: f64) -> f64 {
+    let pair = |v: &Value| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
+    let s = (0.0, 2.0 * PI * f);
+    let dist = |(re, im): (f64, f64)| (s.0 - re).hypot(s.1 - im);
+    let zeros: f64 = tf["zeros"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|z| dist(pair(z)))
+        .product();
+    let poles: f64 = tf["poles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| dist(pair(p)))
+        .product();
+    tf["gain"].as_f64().unwrap().abs() * zeros / poles
+}
+
+#[test]
+fn a_sine_on_a_linear_seat_gives_seat_equal_to_its_transmissibility() {
+    let tf = json(&[
+        "tf",
+        "case3-21",
+        "--input",
+        "z0",
+        "--output",
+        "seat_pan.z",
+        "--json",
+    ]);
+    for f in [0.1, 0.5, 2.0, 8.0] {
+        let s = json(&[
+            "simulate",
+            "case3-21",
+            "--excitation",
+            &format!("sine:{f}:1"),
+            "--duration-s",
+            "20",
+            "--quiet",
+            "--json",
+        ]);
+        let seat = s["seat_value_percent"]["seat.z"].as_f64().unwrap() / 100.0;
+        let h = magnitude(&tf, f);
+        // The 1 kHz integration and the floor's second differences: 0.4 % measured.
+        assert!(
+            (seat / h - 1.0).abs() < 0.01,
+            "{f} Hz: SEAT {:.2} % against |H| {:.2} %",
+            100.0 * seat,
+            100.0 * h
+        );
+    }
+}
