@@ -92,6 +92,20 @@ pub fn record_input(rec: &crate::iso2631::Record) -> Result<Input> {
             "--excitation record: the record needs a positive sample rate and two samples",
         ));
     }
+    // The model is planar (x, z): a lateral column would be dropped without a word, and a
+    // record of lateral motion alone would run as a still floor (as `ride` refuses it).
+    if rec.axes.iter().any(|(a, _)| *a == Axis::Y) {
+        return Err(Error::option(
+            "--excitation",
+            "--excitation record: the model is planar (x, z): drop the lateral `ay_*` column",
+        ));
+    }
+    if !rec.axes.iter().any(|(a, _)| matches!(a, Axis::X | Axis::Z)) {
+        return Err(Error::option(
+            "--excitation",
+            "--excitation record: the record has no fore-aft (`ax_*`) or vertical (`az_*`) column",
+        ));
+    }
     Ok(Input::Record {
         dt: 1.0 / rec.fs_hz,
         ax: col(Axis::X),

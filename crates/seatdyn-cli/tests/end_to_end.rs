@@ -22,7 +22,7 @@ mod json_doc;
 mod named_inputs;
 mod readme_tour;
 mod seat_test;
-mod simulate_sine;
+mod simulate_input;
 mod sweep;
 mod tf;
 

@@ -1,9 +1,11 @@
+//! What `simulate` is driven by, against what it must be (hostile-input round, session 8).
+//!
 //! `simulate --excitation sine:F:A` starts the floor from rest (a smooth two-period ramp):
 //! on a linear seat SEAT is then the seat-to-floor transmissibility |H(F)| of the same
 //! model's transfer function, at every frequency. The bare sine's floor started at a
 //! velocity of −A/ω, a step that gave SEAT 3834 % at 0.1 Hz on case3-21.
 
-use crate::common::json;
+use crate::common::{json, seatdyn};
 use serde_json::Value;
 use std::f64::consts::PI;
 
@@ -59,4 +61,33 @@ fn a_sine_on_a_linear_seat_gives_seat_equal_to_its_transmissibility() {
             100.0 * h
         );
     }
+}
+
+/// A record's lateral column is refused, as `ride` refuses it: the model is planar, and the
+/// column was dropped without a word (a record of lateral motion alone ran as a still floor).
+#[test]
+fn a_record_with_lateral_motion_is_refused_not_dropped() {
+    let dir = std::env::temp_dir().join(format!("seatdyn-sim-input-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rows: String = (0..200)
+        .map(|k| {
+            let t = k as f64 / 1000.0;
+            let a = (2.0 * PI * 5.0 * t).sin();
+            format!("{t},{a},{a}\n")
+        })
+        .collect();
+    for (name, head) in [
+        ("ay", "time_s,ay_m_s2,ax_m_s2"),
+        ("ayz", "time_s,ay_m_s2,az_m_s2"),
+    ] {
+        let path = dir.join(format!("{name}.csv"));
+        std::fs::write(&path, format!("{head}\n{rows}")).unwrap();
+        let exc = format!("record:{}", path.display());
+        let (ok, _, err) = seatdyn(&["simulate", "case3-21", "--excitation", &exc, "--json"]);
+        assert!(
+            !ok && err.contains("the model is planar (x, z)"),
+            "{head}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
