@@ -15,7 +15,7 @@ use seatdyn::ride::{
 };
 use serde::Serialize;
 
-pub use floor::psd_table;
+pub use floor::{psd_table, PsdColumns};
 
 /// A file the front end read for the request: its name as the user wrote it and its text.
 #[derive(Clone, Debug)]

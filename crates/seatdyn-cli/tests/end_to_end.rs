@@ -20,6 +20,7 @@ mod gravity;
 mod hostile;
 mod json_doc;
 mod named_inputs;
+mod psd_tables;
 mod readme_tour;
 mod seat_test;
 mod simulate_input;

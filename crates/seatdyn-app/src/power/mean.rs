@@ -5,6 +5,7 @@
 use super::PerAxis;
 use crate::error::{analysis, Error, Result};
 use crate::excitation::{Excitation, RoadProfile, Targeted, OPTION};
+use crate::ride::PsdColumns;
 use crate::ride::Text;
 use crate::{Named, Session};
 use seatdyn::power::PowerOptions;
@@ -77,9 +78,13 @@ fn file<'f>(files: &'f [Text], path: &str) -> Result<&'f Text> {
     })
 }
 
-/// A floor-acceleration PSD table, interpolated log-log.
-fn psd_file(files: &[Text], path: &str) -> Result<impl Fn(f64) -> f64 + 'static> {
-    let t = crate::ride::psd_table(file(files, path)?)?;
+/// An input's PSD table (its header checked against `columns`), interpolated log-log.
+fn psd_file(
+    files: &[Text],
+    path: &str,
+    columns: PsdColumns,
+) -> Result<impl Fn(f64) -> f64 + 'static> {
+    let t = crate::ride::psd_table(file(files, path)?, columns)?;
     Ok(seatdyn::signal::log_log_table(t))
 }
 
@@ -112,7 +117,12 @@ fn per_input<'a>(desc: &ModelDescription, ex: &[Targeted], files: &[Text]) -> Re
                 Box::new(move |f| to_disp(f, s_a))
             }
             Excitation::Psd { path } => {
-                let a = psd_file(files, path)?;
+                let columns = match desc.inputs[j].kind {
+                    InputKind::Force => PsdColumns::Force,
+                    InputKind::Rotation => PsdColumns::AngularAcceleration,
+                    InputKind::Displacement => PsdColumns::Acceleration,
+                };
+                let a = psd_file(files, path, columns)?;
                 Box::new(move |f| to_disp(f, a(f)))
             }
             other => {
@@ -152,7 +162,7 @@ fn road<'a>(
         }
         RoadProfile::File(f) => {
             let t = file(files, f)?;
-            let psd = RoadPsd::table(&crate::ride::psd_table(t)?)
+            let psd = RoadPsd::table(&crate::ride::psd_table(t, PsdColumns::Road)?)
                 .map_err(|e| Error::Analysis(format!("{f}: {e}")))?;
             (psd, format!("road profile {f}"))
         }
@@ -197,7 +207,10 @@ pub fn spectrum<'a>(
         }
         Excitation::Road { profile, speed_kmh } => road(desc, profile, *speed_kmh, axes, files),
         Excitation::Psd { path } => {
-            let table = crate::ride::psd_table(file(files, path)?)?;
+            let table = crate::ride::psd_table(file(files, path)?, PsdColumns::Acceleration)?;
+            // Zero outside the table: a band beyond it is refused (`Spectrum::clip`), not
+            // integrated to 0 W.
+            let (lo, hi) = (table[0].0, table[table.len() - 1].0);
             let f = |k: f64| {
                 let a = seatdyn::signal::log_log_table(table.clone());
                 move |f: f64| k * a(f) / (2.0 * PI * f).powi(4)
@@ -206,7 +219,8 @@ pub fn spectrum<'a>(
                 f(axes[0]),
                 f(axes[1]),
                 format!("floor acceleration PSD from {path}"),
-            ))
+            )
+            .with_support(lo, hi))
         }
         other => Err(Error::option(
             OPTION,

@@ -10,13 +10,59 @@ use seatdyn::ride::{
 };
 use seatdyn::road::{synthesize, RoadClass, RoadPsd};
 
-/// `x,psd` rows (one-sided) from CSV text; `#` comments and a header allowed.
-pub fn psd_table(file: &Text) -> Result<Vec<(f64, f64)>> {
+/// What a PSD table holds, as its header names it. A file without a header is read in
+/// these units (docs/cli.md); a header naming anything else is refused, since a table in
+/// g²/Hz read as (m/s²)²/Hz is 96× off and a road profile read as a floor PSD is nonsense.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PsdColumns {
+    /// An acceleration PSD `f_hz,psd_m2_s4_per_hz` (or `psd_g2_per_hz`, in g²/Hz).
+    Acceleration,
+    /// A rotation input's angular-acceleration PSD `f_hz,psd_rad2_s4_per_hz`.
+    AngularAcceleration,
+    /// A force input's PSD `f_hz,psd_n2_per_hz`.
+    Force,
+    /// A displacement PSD `f_hz,psd_m2_per_hz`.
+    Displacement,
+    /// An ISO 8608 road profile `n_cycles_per_m,G_d_m3`.
+    Road,
+}
+
+impl PsdColumns {
+    /// The header's two names.
+    pub fn header(self) -> (&'static str, &'static str) {
+        match self {
+            Self::Acceleration => ("f_hz", "psd_m2_s4_per_hz"),
+            Self::AngularAcceleration => ("f_hz", "psd_rad2_s4_per_hz"),
+            Self::Force => ("f_hz", "psd_n2_per_hz"),
+            Self::Displacement => ("f_hz", "psd_m2_per_hz"),
+            Self::Road => ("n_cycles_per_m", "G_d_m3"),
+        }
+    }
+
+    /// The factor to the SI unit of the second column named `name`, if it is one this
+    /// table may hold.
+    fn scale(self, name: &str) -> Option<f64> {
+        let g = seatdyn::STANDARD_GRAVITY;
+        if name.eq_ignore_ascii_case(self.header().1) {
+            Some(1.0)
+        } else if self == Self::Acceleration && name.eq_ignore_ascii_case("psd_g2_per_hz") {
+            Some(g * g)
+        } else {
+            None
+        }
+    }
+}
+
+/// `x,psd` rows (one-sided) from CSV text, in SI; `#` comments and a header allowed, the
+/// header checked against `columns`.
+pub fn psd_table(file: &Text, columns: PsdColumns) -> Result<Vec<(f64, f64)>> {
     let path = &file.name;
+    let (x_name, y_name) = columns.header();
     let mut v = Vec::new();
     let mut header_seen = false;
+    let mut scale = 1.0;
     for (i, line) in file.text.lines().enumerate() {
-        let l = line.trim();
+        let l = line.trim().trim_start_matches('\u{feff}');
         if l.is_empty() || l.starts_with('#') {
             continue;
         }
@@ -27,13 +73,29 @@ pub fn psd_table(file: &Text) -> Result<Vec<(f64, f64)>> {
             cols.get(1).and_then(|x| x.parse::<f64>().ok()),
         ) {
             (Some(f), Some(s)) if f > 0.0 && s >= 0.0 && f.is_finite() && s.is_finite() => {
-                v.push((f, s))
+                v.push((f, s * scale))
             }
-            // The first line that is not a comment may be a header.
-            _ if first => {}
+            // The first line that is not a comment may be a header: it says the units.
+            _ if first => {
+                let unit = cols.get(1).and_then(|y| columns.scale(y));
+                match (cols.first(), unit) {
+                    (Some(x), Some(k)) if x.eq_ignore_ascii_case(x_name) => scale = k,
+                    _ => {
+                        return Err(Error::Analysis(format!(
+                            "{path}:{}: header `{l}`: expected `{x_name},{y_name}`{}",
+                            i + 1,
+                            if columns == PsdColumns::Acceleration {
+                                " (or `f_hz,psd_g2_per_hz`)"
+                            } else {
+                                ""
+                            }
+                        )))
+                    }
+                }
+            }
             _ => {
                 return Err(Error::Analysis(format!(
-                    "{path}:{}: expected two numbers `x,psd` with x > 0 and psd > 0 (log-log interpolation)",
+                    "{path}:{}: expected two numbers `{x_name},{y_name}` with {x_name} > 0 and the PSD ≥ 0",
                     i + 1
                 )))
             }
@@ -42,7 +104,18 @@ pub fn psd_table(file: &Text) -> Result<Vec<(f64, f64)>> {
     if v.len() < 2 {
         return Err(Error::Analysis(format!("{path}: needs at least two rows")));
     }
+    if v.iter().all(|r| r.1 == 0.0) {
+        return Err(Error::Analysis(format!(
+            "{path}: every PSD value is 0: the table excites nothing"
+        )));
+    }
     v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some(w) = v.windows(2).find(|w| w[0].0 == w[1].0) {
+        return Err(Error::Analysis(format!(
+            "{path}: {x_name} = {} is given twice",
+            w[0].0
+        )));
+    }
     Ok(v)
 }
 
@@ -108,7 +181,7 @@ pub struct FloorInput {
 /// The road's spatial PSD: the user's table, or the ISO 8608 class.
 pub fn road(r: &Request) -> Result<RoadPsd> {
     match &r.road_psd {
-        Some(file) => RoadPsd::table(&psd_table(file)?)
+        Some(file) => RoadPsd::table(&psd_table(file, PsdColumns::Road)?)
             .map_err(|e| Error::Analysis(format!("{}: {e}", file.name))),
         None => Ok(RoadPsd::class(
             RoadClass::parse(&r.road).map_err(|e| Error::option("--road", e.to_string()))?,
@@ -121,7 +194,11 @@ pub fn road(r: &Request) -> Result<RoadPsd> {
 pub fn floor_input(s: &Session, r: &Request, v: f64) -> Result<FloorInput> {
     let grid = random_grid(400);
     let road = road(r)?;
-    let fore = r.fore_aft_psd.as_ref().map(psd_table).transpose()?;
+    let fore = r
+        .fore_aft_psd
+        .as_ref()
+        .map(|t| psd_table(t, PsdColumns::Displacement))
+        .transpose()?;
     if r.floor_accel.is_none() && s.desc.inputs != seatdyn_core::ModelInput::defaults() {
         if r.fore_aft_psd.is_some() {
             return Err(Error::option(
