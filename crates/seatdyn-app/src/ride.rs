@@ -65,7 +65,36 @@ impl Request {
     /// The numbers, checked against the bounds in `seatdyn ride --help` before any model
     /// is loaded.
     pub fn check(&self) -> Result<()> {
-        crate::bounds::ride(self.speed_kmh, self.duration_s, self.fs_hz, self.exposure_h)
+        crate::bounds::ride(self.speed_kmh, self.duration_s, self.fs_hz, self.exposure_h)?;
+        self.record_options()
+    }
+
+    /// A record is the floor's own motion at its own rate and length: the options that
+    /// shape a synthesised road would be ignored without a word (hostile-input round,
+    /// session 8), so they are refused. An option at its default value cannot be told from
+    /// one not given, and changes nothing.
+    fn record_options(&self) -> Result<()> {
+        if self.floor_accel.is_none() {
+            return Ok(());
+        }
+        let d = Self::default();
+        let given = [
+            ("--fore-aft-psd", self.fore_aft_psd.is_some()),
+            ("--duration-s", self.duration_s != d.duration_s),
+            ("--fs", self.fs_hz != d.fs_hz),
+            ("--seed", self.seed != d.seed),
+        ];
+        match given.iter().find(|(_, g)| *g) {
+            Some((option, _)) => Err(Error::option(
+                option,
+                format!(
+                    "{option}: the excitation is a record, which is the floor's own motion at \
+                     its own sample rate and length; {option} shapes a synthesised road (drop \
+                     it, or cut the record)"
+                ),
+            )),
+            None => Ok(()),
+        }
     }
 
     /// Whether the ride is on a vehicle (not on a measured floor record).

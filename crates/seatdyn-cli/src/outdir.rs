@@ -232,6 +232,36 @@ pub fn write_file(path: &Path, option: &str, bytes: &[u8]) -> Result<(), String>
     f.commit()
 }
 
+/// Refuse an output path that is a file this run reads (`reads`: what it is, and its
+/// path) or another output of it (`outputs`: option and path): `simulate --excitation
+/// record:X.csv --history X.csv` destroyed the measured record, `--history F --equations F`
+/// wrote one file over the other.
+pub fn refuse_overwrite(
+    path: &Path,
+    option: &str,
+    reads: &[(&str, &str)],
+    outputs: &[(&str, &str)],
+) -> Result<(), String> {
+    let same = |other: &str| {
+        Path::new(other) == path
+            || std::fs::canonicalize(path)
+                .is_ok_and(|t| std::fs::canonicalize(other).is_ok_and(|c| c == t))
+    };
+    if let Some((what, p)) = reads.iter().find(|(_, p)| same(p)) {
+        return Err(format!(
+            "{option} {}: is {what} this run reads ({p}); choose another name",
+            path.display()
+        ));
+    }
+    if let Some((other, _)) = outputs.iter().find(|(o, p)| *o != option && same(p)) {
+        return Err(format!(
+            "{option} {}: {other} writes the same file; give each its own",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
 /// Refuse an output path that is one of the files the model was read from (its spec, a
 /// part file): `export m.yaml --format json --out m.yaml` overwrote the spec.
 pub fn refuse_sources(path: &Path, option: &str, sources: &[String]) -> Result<(), String> {

@@ -37,7 +37,7 @@ pub struct Args {
     #[arg(long)]
     vehicle: Option<String>,
     /// No vehicle: the road moves the floor directly.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "vehicle")]
     no_vehicle: bool,
     /// Fore-aft input PSD as CSV `f_hz,psd_m2_per_hz` (default: none).
     #[arg(long)]
@@ -116,6 +116,20 @@ pub fn main(a: &Args) -> Result<(), String> {
             .map_err(|m| seatdyn_app::Error::option("--excitation", format!("--excitation: {m}")))
     })?;
     crate::validate::ride(app.speed_kmh, app.duration_s, app.fs_hz, app.exposure_h)?;
+    app.check()?;
+    if let Some(rec) = &app.floor_accel {
+        if a.vehicle.is_some() {
+            return Err(
+                "--vehicle: the excitation is a record, the floor's own motion: there \
+                        is no road for a vehicle to ride on (drop --vehicle)"
+                    .into(),
+            );
+        }
+        if let Some(h) = &a.history {
+            let reads = [("the record", rec.name.as_str())];
+            crate::outdir::refuse_overwrite(h.as_ref(), "--history", &reads, &[])?;
+        }
+    }
     let veh = if a.no_vehicle || app.floor_accel.is_some() {
         None
     } else {

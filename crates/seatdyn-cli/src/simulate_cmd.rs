@@ -63,13 +63,32 @@ pub fn run(r: &Args) -> Result<String, String> {
     let e = drive
         .single()
         .ok_or("--excitation: give one excitation (sine:F_HZ:A_M_S2, road:CLASS:KMH, record:FILE or class:NAME)")?;
+    if crate::model::gravity_requested() {
+        return Err(
+            "--gravity: simulate always runs under gravity, from the static \
+                    equilibrium it solves itself; its element rows are the drawn \
+                    reference's (or exact, with --large-motion): run it without --gravity"
+                .into(),
+        );
+    }
     let input_text = e.text();
+    let mut record = None;
     let input = match seatdyn_app::simulate::from_excitation(e)? {
         Parsed::Ready(i) => i,
         Parsed::RecordFile(path) => {
-            seatdyn_app::simulate::record_input(&crate::iso2631_cmd::read(&path)?)?
+            let input = seatdyn_app::simulate::record_input(&crate::iso2631_cmd::read(&path)?)?;
+            record = Some(path);
+            input
         }
     };
+    let reads: Vec<(&str, &str)> = record.iter().map(|p| ("the record", p.as_str())).collect();
+    let outputs: Vec<(&str, &str)> = [("--history", &r.history), ("--equations", &r.equations)]
+        .into_iter()
+        .filter_map(|(o, p)| p.as_deref().map(|p| (o, p)))
+        .collect();
+    for (option, path) in &outputs {
+        crate::outdir::refuse_overwrite(std::path::Path::new(path), option, &reads, &outputs)?;
+    }
     let mut req = SimulateRequest::new(input, &input_text, r.duration_s, r.seed)?;
     req.large_motion = r.large_motion;
     req.equations = r.equations.is_some();

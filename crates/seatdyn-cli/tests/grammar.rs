@@ -350,9 +350,16 @@ fn ride_old_spellings_equal_the_new() {
         &r(&["--excitation", "road:C:80"]),
         "write `--excitation road:C:80`",
     );
+    // A record keeps its own length (`--duration-s` with one is refused).
     same_numbers(
-        &r(&["--floor-accel", RECORD]),
-        &r(&["--excitation", "record:examples/records/cab-floor.csv"]),
+        &["ride", "case3-21", "--json", "--floor-accel", RECORD],
+        &[
+            "ride",
+            "case3-21",
+            "--json",
+            "--excitation",
+            "record:examples/records/cab-floor.csv",
+        ],
         "write `--excitation record:examples/records/cab-floor.csv`",
     );
     // A road-profile PSD file: ISO 8608's class C line G_d(n) = 256e-6 (n/0.1)^-2 m³

@@ -91,3 +91,89 @@ fn a_record_with_lateral_motion_is_refused_not_dropped() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Options the run would ignore are refused with the reason, and an output never goes over
+/// the record it reads or over another output (the record was destroyed).
+#[test]
+fn ignored_options_and_overwrites_are_refused() {
+    let dir = std::env::temp_dir().join(format!("seatdyn-sim-over-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rec = dir.join("rec.csv");
+    let shipped = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/records/cab-floor.csv");
+    std::fs::copy(shipped, &rec).unwrap();
+    let before = std::fs::read(&rec).unwrap();
+    let r = rec.display().to_string();
+    let exc = format!("record:{r}");
+    let other = dir.join("eq.json").display().to_string();
+    let ex = "model-spec/examples/suspension-endstops.yaml";
+    for (args, want) in [
+        (
+            vec![
+                "simulate",
+                "case3-21",
+                "--excitation",
+                &exc,
+                "--history",
+                &r,
+            ],
+            "is the record this run reads",
+        ),
+        (
+            vec!["ride", "case3-21", "--excitation", &exc, "--history", &r],
+            "is the record this run reads",
+        ),
+        (
+            vec![
+                "simulate",
+                ex,
+                "--excitation",
+                "sine:2:1",
+                "--history",
+                &other,
+                "--equations",
+                &other,
+            ],
+            "writes the same file",
+        ),
+        (
+            vec![
+                "simulate",
+                "case3-21",
+                "--excitation",
+                "sine:2:1",
+                "--gravity",
+            ],
+            "simulate always runs under gravity",
+        ),
+        (
+            vec![
+                "ride",
+                "case3-21",
+                "--excitation",
+                &exc,
+                "--duration-s",
+                "5",
+            ],
+            "--duration-s: the excitation is a record",
+        ),
+        (
+            vec!["ride", "case3-21", "--excitation", &exc, "--seed", "7"],
+            "--seed: the excitation is a record",
+        ),
+        (
+            vec!["ride", "case3-21", "--no-vehicle", "--vehicle", "v.yaml"],
+            "cannot be used with",
+        ),
+    ] {
+        let (ok, _, err) = seatdyn(&args);
+        assert!(!ok && err.contains(want), "{args:?}: {err}");
+    }
+    assert_eq!(
+        std::fs::read(&rec).unwrap(),
+        before,
+        "the record is as it was"
+    );
+    assert!(!std::path::Path::new(&other).exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
