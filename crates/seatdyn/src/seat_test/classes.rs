@@ -136,10 +136,29 @@ pub(crate) fn number(file: &str, map: &MarkedMappingNode, key: &str) -> Result<f
     })
 }
 
+/// A user's YAML file (a class table, limits): a leading byte-order mark is not part of the
+/// first key, and a key written twice is refused at its line and column (the loader would
+/// keep the last one without a word).
+pub(super) fn yaml(text: &str, file: &str) -> Result<marked_yaml::Node, Error> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let opts = marked_yaml::LoaderOptions::default().error_on_duplicate_keys(true);
+    marked_yaml::parse_yaml_with_options(0, text, opts).map_err(|e| match e {
+        marked_yaml::LoadError::DuplicateKey(d) => {
+            let key = &d.key;
+            let line = key.span().start().map_or(0, |m| m.line());
+            let col = key.span().start().map_or(0, |m| m.column());
+            Error::Invalid(format!(
+                "{file}:{line}:{col}: `{}` is given twice (each key once)",
+                key.as_str()
+            ))
+        }
+        e => Error::Invalid(format!("{file}: not YAML: {e}")),
+    })
+}
+
 /// Parse a class table (`classes: {NAME: {high_pass, low_pass, g0, rms, band_hz} | {same_as}}`).
 pub fn parse(text: &str, file: &str) -> Result<Vec<InputClass>, Error> {
-    let root = marked_yaml::parse_yaml(0, text)
-        .map_err(|e| Error::Invalid(format!("{file}: not YAML: {e}")))?;
+    let root = yaml(text, file)?;
     let table = root
         .as_mapping()
         .and_then(|m| m.get_mapping("classes"))

@@ -10,6 +10,10 @@
 use super::classes::{at, number};
 use crate::Error;
 
+/// The largest limit accepted: SEAT and the damping test's transmissibility are ratios,
+/// and a seat that amplifies fivefold needs no limit to fail.
+pub const MAX_RATIO: f64 = 5.0;
+
 /// The limits of one class; `None` where the user gave none (pass is then `null`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Limits {
@@ -37,8 +41,7 @@ impl Limits {
 /// The limits for `class` in the file `text` (named `file` in messages). A file that does
 /// not list the class is refused: a test run against limits the user did not mean.
 pub fn parse(text: &str, file: &str, class: &str) -> Result<Limits, Error> {
-    let root = marked_yaml::parse_yaml(0, text)
-        .map_err(|e| Error::Invalid(format!("{file}: not YAML: {e}")))?;
+    let root = super::classes::yaml(text, file)?;
     let map = root.as_mapping().ok_or_else(|| {
         Error::Invalid(format!(
             "{file}: expected a mapping of class names to limits, e.g. `EM6: {{seat_value: 0.9}}`"
@@ -68,7 +71,21 @@ pub fn parse(text: &str, file: &str, class: &str) -> Result<Limits, Error> {
                 )));
             }
         }
-        let get = |k: &str| m.get_node(k).map(|_| number(file, m, k)).transpose();
+        let get = |k: &str| -> Result<Option<f64>, Error> {
+            let Some(node) = m.get_node(k) else {
+                return Ok(None);
+            };
+            let v = number(file, m, k)?;
+            // Both are ratios (1.0 = 100 %); a SEAT limit of 70 meant 70 % could never fail.
+            if v > MAX_RATIO {
+                return Err(Error::Invalid(format!(
+                    "{}: `{k}: {v}` is a ratio (1.0 = 100 %), at most {MAX_RATIO}: did you mean {}?",
+                    at(file, node),
+                    v / 100.0
+                )));
+            }
+            Ok(Some(v))
+        };
         let limits = Limits {
             seat_value: get("seat_value")?,
             damping_transmissibility: get("damping_transmissibility")?,
@@ -84,4 +101,49 @@ pub fn parse(text: &str, file: &str, class: &str) -> Result<Limits, Error> {
             names.join(", ")
         ))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A limit given as a percentage, a class written twice, a byte-order mark: refused
+    /// with the place, or read as meant (hostile-input round, session 8).
+    #[test]
+    fn limits_are_ratios_each_class_once_and_a_bom_is_not_a_key() {
+        let e = parse("EM6: {seat_value: 70}\n", "l.yaml", "EM6").unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("l.yaml:1:19: `seat_value: 70` is a ratio"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("did you mean 0.7?"), "{e}");
+        let e = parse(
+            "EM6: {seat_value: 0.9}\nEM6: {seat_value: 0.1}\n",
+            "l.yaml",
+            "EM6",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("l.yaml:2:1: `EM6` is given twice"),
+            "{e}"
+        );
+        let l = parse(
+            "\u{feff}EM6: {seat_value: 0.9, damping_transmissibility: 1.5}\n",
+            "l",
+            "EM6",
+        )
+        .unwrap();
+        assert_eq!(l.seat_value, Some(0.9));
+        assert_eq!(l.damping_transmissibility, Some(1.5));
+        let e = super::super::classes::parse(
+            "classes:\n  X: {same_as: EM6}\n  X: {same_as: EM5}\n",
+            "c.yaml",
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("c.yaml:3:3: `X` is given twice"),
+            "{e}"
+        );
+    }
 }
