@@ -128,12 +128,16 @@ pub struct SimulateRequest {
 }
 
 impl SimulateRequest {
-    /// Check the bounds: a duration in (0, 3600] s.
+    /// Check the bounds: a duration in [1, 3600] s (ISO 2631-1's metrics need at least one
+    /// second of record, as `ride` says; 0.5 ms ran as two samples and printed figures).
     pub fn new(input: Input, input_text: &str, duration_s: f64, seed: u64) -> Result<Self> {
-        if !(duration_s > 0.0 && duration_s <= MAX_DURATION_S) {
+        if !(duration_s >= 1.0 && duration_s <= MAX_DURATION_S) {
             return Err(Error::option(
                 "--duration-s",
-                format!("--duration-s {duration_s}: must be in (0, {MAX_DURATION_S}]"),
+                format!(
+                    "--duration-s {duration_s}: must be in [1, {MAX_DURATION_S}] s (ISO 2631-1's \
+                     metrics need at least one second of record)"
+                ),
             ));
         }
         Ok(SimulateRequest {
@@ -353,5 +357,9 @@ mod tests {
         let e = SimulateRequest::new(Input::Class("EM6".into()), "class:EM6", 0.0, 1).unwrap_err();
         assert_eq!(e.option_name(), Some("--duration-s"));
         assert!(SimulateRequest::new(Input::Class("EM6".into()), "", f64::NAN, 1).is_err());
+        // Less than a second of record has no ISO 2631-1 figures (0.5 ms ran as two samples).
+        let e = SimulateRequest::new(Input::Class("EM6".into()), "", 0.0005, 1).unwrap_err();
+        assert!(e.to_string().contains("at least one second"), "{e}");
+        assert!(SimulateRequest::new(Input::Class("EM6".into()), "", 1.0, 1).is_ok());
     }
 }

@@ -619,7 +619,7 @@ fn simulate_writes_its_history_runs_both_kinematics_and_refuses_what_is_not_ther
                 "--duration-s",
                 "0",
             ],
-            "--duration-s 0: must be in (0, 3600]",
+            "--duration-s 0: must be in [1, 3600] s",
         ),
         (
             vec!["simulate", ex, "--excitation", "sine:0:1"],
