@@ -126,21 +126,23 @@ fn floor_record(file: &Text) -> Result<FloorRecord> {
     use seatdyn::iso2631::Axis;
     let path = &file.name;
     let mut rec = seatdyn::record_csv::parse(&file.text, path).map_err(analysis)?;
-    let bad = |m: String| Error::option("--floor-accel", m);
+    let bad = |m: String| Error::option("--excitation", m);
     if rec.axis(Axis::Y).is_some() {
         return Err(bad(format!(
-            "--floor-accel {path}: the model is planar (x, z): drop the lateral `ay_*` column"
+            "--excitation record:{path}: the model is planar (x, z): drop the lateral `ay_*` column"
         )));
     }
     let n = rec.axes[0].1.len();
     if n < 16 {
-        return Err(bad(format!("{path}: needs at least 16 samples")));
+        return Err(bad(format!(
+            "--excitation record:{path}: needs at least 16 samples"
+        )));
     }
     let means = rec.remove_means();
     let mean = |a: Axis| means.iter().find(|m| m.0 == a).map_or(0.0, |m| m.1);
     let az = rec.axis(Axis::Z).ok_or_else(|| {
         bad(format!(
-            "--floor-accel {path}: no vertical column (`az_m_s2` or `az_g`)"
+            "--excitation record:{path}: no vertical column (`az_m_s2` or `az_g`)"
         ))
     })?;
     let ax = rec.axis(Axis::X).map_or(vec![0.0; n], <[f64]>::to_vec);
