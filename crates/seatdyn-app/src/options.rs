@@ -145,9 +145,17 @@ pub fn limit(text: &str, notes: &mut Vec<String>) -> Result<(String, bool, f64)>
         // that never binds.
         let max = crate::bounds::MAX_DISPLACEMENT_M;
         if !(x >= 0.0 && x < max) {
+            // The millimetre hint only where the number could be millimetres.
+            let hint = if x >= max && x.is_finite() {
+                format!(
+                    "; a seat's sag and travel are centimetres — is `{v}` in mm? write {} m",
+                    x / 1000.0
+                )
+            } else {
+                String::new()
+            };
             return Err(bad(format!(
-                "--limit `{text}`: the limit must be in [0, {max}) m (0 removes it; a seat's sag and travel are centimetres — is `{v}` in mm? write {} m)",
-                x / 1000.0
+                "--limit `{text}`: the limit must be in [0, {max}) m (0 removes it{hint})"
             )));
         }
         return Ok((el.to_string(), is_static, x));

@@ -207,6 +207,9 @@ fn limits_are_metres_and_the_old_millimetres_say_so() {
     // 5 meaning 5 mm would be a limit that never binds: refused too.
     let e = limit("sv:travel_m=5", &mut notes).unwrap_err().to_string();
     assert!(e.contains("[0, 1) m"), "{e}");
+    // A negative limit is not a millimetre number: no hint to write -0.001 m.
+    let e = limit("sv:travel_m=-1", &mut notes).unwrap_err().to_string();
+    assert!(e.contains("[0, 1) m") && !e.contains("in mm"), "{e}");
     let e = limit("sv:statc_m=0.1", &mut notes).unwrap_err().to_string();
     assert!(e.contains("did you mean `static_m`?"), "{e}");
 }
