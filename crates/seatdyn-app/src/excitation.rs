@@ -30,6 +30,11 @@ pub const OPTION: &str = "--excitation";
 /// its input history at 1 kHz and holds it linearly, which a faster tone would alias.
 pub const MAX_SINE_HZ: f64 = 80.0;
 
+/// The slowest `sine:` tone (Hz): the bottom of ISO 2631-1's band (0.1 Hz, motion
+/// sickness). Slower, the floor's displacement `A/ω²` grows without bound (`sine:1e-300:1`
+/// overflowed the input history).
+pub const MIN_SINE_HZ: f64 = 0.1;
+
 /// The kinds of excitation, as written before the first `:`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -298,6 +303,12 @@ impl Excitation {
                 })?;
                 let freq_hz = number(option, text, "frequency (Hz)", f, false)?;
                 let amplitude_m_s2 = number(option, text, "amplitude (m/s²)", a, false)?;
+                if freq_hz < MIN_SINE_HZ {
+                    return Err(Error::option(
+                        option,
+                        format!("{option} `{text}`: the frequency must be at least {MIN_SINE_HZ} Hz (the bottom of ISO 2631-1's band; the floor's displacement A/ω² grows as 1/F²)"),
+                    ));
+                }
                 if freq_hz > MAX_SINE_HZ {
                     // The input history is sampled at 1 kHz: a faster tone would alias.
                     return Err(Error::option(

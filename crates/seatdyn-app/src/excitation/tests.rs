@@ -110,6 +110,8 @@ fn bad_numbers_and_shapes_are_refused_by_the_option() {
         ("acceleration:0,0", "at least one axis"),
         ("acceleration:NaN", "finite"),
         ("sine:2", "expected sine:F_HZ:A_M_S2"),
+        ("sine:1e-300:1", "at least 0.1 Hz"),
+        ("sine:81:1", "at most 80 Hz"),
         ("white:0", "positive"),
         ("road:C", "expected road:CLASS:KMH"),
         ("road:J:60", "not A to H"),
