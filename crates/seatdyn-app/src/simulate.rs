@@ -92,6 +92,17 @@ pub fn record_input(rec: &crate::iso2631::Record) -> Result<Input> {
             "--excitation record: the record needs a positive sample rate and two samples",
         ));
     }
+    let (min_fs, _) = crate::bounds::RIDE_FS_RANGE;
+    if rec.fs_hz <= min_fs {
+        return Err(Error::option(
+            "--excitation",
+            format!(
+                "--excitation record: the record is sampled at {} Hz; ISO 2631-1's weightings \
+                 need more than {min_fs} Hz (twice their 100 Hz band-limiting corner)",
+                rec.fs_hz
+            ),
+        ));
+    }
     // The model is planar (x, z): a lateral column would be dropped without a word, and a
     // record of lateral motion alone would run as a still floor (as `ride` refuses it).
     if rec.axes.iter().any(|(a, _)| *a == Axis::Y) {
