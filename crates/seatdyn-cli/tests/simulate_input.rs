@@ -89,6 +89,18 @@ fn a_record_with_lateral_motion_is_refused_not_dropped() {
             "{head}: {err}"
         );
     }
+    // A record too slow for the weightings says its rate and the rate needed.
+    let slow: String = (0..500)
+        .map(|k| format!("{},{}\n", k as f64 / 100.0, (k as f64 / 10.0).sin()))
+        .collect();
+    let path = dir.join("slow.csv");
+    std::fs::write(&path, format!("time_s,az_m_s2\n{slow}")).unwrap();
+    let exc = format!("record:{}", path.display());
+    let (ok, _, err) = seatdyn(&["simulate", "case3-21", "--excitation", &exc]);
+    assert!(
+        !ok && err.contains("sampled at 100 Hz") && err.contains("more than 200 Hz"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
