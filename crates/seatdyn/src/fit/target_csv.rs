@@ -138,6 +138,8 @@ fn number(name: &str, line: usize, col: &str, s: &str) -> Result<f64> {
 /// Parse target CSV `text`; `name` (the file's name) prefixes every error and names the
 /// targets (`name` alone for one quantity, `name:stem` for several).
 pub fn parse(name: &str, text: &str) -> Result<Vec<Target>> {
+    // A byte-order mark (spreadsheets write one) is not part of the first column's name.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
@@ -291,6 +293,16 @@ mod tests {
         .unwrap();
         assert!(!m[0].has_phase);
         assert_eq!(m[0].sd.as_deref(), Some(&[2.0, 3.0][..]));
+    }
+
+    /// A spreadsheet's byte-order mark before the header: read as without it (it was
+    /// refused as "the first column must be `freq_hz`, not `\u{feff}freq_hz`").
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_the_header() {
+        let plain = parse("a", "freq_hz,stht_zz_mag\n1,1.1\n2,1.3\n").unwrap();
+        let bom = parse("a", "\u{feff}freq_hz,stht_zz_mag\n1,1.1\n2,1.3\n").unwrap();
+        assert_eq!(plain[0].value, bom[0].value);
+        assert_eq!(plain[0].freq_hz, bom[0].freq_hz);
     }
 
     #[test]
