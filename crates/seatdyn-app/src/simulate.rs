@@ -92,6 +92,12 @@ pub fn record_input(rec: &crate::iso2631::Record) -> Result<Input> {
             "--excitation record: the record needs a positive sample rate and two samples",
         ));
     }
+    if rec.axes.iter().all(|(_, v)| v.iter().all(|x| *x == 0.0)) {
+        return Err(Error::option(
+            "--excitation",
+            "--excitation record: the floor does not move (every sample equals its axis's mean)",
+        ));
+    }
     let (min_fs, _) = crate::bounds::RIDE_FS_RANGE;
     if rec.fs_hz <= min_fs {
         return Err(Error::option(

@@ -101,6 +101,21 @@ fn a_record_with_lateral_motion_is_refused_not_dropped() {
         !ok && err.contains("sampled at 100 Hz") && err.contains("more than 200 Hz"),
         "{err}"
     );
+    // A still floor (a constant is removed as the axis's mean) is refused by both commands,
+    // not evaluated into crest factors of rounding noise or a message about NaN metrics.
+    let still: String = (0..2000)
+        .map(|k| format!("{},0.5\n", k as f64 / 1000.0))
+        .collect();
+    let path = dir.join("still.csv");
+    std::fs::write(&path, format!("time_s,az_m_s2\n{still}")).unwrap();
+    let exc = format!("record:{}", path.display());
+    for cmd in ["simulate", "ride"] {
+        let (ok, _, err) = seatdyn(&[cmd, "case3-21", "--excitation", &exc]);
+        assert!(
+            !ok && err.contains("the floor does not move"),
+            "{cmd}: {err}"
+        );
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

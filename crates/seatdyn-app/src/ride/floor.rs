@@ -139,6 +139,11 @@ fn floor_record(file: &Text) -> Result<FloorRecord> {
         )));
     }
     let means = rec.remove_means();
+    if rec.axes.iter().all(|(_, v)| v.iter().all(|x| *x == 0.0)) {
+        return Err(bad(format!(
+            "--excitation record:{path}: the floor does not move (every sample equals its axis's mean)"
+        )));
+    }
     let mean = |a: Axis| means.iter().find(|m| m.0 == a).map_or(0.0, |m| m.1);
     let az = rec.axis(Axis::Z).ok_or_else(|| {
         bad(format!(
