@@ -148,7 +148,7 @@ impl SimulateRequest {
     /// Check the bounds: a duration in [1, 3600] s (ISO 2631-1's metrics need at least one
     /// second of record, as `ride` says; 0.5 ms ran as two samples and printed figures).
     pub fn new(input: Input, input_text: &str, duration_s: f64, seed: u64) -> Result<Self> {
-        if !(duration_s >= 1.0 && duration_s <= MAX_DURATION_S) {
+        if !(1.0..=MAX_DURATION_S).contains(&duration_s) {
             return Err(Error::option(
                 "--duration-s",
                 format!(
