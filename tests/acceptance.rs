@@ -5,7 +5,8 @@
 //! its module path: `cargo test --release --test acceptance -- report_expected::`.
 //!
 //! `autotests = false` in the root Cargo.toml: a file of `tests/` that is not listed below
-//! would not run at all, so [`every_file_of_tests_is_a_module_here`] holds the list.
+//! would not run at all, so [`every_file_of_tests_is_a_module_here`] holds the list — this
+//! binary's and the CLI's (`crates/seatdyn-cli/tests/end_to_end.rs`).
 
 mod architecture;
 mod biodynamics;
@@ -41,31 +42,39 @@ mod statics;
 mod thesis_case3;
 mod transfer;
 
-/// Every `tests/*.rs` file but this one is a `mod` of this binary, and no `tests/*/main.rs`
-/// waits to be found (with `autotests = false` cargo no longer finds either by itself).
+/// The two test folders with `autotests = false` and the one file each that lists them.
+const HARNESSES: [(&str, &str); 2] = [
+    ("tests", "acceptance"),
+    ("crates/seatdyn-cli/tests", "end_to_end"),
+];
+
+/// In each of [`HARNESSES`], every `*.rs` file but the harness is a `mod` of the harness,
+/// and no `*/main.rs` waits to be found (with `autotests = false` cargo no longer finds
+/// either by itself).
 #[test]
 fn every_file_of_tests_is_a_module_here() {
-    let this = include_str!("acceptance.rs");
-    let dir = seatdyn_suite::root().join("tests");
     let mut missing = Vec::new();
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
-            continue;
-        };
-        // A folder with a `main.rs` was a test target of its own before `autotests = false`.
-        if path.join("main.rs").is_file() {
-            missing.push(format!("{stem}/main.rs"));
-        }
-        if path.extension().is_some_and(|e| e == "rs")
-            && stem != "acceptance"
-            && !this.lines().any(|l| l == format!("mod {stem};"))
-        {
-            missing.push(stem.to_string());
+    for (folder, harness) in HARNESSES {
+        let dir = seatdyn_suite::root().join(folder);
+        let this = std::fs::read_to_string(dir.join(format!("{harness}.rs"))).unwrap();
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            let Some(stem) = path.file_stem().and_then(|s| s.to_str()) else {
+                continue;
+            };
+            // A folder with a `main.rs` was a test target of its own before `autotests = false`.
+            if path.join("main.rs").is_file() {
+                missing.push(format!("{folder}/{stem}/main.rs"));
+            }
+            if path.extension().is_some_and(|e| e == "rs")
+                && stem != harness
+                && !this.lines().any(|l| l == format!("mod {stem};"))
+            {
+                missing.push(format!(
+                    "{folder}/{stem}.rs (add `mod {stem};` to {harness}.rs)"
+                ));
+            }
         }
     }
-    assert!(
-        missing.is_empty(),
-        "files of tests/ that never run (add `mod NAME;` to tests/acceptance.rs): {missing:?}"
-    );
+    assert!(missing.is_empty(), "test files that never run: {missing:?}");
 }
