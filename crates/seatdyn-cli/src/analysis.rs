@@ -37,7 +37,17 @@ fn dof_selection(l: &Loaded, dofs: Option<&str>) -> Result<Vec<usize>, String> {
                 )
             })
         })
-        .collect()
+        .collect::<Result<Vec<usize>, String>>()
+        .and_then(
+            |v| match v.iter().enumerate().find(|(i, d)| v[..*i].contains(d)) {
+                // Two columns with one header.
+                Some((_, &d)) => Err(format!(
+                    "--dofs {list}: `{}` is listed twice",
+                    l.desc.dofs[d].name
+                )),
+                None => Ok(v),
+            },
+        )
 }
 
 /// The CSV of `seatdyn frf --csv`: `freq_hz`, then per DOF `<dof>_mag`, `<dof>_phase_deg`

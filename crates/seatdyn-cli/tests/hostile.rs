@@ -8,6 +8,8 @@ use std::time::{Duration, Instant};
 
 #[path = "hostile/issue27.rs"]
 mod issue27;
+#[path = "hostile/session8.rs"]
+mod session8;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

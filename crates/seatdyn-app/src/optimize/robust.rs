@@ -75,7 +75,14 @@ pub fn occupants(s: &Session, list: Option<&str>) -> Result<Vec<Occupant>> {
                 factor,
             })
         })
-        .collect()
+        .collect::<Result<Vec<_>>>()
+        .and_then(|v| {
+            // The same occupant twice weighs it double in the mean without a word.
+            match v.iter().enumerate().find(|(i, o)| v[..*i].iter().any(|p| p.label == o.label)) {
+                Some((_, o)) => Err(bad(format!("--occupants {list}: `{}` is listed twice", o.label))),
+                None => Ok(v),
+            }
+        })
 }
 
 /// A road (`CLASS:KMH`, the floor moving vertically): its spectrum, the band of its mean
