@@ -15,6 +15,7 @@ use seatdyn_core::ModelDescription;
 mod analyses;
 mod batch;
 mod design;
+mod document;
 mod errors;
 mod excite;
 mod model;
@@ -22,6 +23,7 @@ mod ride;
 mod simulate;
 mod source;
 
+use document::to_py;
 use errors::{app_err, app_msg, err};
 use model::param_index;
 use source::Source;

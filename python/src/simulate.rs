@@ -6,9 +6,9 @@
 use crate::source::{read_disk, Source};
 use crate::{app_err, app_msg, err};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyDict;
 use seatdyn_app::simulate::{self, Parsed, SimulateRequest, Simulation};
-use seatdyn_app::{Named, Session};
+use seatdyn_app::Session;
 
 /// The request of `input` (the CLI's `--input` grammar; `record:FILE` read here).
 pub fn request(
@@ -49,35 +49,7 @@ pub fn session(
     Session::load(&load, &|p| source.read(p)).map_err(|e| err(app_msg(e)))
 }
 
-fn named<'py>(py: Python<'py>, m: &Named<f64>) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    for (k, v) in m.iter() {
-        d.set_item(k, *v)?;
-    }
-    Ok(d)
-}
-
-/// The result as `seatdyn simulate --json`'s keys.
+/// The result as `seatdyn simulate --json`'s keys (its `Serialize`).
 pub fn dict<'py>(py: Python<'py>, r: &Simulation) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("duration_s", r.duration_s)?;
-    d.set_item("kinematics", r.kinematics)?;
-    d.set_item("a_w_m_s2", named(py, &r.a_w_m_s2)?)?;
-    d.set_item("vdv_m_s1_75", named(py, &r.vdv_m_s1_75)?)?;
-    d.set_item("mtvv_m_s2", named(py, &r.mtvv_m_s2)?)?;
-    d.set_item("crest_factor", named(py, &r.crest_factor)?)?;
-    d.set_item("seat_value_percent", named(py, &r.seat_value_percent)?)?;
-    d.set_item("peak_travel_m", named(py, &r.peak_travel_m)?)?;
-    d.set_item("absorbed_power_w", r.absorbed_power_w)?;
-    let events = PyList::empty(py);
-    for e in &r.events {
-        let x = PyDict::new(py);
-        x.set_item("t_s", e.t_s)?;
-        x.set_item("element", &e.element)?;
-        x.set_item("kind", e.kind)?;
-        events.append(x)?;
-    }
-    d.set_item("events", events)?;
-    d.set_item("wall_s", r.wall_s)?;
-    Ok(d)
+    crate::to_py(py, r)
 }
