@@ -284,18 +284,50 @@ fn a_coulomb_oscillator_loses_4f_over_k_a_cycle_and_sticks_in_the_dead_band() {
     assert!(out.events.iter().any(|e| e.kind == EventKind::Stick));
 }
 
-#[test]
-fn input_work_equals_dissipation_plus_stored_energy() {
-    let (m, k, c, ks, f, cs) = (40.0, 20000.0, 200.0, 2.0e5, 30.0, 500.0);
+/// The energy tests' oscillator: a mass on a spring and damper with end-stops 5 mm either
+/// way (stiffness and damping) and Coulomb friction.
+struct Stopped {
+    m: f64,
+    k: f64,
+    c: f64,
+    k_stop: f64,
+    c_stop: f64,
+    friction_n: f64,
+}
+
+const STOPPED: Stopped = Stopped {
+    m: 40.0,
+    k: 20000.0,
+    c: 200.0,
+    k_stop: 2.0e5,
+    c_stop: 500.0,
+    friction_n: 30.0,
+};
+
+fn stopped_mass() -> ModelDescription {
+    let Stopped {
+        m,
+        k,
+        c,
+        k_stop,
+        c_stop,
+        friction_n,
+    } = STOPPED;
     let params = format!(
-        "  k: {{value: {k}, unit: N/m}}\n  c: {{value: {c}, unit: N*s/m}}\n  kst: {{value: {ks}, unit: N/m}}\n  cst: {{value: {cs}, unit: N*s/m}}\n  F: {{value: {f}, unit: N}}\n"
+        "  k: {{value: {k}, unit: N/m}}\n  c: {{value: {c}, unit: N*s/m}}\n  kst: {{value: {k_stop}, unit: N/m}}\n  cst: {{value: {c_stop}, unit: N*s/m}}\n  F: {{value: {friction_n}, unit: N}}\n"
     );
-    let desc = model(&mass_on(
+    model(&mass_on(
         m,
         &params,
         "k: k, c: c, stop: {compression: 5, rebound: 5, k: kst, c: cst}, friction: {force: F}",
     ))
-    .unwrap();
+    .unwrap()
+}
+
+#[test]
+fn input_work_equals_dissipation_plus_stored_energy() {
+    let (m, k, ks) = (STOPPED.m, STOPPED.k, STOPPED.k_stop);
+    let desc = stopped_mass();
     let dt = 1e-3;
     let z0 = sine(3.0, 8.0, dt, 4.0);
     let out = run(&desc, 9.81, z0, dt, 4);
@@ -448,16 +480,7 @@ fn the_equations_for_other_solvers_are_the_example_as_specified() {
 /// stored energy is the closed form's as the default one's is.
 #[test]
 fn large_motion_runs_the_same_laws_where_the_kinematics_are_linear() {
-    let (m, k, c, ks, f, cs) = (40.0, 20000.0, 200.0, 2.0e5, 30.0, 500.0);
-    let params = format!(
-        "  k: {{value: {k}, unit: N/m}}\n  c: {{value: {c}, unit: N*s/m}}\n  kst: {{value: {ks}, unit: N/m}}\n  cst: {{value: {cs}, unit: N*s/m}}\n  F: {{value: {f}, unit: N}}\n"
-    );
-    let desc = model(&mass_on(
-        m,
-        &params,
-        "k: k, c: c, stop: {compression: 5, rebound: 5, k: kst, c: cst}, friction: {force: F}",
-    ))
-    .unwrap();
+    let desc = stopped_mass();
     let dt = 1e-3;
     let z0 = sine(3.0, 8.0, dt, 3.0);
     let p = desc.defaults();
