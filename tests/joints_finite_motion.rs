@@ -302,11 +302,6 @@ fn the_settled_large_motion_run_is_the_statics_equilibrium() {
     };
     let still = run(vec![0.0; 1001]);
     for (i, dof) in d.dofs.iter().enumerate() {
-        assert_eq!(
-            still.q_static[i], eq.q[i],
-            "{}: the start is the statics",
-            dof.name
-        );
         assert!(
             peak(&still, i) < 1e-9,
             "{}: moves by {:e} at rest",

@@ -152,7 +152,16 @@ pub fn run(root: &Path, extra: &[&str]) -> ExitCode {
         }
     };
     let mut cmd = cargo(root);
-    cmd.args(["test", "--workspace", "--release"]).args(extra);
+    cmd.args(["test", "--release"]);
+    // `--workspace` would win over a `-p NAME` in the extra arguments (cargo runs every
+    // package then), so a package asked for runs alone.
+    if !extra
+        .iter()
+        .any(|a| *a == "-p" || a.starts_with("--package"))
+    {
+        cmd.arg("--workspace");
+    }
+    cmd.args(extra);
     if let Some(bin) = path_first {
         let path = std::env::var_os("PATH").unwrap_or_default();
         let mut dirs = vec![bin];

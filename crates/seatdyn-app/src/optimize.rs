@@ -80,6 +80,13 @@ pub fn limits(
     extra: &[String],
 ) -> Result<Vec<Limit>> {
     if unconstrained {
+        // Given and never checked would be a silent no-op (`optimize` did just that).
+        if !extra.is_empty() {
+            return Err(Error::option(
+                "--limit",
+                "--limit: no limits are checked with --unconstrained",
+            ));
+        }
         return Ok(Vec::new());
     }
     let mut lim = default_limits(&s.desc, vars);

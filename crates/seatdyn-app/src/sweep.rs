@@ -217,16 +217,7 @@ pub fn prepare(s: &Session, r: &Request) -> Result<Prepared> {
             ),
         ));
     }
-    let lim = if !r.unconstrained {
-        crate::optimize::limits(s, &vars, false, &r.limits)?
-    } else if !r.limits.is_empty() {
-        return Err(Error::option(
-            "--limit",
-            "--limit: no limits are checked with --unconstrained",
-        ));
-    } else {
-        Vec::new()
-    };
+    let lim = crate::optimize::limits(s, &vars, r.unconstrained, &r.limits)?;
     let mut problem =
         SeatProblem::new(&s.desc, &s.params, vars, &grid, &opts, lim).map_err(analysis)?;
     problem.fast = true;

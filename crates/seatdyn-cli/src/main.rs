@@ -45,6 +45,7 @@ fn quiet(c: &Command) -> bool {
         Command::Ride(a) => a.quiet,
         Command::Sweep(a) => a.quiet,
         Command::Fit(a) => a.quiet,
+        Command::Simulate(a) => a.quiet,
         _ => false,
     }
 }

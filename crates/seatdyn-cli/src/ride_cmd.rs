@@ -115,7 +115,7 @@ pub fn main(a: &Args) -> Result<(), String> {
         read_text(p)
             .map_err(|m| seatdyn_app::Error::option("--excitation", format!("--excitation: {m}")))
     })?;
-    crate::validate::ride(app.speed_kmh, app.duration_s, app.fs_hz, app.exposure_h)?;
+    // The app's bounds and option checks, before the model is loaded.
     app.check()?;
     if let Some(rec) = &app.floor_accel {
         if a.vehicle.is_some() {

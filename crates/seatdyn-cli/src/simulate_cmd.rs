@@ -44,7 +44,7 @@ pub struct Args {
     equations: Option<String>,
     /// Print nothing on stderr but errors (no notes about linearised laws, no progress).
     #[arg(long)]
-    quiet: bool,
+    pub(crate) quiet: bool,
     /// JSON: duration_s, kinematics, a_w_m_s2, vdv_m_s1_75, mtvv_m_s2, crest_factor,
     /// seat_value_percent, peak_travel_m, absorbed_power_w, events, wall_s.
     #[arg(long)]

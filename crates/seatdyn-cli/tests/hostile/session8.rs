@@ -34,3 +34,21 @@ fn a_list_naming_one_thing_twice_is_refused() {
         "--occupants p5,p95,p5: `p5` is listed twice",
     );
 }
+
+/// `optimize --unconstrained --limit …` checked no limit and said nothing (`sweep` refused
+/// it); both refuse it now, in the one limits function they share.
+#[test]
+fn a_limit_with_unconstrained_is_refused_by_both_design_commands() {
+    for cmd in ["optimize", "sweep"] {
+        refused(
+            &[
+                cmd,
+                "case3-21",
+                "--unconstrained",
+                "--limit",
+                "suspension.sv1:static_m=0.05",
+            ],
+            "--limit: no limits are checked with --unconstrained",
+        );
+    }
+}
