@@ -113,7 +113,7 @@ pub(crate) fn dot(a: &[C64], u: &[C64]) -> C64 {
 
 /// `Σ_j conj(a_j) u_j`.
 #[inline]
-fn dot_conj(a: &[C64], u: &[C64]) -> C64 {
+pub(crate) fn dot_conj(a: &[C64], u: &[C64]) -> C64 {
     a.iter().zip(u).map(|(a, u)| a.conj() * u).sum()
 }
 

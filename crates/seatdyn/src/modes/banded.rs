@@ -11,6 +11,7 @@
 
 use super::{dominant, pole, DampedPole};
 use crate::frf::banded::{bandwidth, BandLu};
+use crate::frf::dot_conj as dot;
 use crate::system::{LinearSystem, C64};
 
 /// Relative residual `‖Q(λ)φ‖ / (‖Q(λ)‖ ‖φ‖)` (∞-norms) a shape must reach: a
@@ -135,26 +136,13 @@ pub(super) fn shape(
 }
 
 /// `steps` steps of inverse iteration from `x` with `lu`, normalised to unit 2-norm, the
-/// `found` shapes projected out before and after each step (Gram–Schmidt, twice against
-/// rounding); `None` if a solve fails or nothing is left.
+/// `found` shapes projected out before and after each step; `None` if a solve fails or
+/// nothing is left.
 fn iterate(lu: &BandLu, mut x: Vec<C64>, found: &[&[C64]], steps: usize) -> Option<Vec<C64>> {
     // The found shapes of distinct close poles need not be orthogonal: project on an
     // orthonormal basis of their span.
     let basis = orthonormal(found);
-    let clear = |x: &mut Vec<C64>| -> Option<()> {
-        for _ in 0..2 {
-            for phi in &basis {
-                let c = dot(phi, x);
-                x.iter_mut().zip(phi.iter()).for_each(|(z, p)| *z -= c * p);
-            }
-        }
-        let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        if !(nx.is_finite() && nx > 0.0) {
-            return None;
-        }
-        x.iter_mut().for_each(|z| *z /= nx);
-        Some(())
-    };
+    let clear = |x: &mut Vec<C64>| (clear_of(x, &basis) > 0.0).then_some(());
     clear(&mut x)?;
     for _ in 0..steps {
         if !lu.solve(&mut x) {
@@ -165,30 +153,35 @@ fn iterate(lu: &BandLu, mut x: Vec<C64>, found: &[&[C64]], steps: usize) -> Opti
     Some(x)
 }
 
-/// An orthonormal basis of the span of `vs` (Gram–Schmidt, twice per vector; a vector
-/// already in the span of the others is left out).
+/// An orthonormal basis of the span of `vs` (a vector already in the span of the others,
+/// to 1e-8, is left out).
 fn orthonormal(vs: &[&[C64]]) -> Vec<Vec<C64>> {
     let mut basis: Vec<Vec<C64>> = Vec::with_capacity(vs.len());
     for v in vs {
         let mut x = v.to_vec();
-        for _ in 0..2 {
-            for q in &basis {
-                let c = dot(q, &x);
-                x.iter_mut().zip(q).for_each(|(z, p)| *z -= c * p);
-            }
-        }
-        let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-        if nx > 1e-8 {
-            x.iter_mut().for_each(|z| *z /= nx);
+        if clear_of(&mut x, &basis) > 1e-8 {
             basis.push(x);
         }
     }
     basis
 }
 
-/// `φᴴx`.
-fn dot(phi: &[C64], x: &[C64]) -> C64 {
-    phi.iter().zip(x).map(|(p, z)| p.conj() * z).sum()
+/// Project the orthonormal `basis` out of `x` (Gram–Schmidt, twice against rounding) and
+/// scale it to unit 2-norm; the norm before scaling (0 when nothing finite is left, `x`
+/// then unscaled).
+fn clear_of(x: &mut [C64], basis: &[Vec<C64>]) -> f64 {
+    for _ in 0..2 {
+        for q in basis {
+            let c = dot(q, x);
+            x.iter_mut().zip(q).for_each(|(z, p)| *z -= c * p);
+        }
+    }
+    let nx = x.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    if !(nx.is_finite() && nx > 0.0) {
+        return 0.0;
+    }
+    x.iter_mut().for_each(|z| *z /= nx);
+    nx
 }
 
 #[cfg(test)]
