@@ -24,13 +24,12 @@ fn bad(option: &str, m: String) -> Error {
 /// Design variables: `--vary NAME=LOWER:UPPER` if given, else those the spec declares.
 pub fn variables(s: &Session, vary: &[String]) -> Result<Vec<Variable>> {
     if !vary.is_empty() {
-        let mut names: Vec<&str> = vary
+        let names: Vec<&str> = vary
             .iter()
             .filter_map(|v| v.split_once('=').map(|x| x.0))
             .collect();
-        names.sort_unstable();
-        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
-            return Err(bad("--vary", format!("--vary {} is given twice", w[0])));
+        if let Some(n) = crate::options::first_repeat(&names) {
+            return Err(bad("--vary", format!("--vary {n} is given twice")));
         }
         return vary.iter().map(|v| variable(v)).collect();
     }

@@ -254,3 +254,14 @@ pub fn also(
     }
     Ok((tones, roads))
 }
+
+/// The first item of `items` that an earlier one equals: a list option that names one thing
+/// twice (`--dofs z4,z4`, `--persons 55,55`, `--vary K=…` twice) is refused by it, since a
+/// repeat is two columns under one header, one test run twice or one case weighted double.
+pub fn first_repeat<T: PartialEq>(items: &[T]) -> Option<&T> {
+    items
+        .iter()
+        .enumerate()
+        .find(|(i, x)| items[..*i].contains(x))
+        .map(|(_, x)| x)
+}

@@ -38,16 +38,14 @@ fn dof_selection(l: &Loaded, dofs: Option<&str>) -> Result<Vec<usize>, String> {
             })
         })
         .collect::<Result<Vec<usize>, String>>()
-        .and_then(
-            |v| match v.iter().enumerate().find(|(i, d)| v[..*i].contains(d)) {
-                // Two columns with one header.
-                Some((_, &d)) => Err(format!(
-                    "--dofs {list}: `{}` is listed twice",
-                    l.desc.dofs[d].name
-                )),
-                None => Ok(v),
-            },
-        )
+        .and_then(|v| match seatdyn_app::options::first_repeat(&v) {
+            // Two columns with one header.
+            Some(&d) => Err(format!(
+                "--dofs {list}: `{}` is listed twice",
+                l.desc.dofs[d].name
+            )),
+            None => Ok(v),
+        })
 }
 
 /// The CSV of `seatdyn frf --csv`: `freq_hz`, then per DOF `<dof>_mag`, `<dof>_phase_deg`

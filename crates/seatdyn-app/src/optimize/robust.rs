@@ -78,8 +78,9 @@ pub fn occupants(s: &Session, list: Option<&str>) -> Result<Vec<Occupant>> {
         .collect::<Result<Vec<_>>>()
         .and_then(|v| {
             // The same occupant twice weighs it double in the mean without a word.
-            match v.iter().enumerate().find(|(i, o)| v[..*i].iter().any(|p| p.label == o.label)) {
-                Some((_, o)) => Err(bad(format!("--occupants {list}: `{}` is listed twice", o.label))),
+            let labels: Vec<&str> = v.iter().map(|o| o.label.as_str()).collect();
+            match crate::options::first_repeat(&labels) {
+                Some(l) => Err(bad(format!("--occupants {list}: `{l}` is listed twice"))),
                 None => Ok(v),
             }
         })

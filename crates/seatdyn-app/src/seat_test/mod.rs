@@ -158,16 +158,14 @@ fn persons(s: &str) -> Result<Vec<f64>> {
                 })
         })
         .collect::<Result<Vec<f64>>>()
-        .and_then(
-            |v| match v.iter().enumerate().find(|(i, m)| v[..*i].contains(m)) {
-                // The same person twice is the same test twice.
-                Some((_, m)) => Err(Error::option(
-                    "--persons",
-                    format!("--persons {s}: {m} kg is listed twice"),
-                )),
-                None => Ok(v),
-            },
-        )
+        .and_then(|v| match crate::options::first_repeat(&v) {
+            // The same person twice is the same test twice.
+            Some(m) => Err(Error::option(
+                "--persons",
+                format!("--persons {s}: {m} kg is listed twice"),
+            )),
+            None => Ok(v),
+        })
 }
 
 /// `--param` overrides on a composed model: those it has (a swapped-out occupant's
