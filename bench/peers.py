@@ -217,7 +217,10 @@ def pick(rows, *needles):
 
 # Issue 15's targets: (what, our row, the bound's peer row or None, factor or absolute bound).
 TARGETS = [
-    ("10^6 designs of case3-21, weighted power, both inputs", ("its own wall_s",), None, 10.0),
+    # --quick sweeps 10^5 designs: the 10^6 target's 10 s bound scales to 1 s with them.
+    ("10^5 designs of case3-21 (--quick: the 10^6 target's bound scaled), weighted power, both inputs"
+     if QUICK else "10^6 designs of case3-21, weighted power, both inputs",
+     ("its own wall_s",), None, 1.0 if QUICK else 10.0),
     ("600-DOF chain frf, 20 freqs, vs 20 dense solves", ("chain600/frf",), ("numpy 20 dense",), 1.5),
     ("600-DOF chain power, 20 freqs, vs 20 dense solves", ("chain600/power",), ("numpy 20 dense",), 1.5),
     ("600-DOF chain modes vs LAPACK eig (values and vectors)", ("chain600/modes", "classical damping"),
