@@ -50,15 +50,29 @@ pub(super) enum Isa {
 pub(super) fn best_isa() -> Isa {
     #[cfg(target_arch = "x86_64")]
     {
-        let fma = std::is_x86_feature_detected!("fma");
-        if fma && std::is_x86_feature_detected!("avx512f") {
+        if has(Isa::Avx512) {
             return Isa::Avx512;
         }
-        if fma && std::is_x86_feature_detected!("avx2") {
+        if has(Isa::Avx2) {
             return Isa::Avx2;
         }
     }
     Isa::Baseline
+}
+
+/// Whether this processor has the features of `isa`.
+fn has(isa: Isa) -> bool {
+    match isa {
+        Isa::Baseline => true,
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2"),
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => {
+            std::is_x86_feature_detected!("fma")
+                && std::is_x86_feature_detected!("avx2")
+                && std::is_x86_feature_detected!("avx512f")
+        }
+    }
 }
 
 /// Per kernel, one copy compiled for each instruction set and a run-time choice among them.
@@ -76,12 +90,15 @@ macro_rules! dispatched {
                 unsafe fn avx512(a: &DMatrix<f64>) -> $out {
                     $kernel(a)
                 }
+                // An `isa` the processor lacks falls back to the baseline copy: the check is
+                // here, not left to the callers, so this safe function stays sound whatever
+                // it is passed (the detection is cached by std: one atomic load).
                 match isa {
-                    // SAFETY: `best_isa` reports these only when the processor has the
-                    // features (and the tests pass narrower ones only).
-                    Isa::Avx512 => return unsafe { avx512(a) },
-                    Isa::Avx2 => return unsafe { avx2(a) },
-                    Isa::Baseline => {}
+                    // SAFETY: the processor has avx2, fma and avx512f (checked in the guard).
+                    Isa::Avx512 if has(Isa::Avx512) => return unsafe { avx512(a) },
+                    // SAFETY: the processor has avx2 and fma (checked in the guard).
+                    Isa::Avx2 if has(Isa::Avx2) => return unsafe { avx2(a) },
+                    _ => {}
                 }
             }
             let _ = isa;
